@@ -1,0 +1,22 @@
+# One non-recursive Makefile; each directory's part lives in its local.mk so
+# that its sources and tests are listed next to them.
+ACLOCAL_AMFLAGS = -I m4
+AM_CPPFLAGS = -I$(top_srcdir)/src -I$(top_builddir) $(SUNDIALS_CPPFLAGS) $(NCURSESW_CFLAGS)
+AM_CFLAGS = -std=c11 $(WARN_CFLAGS) $(SAN_CFLAGS)
+AM_LDFLAGS = $(SAN_CFLAGS)
+ARFLAGS = cr
+
+bin_PROGRAMS =
+noinst_LIBRARIES =
+noinst_PROGRAMS =
+check_PROGRAMS =
+TESTS =
+EXTRA_DIST = bootstrap README NEWS COPYING .ci/run
+CLEANFILES =
+dist_man_MANS = man/dps.1
+
+include $(srcdir)/src/core/local.mk
+include $(srcdir)/src/lang/local.mk
+include $(srcdir)/src/ui/local.mk
+include $(srcdir)/tests/local.mk
+include $(srcdir)/bench/local.mk

@@ -1,0 +1,9 @@
+# src/core: the numerics (no I/O).  Listed here, linked into every program.
+noinst_LIBRARIES += src/core/libdpscore.a
+src_core_libdpscore_a_SOURCES = \
+	src/core/dps_core.h \
+	src/core/status.c \
+	src/core/table.c src/core/table.h \
+	src/core/model.c src/core/model.h \
+	src/core/linear.c src/core/linear.h
+CORE_LIBS = src/core/libdpscore.a $(SUNDIALS_LIBS) $(LIBS)

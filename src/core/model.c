@@ -1,0 +1,69 @@
+/* model.c: the double compound pendulum itself: equations of motion (6)-(7),
+ * the energy (1)-(2) and (8), the energy levels (9)-(12). */
+#include <math.h>
+
+#include "core/dps_core.h"
+
+dps_status dps_rods_check(const dps_rods *r)
+{
+	if (!isfinite(r->mu) || !isfinite(r->lambda) || r->mu <= 0 || r->lambda <= 0)
+		return DPS_EPARAM;
+	return DPS_OK;
+}
+
+void dps_rhs(const dps_rods *r, const double y[4], double dy[4])
+{
+	const double mu = r->mu, la = r->lambda;
+	const double d = y[DPS_PHI] - y[DPS_PSI];
+	const double c = cos(d), s = sin(d);
+	const double w1 = y[DPS_DPHI], w2 = y[DPS_DPSI];
+	/* Eq. (6): (6mu+2) phi'' + 3 la mu c psi'' = F1;  Eq. (7): 3c phi'' + 2 la psi'' = F2 */
+	const double F1 = -3.0 * la * mu * s * w2 * w2 - (6.0 * mu + 3.0) * sin(y[DPS_PHI]);
+	const double F2 = 3.0 * s * w1 * w1 - 3.0 * sin(y[DPS_PSI]);
+	/* det = la (12 mu + 4 - 9 mu c^2) >= la (3 mu + 4) > 0 */
+	const double det = la * (12.0 * mu + 4.0 - 9.0 * mu * c * c);
+	dy[DPS_PHI] = w1;
+	dy[DPS_PSI] = w2;
+	dy[DPS_DPHI] = (2.0 * la * F1 - 3.0 * la * mu * c * F2) / det;
+	dy[DPS_DPSI] = ((6.0 * mu + 2.0) * F2 - 3.0 * c * F1) / det;
+}
+
+double dps_energy(const dps_rods *r, const double y[4])
+{
+	const double mu = r->mu, la = r->lambda;
+	const double w1 = y[DPS_DPHI], w2 = y[DPS_DPSI];
+	const double T = 0.5 * (1.0 / 3.0 + mu) * w1 * w1 + mu * la * la / 6.0 * w2 * w2
+	                 + 0.5 * mu * la * w1 * w2 * cos(y[DPS_PHI] - y[DPS_PSI]);
+	/* Eq. (8): the potential part */
+	const double V = -0.5 * (la * mu * cos(y[DPS_PSI]) + (2.0 * mu + 1.0) * cos(y[DPS_PHI]));
+	return T + V;
+}
+
+void dps_levels_of(const dps_rods *r, dps_levels *lv)
+{
+	const double lm = r->lambda * r->mu, m2 = 2.0 * r->mu + 1.0;
+	lv->Emin = -0.5 * (lm + m2);   /* Eq. (9):  phi = psi = 0 */
+	lv->Emax = 0.5 * (lm + m2);    /* Eq. (10): phi = psi = pi */
+	lv->Esep = -0.5 * (-lm + m2);  /* Eq. (11): phi = 0, psi = pi */
+	lv->Es = -0.5 * (lm - m2);     /* Eq. (12): phi = pi, psi = 0 */
+}
+
+dps_status dps_phi0_from_energy(const dps_rods *r, double E, double psi0, double *phi0)
+{
+	dps_levels lv;
+	dps_levels_of(r, &lv);
+	if (!isfinite(E) || !isfinite(psi0))
+		return DPS_EPARAM;
+	if (E < lv.Emin || E > lv.Emax)
+		return DPS_EENERGY;
+	/* Eq. (8) solved for cos(phi0) */
+	double c = (-2.0 * E - r->lambda * r->mu * cos(psi0)) / (2.0 * r->mu + 1.0);
+	if (c > 1.0 || c < -1.0) {
+		/* allow rounding at the very edge */
+		if (fabs(c) > 1.0 + 1e-14)
+			return DPS_ENOPHI0;
+		c = c > 0 ? 1.0 : -1.0;
+	}
+	*phi0 = acos(c);
+	return DPS_OK;
+}

@@ -1,0 +1,2 @@
+/* model.h: nothing beyond dps_core.h; the model's API is declared there. */
+#include "core/dps_core.h"

@@ -1,0 +1,4 @@
+# src/ui: the program: main, REPL, plots, viewer.
+bin_PROGRAMS += src/dps
+src_dps_SOURCES = src/ui/main.c
+src_dps_LDADD = src/lang/libdpslang.a $(CORE_LIBS) $(READLINE_LIBS) $(NCURSESW_LIBS)
