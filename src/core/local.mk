@@ -7,3 +7,5 @@ src_core_libdpscore_a_SOURCES = \
 	src/core/model.c src/core/model.h \
 	src/core/linear.c src/core/linear.h
 CORE_LIBS = src/core/libdpscore.a $(SUNDIALS_LIBS) $(LIBS)
+# The approximations (Lindstedt-Poincare, harmonic balance) list themselves here.
+include $(srcdir)/src/core/approx.mk

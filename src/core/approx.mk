@@ -1,0 +1,1 @@
+# src/core: Lindstedt-Poincare and harmonic balance (approx.h).

@@ -1,0 +1,1 @@
+# src/ui: plotting canvas, text printer, ncurses viewer

@@ -1,0 +1,1 @@
+# tests/lang: .dps scripts with expected output and errors
