@@ -71,8 +71,10 @@ typedef struct {
 	double atol;   /* absolute tolerance of the integrator */
 } dps_tol;
 
-#define DPS_RTOL_DEFAULT 1e-12
-#define DPS_ATOL_DEFAULT 1e-12
+/* At 1e-13 CVODE Adams keeps |E(t) - E(0)| near 1e-11 over t = 1000 for
+ * regular motion (2e-11 at phi0 = 1, psi0 = 1.2); 1e-12 gave 1.2e-10. */
+#define DPS_RTOL_DEFAULT 1e-13
+#define DPS_ATOL_DEFAULT 1e-13
 
 typedef struct dps_control {
 	const volatile sig_atomic_t *interrupt;  /* polled; nonzero stops the work */
@@ -90,7 +92,10 @@ typedef struct dps_control {
  * design/LANGUAGE.md; the caller owns and frees it (dps_table_free).
  * ------------------------------------------------------------------------- */
 
-/* Columns t phi psi dphi dpsi E; rows at t = 0, dt, 2 dt, ..., tend. */
+/* Columns t phi psi dphi dpsi E; rows at t = 0, dt, 2 dt, ..., and tend
+ * itself.  DPS_EPARAM unless tend >= 0 and dt > 0; DPS_ENOMEM when the rows
+ * would exceed DPS_TABLE_MAX_CELLS (checked first).  On DPS_EINTEGRATOR or
+ * DPS_EINTERRUPTED *out holds the rows computed before ctl->t_reached. */
 dps_status dps_simulate(const dps_rods *r, const double y0[4], double tend, double dt,
                         const dps_tol *tol, dps_control *ctl, dps_table **out);
 

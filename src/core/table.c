@@ -55,7 +55,8 @@ int dps_table_add_row(dps_table *t, const double *row)
 			if (cap <= t->nrows)
 				return -1;
 		}
-		double *d = realloc(t->data, (cap * t->ncols ? cap * t->ncols : 1) * sizeof *d);
+		size_t cells = cap * t->ncols;
+		double *d = realloc(t->data, (cells ? cells : 1) * sizeof *d);
 		if (!d)
 			return -1;
 		t->data = d;

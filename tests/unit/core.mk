@@ -1,1 +1,8 @@
 # tests/unit/core.mk
+EXTRA_DIST += tests/unit/check.h
+check_PROGRAMS += tests/unit/simulate_test
+tests_unit_simulate_test_LDADD = $(CORE_LIBS)
+TESTS += tests/unit/simulate_test
+check_PROGRAMS += tests/unit/model_test
+tests_unit_model_test_LDADD = $(CORE_LIBS)
+TESTS += tests/unit/model_test

@@ -1,0 +1,45 @@
+/* integrate.h: the one integrator wrapper of the core (internal).  Every
+ * analysis integrates Eqs. (6)-(7) through it: start from a state at t = 0,
+ * advance to a time, or advance until an event, with interrupt polling. */
+#ifndef DPS_INTEGRATE_H
+#define DPS_INTEGRATE_H
+
+#include "core/dps_core.h"
+
+/* The events the analyses look for.  At most one is armed at a time. */
+typedef enum {
+	DPS_EVENT_NONE,
+	DPS_EVENT_PHI_EQ_PSI,  /* phi - psi = 0, either direction (f(A2), Fig. 4) */
+	DPS_EVENT_PHI_ZERO,    /* phi = 0, either direction (NNM of rods with b ~ 1) */
+	DPS_EVENT_DPHI_DOWN    /* dphi = 0 from + to - (Poincare section) */
+} dps_event;
+
+typedef struct dps_integ dps_integ;
+
+/* DPS_OK when rtol and atol are finite, > 0 and rtol >= 1e-15. */
+dps_status dps_tol_check(const dps_tol *tol);
+
+/* A solver for these rods and tolerances (both checked: DPS_EPARAM). */
+dps_status dps_integ_new(const dps_rods *r, const dps_tol *tol, dps_integ **out);
+/* Adds the RHS evaluations spent to ctl->rhs_evals (ctl may be NULL). */
+void dps_integ_free(dps_integ *in, dps_control *ctl);
+
+/* Restart at t = 0 from y0 with event ev armed.  Reuses the solver's memory. */
+dps_status dps_integ_start(dps_integ *in, const double y0[4], dps_event ev);
+
+/* Advance to tout (>= the current time), y = state there.  tend is the end of
+ * the whole run, used as the stop time so no step goes past it. */
+dps_status dps_integ_advance(dps_integ *in, double tout, double tend, double y[4],
+                             dps_control *ctl);
+
+/* Advance until the armed event or tmax, whichever comes first.  *found = 1
+ * and (t, y) at the event, or *found = 0 and (tmax, y(tmax)). */
+dps_status dps_integ_until_event(dps_integ *in, double tmax, double *t, double y[4],
+                                 int *found, dps_control *ctl);
+
+/* 1 when the caller's interrupt flag is raised (ctl and its flag may be NULL). */
+int dps_interrupted(const dps_control *ctl);
+/* Reset the fields an analysis fills on return (ctl may be NULL). */
+void dps_control_begin(dps_control *ctl);
+
+#endif
