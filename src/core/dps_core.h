@@ -100,7 +100,8 @@ dps_status dps_simulate(const dps_rods *r, const double y0[4], double tend, doub
                         const dps_tol *tol, dps_control *ctl, dps_table **out);
 
 /* The bound on tau searched by fscan and nnm: DPS_TAU_MAX_PERIODS linear
- * periods of the slowest mode. */
+ * periods of the slowest mode, 2 pi/omega1 each (Eq. 15).  A quarter period
+ * of an NNM is far below it at the amplitudes of the paper. */
 #define DPS_TAU_MAX_PERIODS 2.0
 double dps_tau_max(const dps_rods *r);
 
@@ -108,7 +109,7 @@ double dps_tau_max(const dps_rods *r);
  * *f = *tau = NAN (status DPS_OK) when no crossing happens before dps_tau_max. */
 dps_status dps_fscan_point(const dps_rods *r, double A1, double A2, const dps_tol *tol,
                            dps_control *ctl, double *f, double *tau);
-/* Columns A2 f tau. */
+/* Columns A2 f tau, one row per A2 (n >= 1). */
 dps_status dps_fscan(const dps_rods *r, double A1, const double *A2, size_t n,
                      const dps_tol *tol, dps_control *ctl, dps_table **out);
 

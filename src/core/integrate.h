@@ -37,6 +37,13 @@ dps_status dps_integ_advance(dps_integ *in, double tout, double tend, double y[4
 dps_status dps_integ_until_event(dps_integ *in, double tmax, double *t, double y[4],
                                  int *found, dps_control *ctl);
 
+/* Shooting (fscan.c): start (A1, A2) at rest and stop at the first event ev
+ * (DPS_EVENT_PHI_EQ_PSI or DPS_EVENT_PHI_ZERO) before tmax; *tau is its
+ * time and *f = phi there for phi = psi (Fig. 4), psi there for phi = 0.
+ * Both NAN when no event comes before tmax. */
+dps_status dps_shoot(dps_integ *in, double A1, double A2, dps_event ev, double tmax,
+                     dps_control *ctl, double *f, double *tau);
+
 /* 1 when the caller's interrupt flag is raised (ctl and its flag may be NULL). */
 int dps_interrupted(const dps_control *ctl);
 /* Reset the fields an analysis fills on return (ctl may be NULL). */

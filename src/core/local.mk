@@ -7,7 +7,9 @@ src_core_libdpscore_a_SOURCES = \
 	src/core/model.c src/core/model.h \
 	src/core/linear.c src/core/linear.h \
 	src/core/integrate.c src/core/integrate.h \
-	src/core/simulate.c
+	src/core/simulate.c \
+	src/core/fscan.c \
+	src/core/nnm.c
 CORE_LIBS = src/core/libdpscore.a $(SUNDIALS_LIBS) $(LIBS)
 # The approximations (Lindstedt-Poincare, harmonic balance) list themselves here.
 include $(srcdir)/src/core/approx.mk
