@@ -114,15 +114,27 @@ dps_status dps_fscan(const dps_rods *r, double A1, const double *A2, size_t n,
                      const dps_tol *tol, dps_control *ctl, dps_table **out);
 
 /* NNM branch of linear mode `mode` (1 or 2) by shooting on Eqs. (6)-(7),
- * followed along A1[0..n).  Columns A1 A2 omega period (then diagnostics).
- * When the branch ends early, returns DPS_EBRANCH with the rows found and
- * ctl->note saying where and why. */
+ * followed along A1[0..n) (each finite, nonzero, |A1| < pi).  Columns
+ * A1 A2 omega period, then E (energy of the orbit), return_err (largest
+ * |y(period) - y(0)| of the four states) and dE (|E(period) - E(0)|).
+ * A2 is sought within |p|/2 of the prediction p (the linear mode b A1 at
+ * the first point, then extrapolated linearly in A1); the quarter period
+ * is the first phi = psi crossing as in Fig. 4, or the first phi = 0
+ * crossing (f = psi there) when p/A1 is within 0.5 of 1 and phi - psi is
+ * ill-conditioned.  When the branch ends early (no root near p, a jump of
+ * f instead of a root, an orbit that does not close to 1e-7), returns
+ * DPS_EBRANCH with the rows found and ctl->note saying where and why. */
 dps_status dps_nnm(const dps_rods *r, int mode, const double *A1, size_t n,
                    const dps_tol *tol, dps_control *ctl, dps_table **out);
 
 /* Poincare section at energy E: for each psi0, phi0 = dps_phi0_from_energy,
  * at rest; a point (psi, dpsi) at each dphi = 0 crossing from + to -, t > 0,
- * `crossings` points per orbit.  Columns orbit psi dpsi (then t phi E). */
+ * `crossings` points per orbit.  Columns orbit psi dpsi, then t phi E dphi
+ * (orbit is the 1-based index of psi0; E and dphi at the point check the
+ * integration).  A psi0 without phi0 fails the whole call before any work,
+ * with its status (DPS_EENERGY, DPS_ENOPHI0) and ctl->note naming it.  Each
+ * orbit is integrated at most to t = crossings * 20 * 2 pi/omega1; one that
+ * gets there with fewer points keeps them, and ctl->note says so. */
 dps_status dps_poincare(const dps_rods *r, double E, const double *psi0, size_t n,
                         size_t crossings, const dps_tol *tol, dps_control *ctl,
                         dps_table **out);

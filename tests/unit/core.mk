@@ -6,3 +6,7 @@ TESTS += tests/unit/simulate_test
 check_PROGRAMS += tests/unit/model_test
 tests_unit_model_test_LDADD = $(CORE_LIBS)
 TESTS += tests/unit/model_test
+EXTRA_DIST += tests/unit/reference.h
+check_PROGRAMS += tests/unit/nnm_test
+tests_unit_nnm_test_LDADD = $(CORE_LIBS)
+TESTS += tests/unit/nnm_test

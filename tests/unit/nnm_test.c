@@ -1,0 +1,152 @@
+/* nnm_test.c: NNM shooting (Sec. 3.2.1) against the paper's values and an
+ * independent long-double integration, periodicity, the linear limit, the
+ * end of a branch, and fscan. */
+#include <math.h>
+#include <signal.h>
+#include <string.h>
+
+#include "core/dps_core.h"
+#include "check.h"
+#include "reference.h"
+
+#define REF_STEP 5e-4L
+
+static const dps_tol tol = {DPS_RTOL_DEFAULT, DPS_ATOL_DEFAULT};
+
+/* ends_at > 0: the branch is expected to end with DPS_EBRANCH at that A1 */
+static void check_against_reference(double mu, double la, int mode, double ends_at)
+{
+	const double A1[] = {0.01, 0.05, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7};
+	const size_t n = sizeof A1 / sizeof A1[0];
+	const dps_rods r = {mu, la};
+	dps_control ctl = {0};
+	dps_table *t;
+	dps_status st = dps_nnm(&r, mode, A1, n, &tol, &ctl, &t);
+	if (ends_at > 0) {
+		size_t len = strlen(ctl.note);
+		check(st == DPS_EBRANCH && t->nrows > 0 && dps_table_get(t, t->nrows - 1, 0) < ends_at
+		          && len > 0 && ctl.note[len - 1] != '.' && strstr(ctl.note, "A1 = "),
+		      "mu = %g, lambda = %g, mode %d: the branch ends with DPS_EBRANCH before A1 = %g: \"%s\"",
+		      mu, la, mode, ends_at, ctl.note);
+	} else
+		check(st == DPS_OK && t->nrows == n,
+		      "mu = %g, lambda = %g, mode %d: branch followed over A1 = 0.01 ... 0.7 (%s%s%s)",
+		      mu, la, mode, dps_status_string(st), ctl.note[0] ? ": " : "", ctl.note);
+	double wA2 = 0, wom = 0, wret = 0, wdE = 0;
+	for (size_t i = 0; i < t->nrows; i++) {
+		ld A2 = dps_table_get(t, i, 1), tau;
+		ld ref = ref_nnm(mu, la, A1[i], A2, A2 * (1 + 1e-7L), REF_STEP, &tau);
+		ld om = 2 * M_PI / (4 * tau);
+		wA2 = fmax(wA2, (double)fabsl((A2 - ref) / ref));
+		wom = fmax(wom, (double)fabsl((dps_table_get(t, i, 2) - om) / om));
+		wret = fmax(wret, dps_table_get(t, i, 5));
+		wdE = fmax(wdE, dps_table_get(t, i, 6));
+	}
+	check(wA2 < 1e-9 && wom < 1e-9,
+	      "mu = %g, lambda = %g, mode %d: A2 and omega equal the long-double RK4 reference to 1e-9 (worst %.1e, %.1e)",
+	      mu, la, mode, wA2, wom);
+	check(wret < 1e-8 && wdE < 1e-10,
+	      "mu = %g, lambda = %g, mode %d: each orbit returns to its start after one period (worst %.1e) with |dE| %.1e",
+	      mu, la, mode, wret, wdE);
+	dps_table_free(t);
+}
+
+static void check_paper(int mode, double A2p, double omp)
+{
+	const dps_rods r = {1, 4.0 / 3.0};
+	const double A1 = 0.3;
+	dps_control ctl = {0};
+	dps_table *t;
+	dps_status st = dps_nnm(&r, mode, &A1, 1, &tol, &ctl, &t);
+	double A2 = st == DPS_OK ? dps_table_get(t, 0, 1) : NAN, om = st == DPS_OK ? dps_table_get(t, 0, 2) : NAN;
+	check(fabs(A2 - A2p) < 5e-9 && fabs(om - omp) < 5e-9,
+	      "mu = 1, lambda = 4/3, A1 = 0.3: NNM%d has A2 = %.8f, omega = %.8f (paper: %.8f, %.8f)",
+	      mode, A2, om, A2p, omp);
+	dps_table_free(t);
+}
+
+static void check_linear_limit(double mu, double la, int mode)
+{
+	const dps_rods r = {mu, la};
+	dps_linear lm;
+	dps_linear_modes(&r, &lm);
+	const double A1[] = {1e-3, 1e-2};
+	dps_control ctl = {0};
+	dps_table *t;
+	dps_status st = dps_nnm(&r, mode, A1, 2, &tol, &ctl, &t);
+	double w = lm.omega[mode - 1];
+	double e3 = fabs(dps_table_get(t, 0, 2) - w) / w, e2 = fabs(dps_table_get(t, 1, 2) - w) / w;
+	double b3 = fabs(dps_table_get(t, 0, 1) / 1e-3 - lm.ratio[mode - 1]);
+	check(st == DPS_OK && e3 < 2e-5 && e2 / e3 > 90 && e2 / e3 < 110 && b3 < 1e-3 * fabs(lm.ratio[mode - 1]),
+	      "mu = %g, lambda = %g, mode %d: omega -> omega%d as A1 -> 0 (rel. %.1e at 0.01, %.1e at 0.001), A2/A1 -> b%d",
+	      mu, la, mode, mode, e2, e3, mode);
+	dps_table_free(t);
+}
+
+int main(void)
+{
+	check_paper(1, 0.42454241, 0.79605838);
+	check_paper(2, -0.44290717, 1.78554782);
+
+	/* mode 2 of mu = 2, lambda = 0.5 turns steeply near A1 = 0.28 (A2 from
+	 * -1.5 to -2.2 within 0.02 of A1): steps of 0.1 cannot follow it */
+	const double rods[4][4] = {{1, 1, 0, 0}, {1, 4.0 / 3.0, 0, 0}, {0.5, 2, 0, 0}, {2, 0.5, 0, 0.31}};
+	for (int k = 0; k < 4; k++)
+		for (int mode = 1; mode <= 2; mode++) {
+			check_against_reference(rods[k][0], rods[k][1], mode, rods[k][1 + mode]);
+			check_linear_limit(rods[k][0], rods[k][1], mode);
+		}
+
+	/* a branch that ends: mode 1 of mu = 0.5, lambda = 2 past A1 = 1 */
+	{
+		const dps_rods r = {0.5, 2};
+		double A1[16];
+		for (int i = 0; i < 16; i++)
+			A1[i] = 0.9 + 0.02 * i;
+		dps_control ctl = {0};
+		dps_table *t;
+		dps_status st = dps_nnm(&r, 1, A1, 16, &tol, &ctl, &t);
+		size_t len = strlen(ctl.note);
+		int cont = 1;
+		for (size_t i = 0; i + 1 < t->nrows; i++)
+			cont &= fabs(dps_table_get(t, i + 1, 1) - dps_table_get(t, i, 1)) < 0.1;
+		check(st == DPS_EBRANCH && t->nrows > 0 && t->nrows < 16 && len > 0
+		          && ctl.note[len - 1] != '.' && strstr(ctl.note, "A1 = ") && cont,
+		      "mu = 0.5, lambda = 2: mode 1 ends with DPS_EBRANCH after %zu points, A2 continuous: \"%s\"",
+		      t->nrows, ctl.note);
+		dps_table_free(t);
+	}
+
+	const dps_rods eq = {1, 1};
+	dps_table *t;
+	dps_control ctl = {0};
+	const double bad[] = {0.1, 0};
+	check(dps_nnm(&eq, 1, bad, 2, &tol, &ctl, &t) == DPS_EPARAM && !t, "A1 = 0 is DPS_EPARAM");
+	const double big = M_PI, nan1 = NAN, ok1 = 0.1;
+	check(dps_nnm(&eq, 1, &big, 1, &tol, &ctl, &t) == DPS_EPARAM, "A1 = pi is DPS_EPARAM");
+	check(dps_nnm(&eq, 1, &nan1, 1, &tol, &ctl, &t) == DPS_EPARAM, "A1 = nan is DPS_EPARAM");
+	check(dps_nnm(&eq, 3, &ok1, 1, &tol, &ctl, &t) == DPS_EPARAM, "mode 3 is DPS_EPARAM");
+
+	/* fscan: f changes sign across the NNM1 root of mu = 1, lambda = 4/3 at A1 = 0.3 */
+	const dps_rods r43 = {1, 4.0 / 3.0};
+	const double A2s[] = {0.40, 0.42454241, 0.45};
+	dps_status st = dps_fscan(&r43, 0.3, A2s, 3, &tol, &ctl, &t);
+	check(st == DPS_OK && t->nrows == 3 && dps_table_get(t, 0, 1) * dps_table_get(t, 2, 1) < 0
+	          && fabs(dps_table_get(t, 1, 1)) < 1e-7
+	          && fabs(2 * M_PI / (4 * dps_table_get(t, 1, 2)) - 0.79605838) < 1e-7,
+	      "fscan at A1 = 0.3: f changes sign across A2 = 0.42454241 and nearly vanishes there");
+	dps_table_free(t);
+	double f, tau;
+	st = dps_fscan_point(&eq, 3.14159265, 0, &tol, &ctl, &f, &tau);
+	check(st == DPS_OK && isnan(f) && isnan(tau),
+	      "fscan from phi = pi - 4e-9, psi = 0 (the saddle of Eq. 12): no crossing before tau_max = %.4g, f = tau = nan",
+	      dps_tau_max(&eq));
+	check(fabs(dps_tau_max(&eq) - 2 * 2 * M_PI / 0.855695) < 1e-4, "tau_max is two linear periods of mode 1");
+
+	volatile sig_atomic_t stop = 1;
+	dps_control ictl = {.interrupt = &stop};
+	check(dps_nnm(&eq, 1, &ok1, 1, &tol, &ictl, &t) == DPS_EINTERRUPTED, "a raised interrupt flag stops nnm");
+	dps_table_free(t);
+	check(dps_fscan(&eq, 0.1, A2s, 3, &tol, &ictl, &t) == DPS_EINTERRUPTED, "a raised interrupt flag stops fscan");
+	return check_done();
+}
