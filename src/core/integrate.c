@@ -82,6 +82,16 @@ static int integ_root(sunrealtype t, N_Vector y, sunrealtype *g, void *ud)
 	return 0;
 }
 
+#if SUNDIALS_VERSION_MAJOR < 7
+/* The core prints nothing: CVODE's messages would go to stderr.  Its
+ * return flags carry the failure, reported as DPS_EINTEGRATOR. */
+static void integ_quiet(int code, const char *module, const char *function, char *msg,
+                        void *ud)
+{
+	(void)code, (void)module, (void)function, (void)msg, (void)ud;
+}
+#endif
+
 static long integ_evals_now(const dps_integ *in)
 {
 	long nfe = 0, nfels = 0;
@@ -106,6 +116,9 @@ dps_status dps_integ_new(const dps_rods *r, const dps_tol *tol, dps_integ **out)
 	if (SUNContext_Create(NULL, &in->ctx) != 0)
 		goto fail;
 #endif
+#if SUNDIALS_VERSION_MAJOR >= 7
+	SUNContext_ClearErrHandlers(in->ctx);  /* nothing printed (see integ_quiet) */
+#endif
 	in->y = N_VNew_Serial(DPS_NSTATE, in->ctx);
 	if (!in->y)
 		goto fail;
@@ -117,7 +130,13 @@ dps_status dps_integ_new(const dps_rods *r, const dps_tol *tol, dps_integ **out)
 	if (!in->cv || CVodeInit(in->cv, integ_rhs, 0.0, in->y) != CV_SUCCESS
 	    || CVodeSStolerances(in->cv, tol->rtol, tol->atol) != CV_SUCCESS
 	    || CVodeSetUserData(in->cv, in) != CV_SUCCESS
-	    || CVodeSetMaxNumSteps(in->cv, 100000000L) != CV_SUCCESS)
+	    /* the default 500 steps per call is too few; 1e5 is ~0.15 s of work,
+	     * so a collapsing step still reaches an interrupt poll soon */
+	    || CVodeSetMaxNumSteps(in->cv, 100000L) != CV_SUCCESS
+#if SUNDIALS_VERSION_MAJOR < 7
+	    || CVodeSetErrHandlerFn(in->cv, integ_quiet, NULL) != CV_SUCCESS
+#endif
+	   )
 		goto fail;
 	in->A = SUNDenseMatrix(DPS_NSTATE, DPS_NSTATE, in->ctx);
 	if (!in->A)

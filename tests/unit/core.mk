@@ -10,3 +10,6 @@ EXTRA_DIST += tests/unit/reference.h
 check_PROGRAMS += tests/unit/nnm_test
 tests_unit_nnm_test_LDADD = $(CORE_LIBS)
 TESTS += tests/unit/nnm_test
+check_PROGRAMS += tests/unit/poincare_test
+tests_unit_poincare_test_LDADD = $(CORE_LIBS)
+TESTS += tests/unit/poincare_test

@@ -10,7 +10,7 @@
 typedef long double ld;
 
 /* Eqs. (6)-(7): M(q) q'' = F(q, q'), M = [[6mu+2, 3 la mu c], [3c, 2 la]]. */
-static void ref_rhs(ld mu, ld la, const ld y[4], ld d[4])
+static inline void ref_rhs(ld mu, ld la, const ld y[4], ld d[4])
 {
 	ld c = cosl(y[0] - y[1]), s = sinl(y[0] - y[1]);
 	ld M11 = 6 * mu + 2, M12 = 3 * la * mu * c, M21 = 3 * c, M22 = 2 * la;
@@ -23,7 +23,7 @@ static void ref_rhs(ld mu, ld la, const ld y[4], ld d[4])
 	d[3] = (M11 * F2 - M21 * F1) / det;
 }
 
-static void ref_step(ld mu, ld la, const ld y[4], ld h, ld out[4])
+static inline void ref_step(ld mu, ld la, const ld y[4], ld h, ld out[4])
 {
 	ld k1[4], k2[4], k3[4], k4[4], t[4];
 	ref_rhs(mu, la, y, k1);
@@ -37,12 +37,12 @@ static void ref_step(ld mu, ld la, const ld y[4], ld h, ld out[4])
 }
 
 /* event index: 0 phi - psi (any direction), 1 phi (any), 2 dphi (+ to -) */
-static ld ref_g(int ev, const ld y[4])
+static inline ld ref_g(int ev, const ld y[4])
 {
 	return ev == 0 ? y[0] - y[1] : ev == 1 ? y[0] : y[2];
 }
 
-static ld ref_gdot(ld mu, ld la, int ev, const ld y[4])
+static inline ld ref_gdot(ld mu, ld la, int ev, const ld y[4])
 {
 	ld d[4];
 	ref_rhs(mu, la, y, d);
@@ -51,7 +51,7 @@ static ld ref_gdot(ld mu, ld la, int ev, const ld y[4])
 
 /* From y (at time *t), integrate until the next event ev (t > *t) or tmax.
  * Returns 1 with y, *t at the event, 0 if none. */
-static int ref_until_event(ld mu, ld la, ld y[4], ld *t, int ev, ld h, ld tmax)
+static inline int ref_until_event(ld mu, ld la, ld y[4], ld *t, int ev, ld h, ld tmax)
 {
 	ld g0 = ref_g(ev, y);
 	while (*t < tmax) {
@@ -83,7 +83,7 @@ static int ref_until_event(ld mu, ld la, ld y[4], ld *t, int ev, ld h, ld tmax)
 
 /* The reference's shooting function: from (A1, A2) at rest, psi at the
  * first phi = 0 crossing (the NNM's quarter period), and its time. */
-static ld ref_f(ld mu, ld la, ld A1, ld A2, ld h, ld *tau)
+static inline ld ref_f(ld mu, ld la, ld A1, ld A2, ld h, ld *tau)
 {
 	ld y[4] = {A1, A2, 0, 0}, t = 0;
 	if (!ref_until_event(mu, la, y, &t, 1, h, 100)) {
@@ -95,7 +95,7 @@ static ld ref_f(ld mu, ld la, ld A1, ld A2, ld h, ld *tau)
 }
 
 /* Secant on ref_f from x0, x1 to |dA2| < 1e-16; *tau at the root. */
-static ld ref_nnm(ld mu, ld la, ld A1, ld x0, ld x1, ld h, ld *tau)
+static inline ld ref_nnm(ld mu, ld la, ld A1, ld x0, ld x1, ld h, ld *tau)
 {
 	ld f0 = ref_f(mu, la, A1, x0, h, tau), f1 = ref_f(mu, la, A1, x1, h, tau);
 	for (int it = 0; it < 40 && f1 != f0; it++) {
