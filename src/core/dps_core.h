@@ -10,6 +10,9 @@
 
 #include "core/table.h"
 
+/* pi, since M_PI is not ISO C (-std=c11 hides it without _DEFAULT_SOURCE). */
+#define DPS_PI 3.14159265358979323846
+
 /* Status codes; dps_status_string() gives each a lower-case phrase. */
 typedef enum {
 	DPS_OK = 0,

@@ -8,7 +8,7 @@ double dps_tau_max(const dps_rods *r)
 {
 	dps_linear lm;
 	dps_linear_modes(r, &lm);
-	return DPS_TAU_MAX_PERIODS * 2.0 * M_PI / lm.omega[0];
+	return DPS_TAU_MAX_PERIODS * 2.0 * DPS_PI / lm.omega[0];
 }
 
 dps_status dps_shoot(dps_integ *in, double A1, double A2, dps_event ev, double tmax,
@@ -30,7 +30,7 @@ dps_status dps_shoot(dps_integ *in, double A1, double A2, dps_event ev, double t
 
 static int amplitude_ok(double A)
 {
-	return isfinite(A) && fabs(A) < M_PI;
+	return isfinite(A) && fabs(A) < DPS_PI;
 }
 
 dps_status dps_fscan_point(const dps_rods *r, double A1, double A2, const dps_tol *tol,

@@ -198,7 +198,7 @@ dps_status dps_nnm(const dps_rods *r, int mode, const double *A1, size_t n,
 	if (dps_rods_check(r) != DPS_OK || (mode != 1 && mode != 2) || n == 0)
 		return DPS_EPARAM;
 	for (size_t i = 0; i < n; i++)
-		if (!isfinite(A1[i]) || A1[i] == 0 || fabs(A1[i]) >= M_PI)
+		if (!isfinite(A1[i]) || A1[i] == 0 || fabs(A1[i]) >= DPS_PI)
 			return DPS_EPARAM;
 	if ((double)n * NNM_NCOLS > (double)DPS_TABLE_MAX_CELLS)
 		return DPS_ENOMEM;
@@ -267,7 +267,7 @@ dps_status dps_nnm(const dps_rods *r, int mode, const double *A1, size_t n,
 		row[0] = A1[i];
 		row[1] = A2;
 		row[3] = 4.0 * tau;  /* f = 0 at a quarter period (Sec. 3.2.1) */
-		row[2] = 2.0 * M_PI / row[3];
+		row[2] = 2.0 * DPS_PI / row[3];
 		row[4] = dps_energy(r, y0);
 		row[5] = err;
 		row[6] = dE;

@@ -38,7 +38,7 @@ dps_status dps_poincare(const dps_rods *r, double E, const double *psi0, size_t 
 	}
 	dps_linear lm;
 	dps_linear_modes(r, &lm);
-	const double tmax = (double)crossings * POINCARE_PERIODS_PER_POINT * 2.0 * M_PI / lm.omega[0];
+	const double tmax = (double)crossings * POINCARE_PERIODS_PER_POINT * 2.0 * DPS_PI / lm.omega[0];
 
 	dps_integ *in;
 	dps_status st = dps_integ_new(r, tol, &in);

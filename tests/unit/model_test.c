@@ -67,7 +67,7 @@ int main(void)
 			if (st == DPS_OK) {
 				double y[4] = {phi0, psi0, 0, 0};
 				wr = fmax(wr, fabs(dps_energy(&eq, y) - E));
-				statuses_ok &= phi0 >= 0 && phi0 <= M_PI;
+				statuses_ok &= phi0 >= 0 && phi0 <= DPS_PI;
 			} else {
 				/* no phi0: |cos phi0| would exceed 1 */
 				double c = (-2 * E - cos(psi0)) / 3;

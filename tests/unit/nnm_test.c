@@ -36,7 +36,7 @@ static void check_against_reference(double mu, double la, int mode, double ends_
 	for (size_t i = 0; i < t->nrows; i++) {
 		ld A2 = dps_table_get(t, i, 1), tau;
 		ld ref = ref_nnm(mu, la, A1[i], A2, A2 * (1 + 1e-7L), REF_STEP, &tau);
-		ld om = 2 * M_PI / (4 * tau);
+		ld om = 2 * DPS_PI / (4 * tau);
 		wA2 = fmax(wA2, (double)fabsl((A2 - ref) / ref));
 		wom = fmax(wom, (double)fabsl((dps_table_get(t, i, 2) - om) / om));
 		wret = fmax(wret, dps_table_get(t, i, 5));
@@ -122,7 +122,7 @@ int main(void)
 	dps_control ctl = {0};
 	const double bad[] = {0.1, 0};
 	check(dps_nnm(&eq, 1, bad, 2, &tol, &ctl, &t) == DPS_EPARAM && !t, "A1 = 0 is DPS_EPARAM");
-	const double big = M_PI, nan1 = NAN, ok1 = 0.1;
+	const double big = DPS_PI, nan1 = NAN, ok1 = 0.1;
 	check(dps_nnm(&eq, 1, &big, 1, &tol, &ctl, &t) == DPS_EPARAM, "A1 = pi is DPS_EPARAM");
 	check(dps_nnm(&eq, 1, &nan1, 1, &tol, &ctl, &t) == DPS_EPARAM, "A1 = nan is DPS_EPARAM");
 	check(dps_nnm(&eq, 3, &ok1, 1, &tol, &ctl, &t) == DPS_EPARAM, "mode 3 is DPS_EPARAM");
@@ -133,7 +133,7 @@ int main(void)
 	dps_status st = dps_fscan(&r43, 0.3, A2s, 3, &tol, &ctl, &t);
 	check(st == DPS_OK && t->nrows == 3 && dps_table_get(t, 0, 1) * dps_table_get(t, 2, 1) < 0
 	          && fabs(dps_table_get(t, 1, 1)) < 1e-7
-	          && fabs(2 * M_PI / (4 * dps_table_get(t, 1, 2)) - 0.79605838) < 1e-7,
+	          && fabs(2 * DPS_PI / (4 * dps_table_get(t, 1, 2)) - 0.79605838) < 1e-7,
 	      "fscan at A1 = 0.3: f changes sign across A2 = 0.42454241 and nearly vanishes there");
 	dps_table_free(t);
 	double f, tau;
@@ -141,7 +141,7 @@ int main(void)
 	check(st == DPS_OK && isnan(f) && isnan(tau),
 	      "fscan from phi = pi - 4e-9, psi = 0 (the saddle of Eq. 12): no crossing before tau_max = %.4g, f = tau = nan",
 	      dps_tau_max(&eq));
-	check(fabs(dps_tau_max(&eq) - 2 * 2 * M_PI / 0.855695) < 1e-4, "tau_max is two linear periods of mode 1");
+	check(fabs(dps_tau_max(&eq) - 2 * 2 * DPS_PI / 0.855695) < 1e-4, "tau_max is two linear periods of mode 1");
 
 	volatile sig_atomic_t stop = 1;
 	dps_control ictl = {.interrupt = &stop};

@@ -49,7 +49,7 @@ int main(void)
 	dps_linear lm;
 	dps_linear_modes(&eq, &lm);
 	const double a = 1e-4, y1[4] = {a, a * lm.ratio[0], 0, 0};
-	double T = 2 * M_PI / lm.omega[0];
+	double T = 2 * DPS_PI / lm.omega[0];
 	st = dps_simulate(&eq, y1, T, T, &tol, &ctl, &t);
 	check(st == DPS_OK && fabs(dps_table_get(t, 1, 1) - a) < 1e-10,
 	      "a linear mode 1 of amplitude 1e-4 returns after 2 pi/omega1 (phi err %.1e)",
