@@ -1,7 +1,7 @@
 # One non-recursive Makefile; each directory's part lives in its local.mk so
 # that its sources and tests are listed next to them.
 ACLOCAL_AMFLAGS = -I m4
-AM_CPPFLAGS = -I$(top_srcdir)/src -I$(top_builddir) $(SUNDIALS_CPPFLAGS) $(NCURSESW_CFLAGS)
+AM_CPPFLAGS = -D_GNU_SOURCE -I$(top_srcdir)/src -I$(top_builddir) $(SUNDIALS_CPPFLAGS) $(NCURSESW_CFLAGS)
 AM_CFLAGS = -std=c11 $(WARN_CFLAGS) $(SAN_CFLAGS)
 AM_LDFLAGS = $(SAN_CFLAGS)
 ARFLAGS = cr

@@ -1,3 +1,17 @@
 # src/lang: lexer, parser, evaluator, values, the command table.
 noinst_LIBRARIES += src/lang/libdpslang.a
-src_lang_libdpslang_a_SOURCES =
+src_lang_libdpslang_a_SOURCES = \
+	src/lang/diag.c src/lang/diag.h \
+	src/lang/lex.c src/lang/lex.h \
+	src/lang/ast.c src/lang/ast.h \
+	src/lang/parse.c src/lang/parse.h \
+	src/lang/value.c src/lang/value.h \
+	src/lang/scope.c src/lang/scope.h \
+	src/lang/eval.c src/lang/eval.h \
+	src/lang/format.c src/lang/format.h \
+	src/lang/print.c src/lang/print.h \
+	src/lang/readfile.c src/lang/readfile.h \
+	src/lang/builtins.c src/lang/command.h \
+	src/lang/help.c \
+	src/lang/analysis.c src/lang/analysis.h \
+	src/lang/commands.c

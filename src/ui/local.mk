@@ -1,6 +1,10 @@
-# src/ui: the program: main, REPL, plots, viewer.
+# src/ui: the program: main, REPL, completion, session (signals, progress).
 bin_PROGRAMS += src/dps
-src_dps_SOURCES = src/ui/main.c
+src_dps_SOURCES = \
+	src/ui/main.c \
+	src/ui/repl.c src/ui/repl.h \
+	src/ui/complete.c src/ui/complete.h \
+	src/ui/session.c src/ui/session.h
 src_dps_LDADD = src/lang/libdpslang.a $(CORE_LIBS) $(READLINE_LIBS) $(NCURSESW_LIBS)
 # The plotting core and the viewer list themselves here.
 include $(srcdir)/src/ui/plot.mk

@@ -1,14 +1,172 @@
-/* main.c: command line of dps. */
+/* main.c: the command line of dps (LANGUAGE.md): options, then -e
+ * statements, a script file, the script on stdin, or the REPL. */
+#include <getopt.h>
+#include <locale.h>
+#include <signal.h>
 #include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
 
 #include "config.h"
-#include "core/dps_core.h"
+#include "lang/eval.h"
+#include "lang/readfile.h"
+#include "ui/repl.h"
+#include "ui/session.h"
 
-int main(void)
+extern int dps_show_warnings;
+
+static void usage(FILE *f)
 {
-	dps_rods r = {1, 1};
-	dps_linear lm;
-	dps_linear_modes(&r, &lm);
-	printf("%s %.6f %.6f\n", PACKAGE_STRING, lm.omega[0], lm.omega[1]);
+	fputs("Usage: dps [OPTIONS] [FILE.dps [ARG...]]\n"
+	      "Normal modes of a double compound pendulum: a REPL and a scripting language.\n"
+	      "\n"
+	      "  -e, --eval=STATEMENTS   run these statements (repeatable, in order), then FILE\n"
+	      "      --tsv               print every table as TSV on stdout, nothing else there\n"
+	      "      --plot=MODE         auto (viewer on a terminal, else text), tui, text, none\n"
+	      "      --warnings          show warnings even when stderr is not a terminal\n"
+	      "  -q, --quiet             no banner in the REPL\n"
+	      "  -h, --help              show this help and exit\n"
+	      "  -V, --version           show the version and exit\n"
+	      "\n"
+	      "With no FILE and no -e, dps reads statements: the REPL on a terminal, else the\n"
+	      "script from standard input.  Type `help` in dps for the commands.\n"
+	      "Exit status: 0 success, 1 an error in the script, 2 a usage error, 130 interrupted.\n",
+	      f);
+}
+
+static int run_text(dps_interp *in, const char *name, const char *path, const char *text, size_t len)
+{
+	char real[4096];
+	const char *rp = path && dps_realpath(path, real, sizeof real) ? real : NULL;
+	const dps_source *src = dps_source_add(name, rp, text, len);
+	if (!src) {
+		fputs("dps: out of memory\n", stderr);
+		return 1;
+	}
+	if (dps_run_source(in, src)) {
+		fflush(stdout);
+		dps_error_print(stderr, &in->err);
+		return in->err.interrupted ? 130 : 1;
+	}
 	return 0;
+}
+
+static int run_file(dps_interp *in, const char *path)
+{
+	char *text;
+	size_t len;
+	char why[256];
+	if (strcmp(path, "-") == 0)
+		return run_file(in, "/dev/stdin");
+	if (dps_read_file(path, &text, &len, why, sizeof why)) {
+		fprintf(stderr, "dps: cannot read '%s': %s\n", path, why);
+		return 1;
+	}
+	int rc = run_text(in, path, path, text, len);
+	free(text);
+	return rc;
+}
+
+static int run_stdin(dps_interp *in)
+{
+	char *text;
+	size_t len;
+	char why[256];
+	if (dps_read_file("/dev/stdin", &text, &len, why, sizeof why)) {
+		fprintf(stderr, "dps: cannot read standard input: %s\n", why);
+		return 1;
+	}
+	int rc = run_text(in, "<stdin>", NULL, text, len);
+	free(text);
+	return rc;
+}
+
+int main(int argc, char **argv)
+{
+	/* Only the character type follows the user's locale: LC_NUMERIC stays
+	 * "C" so that 0.5 reads and prints the same everywhere. */
+	setlocale(LC_CTYPE, "");
+
+	static const struct option longopts[] = {
+		{"eval", required_argument, NULL, 'e'},
+		{"tsv", no_argument, NULL, 't'},
+		{"plot", required_argument, NULL, 'p'},
+		{"warnings", no_argument, NULL, 'w'},
+		{"quiet", no_argument, NULL, 'q'},
+		{"help", no_argument, NULL, 'h'},
+		{"version", no_argument, NULL, 'V'},
+		{NULL, 0, NULL, 0},
+	};
+	const char **evals = calloc((size_t)argc, sizeof *evals);
+	int nevals = 0, tsv = 0, quiet = 0;
+	dps_plot_mode plot = PLOT_AUTO;
+	if (!evals)
+		return 1;
+	int c;
+	/* '+': stop at the first non-option, the script; its arguments are its own */
+	while ((c = getopt_long(argc, argv, "+e:qhV", longopts, NULL)) != -1) {
+		switch (c) {
+		case 'e': evals[nevals++] = optarg; break;
+		case 't': tsv = 1; break;
+		case 'w': dps_show_warnings = 1; break;
+		case 'q': quiet = 1; break;
+		case 'p':
+			if (strcmp(optarg, "auto") == 0) plot = PLOT_AUTO;
+			else if (strcmp(optarg, "tui") == 0) plot = PLOT_TUI;
+			else if (strcmp(optarg, "text") == 0) plot = PLOT_TEXT;
+			else if (strcmp(optarg, "none") == 0) plot = PLOT_NONE;
+			else {
+				fprintf(stderr, "dps: --plot must be auto, tui, text or none, not '%s'\n", optarg);
+				free(evals);
+				return 2;
+			}
+			break;
+		case 'h':
+			usage(stdout);
+			free(evals);
+			return 0;
+		case 'V':
+			printf("%s\n", PACKAGE_STRING);
+			free(evals);
+			return 0;
+		default:
+			fputs("Try 'dps --help' for more information.\n", stderr);
+			free(evals);
+			return 2;
+		}
+	}
+	const char *file = optind < argc ? argv[optind] : NULL;
+	int nargs = file ? argc - optind - 1 : 0;
+	dps_interp *in = dps_interp_new(nargs, argv + argc - nargs);
+	if (!in) {
+		fputs("dps: out of memory\n", stderr);
+		free(evals);
+		return 1;
+	}
+	in->tsv = tsv;
+	in->plot_mode = plot;
+	if (tsv)
+		in->text = stderr;   /* stdout carries nothing but the tables */
+	session_begin(in);
+
+	int rc = 0;
+	for (int i = 0; i < nevals && rc == 0 && !in->quit; i++)
+		rc = run_text(in, "<eval>", NULL, evals[i], strlen(evals[i]));
+	if (rc == 0 && !in->quit) {
+		if (file)
+			rc = run_file(in, file);
+		else if (nevals == 0 && isatty(STDIN_FILENO))
+			rc = repl_run(in, quiet);
+		else if (nevals == 0)
+			rc = run_stdin(in);
+	}
+	if (rc == 0 && in->quit)
+		rc = in->exit_code;
+	if (fflush(stdout) != 0 && rc == 0)
+		rc = 1;
+	session_end(in);
+	dps_interp_free(in);
+	free(evals);
+	return rc;
 }

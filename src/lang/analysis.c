@@ -1,0 +1,109 @@
+/* analysis.c: the glue every analysis command uses between the language
+ * and the core: parameters from variables, Ctrl-C, progress, statuses. */
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <unistd.h>
+
+#include "lang/analysis.h"
+#include "lang/eval.h"
+
+int dps_show_warnings = -1;   /* -1: when stderr is a terminal */
+
+static int positive_var(dps_call *c, const char *name, double *x)
+{
+	value v;
+	if (dps_get_var(c->in, name, &v))
+		return call_error(c, -1, "the variable '%s' is not set", name);
+	if (v.kind != V_NUM)
+		return call_error(c, -1, "%s must be a number, not %s", name, value_kind_article(v));
+	if (!isfinite(v.num) || v.num <= 0) {
+		char buf[64];
+		format_number(buf, sizeof buf, v.num);
+		return call_error(c, -1, "%s must be a finite number > 0 (it is %s)", name, buf);
+	}
+	*x = v.num;
+	return 0;
+}
+
+int analysis_rods(dps_call *c, dps_rods *r)
+{
+	if (positive_var(c, "mu", &r->mu) || positive_var(c, "lambda", &r->lambda))
+		return -1;
+	return 0;
+}
+
+int analysis_tol(dps_call *c, dps_tol *tol)
+{
+	if (positive_var(c, "rtol", &tol->rtol) || positive_var(c, "atol", &tol->atol))
+		return -1;
+	if (tol->rtol < 1e-15 || tol->rtol > 1e-2)
+		return call_error(c, -1, "rtol must be from 1e-15 to 1e-2 (it is %g)", tol->rtol);
+	if (tol->atol > 1e-2)
+		return call_error(c, -1, "atol must be at most 1e-2 (it is %g)", tol->atol);
+	return 0;
+}
+
+void analysis_control(dps_call *c, dps_control *ctl)
+{
+	*ctl = (dps_control){0};
+	ctl->interrupt = &dps_interrupt_flag;
+	ctl->progress = c->in->progress;
+	ctl->ud = c->in->progress_ud;
+}
+
+int analysis_status_error(dps_call *c, int i, dps_status st, const dps_control *ctl)
+{
+	if (st == DPS_EINTERRUPTED) {
+		call_error(c, -1, "interrupted");
+		c->in->err.interrupted = 1;
+		return -1;
+	}
+	if (st == DPS_EINTEGRATOR)
+		return call_error(c, i, "the integrator failed at t = %.6g%s%s", ctl->t_reached,
+		                  ctl->note[0] ? ": " : "", ctl->note);
+	if (ctl->note[0])
+		return call_error(c, i, "%s: %s", dps_status_string(st), ctl->note);
+	return call_error(c, i, "%s", dps_status_string(st));
+}
+
+void analysis_warn(dps_call *c, const char *fmt, ...)
+{
+	int show = dps_show_warnings >= 0 ? dps_show_warnings : isatty(STDERR_FILENO);
+	if (!show)
+		return;
+	char msg[400];
+	va_list ap;
+	va_start(ap, fmt);
+	vsnprintf(msg, sizeof msg, fmt, ap);
+	va_end(ap);
+	fflush(stdout);
+	if (c->loc.src)
+		fprintf(stderr, "%s:%d:%d: warning: %s: %s\n", c->loc.src->name, c->loc.line, c->loc.col,
+		        c->b->name, msg);
+	else
+		fprintf(stderr, "dps: warning: %s: %s\n", c->b->name, msg);
+}
+
+int analysis_result(dps_call *c, dps_table *t, value *out)
+{
+	*out = value_table(t);
+	return out->o ? 0 : call_error(c, -1, "out of memory");
+}
+
+int analysis_amplitudes(dps_call *c, int i, int nonzero, double limit)
+{
+	dps_list *l = call_list(c, i);
+	const char *name = c->b->params[i].name;
+	for (size_t k = 0; k < l->n; k++) {
+		double x = l->v[k].num;
+		char at[32] = "";
+		if (l->n > 1)
+			snprintf(at, sizeof at, " (element %zu)", k + 1);
+		if (nonzero && x == 0)
+			return call_error(c, i, "%s must not be 0%s", name, at);
+		if (fabs(x) >= limit)
+			return call_error(c, i, "%s = %g is beyond the limit |%s| < %g%s", name, x, name, limit, at);
+	}
+	return 0;
+}

@@ -1,0 +1,26 @@
+/* analysis.h: what the analysis commands share: reading the rods and the
+ * tolerances from the script's variables, and turning core statuses into
+ * located errors.  Used by commands.c and the other command files. */
+#ifndef DPS_ANALYSIS_H
+#define DPS_ANALYSIS_H
+
+#include "core/dps_core.h"
+#include "lang/command.h"
+
+/* mu and lambda from the variables, checked (Eq. 5): 0, or -1 after an error. */
+int analysis_rods(dps_call *c, dps_rods *r);
+/* rtol and atol from the variables, checked. */
+int analysis_tol(dps_call *c, dps_tol *tol);
+/* A control block wired to Ctrl-C and the progress bar. */
+void analysis_control(dps_call *c, dps_control *ctl);
+/* A located error for a core status (argument i, or the call when i < 0). */
+int analysis_status_error(dps_call *c, int i, dps_status st, const dps_control *ctl);
+/* A warning on stderr, located at the call (when warnings are shown). */
+void analysis_warn(dps_call *c, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+/* Wrap a core table as the call's result. */
+int analysis_result(dps_call *c, dps_table *t, value *out);
+/* Check every element of list argument i: nonzero when nonzero is set,
+ * |x| < limit; -1 after a located error. */
+int analysis_amplitudes(dps_call *c, int i, int nonzero, double limit);
+
+#endif

@@ -1,0 +1,360 @@
+/* builtins.c: the functions every script has (math, lists, tables,
+ * formatting, files) and the registry of all built-in groups. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "lang/command.h"
+#include "lang/eval.h"
+#include "lang/format.h"
+#include "lang/readfile.h"
+
+const dps_builtin *const dps_builtin_groups[] = {
+	dps_analysis_commands,
+	dps_math_builtins,
+	NULL,
+};
+
+static const dps_builtin *find_in(const char *name, int commands_only)
+{
+	for (size_t g = 0; dps_builtin_groups[g]; g++)
+		for (const dps_builtin *b = dps_builtin_groups[g]; b->name; b++)
+			if (strcmp(b->name, name) == 0 && (!commands_only || b->is_command))
+				return b;
+	return NULL;
+}
+
+const dps_builtin *dps_command_find(const char *name)
+{
+	return find_in(name, 1);
+}
+
+const dps_builtin *dps_builtin_find(const char *name)
+{
+	return find_in(name, 0);
+}
+
+/* ------------------------------------------------------------------ */
+/* Element-wise math                                                    */
+
+/* Apply f to a number, or to each number of a list. */
+static int map1(dps_call *c, double (*f)(double), value *out)
+{
+	value v = c->arg[0];
+	if (v.kind == V_NUM) {
+		*out = value_num(f(v.num));
+		return 0;
+	}
+	if (v.kind != V_LIST)
+		return call_error(c, 0, "needs a number or a list, not %s", value_kind_article(v));
+	dps_list *l = as_list(v);
+	value r = value_list(l->n);
+	if (!r.o)
+		return call_error(c, -1, "out of memory");
+	for (size_t i = 0; i < l->n; i++) {
+		if (l->v[i].kind != V_NUM) {
+			value_unref(r);
+			return call_error(c, 0, "element %zu is %s, not a number", i + 1, value_kind_article(l->v[i]));
+		}
+		list_push(r, value_num(f(l->v[i].num)));
+	}
+	*out = r;
+	return 0;
+}
+
+static double round_half_away(double x) { return round(x); }
+static double is_nan(double x) { return isnan(x); }
+
+#define MATH1(name, f)                                   \
+	static int bi_##name(dps_call *c, value *out)       \
+	{                                                    \
+		return map1(c, f, out);                          \
+	}
+MATH1(sin, sin)
+MATH1(cos, cos)
+MATH1(tan, tan)
+MATH1(asin, asin)
+MATH1(acos, acos)
+MATH1(atan, atan)
+MATH1(sqrt, sqrt)
+MATH1(exp, exp)
+MATH1(log, log)
+MATH1(abs, fabs)
+MATH1(floor, floor)
+MATH1(ceil, ceil)
+MATH1(round, round_half_away)
+MATH1(isnan, is_nan)
+
+static int bi_atan2(dps_call *c, value *out)
+{
+	*out = value_num(atan2(call_num(c, 0), call_num(c, 1)));
+	return 0;
+}
+
+/* The numbers of a call: one list argument, or several numbers. */
+static int gather(dps_call *c, double **xs, size_t *n)
+{
+	size_t cnt = 0;
+	for (size_t i = 0; i < c->nextra; i++) {
+		if (c->extra_name[i])
+			return dps_fail(c->in, c->extra_loc[i], "%s: unknown argument '%s'", c->b->name, c->extra_name[i]);
+		value v = c->extra[i];
+		if (v.kind == V_NUM)
+			cnt++;
+		else if (v.kind == V_LIST)
+			cnt += as_list(v)->n;
+		else
+			return dps_fail(c->in, c->extra_loc[i], "%s: needs numbers or lists, not %s", c->b->name,
+			                value_kind_article(v));
+	}
+	double *x = malloc((cnt ? cnt : 1) * sizeof *x);
+	if (!x)
+		return call_error(c, -1, "out of memory");
+	size_t k = 0;
+	for (size_t i = 0; i < c->nextra; i++) {
+		value v = c->extra[i];
+		if (v.kind == V_NUM) {
+			x[k++] = v.num;
+			continue;
+		}
+		for (size_t j = 0; j < as_list(v)->n; j++) {
+			value e = as_list(v)->v[j];
+			if (e.kind != V_NUM) {
+				free(x);
+				return dps_fail(c->in, c->extra_loc[i], "%s: element %zu is %s, not a number", c->b->name, j + 1,
+				                value_kind_article(e));
+			}
+			x[k++] = e.num;
+		}
+	}
+	*xs = x;
+	*n = cnt;
+	return 0;
+}
+
+enum { AGG_SUM, AGG_MEAN, AGG_MIN, AGG_MAX, AGG_ALL, AGG_ANY };
+
+static int aggregate(dps_call *c, int how, value *out)
+{
+	double *x;
+	size_t n;
+	if (gather(c, &x, &n))
+		return -1;
+	if (n == 0 && (how == AGG_MEAN || how == AGG_MIN || how == AGG_MAX)) {
+		free(x);
+		return call_error(c, -1, "needs at least one number");
+	}
+	double r = how == AGG_MIN ? INFINITY : how == AGG_MAX ? -INFINITY : how == AGG_ALL ? 1 : 0;
+	for (size_t i = 0; i < n; i++) {
+		switch (how) {
+		case AGG_SUM:
+		case AGG_MEAN: r += x[i]; break;
+		case AGG_MIN: r = x[i] < r || isnan(x[i]) ? x[i] : r; break;
+		case AGG_MAX: r = x[i] > r || isnan(x[i]) ? x[i] : r; break;
+		case AGG_ALL: r = r && x[i] != 0 && !isnan(x[i]); break;
+		case AGG_ANY: r = r || (x[i] != 0 && !isnan(x[i])); break;
+		}
+	}
+	if (how == AGG_MEAN)
+		r /= (double)n;
+	free(x);
+	*out = value_num(r);
+	return 0;
+}
+
+static int bi_sum(dps_call *c, value *out) { return aggregate(c, AGG_SUM, out); }
+static int bi_mean(dps_call *c, value *out) { return aggregate(c, AGG_MEAN, out); }
+static int bi_min(dps_call *c, value *out) { return aggregate(c, AGG_MIN, out); }
+static int bi_max(dps_call *c, value *out) { return aggregate(c, AGG_MAX, out); }
+static int bi_all(dps_call *c, value *out) { return aggregate(c, AGG_ALL, out); }
+static int bi_any(dps_call *c, value *out) { return aggregate(c, AGG_ANY, out); }
+
+static int bi_len(dps_call *c, value *out)
+{
+	value v = c->arg[0];
+	switch (v.kind) {
+	case V_LIST: *out = value_num((double)as_list(v)->n); return 0;
+	case V_TABLE: *out = value_num((double)as_table(v)->nrows); return 0;
+	case V_STR: *out = value_num((double)as_str(v)->len); return 0;
+	case V_ROW: *out = value_num((double)as_table(as_row(v)->table)->ncols); return 0;
+	default: return call_error(c, 0, "needs a list, a table or a string, not %s", value_kind_article(v));
+	}
+}
+
+static int bi_append(dps_call *c, value *out)
+{
+	dps_list *l = call_list(c, 0);
+	value r = value_list(l->n + 1);
+	if (!r.o)
+		return call_error(c, -1, "out of memory");
+	for (size_t i = 0; i < l->n; i++)
+		list_push(r, value_ref(l->v[i]));
+	list_push(r, value_ref(c->arg[1]));
+	*out = r;
+	return 0;
+}
+
+static int bi_linspace(dps_call *c, value *out)
+{
+	double a = call_num(c, 0), b = call_num(c, 1), n = call_num(c, 2);
+	if (!isfinite(a) || !isfinite(b))
+		return call_error(c, isfinite(a) ? 1 : 0, "needs finite ends");
+	if (n < 1 || n > 10000000)
+		return call_error(c, 2, "n must be from 1 to 10000000 (it is %g)", n);
+	value r = value_list((size_t)n);
+	if (!r.o)
+		return call_error(c, -1, "out of memory");
+	for (size_t k = 0; k < (size_t)n; k++)
+		list_push(r, value_num(n == 1 ? a : k + 1 == (size_t)n ? b : a + (b - a) * (double)k / (n - 1)));
+	*out = r;
+	return 0;
+}
+
+static int bi_format(dps_call *c, value *out)
+{
+	char *s;
+	size_t len;
+	if (dps_format(c->in, c->loc, c->extra, c->nextra, &s, &len))
+		return -1;
+	*out = value_str(s, len);
+	free(s);
+	return out->o ? 0 : call_error(c, -1, "out of memory");
+}
+
+static int bi_str(dps_call *c, value *out)
+{
+	value fmt = value_strz("%s");
+	if (!fmt.o)
+		return call_error(c, -1, "out of memory");
+	value args[2] = {fmt, c->arg[0]};
+	char *s;
+	size_t len;
+	int rc = dps_format(c->in, c->loc, args, 2, &s, &len);
+	value_unref(fmt);
+	if (rc)
+		return -1;
+	*out = value_str(s, len);
+	free(s);
+	return out->o ? 0 : call_error(c, -1, "out of memory");
+}
+
+/* table(A1=list, A2=list, ...): a table from named columns of equal length */
+static int bi_table(dps_call *c, value *out)
+{
+	if (c->nextra == 0)
+		return call_error(c, -1, "needs columns, e.g. table(A1=[0.1, 0.2], A2=[0.3, 0.4])");
+	if (c->nextra > 256)
+		return call_error(c, -1, "at most 256 columns");
+	const char *names[256];
+	size_t rows = 0;
+	for (size_t j = 0; j < c->nextra; j++) {
+		value v = c->extra[j];
+		if (!c->extra_name[j])
+			return dps_fail(c->in, c->extra_loc[j], "table: column %zu needs a name (name=list)", j + 1);
+		for (size_t k = 0; k < j; k++)
+			if (strcmp(names[k], c->extra_name[j]) == 0)
+				return dps_fail(c->in, c->extra_loc[j], "table: column '%s' is given twice", names[k]);
+		names[j] = c->extra_name[j];
+		size_t n = v.kind == V_NUM ? 1 : v.kind == V_LIST ? as_list(v)->n : 0;
+		if (v.kind != V_NUM && v.kind != V_LIST)
+			return dps_fail(c->in, c->extra_loc[j], "table: column '%s' must be a list of numbers, not %s",
+			                names[j], value_kind_article(v));
+		if (v.kind == V_LIST)
+			for (size_t i = 0; i < n; i++)
+				if (as_list(v)->v[i].kind != V_NUM)
+					return dps_fail(c->in, c->extra_loc[j], "table: column '%s', element %zu is %s, not a number",
+					                names[j], i + 1, value_kind_article(as_list(v)->v[i]));
+		if (j == 0)
+			rows = n;
+		else if (n != rows)
+			return dps_fail(c->in, c->extra_loc[j], "table: column '%s' has %zu values, column '%s' %zu",
+			                names[j], n, names[0], rows);
+	}
+	if (rows * c->nextra > DPS_TABLE_MAX_CELLS)
+		return call_error(c, -1, "the table would have more than %zu cells", (size_t)DPS_TABLE_MAX_CELLS);
+	dps_table *t = dps_table_new(c->nextra, names);
+	double row[256];
+	if (!t)
+		return call_error(c, -1, "out of memory");
+	for (size_t i = 0; i < rows; i++) {
+		for (size_t j = 0; j < c->nextra; j++) {
+			value v = c->extra[j];
+			row[j] = v.kind == V_NUM ? v.num : as_list(v)->v[i].num;
+		}
+		if (dps_table_add_row(t, row)) {
+			dps_table_free(t);
+			return call_error(c, -1, "out of memory");
+		}
+	}
+	*out = value_table(t);
+	return out->o ? 0 : call_error(c, -1, "out of memory");
+}
+
+static int bi_columns(dps_call *c, value *out)
+{
+	const dps_table *t = as_table(c->arg[0]);
+	value r = value_list(t->ncols);
+	if (!r.o)
+		return call_error(c, -1, "out of memory");
+	for (size_t j = 0; j < t->ncols; j++)
+		list_push(r, value_strz(t->names[j]));
+	*out = r;
+	return 0;
+}
+
+static int bi_load(dps_call *c, value *out)
+{
+	char path[4096], why[300];
+	dps_resolve_path(NULL, call_str(c, 0), path, sizeof path);
+	dps_table *t;
+	if (dps_load_tsv(path, &t, why, sizeof why))
+		return call_error(c, 0, "cannot load '%s': %s", path, why);
+	*out = value_table(t);
+	return out->o ? 0 : call_error(c, -1, "out of memory");
+}
+
+static const dps_param p_x[] = {{"x", P_ANY, NULL, "a number or a list of numbers"}};
+static const dps_param p_yx[] = {{"y", P_NUM, NULL, NULL}, {"x", P_NUM, NULL, NULL}};
+static const dps_param p_any[] = {{"x", P_ANY, NULL, NULL}};
+static const dps_param p_append[] = {{"list", P_LIST, NULL, NULL}, {"x", P_ANY, NULL, "the new last element"}};
+static const dps_param p_linspace[] = {{"a", P_NUM, NULL, "first value"}, {"b", P_NUM, NULL, "last value"},
+                                       {"n", P_INT, NULL, "how many values"}};
+static const dps_param p_table[] = {{"t", P_TABLE, NULL, NULL}};
+static const dps_param p_path[] = {{"file", P_STR, NULL, "a TSV file as `save` writes it"}};
+
+#define M1(name, what) {#name, 0, p_x, 1, 0, bi_##name, what, NULL, NULL, NULL, NULL}
+#define AGG(name, what) {#name, 0, NULL, 0, 1, bi_##name, what, NULL, NULL, NULL, NULL}
+
+const dps_builtin dps_math_builtins[] = {
+	M1(sin, "sine (element-wise on lists)"),
+	M1(cos, "cosine (element-wise on lists)"),
+	M1(tan, "tangent (element-wise on lists)"),
+	M1(asin, "arc sine (element-wise on lists)"),
+	M1(acos, "arc cosine (element-wise on lists)"),
+	M1(atan, "arc tangent (element-wise on lists)"),
+	{"atan2", 0, p_yx, 2, 0, bi_atan2, "atan2(y, x): the angle of (x, y)", NULL, NULL, NULL, NULL},
+	M1(sqrt, "square root (element-wise on lists)"),
+	M1(exp, "exponential (element-wise on lists)"),
+	M1(log, "natural logarithm (element-wise on lists)"),
+	M1(abs, "absolute value (element-wise on lists)"),
+	M1(floor, "round down (element-wise on lists)"),
+	M1(ceil, "round up (element-wise on lists)"),
+	M1(round, "round to nearest, halves away from zero (element-wise)"),
+	M1(isnan, "1 where x is nan, else 0 (element-wise)"),
+	AGG(min, "the smallest of numbers or of a list"),
+	AGG(max, "the largest of numbers or of a list"),
+	AGG(sum, "the sum of numbers or of a list"),
+	AGG(mean, "the mean of numbers or of a list"),
+	AGG(all, "1 when every number is nonzero (use on comparisons of lists)"),
+	AGG(any, "1 when some number is nonzero"),
+	{"len", 0, p_any, 1, 0, bi_len, "elements of a list, rows of a table, bytes of a string", NULL, NULL, NULL, NULL},
+	{"append", 0, p_append, 2, 0, bi_append, "append(list, x): a new list with x at the end", NULL, NULL, NULL, NULL},
+	{"linspace", 0, p_linspace, 3, 0, bi_linspace, "linspace(a, b, n): n evenly spaced values from a to b", NULL, NULL, NULL, NULL},
+	{"format", 0, NULL, 0, 1, bi_format, "format(fmt, ...): a string, as printf would print it", NULL, NULL, NULL, NULL},
+	{"str", 0, p_any, 1, 0, bi_str, "str(x): x as text, as print shows it", NULL, NULL, NULL, NULL},
+	{"table", 0, NULL, 0, 1, bi_table, "table(A1=list, A2=list, ...): a table from named columns", NULL, NULL, NULL,
+	 "t = table(A1=[0.1, 0.2], A2=[0.14, 0.29])"},
+	{"columns", 0, p_table, 1, 0, bi_columns, "columns(t): the column names of a table", NULL, NULL, NULL, NULL},
+	{"load", 0, p_path, 1, 0, bi_load, "load(file): read a table from a TSV file", NULL, NULL, NULL, NULL},
+	{NULL, 0, NULL, 0, 0, NULL, NULL, NULL, NULL, NULL, NULL},
+};

@@ -1,0 +1,80 @@
+/* command.h: the one table of built-in functions and analysis commands.
+ * Each entry names its parameters (type, default, help), its columns and
+ * its help text; the table drives argument checking, `help`, completion
+ * and the man page test. */
+#ifndef DPS_COMMAND_H
+#define DPS_COMMAND_H
+
+#include <stddef.h>
+
+#include "lang/diag.h"
+#include "lang/value.h"
+
+struct dps_interp;
+
+typedef enum {
+	P_ANY,       /* any value */
+	P_NUM,       /* a number (finite unless the command says otherwise) */
+	P_INT,       /* a whole number */
+	P_NUMLIST,   /* a number or a list of numbers: always passed as a list */
+	P_LIST,      /* a list */
+	P_STR,       /* a string */
+	P_TABLE,     /* a table */
+} dps_ptype;
+
+typedef struct {
+	const char *name;
+	dps_ptype type;
+	const char *def;     /* default as text ("0", "200"); NULL = required */
+	const char *help;    /* meaning and units, one line */
+} dps_param;
+
+/* One call, with its arguments bound to the parameters. */
+typedef struct dps_call {
+	struct dps_interp *in;
+	const struct dps_builtin *b;
+	dps_loc loc;              /* the command or function name */
+	value *arg;               /* one per parameter; V_NONE when absent without default */
+	dps_loc *arg_loc;         /* where each was given (loc when defaulted) */
+	int *given;               /* 1 when the caller gave it */
+	/* variadic builtins: the raw arguments */
+	size_t nextra;
+	value *extra;
+	const char **extra_name;  /* NULL for positional */
+	dps_loc *extra_loc;
+} dps_call;
+
+typedef struct dps_builtin {
+	const char *name;
+	int is_command;           /* an analysis command: as a statement it prints its table */
+	const dps_param *params;
+	int nparams;
+	int variadic;             /* takes any arguments: extra[] instead of arg[] */
+	/* returns 0 and sets *out, or -1 after call_error() */
+	int (*fn)(dps_call *c, value *out);
+	const char *summary;      /* one line */
+	const char *columns;      /* "A1 A2 omega period", or NULL */
+	const char *equations;    /* "Eqs. (6)-(7)", or NULL */
+	const char *help;         /* a paragraph, or NULL */
+	const char *example;      /* a statement that runs, or NULL */
+} dps_builtin;
+
+/* The groups of built-ins, in help order; each group ends with a NULL name. */
+extern const dps_builtin *const dps_builtin_groups[];
+
+const dps_builtin *dps_command_find(const char *name);   /* analysis commands only */
+const dps_builtin *dps_builtin_find(const char *name);   /* any built-in */
+
+/* Raise a located error for argument i (or the call itself when i < 0). */
+int call_error(dps_call *c, int i, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
+
+/* Argument i as a number / list / string, already type-checked. */
+double call_num(const dps_call *c, int i);
+dps_list *call_list(const dps_call *c, int i);
+const char *call_str(const dps_call *c, int i);
+
+/* Modules' tables, joined in builtins.c. */
+extern const dps_builtin dps_math_builtins[];
+extern const dps_builtin dps_analysis_commands[];
+
+#endif

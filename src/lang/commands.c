@@ -1,0 +1,320 @@
+/* commands.c: the analysis commands of LANGUAGE.md (linear, levels, energy,
+ * emap, simulate, fscan, nnm, poincare): argument checks, then the core. */
+#include <math.h>
+#include <stdlib.h>
+
+#include "lang/analysis.h"
+#include "lang/eval.h"
+
+/* Amplitudes must stay inside (-pi, pi): the region the paper studies (Sect. 2.2). */
+#define AMPLITUDE_LIMIT M_PI
+#define MAX_ROWS 10000000.0
+
+static int cmd_linear(dps_call *c, value *out)
+{
+	dps_rods r;
+	if (analysis_rods(c, &r))
+		return -1;
+	dps_linear lm;
+	dps_linear_modes(&r, &lm);
+	static const char *const names[] = {"mode", "omega", "ratio"};
+	dps_table *t = dps_table_new(3, names);
+	if (!t)
+		return call_error(c, -1, "out of memory");
+	for (int k = 0; k < 2; k++) {
+		double row[3] = {k + 1, lm.omega[k], lm.ratio[k]};
+		dps_table_add_row(t, row);
+	}
+	return analysis_result(c, t, out);
+}
+
+static int cmd_levels(dps_call *c, value *out)
+{
+	dps_rods r;
+	if (analysis_rods(c, &r))
+		return -1;
+	dps_levels lv;
+	dps_levels_of(&r, &lv);
+	static const char *const names[] = {"Emin", "Esep", "Es", "Emax"};
+	dps_table *t = dps_table_new(4, names);
+	double row[4] = {lv.Emin, lv.Esep, lv.Es, lv.Emax};
+	if (!t || dps_table_add_row(t, row)) {
+		dps_table_free(t);
+		return call_error(c, -1, "out of memory");
+	}
+	return analysis_result(c, t, out);
+}
+
+/* energy: pairs of (phi0, psi0) (a number broadcasts against a list) */
+static int cmd_energy(dps_call *c, value *out)
+{
+	dps_rods r;
+	if (analysis_rods(c, &r))
+		return -1;
+	dps_list *l[4];
+	size_t n = 1;
+	for (int i = 0; i < 4; i++) {
+		l[i] = call_list(c, i);
+		if (l[i]->n > 1) {
+			if (n > 1 && l[i]->n != n)
+				return call_error(c, i, "%s has %zu values but another argument %zu", c->b->params[i].name,
+				                  l[i]->n, n);
+			n = l[i]->n;
+		}
+	}
+	static const char *const names[] = {"E", "phi0", "psi0", "dphi0", "dpsi0"};
+	dps_table *t = dps_table_new(5, names);
+	if (!t)
+		return call_error(c, -1, "out of memory");
+	for (size_t k = 0; k < n; k++) {
+		double y[4], row[5];
+		for (int i = 0; i < 4; i++)
+			y[i] = l[i]->v[l[i]->n > 1 ? k : 0].num;
+		row[0] = dps_energy(&r, y);   /* Eqs. (1)-(2), Eq. (8) at rest */
+		for (int i = 0; i < 4; i++)
+			row[i + 1] = y[i];
+		if (dps_table_add_row(t, row)) {
+			dps_table_free(t);
+			return call_error(c, -1, "out of memory");
+		}
+	}
+	return analysis_result(c, t, out);
+}
+
+/* emap: Eq. (8) over the grid phi0 x psi0 (Fig. 2) */
+static int cmd_emap(dps_call *c, value *out)
+{
+	dps_rods r;
+	if (analysis_rods(c, &r))
+		return -1;
+	dps_list *a = call_list(c, 0), *b = call_list(c, 1);
+	if ((double)a->n * (double)b->n > MAX_ROWS)
+		return call_error(c, -1, "the grid has %zu x %zu points, more than the limit %.0f", a->n, b->n, MAX_ROWS);
+	static const char *const names[] = {"phi0", "psi0", "E"};
+	dps_table *t = dps_table_new(3, names);
+	if (!t)
+		return call_error(c, -1, "out of memory");
+	for (size_t i = 0; i < a->n; i++)
+		for (size_t j = 0; j < b->n; j++) {
+			double y[4] = {a->v[i].num, b->v[j].num, 0, 0};
+			double row[3] = {y[0], y[1], dps_energy(&r, y)};
+			if (dps_table_add_row(t, row)) {
+				dps_table_free(t);
+				return call_error(c, -1, "out of memory");
+			}
+		}
+	return analysis_result(c, t, out);
+}
+
+static int cmd_simulate(dps_call *c, value *out)
+{
+	dps_rods r;
+	dps_tol tol;
+	if (analysis_rods(c, &r) || analysis_tol(c, &tol))
+		return -1;
+	double y0[4] = {call_num(c, 0), call_num(c, 1), call_num(c, 2), call_num(c, 3)};
+	double tend = call_num(c, 4), dt = call_num(c, 5);
+	if (tend <= 0)
+		return call_error(c, 4, "tend must be > 0 (it is %g)", tend);
+	if (tend > 1e7)
+		return call_error(c, 4, "tend = %g is beyond the limit 1e7", tend);
+	if (dt <= 0)
+		return call_error(c, 5, "dt must be > 0 (it is %g)", dt);
+	if (tend / dt + 1 > MAX_ROWS)
+		return call_error(c, 5, "tend/dt gives %.0f rows, more than the limit %.0f", floor(tend / dt) + 1, MAX_ROWS);
+	dps_control ctl;
+	analysis_control(c, &ctl);
+	dps_table *t = NULL;
+	dps_status st = dps_simulate(&r, y0, tend, dt, &tol, &ctl, &t);
+	if (st != DPS_OK) {
+		dps_table_free(t);
+		return analysis_status_error(c, -1, st, &ctl);
+	}
+	return analysis_result(c, t, out);
+}
+
+static int cmd_fscan(dps_call *c, value *out)
+{
+	dps_rods r;
+	dps_tol tol;
+	if (analysis_rods(c, &r) || analysis_tol(c, &tol))
+		return -1;
+	double A1 = call_num(c, 0);
+	if (A1 == 0 || fabs(A1) >= AMPLITUDE_LIMIT)
+		return call_error(c, 0, A1 == 0 ? "A1 must not be 0" : "A1 = %g is beyond the limit |A1| < pi", A1);
+	if (analysis_amplitudes(c, 1, 0, AMPLITUDE_LIMIT))
+		return -1;
+	dps_list *l = call_list(c, 1);
+	double *A2 = malloc(l->n * sizeof *A2);
+	if (!A2)
+		return call_error(c, -1, "out of memory");
+	for (size_t k = 0; k < l->n; k++)
+		A2[k] = l->v[k].num;
+	dps_control ctl;
+	analysis_control(c, &ctl);
+	dps_table *t = NULL;
+	dps_status st = dps_fscan(&r, A1, A2, l->n, &tol, &ctl, &t);
+	free(A2);
+	if (st != DPS_OK) {
+		dps_table_free(t);
+		return analysis_status_error(c, -1, st, &ctl);
+	}
+	return analysis_result(c, t, out);
+}
+
+static int cmd_nnm(dps_call *c, value *out)
+{
+	dps_rods r;
+	dps_tol tol;
+	if (analysis_rods(c, &r) || analysis_tol(c, &tol))
+		return -1;
+	double mode = call_num(c, 0);
+	if (mode != 1 && mode != 2)
+		return call_error(c, 0, "mode must be 1 or 2 (it is %g)", mode);
+	if (analysis_amplitudes(c, 1, 1, AMPLITUDE_LIMIT))
+		return -1;
+	dps_list *l = call_list(c, 1);
+	double *A1 = malloc(l->n * sizeof *A1);
+	if (!A1)
+		return call_error(c, -1, "out of memory");
+	for (size_t k = 0; k < l->n; k++)
+		A1[k] = l->v[k].num;
+	dps_control ctl;
+	analysis_control(c, &ctl);
+	dps_table *t = NULL;
+	dps_status st = dps_nnm(&r, (int)mode, A1, l->n, &tol, &ctl, &t);
+	free(A1);
+	if (st == DPS_EBRANCH && t) {
+		analysis_warn(c, "%s", ctl.note[0] ? ctl.note : "the branch ended early");
+		return analysis_result(c, t, out);
+	}
+	if (st != DPS_OK) {
+		dps_table_free(t);
+		return analysis_status_error(c, -1, st, &ctl);
+	}
+	return analysis_result(c, t, out);
+}
+
+static int cmd_poincare(dps_call *c, value *out)
+{
+	dps_rods r;
+	dps_tol tol;
+	if (analysis_rods(c, &r) || analysis_tol(c, &tol))
+		return -1;
+	double E = call_num(c, 0);
+	dps_levels lv;
+	dps_levels_of(&r, &lv);
+	if (E < lv.Emin || E > lv.Emax)
+		return call_error(c, 0, "E = %g is outside [Emin, Emax] = [%g, %g] (Eqs. 9-10)", E, lv.Emin, lv.Emax);
+	dps_list *l = call_list(c, 1);
+	double *psi0 = malloc(l->n * sizeof *psi0);
+	if (!psi0)
+		return call_error(c, -1, "out of memory");
+	for (size_t k = 0; k < l->n; k++) {
+		double phi0;
+		psi0[k] = l->v[k].num;
+		if (dps_phi0_from_energy(&r, E, psi0[k], &phi0) != DPS_OK) {
+			free(psi0);
+			char at[32] = "";
+			if (l->n > 1)
+				snprintf(at, sizeof at, " (element %zu)", k + 1);
+			return call_error(c, 1, "no phi0 gives E = %g at rest with psi0 = %g%s (Eq. 8)", E, l->v[k].num, at);
+		}
+	}
+	double crossings = call_num(c, 2);
+	if (crossings < 1 || crossings > 1000000) {
+		free(psi0);
+		return call_error(c, 2, "crossings must be from 1 to 1000000 (it is %g)", crossings);
+	}
+	if ((double)l->n * crossings > MAX_ROWS) {
+		free(psi0);
+		return call_error(c, 2, "%zu orbits x %g crossings is more than the limit %.0f points", l->n, crossings, MAX_ROWS);
+	}
+	dps_control ctl;
+	analysis_control(c, &ctl);
+	dps_table *t = NULL;
+	dps_status st = dps_poincare(&r, E, psi0, l->n, (size_t)crossings, &tol, &ctl, &t);
+	free(psi0);
+	if (st == DPS_EBRANCH && t) {
+		analysis_warn(c, "%s", ctl.note[0] ? ctl.note : "an orbit stopped early");
+		return analysis_result(c, t, out);
+	}
+	if (st != DPS_OK) {
+		dps_table_free(t);
+		return analysis_status_error(c, -1, st, &ctl);
+	}
+	return analysis_result(c, t, out);
+}
+
+static const dps_param p_energy[] = {
+	{"phi0", P_NUMLIST, NULL, "angle of the upper rod, rad"},
+	{"psi0", P_NUMLIST, NULL, "angle of the lower rod, rad"},
+	{"dphi0", P_NUMLIST, "0", "d phi/d tau"},
+	{"dpsi0", P_NUMLIST, "0", "d psi/d tau"},
+};
+static const dps_param p_emap[] = {
+	{"phi0", P_NUMLIST, NULL, "angles of the upper rod, rad (a range)"},
+	{"psi0", P_NUMLIST, NULL, "angles of the lower rod, rad (a range)"},
+};
+static const dps_param p_simulate[] = {
+	{"phi0", P_NUM, NULL, "angle of the upper rod at tau = 0, rad"},
+	{"psi0", P_NUM, NULL, "angle of the lower rod at tau = 0, rad"},
+	{"dphi0", P_NUM, "0", "d phi/d tau at tau = 0"},
+	{"dpsi0", P_NUM, "0", "d psi/d tau at tau = 0"},
+	{"tend", P_NUM, NULL, "last time, non-dimensional (tau = t sqrt(g/l1))"},
+	{"dt", P_NUM, "0.01", "time between rows"},
+};
+static const dps_param p_fscan[] = {
+	{"A1", P_NUM, NULL, "phi(0), rad"},
+	{"A2", P_NUMLIST, NULL, "psi(0) values, rad"},
+};
+static const dps_param p_nnm[] = {
+	{"mode", P_INT, NULL, "1: in-phase NNM1, 2: out-of-phase NNM2"},
+	{"A1", P_NUMLIST, NULL, "phi(0) amplitudes, rad, in the order the branch is followed"},
+};
+static const dps_param p_poincare[] = {
+	{"E", P_NUM, NULL, "energy, in [Emin, Emax]"},
+	{"psi0", P_NUMLIST, NULL, "psi(0) of each orbit, rad; phi0 from Eq. (8)"},
+	{"crossings", P_INT, "200", "points per orbit"},
+};
+
+const dps_builtin dps_analysis_commands[] = {
+	{"linear", 1, NULL, 0, 0, cmd_linear, "linear normal modes: frequencies and mode ratios",
+	 "mode omega ratio", "Eqs. (13)-(16)",
+	 "The small-oscillation modes of Eqs. (13)-(14): omega1 < omega2 and ratio = A2/A1 "
+	 "(b1 > 0 in-phase, b2 < 0 out-of-phase), for the current mu and lambda.",
+	 "linear"},
+	{"levels", 1, NULL, 0, 0, cmd_levels, "energy levels of the vertical configurations",
+	 "Emin Esep Es Emax", "Eqs. (9)-(12)",
+	 "Emin (both rods down), Esep (upper down, lower up), Es (upper up, lower down), Emax (both up).",
+	 "levels"},
+	{"energy", 1, p_energy, 4, 0, cmd_energy, "non-dimensional energy of a state",
+	 "E phi0 psi0 dphi0 dpsi0", "Eqs. (1)-(2), (8)",
+	 "E = (T + V)/(m1 g l1).  Lists give one row per element (a number broadcasts).",
+	 "energy phi0=0.5 psi0=0.7"},
+	{"emap", 1, p_emap, 2, 0, cmd_emap, "energy at rest over a grid of (phi0, psi0)",
+	 "phi0 psi0 E", "Eq. (8), Fig. 2",
+	 "One row per grid point, phi0 outer, psi0 inner: the surface of Fig. 2a.",
+	 "emap phi0=-3:1:3 psi0=-3:1:3"},
+	{"simulate", 1, p_simulate, 6, 0, cmd_simulate, "integrate the exact equations of motion",
+	 "t phi psi dphi dpsi E", "Eqs. (6)-(7)",
+	 "Rows at t = 0, dt, 2dt, ..., tend; E is the energy of each row (it stays constant).",
+	 "simulate phi0=0.5 psi0=0.7 tend=2 dt=0.5"},
+	{"fscan", 1, p_fscan, 2, 0, cmd_fscan, "the shooting function f(A2) for fixed A1",
+	 "A2 f tau", "Fig. 4",
+	 "Start at (A1, A2) at rest; tau is the first time > 0 with phi = psi and f = phi there; "
+	 "nan when no such time comes within two linear periods of mode 1.",
+	 "fscan A1=0.3 A2=-0.6:0.3:0.6"},
+	{"nnm", 1, p_nnm, 2, 0, cmd_nnm, "nonlinear normal modes by shooting",
+	 "A1 A2 omega period", "Sect. 3.2.1, Figs. 5-6",
+	 "For each A1, the A2 with f(A2) = 0 on the branch of linear mode `mode`, followed along "
+	 "the A1 list from the linear ratio; omega = 2 pi/period, period = 4 tau.  The branch ends "
+	 "(with a warning) where no root lies near the prediction.",
+	 "nnm mode=1 A1=0.1:0.1:0.3"},
+	{"poincare", 1, p_poincare, 3, 0, cmd_poincare, "Poincare section at fixed energy",
+	 "orbit psi dpsi", "Sect. 2.2, Fig. 3",
+	 "For each psi0, phi0 = acos(...) from Eq. (8) at rest; a point (psi, dpsi) at every "
+	 "crossing of dphi = 0 from + to -, t > 0.",
+	 "poincare E=-1.9 psi0=0.2 crossings=5"},
+	{NULL, 0, NULL, 0, 0, NULL, NULL, NULL, NULL, NULL, NULL},
+};

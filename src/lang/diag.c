@@ -1,0 +1,93 @@
+/* diag.c: keeps the sources and prints located diagnostics (one format for
+ * every error: lexer, parser, evaluator and commands alike). */
+#include <stdlib.h>
+#include <string.h>
+
+#include "lang/diag.h"
+
+static dps_source *sources;
+
+static char *dup_bytes(const char *s, size_t n)
+{
+	char *p = malloc(n + 1);
+	if (p) {
+		memcpy(p, s, n);
+		p[n] = '\0';
+	}
+	return p;
+}
+
+dps_source *dps_source_add(const char *name, const char *path, const char *text, size_t len)
+{
+	dps_source *s = calloc(1, sizeof *s);
+	if (!s)
+		return NULL;
+	s->name = dup_bytes(name, strlen(name));
+	s->path = path ? dup_bytes(path, strlen(path)) : NULL;
+	s->text = dup_bytes(text, len);
+	s->len = len;
+	if (!s->name || !s->text || (path && !s->path)) {
+		free(s->name);
+		free(s->path);
+		free(s->text);
+		free(s);
+		return NULL;
+	}
+	s->next = sources;
+	sources = s;
+	return s;
+}
+
+void dps_sources_free(void)
+{
+	while (sources) {
+		dps_source *n = sources->next;
+		free(sources->name);
+		free(sources->path);
+		free(sources->text);
+		free(sources);
+		sources = n;
+	}
+}
+
+void dps_error_vset(dps_error *e, dps_loc loc, const char *fmt, va_list ap)
+{
+	e->loc = loc;
+	vsnprintf(e->msg, sizeof e->msg, fmt, ap);
+}
+
+void dps_error_set(dps_error *e, dps_loc loc, const char *fmt, ...)
+{
+	va_list ap;
+	va_start(ap, fmt);
+	dps_error_vset(e, loc, fmt, ap);
+	va_end(ap);
+}
+
+/* The caret line keeps the source line's tabs so that it lines up in any
+ * terminal; every other character, whatever its bytes, becomes one space. */
+void dps_error_print(FILE *f, const dps_error *e)
+{
+	const dps_source *s = e->loc.src;
+	if (!s) {
+		fprintf(f, "dps: error: %s\n", e->msg);
+		return;
+	}
+	fprintf(f, "%s:%d:%d: error: %s\n", s->name, e->loc.line, e->loc.col, e->msg);
+	if (e->loc.offset < 0 || (size_t)e->loc.offset > s->len)
+		return;
+	const char *line = s->text + e->loc.offset;
+	size_t n = strcspn(line, "\n");
+	if (n > 200)   /* a huge line is quoted only around the error */
+		n = 200;
+	fprintf(f, "%.*s\n", (int)n, line);
+	int col = 1;
+	for (size_t i = 0; i < n && col < e->loc.col; i++) {
+		unsigned char c = (unsigned char)line[i];
+		if ((c & 0xC0) == 0x80)
+			continue;  /* UTF-8 continuation byte */
+		fputc(c == '\t' ? '\t' : ' ', f);
+		col++;
+	}
+	fputs("^\n", f);
+}

@@ -1,0 +1,44 @@
+/* diag.h: source texts, locations and the one formatter of located
+ * diagnostics: "FILE:LINE:COL: error: MESSAGE", the source line, a caret. */
+#ifndef DPS_DIAG_H
+#define DPS_DIAG_H
+
+#include <stdarg.h>
+#include <stdio.h>
+
+/* A source text kept alive until exit, so that any diagnostic can quote it. */
+typedef struct dps_source {
+	char *name;      /* as shown in diagnostics: path, "<eval>", "<stdin>" */
+	char *path;      /* for includes: the file's path, or NULL */
+	char *text;      /* NUL-terminated copy */
+	size_t len;      /* bytes, excluding the terminating NUL */
+	struct dps_source *next;
+} dps_source;
+
+typedef struct {
+	const dps_source *src;
+	int line;        /* from 1 */
+	int col;         /* from 1, in characters */
+	int offset;      /* byte offset of the start of the line */
+} dps_loc;
+
+/* A pending error: what failed and where.  msg is empty when there is none. */
+typedef struct {
+	dps_loc loc;
+	char msg[512];
+	int incomplete;  /* a syntax error because the input ended too soon */
+	int interrupted; /* stopped by Ctrl-C */
+} dps_error;
+
+/* Register a source (text copied, len bytes); NULL on no memory. */
+dps_source *dps_source_add(const char *name, const char *path, const char *text, size_t len);
+void dps_sources_free(void);
+
+void dps_error_set(dps_error *e, dps_loc loc, const char *fmt, ...)
+	__attribute__((format(printf, 3, 4)));
+void dps_error_vset(dps_error *e, dps_loc loc, const char *fmt, va_list ap);
+
+/* Print e to f in the contract's format, with the source line and a caret. */
+void dps_error_print(FILE *f, const dps_error *e);
+
+#endif

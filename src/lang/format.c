@@ -1,0 +1,171 @@
+/* format.c: C formats %d %i %u %x %o %c %f %e %g %s with flags, width and
+ * precision, checked against the values given: a wrong count or type is a
+ * located error, never undefined behaviour. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "lang/format.h"
+
+typedef struct {
+	char *s;
+	size_t n, cap;
+	int bad;
+} strbuf;
+
+static void sb_add(strbuf *b, const char *s, size_t n)
+{
+	if (b->bad)
+		return;
+	if (b->n + n + 1 > b->cap) {
+		size_t cap = b->cap ? b->cap : 64;
+		while (cap < b->n + n + 1)
+			cap *= 2;
+		char *ns = realloc(b->s, cap);
+		if (!ns) {
+			b->bad = 1;
+			return;
+		}
+		b->s = ns;
+		b->cap = cap;
+	}
+	memcpy(b->s + b->n, s, n);
+	b->n += n;
+	b->s[b->n] = '\0';
+}
+
+/* A value as %s shows it: like print, lists in brackets. */
+static void sb_value(strbuf *b, value v)
+{
+	char *text = NULL;
+	size_t len = 0;
+	FILE *f = open_memstream(&text, &len);
+	if (!f) {
+		b->bad = 1;
+		return;
+	}
+	value_print(f, v);
+	fclose(f);
+	sb_add(b, text, len);
+	free(text);
+}
+
+int dps_format(dps_interp *in, dps_loc loc, const value *args, size_t n, char **out, size_t *len)
+{
+	if (n == 0 || args[0].kind != V_STR)
+		return dps_fail(in, loc, "the format must be a string, not %s", n ? value_kind_article(args[0]) : "nothing");
+	const char *f = as_str(args[0])->s;
+	strbuf b = {0};
+	size_t next = 1;
+	while (*f) {
+		if (*f != '%') {
+			const char *p = strchr(f, '%');
+			size_t k = p ? (size_t)(p - f) : strlen(f);
+			sb_add(&b, f, k);
+			f += k;
+			continue;
+		}
+		if (f[1] == '%') {
+			sb_add(&b, "%", 1);
+			f += 2;
+			continue;
+		}
+		/* %[flags][width][.precision]conversion */
+		char spec[32];
+		size_t k = 0;
+		spec[k++] = *f++;
+		while (*f && strchr("-+ #0", *f) && k < 8)
+			spec[k++] = *f++;
+		while (*f >= '0' && *f <= '9' && k < 14)
+			spec[k++] = *f++;
+		if (*f == '.') {
+			spec[k++] = *f++;
+			while (*f >= '0' && *f <= '9' && k < 20)
+				spec[k++] = *f++;
+		}
+		char conv = *f;
+		if (!conv || !strchr("diuxXocfFeEgGs", conv)) {
+			free(b.s);
+			if (!conv)
+				return dps_fail(in, loc, "the format ends inside a '%%' conversion");
+			return dps_fail(in, loc, "unknown conversion '%%%c' in the format (use %%d %%f %%e %%g %%s)", conv);
+		}
+		f++;
+		if (next >= n) {
+			free(b.s);
+			return dps_fail(in, loc, "the format needs more values than the %zu given", n - 1);
+		}
+		value v = args[next++];
+		char piece[512];
+		int w = 0;
+		if (conv == 's') {
+			if (v.kind == V_STR) {
+				spec[k++] = 's';
+				spec[k] = '\0';
+				char *tmp = NULL;
+				int m = asprintf(&tmp, spec, as_str(v)->s);
+				if (m < 0) {
+					free(b.s);
+					return dps_fail(in, loc, "out of memory");
+				}
+				sb_add(&b, tmp, (size_t)m);
+				free(tmp);
+			} else {
+				sb_value(&b, v);
+			}
+			continue;
+		}
+		if (v.kind != V_NUM) {
+			free(b.s);
+			return dps_fail(in, loc, "'%%%c' needs a number, but value %zu is %s", conv, next - 1, value_kind_article(v));
+		}
+		if (strchr("diuxXoc", conv)) {
+			if (!isfinite(v.num) || v.num != floor(v.num) || fabs(v.num) > 9.2e18) {
+				free(b.s);
+				return dps_fail(in, loc, "'%%%c' needs a whole number, but value %zu is %g", conv, next - 1, v.num);
+			}
+			if (conv == 'c' || conv == 'u' || conv == 'x' || conv == 'X' || conv == 'o') {
+				if (v.num < 0) {
+					free(b.s);
+					return dps_fail(in, loc, "'%%%c' needs a number >= 0, but value %zu is %g", conv, next - 1, v.num);
+				}
+			}
+			if (conv == 'c') {
+				spec[k++] = 'c';
+				spec[k] = '\0';
+				w = snprintf(piece, sizeof piece, spec, (int)v.num);
+			} else {
+				spec[k++] = 'l';
+				spec[k++] = 'l';
+				spec[k++] = conv;
+				spec[k] = '\0';
+				if (conv == 'd' || conv == 'i')
+					w = snprintf(piece, sizeof piece, spec, (long long)v.num);
+				else
+					w = snprintf(piece, sizeof piece, spec, (unsigned long long)v.num);
+			}
+		} else {
+			spec[k++] = conv;
+			spec[k] = '\0';
+			w = snprintf(piece, sizeof piece, spec, v.num);
+		}
+		if (w < 0) {
+			free(b.s);
+			return dps_fail(in, loc, "cannot format value %zu", next - 1);
+		}
+		sb_add(&b, piece, (size_t)w < sizeof piece ? (size_t)w : sizeof piece - 1);
+	}
+	if (next < n) {
+		free(b.s);
+		return dps_fail(in, loc, "the format uses %zu value%s but %zu were given", next - 1, next - 1 == 1 ? "" : "s", n - 1);
+	}
+	if (b.bad) {
+		free(b.s);
+		return dps_fail(in, loc, "out of memory");
+	}
+	if (!b.s)
+		sb_add(&b, "", 0);
+	*out = b.s;
+	*len = b.n;
+	return 0;
+}

@@ -1,0 +1,11 @@
+/* format.h: printf-style formatting of values (printf and format()). */
+#ifndef DPS_FORMAT_H
+#define DPS_FORMAT_H
+
+#include "lang/eval.h"
+
+/* Format args[0] (the format string) with args[1..n).  0 and a malloc'd
+ * *out of *len bytes; -1 with a located error in in->err. */
+int dps_format(dps_interp *in, dps_loc loc, const value *args, size_t n, char **out, size_t *len);
+
+#endif

@@ -1,0 +1,126 @@
+/* help.c: `help` and `help NAME`, generated from the built-in table and a
+ * few topics about the language itself. */
+#include <string.h>
+
+#include "lang/command.h"
+#include "lang/eval.h"
+
+static const struct {
+	const char *name;
+	const char *text;
+} topics[] = {
+	{"language",
+	 "Statements end at a newline or ';'.  # starts a comment.\n"
+	 "  x = expr                      assignment (mu, lambda, rtol, atol are read by commands)\n"
+	 "  print a, b      printf \"%.3f\\n\", x\n"
+	 "  if c { } else if c { } else { }     for x in list-or-table { }     while c { }\n"
+	 "  def f(a, b=2) { return a + b }      break   continue   return\n"
+	 "  assert cond, \"message\"        include \"file.dps\"    save t \"file.tsv\"\n"
+	 "  help [name]    quit [status]\n"
+	 "Values: numbers, strings, lists [1, 2], ranges a:h:b (b included), tables, functions.\n"
+	 "Operators, loosest first: : or and not == != < <= > >= + - * / % unary- ^ call index .col\n"
+	 "Lists compute element-wise; t.col is a column, t[i] a row, len(t) the row count.\n"},
+	{"variables",
+	 "mu      m2/m1, the mass ratio (default 1)          Eq. (5)\n"
+	 "lambda  l2/l1, the length ratio (default 1)        Eq. (5)\n"
+	 "rtol    relative tolerance of the integrator (default 1e-12)\n"
+	 "atol    absolute tolerance of the integrator (default 1e-12)\n"
+	 "args    the script's arguments (numbers where they read as numbers)\n"
+	 "pi e nan inf\n"
+	 "mu and lambda may also be written with the Greek letters.\n"},
+	{"ranges",
+	 "a:h:b is the list a, a+h, ..., up to b inclusive (b counts when within 1e-9 |h|);\n"
+	 "a:b steps by 1.  A zero step, or a step pointing away from b, is an error.\n"
+	 "0.1:0.1:0.7 has 7 elements.  At most 10000000 elements.\n"},
+	{"tables",
+	 "Commands return tables.  t.col is a column (a list), t[i] the i-th row (1-based),\n"
+	 "t[2:5] rows 2 to 5, len(t) the number of rows, columns(t) the names.\n"
+	 "table(A1=list, A2=list) builds one; save t \"f.tsv\" writes it; load(\"f.tsv\") reads it.\n"
+	 "With --tsv every printed table goes to stdout as TSV.\n"},
+};
+
+static void param_usage(FILE *f, const dps_builtin *b)
+{
+	fprintf(f, "%s", b->name);
+	for (int i = 0; i < b->nparams; i++) {
+		const dps_param *p = &b->params[i];
+		if (p->def)
+			fprintf(f, " [%s=%s]", p->name, p->def);
+		else
+			fprintf(f, " %s=...", p->name);
+	}
+	fputc('\n', f);
+}
+
+static void builtin_help(FILE *f, const dps_builtin *b)
+{
+	fputs("usage: ", f);
+	if (b->is_command) {
+		param_usage(f, b);
+	} else {
+		fprintf(f, "%s(", b->name);
+		for (int i = 0; i < b->nparams; i++)
+			fprintf(f, "%s%s", i ? ", " : "", b->params[i].name);
+		fputs(b->variadic ? "...)\n" : ")\n", f);
+	}
+	fprintf(f, "%s%s%s\n", b->summary, b->equations ? " - " : "", b->equations ? b->equations : "");
+	if (b->nparams) {
+		fputs("arguments:\n", f);
+		for (int i = 0; i < b->nparams; i++) {
+			const dps_param *p = &b->params[i];
+			char def[48];
+			snprintf(def, sizeof def, p->def ? "(default %s)" : "(required)", p->def);
+			fprintf(f, "  %-10s %-16s %s\n", p->name, def, p->help ? p->help : "");
+		}
+	}
+	if (b->columns)
+		fprintf(f, "columns: %s\n", b->columns);
+	if (b->help)
+		fprintf(f, "%s\n", b->help);
+	if (b->example)
+		fprintf(f, "example: %s\n", b->example);
+}
+
+int dps_help(FILE *f, const char *topic)
+{
+	if (!topic) {
+		fputs("Analysis commands (as a statement `nnm mode=1 A1=0.1:0.1:0.5` prints the table;\n"
+		      "as a call `t = nnm(mode=1, A1=0.1)` returns it):\n", f);
+		for (size_t g = 0; dps_builtin_groups[g]; g++)
+			for (const dps_builtin *b = dps_builtin_groups[g]; b->name; b++)
+				if (b->is_command)
+					fprintf(f, "  %-10s %s\n", b->name, b->summary);
+		fputs("Functions:\n", f);
+		for (size_t g = 0; dps_builtin_groups[g]; g++)
+			for (const dps_builtin *b = dps_builtin_groups[g]; b->name; b++)
+				if (!b->is_command)
+					fprintf(f, "  %-10s %s\n", b->name, b->summary);
+		fputs("Topics: help language, help variables, help ranges, help tables; help NAME for any command.\n", f);
+		return 0;
+	}
+	const dps_builtin *b = dps_builtin_find(topic);
+	if (b) {
+		builtin_help(f, b);
+		return 0;
+	}
+	for (size_t i = 0; i < sizeof topics / sizeof topics[0]; i++)
+		if (strcmp(topics[i].name, topic) == 0) {
+			fputs(topics[i].text, f);
+			return 0;
+		}
+	static const char *const keywords[] = {"if", "else", "for", "in", "while", "break", "continue", "def",
+	                                       "return", "print", "printf", "assert", "include", "save", "quit",
+	                                       "exit", "and", "or", "not", "true", "false", "none", "help"};
+	for (size_t i = 0; i < sizeof keywords / sizeof keywords[0]; i++)
+		if (strcmp(keywords[i], topic) == 0) {
+			fputs(topics[0].text, f);
+			return 0;
+		}
+	return -1;
+}
+
+/* For completion: every help topic name in turn (NULL at the end). */
+const char *dps_help_topic(size_t i)
+{
+	return i < sizeof topics / sizeof topics[0] ? topics[i].name : NULL;
+}

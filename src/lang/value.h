@@ -1,0 +1,108 @@
+/* value.h: the values of the language: none, number, string, list, table,
+ * table row, function, built-in, and opaque objects (plots use them).
+ * Heap values are reference-counted: value_ref() to share, value_unref() to
+ * drop; a function that returns a value gives the caller one reference. */
+#ifndef DPS_VALUE_H
+#define DPS_VALUE_H
+
+#include <stddef.h>
+#include <stdio.h>
+
+#include "core/table.h"
+
+typedef enum { V_NONE, V_NUM, V_STR, V_LIST, V_TABLE, V_ROW, V_FUNC, V_BUILTIN, V_OBJECT } dps_vkind;
+
+struct dps_node;
+struct dps_builtin;
+
+typedef struct dps_obj {
+	int refs;
+} dps_obj;
+
+typedef struct value {
+	dps_vkind kind;
+	double num;              /* V_NUM */
+	dps_obj *o;              /* every other kind but V_NONE */
+} value;
+
+typedef struct {
+	dps_obj h;
+	size_t len;
+	char s[];                /* NUL-terminated */
+} dps_str;
+
+typedef struct {
+	dps_obj h;
+	size_t n, cap;
+	value *v;
+} dps_list;
+
+typedef struct {
+	dps_obj h;
+	dps_table *t;            /* owned */
+} dps_tableval;
+
+typedef struct {
+	dps_obj h;
+	value table;             /* a V_TABLE reference */
+	size_t i;                /* 0-based row */
+} dps_row;
+
+typedef struct {
+	dps_obj h;
+	const struct dps_node *def;   /* the N_DEF node (arena kept until exit) */
+} dps_func;
+
+typedef struct {
+	dps_obj h;
+	const struct dps_builtin *b;
+} dps_builtinval;
+
+/* An opaque object: a type with a name and a destructor. */
+typedef struct dps_objtype {
+	const char *name;
+	void (*destroy)(void *p);
+} dps_objtype;
+
+typedef struct {
+	dps_obj h;
+	const dps_objtype *type;
+	void *p;
+} dps_object;
+
+#define VNONE ((value){V_NONE, 0, NULL})
+
+value value_num(double x);
+/* These return VNONE with kind V_NONE on no memory; callers check with value_is_oom. */
+value value_str(const char *s, size_t len);
+value value_strz(const char *s);
+value value_list(size_t cap);
+value value_table(dps_table *t);          /* takes ownership of t */
+value value_row(value table, size_t i);   /* takes a new reference to table */
+value value_func(const struct dps_node *def);
+value value_builtin(const struct dps_builtin *b);
+value value_object(const dps_objtype *type, void *p);   /* takes ownership of p */
+
+value value_ref(value v);
+void value_unref(value v);
+
+int list_push(value list, value item);    /* takes item's reference; -1 on no memory */
+
+static inline dps_str *as_str(value v) { return (dps_str *)v.o; }
+static inline dps_list *as_list(value v) { return (dps_list *)v.o; }
+static inline dps_table *as_table(value v) { return ((dps_tableval *)v.o)->t; }
+static inline dps_row *as_row(value v) { return (dps_row *)v.o; }
+
+const char *value_kind_name(dps_vkind k);
+/* A kind name for messages: "a number", "a list", ... */
+const char *value_kind_article(value v);
+int value_truthy(value v);
+int value_equal(value a, value b);
+
+/* Numbers as text for people: %.12g, "nan", "inf", "-inf". */
+void format_number(char *buf, size_t n, double x);
+/* Print a value for people (print statement): strings raw, lists [a, b],
+ * tables aligned (see table_print). */
+void value_print(FILE *f, value v);
+
+#endif

@@ -1,0 +1,21 @@
+/* session.h: what a run of dps owns beyond the interpreter: signal
+ * handlers (Ctrl-C stops long work, SIGHUP/SIGTERM end the session cleanly),
+ * and the progress bar of long commands on stderr. */
+#ifndef DPS_SESSION_H
+#define DPS_SESSION_H
+
+#include <signal.h>
+
+#include "lang/eval.h"
+
+/* Set by SIGHUP or SIGTERM: finish the statement, save, and leave. */
+extern volatile sig_atomic_t session_hangup;
+
+void session_begin(dps_interp *in);
+void session_end(dps_interp *in);
+/* Clear the Ctrl-C flag before the next statement. */
+void session_interrupt_reset(void);
+/* Erase the progress bar if one is showing. */
+void session_progress_clear(void);
+
+#endif
