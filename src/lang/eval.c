@@ -1094,7 +1094,8 @@ static int exec_include(dps_interp *in, const dps_node *n)
 		return -1;
 	}
 	char path[4096];
-	dps_resolve_path(n->loc.src->path, as_str(p)->s, path, sizeof path);
+	/* relative to the including file as it was named, so messages show short paths */
+	dps_resolve_path(n->loc.src->path ? n->loc.src->name : NULL, as_str(p)->s, path, sizeof path);
 	value_unref(p);
 	char real[4096];
 	if (!dps_realpath(path, real, sizeof real))

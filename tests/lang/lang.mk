@@ -1,1 +1,21 @@
-# tests/lang: .dps scripts with expected output and errors
+# tests/lang: .dps scripts with expected stdout (.out) and stderr (.err),
+# run by tests/dps-test.sh; one per construct and per error.
+LANG_TESTS = \
+	tests/lang/arith.dps \
+	tests/lang/lists.dps \
+	tests/lang/control.dps \
+	tests/lang/functions.dps \
+	tests/lang/printf.dps \
+	tests/lang/tables.dps \
+	tests/lang/err_unknown_name.dps \
+	tests/lang/err_syntax.dps \
+	tests/lang/err_command_arg.dps \
+	tests/lang/err_missing_arg.dps \
+	tests/lang/err_assert.dps \
+	tests/lang/err_range.dps \
+	tests/lang/err_energy.dps \
+	tests/lang/err_mu.dps \
+	tests/lang/err_recursion.dps \
+	tests/lang/err_include_cycle.dps
+TESTS += $(LANG_TESTS)
+EXTRA_DIST += tests/lang
