@@ -121,12 +121,15 @@ dps_status dps_fscan(const dps_rods *r, double A1, const double *A2, size_t n,
  * A1 A2 omega period, then E (energy of the orbit), return_err (largest
  * |y(period) - y(0)| of the four states) and dE (|E(period) - E(0)|).
  * A2 is sought within |p|/2 of the prediction p (the linear mode b A1 at
- * the first point, then extrapolated linearly in A1); the quarter period
+ * the first point, then extrapolated linearly in A1); where none is found
+ * the step in A1 is halved (up to 16 solves per point, down to 1/64 of the
+ * step; the points in between are not output).  The quarter period
  * is the first phi = psi crossing as in Fig. 4, or the first phi = 0
  * crossing (f = psi there) when p/A1 is within 0.5 of 1 and phi - psi is
  * ill-conditioned.  When the branch ends early (no root near p, a jump of
  * f instead of a root, an orbit that does not close to 1e-7), returns
- * DPS_EBRANCH with the rows found and ctl->note saying where and why. */
+ * DPS_EBRANCH with the rows found and ctl->note saying where and why
+ * (DPS_EINTERRUPTED also keeps the rows found). */
 dps_status dps_nnm(const dps_rods *r, int mode, const double *A1, size_t n,
                    const dps_tol *tol, dps_control *ctl, dps_table **out);
 

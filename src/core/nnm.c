@@ -20,6 +20,13 @@
 /* An orbit whose state after one period misses its start by more than this
  * is not accepted as periodic. */
 #define NNM_RETURN_TOL 1e-7
+/* When no root lies near the prediction, the step from the last point of
+ * the branch is halved (solved points in between are not output, they only
+ * improve the prediction), at most NNM_SUBSTEPS solves per requested A1 and
+ * down to 1/NNM_MIN_FRACTION of the step.  Measured: mode 2 of mu = 2,
+ * lambda = 0.5 has A2 going from -1.5 to -2.2 between A1 = 0.27 and 0.29. */
+#define NNM_SUBSTEPS 16
+#define NNM_MIN_FRACTION 64.0
 /* When the predicted A2/A1 is within this of 1, phi - psi stays small along
  * the orbit and its zero is ill-conditioned, so phi = 0 (f = psi there) is
  * used instead: the same quarter-period condition for an NNM, which crosses
@@ -29,12 +36,12 @@
 #define NNM_RATIO_NEAR_ONE 0.5
 
 typedef struct {
+	const dps_rods *rods;
 	dps_integ *in;
 	dps_control *ctl;
 	dps_event ev;
 	double A1, tmax;
 	dps_status st;
-	int nshots;
 } nnm_shooter;
 
 /* f(A2), or NAN when no crossing or when a shot failed (then s->st says why). */
@@ -44,7 +51,6 @@ static double nnm_f(nnm_shooter *s, double A2, double *tau)
 	if (s->st != DPS_OK)
 		return NAN;
 	s->st = dps_shoot(s->in, s->A1, A2, s->ev, s->tmax, s->ctl, &f, &t);
-	s->nshots++;
 	if (tau)
 		*tau = t;
 	return f;
@@ -157,37 +163,103 @@ static const char *const nnm_cols[] = {"A1", "A2", "omega", "period", "E", "retu
 
 /* One period from (A1, A2) at rest: the largest deviation of the state from
  * its start, and the energy drift. */
-static dps_status nnm_verify(dps_integ *in, const dps_rods *r, double A1, double A2,
-                             double period, dps_control *ctl, double *err, double *dE)
+static dps_status nnm_verify(nnm_shooter *s, double A2, double period, double *err, double *dE)
 {
-	const double y0[4] = {A1, A2, 0, 0};
+	const double y0[4] = {s->A1, A2, 0, 0};
 	double y[4];
-	dps_status st = dps_integ_start(in, y0, DPS_EVENT_NONE);
+	dps_status st = dps_integ_start(s->in, y0, DPS_EVENT_NONE);
 	if (st == DPS_OK)
-		st = dps_integ_advance(in, period, period, y, ctl);
+		st = dps_integ_advance(s->in, period, period, y, s->ctl);
 	if (st != DPS_OK)
 		return st;
 	*err = 0;
 	for (int i = 0; i < DPS_NSTATE; i++)
 		*err = fmax(*err, fabs(y[i] - y0[i]));
-	*dE = fabs(dps_energy(r, y) - dps_energy(r, y0));
+	*dE = fabs(dps_energy(s->rods, y) - dps_energy(s->rods, y0));
 	return DPS_OK;
 }
 
-/* The prediction for A2 at A1[i]: the linear mode first, then the ratio of
- * the first point, then the secant through the last two (linear in A1). */
-static double nnm_predict(const dps_table *t, const double *A1, size_t i, double ratio)
+/* The NNM at amplitude A1 near the prediction p: a full table row, or
+ * DPS_EBRANCH with why[] saying why not. */
+static dps_status nnm_solve(nnm_shooter *s, double A1, double p, double row[NNM_NCOLS],
+                            char *why, size_t nwhy)
 {
-	size_t m = t->nrows;
-	if (m == 0)
-		return ratio * A1[i];
-	double a1 = dps_table_get(t, m - 1, 0), a2 = dps_table_get(t, m - 1, 1);
-	if (m == 1 || a1 == A1[i])
-		return a1 == A1[i] ? a2 : a2 * A1[i] / a1;
-	double b1 = dps_table_get(t, m - 2, 0), b2 = dps_table_get(t, m - 2, 1);
-	if (a1 == b1)
-		return a2 * A1[i] / a1;
-	return a2 + (a2 - b2) * (A1[i] - a1) / (a1 - b1);
+	double lo, flo, hi, fhi, froot, tau, err, dE;
+	s->A1 = A1;
+	s->st = DPS_OK;
+	s->ev = fabs(p / A1 - 1.0) < NNM_RATIO_NEAR_ONE ? DPS_EVENT_PHI_ZERO : DPS_EVENT_PHI_EQ_PSI;
+	if (!nnm_bracket(s, p, &lo, &flo, &hi, &fhi)) {
+		if (s->st != DPS_OK)
+			return s->st;
+		snprintf(why, nwhy, "no root of f(A2) within %g of the prediction A2 = %.8g",
+		         ldexp(NNM_FIRST_WIDTH, NNM_GROWTH) * fabs(p), p);
+		return DPS_EBRANCH;
+	}
+	double A2 = nnm_brent(s, lo, flo, hi, fhi, &froot);
+	if (s->st == DPS_ENOROOT) {
+		snprintf(why, nwhy, "the quarter-period crossing vanished while refining A2 near %.8g", p);
+		return DPS_EBRANCH;
+	}
+	if (s->st != DPS_OK)
+		return s->st;
+	if (!(fabs(froot) < NNM_FTOL)) {
+		snprintf(why, nwhy, "f(A2) jumps at A2 = %.8g instead of vanishing", A2);
+		return DPS_EBRANCH;
+	}
+	nnm_f(s, A2, &tau);
+	if (s->st != DPS_OK)
+		return s->st;
+	if (!isfinite(tau)) {
+		snprintf(why, nwhy, "no quarter-period crossing at the root A2 = %.8g", A2);
+		return DPS_EBRANCH;
+	}
+	dps_status st = nnm_verify(s, A2, 4.0 * tau, &err, &dE);
+	if (st != DPS_OK)
+		return st;
+	if (!(err < NNM_RETURN_TOL)) {
+		snprintf(why, nwhy, "the orbit from A2 = %.8g misses its start by %.1e after one period",
+		         A2, err);
+		return DPS_EBRANCH;
+	}
+	const double y0[4] = {A1, A2, 0, 0};
+	row[0] = A1;
+	row[1] = A2;
+	row[3] = 4.0 * tau;  /* f = 0 at a quarter period (Sec. 3.2.1) */
+	row[2] = 2.0 * DPS_PI / row[3];
+	row[4] = dps_energy(s->rods, y0);
+	row[5] = err;
+	row[6] = dE;
+	return DPS_OK;
+}
+
+/* The last two solved points of the branch, output or not. */
+typedef struct {
+	double a1[2], a2[2];
+	int n;
+} nnm_history;
+
+static void nnm_history_push(nnm_history *h, double a1, double a2)
+{
+	h->a1[0] = h->a1[1];
+	h->a2[0] = h->a2[1];
+	h->a1[1] = a1;
+	h->a2[1] = a2;
+	if (h->n < 2)
+		h->n++;
+}
+
+/* The prediction for A2 at A1: the linear mode (Eq. 16) first, then the
+ * ratio of the first point, then the secant through the last two. */
+static double nnm_predict(const nnm_history *h, double A1, double ratio)
+{
+	if (h->n == 0)
+		return ratio * A1;
+	double a1 = h->a1[1], a2 = h->a2[1];
+	if (a1 == A1)
+		return a2;
+	if (h->n == 1 || h->a1[0] == a1)
+		return a2 * A1 / a1;
+	return a2 + (a2 - h->a2[0]) * (A1 - a1) / (a1 - h->a1[0]);
 }
 
 dps_status dps_nnm(const dps_rods *r, int mode, const double *A1, size_t n,
@@ -206,74 +278,41 @@ dps_status dps_nnm(const dps_rods *r, int mode, const double *A1, size_t n,
 	dps_linear_modes(r, &lm);
 	const double ratio = lm.ratio[mode - 1];
 
-	nnm_shooter s = {.ctl = ctl, .st = DPS_OK, .tmax = dps_tau_max(r)};
-	s.st = dps_integ_new(r, tol, &s.in);
-	if (s.st != DPS_OK)
-		return s.st;
+	nnm_shooter s = {.rods = r, .ctl = ctl, .tmax = dps_tau_max(r)};
+	dps_status st = dps_integ_new(r, tol, &s.in);
+	if (st != DPS_OK)
+		return st;
 	dps_table *t = dps_table_new(NNM_NCOLS, nnm_cols);
 	if (!t) {
 		dps_integ_free(s.in, ctl);
 		return DPS_ENOMEM;
 	}
-	dps_status st = DPS_OK;
+	nnm_history h = {.n = 0};
+	char why[120] = "";
 	for (size_t i = 0; i < n && st == DPS_OK; i++) {
-		s.A1 = A1[i];
-		double p = nnm_predict(t, A1, i, ratio), lo, flo, hi, fhi, froot, tau;
-		s.ev = fabs(p / A1[i] - 1.0) < NNM_RATIO_NEAR_ONE ? DPS_EVENT_PHI_ZERO
-		                                                  : DPS_EVENT_PHI_EQ_PSI;
-		if (!nnm_bracket(&s, p, &lo, &flo, &hi, &fhi)) {
-			st = s.st != DPS_OK ? s.st : DPS_EBRANCH;
-			if (ctl && st == DPS_EBRANCH)
-				snprintf(ctl->note, sizeof ctl->note,
-				         "mode %d: no root of f(A2) within %g of the prediction A2 = %.8g at A1 = %.8g",
-				         mode, ldexp(NNM_FIRST_WIDTH, NNM_GROWTH) * fabs(p), p, A1[i]);
-			break;
+		double row[NNM_NCOLS], a = A1[i];
+		const double from = h.n ? h.a1[1] : 0.0, step = A1[i] - from;
+		for (int solves = 0;; solves++) {
+			st = nnm_solve(&s, a, nnm_predict(&h, a, ratio), row, why, sizeof why);
+			if (st == DPS_OK) {
+				nnm_history_push(&h, a, row[1]);
+				if (a == A1[i])
+					break;
+				a = A1[i];  /* try the rest of the step again from here */
+				continue;
+			}
+			/* halve toward the last point, within the bounds, or give up */
+			double half = h.n ? h.a1[1] + 0.5 * (a - h.a1[1]) : a;
+			if (st != DPS_EBRANCH || h.n == 0 || solves + 1 >= NNM_SUBSTEPS || half * a <= 0
+			    || fabs(half - h.a1[1]) < fabs(step) / NNM_MIN_FRACTION)
+				break;
+			a = half;
 		}
-		double A2 = nnm_brent(&s, lo, flo, hi, fhi, &froot);
-		if (s.st != DPS_OK) {
-			st = s.st == DPS_ENOROOT ? DPS_EBRANCH : s.st;
-			if (ctl && st == DPS_EBRANCH)
-				snprintf(ctl->note, sizeof ctl->note,
-				         "mode %d: the quarter-period crossing vanished while refining A2 near %.8g at A1 = %.8g",
-				         mode, p, A1[i]);
-			break;
-		}
-		if (!(fabs(froot) < NNM_FTOL)) {
-			st = DPS_EBRANCH;
-			if (ctl)
-				snprintf(ctl->note, sizeof ctl->note,
-				         "mode %d: f(A2) jumps at A2 = %.8g, not a root, at A1 = %.8g",
-				         mode, A2, A1[i]);
-			break;
-		}
-		nnm_f(&s, A2, &tau);
-		double row[NNM_NCOLS], err = NAN, dE = NAN;
-		st = s.st;
-		if (st == DPS_OK && !isfinite(tau))
-			st = DPS_EBRANCH;
-		if (st == DPS_OK)
-			st = nnm_verify(s.in, r, A1[i], A2, 4.0 * tau, ctl, &err, &dE);
-		if (st != DPS_OK)
-			break;
-		if (!(err < NNM_RETURN_TOL)) {
-			st = DPS_EBRANCH;
-			if (ctl)
-				snprintf(ctl->note, sizeof ctl->note,
-				         "mode %d: the orbit from A2 = %.8g misses its start by %.1e after one period at A1 = %.8g",
-				         mode, A2, err, A1[i]);
-			break;
-		}
-		const double y0[4] = {A1[i], A2, 0, 0};
-		row[0] = A1[i];
-		row[1] = A2;
-		row[3] = 4.0 * tau;  /* f = 0 at a quarter period (Sec. 3.2.1) */
-		row[2] = 2.0 * DPS_PI / row[3];
-		row[4] = dps_energy(r, y0);
-		row[5] = err;
-		row[6] = dE;
-		if (dps_table_add_row(t, row) != 0)
+		if (st == DPS_OK && dps_table_add_row(t, row) != 0)
 			st = DPS_ENOMEM;
-		if (ctl && ctl->progress)
+		if (st == DPS_EBRANCH && ctl)
+			snprintf(ctl->note, sizeof ctl->note, "mode %d: %s at A1 = %.8g", mode, why, a);
+		if (st == DPS_OK && ctl && ctl->progress)
 			ctl->progress(ctl->ud, i + 1, n);
 	}
 	dps_integ_free(s.in, ctl);

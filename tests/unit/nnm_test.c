@@ -13,8 +13,7 @@
 
 static const dps_tol tol = {DPS_RTOL_DEFAULT, DPS_ATOL_DEFAULT};
 
-/* ends_at > 0: the branch is expected to end with DPS_EBRANCH at that A1 */
-static void check_against_reference(double mu, double la, int mode, double ends_at)
+static void check_against_reference(double mu, double la, int mode)
 {
 	const double A1[] = {0.01, 0.05, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7};
 	const size_t n = sizeof A1 / sizeof A1[0];
@@ -22,19 +21,14 @@ static void check_against_reference(double mu, double la, int mode, double ends_
 	dps_control ctl = {0};
 	dps_table *t;
 	dps_status st = dps_nnm(&r, mode, A1, n, &tol, &ctl, &t);
-	if (ends_at > 0) {
-		size_t len = strlen(ctl.note);
-		check(st == DPS_EBRANCH && t->nrows > 0 && dps_table_get(t, t->nrows - 1, 0) < ends_at
-		          && len > 0 && ctl.note[len - 1] != '.' && strstr(ctl.note, "A1 = "),
-		      "mu = %g, lambda = %g, mode %d: the branch ends with DPS_EBRANCH before A1 = %g: \"%s\"",
-		      mu, la, mode, ends_at, ctl.note);
-	} else
-		check(st == DPS_OK && t->nrows == n,
-		      "mu = %g, lambda = %g, mode %d: branch followed over A1 = 0.01 ... 0.7 (%s%s%s)",
-		      mu, la, mode, dps_status_string(st), ctl.note[0] ? ": " : "", ctl.note);
+	check(st == DPS_OK && t->nrows == n,
+	      "mu = %g, lambda = %g, mode %d: branch followed over A1 = 0.01 ... 0.7 (%s%s%s)",
+	      mu, la, mode, dps_status_string(st), ctl.note[0] ? ": " : "", ctl.note);
 	double wA2 = 0, wom = 0, wret = 0, wdE = 0;
+	int sign_ok = 1;
 	for (size_t i = 0; i < t->nrows; i++) {
 		ld A2 = dps_table_get(t, i, 1), tau;
+		sign_ok &= mode == 1 ? A2 > 0 : A2 < 0;
 		ld ref = ref_nnm(mu, la, A1[i], A2, A2 * (1 + 1e-7L), REF_STEP, &tau);
 		ld om = 2 * DPS_PI / (4 * tau);
 		wA2 = fmax(wA2, (double)fabsl((A2 - ref) / ref));
@@ -45,6 +39,8 @@ static void check_against_reference(double mu, double la, int mode, double ends_
 	check(wA2 < 1e-9 && wom < 1e-9,
 	      "mu = %g, lambda = %g, mode %d: A2 and omega equal the long-double RK4 reference to 1e-9 (worst %.1e, %.1e)",
 	      mu, la, mode, wA2, wom);
+	check(sign_ok, "mu = %g, lambda = %g, mode %d: A2 keeps the sign of b%d (%s)", mu, la, mode, mode,
+	      mode == 1 ? "in phase" : "out of phase");
 	check(wret < 1e-8 && wdE < 1e-10,
 	      "mu = %g, lambda = %g, mode %d: each orbit returns to its start after one period (worst %.1e) with |dE| %.1e",
 	      mu, la, mode, wret, wdE);
@@ -83,17 +79,26 @@ static void check_linear_limit(double mu, double la, int mode)
 	dps_table_free(t);
 }
 
+static void count_progress(void *ud, size_t done, size_t total)
+{
+	size_t *calls = ud;
+	calls[0]++;
+	calls[1] = done;
+	calls[2] = total;
+}
+
 int main(void)
 {
 	check_paper(1, 0.42454241, 0.79605838);
 	check_paper(2, -0.44290717, 1.78554782);
 
 	/* mode 2 of mu = 2, lambda = 0.5 turns steeply near A1 = 0.28 (A2 from
-	 * -1.5 to -2.2 within 0.02 of A1): steps of 0.1 cannot follow it */
-	const double rods[4][4] = {{1, 1, 0, 0}, {1, 4.0 / 3.0, 0, 0}, {0.5, 2, 0, 0}, {2, 0.5, 0, 0.31}};
+	 * -1.5 to -2.2 within 0.02 of A1): the steps of 0.1 of the list are
+	 * halved there to follow it */
+	const double rods[4][2] = {{1, 1}, {1, 4.0 / 3.0}, {0.5, 2}, {2, 0.5}};
 	for (int k = 0; k < 4; k++)
 		for (int mode = 1; mode <= 2; mode++) {
-			check_against_reference(rods[k][0], rods[k][1], mode, rods[k][1 + mode]);
+			check_against_reference(rods[k][0], rods[k][1], mode);
 			check_linear_limit(rods[k][0], rods[k][1], mode);
 		}
 
@@ -142,6 +147,15 @@ int main(void)
 	      "fscan from phi = pi - 4e-9, psi = 0 (the saddle of Eq. 12): no crossing before tau_max = %.4g, f = tau = nan",
 	      dps_tau_max(&eq));
 	check(fabs(dps_tau_max(&eq) - 2 * 2 * DPS_PI / 0.855695) < 1e-4, "tau_max is two linear periods of mode 1");
+
+	size_t calls[3] = {0, 0, 0};
+	const double A1p[] = {0.1, 0.2, 0.3};
+	dps_control pctl = {.progress = count_progress, .ud = calls};
+	st = dps_nnm(&eq, 2, A1p, 3, &tol, &pctl, &t);
+	check(st == DPS_OK && calls[0] == 3 && calls[1] == 3 && calls[2] == 3 && pctl.rhs_evals > 0,
+	      "nnm reports progress per point (%zu calls) and counts %ld RHS evaluations", calls[0],
+	      pctl.rhs_evals);
+	dps_table_free(t);
 
 	volatile sig_atomic_t stop = 1;
 	dps_control ictl = {.interrupt = &stop};
