@@ -146,6 +146,9 @@ int main(void)
 	check(st == DPS_OK && isnan(f) && isnan(tau),
 	      "fscan from phi = pi - 4e-9, psi = 0 (the saddle of Eq. 12): no crossing before tau_max = %.4g, f = tau = nan",
 	      dps_tau_max(&eq));
+	check(dps_fscan_point(&eq, 0.1, NAN, &tol, &ctl, &f, &tau) == DPS_EPARAM && isnan(f),
+	      "fscan with A2 = nan is DPS_EPARAM");
+	check(dps_fscan(&eq, 0.1, A2s, 0, &tol, &ctl, &t) == DPS_EPARAM && !t, "fscan of no A2 is DPS_EPARAM");
 	check(fabs(dps_tau_max(&eq) - 2 * 2 * DPS_PI / 0.855695) < 1e-4, "tau_max is two linear periods of mode 1");
 
 	size_t calls[3] = {0, 0, 0};

@@ -68,6 +68,14 @@ int main(void)
 	check(dps_simulate(&eq, y0, 1e9, 1e-3, &tol, &ctl, &t) == DPS_ENOMEM && !t,
 	      "1e12 rows is DPS_ENOMEM before allocating");
 
+	/* dphi^2 overflows: the RHS is not finite, CVODE gives up at once */
+	const double wild[4] = {0, 0, 1e200, 0};
+	ctl.t_reached = -1;
+	st = dps_simulate(&eq, wild, 10, 1, &tol, &ctl, &t);
+	check(st == DPS_EINTEGRATOR && ctl.t_reached == 0 && t && t->nrows == 1,
+	      "a start whose RHS overflows is DPS_EINTEGRATOR with t_reached = %g, the row at t = 0 kept", ctl.t_reached);
+	dps_table_free(t);
+
 	volatile sig_atomic_t stop = 1;
 	dps_control ictl = {.interrupt = &stop};
 	st = dps_simulate(&eq, y0, 1e6, 1.0, &tol, &ictl, &t);
