@@ -78,8 +78,8 @@ dps_status dps_poincare(const dps_rods *r, double E, const double *psi0, size_t 
 	}
 	if (st == DPS_OK && short_orbits && ctl)
 		snprintf(ctl->note, sizeof ctl->note,
-		         "%zu orbit(s), the first orbit %zu, reached t = %.6g with fewer than %zu crossings",
-		         short_orbits, first_short, tmax, crossings);
+		         "%zu of %zu orbits (first: %zu) stopped at t = %.6g before %zu crossings",
+		         short_orbits, n, first_short, tmax, crossings);
 	*out = t;
 	return st;
 }

@@ -51,7 +51,7 @@ int main(void)
 	/* at rest at the bottom no crossing ever comes: the orbit stops, noted */
 	const double zero = 0;
 	st = dps_poincare(&eq, -2, &zero, 1, 2, &tol, &ctl, &t);
-	check(st == DPS_OK && t->nrows == 0 && strstr(ctl.note, "fewer than 2 crossings"),
+	check(st == DPS_OK && t->nrows == 0 && strstr(ctl.note, "before 2 crossings"),
 	      "E = Emin at rest: no points, and the note says so: \"%s\"", ctl.note);
 	dps_table_free(t);
 

@@ -56,6 +56,10 @@ int main(void)
 	      st == DPS_OK ? fabs(dps_table_get(t, 1, 1) - a) : NAN);
 	dps_table_free(t);
 
+	st = dps_simulate(&eq, y0, 1, 0.5, &tol, NULL, &t);
+	check(st == DPS_OK && t->nrows == 3, "ctl may be NULL");
+	dps_table_free(t);
+
 	const dps_rods bad = {-1, 1};
 	check(dps_simulate(&bad, y0, 1, 0.1, &tol, &ctl, &t) == DPS_EPARAM && !t,
 	      "mu = -1 is DPS_EPARAM");
