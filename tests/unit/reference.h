@@ -54,6 +54,9 @@ static inline ld ref_gdot(ld mu, ld la, int ev, const ld y[4])
 static inline int ref_until_event(ld mu, ld la, ld y[4], ld *t, int ev, ld h, ld tmax)
 {
 	ld g0 = ref_g(ev, y);
+	/* starting on an event (the last one, or dphi = 0 at rest): not again */
+	if (fabsl(g0) < 1e-12L)
+		g0 = 0;
 	while (*t < tmax) {
 		ld yn[4];
 		ref_step(mu, la, y, h, yn);
