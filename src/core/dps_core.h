@@ -140,7 +140,8 @@ dps_status dps_nnm(const dps_rods *r, int mode, const double *A1, size_t n,
  * integration).  A psi0 without phi0 fails the whole call before any work,
  * with its status (DPS_EENERGY, DPS_ENOPHI0) and ctl->note naming it.  Each
  * orbit is integrated at most to t = crossings * 20 * 2 pi/omega1; one that
- * gets there with fewer points keeps them, and ctl->note says so. */
+ * gets there with fewer points keeps them, and ctl->note says so.
+ * DPS_EINTERRUPTED and DPS_EINTEGRATOR also keep the points found. */
 dps_status dps_poincare(const dps_rods *r, double E, const double *psi0, size_t n,
                         size_t crossings, const dps_tol *tol, dps_control *ctl,
                         dps_table **out);
