@@ -56,6 +56,10 @@ int main(void)
 	      st == DPS_OK ? fabs(dps_table_get(t, 1, 1) - a) : NAN);
 	dps_table_free(t);
 
+	st = dps_simulate(&eq, y0, 1, 0.5, &tol, NULL, &t);
+	check(st == DPS_OK && t->nrows == 3, "ctl may be NULL");
+	dps_table_free(t);
+
 	const dps_rods bad = {-1, 1};
 	check(dps_simulate(&bad, y0, 1, 0.1, &tol, &ctl, &t) == DPS_EPARAM && !t,
 	      "mu = -1 is DPS_EPARAM");
@@ -67,6 +71,14 @@ int main(void)
 	check(dps_simulate(&eq, y0, 1, 0.1, &neg, &ctl, &t) == DPS_EPARAM, "atol < 0 is DPS_EPARAM");
 	check(dps_simulate(&eq, y0, 1e9, 1e-3, &tol, &ctl, &t) == DPS_ENOMEM && !t,
 	      "1e12 rows is DPS_ENOMEM before allocating");
+
+	/* dphi^2 overflows: the RHS is not finite, CVODE gives up at once */
+	const double wild[4] = {0, 0, 1e200, 0};
+	ctl.t_reached = -1;
+	st = dps_simulate(&eq, wild, 10, 1, &tol, &ctl, &t);
+	check(st == DPS_EINTEGRATOR && ctl.t_reached == 0 && t && t->nrows == 1,
+	      "a start whose RHS overflows is DPS_EINTEGRATOR with t_reached = %g, the row at t = 0 kept", ctl.t_reached);
+	dps_table_free(t);
 
 	volatile sig_atomic_t stop = 1;
 	dps_control ictl = {.interrupt = &stop};
