@@ -23,8 +23,8 @@ static const struct {
 	{"variables",
 	 "mu      m2/m1, the mass ratio (default 1)          Eq. (5)\n"
 	 "lambda  l2/l1, the length ratio (default 1)        Eq. (5)\n"
-	 "rtol    relative tolerance of the integrator (default 1e-12)\n"
-	 "atol    absolute tolerance of the integrator (default 1e-12)\n"
+	 "rtol    relative tolerance of the integrator (default 1e-13)\n"
+	 "atol    absolute tolerance of the integrator (default 1e-13)\n"
 	 "args    the script's arguments (numbers where they read as numbers)\n"
 	 "pi e nan inf\n"
 	 "mu and lambda may also be written with the Greek letters.\n"},
