@@ -55,7 +55,7 @@ int dps_table_add_row(dps_table *t, const double *row)
 			if (cap <= t->nrows)
 				return -1;
 		}
-		double *d = realloc(t->data, (cap * t->ncols ? cap * t->ncols : 1) * sizeof *d);
+		double *d = realloc(t->data, (cap * t->ncols != 0 ? cap * t->ncols : 1) * sizeof *d);
 		if (!d)
 			return -1;
 		t->data = d;
