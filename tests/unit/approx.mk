@@ -1,1 +1,4 @@
-# tests/unit/approx.mk
+# tests/unit/approx.mk: Lindstedt-Poincare and harmonic balance.
+check_PROGRAMS += tests/unit/lp_test
+TESTS += tests/unit/lp_test
+tests_unit_lp_test_LDADD = $(CORE_LIBS)
