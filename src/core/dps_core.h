@@ -71,8 +71,10 @@ typedef struct {
 	double atol;   /* absolute tolerance of the integrator */
 } dps_tol;
 
-#define DPS_RTOL_DEFAULT 1e-12
-#define DPS_ATOL_DEFAULT 1e-12
+/* At 1e-13 CVODE Adams keeps |E(t) - E(0)| near 1e-11 over t = 1000 for
+ * regular motion (2e-11 at phi0 = 1, psi0 = 1.2); 1e-12 gave 1.2e-10. */
+#define DPS_RTOL_DEFAULT 1e-13
+#define DPS_ATOL_DEFAULT 1e-13
 
 typedef struct dps_control {
 	const volatile sig_atomic_t *interrupt;  /* polled; nonzero stops the work */
@@ -90,12 +92,16 @@ typedef struct dps_control {
  * design/LANGUAGE.md; the caller owns and frees it (dps_table_free).
  * ------------------------------------------------------------------------- */
 
-/* Columns t phi psi dphi dpsi E; rows at t = 0, dt, 2 dt, ..., tend. */
+/* Columns t phi psi dphi dpsi E; rows at t = 0, dt, 2 dt, ..., and tend
+ * itself.  DPS_EPARAM unless tend >= 0 and dt > 0; DPS_ENOMEM when the rows
+ * would exceed DPS_TABLE_MAX_CELLS (checked first).  On DPS_EINTEGRATOR or
+ * DPS_EINTERRUPTED *out holds the rows computed before ctl->t_reached. */
 dps_status dps_simulate(const dps_rods *r, const double y0[4], double tend, double dt,
                         const dps_tol *tol, dps_control *ctl, dps_table **out);
 
 /* The bound on tau searched by fscan and nnm: DPS_TAU_MAX_PERIODS linear
- * periods of the slowest mode. */
+ * periods of the slowest mode, 2 pi/omega1 each (Eq. 15).  A quarter period
+ * of an NNM is far below it at the amplitudes of the paper. */
 #define DPS_TAU_MAX_PERIODS 2.0
 double dps_tau_max(const dps_rods *r);
 
@@ -103,20 +109,32 @@ double dps_tau_max(const dps_rods *r);
  * *f = *tau = NAN (status DPS_OK) when no crossing happens before dps_tau_max. */
 dps_status dps_fscan_point(const dps_rods *r, double A1, double A2, const dps_tol *tol,
                            dps_control *ctl, double *f, double *tau);
-/* Columns A2 f tau. */
+/* Columns A2 f tau, one row per A2 (n >= 1). */
 dps_status dps_fscan(const dps_rods *r, double A1, const double *A2, size_t n,
                      const dps_tol *tol, dps_control *ctl, dps_table **out);
 
 /* NNM branch of linear mode `mode` (1 or 2) by shooting on Eqs. (6)-(7),
- * followed along A1[0..n).  Columns A1 A2 omega period (then diagnostics).
- * When the branch ends early, returns DPS_EBRANCH with the rows found and
- * ctl->note saying where and why. */
+ * followed along A1[0..n) (each finite, nonzero, |A1| < pi).  Columns
+ * A1 A2 omega period, then E (energy of the orbit), return_err (largest
+ * |y(period) - y(0)| of the four states) and dE (|E(period) - E(0)|).
+ * A2 is sought within |p|/2 of the prediction p (the linear mode b A1 at
+ * the first point, then extrapolated linearly in A1); the quarter period
+ * is the first phi = psi crossing as in Fig. 4, or the first phi = 0
+ * crossing (f = psi there) when p/A1 is within 0.5 of 1 and phi - psi is
+ * ill-conditioned.  When the branch ends early (no root near p, a jump of
+ * f instead of a root, an orbit that does not close to 1e-7), returns
+ * DPS_EBRANCH with the rows found and ctl->note saying where and why. */
 dps_status dps_nnm(const dps_rods *r, int mode, const double *A1, size_t n,
                    const dps_tol *tol, dps_control *ctl, dps_table **out);
 
 /* Poincare section at energy E: for each psi0, phi0 = dps_phi0_from_energy,
  * at rest; a point (psi, dpsi) at each dphi = 0 crossing from + to -, t > 0,
- * `crossings` points per orbit.  Columns orbit psi dpsi (then t phi E). */
+ * `crossings` points per orbit.  Columns orbit psi dpsi, then t phi E dphi
+ * (orbit is the 1-based index of psi0; E and dphi at the point check the
+ * integration).  A psi0 without phi0 fails the whole call before any work,
+ * with its status (DPS_EENERGY, DPS_ENOPHI0) and ctl->note naming it.  Each
+ * orbit is integrated at most to t = crossings * 20 * 2 pi/omega1; one that
+ * gets there with fewer points keeps them, and ctl->note says so. */
 dps_status dps_poincare(const dps_rods *r, double E, const double *psi0, size_t n,
                         size_t crossings, const dps_tol *tol, dps_control *ctl,
                         dps_table **out);

@@ -1,5 +1,5 @@
-/* check.h: the one-line-per-check reporting of the approximation tests:
- * "ok: ..." or "FAIL: ...", and the exit status 1 after any failure. */
+/* check.h: the one reporting helper of the core's unit tests: each check
+ * prints "ok: ..." or "FAIL: ..." and the program exits 1 if any failed. */
 #ifndef DPS_TEST_CHECK_H
 #define DPS_TEST_CHECK_H
 
@@ -23,7 +23,7 @@ static void check(int ok, const char *fmt, ...)
 		check_failures++;
 }
 
-static int check_exit(void)
+static int check_done(void)
 {
 	return check_failures ? 1 : 0;
 }

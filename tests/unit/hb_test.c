@@ -281,5 +281,5 @@ int main(void)
 	test_lp_curvature();
 	test_validity();
 	test_errors();
-	return check_exit();
+	return check_done();
 }

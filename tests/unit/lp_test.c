@@ -154,5 +154,5 @@ int main(void)
 	test_linear_limit();
 	test_history();
 	test_errors();
-	return check_exit();
+	return check_done();
 }
