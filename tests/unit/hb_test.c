@@ -12,6 +12,7 @@ static const double shoot_A2[2] = {0.42454241, -0.44290717};
 static const double shoot_omega[2] = {0.79605838, 1.78554782};
 
 static const dps_rods paper_rods = {1.0, 4.0 / 3.0};
+static const dps_tol shoot_tol = {DPS_RTOL_DEFAULT, DPS_ATOL_DEFAULT};
 
 /* A1 = step, 2 step, ..., n step */
 static void ramp(double *A1, size_t n, double step)
@@ -186,6 +187,31 @@ static void test_lp_curvature(void)
 	}
 }
 
+/* HB with H = 24 on the exact equations against shooting (dps_nnm, itself
+ * checked to 1e-9 against an independent integration) for other rods. */
+static void test_against_shooting(void)
+{
+	static const dps_rods rods[4] = {{1.0, 1.0}, {1.0, 4.0 / 3.0}, {0.5, 2.0}, {0.3, 2.5}};
+	static const double A1[4] = {0.1, 0.2, 0.3, 0.5};
+	for (int j = 0; j < 4; j++)
+		for (int mode = 1; mode <= 2; mode++) {
+			dps_table *s, *h;
+			dps_status st1 = dps_nnm(&rods[j], mode, A1, 4, &shoot_tol, NULL, &s);
+			dps_status st2 = dps_hb(&rods[j], mode, A1, 4, 24, NULL, &h);
+			double wA2 = 0, wom = 0;
+			if (st1 == DPS_OK && st2 == DPS_OK)
+				for (size_t i = 0; i < 4; i++) {
+					wA2 = fmax(wA2, fabs(dps_table_get(h, i, 1) - dps_table_get(s, i, 1)));
+					wom = fmax(wom, fabs(dps_table_get(h, i, 2) - dps_table_get(s, i, 2)));
+				}
+			check(st1 == DPS_OK && st2 == DPS_OK && wA2 <= 1e-8 && wom <= 1e-8,
+			      "mu = %g, lambda = %g NNM%d, A1 = 0.1 ... 0.5: HB (H = 24) = shooting to 1e-8 (worst |dA2| %.1e, |domega| %.1e)",
+			      rods[j].mu, rods[j].lambda, mode, wA2, wom);
+			dps_table_free(s);
+			dps_table_free(h);
+		}
+}
+
 /* Where each of dA2, domega first exceeds 1 %, and both at A1 = 0.3, 0.7. */
 static void validity_report(int mode, const char *what, const dps_table *v)
 {
@@ -204,8 +230,8 @@ static void validity_report(int mode, const char *what, const dps_table *v)
 	       mode, what, first[0], first[1], at3[0], at3[1], at7[0], at7[1]);
 }
 
-/* LP and the paper's HB against HB with H = 16 (which matches the paper's
- * shooting to 1e-8 at A1 = 0.3) along A1 = 0.02 ... 1: the first A1 beyond 1 %. */
+/* LP and the paper's HB against shooting (dps_nnm) along A1 = 0.02 ... 1:
+ * the first A1 beyond 1 %. */
 static void test_validity(void)
 {
 	enum { N = 50 };
@@ -213,11 +239,11 @@ static void test_validity(void)
 	ramp(A1, N, 0.02);
 	for (int mode = 1; mode <= 2; mode++) {
 		dps_table *ref, *lp, *hb, *v;
-		dps_status st = dps_hb(&paper_rods, mode, A1, N, 16, NULL, &ref);
+		dps_status st = dps_nnm(&paper_rods, mode, A1, N, &shoot_tol, NULL, &ref);
 		dps_status st_lp = dps_lp(&paper_rods, mode, A1, N, NULL, &lp);
 		dps_status st_hb = dps_hb(&paper_rods, mode, A1, N, 0, NULL, &hb);
 		if (st != DPS_OK || st_lp != DPS_OK || st_hb != DPS_OK) {
-			check(0, "NNM%d along A1 = 0.02 ... 1: HB16 %s, LP %s, paper HB %s", mode, dps_status_string(st),
+			check(0, "NNM%d along A1 = 0.02 ... 1: shooting %s, LP %s, paper HB %s", mode, dps_status_string(st),
 			      dps_status_string(st_lp), dps_status_string(st_hb));
 		} else {
 			double lim_lp, lim_hb;
@@ -279,6 +305,7 @@ int main(void)
 	test_convergence();
 	test_linear_limit();
 	test_lp_curvature();
+	test_against_shooting();
 	test_validity();
 	test_errors();
 	return check_done();
