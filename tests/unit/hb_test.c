@@ -187,6 +187,47 @@ static void test_lp_curvature(void)
 	}
 }
 
+/* The paper's construction puts X0 and Y0 on one time base and imposes
+ * Omega1 = Omega2 afterwards.  On NNM k the other normal amplitude s then
+ * solves 2 Omega_j0 (Omega_k - Omega_j0) s = F (F: the cos projection of the
+ * cubic terms in mode j's equation), where the forced response of the exact
+ * NNM is (Omega_k^2 - Omega_j0^2) s = F.  Against the fundamental of HB
+ * (H = 8) at A1 = 0.005, LP's s/own^3 is off by (Omega_k0 + Omega_j0)/(2 Omega_j0)
+ * as derived (1e-3 relative), while its frequency curvature is exact. */
+static void test_lp_cross_terms(void)
+{
+	static const dps_rods rods[2] = {{1.0, 4.0 / 3.0}, {0.3, 2.5}};
+	for (int j = 0; j < 2; j++) {
+		dps_lp_coef c;
+		dps_lp_coefficients(&rods[j], &c);
+		for (int mode = 1; mode <= 2; mode++) {
+			const double A1 = 0.005;
+			dps_table *h, *l;
+			dps_status st1 = dps_hb(&rods[j], mode, &A1, 1, 8, NULL, &h);
+			dps_status st2 = dps_lp(&rods[j], mode, &A1, 1, NULL, &l);
+			if (st1 != DPS_OK || st2 != DPS_OK) {
+				check(0, "HB and LP at A1 = 0.005: %s, %s", dps_status_string(st1), dps_status_string(st2));
+				dps_table_free(h);
+				dps_table_free(l);
+				continue;
+			}
+			/* the fundamental (a1, c1) in normal coordinates, Eq. (23) */
+			const double a1 = dps_table_get(h, 0, 3), c1 = dps_table_get(h, 0, 3 + 8);
+			const double A = (c1 - c.b[1] * a1) / (c.b[0] - c.b[1]), B = a1 - A;
+			const double Al = dps_table_get(l, 0, 3), Bl = dps_table_get(l, 0, 4);
+			const double hb_ratio = mode == 1 ? B / (A * A * A) : A / (B * B * B);
+			const double lp_ratio = mode == 1 ? Bl / (Al * Al * Al) : Al / (Bl * Bl * Bl);
+			const double wk = c.omega0[mode - 1], wj = c.omega0[2 - mode];
+			const double predicted = (wk + wj) / (2.0 * wj);
+			check(fabs(lp_ratio / hb_ratio - predicted) <= 1e-3 * predicted,
+			      "mu = %g, lambda = %g NNM%d: LP's other amplitude / own^3 = %.6f, the NNM's %.6f: ratio %.6f = (W_k0 + W_j0)/(2 W_j0) = %.6f",
+			      rods[j].mu, rods[j].lambda, mode, lp_ratio, hb_ratio, lp_ratio / hb_ratio, predicted);
+			dps_table_free(h);
+			dps_table_free(l);
+		}
+	}
+}
+
 /* HB with H = 24 on the exact equations against shooting (dps_nnm, itself
  * checked to 1e-9 against an independent integration) for other rods. */
 static void test_against_shooting(void)
@@ -305,6 +346,7 @@ int main(void)
 	test_convergence();
 	test_linear_limit();
 	test_lp_curvature();
+	test_lp_cross_terms();
 	test_against_shooting();
 	test_validity();
 	test_errors();
