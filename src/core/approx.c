@@ -45,9 +45,11 @@ dps_status dps_approx_validity(const dps_table *approx, const dps_table *shoot, 
 {
 	*out = NULL;
 	*A1_limit = NAN;
-	if (approx->ncols < 3 || shoot->ncols < 3 || approx->nrows != shoot->nrows || !(limit > 0))
+	if (approx->ncols < 3 || shoot->ncols < 3 || !(limit > 0))
 		return DPS_EPARAM;
-	for (size_t i = 0; i < approx->nrows; i++) {
+	/* a branch that ended early (DPS_EBRANCH) is compared where both have rows */
+	const size_t n = approx->nrows < shoot->nrows ? approx->nrows : shoot->nrows;
+	for (size_t i = 0; i < n; i++) {
 		double a = dps_table_get(approx, i, 0), s = dps_table_get(shoot, i, 0);
 		if (!(fabs(a - s) <= 1e-12 * fmax(fabs(a), fabs(s))))
 			return DPS_EPARAM;
@@ -56,7 +58,7 @@ dps_status dps_approx_validity(const dps_table *approx, const dps_table *shoot, 
 	dps_table *t = dps_table_new(3, names);
 	if (!t)
 		return DPS_ENOMEM;
-	for (size_t i = 0; i < approx->nrows; i++) {
+	for (size_t i = 0; i < n; i++) {
 		double row[3];
 		row[0] = dps_table_get(approx, i, 0);
 		for (size_t j = 1; j < 3; j++) {

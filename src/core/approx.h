@@ -65,10 +65,11 @@ dps_status dps_hb_history(size_t H, const double *a, const double *c, double ome
 
 /* ---------------------------------------------------------------------------
  * Validity: an approximation's table (columns A1 A2 omega first) against a
- * shooting table (A1 A2 omega, as dps_nnm returns) at the same A1 values.
+ * shooting table (A1 A2 omega, as dps_nnm returns) at the same A1 values,
+ * compared over the rows both have (either may have ended with DPS_EBRANCH).
  * Fills a table A1 dA2 domega (relative deviations |x - shoot|/|shoot|) and
  * *A1_limit = the first A1 where either exceeds `limit` (NAN when none).
- * DPS_EPARAM when the A1 columns differ (beyond 1e-12 relative).
+ * DPS_EPARAM when the A1 columns differ (beyond 1e-12 relative) or limit <= 0.
  * ------------------------------------------------------------------------- */
 dps_status dps_approx_validity(const dps_table *approx, const dps_table *shoot, double limit,
                                double *A1_limit, dps_table **out);

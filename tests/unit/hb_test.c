@@ -310,6 +310,11 @@ static void test_validity(void)
 	dps_hb(&paper_rods, 1, B2, 2, 0, NULL, &b);
 	double lim;
 	check(dps_approx_validity(a, b, 0.01, &lim, &v) == DPS_EPARAM && !v, "validity refuses different A1 columns");
+	dps_table_free(b);
+	dps_hb(&paper_rods, 1, B1, 1, 8, NULL, &b);
+	check(dps_approx_validity(a, b, 0.01, &lim, &v) == DPS_OK && v->nrows == 1 && isnan(lim),
+	      "validity compares the rows both tables have (a branch that ended early)");
+	dps_table_free(v);
 	dps_table_free(a);
 	dps_table_free(b);
 }
