@@ -319,6 +319,22 @@ static void test_validity(void)
 	dps_table_free(b);
 }
 
+/* q -> -q is a symmetry of Eqs. (6)-(7): through A1 = 0 the branch restarts
+ * from the linear mode and gives -A2, the same omega. */
+static void test_symmetry(void)
+{
+	const double A1[2] = {0.3, -0.3};
+	for (int H = 0; H <= 8; H += 8)
+		for (int mode = 1; mode <= 2; mode++) {
+			dps_table *t;
+			dps_status st = dps_hb(&paper_rods, mode, A1, 2, H, NULL, &t);
+			check(st == DPS_OK && fabs(dps_table_get(t, 1, 1) + dps_table_get(t, 0, 1)) <= 1e-12
+			          && fabs(dps_table_get(t, 1, 2) - dps_table_get(t, 0, 2)) <= 1e-12,
+			      "HB H = %d NNM%d at A1 = 0.3 then -0.3 gives -A2 and the same omega (1e-12)", H, mode);
+			dps_table_free(t);
+		}
+}
+
 static void test_errors(void)
 {
 	const dps_rods bad = {-1.0, 4.0 / 3.0};
@@ -354,6 +370,7 @@ int main(void)
 	test_lp_cross_terms();
 	test_against_shooting();
 	test_validity();
+	test_symmetry();
 	test_errors();
 	return check_done();
 }

@@ -102,6 +102,21 @@ static void test_linear_limit(void)
 	}
 }
 
+/* q -> -q is a symmetry of Eqs. (21)-(22): A1 -> -A1 gives -A2, the same omega. */
+static void test_symmetry(void)
+{
+	const dps_rods r = {1.0, 4.0 / 3.0};
+	const double A1[2] = {0.3, -0.3};
+	for (int mode = 1; mode <= 2; mode++) {
+		dps_table *t;
+		dps_status st = dps_lp(&r, mode, A1, 2, NULL, &t);
+		check(st == DPS_OK && fabs(dps_table_get(t, 1, 1) + dps_table_get(t, 0, 1)) <= 1e-15
+		          && fabs(dps_table_get(t, 1, 2) - dps_table_get(t, 0, 2)) <= 1e-15,
+		      "LP NNM%d at A1 = -0.3 gives -A2 and the same omega (1e-15)", mode);
+		dps_table_free(t);
+	}
+}
+
 static void test_history(void)
 {
 	const dps_rods r = {1.0, 4.0 / 3.0};
@@ -152,6 +167,7 @@ int main(void)
 	test_coefficients();
 	test_paper_numbers();
 	test_linear_limit();
+	test_symmetry();
 	test_history();
 	test_errors();
 	return check_done();
