@@ -1,0 +1,292 @@
+/* cmd_approx.c: the approximation commands of Sect. 3.2.2-3.3: lp, hb,
+ * their time histories, and their deviation from shooting. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "core/approx.h"
+#include "lang/analysis.h"
+#include "lang/eval.h"
+
+#define AMPLITUDE_LIMIT M_PI
+
+/* The A1 list of argument i as doubles (checked: nonzero, |A1| < pi). */
+static double *amplitudes(dps_call *c, int i, size_t *n)
+{
+	if (analysis_amplitudes(c, i, 1, AMPLITUDE_LIMIT))
+		return NULL;
+	dps_list *l = call_list(c, i);
+	double *x = malloc(l->n * sizeof *x);
+	if (!x) {
+		call_error(c, -1, "out of memory");
+		return NULL;
+	}
+	for (size_t k = 0; k < l->n; k++)
+		x[k] = l->v[k].num;
+	*n = l->n;
+	return x;
+}
+
+static int check_mode(dps_call *c, int i)
+{
+	double mode = call_num(c, i);
+	if (mode != 1 && mode != 2)
+		return call_error(c, i, "mode must be 1 or 2 (it is %g)", mode);
+	return 0;
+}
+
+static int check_harmonics(dps_call *c, int i)
+{
+	double h = call_num(c, i);
+	if (h < 0 || h > DPS_HB_MAX_HARMONICS)
+		return call_error(c, i, "harmonics must be from 0 (the paper's Eqs. 46-50) to %d (it is %g)",
+		                  DPS_HB_MAX_HARMONICS, h);
+	return 0;
+}
+
+/* An approximation's branch: lp (harmonics < 0) or hb. */
+static dps_status branch(const dps_rods *r, int mode, const double *A1, size_t n, int harmonics,
+                         dps_control *ctl, dps_table **t)
+{
+	if (harmonics < 0)
+		return dps_lp(r, mode, A1, n, ctl, t);
+	return dps_hb(r, mode, A1, n, harmonics, ctl, t);
+}
+
+/* The result of a branch: rows found are kept when it ended early. */
+static int branch_result(dps_call *c, dps_status st, const dps_control *ctl, dps_table *t, value *out)
+{
+	if (st == DPS_EBRANCH && t) {
+		analysis_warn(c, "%s", ctl->note[0] ? ctl->note : "the branch ended early");
+		return analysis_result(c, t, out);
+	}
+	if (st != DPS_OK) {
+		dps_table_free(t);
+		return analysis_status_error(c, -1, st, ctl);
+	}
+	return analysis_result(c, t, out);
+}
+
+static int cmd_lp(dps_call *c, value *out)
+{
+	dps_rods r;
+	size_t n;
+	if (analysis_rods(c, &r) || check_mode(c, 0))
+		return -1;
+	double *A1 = amplitudes(c, 1, &n);
+	if (!A1)
+		return -1;
+	dps_control ctl;
+	analysis_control(c, &ctl);
+	dps_table *t = NULL;
+	dps_status st = branch(&r, (int)call_num(c, 0), A1, n, -1, &ctl, &t);
+	free(A1);
+	return branch_result(c, st, &ctl, t, out);
+}
+
+static int cmd_hb(dps_call *c, value *out)
+{
+	dps_rods r;
+	size_t n;
+	if (analysis_rods(c, &r) || check_mode(c, 0) || check_harmonics(c, 2))
+		return -1;
+	double *A1 = amplitudes(c, 1, &n);
+	if (!A1)
+		return -1;
+	dps_control ctl;
+	analysis_control(c, &ctl);
+	dps_table *t = NULL;
+	dps_status st = branch(&r, (int)call_num(c, 0), A1, n, (int)call_num(c, 2), &ctl, &t);
+	free(A1);
+	return branch_result(c, st, &ctl, t, out);
+}
+
+static int check_times(dps_call *c, int itend, int idt)
+{
+	double tend = call_num(c, itend), dt = call_num(c, idt);
+	if (tend <= 0 || tend > 1e7)
+		return call_error(c, itend, "tend must be in (0, 1e7] (it is %g)", tend);
+	if (dt <= 0)
+		return call_error(c, idt, "dt must be > 0 (it is %g)", dt);
+	if (tend / dt + 1 > 1e7)
+		return call_error(c, idt, "tend/dt gives more than 10000000 rows");
+	return 0;
+}
+
+static int cmd_lphistory(dps_call *c, value *out)
+{
+	dps_rods r;
+	if (analysis_rods(c, &r) || analysis_amplitudes(c, 0, 0, AMPLITUDE_LIMIT)
+	    || analysis_amplitudes(c, 1, 0, AMPLITUDE_LIMIT) || check_times(c, 2, 3))
+		return -1;
+	dps_table *t = NULL;
+	dps_status st = dps_lp_history(&r, call_list(c, 0)->v[0].num, call_list(c, 1)->v[0].num,
+	                               call_num(c, 2), call_num(c, 3), &t);
+	if (st != DPS_OK) {
+		dps_control ctl = {0};
+		dps_table_free(t);
+		return analysis_status_error(c, -1, st, &ctl);
+	}
+	return analysis_result(c, t, out);
+}
+
+static int cmd_hbhistory(dps_call *c, value *out)
+{
+	dps_rods r;
+	if (analysis_rods(c, &r) || check_mode(c, 0) || check_harmonics(c, 2) || check_times(c, 3, 4))
+		return -1;
+	double A1 = call_num(c, 1);
+	if (A1 == 0 || fabs(A1) >= AMPLITUDE_LIMIT)
+		return call_error(c, 1, A1 == 0 ? "A1 must not be 0" : "A1 = %g is beyond the limit |A1| < pi", A1);
+	int H = (int)call_num(c, 2);
+	dps_control ctl;
+	analysis_control(c, &ctl);
+	dps_table *branch_t = NULL;
+	dps_status st = dps_hb(&r, (int)call_num(c, 0), &A1, 1, H, &ctl, &branch_t);
+	if (st != DPS_OK) {
+		dps_table_free(branch_t);
+		return analysis_status_error(c, 1, st, &ctl);
+	}
+	/* the coefficients follow A1 A2 omega: H of phi, then H of psi */
+	size_t nh = H == 0 ? 2 : (size_t)H;
+	double a[DPS_HB_MAX_HARMONICS], cc[DPS_HB_MAX_HARMONICS];
+	for (size_t k = 0; k < nh; k++) {
+		a[k] = dps_table_get(branch_t, 0, 3 + k);
+		cc[k] = dps_table_get(branch_t, 0, 3 + nh + k);
+	}
+	double omega = dps_table_get(branch_t, 0, 2);
+	dps_table_free(branch_t);
+	dps_table *t = NULL;
+	st = dps_hb_history(nh, a, cc, omega, call_num(c, 3), call_num(c, 4), &t);
+	if (st != DPS_OK) {
+		dps_table_free(t);
+		return analysis_status_error(c, -1, st, &ctl);
+	}
+	return analysis_result(c, t, out);
+}
+
+/* compare: the approximation against shooting at the same A1 */
+static int cmd_compare(dps_call *c, value *out)
+{
+	dps_rods r;
+	dps_tol tol;
+	size_t n;
+	if (analysis_rods(c, &r) || analysis_tol(c, &tol) || check_mode(c, 1) || check_harmonics(c, 3))
+		return -1;
+	const char *method = call_str(c, 0);
+	int harmonics;
+	if (strcmp(method, "lp") == 0)
+		harmonics = -1;
+	else if (strcmp(method, "hb") == 0)
+		harmonics = (int)call_num(c, 3);
+	else
+		return call_error(c, 0, "method must be \"lp\" or \"hb\" (it is \"%s\")", method);
+	double limit = call_num(c, 4);
+	if (!(limit > 0))
+		return call_error(c, 4, "limit must be > 0 (it is %g)", limit);
+	double *A1 = amplitudes(c, 2, &n);
+	if (!A1)
+		return -1;
+	int mode = (int)call_num(c, 1);
+	dps_control ctl;
+	analysis_control(c, &ctl);
+	dps_table *ta = NULL, *ts = NULL, *dev = NULL;
+	dps_status st = branch(&r, mode, A1, n, harmonics, &ctl, &ta);
+	if (st == DPS_OK || (st == DPS_EBRANCH && ta)) {
+		if (st == DPS_EBRANCH)
+			analysis_warn(c, "%s: %s", method, ctl.note);
+		st = dps_nnm(&r, mode, A1, n, &tol, &ctl, &ts);
+		if (st == DPS_EBRANCH && ts) {
+			analysis_warn(c, "shooting: %s", ctl.note);
+			st = DPS_OK;
+		}
+	}
+	free(A1);
+	double A1_limit = NAN;
+	if (st == DPS_OK)
+		st = dps_approx_validity(ta, ts, limit, &A1_limit, &dev);
+	if (st != DPS_OK) {
+		dps_table_free(ta);
+		dps_table_free(ts);
+		dps_table_free(dev);
+		return analysis_status_error(c, -1, st, &ctl);
+	}
+	/* A1 dA2 domega, then both solutions and the first A1 beyond the limit */
+	static const char *const names[] = {"A1", "dA2", "domega", "A2", "omega", "A2_shoot", "omega_shoot", "limit"};
+	dps_table *t = dps_table_new(8, names);
+	for (size_t i = 0; t && i < dev->nrows; i++) {
+		double row[8] = {dps_table_get(dev, i, 0), dps_table_get(dev, i, 1), dps_table_get(dev, i, 2),
+		                 dps_table_get(ta, i, 1), dps_table_get(ta, i, 2), dps_table_get(ts, i, 1),
+		                 dps_table_get(ts, i, 2), A1_limit};
+		if (dps_table_add_row(t, row)) {
+			dps_table_free(t);
+			t = NULL;
+		}
+	}
+	dps_table_free(ta);
+	dps_table_free(ts);
+	dps_table_free(dev);
+	if (!t)
+		return call_error(c, -1, "out of memory");
+	return analysis_result(c, t, out);
+}
+
+static const dps_param p_lp[] = {
+	{"mode", P_INT, NULL, "1: NNM1, 2: NNM2"},
+	{"A1", P_NUMLIST, NULL, "phi(0) amplitudes, rad"},
+};
+static const dps_param p_hb[] = {
+	{"mode", P_INT, NULL, "1: NNM1, 2: NNM2"},
+	{"A1", P_NUMLIST, NULL, "phi(0) amplitudes, rad"},
+	{"harmonics", P_INT, "0", "0: the paper's Eqs. (46)-(50); H: odd harmonics 1..2H-1 on Eqs. (6)-(7)"},
+};
+static const dps_param p_lphistory[] = {
+	{"A1", P_NUMLIST, NULL, "phi(0), rad"},
+	{"A2", P_NUMLIST, NULL, "psi(0), rad"},
+	{"tend", P_NUM, NULL, "last time"},
+	{"dt", P_NUM, "0.01", "time between rows"},
+};
+static const dps_param p_hbhistory[] = {
+	{"mode", P_INT, NULL, "1: NNM1, 2: NNM2"},
+	{"A1", P_NUM, NULL, "phi(0), rad"},
+	{"harmonics", P_INT, "0", "as for hb"},
+	{"tend", P_NUM, NULL, "last time"},
+	{"dt", P_NUM, "0.01", "time between rows"},
+};
+static const dps_param p_compare[] = {
+	{"method", P_STR, NULL, "\"lp\" or \"hb\""},
+	{"mode", P_INT, NULL, "1: NNM1, 2: NNM2"},
+	{"A1", P_NUMLIST, NULL, "phi(0) amplitudes, rad"},
+	{"harmonics", P_INT, "0", "for hb, as for hb"},
+	{"limit", P_NUM, "0.01", "relative deviation that counts as too far (0.01 = 1 %)"},
+};
+
+const dps_builtin dps_approx_commands[] = {
+	{"lp", 1, p_lp, 2, 0, cmd_lp, "NNM by the Lindstedt-Poincare method",
+	 "A1 A2 omega A B Omega1 Omega2", "Eqs. (21)-(42), Fig. 9",
+	 "The cubic truncation (21)-(22) in normal coordinates phi = X + Y, psi = b1 X + b2 Y (Eq. 23); "
+	 "Omega1 = Omega10 + Omega11, Omega2 = Omega20 + Omega21 (Eqs. 29, 40-41, derived for any mu, "
+	 "lambda); for each A1 = A + B the NNM is where Omega1 = Omega2, as the paper does it.",
+	 "lambda = 4/3; lp mode=1 A1=0.3"},
+	{"hb", 1, p_hb, 3, 0, cmd_hb, "NNM by harmonic balance",
+	 "A1 A2 omega Abar1 Bbar1 Abar2 Bbar2 (harmonics=0) | A1 A2 omega a1 a3 ... c1 c3 ...",
+	 "Eqs. (43)-(50), Figs. 10-12",
+	 "harmonics=0: the paper's five unknowns Abar1, Bbar1, Abar2, Bbar2, omega of Eqs. (45)-(50), "
+	 "solved with KINSOL; harmonics=H: phi = sum a_k cos((2k-1) omega tau), psi likewise, balanced "
+	 "on the exact equations by alternating frequency-time.  Followed along A1 from the linear mode.",
+	 "lambda = 4/3; hb mode=1 A1=0.3"},
+	{"lphistory", 1, p_lphistory, 4, 0, cmd_lphistory, "time history of the Lindstedt-Poincare solution",
+	 "t phi psi X Y", "Eq. (42), Fig. 8",
+	 "X = A cos(Omega1 tau), Y = B cos(Omega2 tau) from rest at (A1, A2), mapped back by Eq. (23).",
+	 "lambda = 4/3; lphistory A1=0.3 A2=0.45 tend=1 dt=0.5"},
+	{"hbhistory", 1, p_hbhistory, 5, 0, cmd_hbhistory, "time history of the harmonic-balance NNM",
+	 "t phi psi", "Eq. (45), Fig. 10",
+	 "Solves hb at A1, then evaluates its Fourier series at t = 0, dt, ..., tend.",
+	 "lambda = 4/3; hbhistory mode=1 A1=0.3 tend=1 dt=0.5"},
+	{"compare", 1, p_compare, 5, 0, cmd_compare, "an approximation's deviation from shooting",
+	 "A1 dA2 domega A2 omega A2_shoot omega_shoot limit", "Figs. 9, 11, 12",
+	 "Relative deviations |x - shooting|/|shooting| of A2 and omega at the same A1; limit is the "
+	 "first A1 where either exceeds the limit (nan when none).",
+	 "lambda = 4/3; compare method=\"hb\" mode=1 A1=0.1:0.1:0.3"},
+	{NULL, 0, NULL, 0, 0, NULL, NULL, NULL, NULL, NULL, NULL},
+};
