@@ -1,1 +1,13 @@
 # src/ui: plotting canvas, text printer, ncurses viewer
+# The pure plotting core (no terminal, no globals) and the viewer, in one
+# library the program and the tests link.
+noinst_LIBRARIES += src/ui/libdpsplot.a
+src_ui_libdpsplot_a_SOURCES = \
+	src/ui/plot.h \
+	src/ui/grid.c src/ui/grid.h \
+	src/ui/ticks.c src/ui/ticks.h \
+	src/ui/canvas.c src/ui/canvas.h \
+	src/ui/contour.c src/ui/contour.h \
+	src/ui/layout.c \
+	src/ui/textplot.c
+PLOT_LIBS = src/ui/libdpsplot.a -lm

@@ -1,0 +1,13 @@
+/* contour.h: level lines of a sampled field by marching squares.
+ * Internal to the plotting core. */
+#ifndef DPS_CONTOUR_H
+#define DPS_CONTOUR_H
+
+#include "ui/plot.h"
+
+/* Calls seg for every segment of the line z = level, in data coordinates.
+ * Squares with a non-finite corner are skipped. */
+void contour_level(const dps_heatmap *h, double level,
+                   void (*seg)(void *ud, double xa, double ya, double xb, double yb), void *ud);
+
+#endif

@@ -1,0 +1,102 @@
+/* grid.c: the cell grid a plot renders into, and UTF-8 text put on it
+ * (decoded here, not with mbstowcs, so the result does not depend on the
+ * process locale; spelled out in ASCII plots). */
+#include <stdlib.h>
+
+#include "ui/grid.h"
+
+int grid_alloc(dps_grid *g, int w, int h)
+{
+	g->w = w, g->h = h;
+	g->cells = malloc(sizeof *g->cells * (size_t)w * (size_t)h + 1);
+	if (!g->cells)
+		return -1;
+	for (int i = 0; i < w * h; i++) {
+		dps_cell blank = {L' ', DPS_COLOUR_DEFAULT, DPS_COLOUR_DEFAULT, 0};
+		g->cells[i] = blank;
+	}
+	return 0;
+}
+
+void dps_grid_free(dps_grid *g)
+{
+	free(g->cells);
+	g->cells = NULL;
+	g->w = g->h = 0;
+}
+
+void grid_put(dps_grid *g, int x, int y, wchar_t ch, unsigned char fg, unsigned char attr)
+{
+	if (x < 0 || y < 0 || x >= g->w || y >= g->h)
+		return;
+	dps_cell *c = &g->cells[y * g->w + x];
+	c->ch = ch, c->fg = fg, c->bg = DPS_COLOUR_DEFAULT, c->attr = attr;
+}
+
+/* The next code point of s (advanced); U+FFFD for a malformed sequence. */
+static wchar_t utf8_next(const unsigned char **s)
+{
+	const unsigned char *p = *s;
+	unsigned c = *p++;
+	int more = c < 0x80 ? 0 : c >= 0xF0 && c < 0xF8 ? 3 : c >= 0xE0 ? 2 : c >= 0xC0 ? 1 : -1;
+	if (more < 0) {
+		*s = p;
+		return 0xFFFD;
+	}
+	c &= more == 0 ? 0x7F : 0x3F >> more;
+	for (int i = 0; i < more; i++, p++) {
+		if ((*p & 0xC0) != 0x80) {
+			*s = p;
+			return 0xFFFD;
+		}
+		c = c << 6 | (*p & 0x3F);
+	}
+	*s = p;
+	return (wchar_t)c;
+}
+
+/* ASCII spellings of the symbols the paper's labels use, so an ASCII
+ * plot reads "phi" rather than "?". */
+static const char *ascii_spelling(wchar_t ch)
+{
+	static const struct { wchar_t ch; const char *ascii; } table[] = {
+		{L'φ', "phi"}, {L'ψ', "psi"}, {L'τ', "tau"}, {L'μ', "mu"}, {L'λ', "lambda"},
+		{L'ω', "omega"}, {L'θ', "theta"}, {L'π', "pi"}, {L'ε', "eps"}, {L'Δ', "D"},
+		{L'é', "e"}, {L'è', "e"}, {L'·', "."}, {L'×', "x"}, {L'–', "-"}, {L'—', "-"},
+		{L'≈', "~"}, {L'≤', "<="}, {L'≥', ">="}, {L'−', "-"}, {L'²', "^2"}, {L'̇', "'"},
+	};
+	for (size_t i = 0; i < sizeof table / sizeof table[0]; i++)
+		if (table[i].ch == ch)
+			return table[i].ascii;
+	return "?";
+}
+
+/* Walks s as it will be drawn: one cell per code point in UTF-8, the
+ * ASCII spelling otherwise; g == NULL only measures. */
+static int text_walk(dps_grid *g, int x, int y, const char *s, int utf8, unsigned char fg, unsigned char attr)
+{
+	int n = 0;
+	for (const unsigned char *p = (const unsigned char *)s; p && *p;) {
+		wchar_t ch = utf8_next(&p);
+		if (utf8 || ch < 0x80) {
+			if (g)
+				grid_put(g, x + n, y, ch, fg, attr);
+			n++;
+			continue;
+		}
+		for (const char *a = ascii_spelling(ch); *a; a++, n++)
+			if (g)
+				grid_put(g, x + n, y, (wchar_t)*a, fg, attr);
+	}
+	return n;
+}
+
+int grid_text_width(const char *s, int utf8)
+{
+	return text_walk(NULL, 0, 0, s, utf8, 0, 0);
+}
+
+int grid_text(dps_grid *g, int x, int y, const char *s, int utf8, unsigned char fg, unsigned char attr)
+{
+	return text_walk(g, x, y, s, utf8, fg, attr);
+}
