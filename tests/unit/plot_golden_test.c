@@ -1,7 +1,10 @@
 /* plot_golden_test.c: the canvas and the text printer against golden text files
  * (tests/unit/golden/NAME.txt) at fixed sizes, UTF-8 and ASCII, with and
  * without colour.  DPS_GOLDEN_UPDATE=1 rewrites the files instead. */
+#if !defined _XOPEN_SOURCE || _XOPEN_SOURCE < 700  /* open_memstream, M_PI */
+#undef _XOPEN_SOURCE
 #define _XOPEN_SOURCE 700
+#endif
 #include <locale.h>
 #include <math.h>
 #include <stdio.h>

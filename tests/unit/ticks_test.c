@@ -1,0 +1,204 @@
+/* ticks_test.c: tick steps and labels on awkward ranges (tiny, huge,
+ * negative, one value, nan), and rendering of degenerate data: labels are
+ * exact, distinct, never "-0", and nothing crashes. */
+#if !defined _XOPEN_SOURCE || _XOPEN_SOURCE < 700  /* open_memstream, M_PI */
+#undef _XOPEN_SOURCE
+#define _XOPEN_SOURCE 700
+#endif
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "ui/plot.h"
+#include "ui/ticks.h"
+
+static int failures;
+
+#define CHECK(cond, ...) do { if (!(cond)) { failures++; \
+	fprintf(stderr, "%s:%d: ", __FILE__, __LINE__); fprintf(stderr, __VA_ARGS__); \
+	fputc('\n', stderr); } } while (0)
+
+/* Significant digits of a label's mantissa (trailing zeros of a fraction
+ * are padding for alignment, not digits). */
+static int significant_digits(const char *s)
+{
+	int n = 0, leading = 1, zeros = 0, fraction = 0;
+	for (; *s && *s != 'e'; s++) {
+		if (*s == '.')
+			fraction = 1;
+		if (*s < '0' || *s > '9')
+			continue;
+		if (*s == '0' && leading)
+			continue;
+		leading = 0;
+		n++;
+		zeros = *s == '0' ? zeros + 1 : 0;
+	}
+	return fraction ? n - zeros : n;
+}
+
+/* Every label of [lo, hi] reads back as its value, is distinct, is not
+ * -0, has at most maxsig significant digits; at least two ticks. */
+static void check_range(double lo, double hi, int maxn, int maxsig)
+{
+	ticks t;
+	ticks_nice(lo, hi, maxn, &t);
+	CHECK(t.n >= 2 && t.n <= maxn, "[%g, %g]: %d ticks for at most %d", lo, hi, t.n, maxn);
+	for (int i = 0; i < t.n; i++) {
+		const char *l = t.label[i];
+		double back = strtod(l, NULL);
+		CHECK(fabs(back - t.value[i]) <= 1e-9 * t.step, "[%g, %g]: label %s for %.17g", lo, hi, l, t.value[i]);
+		CHECK(l[0] != '-' || back != 0, "[%g, %g]: label %s", lo, hi, l);
+		CHECK(significant_digits(l) <= maxsig, "[%g, %g]: label %s has binary noise", lo, hi, l);
+		CHECK(i == 0 || strcmp(l, t.label[i - 1]) != 0, "[%g, %g]: label %s twice", lo, hi, l);
+		CHECK(i == 0 || t.value[i] > t.value[i - 1], "[%g, %g]: ticks not increasing", lo, hi);
+		CHECK((int)strlen(l) <= t.width, "[%g, %g]: width", lo, hi);
+	}
+}
+
+static void test_ranges(void)
+{
+	check_range(0, 1, 6, 2);
+	check_range(0.1, 0.7, 8, 2);          /* 0.30000000000000004 must read 0.3 */
+	check_range(-1, 1, 5, 1);             /* 0, not -0 */
+	check_range(-0.3, 0.3, 7, 1);
+	check_range(0, 1e-12, 6, 2);          /* tiny */
+	check_range(-3e-12, -1e-12, 6, 2);
+	check_range(1e12, 3e12, 6, 2);        /* huge */
+	check_range(-5.3, -1.2, 6, 2);        /* negative */
+	check_range(1.0, 1.0 + 1e-6, 6, 8);   /* narrow off zero: the digits are real */
+	check_range(-2, 2, 32, 2);
+	check_range(0, 100, 11, 3);
+	ticks t;
+	ticks_nice(1e12, 3e12, 6, &t);
+	CHECK(t.width <= 6, "huge range labels too wide: %s", t.label[t.n - 1]);
+	ticks_nice(0, 1e-12, 6, &t);
+	CHECK(t.width <= 6, "tiny range labels too wide: %s", t.label[t.n - 1]);
+}
+
+static void test_widen(void)
+{
+	double lo = 2, hi = 2;
+	ticks_widen(&lo, &hi);
+	CHECK(lo < 2 && hi > 2, "all-equal values widen: [%g, %g]", lo, hi);
+	lo = 0, hi = 0;
+	ticks_widen(&lo, &hi);
+	CHECK(lo == -1 && hi == 1, "zero widens to [-1, 1]: [%g, %g]", lo, hi);
+	lo = NAN, hi = 1;
+	ticks_widen(&lo, &hi);
+	CHECK(isfinite(lo) && isfinite(hi) && lo < hi, "nan end: [%g, %g]", lo, hi);
+	lo = 1, hi = 1 + 1e-15;
+	ticks_widen(&lo, &hi);
+	CHECK(hi - lo > 1e-3, "degenerate range widens: [%g, %g]", lo, hi);
+	lo = 3, hi = -3;
+	ticks_widen(&lo, &hi);
+	CHECK(lo == -3 && hi == 3, "reversed range is put in order");
+	ticks t;
+	ticks_nice(NAN, INFINITY, 6, &t);
+	CHECK(t.n >= 2, "non-finite range still gives ticks");
+}
+
+/* Plots of nothing, of only nan and inf, of one point, at silly sizes:
+ * a grid comes back and no blank cell is U+2800. */
+static void render_ok(const dps_plot *p, int w, int h, int utf8, const char *what)
+{
+	dps_render_opts o;
+	dps_render_opts_init(&o);
+	o.width = w, o.height = h, o.utf8 = utf8;
+	dps_grid g;
+	int rc = dps_plot_render(p, &o, &g);
+	CHECK(rc == 0, "%s: render failed", what);
+	int expect_w, expect_h;
+	dps_text_size(w, h, &expect_w, &expect_h);
+	CHECK(rc != 0 || (g.w == expect_w && g.h == expect_h), "%s: grid %dx%d", what, g.w, g.h);
+	for (int i = 0; rc == 0 && i < g.w * g.h; i++) {
+		CHECK(g.cells[i].ch != 0x2800, "%s: blank braille cell", what);
+		CHECK(utf8 || g.cells[i].ch < 0x80, "%s: non-ASCII in ASCII mode", what);
+	}
+	FILE *null = fopen("/dev/null", "w");
+	CHECK(null && dps_grid_print(&g, null, utf8, 1) == 0, "%s: print failed", what);
+	if (null)
+		fclose(null);
+	dps_grid_free(&g);
+}
+
+static void test_degenerate_plots(void)
+{
+	static const double bad[5] = {NAN, INFINITY, -INFINITY, NAN, 1e308};
+	static const double ok[5] = {1, 2, 3, 4, 5};
+	dps_series s[3] = {
+		{bad, bad, 5, 0, "bad", DPS_STYLE_LINES, DPS_COLOUR_DEFAULT},
+		{ok, bad, 5, 0, "mixed φ", DPS_STYLE_POINTS, DPS_COLOUR_DEFAULT},
+		{bad, ok, 5, 0, "density", DPS_STYLE_DENSITY, DPS_COLOUR_DEFAULT},
+	};
+	dps_plot p;
+	dps_plot_init(&p);
+	render_ok(&p, 80, 24, 1, "empty plot");
+	p.series = s, p.nseries = 3;
+	p.title = "a title far longer than the plot is wide, in UTF-8: φ ψ τ";
+	for (int utf8 = 0; utf8 <= 1; utf8++) {
+		render_ok(&p, 80, 24, utf8, "nan and inf");
+		render_ok(&p, 0, 0, utf8, "zero size falls back");
+		render_ok(&p, 3, 2, utf8, "tiny grid");
+		render_ok(&p, 12, 5, utf8, "small grid");
+	}
+	static const double x1 = 5, y1 = 5;
+	dps_series one = {&x1, &y1, 1, 0, NULL, DPS_STYLE_LINES, DPS_COLOUR_DEFAULT};
+	dps_plot_init(&p);
+	p.series = &one, p.nseries = 1;
+	p.aspect = 1;
+	render_ok(&p, 40, 12, 1, "one point, equal aspect");
+	p.xmin = 10, p.xmax = 10;  /* a fixed empty range */
+	render_ok(&p, 40, 12, 1, "fixed empty range");
+
+	static const double z[4] = {NAN, NAN, NAN, NAN};
+	dps_heatmap hm = {z, 2, 2, 0, 1, 0, 1, NULL, 4};
+	dps_plot_init(&p);
+	p.kind = DPS_PLOT_HEATMAP;
+	p.heatmap = &hm;
+	render_ok(&p, 40, 12, 1, "all-nan heatmap");
+	hm.nx = 1, hm.ny = 1;
+	render_ok(&p, 40, 12, 0, "1x1 heatmap");
+}
+
+/* Equal aspect: a circle drawn with markers is twice as many cells wide
+ * as it is tall (a cell is about twice as tall as wide). */
+static void test_aspect(void)
+{
+	enum { N = 400 };
+	static double x[N], y[N];
+	for (int i = 0; i < N; i++)
+		x[i] = cos(2 * M_PI * i / N), y[i] = sin(2 * M_PI * i / N);
+	dps_series s = {x, y, N, 0, NULL, DPS_STYLE_POINTS, DPS_COLOUR_DEFAULT};
+	dps_plot p;
+	dps_plot_init(&p);
+	p.series = &s, p.nseries = 1;
+	p.aspect = 1;
+	dps_render_opts o;
+	dps_render_opts_init(&o);
+	dps_grid g;
+	CHECK(dps_plot_render(&p, &o, &g) == 0, "render");
+	int c0 = g.w, c1 = -1, r0 = g.h, r1 = -1;
+	for (int r = 0; r < g.h; r++)
+		for (int c = 0; c < g.w; c++)
+			if (g.cells[r * g.w + c].ch == L'•') {
+				c0 = c < c0 ? c : c0, c1 = c > c1 ? c : c1;
+				r0 = r < r0 ? r : r0, r1 = r > r1 ? r : r1;
+			}
+	dps_grid_free(&g);
+	double wide = c1 - c0, tall = 2.0 * (r1 - r0);
+	CHECK(fabs(wide - tall) <= 2, "circle %g cells wide, %g half-rows tall", wide, tall);
+	double x0, x1, y0, y1;
+	dps_plot_ranges(&p, &o, &x0, &x1, &y0, &y1);
+	CHECK(x0 <= -1 && x1 >= 1 && y0 <= -1 && y1 >= 1, "data stays inside");
+}
+
+int main(void)
+{
+	test_ranges();
+	test_widen();
+	test_degenerate_plots();
+	test_aspect();
+	return failures ? 1 : 0;
+}
