@@ -7,6 +7,7 @@
 #include "ui/canvas.h"
 #include "ui/contour.h"
 #include "ui/grid.h"
+#include "ui/layout.h"
 #include "ui/ticks.h"
 
 #define HEAT_LEVELS 6
@@ -70,7 +71,7 @@ typedef struct {
 	ticks xt, yt, zt;
 } layout;
 
-static void data_bounds(const dps_plot *p, double *x0, double *x1, double *y0, double *y1)
+void plot_data_bounds(const dps_plot *p, double *x0, double *x1, double *y0, double *y1)
 {
 	*x0 = *y0 = INFINITY, *x1 = *y1 = -INFINITY;
 	if (p->kind == DPS_PLOT_HEATMAP && p->heatmap) {
@@ -198,7 +199,7 @@ static void layout_compute(const dps_plot *p, int w, int h,
 	L->legend_row = legend_rows ? L->bottom + 2 + (L->xlabel_row >= 0) : -1;
 
 	double dx0, dx1, dy0, dy1;
-	data_bounds(p, &dx0, &dx1, &dy0, &dy1);
+	plot_data_bounds(p, &dx0, &dx1, &dy0, &dy1);
 	int heat = p->kind == DPS_PLOT_HEATMAP && p->heatmap;
 	int cbar_w = 0;
 	if (heat) {

@@ -8,6 +8,7 @@ src_ui_libdpsplot_a_SOURCES = \
 	src/ui/ticks.c src/ui/ticks.h \
 	src/ui/canvas.c src/ui/canvas.h \
 	src/ui/contour.c src/ui/contour.h \
-	src/ui/layout.c \
-	src/ui/textplot.c
+	src/ui/layout.c src/ui/layout.h \
+	src/ui/textplot.c \
+	src/ui/export.c
 PLOT_LIBS = src/ui/libdpsplot.a -lm

@@ -1,9 +1,17 @@
 # tests/unit/plot.mk
 # The plotting core: golden text plots, ticks, exports; the viewer under tmux.
+# Plots shaped like the paper's figures, shared by the tests below.
+check_LIBRARIES = tests/unit/libplotfixtures.a
+tests_unit_libplotfixtures_a_SOURCES = tests/unit/plot_fixtures.c tests/unit/plot_fixtures.h
+PLOT_TEST_LIBS = tests/unit/libplotfixtures.a $(PLOT_LIBS)
+
 check_PROGRAMS += tests/unit/plot_golden_test
-tests_unit_plot_golden_test_LDADD = $(PLOT_LIBS)
+tests_unit_plot_golden_test_LDADD = $(PLOT_TEST_LIBS)
 TESTS += tests/unit/plot_golden_test
 EXTRA_DIST += tests/unit/golden
 check_PROGRAMS += tests/unit/ticks_test
 tests_unit_ticks_test_LDADD = $(PLOT_LIBS)
 TESTS += tests/unit/ticks_test
+check_PROGRAMS += tests/unit/export_test
+tests_unit_export_test_LDADD = $(PLOT_TEST_LIBS)
+TESTS += tests/unit/export_test
