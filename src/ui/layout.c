@@ -628,10 +628,10 @@ int dps_plot_render(const dps_plot *p, const dps_render_opts *o, dps_grid *g)
 	return render_pass(p, o, w, h, legend_rows_below(p, o->utf8, w), g, &done);
 }
 
-void dps_text_size(long cols, long lines, int *w, int *h)
+void dps_text_size(long ncols, long nrows, int *w, int *h)
 {
-	*w = cols >= 1 && cols <= 10000 ? (int)cols : 80;
-	*h = lines >= 1 && lines <= 10000 ? (int)lines : 24;
+	*w = ncols >= 1 && ncols <= 10000 ? (int)ncols : 80;
+	*h = nrows >= 1 && nrows <= 10000 ? (int)nrows : 24;
 }
 
 /* ------------------------------------------------------------------------

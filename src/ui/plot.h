@@ -114,7 +114,7 @@ void dps_grid_free(dps_grid *g);
  * ---------------------------------------------------------------------- */
 /* The size to use from what the caller found (COLUMNS/LINES or a set size);
  * anything < 1 (unknown, a zero from a pipe) falls back to 80x24. */
-void dps_text_size(long cols, long lines, int *w, int *h);
+void dps_text_size(long ncols, long nrows, int *w, int *h);
 
 /* g as UTF-8 (or, with utf8 = 0, ASCII: other characters print as '?')
  * with ANSI SGR colours only when ansi is nonzero (the caller decides:

@@ -10,5 +10,6 @@ src_ui_libdpsplot_a_SOURCES = \
 	src/ui/contour.c src/ui/contour.h \
 	src/ui/layout.c src/ui/layout.h \
 	src/ui/textplot.c \
-	src/ui/export.c
-PLOT_LIBS = src/ui/libdpsplot.a -lm
+	src/ui/export.c \
+	src/ui/viewer.c src/ui/viewer.h
+PLOT_LIBS = src/ui/libdpsplot.a $(NCURSESW_LIBS) -lm

@@ -1,0 +1,62 @@
+/* viewer.h: the full-screen ncurses viewer of a dps_plot (zoom, pan,
+ * legend and grid toggles, TSV save) and of animations (a sequence of
+ * frames).  The only part of dps that touches curses. */
+#ifndef DPS_VIEWER_H
+#define DPS_VIEWER_H
+
+#include <signal.h>
+#include <stddef.h>
+
+#include "ui/plot.h"
+
+typedef enum {
+	DPS_VIEW_OK = 0,        /* left with q or Esc, or the input ended */
+	DPS_VIEW_INTERRUPTED,   /* Ctrl-C in the viewer, or *interrupt was raised */
+	DPS_VIEW_NOTERM,        /* no screen-capable terminal (no tty, TERM unset or
+	                         * dumb, no cursor addressing): print text instead */
+	DPS_VIEW_ENOMEM
+} dps_view_status;
+
+typedef struct {
+	/* Saved data go to PREFIX-N.tsv in the working directory, the first N
+	 * not taken; NULL means "dps-plot". */
+	const char *save_prefix;
+	/* Polled about every 100 ms; nonzero leaves with DPS_VIEW_INTERRUPTED.
+	 * May be NULL. */
+	const volatile sig_atomic_t *interrupt;
+} dps_view_opts;
+
+/* Show p until q/Esc (DPS_VIEW_OK) or Ctrl-C (DPS_VIEW_INTERRUPTED).
+ * Keys: arrows pan, + - zoom, a autoscale, l legend, g grid, h help,
+ * s save the data as TSV; a resize redraws.  p and its data must stay
+ * valid during the call.  o may be NULL.
+ *
+ * The terminal: the first call enters curses with newterm() on /dev/tty
+ * (else stdin/stdout when both are terminals); every call leaves with
+ * endwin(), so the REPL owns the terminal between plots.  Call
+ * setlocale(LC_CTYPE, "") first (UTF-8 glyphs are used only in a UTF-8
+ * locale) and install the program's SIGINT/SIGTERM handlers before the
+ * first call: ncurses installs catchers that _exit() only where the
+ * disposition is still SIG_DFL, and the viewer hides SIG_DFL from it while
+ * it starts, so none are installed either way.  Ctrl-C in the viewer is a
+ * key (raw mode), not a signal. */
+dps_view_status dps_view_plot(const dps_plot *p, const dps_view_opts *o);
+
+/* Fill *frame (already dps_plot_init'ed) with frame k of an animation;
+ * what it points to must stay valid until the next call.  0, or -1 to
+ * stop the animation (DPS_VIEW_ENOMEM). */
+typedef int (*dps_frame_fn)(void *ud, size_t k, dps_plot *frame);
+
+/* Play nframes frames at fps frames a second, looping.  Keys as in
+ * dps_view_plot, and: space pause/play, . or n one frame on (pausing),
+ * > faster, < slower. */
+dps_view_status dps_view_animate(dps_frame_fn frame, void *ud, size_t nframes, double fps,
+                                 const dps_view_opts *o);
+
+/* Leave curses mode if the viewer is in it; safe at any time and more
+ * than once (the viewer registers it with atexit).  For fatal-error paths
+ * and for the main loop after a signal handler raised its flag; not
+ * async-signal-safe, so not from inside a handler. */
+void dps_view_restore(void);
+
+#endif

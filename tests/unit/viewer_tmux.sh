@@ -1,0 +1,96 @@
+#!/bin/sh
+# viewer_tmux.sh: the viewer in a real terminal (tmux): open a plot, zoom,
+# pan, resize, save, q back with the terminal restored; Ctrl-C leaves
+# cleanly too; an animation pauses and steps; TERM=dumb is refused.
+# Skips (77) without tmux.  Polls the screen instead of sleeping.
+command -v tmux >/dev/null 2>&1 || { echo "tmux not installed"; exit 77; }
+demo=$(cd "$(dirname "$0")" && pwd)/viewer_demo
+test -x "$demo" || { echo "no $demo"; exit 1; }
+work=$(mktemp -d /tmp/dps-viewer-XXXXXX) || exit 1
+# one tmux server per session: a new one on a just-killed socket races
+n=0
+T=
+cleanup() { [ -n "$T" ] && $T kill-server 2>/dev/null; rm -rf "$work"; }
+trap cleanup EXIT
+
+screen() { $T capture-pane -p -t S; }
+# wait_for TEXT: up to 10 s for TEXT on the screen.
+wait_for() {
+	i=0
+	while [ $i -lt 100 ]; do
+		screen | grep -qF -- "$1" && return 0
+		sleep 0.1
+		i=$((i + 1))
+	done
+	echo "FAIL: timed out waiting for: $1"
+	screen
+	exit 1
+}
+# session TERM ARGS: a fresh server running the demo in an 80x24 pane.
+session() {
+	[ -n "$T" ] && $T kill-server 2>/dev/null
+	n=$((n + 1))
+	T="tmux -L dpsplot-$$-$n -f /dev/null"
+	$T new-session -d -s S -x 80 -y 24 -c "$work" \
+		"env TERM=$1 LANG=C.UTF-8 LC_ALL= NO_COLOR= $demo $2" || exit 1
+}
+start() { session tmux-256color "$1"; }
+keys() { $T send-keys -t S "$@" || { echo "FAIL: send-keys $*"; exit 1; }; }
+
+# A plot: zoom, pan, resize, autoscale, save, back.
+start plot
+wait_for "time histories"
+wait_for "x 0..30"
+keys +
+wait_for "x 3..27"
+keys Right
+wait_for "x 5.4..29.4"
+$T resize-window -t S -x 60 -y 15
+wait_for "x 5.4..29.4"
+width=$(screen | LC_ALL=C.UTF-8 wc -L)
+[ "$width" -le 60 ] || { echo "FAIL: $width columns after resizing to 60"; screen; exit 1; }
+screen | grep -q '┘' || { echo "FAIL: no plot box after resize"; screen; exit 1; }
+keys a
+wait_for "x 0..30"
+keys s
+wait_for "saved dps-plot-1.tsv"
+[ -s "$work/dps-plot-1.tsv" ] || { echo "FAIL: dps-plot-1.tsv not written"; exit 1; }
+head -1 "$work/dps-plot-1.tsv" | grep -q '^series	x	y$' || { echo "FAIL: TSV header"; exit 1; }
+keys h
+wait_for "+ - zoom"
+keys q
+wait_for "viewer: ok"
+wait_for "tty: sane"
+
+# Ctrl-C inside the viewer ends it and restores the terminal.
+start plot
+wait_for "time histories"
+keys C-c
+wait_for "viewer: interrupted"
+wait_for "tty: sane"
+
+# The animation plays, pauses, steps.
+start anim
+wait_for "pendulum"
+wait_for "fps"
+keys Space
+wait_for "paused"
+frame=$(screen | sed -n 's/.*frame \([0-9]*\)\/400.*/\1/p' | head -1)
+keys .
+wait_for "frame $((frame + 1))/400"
+keys '>'
+wait_for "15 fps"
+keys Escape
+wait_for "viewer: ok"
+wait_for "tty: sane"
+
+# A heatmap shows its colour bar labels.
+start heatmap
+wait_for "E(φ0, ψ0)"
+keys q
+wait_for "viewer: ok"
+
+# No cursor addressing: refused, so the caller can print text.
+session dumb plot
+wait_for "viewer: noterm"
+echo "viewer tests passed"
