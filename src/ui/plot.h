@@ -91,7 +91,7 @@ typedef struct {
 typedef struct {
 	int width, height;  /* cells; < 1 falls back to 80x24 (see dps_text_size) */
 	int utf8;           /* braille/blocks/box glyphs; 0 = ASCII only */
-	int colour;         /* colours will be shown; 0 = mono: heatmaps use shades */
+	int colour;         /* colours will be shown (ANSI for text); 0 = mono: heatmaps use shades */
 	int legend;         /* draw the legend (when some series has a label) */
 	int grid;           /* dotted grid lines at the ticks */
 } dps_render_opts;
@@ -116,6 +116,12 @@ void dps_grid_free(dps_grid *g);
  * anything < 1 (unknown, a zero from a pipe) falls back to 80x24. */
 void dps_text_size(long ncols, long nrows, int *w, int *h);
 
+/* Whether a text plot should be in colour by default: on a terminal, not
+ * TERM=dumb, and NO_COLOR unset or empty (no-color.org).  The caller
+ * passes isatty(), getenv("TERM") and getenv("NO_COLOR"); an explicit
+ * user setting beats this. */
+int dps_colour_default(int is_tty, const char *term, const char *no_color);
+
 /* g as UTF-8 (or, with utf8 = 0, ASCII: other characters print as '?')
  * with ANSI SGR colours only when ansi is nonzero (the caller decides:
  * never when NO_COLOR is set non-empty, not by default off a tty).  SGR is
@@ -123,8 +129,9 @@ void dps_text_size(long ncols, long nrows, int *w, int *h);
  * trailing blanks are trimmed.  0 on success, -1 on a write error. */
 int dps_grid_print(const dps_grid *g, FILE *f, int utf8, int ansi);
 
-/* Render and print in one go; 0, or -1 on no memory / write error. */
-int dps_plot_print(const dps_plot *p, const dps_render_opts *o, FILE *f, int ansi);
+/* Render and print in one go, in colour (ANSI) exactly when o->colour;
+ * 0, or -1 on no memory / write error. */
+int dps_plot_print(const dps_plot *p, const dps_render_opts *o, FILE *f);
 
 /* ------------------------------------------------------------------------
  * Files (written atomically: a temporary file beside, then rename).

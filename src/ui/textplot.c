@@ -1,6 +1,8 @@
 /* textplot.c: the text printer: a rendered grid to a FILE* as UTF-8 or
  * ASCII, with ANSI SGR colour only when the caller asks for it, emitted
  * only where the colour changes. */
+#include <string.h>
+
 #include "ui/plot.h"
 
 /* UTF-8 of one code point, written here so output does not depend on the
@@ -46,6 +48,13 @@ static void put_sgr(FILE *f, const dps_cell *c)
 	fputc('m', f);
 }
 
+int dps_colour_default(int is_tty, const char *term, const char *no_color)
+{
+	if (no_color && *no_color)
+		return 0;
+	return is_tty && term && *term && strcmp(term, "dumb") != 0;
+}
+
 int dps_grid_print(const dps_grid *g, FILE *f, int utf8, int ansi)
 {
 	for (int y = 0; y < g->h; y++) {
@@ -74,12 +83,12 @@ int dps_grid_print(const dps_grid *g, FILE *f, int utf8, int ansi)
 	return ferror(f) ? -1 : 0;
 }
 
-int dps_plot_print(const dps_plot *p, const dps_render_opts *o, FILE *f, int ansi)
+int dps_plot_print(const dps_plot *p, const dps_render_opts *o, FILE *f)
 {
 	dps_grid g;
 	int rc = dps_plot_render(p, o, &g);
 	if (rc == 0)
-		rc = dps_grid_print(&g, f, o->utf8, ansi);
+		rc = dps_grid_print(&g, f, o->utf8, o->colour);
 	dps_grid_free(&g);
 	return rc;
 }

@@ -15,6 +15,9 @@ TESTS += tests/unit/ticks_test
 check_PROGRAMS += tests/unit/export_test
 tests_unit_export_test_LDADD = $(PLOT_TEST_LIBS)
 TESTS += tests/unit/export_test
+check_PROGRAMS += tests/unit/textplot_test
+tests_unit_textplot_test_LDADD = $(PLOT_LIBS)
+TESTS += tests/unit/textplot_test
 # The viewer under tmux (skips without it).
 check_PROGRAMS += tests/unit/viewer_demo
 tests_unit_viewer_demo_LDADD = $(PLOT_TEST_LIBS)

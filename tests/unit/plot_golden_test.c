@@ -21,7 +21,7 @@ static char *render(const dps_plot *p, int w, int h, int utf8, int colour, size_
 	dps_render_opts o;
 	dps_render_opts_init(&o);
 	o.width = w, o.height = h, o.utf8 = utf8, o.colour = colour;
-	if (!f || dps_plot_print(p, &o, f, colour) < 0) {
+	if (!f || dps_plot_print(p, &o, f) < 0) {
 		fprintf(stderr, "render failed\n");
 		exit(1);
 	}
