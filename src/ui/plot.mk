@@ -1,1 +1,15 @@
 # src/ui: plotting canvas, text printer, ncurses viewer
+# The pure plotting core (no terminal, no globals) and the viewer, in one
+# library the program and the tests link.
+noinst_LIBRARIES += src/ui/libdpsplot.a
+src_ui_libdpsplot_a_SOURCES = \
+	src/ui/plot.h \
+	src/ui/grid.c src/ui/grid.h \
+	src/ui/ticks.c src/ui/ticks.h \
+	src/ui/canvas.c src/ui/canvas.h \
+	src/ui/contour.c src/ui/contour.h \
+	src/ui/layout.c src/ui/layout.h \
+	src/ui/textplot.c \
+	src/ui/export.c \
+	src/ui/viewer.c src/ui/viewer.h
+PLOT_LIBS = src/ui/libdpsplot.a $(NCURSESW_LIBS) -lm
