@@ -9,12 +9,24 @@
 #include "lang/format.h"
 #include "lang/readfile.h"
 
-const dps_builtin *const dps_builtin_groups[] = {
+const dps_builtin *dps_builtin_groups[DPS_MAX_GROUPS + 1] = {
 	dps_analysis_commands,
 	dps_approx_commands,
 	dps_math_builtins,
 	NULL,
 };
+
+int dps_builtins_register(const dps_builtin *group)
+{
+	size_t g = 0;
+	while (dps_builtin_groups[g])
+		g++;
+	if (g >= DPS_MAX_GROUPS)
+		return -1;
+	dps_builtin_groups[g] = group;
+	dps_builtin_groups[g + 1] = NULL;
+	return 0;
+}
 
 static const dps_builtin *find_in(const char *name, int commands_only)
 {

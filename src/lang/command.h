@@ -59,8 +59,12 @@ typedef struct dps_builtin {
 	const char *example;      /* a statement that runs, or NULL */
 } dps_builtin;
 
-/* The groups of built-ins, in help order; each group ends with a NULL name. */
-extern const dps_builtin *const dps_builtin_groups[];
+/* The groups of built-ins, in help order, NULL-terminated; each group ends
+ * with an entry whose name is NULL.  The language's own groups are there
+ * from the start; the program adds its own (plots) before parsing. */
+#define DPS_MAX_GROUPS 16
+extern const dps_builtin *dps_builtin_groups[DPS_MAX_GROUPS + 1];
+int dps_builtins_register(const dps_builtin *group);
 
 const dps_builtin *dps_command_find(const char *name);   /* analysis commands only */
 const dps_builtin *dps_builtin_find(const char *name);   /* any built-in */

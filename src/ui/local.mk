@@ -5,7 +5,8 @@ src_dps_SOURCES = \
 	src/ui/main.c \
 	src/ui/repl.c src/ui/repl.h \
 	src/ui/complete.c src/ui/complete.h \
-	src/ui/session.c src/ui/session.h
+	src/ui/session.c src/ui/session.h \
+	src/ui/cmd_plot.c src/ui/cmd_plot.h
 src_dps_LDADD = src/ui/libdpsplot.a src/lang/libdpslang.a $(CORE_LIBS) $(READLINE_LIBS) $(NCURSESW_LIBS)
 # The plotting core and the viewer list themselves here.
 include $(srcdir)/src/ui/plot.mk

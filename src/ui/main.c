@@ -11,6 +11,7 @@
 #include "config.h"
 #include "lang/eval.h"
 #include "lang/readfile.h"
+#include "ui/cmd_plot.h"
 #include "ui/repl.h"
 #include "ui/session.h"
 
@@ -136,6 +137,7 @@ int main(int argc, char **argv)
 			return 2;
 		}
 	}
+	dps_builtins_register(dps_plot_commands);
 	const char *file = optind < argc ? argv[optind] : NULL;
 	int nargs = file ? argc - optind - 1 : 0;
 	dps_interp *in = dps_interp_new(nargs, argv + argc - nargs);
