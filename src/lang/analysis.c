@@ -91,6 +91,19 @@ int analysis_result(dps_call *c, dps_table *t, value *out)
 	return out->o ? 0 : call_error(c, -1, "out of memory");
 }
 
+int analysis_finish(dps_call *c, dps_status st, const dps_control *ctl, dps_table *t, value *out)
+{
+	if (st == DPS_EBRANCH && t) {
+		analysis_warn(c, "%s", ctl->note[0] ? ctl->note : "the work ended early");
+		return analysis_result(c, t, out);
+	}
+	if (st != DPS_OK) {
+		dps_table_free(t);
+		return analysis_status_error(c, -1, st, ctl);
+	}
+	return analysis_result(c, t, out);
+}
+
 int analysis_amplitudes(dps_call *c, int i, int nonzero, double limit)
 {
 	dps_list *l = call_list(c, i);

@@ -19,6 +19,10 @@ int analysis_status_error(dps_call *c, int i, dps_status st, const dps_control *
 void analysis_warn(dps_call *c, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
 /* Wrap a core table as the call's result. */
 int analysis_result(dps_call *c, dps_table *t, value *out);
+/* The end of every analysis: DPS_OK gives t as the result; DPS_EBRANCH with
+ * rows gives them after a warning with ctl->note (a branch or an orbit
+ * ended early); any other status frees t and raises its located error. */
+int analysis_finish(dps_call *c, dps_status st, const dps_control *ctl, dps_table *t, value *out);
 /* Check every element of list argument i: nonzero when nonzero is set,
  * |x| < limit; -1 after a located error. */
 int analysis_amplitudes(dps_call *c, int i, int nonzero, double limit);

@@ -53,20 +53,6 @@ static dps_status branch(const dps_rods *r, int mode, const double *A1, size_t n
 	return dps_hb(r, mode, A1, n, harmonics, ctl, t);
 }
 
-/* The result of a branch: rows found are kept when it ended early. */
-static int branch_result(dps_call *c, dps_status st, const dps_control *ctl, dps_table *t, value *out)
-{
-	if (st == DPS_EBRANCH && t) {
-		analysis_warn(c, "%s", ctl->note[0] ? ctl->note : "the branch ended early");
-		return analysis_result(c, t, out);
-	}
-	if (st != DPS_OK) {
-		dps_table_free(t);
-		return analysis_status_error(c, -1, st, ctl);
-	}
-	return analysis_result(c, t, out);
-}
-
 static int cmd_lp(dps_call *c, value *out)
 {
 	dps_rods r;
@@ -81,7 +67,7 @@ static int cmd_lp(dps_call *c, value *out)
 	dps_table *t = NULL;
 	dps_status st = branch(&r, (int)call_num(c, 0), A1, n, -1, &ctl, &t);
 	free(A1);
-	return branch_result(c, st, &ctl, t, out);
+	return analysis_finish(c, st, &ctl, t, out);
 }
 
 static int cmd_hb(dps_call *c, value *out)
@@ -98,7 +84,7 @@ static int cmd_hb(dps_call *c, value *out)
 	dps_table *t = NULL;
 	dps_status st = branch(&r, (int)call_num(c, 0), A1, n, (int)call_num(c, 2), &ctl, &t);
 	free(A1);
-	return branch_result(c, st, &ctl, t, out);
+	return analysis_finish(c, st, &ctl, t, out);
 }
 
 static int check_times(dps_call *c, int itend, int idt)
@@ -122,12 +108,8 @@ static int cmd_lphistory(dps_call *c, value *out)
 	dps_table *t = NULL;
 	dps_status st = dps_lp_history(&r, call_list(c, 0)->v[0].num, call_list(c, 1)->v[0].num,
 	                               call_num(c, 2), call_num(c, 3), &t);
-	if (st != DPS_OK) {
-		dps_control ctl = {0};
-		dps_table_free(t);
-		return analysis_status_error(c, -1, st, &ctl);
-	}
-	return analysis_result(c, t, out);
+	dps_control none = {0};
+	return analysis_finish(c, st, &none, t, out);
 }
 
 static int cmd_hbhistory(dps_call *c, value *out)
@@ -158,11 +140,7 @@ static int cmd_hbhistory(dps_call *c, value *out)
 	dps_table_free(branch_t);
 	dps_table *t = NULL;
 	st = dps_hb_history(nh, a, cc, omega, call_num(c, 3), call_num(c, 4), &t);
-	if (st != DPS_OK) {
-		dps_table_free(t);
-		return analysis_status_error(c, -1, st, &ctl);
-	}
-	return analysis_result(c, t, out);
+	return analysis_finish(c, st, &ctl, t, out);
 }
 
 /* compare: the approximation against shooting at the same A1 */

@@ -126,11 +126,7 @@ static int cmd_simulate(dps_call *c, value *out)
 	analysis_control(c, &ctl);
 	dps_table *t = NULL;
 	dps_status st = dps_simulate(&r, y0, tend, dt, &tol, &ctl, &t);
-	if (st != DPS_OK) {
-		dps_table_free(t);
-		return analysis_status_error(c, -1, st, &ctl);
-	}
-	return analysis_result(c, t, out);
+	return analysis_finish(c, st, &ctl, t, out);
 }
 
 static int cmd_fscan(dps_call *c, value *out)
@@ -155,11 +151,7 @@ static int cmd_fscan(dps_call *c, value *out)
 	dps_table *t = NULL;
 	dps_status st = dps_fscan(&r, A1, A2, l->n, &tol, &ctl, &t);
 	free(A2);
-	if (st != DPS_OK) {
-		dps_table_free(t);
-		return analysis_status_error(c, -1, st, &ctl);
-	}
-	return analysis_result(c, t, out);
+	return analysis_finish(c, st, &ctl, t, out);
 }
 
 static int cmd_nnm(dps_call *c, value *out)
@@ -184,15 +176,7 @@ static int cmd_nnm(dps_call *c, value *out)
 	dps_table *t = NULL;
 	dps_status st = dps_nnm(&r, (int)mode, A1, l->n, &tol, &ctl, &t);
 	free(A1);
-	if (st == DPS_EBRANCH && t) {
-		analysis_warn(c, "%s", ctl.note[0] ? ctl.note : "the branch ended early");
-		return analysis_result(c, t, out);
-	}
-	if (st != DPS_OK) {
-		dps_table_free(t);
-		return analysis_status_error(c, -1, st, &ctl);
-	}
-	return analysis_result(c, t, out);
+	return analysis_finish(c, st, &ctl, t, out);
 }
 
 static int cmd_poincare(dps_call *c, value *out)
@@ -235,15 +219,7 @@ static int cmd_poincare(dps_call *c, value *out)
 	dps_table *t = NULL;
 	dps_status st = dps_poincare(&r, E, psi0, l->n, (size_t)crossings, &tol, &ctl, &t);
 	free(psi0);
-	if (st == DPS_EBRANCH && t) {
-		analysis_warn(c, "%s", ctl.note[0] ? ctl.note : "an orbit stopped early");
-		return analysis_result(c, t, out);
-	}
-	if (st != DPS_OK) {
-		dps_table_free(t);
-		return analysis_status_error(c, -1, st, &ctl);
-	}
-	return analysis_result(c, t, out);
+	return analysis_finish(c, st, &ctl, t, out);
 }
 
 static const dps_param p_energy[] = {
