@@ -4,7 +4,8 @@
 # cleanly too; an animation pauses and steps; TERM=dumb is refused.
 # Skips (77) without tmux.  Polls the screen instead of sleeping.
 command -v tmux >/dev/null 2>&1 || { echo "tmux not installed"; exit 77; }
-demo=$(cd "$(dirname "$0")" && pwd)/viewer_demo
+# make check runs tests from the top build directory (not srcdir)
+demo=$PWD/tests/unit/viewer_demo
 test -x "$demo" || { echo "no $demo"; exit 1; }
 work=$(mktemp -d /tmp/dps-viewer-XXXXXX) || exit 1
 # one tmux server per session: a new one on a just-killed socket races
