@@ -312,6 +312,13 @@ int dps_plot_write_gnuplot(const dps_plot *p, const char *path)
 	int n = 0;
 	if (h) {
 		fputs("set view map\nset palette rgb 33,13,10\n", f);
+		if (h->zmin < h->zmax) {
+			fputs("set cbrange [", f);
+			put_number(f, h->zmin);
+			fputc(':', f);
+			put_number(f, h->zmax);
+			fputs("]\n", f);
+		}
 		gp_levels(f, h);
 		fputs("splot $heat using 1:2:3 with pm3d nocontours notitle", f);
 		if (h->nlevels)

@@ -175,6 +175,10 @@ static void fit_ticks(const layout *L, double lo, double hi, int want, int most,
 
 static void z_bounds(const dps_heatmap *h, double *lo, double *hi)
 {
+	if (h->zmin < h->zmax && isfinite(h->zmin) && isfinite(h->zmax)) {
+		*lo = h->zmin, *hi = h->zmax;
+		return;
+	}
 	*lo = INFINITY, *hi = -INFINITY;
 	for (size_t i = 0; h->z && i < h->nx * h->ny; i++)
 		if (isfinite(h->z[i]))
@@ -550,14 +554,16 @@ static int legend_inside(dps_grid *g, const dps_plot *p, const layout *L, int ut
 	return 1;
 }
 
-/* Rows the legend takes below the plot, entries side by side. */
-static int legend_rows_below(const dps_plot *p, int utf8, int w)
+/* Rows the legend takes below the plot, entries side by side; at most a
+ * quarter of the height (the entries that do not fit are left out). */
+static int legend_rows_below(const dps_plot *p, int utf8, int w, int h)
 {
 	int lw, n = legend_entries(p, utf8, &lw);
 	int per_row = (w + 3) / (lw + 3);
 	if (per_row < 1)
 		per_row = 1;
-	return (n + per_row - 1) / per_row;
+	int rows = (n + per_row - 1) / per_row, most = h / 4 > 1 ? h / 4 : 1;
+	return rows < most ? rows : most;
 }
 
 static void legend_below(dps_grid *g, const dps_plot *p, const layout *L, int utf8, int colour)
@@ -625,7 +631,7 @@ int dps_plot_render(const dps_plot *p, const dps_render_opts *o, dps_grid *g)
 	if (done)
 		return 0;
 	dps_grid_free(g);
-	return render_pass(p, o, w, h, legend_rows_below(p, o->utf8, w), g, &done);
+	return render_pass(p, o, w, h, legend_rows_below(p, o->utf8, w, h), g, &done);
 }
 
 void dps_text_size(long ncols, long nrows, int *w, int *h)

@@ -40,13 +40,16 @@ typedef struct {
 /* z sampled on an nx-by-ny grid, z[j*nx + i] at x = x0 + i (x1-x0)/(nx-1),
  * y = y0 + j (y1-y0)/(ny-1): row j = 0 is y0.  Borrowed.  nlevels contour
  * lines are drawn at levels[] (borrowed); levels == NULL with nlevels > 0
- * asks for about nlevels nice levels chosen from the z range. */
+ * asks for about nlevels nice levels chosen from the z range.  The colour
+ * scale spans [zmin, zmax] when zmin < zmax (values beyond take the end
+ * colours, as for Fig. 2c's -2 < E < -1), else the finite z range. */
 typedef struct {
 	const double *z;
 	size_t nx, ny;
 	double x0, x1, y0, y1;
 	const double *levels;
 	size_t nlevels;
+	double zmin, zmax;
 } dps_heatmap;
 
 typedef enum { DPS_PLOT_XY = 0, DPS_PLOT_HEATMAP } dps_plot_kind;

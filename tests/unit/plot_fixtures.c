@@ -53,8 +53,10 @@ static void section(dps_plot_style style)
 	plot.series = s, plot.nseries = ORBITS;
 }
 
-/* Eq. (8) at rest for mu = lambda = 1, with the levels -1.5, Esep, Es. */
-static void energy_map(void)
+/* Eq. (8) at rest for mu = lambda = 1, with the levels -1.5, Esep, Es;
+ * low: the region -2 < E < -1 around the centre (Fig. 2c), its colour
+ * scale fixed to that interval. */
+static void energy_map(int low)
 {
 	enum { NX = 61, NY = 61 };
 	static double z[NX * NY];
@@ -65,7 +67,14 @@ static void energy_map(void)
 			double phi = -M_PI + 2 * M_PI * i / (NX - 1), psi = -M_PI + 2 * M_PI * j / (NY - 1);
 			z[j * NX + i] = -1.5 * cos(phi) - 0.5 * cos(psi);
 		}
-	dps_heatmap h = {z, NX, NY, -M_PI, M_PI, -M_PI, M_PI, levels, 3};
+	static const double low_levels[4] = {-1.8, -1.6, -1.4, -1.2};
+	dps_heatmap h = {z, NX, NY, -M_PI, M_PI, -M_PI, M_PI, levels, 3, 0, 0};
+	if (low) {
+		h.levels = low_levels, h.nlevels = 4;
+		h.zmin = -2, h.zmax = -1;
+		plot.xmin = plot.ymin = -1.6;
+		plot.xmax = plot.ymax = 1.6;
+	}
 	hm = h;
 	plot.kind = DPS_PLOT_HEATMAP;
 	plot.heatmap = &hm;
@@ -131,7 +140,8 @@ const dps_plot *plot_fixture(plot_fixture_id id)
 	case FIX_TIME_HISTORY: time_history(); break;
 	case FIX_SECTION: section(DPS_STYLE_DENSITY); break;
 	case FIX_SECTION_DOTS: section(DPS_STYLE_DOTS); break;
-	case FIX_ENERGY_MAP: energy_map(); break;
+	case FIX_ENERGY_MAP: energy_map(0); break;
+	case FIX_ENERGY_MAP_LOW: energy_map(1); break;
 	case FIX_RODS: rods(); break;
 	case FIX_FSCAN: fscan(); break;
 	case FIX_SINGLE_POINT: single_point(); break;

@@ -10,6 +10,7 @@ typedef enum {
 	FIX_SECTION,        /* a Poincare section, density style (Fig. 3) */
 	FIX_SECTION_DOTS,   /* the same as coloured braille dots, one per orbit */
 	FIX_ENERGY_MAP,     /* Eq. (8) over (phi0, psi0) with level lines (Fig. 2b) */
+	FIX_ENERGY_MAP_LOW, /* its part -2 < E < -1, colour scale fixed (Fig. 2c) */
 	FIX_RODS,           /* mode shapes as two rods (Fig. 7) */
 	FIX_FSCAN,          /* f(A2) with the zero line and a nan gap (Fig. 4) */
 	FIX_SINGLE_POINT,

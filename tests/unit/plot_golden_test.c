@@ -81,6 +81,8 @@ int main(void)
 		{"heatmap_utf8_ansi", FIX_ENERGY_MAP, 72, 24, 1, 1},
 		{"heatmap_utf8", FIX_ENERGY_MAP, 72, 24, 1, 0},
 		{"heatmap_ascii", FIX_ENERGY_MAP, 72, 24, 0, 0},
+		{"heatmap_low_utf8_ansi", FIX_ENERGY_MAP_LOW, 72, 24, 1, 1},
+		{"heatmap_low_utf8", FIX_ENERGY_MAP_LOW, 72, 24, 1, 0},
 		{"rods_utf8", FIX_RODS, 60, 24, 1, 0},
 		{"rods_ascii", FIX_RODS, 60, 24, 0, 0},
 		{"fscan_utf8", FIX_FSCAN, 60, 16, 1, 0},

@@ -153,7 +153,7 @@ static void test_degenerate_plots(void)
 	render_ok(&p, 40, 12, 1, "fixed empty range");
 
 	static const double z[4] = {NAN, NAN, NAN, NAN};
-	dps_heatmap hm = {z, 2, 2, 0, 1, 0, 1, NULL, 4};
+	dps_heatmap hm = {z, 2, 2, 0, 1, 0, 1, NULL, 4, 0, 0};
 	dps_plot_init(&p);
 	p.kind = DPS_PLOT_HEATMAP;
 	p.heatmap = &hm;
