@@ -66,6 +66,9 @@ int main(int argc, char **argv)
 	sigemptyset(&sa.sa_mask);
 	sigaction(SIGINT, &sa, NULL);
 	sigaction(SIGTERM, &sa, NULL);
+	/* so that when the terminal goes away only getch()'s ERR can end the
+	 * viewer: the test checks it ends instead of spinning */
+	signal(SIGHUP, SIG_IGN);
 
 	const char *what = argc > 1 ? argv[1] : "plot";
 	dps_view_opts o = {"dps-plot", &interrupted};

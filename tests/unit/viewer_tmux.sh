@@ -91,6 +91,32 @@ wait_for "E(φ0, ψ0)"
 keys q
 wait_for "viewer: ok"
 
+# The terminal goes away under the viewer (SIGHUP ignored by the demo):
+# getch() fails from then on, and the viewer must end, not spin.
+for what in plot anim; do
+	start $what
+	wait_for "h help"
+	pid=$($T display-message -p -t S '#{pane_pid}')
+	$T kill-server
+	i=0
+	while kill -0 "$pid" 2>/dev/null && [ $i -lt 50 ]; do sleep 0.1; i=$((i + 1)); done
+	if kill -0 "$pid" 2>/dev/null; then
+		echo "FAIL: viewer ($what) still running 5 s after its terminal closed"
+		ps -o pid,stat,pcpu,args -p "$pid"
+		kill "$pid"
+		exit 1
+	fi
+done
+
+# No terminal at all (no controlling tty, stdin not a tty): refused.
+if command -v setsid >/dev/null 2>&1; then
+	out=$(TERM=xterm setsid "$demo" plot </dev/null 2>&1)
+	case $out in
+	*"viewer: noterm"*) ;;
+	*) echo "FAIL: without a terminal: $out"; exit 1 ;;
+	esac
+fi
+
 # No cursor addressing: refused, so the caller can print text.
 session dumb plot
 wait_for "viewer: noterm"
