@@ -1,7 +1,20 @@
 /* plot.h: the whole API of the plotting core: a plot description (series,
  * heatmap, ranges), its rendering to a grid of cells, the text printer, the
  * gnuplot/TSV writers and the pendulum-rods helper.  Pure: no terminal, no
- * globals.  The ncurses viewer is in viewer.h. */
+ * globals.  The ncurses viewer is in viewer.h.  Typical use, columns of a
+ * row-major dps_table t plotted in place:
+ *
+ *     dps_series s = {t->data + jt, t->data + jphi, t->nrows, t->ncols,
+ *                     "φ", DPS_STYLE_LINES, DPS_COLOUR_DEFAULT};
+ *     dps_plot p;
+ *     dps_plot_init(&p);
+ *     p.title = "simulate", p.xlabel = "τ", p.series = &s, p.nseries = 1;
+ *     dps_render_opts o;
+ *     dps_render_opts_init(&o);
+ *     dps_text_size(cols, lines, &o.width, &o.height);
+ *     o.utf8 = locale_is_utf8, o.colour = dps_colour_default(isatty(1), term, no_color);
+ *     dps_plot_print(&p, &o, stdout);
+ */
 #ifndef DPS_PLOT_H
 #define DPS_PLOT_H
 
