@@ -212,9 +212,10 @@ static void layout_compute(const dps_plot *p, int w, int h,
 		cbar_w = 4 + L->zt.width;
 	}
 	axis_range(p->ymin, p->ymax, dy0, dy1, yticks_max(L->ph), !heat, &L->ymin, &L->ymax);
-	/* Twice: the y labels' width sets the area, the area the aspect. */
+	/* Twice: the y labels' width sets the area, the area the aspect, and
+	 * the aspect may change the y range and so its labels. */
 	for (int pass = 0; pass < 2; pass++) {
-		ticks_nice(L->ymin, L->ymax, yticks_max(L->ph), &L->yt);
+		fit_ticks(L, L->ymin, L->ymax, yticks_max(L->ph), L->ph, yticks_fit, &L->yt);
 		L->left = L->yt.width + 1;
 		int right_margin = 3 + cbar_w;
 		L->pw = w - L->left - 2 - right_margin;
@@ -236,7 +237,6 @@ static void layout_compute(const dps_plot *p, int w, int h,
 		}
 	}
 	L->cbar_col = heat ? L->right + 2 : -1;
-	fit_ticks(L, L->ymin, L->ymax, yticks_max(L->ph), L->ph, yticks_fit, &L->yt);
 	fit_ticks(L, L->xmin, L->xmax, L->pw / 3 + 1, L->pw / 3 + 1, xticks_fit, &L->xt);
 }
 

@@ -194,8 +194,62 @@ static void test_aspect(void)
 	CHECK(x0 <= -1 && x1 >= 1 && y0 <= -1 && y1 >= 1, "data stays inside");
 }
 
+/* Every y label left of the box is whole: a number inside the y range
+ * (a gutter too narrow would cut "-0.4" to "4"), and there are two. */
+static void check_ylabels(const dps_plot *p, int w, int h, const char *what)
+{
+	dps_render_opts o;
+	dps_render_opts_init(&o);
+	o.width = w, o.height = h;
+	dps_grid g;
+	double x0, x1, y0, y1;
+	dps_plot_ranges(p, &o, &x0, &x1, &y0, &y1);
+	CHECK(dps_plot_render(p, &o, &g) == 0, "%s: render", what);
+	int labels = 0;
+	for (int r = 0; r < g.h; r++) {
+		const dps_cell *row = &g.cells[r * g.w];
+		int c = 0;
+		while (c < g.w && row[c].ch != L'┤' && row[c].ch != L'│' && row[c].ch != L'┌' && row[c].ch != L'└')
+			c++;
+		if (c == g.w || row[c].ch != L'┤')
+			continue;
+		char text[64];
+		int n = 0;
+		for (int i = 0; i < c && n < 63; i++)
+			if (row[i].ch != L' ')
+				text[n++] = (char)row[i].ch;
+		text[n] = 0;
+		char *end;
+		double v = strtod(text, &end);
+		CHECK(n > 0 && *end == 0 && v >= y0 - 1e-9 * (y1 - y0) && v <= y1 + 1e-9 * (y1 - y0),
+		      "%s: y label \"%s\" outside [%g, %g]", what, text, y0, y1);
+		labels++;
+	}
+	CHECK(labels >= 2, "%s: %d y labels", what, labels);
+	dps_grid_free(&g);
+}
+
+static void test_ylabels(void)
+{
+	enum { N = 41 };
+	static double x[N], y[N];
+	for (int i = 0; i < N; i++)
+		x[i] = -1 + 0.05 * i, y[i] = 0.3 * sin(2.5 * x[i]) + 0.05;
+	dps_series s = {x, y, N, 0, NULL, DPS_STYLE_LINES, DPS_COLOUR_DEFAULT};
+	dps_plot p;
+	dps_plot_init(&p);
+	p.series = &s, p.nseries = 1;
+	for (int h = 8; h <= 40; h += 4)
+		check_ylabels(&p, 60, h, "f(A2)-like");
+	for (int i = 0; i < N; i++)
+		y[i] = -1e-7 * (1 + sin(x[i]));
+	for (int h = 8; h <= 40; h += 8)
+		check_ylabels(&p, 60, h, "small negative");
+}
+
 int main(void)
 {
+	test_ylabels();
 	test_ranges();
 	test_widen();
 	test_degenerate_plots();
