@@ -4,9 +4,8 @@
 # cleanly too; an animation pauses and steps; TERM=dumb is refused.
 # Skips (77) without tmux.  Polls the screen instead of sleeping.
 command -v tmux >/dev/null 2>&1 || { echo "tmux not installed"; exit 77; }
-# the demo is built in the build tree, which is the working directory of the tests
-demo=$(pwd)/tests/unit/viewer_demo
-[ -x "$demo" ] || demo=$(cd "$(dirname "$0")" && pwd)/viewer_demo
+# make check runs tests from the top build directory (not srcdir)
+demo=$PWD/tests/unit/viewer_demo
 test -x "$demo" || { echo "no $demo"; exit 1; }
 work=$(mktemp -d /tmp/dps-viewer-XXXXXX) || exit 1
 # one tmux server per session: a new one on a just-killed socket races
@@ -91,6 +90,32 @@ start heatmap
 wait_for "E(φ0, ψ0)"
 keys q
 wait_for "viewer: ok"
+
+# The terminal goes away under the viewer (SIGHUP ignored by the demo):
+# getch() fails from then on, and the viewer must end, not spin.
+for what in plot anim; do
+	start $what
+	wait_for "h help"
+	pid=$($T display-message -p -t S '#{pane_pid}')
+	$T kill-server
+	i=0
+	while kill -0 "$pid" 2>/dev/null && [ $i -lt 50 ]; do sleep 0.1; i=$((i + 1)); done
+	if kill -0 "$pid" 2>/dev/null; then
+		echo "FAIL: viewer ($what) still running 5 s after its terminal closed"
+		ps -o pid,stat,pcpu,args -p "$pid"
+		kill "$pid"
+		exit 1
+	fi
+done
+
+# No terminal at all (no controlling tty, stdin not a tty): refused.
+if command -v setsid >/dev/null 2>&1; then
+	out=$(TERM=xterm setsid "$demo" plot </dev/null 2>&1)
+	case $out in
+	*"viewer: noterm"*) ;;
+	*) echo "FAIL: without a terminal: $out"; exit 1 ;;
+	esac
+fi
 
 # No cursor addressing: refused, so the caller can print text.
 session dumb plot
