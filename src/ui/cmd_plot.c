@@ -422,7 +422,11 @@ static int fn_heatmap(dps_call *c, value *out)
 	}
 	m->z = grid;
 	m->levels = levels;
-	m->h = (dps_heatmap){grid, nx, ny, ux[0], ux[nx - 1], uy[0], uy[ny - 1], levels, nlev};
+	/* a colour scale fixed by zmin < zmax (e.g. Fig. 2c's -2 < E < -1), else from the data */
+	double zmin = call_num(c, 5), zmax = call_num(c, 6);
+	if (!(zmin < zmax))
+		zmin = zmax = 0;
+	m->h = (dps_heatmap){grid, nx, ny, ux[0], ux[nx - 1], uy[0], uy[ny - 1], levels, nlev, zmin, zmax};
 	grid = levels = NULL;
 	*out = value_object(&heatmap_type, m);
 	rc = out->o ? 0 : call_error(c, -1, "out of memory");
@@ -843,6 +847,8 @@ static const dps_param p_heatmap[] = {
 	{"y", P_STR, "psi0", "column along y"},
 	{"z", P_STR, "E", "column shaded"},
 	{"levels", P_ANY, "0", "contour levels: a list of values, or a count of nice levels"},
+	{"zmin", P_NUM, "nan", "low end of a fixed colour scale (with zmax)"},
+	{"zmax", P_NUM, "nan", "high end of a fixed colour scale (with zmin)"},
 };
 
 const dps_builtin dps_plot_commands[] = {
@@ -864,7 +870,7 @@ const dps_builtin dps_plot_commands[] = {
 	 NULL, NULL, "label=\"...\", style=\"lines\" | \"points\" | \"dots\" | \"density\".", NULL},
 	{"rods", 0, p_rods, 3, 0, fn_rods, "rods(phi, psi): the pendulum as two rods, for plot (Fig. 7)",
 	 NULL, "Fig. 7", NULL, NULL},
-	{"heatmap", 0, p_heatmap, 5, 0, fn_heatmap, "heatmap(t, x, y, z, levels): a shaded grid for plot (Fig. 2)",
+	{"heatmap", 0, p_heatmap, 7, 0, fn_heatmap, "heatmap(t, x, y, z, levels): a shaded grid for plot (Fig. 2)",
 	 NULL, "Fig. 2", NULL, NULL},
 	{NULL, 0, NULL, 0, 0, NULL, NULL, NULL, NULL, NULL, NULL},
 };
