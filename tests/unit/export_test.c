@@ -15,11 +15,7 @@
 
 #include "plot_fixtures.h"
 
-static int failures;
-
-#define CHECK(cond, ...) do { if (!(cond)) { failures++; \
-	fprintf(stderr, "%s:%d: ", __FILE__, __LINE__); fprintf(stderr, __VA_ARGS__); \
-	fputc('\n', stderr); } } while (0)
+#include "check.h"
 
 static long count_lines(const char *path)
 {
@@ -118,9 +114,9 @@ int main(void)
 		snprintf(path, sizeof path, "%s/%s.gp", dir, names[id]);
 		unlink(path);
 	}
-	if (failures == 0)
+	if (check_failures == 0)
 		rmdir(dir);
 	if (!gnuplot)
 		fprintf(stderr, "gnuplot not installed: scripts not rendered\n");
-	return failures ? 1 : 0;
+	return check_done();
 }

@@ -11,11 +11,7 @@
 
 #include "ui/grid.h"
 
-static int failures;
-
-#define CHECK(cond, ...) do { if (!(cond)) { failures++; \
-	fprintf(stderr, "%s:%d: ", __FILE__, __LINE__); fprintf(stderr, __VA_ARGS__); \
-	fputc('\n', stderr); } } while (0)
+#include "check.h"
 
 static char *print(const dps_grid *g, int utf8, int ansi)
 {
@@ -66,5 +62,5 @@ int main(void)
 	CHECK(w == 80 && h == 40, "a bad width alone falls back");
 	dps_text_size(132, 50, &w, &h);
 	CHECK(w == 132 && h == 50, "a given size is kept");
-	return failures ? 1 : 0;
+	return check_done();
 }

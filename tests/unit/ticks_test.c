@@ -13,11 +13,7 @@
 #include "ui/plot.h"
 #include "ui/ticks.h"
 
-static int failures;
-
-#define CHECK(cond, ...) do { if (!(cond)) { failures++; \
-	fprintf(stderr, "%s:%d: ", __FILE__, __LINE__); fprintf(stderr, __VA_ARGS__); \
-	fputc('\n', stderr); } } while (0)
+#include "check.h"
 
 /* Significant digits of a label's mantissa (trailing zeros of a fraction
  * are padding for alignment, not digits). */
@@ -254,5 +250,5 @@ int main(void)
 	test_widen();
 	test_degenerate_plots();
 	test_aspect();
-	return failures ? 1 : 0;
+	return check_done();
 }
