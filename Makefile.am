@@ -10,6 +10,7 @@ bin_PROGRAMS =
 noinst_LIBRARIES =
 noinst_PROGRAMS =
 check_PROGRAMS =
+check_LIBRARIES =
 TESTS =
 EXTRA_DIST = bootstrap README NEWS COPYING .ci/run
 CLEANFILES =

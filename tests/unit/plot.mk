@@ -1,7 +1,7 @@
 # tests/unit/plot.mk
 # The plotting core: golden text plots, ticks, exports; the viewer under tmux.
 # Plots shaped like the paper's figures, shared by the tests below.
-check_LIBRARIES = tests/unit/libplotfixtures.a
+check_LIBRARIES += tests/unit/libplotfixtures.a
 tests_unit_libplotfixtures_a_SOURCES = tests/unit/plot_fixtures.c tests/unit/plot_fixtures.h
 PLOT_TEST_LIBS = tests/unit/libplotfixtures.a $(PLOT_LIBS)
 
