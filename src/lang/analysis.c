@@ -85,6 +85,11 @@ void analysis_warn(dps_call *c, const char *fmt, ...)
 		fprintf(stderr, "dps: warning: %s: %s\n", c->b->name, msg);
 }
 
+int analysis_work(dps_call *c, double tau, double cells)
+{
+	return dps_charge(c->in, c->loc, tau * DPS_WORK_PER_TAU + cells);
+}
+
 int analysis_result(dps_call *c, dps_table *t, value *out)
 {
 	*out = value_table(t);

@@ -17,6 +17,9 @@ void analysis_control(dps_call *c, dps_control *ctl);
 int analysis_status_error(dps_call *c, int i, dps_status st, const dps_control *ctl);
 /* A warning on stderr, located at the call (when warnings are shown). */
 void analysis_warn(dps_call *c, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+/* Charge the work a command is about to do (see dps_interp.work_limit):
+ * tau units of time integrated and cells of the table it builds. */
+int analysis_work(dps_call *c, double tau, double cells);
 /* Wrap a core table as the call's result. */
 int analysis_result(dps_call *c, dps_table *t, value *out);
 /* Check every element of list argument i: nonzero when nonzero is set,

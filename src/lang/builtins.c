@@ -184,6 +184,8 @@ static int bi_len(dps_call *c, value *out)
 static int bi_append(dps_call *c, value *out)
 {
 	dps_list *l = call_list(c, 0);
+	if (list_too_deep(c->arg[1]))
+		return call_error(c, 1, "lists nested too deeply (at most %d levels)", DPS_MAX_LIST_NESTING);
 	value r = value_list(l->n + 1);
 	if (!r.o)
 		return call_error(c, -1, "out of memory");
@@ -201,6 +203,8 @@ static int bi_linspace(dps_call *c, value *out)
 		return call_error(c, isfinite(a) ? 1 : 0, "needs finite ends");
 	if (n < 1 || n > 10000000)
 		return call_error(c, 2, "n must be from 1 to 10000000 (it is %g)", n);
+	if (dps_charge(c->in, c->loc, n))
+		return -1;
 	value r = value_list((size_t)n);
 	if (!r.o)
 		return call_error(c, -1, "out of memory");

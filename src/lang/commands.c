@@ -90,6 +90,8 @@ static int cmd_emap(dps_call *c, value *out)
 	dps_list *a = call_list(c, 0), *b = call_list(c, 1);
 	if ((double)a->n * (double)b->n > MAX_ROWS)
 		return call_error(c, -1, "the grid has %zu x %zu points, more than the limit %.0f", a->n, b->n, MAX_ROWS);
+	if (analysis_work(c, 0, 3.0 * (double)a->n * (double)b->n))
+		return -1;
 	static const char *const names[] = {"phi0", "psi0", "E"};
 	dps_table *t = dps_table_new(3, names);
 	if (!t)
@@ -122,6 +124,8 @@ static int cmd_simulate(dps_call *c, value *out)
 		return call_error(c, 5, "dt must be > 0 (it is %g)", dt);
 	if (tend / dt + 1 > MAX_ROWS)
 		return call_error(c, 5, "tend/dt gives %.0f rows, more than the limit %.0f", floor(tend / dt) + 1, MAX_ROWS);
+	if (analysis_work(c, tend, 6 * (tend / dt + 1)))
+		return -1;
 	dps_control ctl;
 	analysis_control(c, &ctl);
 	dps_table *t = NULL;
@@ -145,6 +149,8 @@ static int cmd_fscan(dps_call *c, value *out)
 	if (analysis_amplitudes(c, 1, 0, AMPLITUDE_LIMIT))
 		return -1;
 	dps_list *l = call_list(c, 1);
+	if (analysis_work(c, (double)l->n * dps_tau_max(&r), 3.0 * (double)l->n))
+		return -1;
 	double *A2 = malloc(l->n * sizeof *A2);
 	if (!A2)
 		return call_error(c, -1, "out of memory");
@@ -174,6 +180,9 @@ static int cmd_nnm(dps_call *c, value *out)
 	if (analysis_amplitudes(c, 1, 1, AMPLITUDE_LIMIT))
 		return -1;
 	dps_list *l = call_list(c, 1);
+	/* a few shots of up to tau_max per point, as measured */
+	if (analysis_work(c, (double)l->n * dps_tau_max(&r), 7.0 * (double)l->n))
+		return -1;
 	double *A1 = malloc(l->n * sizeof *A1);
 	if (!A1)
 		return call_error(c, -1, "out of memory");
@@ -229,6 +238,12 @@ static int cmd_poincare(dps_call *c, value *out)
 	if ((double)l->n * crossings > MAX_ROWS) {
 		free(psi0);
 		return call_error(c, 2, "%zu orbits x %g crossings is more than the limit %.0f points", l->n, crossings, MAX_ROWS);
+	}
+	/* about one linear period of mode 1 per crossing */
+	if (analysis_work(c, (double)l->n * crossings * dps_tau_max(&r) / DPS_TAU_MAX_PERIODS,
+	                  7.0 * (double)l->n * crossings)) {
+		free(psi0);
+		return -1;
 	}
 	dps_control ctl;
 	analysis_control(c, &ctl);

@@ -64,6 +64,19 @@ void dps_error_set(dps_error *e, dps_loc loc, const char *fmt, ...)
 	va_end(ap);
 }
 
+/* Bytes from line to the start of character col (1-based), at most n. */
+static size_t col_offset(const char *line, size_t n, int col)
+{
+	size_t i = 0;
+	for (int c = 1; i < n && c < col; c++)
+		do
+			i++;
+		while (i < n && ((unsigned char)line[i] & 0xC0) == 0x80);
+	return i;
+}
+
+#define QUOTE_MAX 200   /* a longer line is quoted only around the error */
+
 /* The caret line keeps the source line's tabs so that it lines up in any
  * terminal; every other character, whatever its bytes, becomes one space. */
 void dps_error_print(FILE *f, const dps_error *e)
@@ -78,16 +91,22 @@ void dps_error_print(FILE *f, const dps_error *e)
 		return;
 	const char *line = s->text + e->loc.offset;
 	size_t n = strcspn(line, "\n");
-	if (n > 200)   /* a huge line is quoted only around the error */
-		n = 200;
-	fprintf(f, "%.*s\n", (int)n, line);
-	int col = 1;
-	for (size_t i = 0; i < n && col < e->loc.col; i++) {
+	size_t at = col_offset(line, n, e->loc.col);
+	size_t from = 0;
+	if (n > QUOTE_MAX) {
+		from = at > QUOTE_MAX / 2 ? col_offset(line, n, e->loc.col - QUOTE_MAX / 2) : 0;
+		size_t to = col_offset(line + from, n - from, QUOTE_MAX) + from;
+		fprintf(f, "%s%.*s%s\n", from ? "..." : "", (int)(to - from), line + from, to < n ? "..." : "");
+		if (from)
+			fputs("   ", f);
+	} else {
+		fprintf(f, "%.*s\n", (int)n, line);
+	}
+	for (size_t i = from; i < at; i++) {
 		unsigned char c = (unsigned char)line[i];
 		if ((c & 0xC0) == 0x80)
 			continue;  /* UTF-8 continuation byte */
 		fputc(c == '\t' ? '\t' : ' ', f);
-		col++;
 	}
 	fputs("^\n", f);
 }

@@ -41,6 +41,14 @@ int dps_fail(dps_interp *in, dps_loc loc, const char *fmt, ...)
 	return -1;
 }
 
+int dps_charge(dps_interp *in, dps_loc loc, double units)
+{
+	in->work_used += units;
+	if (in->work_limit > 0 && in->work_used > in->work_limit)
+		return dps_fail(in, loc, "work limit reached (%g units)", in->work_limit);
+	return 0;
+}
+
 static int oom(dps_interp *in, dps_loc loc)
 {
 	return dps_fail(in, loc, "out of memory");
@@ -188,6 +196,12 @@ static int arith(dps_interp *in, int op, value a, value b, dps_loc loc, value *o
 	if ((a.kind == V_STR || b.kind == V_STR) && (a.kind == V_STR || a.kind == V_NUM)
 	    && (b.kind == V_STR || b.kind == V_NUM)) {
 		if (op == T_PLUS) {
+			double bytes = (double)(a.kind == V_STR ? as_str(a)->len : 0)
+			             + (double)(b.kind == V_STR ? as_str(b)->len : 0);
+			if (bytes > DPS_MAX_STRING)
+				return dps_fail(in, loc, "the string would be longer than the limit of %u bytes", DPS_MAX_STRING);
+			if (dps_charge(in, loc, bytes))
+				return -1;
 			char *buf = NULL;
 			size_t len = 0;
 			if (append_text(a, &buf, &len) || append_text(b, &buf, &len)) {
@@ -216,6 +230,8 @@ static int arith(dps_interp *in, int op, value a, value b, dps_loc loc, value *o
 		if ((a.kind != V_LIST && a.kind != V_NUM) || (b.kind != V_LIST && b.kind != V_NUM))
 			goto bad;
 		size_t n = a.kind == V_LIST ? na : nb;
+		if (dps_charge(in, loc, (double)n))
+			return -1;
 		value r = value_list(n);
 		if (!r.o)
 			return oom(in, loc);
@@ -278,6 +294,8 @@ static int make_range(dps_interp *in, const dps_node *n, value *out)
 	double count = floor((b - a) / h + 1e-9) + 1;
 	if (count > DPS_MAX_LIST)
 		return dps_fail(in, n->loc, "the range has %.0f elements, more than the limit %d", count, DPS_MAX_LIST);
+	if (dps_charge(in, n->loc, count))
+		return -1;
 	size_t cnt = (size_t)count;
 	value r = value_list(cnt);
 	if (!r.o)
@@ -316,6 +334,8 @@ static int index_value(dps_interp *in, value x, value iv, dps_loc loc, value *ou
 	if (iv.kind == V_LIST) {
 		/* gather: x[[1, 3]] or a slice x[2:4] */
 		dps_list *il = as_list(iv);
+		if (dps_charge(in, loc, (double)il->n))
+			return -1;
 		if (x.kind == V_TABLE) {
 			dps_table *t = as_table(x);
 			dps_table *s = dps_table_new(t->ncols, (const char *const *)t->names);
@@ -392,6 +412,8 @@ static int member(dps_interp *in, value x, const dps_node *n, value *out)
 		*out = value_num(dps_table_get(t, as_row(x)->i, (size_t)j));
 		return 0;
 	}
+	if (dps_charge(in, n->loc, (double)t->nrows))
+		return -1;
 	value r = value_list(t->nrows);
 	if (!r.o)
 		return oom(in, n->loc);
@@ -646,6 +668,11 @@ static int call_builtin(dps_interp *in, const dps_builtin *b, dps_loc loc, argli
 		argv[k] = VNONE;
 		argl[k] = loc;
 	}
+	double size = 0;
+	for (size_t i = 0; i < a->n; i++)
+		size += a->v[i].kind == V_LIST ? (double)as_list(a->v[i])->n : 0;
+	if (dps_charge(in, loc, size))
+		return -1;
 	int rc = -1;
 	if (!b->variadic) {
 		int pos = 0;
@@ -746,7 +773,7 @@ static int condition(dps_interp *in, const dps_node *n, int *truth)
 	return 0;
 }
 
-static int eval(dps_interp *in, const dps_node *n, value *out)
+static int eval_node(dps_interp *in, const dps_node *n, value *out)
 {
 	value a, b;
 	int t;
@@ -765,6 +792,8 @@ static int eval(dps_interp *in, const dps_node *n, value *out)
 	case N_LIST: {
 		if (n->n > DPS_MAX_LIST)
 			return dps_fail(in, n->loc, "list too long");
+		if (dps_charge(in, n->loc, (double)n->n))
+			return -1;
 		value r = value_list(n->n);
 		if (!r.o)
 			return oom(in, n->loc);
@@ -772,6 +801,12 @@ static int eval(dps_interp *in, const dps_node *n, value *out)
 			if (eval(in, n->items[i], &a)) {
 				value_unref(r);
 				return -1;
+			}
+			if (list_too_deep(a)) {
+				value_unref(a);
+				value_unref(r);
+				return dps_fail(in, n->items[i]->loc, "lists nested too deeply (at most %d levels)",
+				                DPS_MAX_LIST_NESTING);
 			}
 			list_push(r, a);
 		}
@@ -852,6 +887,19 @@ static int eval(dps_interp *in, const dps_node *n, value *out)
 	default:
 		return dps_fail(in, n->loc, "internal: not an expression");
 	}
+}
+
+/* The evaluator recurses once per level of the tree: long chains like
+ * 1+1+...+1 are as deep as they are long, so the depth is bounded here. */
+static int eval(dps_interp *in, const dps_node *n, value *out)
+{
+	if (in->eval_depth >= DPS_MAX_EVAL_DEPTH)
+		return dps_fail(in, n->loc, "the expression is nested too deeply (more than %d levels)",
+		                DPS_MAX_EVAL_DEPTH);
+	in->eval_depth++;
+	int rc = eval_node(in, n, out);
+	in->eval_depth--;
+	return rc;
 }
 
 /* ------------------------------------------------------------------ */
@@ -955,6 +1003,9 @@ static exec_status exec(dps_interp *in, const dps_node *n, flow *fl);
 
 static exec_status exec_loop_body(dps_interp *in, const dps_node *body, flow *fl, int *stop)
 {
+	*stop = 1;
+	if (dps_charge(in, body->loc, 1))
+		return EX_ERR;
 	exec_status st = exec_block(in, body, fl);
 	*stop = 0;
 	if (st == EX_BREAK) {
@@ -1150,6 +1201,8 @@ static exec_status exec(dps_interp *in, const dps_node *n, flow *fl)
 {
 	value v;
 	int t;
+	if (dps_charge(in, n->loc, 1))
+		return EX_ERR;
 	switch (n->kind) {
 	case N_ASSIGN:
 		return assign(in, n) ? EX_ERR : EX_OK;

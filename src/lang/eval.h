@@ -27,6 +27,7 @@ typedef struct dps_interp {
 	FILE *text;               /* print and printf */
 	dps_error err;
 	int depth;                /* function calls in progress */
+	int eval_depth;           /* expressions being evaluated, nested */
 	int block_depth;          /* 0 at top level: expression statements print */
 	const dps_source *includes[64];
 	int ninclude;
@@ -35,9 +36,18 @@ typedef struct dps_interp {
 	/* progress of long commands (the ui sets it; may be NULL) */
 	void (*progress)(void *ud, size_t done, size_t total);
 	void *progress_ud;
+	/* A cap on the work of the whole run, 0 for none.  dps runs uncapped;
+	 * the fuzz harness sets a cap so that every input ends fast.  Work is
+	 * counted in units: one per statement or loop pass, one per list
+	 * element or string byte built, and DPS_WORK_PER_TAU per unit of time
+	 * an analysis command is about to integrate (its own estimate). */
+	double work_limit, work_used;
 } dps_interp;
 
+#define DPS_WORK_PER_TAU 1000.0
+
 #define DPS_MAX_CALL_DEPTH 200
+#define DPS_MAX_EVAL_DEPTH 5000
 
 /* A new interpreter with mu = lambda = 1, rtol, atol, pi, e, nan, inf and
  * args (the script arguments, each a number when it reads as one). */
@@ -55,6 +65,10 @@ int dps_get_var(dps_interp *in, const char *name, value *out);   /* borrowed; 0 
 int dps_set_var(dps_interp *in, const char *name, value v);     /* takes v's reference */
 /* Call visit for every variable name visible at top level (completion). */
 void dps_each_var(dps_interp *in, void (*visit)(const char *name, void *ud), void *ud);
+
+/* Count units of work (see work_limit): 0, or -1 with an error at loc
+ * when the cap is passed. */
+int dps_charge(dps_interp *in, dps_loc loc, double units);
 
 /* Raise a runtime error at loc; returns -1. */
 int dps_fail(dps_interp *in, dps_loc loc, const char *fmt, ...) __attribute__((format(printf, 3, 4)));

@@ -7,16 +7,23 @@
 
 #include "lang/format.h"
 
+/* Widths and precisions beyond this are refused: each one is memory. */
+#define FORMAT_MAX_WIDTH 10000
+
 typedef struct {
 	char *s;
 	size_t n, cap;
-	int bad;
+	int bad;         /* 1: no memory, 2: longer than DPS_MAX_STRING */
 } strbuf;
 
 static void sb_add(strbuf *b, const char *s, size_t n)
 {
 	if (b->bad)
 		return;
+	if (b->n + n > DPS_MAX_STRING) {
+		b->bad = 2;
+		return;
+	}
 	if (b->n + n + 1 > b->cap) {
 		size_t cap = b->cap ? b->cap : 64;
 		while (cap < b->n + n + 1)
@@ -76,12 +83,21 @@ int dps_format(dps_interp *in, dps_loc loc, const value *args, size_t n, char **
 		spec[k++] = *f++;
 		while (*f && strchr("-+ #0", *f) && k < 8)
 			spec[k++] = *f++;
-		while (*f >= '0' && *f <= '9' && k < 14)
+		long width = 0, prec = 0;
+		while (*f >= '0' && *f <= '9' && k < 14) {
+			width = width * 10 + (*f - '0');
 			spec[k++] = *f++;
+		}
 		if (*f == '.') {
 			spec[k++] = *f++;
-			while (*f >= '0' && *f <= '9' && k < 20)
+			while (*f >= '0' && *f <= '9' && k < 20) {
+				prec = prec * 10 + (*f - '0');
 				spec[k++] = *f++;
+			}
+		}
+		if (width > FORMAT_MAX_WIDTH || prec > FORMAT_MAX_WIDTH) {
+			free(b.s);
+			return dps_fail(in, loc, "a width or precision in the format is more than %d", FORMAT_MAX_WIDTH);
 		}
 		char conv = *f;
 		if (!conv || !strchr("diuxXocfFeEgGs", conv)) {
@@ -96,7 +112,7 @@ int dps_format(dps_interp *in, dps_loc loc, const value *args, size_t n, char **
 			return dps_fail(in, loc, "the format needs more values than the %zu given", n - 1);
 		}
 		value v = args[next++];
-		char piece[512];
+		char *piece = NULL;
 		int w = 0;
 		if (conv == 's') {
 			if (v.kind == V_STR) {
@@ -133,27 +149,28 @@ int dps_format(dps_interp *in, dps_loc loc, const value *args, size_t n, char **
 			if (conv == 'c') {
 				spec[k++] = 'c';
 				spec[k] = '\0';
-				w = snprintf(piece, sizeof piece, spec, (int)v.num);
+				w = asprintf(&piece, spec, (int)v.num);
 			} else {
 				spec[k++] = 'l';
 				spec[k++] = 'l';
 				spec[k++] = conv;
 				spec[k] = '\0';
 				if (conv == 'd' || conv == 'i')
-					w = snprintf(piece, sizeof piece, spec, (long long)v.num);
+					w = asprintf(&piece, spec, (long long)v.num);
 				else
-					w = snprintf(piece, sizeof piece, spec, (unsigned long long)v.num);
+					w = asprintf(&piece, spec, (unsigned long long)v.num);
 			}
 		} else {
 			spec[k++] = conv;
 			spec[k] = '\0';
-			w = snprintf(piece, sizeof piece, spec, v.num);
+			w = asprintf(&piece, spec, v.num);
 		}
 		if (w < 0) {
 			free(b.s);
-			return dps_fail(in, loc, "cannot format value %zu", next - 1);
+			return dps_fail(in, loc, "out of memory");
 		}
-		sb_add(&b, piece, (size_t)w < sizeof piece ? (size_t)w : sizeof piece - 1);
+		sb_add(&b, piece, (size_t)w);
+		free(piece);
 	}
 	if (next < n) {
 		free(b.s);
@@ -161,7 +178,13 @@ int dps_format(dps_interp *in, dps_loc loc, const value *args, size_t n, char **
 	}
 	if (b.bad) {
 		free(b.s);
+		if (b.bad == 2)
+			return dps_fail(in, loc, "the text would be longer than the limit of %u bytes", DPS_MAX_STRING);
 		return dps_fail(in, loc, "out of memory");
+	}
+	if (dps_charge(in, loc, (double)b.n)) {
+		free(b.s);
+		return -1;
 	}
 	if (!b.s)
 		sb_add(&b, "", 0);

@@ -10,8 +10,18 @@
 #include "lang/print.h"
 #include "lang/readfile.h"
 
+int dps_file_access = 1;
+
+static int access_off(char *why, size_t nwhy)
+{
+	snprintf(why, nwhy, "file access is off");
+	return -1;
+}
+
 int dps_read_file(const char *path, char **text, size_t *len, char *why, size_t nwhy)
 {
+	if (!dps_file_access)
+		return access_off(why, nwhy);
 	FILE *f = fopen(path, "rb");
 	if (!f) {
 		snprintf(why, nwhy, "%s", strerror(errno));
@@ -79,6 +89,8 @@ char *dps_realpath(const char *path, char *out, size_t n)
 
 int dps_save_tsv(const dps_table *t, const char *path, char *why, size_t nwhy)
 {
+	if (!dps_file_access)
+		return access_off(why, nwhy);
 	char tmp[4096];
 	if (snprintf(tmp, sizeof tmp, "%s.tmpXXXXXX", path) >= (int)sizeof tmp) {
 		snprintf(why, nwhy, "file name too long");

@@ -10,6 +10,10 @@
 /* Scripts larger than this are refused. */
 #define DPS_MAX_SOURCE (64u << 20)
 
+/* When 0, every read and write here fails with "file access is off": the
+ * fuzz harness runs scripts that must not touch the file system. */
+extern int dps_file_access;
+
 /* Read a whole file: 0 and a malloc'd NUL-terminated text; -1 and why. */
 int dps_read_file(const char *path, char **text, size_t *len, char *why, size_t nwhy);
 /* name relative to the directory of `from` (a path or NULL: the cwd). */

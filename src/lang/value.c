@@ -150,7 +150,14 @@ int list_push(value list, value item)
 		l->cap = cap;
 	}
 	l->v[l->n++] = item;
+	if (item.kind == V_LIST && as_list(item)->depth + 1 > l->depth)
+		l->depth = as_list(item)->depth + 1;
 	return 0;
+}
+
+int list_too_deep(value v)
+{
+	return v.kind == V_LIST && as_list(v)->depth + 1 >= DPS_MAX_LIST_NESTING;
 }
 
 const char *value_kind_name(dps_vkind k)

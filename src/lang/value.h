@@ -34,8 +34,12 @@ typedef struct {
 typedef struct {
 	dps_obj h;
 	size_t n, cap;
+	size_t depth;            /* levels of lists inside (0: none); list_push keeps it */
 	value *v;
 } dps_list;
+
+/* Lists nest at most this deep: printing, comparing and freeing them recurse. */
+#define DPS_MAX_LIST_NESTING 1000
 
 typedef struct {
 	dps_obj h;
@@ -72,6 +76,9 @@ typedef struct {
 
 #define VNONE ((value){V_NONE, 0, NULL})
 
+/* Strings longer than this (bytes) are refused before they are built. */
+#define DPS_MAX_STRING (64u << 20)
+
 value value_num(double x);
 /* These return VNONE with kind V_NONE on no memory; callers check with value_is_oom. */
 value value_str(const char *s, size_t len);
@@ -87,6 +94,8 @@ value value_ref(value v);
 void value_unref(value v);
 
 int list_push(value list, value item);    /* takes item's reference; -1 on no memory */
+/* 1 when a list holding v would nest deeper than DPS_MAX_LIST_NESTING. */
+int list_too_deep(value v);
 
 static inline dps_str *as_str(value v) { return (dps_str *)v.o; }
 static inline dps_list *as_list(value v) { return (dps_list *)v.o; }
