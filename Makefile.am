@@ -20,6 +20,7 @@ include $(srcdir)/src/lang/local.mk
 include $(srcdir)/src/ui/local.mk
 include $(srcdir)/tests/local.mk
 include $(srcdir)/bench/local.mk
+include $(srcdir)/fuzz/fuzz.mk
 
 # Directories in EXTRA_DIST come whole: drop what test runs left in them.
 dist-hook:
