@@ -198,6 +198,11 @@ static int lex_string(lexer *L)
 			L->e->incomplete = 1;
 			return -1;
 		}
+		if (c == '\0') {
+			free(buf);
+			dps_error_set(L->e, here(L), "NUL byte in source");
+			return -1;
+		}
 		if (c == '\n') {
 			free(buf);
 			dps_error_set(L->e, loc, "unterminated string (a string ends on its line)");
