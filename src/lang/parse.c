@@ -668,6 +668,8 @@ static dps_node *statement(parser *P)
 	case T_DEF:
 		n = def_statement(P);
 		break;
+	case T_ELSE:
+		return fail(P, t, "%s", "'else' without an 'if' before it");
 	case T_BREAK:
 		n = simple(P, N_BREAK);
 		break;
