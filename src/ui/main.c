@@ -35,6 +35,27 @@ static void usage(FILE *f)
 	      f);
 }
 
+/* What getopt_long refused in arg: a missing argument, an argument given
+ * to a long option that takes none, or an unknown option. */
+static void usage_error(const char *arg, int missing, const struct option *longopts)
+{
+	if (missing) {
+		fprintf(stderr, "dps: option '%s' needs an argument\n", arg);
+		return;
+	}
+	if (strncmp(arg, "--", 2) == 0) {
+		size_t n = strcspn(arg + 2, "=");
+		for (const struct option *o = longopts; o->name; o++)
+			if (arg[2 + n] == '=' && strlen(o->name) == n && strncmp(o->name, arg + 2, n) == 0) {
+				fprintf(stderr, "dps: option '--%s' takes no argument\n", o->name);
+				return;
+			}
+		fprintf(stderr, "dps: unknown option '%.*s'\n", (int)n + 2, arg);
+		return;
+	}
+	fprintf(stderr, "dps: unknown option '-%c'\n", optopt);
+}
+
 static int run_text(dps_interp *in, const char *name, const char *path, const char *text, size_t len)
 {
 	char real[4096];
@@ -104,8 +125,10 @@ int main(int argc, char **argv)
 	if (!evals)
 		return 1;
 	int c;
-	/* '+': stop at the first non-option, the script; its arguments are its own */
-	while ((c = getopt_long(argc, argv, "+e:qhV", longopts, NULL)) != -1) {
+	opterr = 0;   /* our messages name the program "dps", whatever argv[0] is */
+	/* '+': stop at the first non-option, the script; its arguments are its own;
+	 * ':': a missing option argument is told apart from an unknown option */
+	while ((c = getopt_long(argc, argv, "+:e:qhV", longopts, NULL)) != -1) {
 		switch (c) {
 		case 'e': evals[nevals++] = optarg; break;
 		case 't': tsv = 1; break;
@@ -131,6 +154,7 @@ int main(int argc, char **argv)
 			free(evals);
 			return 0;
 		default:
+			usage_error(argv[optind - 1], c == ':', longopts);
 			fputs("Try 'dps --help' for more information.\n", stderr);
 			free(evals);
 			return 2;
