@@ -87,10 +87,43 @@ char *dps_realpath(const char *path, char *out, size_t n)
 	return out;
 }
 
+/* A device, a pipe or a terminal is written in place: renaming a temp file
+ * over /dev/stdout or /dev/full would replace the device itself (as root). */
+static int save_in_place(const dps_table *t, const char *path, char *why, size_t nwhy)
+{
+	FILE *f = fopen(path, "w");
+	if (!f) {
+		snprintf(why, nwhy, "%s", strerror(errno));
+		return -1;
+	}
+	table_print_tsv(f, t);
+	int bad = fflush(f) != 0 || ferror(f);
+	int saved = errno;
+	if (fclose(f) != 0 && !bad) {
+		bad = 1;
+		saved = errno;
+	}
+	if (bad)
+		snprintf(why, nwhy, "%s", strerror(saved));
+	return bad ? -1 : 0;
+}
+
 int dps_save_tsv(const dps_table *t, const char *path, char *why, size_t nwhy)
 {
 	if (!dps_file_access)
 		return access_off(why, nwhy);
+	struct stat st;
+	if (stat(path, &st) == 0 && !S_ISREG(st.st_mode)) {
+		if (S_ISDIR(st.st_mode)) {
+			snprintf(why, nwhy, "it is a directory");
+			return -1;
+		}
+		return save_in_place(t, path, why, nwhy);
+	}
+	/* a symbolic link keeps pointing at the file: replace what it names */
+	char target[PATH_MAX];
+	if (lstat(path, &st) == 0 && S_ISLNK(st.st_mode) && realpath(path, target))
+		path = target;
 	char tmp[4096];
 	if (snprintf(tmp, sizeof tmp, "%s.tmpXXXXXX", path) >= (int)sizeof tmp) {
 		snprintf(why, nwhy, "file name too long");
