@@ -3,6 +3,8 @@
  * complete, run it, report.  History persists in $DPS_HISTFILE or
  * $XDG_STATE_HOME/dps/history. */
 #include <errno.h>
+#include <fcntl.h>
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -38,6 +40,34 @@ static void make_parent_dirs(const char *path)
 		}
 }
 
+/* Keep only the newest copy of every entry. */
+static void history_dedupe(void)
+{
+	for (int i = history_length - 1; i > 0; i--) {
+		HIST_ENTRY *h = history_get(history_base + i);
+		if (!h)
+			continue;
+		for (int j = i - 1; j >= 0; j--) {
+			HIST_ENTRY *o = history_get(history_base + j);
+			if (o && strcmp(o->line, h->line) == 0) {
+				free_history_entry(remove_history(j));
+				i--;
+			}
+		}
+	}
+}
+
+/* The file as it is now (other sessions may have appended to it),
+ * deduplicated and capped.  Entries are preceded by a "#TIME" line, so
+ * that a statement of several lines reads back as one entry. */
+static void history_load(void)
+{
+	clear_history();
+	if (histfile[0])
+		read_history(histfile);
+	history_dedupe();
+}
+
 static void history_open(void)
 {
 	const char *env = getenv("DPS_HISTFILE");
@@ -53,39 +83,56 @@ static void history_open(void)
 		histfile[0] = '\0';
 	using_history();
 	stifle_history(HISTORY_MAX);
-	if (histfile[0]) {
+	/* with these, a file that begins with a "#TIME" line reads as
+	 * multi-line entries; an older file of plain lines still reads */
+	history_comment_char = '#';
+	history_write_timestamps = 1;
+	if (histfile[0])
 		make_parent_dirs(histfile);
-		read_history(histfile);
-	}
+	history_load();
 }
 
 /* One entry per statement, the newest copy kept, the file appended at once
- * so that a crash or a second session loses nothing. */
+ * so that a crash or a second session loses nothing.  Trailing blanks (a
+ * completion's space, a paste's last newline) are not part of it; a line
+ * that would read back as a "#TIME" line gets a leading space. */
 static void history_remember(const char *stmt)
 {
+	size_t n = strlen(stmt);
+	while (n > 0 && strchr(" \t\r\n", stmt[n - 1]))
+		n--;
+	char *e = malloc(2 * n + 1);
+	if (!e)
+		return;
+	size_t k = 0;
+	for (size_t i = 0; i < n; i++) {
+		if ((i == 0 || stmt[i - 1] == '\n') && stmt[i] == '#' && stmt[i + 1] >= '0' && stmt[i + 1] <= '9')
+			e[k++] = ' ';
+		e[k++] = stmt[i];
+	}
+	e[k] = '\0';
 	for (int i = history_length - 1; i >= 0; i--) {
 		HIST_ENTRY *h = history_get(history_base + i);
-		if (h && strcmp(h->line, stmt) == 0) {
-			HIST_ENTRY *old = remove_history(i);
-			if (old)
-				free_history_entry(old);
-		}
+		if (h && strcmp(h->line, e) == 0)
+			free_history_entry(remove_history(i));
 	}
-	add_history(stmt);
+	add_history(e);
+	free(e);
 	if (histfile[0]) {
-		FILE *f = fopen(histfile, "a");
-		if (f)
-			fclose(f);
+		int fd = open(histfile, O_WRONLY | O_CREAT | O_APPEND, 0600);
+		if (fd >= 0)
+			close(fd);
 		append_history(1, histfile);
 	}
 }
 
-/* At the end the file is rewritten from memory: deduplicated and capped. */
+/* At the end the file is rewritten: this session's entries and any other
+ * session's, deduplicated, the newest HISTORY_MAX kept. */
 static void history_close(void)
 {
 	if (histfile[0]) {
+		history_load();
 		write_history(histfile);
-		history_truncate_file(histfile, HISTORY_MAX);
 	}
 }
 
@@ -106,44 +153,70 @@ static void on_line(char *line)
 
 enum { READ_LINE, READ_EOF, READ_INTERRUPT, READ_HANGUP };
 
+/* Ctrl-C at the prompt: the line is dropped, "^C" shown after it. */
+static void drop_line(void)
+{
+	rl_point = rl_end;
+	rl_redisplay();
+	fputs("^C", rl_outstream);
+	fflush(rl_outstream);
+	rl_free_line_state();
+	rl_callback_sigcleanup();
+	rl_cleanup_after_signal();
+	rl_callback_handler_remove();
+	fputc('\n', rl_outstream);
+	fflush(rl_outstream);
+}
+
+/* SIGINT, SIGHUP and SIGTERM are blocked except inside pselect, so a
+ * signal is either seen before waiting or ends the wait: never lost
+ * between the test of the flags and the wait (and never delivered while
+ * readline is half-way through a key). */
 static int read_line(const char *prompt, char **out)
 {
+	sigset_t block, old;
+	sigemptyset(&block);
+	sigaddset(&block, SIGINT);
+	sigaddset(&block, SIGHUP);
+	sigaddset(&block, SIGTERM);
+	sigprocmask(SIG_BLOCK, &block, &old);
+	session_interrupt_reset();   /* a Ctrl-C that came after the last statement ended */
 	have_line = got_eof = 0;
 	got_line = NULL;
 	rl_callback_handler_install(prompt, on_line);
-	while (!have_line) {
+	int result = -1;
+	while (result < 0) {
+		int fd = fileno(rl_instream);
+		if (session_hangup) {
+			rl_callback_handler_remove();
+			result = READ_HANGUP;
+			break;
+		}
+		if (dps_interrupt_flag) {
+			session_interrupt_reset();
+			drop_line();
+			result = READ_INTERRUPT;
+			break;
+		}
 		fd_set fds;
 		FD_ZERO(&fds);
-		FD_SET(fileno(rl_instream), &fds);
-		int r = select(fileno(rl_instream) + 1, &fds, NULL, NULL, NULL);
-		if (r < 0 && errno == EINTR) {
-			if (session_hangup) {
-				rl_callback_handler_remove();
-				return READ_HANGUP;
-			}
-			if (dps_interrupt_flag) {
-				session_interrupt_reset();
-				/* Ctrl-C at the prompt: drop the line, show a fresh prompt */
-				rl_free_line_state();
-				rl_callback_sigcleanup();
-				rl_cleanup_after_signal();
-				rl_callback_handler_remove();
-				fputs("^C\n", stdout);
-				fflush(stdout);
-				return READ_INTERRUPT;
-			}
+		FD_SET(fd, &fds);
+		int r = pselect(fd + 1, &fds, NULL, NULL, NULL, &old);
+		if (r < 0 && errno == EINTR)
 			continue;
-		}
 		if (r < 0) {
 			rl_callback_handler_remove();
-			return READ_EOF;
+			result = READ_EOF;
+			break;
 		}
 		rl_callback_read_char();
+		if (have_line)
+			result = got_eof ? READ_EOF : READ_LINE;
 	}
-	if (got_eof)
-		return READ_EOF;
-	*out = got_line;
-	return READ_LINE;
+	sigprocmask(SIG_SETMASK, &old, NULL);
+	if (result == READ_LINE)
+		*out = got_line;
+	return result;
 }
 
 /* ------------------------------------------------------------------ */
@@ -172,6 +245,8 @@ int repl_run(dps_interp *in, int quiet)
 	in->interactive = 1;
 	rl_readline_name = "dps";
 	rl_change_environment = 0;   /* keep LINES/COLUMNS out of the environment (ncurses reads them) */
+	if (!isatty(STDOUT_FILENO))
+		rl_outstream = stderr;   /* `dps | tee log`: prompts on the terminal, results in the log */
 	complete_install(in);
 	history_open();
 	if (!quiet)
@@ -183,8 +258,10 @@ int repl_run(dps_interp *in, int quiet)
 	for (;;) {
 		char *line = NULL;
 		int r = read_line(len ? PROMPT2 : PROMPT, &line);
-		if (r == READ_HANGUP)
+		if (r == READ_HANGUP) {
+			status = 128 + session_hangup;
 			break;
+		}
 		if (r == READ_INTERRUPT) {
 			free(buf);
 			buf = NULL;
@@ -192,7 +269,7 @@ int repl_run(dps_interp *in, int quiet)
 			continue;
 		}
 		if (r == READ_EOF) {
-			fputc('\n', stdout);
+			fputc('\n', rl_outstream);
 			break;
 		}
 		int bad = append(&buf, &len, line);
@@ -230,8 +307,10 @@ int repl_run(dps_interp *in, int quiet)
 			status = in->exit_code;
 			break;
 		}
-		if (session_hangup)
+		if (session_hangup) {
+			status = 128 + session_hangup;
 			break;
+		}
 	}
 	free(buf);
 	history_close();
