@@ -1,0 +1,84 @@
+# lib.sh: what the tmux-driven REPL tests share.  Each test sources it, gets
+# a private tmux server (-L, no config), a 100x30 pane, TERM=tmux-256color,
+# LANG=C.UTF-8, a fresh HOME and history file, and helpers that poll the
+# screen instead of sleeping.  Exit 77 (skip) without tmux.
+set -u
+if ! command -v tmux >/dev/null 2>&1; then
+	echo "SKIP: tmux is not installed"
+	exit 77
+fi
+dps=${DPS:-$(pwd)/src/dps}
+tmp=$(mktemp -d "${TMPDIR:-/tmp}/dps-tui.XXXXXX") || exit 99
+sock=dps-test-$$
+mkdir -p "$tmp/home" "$tmp/work"
+hist=$tmp/state/dps/history
+
+tm() { tmux -L "$sock" -f /dev/null "$@"; }
+cleanup() {
+	tm kill-server >/dev/null 2>&1
+	rm -rf "$tmp"
+}
+trap cleanup EXIT
+trap 'exit 1' INT TERM HUP
+
+fail() {
+	echo "FAIL: $*"
+	echo "--- screen:"
+	tm capture-pane -p -t dps 2>/dev/null | sed -e :a -e '/^\n*$/{$d;N;ba' -e '}'
+	exit 1
+}
+
+# start [VAR=value ...]: run dps -q in the pane, in $tmp/work, with the
+# variables given; when dps ends the pane shows "[dps exited N]" and stays.
+# $dps_pid is dps's process id.
+start() {
+	tm kill-session -t dps >/dev/null 2>&1
+	rm -f "$tmp/pid"
+	{
+		# a Ctrl-C for dps must not end this shell too (the reset handler
+		# leaves dps's own disposition as the default)
+		echo "trap : INT"
+		echo 'unset LC_ALL LC_NUMERIC LC_CTYPE LANGUAGE'
+		echo "export TERM=tmux-256color LANG=C.UTF-8 HOME='$tmp/home' XDG_STATE_HOME='$tmp/state' DPS_HISTFILE='$hist'"
+		for v in "$@"; do echo "export '$v'"; done
+		echo "sh -c 'echo \$\$ >\"\$0\"; exec \"\$1\" -q' '$tmp/pid' '$dps'"
+		echo 'echo "[dps exited $?]"'
+		echo 'exec sleep 60'
+	} >"$tmp/run.sh"
+	tm new-session -d -s dps -x 100 -y 30 -c "$tmp/work" "sh '$tmp/run.sh'" || fail "cannot start tmux"
+	wait_line 'dps>'
+	dps_pid=$(cat "$tmp/pid")
+}
+
+# the screen, wrapped lines joined, trailing blanks dropped
+screen() { tm capture-pane -p -J -t dps 2>/dev/null | sed 's/ *$//'; }
+
+# wait_for TEXT [SECONDS]: poll the screen until it shows TEXT (fixed string)
+wait_for() {
+	_limit=$(( ${2:-5} * 20 ))
+	_i=0
+	while ! screen | grep -qF -- "$1"; do
+		_i=$((_i + 1))
+		[ "$_i" -gt "$_limit" ] && fail "no '$1' on the screen after ${2:-5} s"
+		sleep 0.05
+	done
+}
+
+# count TEXT: how many lines of the screen contain TEXT
+count() { screen | grep -cF -- "$1"; }
+
+# keys ARGS: tmux send-keys to the pane (words like Enter, Tab, C-c, Up)
+keys() { tm send-keys -t dps "$@" || fail "send-keys $*"; }
+# type TEXT: literal text, no key names
+type_text() { tm send-keys -t dps -l -- "$1" || fail "send-keys -l $1"; }
+
+# wait_line LINE [SECONDS]: poll until a whole line of the screen is LINE
+wait_line() {
+	_limit=$(( ${2:-5} * 20 ))
+	_i=0
+	while ! screen | grep -qxF -- "$1"; do
+		_i=$((_i + 1))
+		[ "$_i" -gt "$_limit" ] && fail "no line '$1' on the screen after ${2:-5} s"
+		sleep 0.05
+	done
+}

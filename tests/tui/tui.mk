@@ -1,0 +1,14 @@
+# tests/tui: the REPL driven through tmux (completion, multi-line input,
+# Ctrl-C, history, signals, locale, paste) and batch stdin.  Each skips
+# (77) when tmux is missing.
+TUI_TESTS = \
+	tests/tui/complete.sh \
+	tests/tui/multiline.sh \
+	tests/tui/interrupt.sh \
+	tests/tui/history.sh \
+	tests/tui/hangup.sh \
+	tests/tui/locale.sh \
+	tests/tui/paste.sh \
+	tests/tui/pipe.sh
+TESTS += $(TUI_TESTS)
+EXTRA_DIST += $(TUI_TESTS) tests/tui/lib.sh
