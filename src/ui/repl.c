@@ -168,21 +168,70 @@ static void drop_line(void)
 	fflush(rl_outstream);
 }
 
-/* SIGINT, SIGHUP and SIGTERM are blocked except inside pselect, so a
- * signal is either seen before waiting or ends the wait: never lost
- * between the test of the flags and the wait (and never delivered while
- * readline is half-way through a key). */
+/* Ctrl-Z and window size changes while at the prompt.  These handlers are
+ * there only while a line is read: during a statement, SIGTSTP stops dps
+ * as usual and SIGWINCH stays free for ncurses (the plot viewer). */
+static volatile sig_atomic_t got_stop, got_winch;
+
+static void on_prompt_signal(int sig)
+{
+	if (sig == SIGTSTP)
+		got_stop = 1;
+	else
+		got_winch = 1;
+}
+
+/* Give the terminal back, stop; after fg take it again and redraw. */
+static void stop_at_prompt(void)
+{
+	struct sigaction dfl, mine;
+	memset(&dfl, 0, sizeof dfl);
+	dfl.sa_handler = SIG_DFL;
+	sigemptyset(&dfl.sa_mask);
+	if (rl_deprep_term_function)
+		rl_deprep_term_function();
+	sigaction(SIGTSTP, &dfl, &mine);
+	sigset_t tstp;
+	sigemptyset(&tstp);
+	sigaddset(&tstp, SIGTSTP);
+	sigprocmask(SIG_UNBLOCK, &tstp, NULL);
+	raise(SIGTSTP);
+	sigprocmask(SIG_BLOCK, &tstp, NULL);
+	sigaction(SIGTSTP, &mine, NULL);
+	if (rl_prep_term_function)
+		rl_prep_term_function(1);
+	rl_on_new_line();
+	rl_redisplay();
+}
+
+/* The signals dps answers at the prompt are blocked except inside pselect,
+ * so each is either seen before waiting or ends the wait: never lost
+ * between the test of the flags and the wait, never delivered while
+ * readline is half-way through a key. */
 static int read_line(const char *prompt, char **out)
 {
+	static const int sigs[] = {SIGINT, SIGHUP, SIGTERM, SIGTSTP, SIGWINCH};
 	sigset_t block, old;
 	sigemptyset(&block);
-	sigaddset(&block, SIGINT);
-	sigaddset(&block, SIGHUP);
-	sigaddset(&block, SIGTERM);
+	for (size_t i = 0; i < sizeof sigs / sizeof sigs[0]; i++)
+		sigaddset(&block, sigs[i]);
 	sigprocmask(SIG_BLOCK, &block, &old);
+	struct sigaction sa, old_tstp, old_winch;
+	memset(&sa, 0, sizeof sa);
+	sigemptyset(&sa.sa_mask);
+	sa.sa_handler = on_prompt_signal;
+	sigaction(SIGTSTP, NULL, &old_tstp);
+	if (old_tstp.sa_handler != SIG_IGN)   /* no job control: Ctrl-Z stays ignored */
+		sigaction(SIGTSTP, &sa, NULL);
+	sigaction(SIGWINCH, &sa, &old_winch);
+	got_stop = got_winch = 0;
 	session_interrupt_reset();   /* a Ctrl-C that came after the last statement ended */
 	have_line = got_eof = 0;
 	got_line = NULL;
+	static int initialized;   /* readline initializes itself at the first install */
+	if (initialized)
+		rl_resize_terminal();   /* the window may have changed while a statement ran */
+	initialized = 1;
 	rl_callback_handler_install(prompt, on_line);
 	int result = -1;
 	while (result < 0) {
@@ -197,6 +246,14 @@ static int read_line(const char *prompt, char **out)
 			drop_line();
 			result = READ_INTERRUPT;
 			break;
+		}
+		if (got_stop) {
+			got_stop = 0;
+			stop_at_prompt();
+		}
+		if (got_winch) {
+			got_winch = 0;
+			rl_resize_terminal();
 		}
 		fd_set fds;
 		FD_ZERO(&fds);
@@ -213,6 +270,8 @@ static int read_line(const char *prompt, char **out)
 		if (have_line)
 			result = got_eof ? READ_EOF : READ_LINE;
 	}
+	sigaction(SIGTSTP, &old_tstp, NULL);
+	sigaction(SIGWINCH, &old_winch, NULL);
 	sigprocmask(SIG_SETMASK, &old, NULL);
 	if (result == READ_LINE)
 		*out = got_line;
