@@ -35,7 +35,7 @@ keys Tab
 wait_line 'dps> include "pendulum_setup.dps"'
 keys C-u
 
-# help topics: `help po` completes to the poincare command
+# help topics: `help poinc` completes to the poincare command
 type_text 'help poinc'
 keys Tab
 wait_line 'dps> help poincare'

@@ -35,10 +35,10 @@ type_text 'w = 3'
 keys Enter
 type_text 'w = 3'
 keys Enter
-type_text 'poincare E=-1.5 psi0=0.1 crossings=100000'
+type_text 'nnm mode=1 A1=0.001:0.0001:0.7'
 keys Enter
-sleep 0.3
+wait_for '/6991'
 kill -TERM "$dps_pid"
 wait_for '[dps exited 143]'
 [ "$(grep -cx 'w = 3' "$hist")" = 1 ] || fail "after SIGTERM the history was not rewritten"
-grep -qx 'poincare E=-1.5 psi0=0.1 crossings=100000' "$hist" || fail "after SIGTERM the history lost the command"
+grep -qx 'nnm mode=1 A1=0.001:0.0001:0.7' "$hist" || fail "after SIGTERM the history lost the command"

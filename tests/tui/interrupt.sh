@@ -7,19 +7,20 @@ start
 
 type_text 'x = 42'
 keys Enter
-# about 20 s of work uninterrupted
+# about 20 s of work uninterrupted; Ctrl-C once its progress bar shows
 type_text 'nnm mode=1 A1=0.001:0.0001:0.7'
 keys Enter
-sleep 0.5
+wait_for '/6991'
 keys C-c
 t0=$(date +%s%N)
 wait_for 'error: nnm: interrupted' 2
 wait_line 'dps>' 2
 t1=$(date +%s%N)
 ms=$(( (t1 - t0) / 1000000 ))
-# about 150 ms on an idle machine; the limit leaves room for a loaded one
-# (make -j check on two cores)
-[ "$ms" -lt 1500 ] || fail "the prompt came back after $ms ms"
+# 150-300 ms on an idle machine, up to 1.4 s seen with `make -j8 check`
+# on two cores (the time includes this script's polling); a command that
+# did not poll the flag would take about 20 s
+[ "$ms" -lt 2500 ] || fail "the prompt came back after $ms ms"
 echo "prompt back $ms ms after Ctrl-C"
 type_text 'print x'
 keys Enter

@@ -1,5 +1,5 @@
 # tests/tui: the REPL driven through tmux (completion, multi-line input,
-# Ctrl-C, history, signals, locale, paste) and batch stdin.  Each skips
+# Ctrl-C, Ctrl-Z, history, signals, locale, paste) and batch stdin.  Each skips
 # (77) when tmux is missing.
 TUI_TESTS = \
 	tests/tui/complete.sh \
@@ -9,6 +9,7 @@ TUI_TESTS = \
 	tests/tui/hangup.sh \
 	tests/tui/locale.sh \
 	tests/tui/paste.sh \
+	tests/tui/stop.sh \
 	tests/tui/pipe.sh
 TESTS += $(TUI_TESTS)
 EXTRA_DIST += $(TUI_TESTS) tests/tui/lib.sh

@@ -1,0 +1,36 @@
+#!/bin/sh
+# Ctrl-Z at the prompt stops dps with the terminal given back to the shell;
+# after fg the prompt and the half-typed line come back and editing goes
+# on.  Needs a shell with job control in the pane: bash (skipped without).
+. "${DPS_SRCDIR:-$(dirname "$0")/../..}/tests/tui/lib.sh"
+if ! command -v bash >/dev/null 2>&1; then
+	echo "SKIP: no bash for job control"
+	exit 77
+fi
+tm new-session -d -s dps -x 100 -y 30 -c "$tmp/work" \
+	"env -u LC_ALL TERM=tmux-256color LANG=C.UTF-8 HOME='$tmp/home' DPS_HISTFILE='$hist' PS1='sh$ ' bash --norc --noprofile -i" ||
+	fail "cannot start tmux"
+wait_line 'sh$'
+type_text "'$dps' -q"
+keys Enter
+wait_line 'dps>'
+type_text 'print 3'
+keys C-z
+wait_for 'Stopped'
+wait_line 'sh$'
+type_text 'fg'
+keys Enter
+# the line is drawn again under the shell's messages
+i=0
+until [ "$(count 'dps> print 3')" = 2 ]; do
+	i=$((i + 1))
+	[ "$i" -gt 100 ] && fail "after fg the line was not drawn again"
+	sleep 0.05
+done
+type_text '4'
+keys Enter
+wait_line '34'
+keys C-d
+type_text 'echo "[dps exited $?]"'
+keys Enter
+wait_for '[dps exited 0]'
