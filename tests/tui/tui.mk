@@ -1,6 +1,6 @@
 # tests/tui: the REPL driven through tmux (completion, multi-line input,
-# Ctrl-C, Ctrl-Z, history, signals, locale, paste) and batch stdin.  Each skips
-# (77) when tmux is missing.
+# Ctrl-C, Ctrl-Z, history, signals, locale, paste, tables) and batch stdin.
+# Each skips (77) when tmux is missing.
 TUI_TESTS = \
 	tests/tui/complete.sh \
 	tests/tui/multiline.sh \
@@ -10,6 +10,7 @@ TUI_TESTS = \
 	tests/tui/locale.sh \
 	tests/tui/paste.sh \
 	tests/tui/stop.sh \
+	tests/tui/table.sh \
 	tests/tui/pipe.sh
 TESTS += $(TUI_TESTS)
 EXTRA_DIST += $(TUI_TESTS) tests/tui/lib.sh
