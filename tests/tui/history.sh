@@ -2,7 +2,8 @@
 # History across sessions: Ctrl-D exits with status 0 and keeps the
 # history; the next session's up-arrow shows the last statement of the one
 # before; a statement entered twice is kept once, the newer copy; the
-# file keeps the newest 1000 statements.
+# file keeps the newest 1000 statements; two sessions at once both keep
+# theirs.
 . "${DPS_SRCDIR:-$(dirname "$0")/../..}/tests/tui/lib.sh"
 start
 type_text 'y = 5'
@@ -33,6 +34,31 @@ keys C-u C-d
 wait_for '[dps exited 0]'
 [ "$(grep -cx 'y = 5' "$hist")" = 1 ] || fail "'y = 5' is in the history file more than once"
 [ "$(grep -cx 'print y + 1' "$hist")" = 1 ] || fail "'print y + 1' is in the history file more than once"
+
+# two sessions at once: the one that ends last keeps the other's statements
+start
+tm new-session -d -s two -x 100 -y 30 -c "$tmp/work" "sh '$tmp/run.sh'" || fail "cannot start tmux"
+tm send-keys -t two -l 'from_two = 2' && tm send-keys -t two Enter
+type_text 'from_one = 1'
+keys Enter
+wait_line 'dps>'
+i=0
+until grep -qx 'from_two = 2' "$hist"; do
+	i=$((i + 1))
+	[ "$i" -gt 100 ] && fail "the second session did not append its statement"
+	sleep 0.05
+done
+tm send-keys -t two C-d
+i=0
+until tm capture-pane -p -t two | grep -qF '[dps exited 0]'; do
+	i=$((i + 1))
+	[ "$i" -gt 100 ] && fail "the second session did not end"
+	sleep 0.05
+done
+keys C-d
+wait_for '[dps exited 0]'
+grep -qx 'from_one = 1' "$hist" || fail "the first session's statement is lost"
+grep -qx 'from_two = 2' "$hist" || fail "the second session's statement is lost"
 
 # capped: a file of 1200 statements keeps the newest 1000
 i=1
