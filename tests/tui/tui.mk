@@ -1,0 +1,16 @@
+# tests/tui: the REPL driven through tmux (completion, multi-line input,
+# Ctrl-C, Ctrl-Z, history, signals, locale, paste, tables) and batch stdin.
+# Each skips (77) when tmux is missing.
+TUI_TESTS = \
+	tests/tui/complete.sh \
+	tests/tui/multiline.sh \
+	tests/tui/interrupt.sh \
+	tests/tui/history.sh \
+	tests/tui/hangup.sh \
+	tests/tui/locale.sh \
+	tests/tui/paste.sh \
+	tests/tui/stop.sh \
+	tests/tui/table.sh \
+	tests/tui/pipe.sh
+TESTS += $(TUI_TESTS)
+EXTRA_DIST += $(TUI_TESTS) tests/tui/lib.sh
