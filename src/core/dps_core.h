@@ -79,8 +79,31 @@ typedef struct {
 #define DPS_RTOL_DEFAULT 1e-13
 #define DPS_ATOL_DEFAULT 1e-13
 
+/* The integrators (dps_control.integrator).  DOP853 (Hairer's explicit
+ * Runge-Kutta 8(5,3) with its dense output of order 7, events located on
+ * that output) is about 2-4x faster than CVODE for these 4 states, where
+ * SUNDIALS' per-step overhead dominates; CVODE Adams (Newton, dense) stays
+ * selectable.  DPS_INTEGRATOR_DEFAULT reads the environment variable
+ * DPS_INTEGRATOR ("dop853" or "cvode") and otherwise takes DOP853. */
+typedef enum {
+	DPS_INTEGRATOR_DEFAULT = 0,
+	DPS_INTEGRATOR_DOP853,
+	DPS_INTEGRATOR_CVODE
+} dps_integrator;
+
+/* Most threads an analysis uses (dps_control.threads). */
+#define DPS_THREADS_MAX 64
+
 typedef struct dps_control {
 	const volatile sig_atomic_t *interrupt;  /* polled; nonzero stops the work */
+	/* Set by the caller; 0 means the default.  integrator: a dps_integrator.
+	 * threads: how many threads poincare and fscan spread their orbits or
+	 * points over; 0 reads the environment variable DPS_THREADS, else takes
+	 * the number of online processors (at most DPS_THREADS_MAX).  The
+	 * results do not depend on it: each orbit or point is computed alone,
+	 * from a fresh start, and the rows are put back in order. */
+	int integrator;
+	int threads;
 	/* called now and then with work done out of total; may be NULL */
 	void (*progress)(void *ud, size_t done, size_t total);
 	void *ud;

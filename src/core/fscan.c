@@ -41,7 +41,7 @@ dps_status dps_fscan_point(const dps_rods *r, double A1, double A2, const dps_to
 	if (!amplitude_ok(A1) || !amplitude_ok(A2))
 		return DPS_EPARAM;
 	dps_integ *in;
-	dps_status st = dps_integ_new(r, tol, &in);
+	dps_status st = dps_integ_new_kind(r, tol, dps_integrator_of(ctl), &in);
 	if (st != DPS_OK)
 		return st;
 	st = dps_shoot(in, A1, A2, DPS_EVENT_PHI_EQ_PSI, dps_tau_max(r), ctl, f, tau);
@@ -64,7 +64,7 @@ dps_status dps_fscan(const dps_rods *r, double A1, const double *A2, size_t n,
 	if ((double)n * 3 > (double)DPS_TABLE_MAX_CELLS)
 		return DPS_ENOMEM;
 	dps_integ *in;
-	dps_status st = dps_integ_new(r, tol, &in);
+	dps_status st = dps_integ_new_kind(r, tol, dps_integrator_of(ctl), &in);
 	if (st != DPS_OK)
 		return st;
 	dps_table *t = dps_table_new(3, fscan_cols);

@@ -1,8 +1,10 @@
-/* integrate.c: CVODE (Adams, Newton with a dense difference-quotient
- * Jacobian) over Eqs. (6)-(7), with the event root functions, chunked so
- * that the interrupt flag is polled, and reused across many short runs. */
+/* integrate.c: the integrators over Eqs. (6)-(7): DOP853 (dop853.c) with
+ * events located on its dense output, or CVODE (Adams, Newton with a dense
+ * difference-quotient Jacobian) with its root finder; chunked so that the
+ * interrupt flag is polled, and reused across many short runs. */
 #include <math.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include <cvode/cvode.h>
 #include <cvode/cvode_ls.h>
@@ -12,15 +14,20 @@
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
+#include "core/dop853.h"
 #include "core/integrate.h"
 
 /* Longest stretch of time integrated between two polls of the interrupt
  * flag: about 100 steps, 0.2 ms at the default tolerances (measured). */
 #define CHUNK_TIME 2.0
+/* DOP853 steps between two polls of the interrupt flag (~0.1 ms). */
+#define CHUNK_STEPS 64
 
 struct dps_integ {
 	dps_rods rods;
-	SUNContext ctx;
+	dps_integrator kind;
+	dop853 dop;        /* DPS_INTEGRATOR_DOP853 */
+	SUNContext ctx;    /* DPS_INTEGRATOR_CVODE: the rest */
 	void *cv;
 	N_Vector y;
 	SUNMatrix A;
@@ -51,6 +58,28 @@ void dps_control_begin(dps_control *ctl)
 	ctl->note[0] = '\0';
 }
 
+dps_integrator dps_integrator_of(const dps_control *ctl)
+{
+	if (ctl && (ctl->integrator == DPS_INTEGRATOR_DOP853 || ctl->integrator == DPS_INTEGRATOR_CVODE))
+		return ctl->integrator;
+	const char *e = getenv("DPS_INTEGRATOR");
+	return e && strcmp(e, "cvode") == 0 ? DPS_INTEGRATOR_CVODE : DPS_INTEGRATOR_DOP853;
+}
+
+/* The value whose zero is the event, O(1) in the angles and never NaN: a
+ * NaN makes the 6.4.1 root iteration loop forever (LLNL/sundials #258). */
+static double event_value(dps_event ev, const double Y[4])
+{
+	double v;
+	switch (ev) {
+	case DPS_EVENT_PHI_EQ_PSI: v = Y[DPS_PHI] - Y[DPS_PSI]; break;
+	case DPS_EVENT_PHI_ZERO: v = Y[DPS_PHI]; break;
+	case DPS_EVENT_DPHI_DOWN: v = Y[DPS_DPHI]; break;
+	default: v = 1.0; break;
+	}
+	return isfinite(v) ? v : 1.0;
+}
+
 static int integ_rhs(sunrealtype t, N_Vector y, N_Vector dy, void *ud)
 {
 	const dps_integ *in = ud;
@@ -64,21 +93,11 @@ static int integ_rhs(sunrealtype t, N_Vector y, N_Vector dy, void *ud)
 	return 0;
 }
 
-/* The root functions are O(1) in the angles and never NaN: a NaN makes the
- * 6.4.1 root iteration loop forever (LLNL/sundials #258). */
 static int integ_root(sunrealtype t, N_Vector y, sunrealtype *g, void *ud)
 {
 	const dps_integ *in = ud;
-	const double *Y = N_VGetArrayPointer(y);
-	double v;
 	(void)t;
-	switch (in->event) {
-	case DPS_EVENT_PHI_EQ_PSI: v = Y[DPS_PHI] - Y[DPS_PSI]; break;
-	case DPS_EVENT_PHI_ZERO: v = Y[DPS_PHI]; break;
-	case DPS_EVENT_DPHI_DOWN: v = Y[DPS_DPHI]; break;
-	default: v = 1.0; break;
-	}
-	g[0] = isfinite(v) ? v : 1.0;
+	g[0] = event_value(in->event, N_VGetArrayPointer(y));
 	return 0;
 }
 
@@ -94,34 +113,29 @@ static void integ_quiet(int code, const char *module, const char *function, char
 
 static long integ_evals_now(const dps_integ *in)
 {
+	if (in->kind == DPS_INTEGRATOR_DOP853)
+		return in->dop.nfev;
 	long nfe = 0, nfels = 0;
+	if (!in->cv)
+		return 0;
 	CVodeGetNumRhsEvals(in->cv, &nfe);
 	CVodeGetNumLinRhsEvals(in->cv, &nfels);
 	return nfe + nfels;
 }
 
-dps_status dps_integ_new(const dps_rods *r, const dps_tol *tol, dps_integ **out)
+static dps_status integ_new_cvode(dps_integ *in, const dps_tol *tol)
 {
-	*out = NULL;
-	if (dps_rods_check(r) != DPS_OK || dps_tol_check(tol) != DPS_OK)
-		return DPS_EPARAM;
-	dps_integ *in = calloc(1, sizeof *in);
-	if (!in)
-		return DPS_ENOMEM;
-	in->rods = *r;
 #if SUNDIALS_VERSION_MAJOR >= 7
 	if (SUNContext_Create(SUN_COMM_NULL, &in->ctx) != 0)
-		goto fail;
+		return DPS_ENOMEM;
+	SUNContext_ClearErrHandlers(in->ctx);  /* nothing printed (see integ_quiet) */
 #else
 	if (SUNContext_Create(NULL, &in->ctx) != 0)
-		goto fail;
-#endif
-#if SUNDIALS_VERSION_MAJOR >= 7
-	SUNContext_ClearErrHandlers(in->ctx);  /* nothing printed (see integ_quiet) */
+		return DPS_ENOMEM;
 #endif
 	in->y = N_VNew_Serial(DPS_NSTATE, in->ctx);
 	if (!in->y)
-		goto fail;
+		return DPS_ENOMEM;
 	N_VConst(0.0, in->y);
 	/* Adams: the problem is not stiff and BDF needs 2-3x the steps; Newton
 	 * with a dense Jacobian takes 40 % fewer RHS calls than fixed point
@@ -137,29 +151,51 @@ dps_status dps_integ_new(const dps_rods *r, const dps_tol *tol, dps_integ **out)
 	    || CVodeSetErrHandlerFn(in->cv, integ_quiet, NULL) != CV_SUCCESS
 #endif
 	   )
-		goto fail;
+		return DPS_ENOMEM;
 	in->A = SUNDenseMatrix(DPS_NSTATE, DPS_NSTATE, in->ctx);
 	if (!in->A)
-		goto fail;
+		return DPS_ENOMEM;
 	in->LS = SUNLinSol_Dense(in->y, in->A, in->ctx);
 	if (!in->LS || CVodeSetLinearSolver(in->cv, in->LS, in->A) != CV_SUCCESS)
-		goto fail;
+		return DPS_ENOMEM;
 	if (CVodeRootInit(in->cv, 1, integ_root) != CV_SUCCESS)
-		goto fail;
+		return DPS_ENOMEM;
 	/* dphi(0) = 0 exactly at rest: not an event, and not worth a warning */
 	CVodeSetNoInactiveRootWarn(in->cv);
+	return DPS_OK;
+}
+
+dps_status dps_integ_new_kind(const dps_rods *r, const dps_tol *tol, dps_integrator kind,
+                              dps_integ **out)
+{
+	*out = NULL;
+	if (dps_rods_check(r) != DPS_OK || dps_tol_check(tol) != DPS_OK)
+		return DPS_EPARAM;
+	dps_integ *in = calloc(1, sizeof *in);
+	if (!in)
+		return DPS_ENOMEM;
+	in->rods = *r;
+	in->kind = kind == DPS_INTEGRATOR_CVODE ? DPS_INTEGRATOR_CVODE : DPS_INTEGRATOR_DOP853;
+	if (in->kind == DPS_INTEGRATOR_DOP853)
+		dop853_init(&in->dop, r, tol->rtol, tol->atol);
+	else if (integ_new_cvode(in, tol) != DPS_OK) {
+		dps_integ_free(in, NULL);
+		return DPS_ENOMEM;
+	}
 	*out = in;
 	return DPS_OK;
-fail:
-	dps_integ_free(in, NULL);
-	return DPS_ENOMEM;
+}
+
+dps_status dps_integ_new(const dps_rods *r, const dps_tol *tol, dps_integ **out)
+{
+	return dps_integ_new_kind(r, tol, dps_integrator_of(NULL), out);
 }
 
 void dps_integ_free(dps_integ *in, dps_control *ctl)
 {
 	if (!in)
 		return;
-	if (ctl && in->cv)
+	if (ctl)
 		ctl->rhs_evals += in->evals_done + integ_evals_now(in);
 	if (in->cv)
 		CVodeFree(&in->cv);
@@ -176,21 +212,23 @@ void dps_integ_free(dps_integ *in, dps_control *ctl)
 
 dps_status dps_integ_start(dps_integ *in, const double y0[4], dps_event ev)
 {
-	double *Y = N_VGetArrayPointer(in->y);
-	for (int i = 0; i < DPS_NSTATE; i++) {
+	for (int i = 0; i < DPS_NSTATE; i++)
 		if (!isfinite(y0[i]))
 			return DPS_EPARAM;
+	in->event = ev;
+	in->t = 0.0;
+	if (in->kind == DPS_INTEGRATOR_DOP853)
+		return dop853_start(&in->dop, y0) == 0 ? DPS_OK : DPS_EINTEGRATOR;
+	double *Y = N_VGetArrayPointer(in->y);
+	for (int i = 0; i < DPS_NSTATE; i++)
 		Y[i] = y0[i];
-	}
 	in->evals_done += integ_evals_now(in);  /* ReInit zeroes the counters */
 	if (CVodeReInit(in->cv, 0.0, in->y) != CV_SUCCESS)
 		return DPS_EINTEGRATOR;
-	in->event = ev;
 	/* the direction must be set after CVodeRootInit (CV_ILL_INPUT before) */
 	int dir = ev == DPS_EVENT_DPHI_DOWN ? -1 : 0;
 	if (CVodeSetRootDirection(in->cv, &dir) != CV_SUCCESS)
 		return DPS_EINTEGRATOR;
-	in->t = 0.0;
 	return DPS_OK;
 }
 
@@ -217,16 +255,124 @@ static dps_status integ_step_to(dps_integ *in, double tout, double tend, double 
 	return DPS_OK;
 }
 
+static dps_status integ_stopped(dps_status st, double t, dps_control *ctl)
+{
+	if (ctl)
+		ctl->t_reached = t;
+	return st;
+}
+
+/* Whether the armed event happens in a step from g0 to g1, as CVODE sees
+ * it: a sign change (or a landing on zero) from a nonzero start, and for
+ * dphi = 0 only from + to -.  A start exactly on zero (dphi at rest) is
+ * not an event. */
+static int event_crossed(dps_event ev, double g0, double g1)
+{
+	if (ev == DPS_EVENT_NONE || g0 == 0)
+		return 0;
+	if (ev == DPS_EVENT_DPHI_DOWN)
+		return g0 > 0 && g1 <= 0;
+	return (g0 > 0) != (g1 > 0) || g1 == 0;
+}
+
+/* g on the dense output of the last step at theta in [0, 1]. */
+static double event_dense(dps_integ *in, double th)
+{
+	dop853 *d = &in->dop;
+	if (in->event == DPS_EVENT_PHI_EQ_PSI)
+		return dop853_dense_at(d, DPS_PHI, th) - dop853_dense_at(d, DPS_PSI, th);
+	return dop853_dense_at(d, in->event == DPS_EVENT_PHI_ZERO ? DPS_PHI : DPS_DPHI, th);
+}
+
+/* The event inside the last step, g(0) = g0 and g(1) = g1 of opposite
+ * signs: the Illinois variant of regula falsi on the dense output (order
+ * 7, so the root is as accurate as the step), to a bracket of a few
+ * rounding units of t.  Returns theta at the root. */
+static double event_locate(dps_integ *in, double g0, double g1)
+{
+	const dop853 *d = &in->dop;
+	if (g1 == 0)
+		return 1.0;
+	double a = 0, ga = g0, b = 1, gb = g1;
+	const double ttol = 4.0 * 2.2e-16 * (fabs(d->told) + d->hold) / d->hold;
+	int side = 0;
+	for (int it = 0; it < 100 && b - a > ttol; it++) {
+		double c = b - gb * (b - a) / (gb - ga);
+		if (!(c > a && c < b))
+			c = 0.5 * (a + b);
+		double gc = event_dense(in, c);
+		if (gc == 0)
+			return c;
+		if ((gc > 0) == (gb > 0)) {
+			b = c;
+			gb = gc;
+			if (side == -1)
+				ga *= 0.5;
+			side = -1;
+		} else {
+			a = c;
+			ga = gc;
+			if (side == 1)
+				gb *= 0.5;
+			side = 1;
+		}
+	}
+	return b;
+}
+
+/* DOP853 until the event or tmax: every accepted step is checked for the
+ * event at its ends, the root then found on the dense output.  A step
+ * that held an event is not searched again: the next call goes on from
+ * its end (at most one event per step, as the step ends show it). */
+static dps_status dop_until_event(dps_integ *in, double tmax, double *t, double y[4],
+                                  int *found, dps_control *ctl)
+{
+	dop853 *d = &in->dop;
+	*found = 0;
+	for (long n = 0; d->t < tmax; n++) {
+		if (n % CHUNK_STEPS == 0 && dps_interrupted(ctl))
+			return integ_stopped(DPS_EINTERRUPTED, d->t, ctl);
+		double g0 = event_value(in->event, d->y);
+		if (dop853_step(d, tmax) != 0)
+			return integ_stopped(DPS_EINTEGRATOR, d->t, ctl);
+		double g1 = event_value(in->event, d->y);
+		if (event_crossed(in->event, g0, g1)) {
+			double th = event_locate(in, g0, g1);
+			*t = in->t = th == 1.0 ? d->t : d->told + th * d->hold;
+			dop853_dense(d, in->t, y);
+			*found = 1;
+			return DPS_OK;
+		}
+	}
+	*t = in->t = tmax;
+	dop853_dense(d, tmax, y);
+	return DPS_OK;
+}
+
+static dps_status dop_advance(dps_integ *in, double tout, double tend, double y[4],
+                              dps_control *ctl)
+{
+	dop853 *d = &in->dop;
+	for (long n = 0; d->t < tout; n++) {
+		if (n % CHUNK_STEPS == 0 && dps_interrupted(ctl))
+			return integ_stopped(DPS_EINTERRUPTED, d->t, ctl);
+		if (dop853_step(d, tend) != 0)
+			return integ_stopped(DPS_EINTEGRATOR, d->t, ctl);
+	}
+	in->t = tout;
+	dop853_dense(d, tout, y);
+	return DPS_OK;
+}
+
 dps_status dps_integ_until_event(dps_integ *in, double tmax, double *t, double y[4],
                                  int *found, dps_control *ctl)
 {
+	if (in->kind == DPS_INTEGRATOR_DOP853)
+		return dop_until_event(in, tmax, t, y, found, ctl);
 	*found = 0;
 	while (in->t < tmax) {
-		if (dps_interrupted(ctl)) {
-			if (ctl)
-				ctl->t_reached = in->t;
-			return DPS_EINTERRUPTED;
-		}
+		if (dps_interrupted(ctl))
+			return integ_stopped(DPS_EINTERRUPTED, in->t, ctl);
 		double tout = fmin(in->t + CHUNK_TIME, tmax);
 		int root;
 		dps_status st = integ_step_to(in, tout, tmax, y, &root, ctl);
@@ -244,12 +390,11 @@ dps_status dps_integ_until_event(dps_integ *in, double tmax, double *t, double y
 dps_status dps_integ_advance(dps_integ *in, double tout, double tend, double y[4],
                              dps_control *ctl)
 {
+	if (in->kind == DPS_INTEGRATOR_DOP853)
+		return dop_advance(in, tout, tend, y, ctl);
 	while (in->t < tout) {
-		if (dps_interrupted(ctl)) {
-			if (ctl)
-				ctl->t_reached = in->t;
-			return DPS_EINTERRUPTED;
-		}
+		if (dps_interrupted(ctl))
+			return integ_stopped(DPS_EINTERRUPTED, in->t, ctl);
 		int root;
 		dps_status st = integ_step_to(in, fmin(in->t + CHUNK_TIME, tout), tend, y, &root, ctl);
 		if (st != DPS_OK)

@@ -19,7 +19,14 @@ typedef struct dps_integ dps_integ;
 /* DPS_OK when rtol and atol are finite, > 0 and rtol >= 1e-15. */
 dps_status dps_tol_check(const dps_tol *tol);
 
-/* A solver for these rods and tolerances (both checked: DPS_EPARAM). */
+/* The integrator ctl asks for (ctl may be NULL): its own choice, else the
+ * environment variable DPS_INTEGRATOR ("cvode" or "dop853"), else DOP853. */
+dps_integrator dps_integrator_of(const dps_control *ctl);
+
+/* A solver of this kind for these rods and tolerances (both checked:
+ * DPS_EPARAM).  dps_integ_new takes dps_integrator_of(NULL). */
+dps_status dps_integ_new_kind(const dps_rods *r, const dps_tol *tol, dps_integrator kind,
+                              dps_integ **out);
 dps_status dps_integ_new(const dps_rods *r, const dps_tol *tol, dps_integ **out);
 /* Adds the RHS evaluations spent to ctl->rhs_evals (ctl may be NULL). */
 void dps_integ_free(dps_integ *in, dps_control *ctl);

@@ -7,6 +7,7 @@ src_core_libdpscore_a_SOURCES = \
 	src/core/model.c src/core/model.h \
 	src/core/linear.c src/core/linear.h \
 	src/core/integrate.c src/core/integrate.h \
+	src/core/dop853.c src/core/dop853.h \
 	src/core/simulate.c \
 	src/core/fscan.c \
 	src/core/nnm.c \

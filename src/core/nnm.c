@@ -279,7 +279,7 @@ dps_status dps_nnm(const dps_rods *r, int mode, const double *A1, size_t n,
 	const double ratio = lm.ratio[mode - 1];
 
 	nnm_shooter s = {.rods = r, .ctl = ctl, .tmax = dps_tau_max(r)};
-	dps_status st = dps_integ_new(r, tol, &s.in);
+	dps_status st = dps_integ_new_kind(r, tol, dps_integrator_of(ctl), &s.in);
 	if (st != DPS_OK)
 		return st;
 	dps_table *t = dps_table_new(NNM_NCOLS, nnm_cols);

@@ -41,7 +41,7 @@ dps_status dps_poincare(const dps_rods *r, double E, const double *psi0, size_t 
 	const double tmax = (double)crossings * POINCARE_PERIODS_PER_POINT * 2.0 * DPS_PI / lm.omega[0];
 
 	dps_integ *in;
-	dps_status st = dps_integ_new(r, tol, &in);
+	dps_status st = dps_integ_new_kind(r, tol, dps_integrator_of(ctl), &in);
 	if (st != DPS_OK)
 		return st;
 	dps_table *t = dps_table_new(POINCARE_NCOLS, poincare_cols);

@@ -27,7 +27,7 @@ dps_status dps_simulate(const dps_rods *r, const double y0[4], double tend, doub
 	size_t nrows = (size_t)rows;
 
 	dps_integ *in;
-	dps_status st = dps_integ_new(r, tol, &in);
+	dps_status st = dps_integ_new_kind(r, tol, dps_integrator_of(ctl), &in);
 	if (st != DPS_OK)
 		return st;
 	dps_table *t = dps_table_new(SIMULATE_NCOLS, simulate_cols);

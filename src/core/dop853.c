@@ -1,0 +1,333 @@
+/* dop853.c: DOP853 of Hairer, Norsett and Wanner ("Solving Ordinary
+ * Differential Equations I", 2nd ed., Sec. II.10), its step-size control
+ * and its dense output, written for the 4 states of Eqs. (6)-(7).  For so
+ * small a system SUNDIALS' generic vector operations cost more than the
+ * RHS itself (design/SUNDIALS-6.4-NOTES.md, section 6); here each stage is
+ * a few fused loops over 4 doubles. */
+#include <float.h>
+#include <math.h>
+
+#include "core/dop853.h"
+
+/* The coefficients a_ij, b_j of the 12 stages (the system is autonomous,
+ * so the nodes c_i are not needed), the error weights of orders 5 (er) and
+ * 3 (bhh), then the 3 extra stages and the coefficients d of the dense
+ * output: the published method's constants. */
+static const double
+	a21 = 5.26001519587677318785587544488e-2,
+	a31 = 1.97250569845378994544595329183e-2, a32 = 5.91751709536136983633785987549e-2,
+	a41 = 2.95875854768068491816892993775e-2, a43 = 8.87627564304205475450678981324e-2,
+	a51 = 2.41365134159266685502369798665e-1, a53 = -8.84549479328286085344864962717e-1,
+	a54 = 9.24834003261792003115737966543e-1,
+	a61 = 3.7037037037037037037037037037e-2, a64 = 1.70828608729473871279604482173e-1,
+	a65 = 1.25467687566822425016691814123e-1,
+	a71 = 3.7109375e-2, a74 = 1.70252211019544039314978060272e-1,
+	a75 = 6.02165389804559606850219397283e-2, a76 = -1.7578125e-2,
+	a81 = 3.70920001185047927108779319836e-2, a84 = 1.70383925712239993810214054705e-1,
+	a85 = 1.07262030446373284651809199168e-1, a86 = -1.53194377486244017527936158236e-2,
+	a87 = 8.27378916381402288758473766002e-3,
+	a91 = 6.24110958716075717114429577812e-1, a94 = -3.36089262944694129406857109825,
+	a95 = -8.68219346841726006818189891453e-1, a96 = 2.75920996994467083049415600797e1,
+	a97 = 2.01540675504778934086186788979e1, a98 = -4.34898841810699588477366255144e1,
+	a101 = 4.77662536438264365890433908527e-1, a104 = -2.48811461997166764192642586468,
+	a105 = -5.90290826836842996371446475743e-1, a106 = 2.12300514481811942347288949897e1,
+	a107 = 1.52792336328824235832596922938e1, a108 = -3.32882109689848629194453265587e1,
+	a109 = -2.03312017085086261358222928593e-2,
+	a111 = -9.3714243008598732571704021658e-1, a114 = 5.18637242884406370830023853209,
+	a115 = 1.09143734899672957818500254654, a116 = -8.14978701074692612513997267357,
+	a117 = -1.85200656599969598641566180701e1, a118 = 2.27394870993505042818970056734e1,
+	a119 = 2.49360555267965238987089396762, a1110 = -3.0467644718982195003823669022,
+	a121 = 2.27331014751653820792359768449, a124 = -1.05344954667372501984066689879e1,
+	a125 = -2.00087205822486249909675718444, a126 = -1.79589318631187989172765950534e1,
+	a127 = 2.79488845294199600508499808837e1, a128 = -2.85899827713502369474065508674,
+	a129 = -8.87285693353062954433549289258, a1210 = 1.23605671757943030647266201528e1,
+	a1211 = 6.43392746015763530355970484046e-1;
+static const double
+	b1 = 5.42937341165687622380535766363e-2, b6 = 4.45031289275240888144113950566,
+	b7 = 1.89151789931450038304281599044, b8 = -5.8012039600105847814672114227,
+	b9 = 3.1116436695781989440891606237e-1, b10 = -1.52160949662516078556178806805e-1,
+	b11 = 2.01365400804030348374776537501e-1, b12 = 4.47106157277725905176885569043e-2;
+static const double
+	bhh1 = 0.244094488188976377952755905512, bhh2 = 0.733846688281611857341361741547,
+	bhh3 = 0.220588235294117647058823529412e-1;
+static const double
+	er1 = 0.1312004499419488073250102996e-1, er6 = -0.1225156446376204440720569753e1,
+	er7 = -0.4957589496572501915214079952, er8 = 0.1664377182454986536961530415e1,
+	er9 = -0.3503288487499736816886487290, er10 = 0.3341791187130174790297318841,
+	er11 = 0.8192320648511571246570742613e-1, er12 = -0.2235530786388629525884427845e-1;
+static const double
+	a141 = 5.61675022830479523392909219681e-2, a147 = 2.53500210216624811088794765333e-1,
+	a148 = -2.46239037470802489917441475441e-1, a149 = -1.24191423263816360469010140626e-1,
+	a1410 = 1.5329179827876569731206322685e-1, a1411 = 8.20105229563468988491666602057e-3,
+	a1412 = 7.56789766054569976138603589584e-3, a1413 = -8.298e-3,
+	a151 = 3.18346481635021405060768473261e-2, a156 = 2.83009096723667755288322961402e-2,
+	a157 = 5.35419883074385676223797384372e-2, a158 = -5.49237485713909884646569340306e-2,
+	a1511 = -1.08347328697249322858509316994e-4, a1512 = 3.82571090835658412954920192323e-4,
+	a1513 = -3.40465008687404560802977114492e-4, a1514 = 1.41312443674632500278074618366e-1,
+	a161 = -4.28896301583791923408573538692e-1, a166 = -4.69762141536116384314449447206,
+	a167 = 7.68342119606259904184240953878, a168 = 4.06898981839711007970213554331,
+	a169 = 3.56727187455281109270669543021e-1, a1613 = -1.39902416515901462129418009734e-3,
+	a1614 = 2.9475147891527723389556272149, a1615 = -9.15095847217987001081870187138;
+/* d[r][j]: dense-output coefficient r (5..8) of stage j in the order
+ * 1, 6, 7, 8, 9, 10, 11, 12, f(y1), 14, 15, 16. */
+static const double dd[4][12] = {
+	{-0.84289382761090128651353491142e1, 0.56671495351937776962531783590,
+	 -0.30689499459498916912797304727e1, 0.23846676565120698287728149680e1,
+	 0.21170345824450282767155149946e1, -0.87139158377797299206789907490,
+	 0.22404374302607882758541771650e1, 0.63157877876946881815570249290,
+	 -0.88990336451333310820698117400e-1, 0.18148505520854727256656404962e2,
+	 -0.91946323924783554000451984436e1, -0.44360363875948939664310572000e1},
+	{0.10427508642579134603413151009e2, 0.24228349177525818288430175319e3,
+	 0.16520045171727028198505394887e3, -0.37454675472269020279518312152e3,
+	 -0.22113666853125306036270938578e2, 0.77334326684722638389603898808e1,
+	 -0.30674084731089398182061213626e2, -0.93321305264302278729567221706e1,
+	 0.15697238121770843886131091075e2, -0.31139403219565177677282850411e2,
+	 -0.93529243588444783865713862664e1, 0.35816841486394083752465898540e2},
+	{0.19985053242002433820987653617e2, -0.38703730874935176555105901742e3,
+	 -0.18917813819516756882830838328e3, 0.52780815920542364900561016686e3,
+	 -0.11573902539959630126141871134e2, 0.68812326946963000169666922661e1,
+	 -0.10006050966910838403183860980e1, 0.77771377980534432092869265740,
+	 -0.27782057523535084065932004339e1, -0.60196695231264120758267380846e2,
+	 0.84320405506677161018159903784e2, 0.11992291136182789328035130030e2},
+	{-0.25693933462703749003312586129e2, -0.15418974869023643374053993627e3,
+	 -0.23152937917604549567536039109e3, 0.35763911791061412378285349910e3,
+	 0.93405324183624310003907691704e2, -0.37458323136451633156875139351e2,
+	 0.10409964950896230045147246184e3, 0.29840293426660503123344363579e2,
+	 -0.43533456590011143754432175058e2, 0.96324553959188282948394950600e2,
+	 -0.39177261675615439165231486172e2, -0.14972683625798562581422125276e3}};
+
+/* Step-size control (Hairer's defaults): safety factor, the bounds of
+ * h_new/h, and the rejections in a row after which the step is given up. */
+#define SAFE 0.9
+#define FAC_MIN 0.333
+#define FAC_MAX 6.0
+#define MAX_REJECTS 100
+
+/* f(y), counted; 0 when every component is finite. */
+static int rhs(dop853 *d, const double y[4], double f[4])
+{
+	d->nfev++;
+	dps_rhs(&d->rods, y, f);
+	return isfinite(f[0]) && isfinite(f[1]) && isfinite(f[2]) && isfinite(f[3]) ? 0 : -1;
+}
+
+void dop853_init(dop853 *d, const dps_rods *r, double rtol, double atol)
+{
+	*d = (dop853){.rods = *r, .rtol = rtol, .atol = atol};
+}
+
+int dop853_start(dop853 *d, const double y0[4])
+{
+	d->t = d->told = 0;
+	d->hold = 0;
+	d->have_cont = 0;
+	d->facold = 1e-4;
+	d->rejected = 0;
+	for (int i = 0; i < 4; i++)
+		d->y[i] = d->yold[i] = y0[i];
+	if (rhs(d, d->y, d->f) != 0)
+		return -1;
+	/* Hairer's HINIT: a step with h^8 |y''| ~ 0.01 in the error weights,
+	 * at most 100 times the explicit Euler guess */
+	double dnf = 0, dny = 0, y1[4], f1[4];
+	for (int i = 0; i < 4; i++) {
+		double sk = d->atol + d->rtol * fabs(d->y[i]);
+		dnf += (d->f[i] / sk) * (d->f[i] / sk);
+		dny += (d->y[i] / sk) * (d->y[i] / sk);
+	}
+	double h = dnf <= 1e-10 || dny <= 1e-10 ? 1e-6 : 0.01 * sqrt(dny / dnf);
+	for (int i = 0; i < 4; i++)
+		y1[i] = d->y[i] + h * d->f[i];
+	if (rhs(d, y1, f1) != 0) {
+		d->h = h;
+		return 0;
+	}
+	double der2 = 0;
+	for (int i = 0; i < 4; i++) {
+		double sk = d->atol + d->rtol * fabs(d->y[i]);
+		der2 += ((f1[i] - d->f[i]) / sk) * ((f1[i] - d->f[i]) / sk);
+	}
+	der2 = sqrt(der2) / h;
+	double der12 = fmax(der2, sqrt(dnf));
+	double h1 = der12 <= 1e-15 ? fmax(1e-6, h * 1e-3) : pow(0.01 / der12, 1.0 / 8.0);
+	d->h = fmin(100 * h, h1);
+	return 0;
+}
+
+/* y + h (sum of w_j k_j) for the stages listed. */
+#define COMB(out, ...)                                                                 \
+	do {                                                                            \
+		for (int i_ = 0; i_ < 4; i_++)                                              \
+			out[i_] = y[i_] + h * (__VA_ARGS__);                                    \
+	} while (0)
+
+int dop853_step(dop853 *d, double tend)
+{
+	const double *y = d->y, *k1 = d->f;
+	double k2[4], k3[4], k4[4], k5[4], k6[4], k7[4], k8[4], k9[4], k10[4], k11[4], k12[4];
+	double ys[4], y1[4], f1[4];
+	for (int rejects = 0; rejects < MAX_REJECTS; rejects++) {
+		double h = d->h;
+		int last = 0;
+		if (d->t + 1.01 * h >= tend) {
+			h = tend - d->t;  /* the stop time, reached exactly */
+			last = 1;
+		}
+		if (!(h > 16 * DBL_EPSILON * fabs(d->t)))
+			return -1;
+		int bad = 0;
+		COMB(ys, a21 * k1[i_]);
+		bad |= rhs(d, ys, k2);
+		COMB(ys, a31 * k1[i_] + a32 * k2[i_]);
+		bad |= rhs(d, ys, k3);
+		COMB(ys, a41 * k1[i_] + a43 * k3[i_]);
+		bad |= rhs(d, ys, k4);
+		COMB(ys, a51 * k1[i_] + a53 * k3[i_] + a54 * k4[i_]);
+		bad |= rhs(d, ys, k5);
+		COMB(ys, a61 * k1[i_] + a64 * k4[i_] + a65 * k5[i_]);
+		bad |= rhs(d, ys, k6);
+		COMB(ys, a71 * k1[i_] + a74 * k4[i_] + a75 * k5[i_] + a76 * k6[i_]);
+		bad |= rhs(d, ys, k7);
+		COMB(ys, a81 * k1[i_] + a84 * k4[i_] + a85 * k5[i_] + a86 * k6[i_] + a87 * k7[i_]);
+		bad |= rhs(d, ys, k8);
+		COMB(ys, a91 * k1[i_] + a94 * k4[i_] + a95 * k5[i_] + a96 * k6[i_] + a97 * k7[i_]
+		             + a98 * k8[i_]);
+		bad |= rhs(d, ys, k9);
+		COMB(ys, a101 * k1[i_] + a104 * k4[i_] + a105 * k5[i_] + a106 * k6[i_]
+		             + a107 * k7[i_] + a108 * k8[i_] + a109 * k9[i_]);
+		bad |= rhs(d, ys, k10);
+		COMB(ys, a111 * k1[i_] + a114 * k4[i_] + a115 * k5[i_] + a116 * k6[i_]
+		             + a117 * k7[i_] + a118 * k8[i_] + a119 * k9[i_] + a1110 * k10[i_]);
+		bad |= rhs(d, ys, k11);
+		COMB(ys, a121 * k1[i_] + a124 * k4[i_] + a125 * k5[i_] + a126 * k6[i_]
+		             + a127 * k7[i_] + a128 * k8[i_] + a129 * k9[i_] + a1210 * k10[i_]
+		             + a1211 * k11[i_]);
+		bad |= rhs(d, ys, k12);
+		COMB(y1, b1 * k1[i_] + b6 * k6[i_] + b7 * k7[i_] + b8 * k8[i_] + b9 * k9[i_]
+		             + b10 * k10[i_] + b11 * k11[i_] + b12 * k12[i_]);
+		if (!bad)
+			bad |= rhs(d, y1, f1);
+		if (bad) {
+			/* like CVODE's recoverable RHS failure: retry a quarter of the step */
+			d->h = 0.25 * h;
+			d->rejected = 1;
+			continue;
+		}
+		/* the error estimate: order 5, weighted against order 3 (Hairer) */
+		double err = 0, err2 = 0;
+		for (int i = 0; i < 4; i++) {
+			double sk = d->atol + d->rtol * fmax(fabs(y[i]), fabs(y1[i]));
+			double e3 = b1 * k1[i] + b6 * k6[i] + b7 * k7[i] + b8 * k8[i] + b9 * k9[i]
+			            + b10 * k10[i] + b11 * k11[i] + b12 * k12[i]
+			            - bhh1 * k1[i] - bhh2 * k9[i] - bhh3 * k12[i];
+			double e5 = er1 * k1[i] + er6 * k6[i] + er7 * k7[i] + er8 * k8[i] + er9 * k9[i]
+			            + er10 * k10[i] + er11 * k11[i] + er12 * k12[i];
+			err2 += (e3 / sk) * (e3 / sk);
+			err += (e5 / sk) * (e5 / sk);
+		}
+		double deno = err + 0.01 * err2;
+		if (deno <= 0)
+			deno = 1;
+		err = h * err * sqrt(1.0 / (4.0 * deno));
+		double fac11 = pow(err, 1.0 / 8.0);
+		double fac = fmax(1.0 / FAC_MAX, fmin(1.0 / FAC_MIN, fac11 / SAFE));
+		double hnew = h / fac;
+		if (!isfinite(err)) {
+			d->h = 0.25 * h;
+			d->rejected = 1;
+			continue;
+		}
+		if (err > 1.0) {
+			d->h = h / fmin(1.0 / FAC_MIN, fac11 / SAFE);
+			d->rejected = 1;
+			continue;
+		}
+		/* accepted: keep what the dense output needs */
+		d->facold = fmax(err, 1e-4);
+		if (d->rejected)
+			hnew = fmin(hnew, h);
+		d->rejected = 0;
+		d->told = d->t;
+		d->hold = h;
+		for (int i = 0; i < 4; i++) {
+			d->yold[i] = y[i];
+			d->k[0][i] = k1[i];
+			d->k[1][i] = k6[i];
+			d->k[2][i] = k7[i];
+			d->k[3][i] = k8[i];
+			d->k[4][i] = k9[i];
+			d->k[5][i] = k10[i];
+			d->k[6][i] = k11[i];
+			d->k[7][i] = k12[i];
+			d->k[8][i] = f1[i];
+		}
+		d->have_cont = 0;
+		d->t = last ? tend : d->t + h;
+		for (int i = 0; i < 4; i++) {
+			d->y[i] = y1[i];
+			d->f[i] = f1[i];
+		}
+		/* a step cut to the stop time does not shrink the next one */
+		if (!last || hnew > d->h)
+			d->h = hnew;
+		return 0;
+	}
+	return -1;
+}
+
+/* The coefficients of the dense output of the last step (Hairer's CONTD8),
+ * with the 3 extra stages at c14, c15, c16. */
+static void dense_prepare(dop853 *d)
+{
+	const double h = d->hold, *y = d->yold;
+	const double *k1 = d->k[0], *k6 = d->k[1], *k7 = d->k[2], *k8 = d->k[3], *k9 = d->k[4],
+	             *k10 = d->k[5], *k11 = d->k[6], *k12 = d->k[7], *k13 = d->k[8];
+	double ys[4], k14[4], k15[4], k16[4];
+	COMB(ys, a141 * k1[i_] + a147 * k7[i_] + a148 * k8[i_] + a149 * k9[i_] + a1410 * k10[i_]
+	             + a1411 * k11[i_] + a1412 * k12[i_] + a1413 * k13[i_]);
+	rhs(d, ys, k14);
+	COMB(ys, a151 * k1[i_] + a156 * k6[i_] + a157 * k7[i_] + a158 * k8[i_] + a1511 * k11[i_]
+	             + a1512 * k12[i_] + a1513 * k13[i_] + a1514 * k14[i_]);
+	rhs(d, ys, k15);
+	COMB(ys, a161 * k1[i_] + a166 * k6[i_] + a167 * k7[i_] + a168 * k8[i_] + a169 * k9[i_]
+	             + a1613 * k13[i_] + a1614 * k14[i_] + a1615 * k15[i_]);
+	rhs(d, ys, k16);
+	for (int i = 0; i < 4; i++) {
+		const double kk[12] = {k1[i], k6[i], k7[i], k8[i], k9[i], k10[i],
+		                       k11[i], k12[i], k13[i], k14[i], k15[i], k16[i]};
+		double ydiff = d->y[i] - y[i], bspl = h * k1[i] - ydiff;
+		d->cont[0][i] = y[i];
+		d->cont[1][i] = ydiff;
+		d->cont[2][i] = bspl;
+		d->cont[3][i] = ydiff - h * k13[i] - bspl;
+		for (int r = 0; r < 4; r++) {
+			double s = 0;
+			for (int j = 0; j < 12; j++)
+				s += dd[r][j] * kk[j];
+			d->cont[4 + r][i] = h * s;
+		}
+	}
+	d->have_cont = 1;
+}
+
+double dop853_dense_at(dop853 *d, int i, double th)
+{
+	if (!d->have_cont)
+		dense_prepare(d);
+	const double th1 = 1.0 - th;
+	const double (*c)[4] = (const double (*)[4])d->cont;
+	double conpar = c[4][i] + th * (c[5][i] + th1 * (c[6][i] + th * c[7][i]));
+	return c[0][i] + th * (c[1][i] + th1 * (c[2][i] + th * (c[3][i] + th1 * conpar)));
+}
+
+void dop853_dense(dop853 *d, double t, double y[4])
+{
+	if (t == d->t) {
+		for (int i = 0; i < 4; i++)
+			y[i] = d->y[i];
+		return;
+	}
+	const double th = d->hold > 0 ? (t - d->told) / d->hold : 0.0;
+	for (int i = 0; i < 4; i++)
+		y[i] = dop853_dense_at(d, i, th);
+}

@@ -1,0 +1,43 @@
+/* dop853.h: Hairer's DOP853 (explicit Runge-Kutta of order 8 with error
+ * estimators of orders 5 and 3, dense output of order 7) for the 4 states
+ * of Eqs. (6)-(7) (internal; integrate.c is its only user).  Everything
+ * lives in the caller's struct: no allocation, no globals. */
+#ifndef DPS_DOP853_H
+#define DPS_DOP853_H
+
+#include "core/dps_core.h"
+
+typedef struct {
+	dps_rods rods;
+	double rtol, atol;
+	double t, y[4], f[4];   /* end of the last accepted step, f = f(y) */
+	double h;               /* the next step to try */
+	double facold;          /* the last accepted error, for the controller */
+	int rejected;           /* the last step attempt was rejected */
+	/* the last accepted step [told, t], kept for the dense output */
+	double told, hold, yold[4];
+	double k[9][4];         /* its stages 1, 6..12 and f(y(t)) */
+	double cont[8][4];      /* the dense-output coefficients, once computed */
+	int have_cont;
+	long nfev;              /* RHS evaluations, accumulated */
+} dop853;
+
+void dop853_init(dop853 *d, const dps_rods *r, double rtol, double atol);
+
+/* Start at t = 0 from y0: f(y0) and the first step size (2 RHS calls).
+ * -1 when the RHS is not finite there. */
+int dop853_start(dop853 *d, const double y0[4]);
+
+/* One accepted step, ending at tend if the step would pass it (a stop
+ * time: no step goes beyond).  -1 when the step size collapses or the RHS
+ * stays non-finite; the state is then that of the last accepted step. */
+int dop853_step(dop853 *d, double tend);
+
+/* The state at t in [told, t] of the last step, from the dense output of
+ * order 7 (3 more RHS calls the first time it is asked for in a step). */
+void dop853_dense(dop853 *d, double t, double y[4]);
+
+/* Component i of the dense output at theta = (t - told)/hold in [0, 1]. */
+double dop853_dense_at(dop853 *d, int i, double theta);
+
+#endif
