@@ -2,7 +2,10 @@
  * (A1, A2) at rest, the value of phi at the first phi = psi crossing. */
 #include <math.h>
 
+#include <stdlib.h>
+
 #include "core/integrate.h"
+#include "core/parallel.h"
 
 double dps_tau_max(const dps_rods *r)
 {
@@ -51,6 +54,32 @@ dps_status dps_fscan_point(const dps_rods *r, double A1, double A2, const dps_to
 
 static const char *const fscan_cols[] = {"A2", "f", "tau"};
 
+/* The points of one fscan, shared by the workers: point i fills row i of
+ * rows; worker w owns in[w]. */
+typedef struct {
+	const dps_rods *r;
+	const dps_tol *tol;
+	dps_integrator kind;
+	double A1, tmax;
+	const double *A2;
+	double *rows;
+	dps_integ *in[DPS_THREADS_MAX];
+} fscan_job;
+
+static dps_status fscan_one(void *ud, int w, size_t i, dps_control *wctl)
+{
+	fscan_job *j = ud;
+	if (!j->in[w]) {
+		dps_status st = dps_integ_new_kind(j->r, j->tol, j->kind, &j->in[w]);
+		if (st != DPS_OK)
+			return st;
+	}
+	double *row = j->rows + 3 * i;
+	row[0] = j->A2[i];
+	return dps_shoot(j->in[w], j->A1, j->A2[i], DPS_EVENT_PHI_EQ_PSI, j->tmax, wctl, &row[1],
+	                 &row[2]);
+}
+
 dps_status dps_fscan(const dps_rods *r, double A1, const double *A2, size_t n,
                      const dps_tol *tol, dps_control *ctl, dps_table **out)
 {
@@ -61,27 +90,24 @@ dps_status dps_fscan(const dps_rods *r, double A1, const double *A2, size_t n,
 	for (size_t i = 0; i < n; i++)
 		if (!amplitude_ok(A2[i]))
 			return DPS_EPARAM;
+	if (dps_rods_check(r) != DPS_OK || dps_tol_check(tol) != DPS_OK)
+		return DPS_EPARAM;
 	if ((double)n * 3 > (double)DPS_TABLE_MAX_CELLS)
 		return DPS_ENOMEM;
-	dps_integ *in;
-	dps_status st = dps_integ_new_kind(r, tol, dps_integrator_of(ctl), &in);
-	if (st != DPS_OK)
-		return st;
+	fscan_job j = {.r = r, .tol = tol, .kind = dps_integrator_of(ctl), .A1 = A1,
+	               .tmax = dps_tau_max(r), .A2 = A2};
+	j.rows = malloc(n * 3 * sizeof *j.rows);
 	dps_table *t = dps_table_new(3, fscan_cols);
-	if (!t) {
-		dps_integ_free(in, ctl);
-		return DPS_ENOMEM;
-	}
-	const double tmax = dps_tau_max(r);
-	for (size_t i = 0; i < n && st == DPS_OK; i++) {
-		double row[3] = {A2[i], NAN, NAN};
-		st = dps_shoot(in, A1, A2[i], DPS_EVENT_PHI_EQ_PSI, tmax, ctl, &row[1], &row[2]);
-		if (st == DPS_OK && dps_table_add_row(t, row) != 0)
+	dps_status st = DPS_ENOMEM;
+	size_t fail;
+	if (j.rows && t)
+		st = dps_parallel_for(n, dps_threads_of(ctl), fscan_one, &j, ctl, &fail);
+	for (int w = 0; w < DPS_THREADS_MAX; w++)
+		dps_integ_free(j.in[w], ctl);
+	for (size_t i = 0; i < n && st == DPS_OK; i++)
+		if (dps_table_add_row(t, j.rows + 3 * i) != 0)
 			st = DPS_ENOMEM;
-		if (ctl && ctl->progress)
-			ctl->progress(ctl->ud, i + 1, n);
-	}
-	dps_integ_free(in, ctl);
+	free(j.rows);
 	if (st != DPS_OK) {
 		dps_table_free(t);
 		return st;

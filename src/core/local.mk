@@ -11,7 +11,8 @@ src_core_libdpscore_a_SOURCES = \
 	src/core/simulate.c \
 	src/core/fscan.c \
 	src/core/nnm.c \
-	src/core/poincare.c
+	src/core/poincare.c \
+	src/core/parallel.c src/core/parallel.h
 CORE_LIBS = src/core/libdpscore.a $(SUNDIALS_LIBS) $(LIBS)
 # The approximations (Lindstedt-Poincare, harmonic balance) list themselves here.
 include $(srcdir)/src/core/approx.mk

@@ -18,3 +18,13 @@ tests_unit_reentrant_test_CFLAGS = $(AM_CFLAGS) -pthread
 tests_unit_reentrant_test_LDADD = $(CORE_LIBS)
 tests_unit_reentrant_test_LDFLAGS = $(AM_LDFLAGS) -pthread
 TESTS += tests/unit/reentrant_test
+check_PROGRAMS += tests/unit/integrators_test
+tests_unit_integrators_test_LDADD = $(CORE_LIBS)
+TESTS += tests/unit/integrators_test
+check_PROGRAMS += tests/unit/threads_test
+tests_unit_threads_test_LDADD = $(CORE_LIBS)
+TESTS += tests/unit/threads_test
+# The core's tests again with CVODE as the integrator (DPS_INTEGRATOR).
+TESTS += tests/unit/cvode_tests.sh
+EXTRA_DIST += tests/unit/cvode_tests.sh
+CLEANFILES += tests/unit/cvode-*.out

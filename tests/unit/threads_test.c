@@ -1,0 +1,73 @@
+/* threads_test.c: poincare and fscan spread their orbits and points over
+ * threads (dps_control.threads) with results bit for bit those of one
+ * thread, with either integrator; progress still ends at n of n. */
+#include <string.h>
+
+#include "core/dps_core.h"
+#include "check.h"
+
+static int same(const dps_table *a, const dps_table *b)
+{
+	return a && b && a->nrows == b->nrows && a->ncols == b->ncols
+	       && memcmp(a->data, b->data, a->nrows * a->ncols * sizeof(double)) == 0;
+}
+
+static void count_progress(void *ud, size_t done, size_t total)
+{
+	size_t *last = ud;
+	last[0] = done;
+	last[1] = total;
+}
+
+int main(void)
+{
+	const dps_tol tol = {DPS_RTOL_DEFAULT, DPS_ATOL_DEFAULT};
+	const dps_rods eq = {1, 1};
+	const double psi0[] = {-0.9, -0.5, -0.1, 0.2, 0.6, 1.0, 1.3};
+	const double A2[] = {0.2, 0.3, 0.35, 0.4, 0.42454241, 0.45, 0.5, 0.6, 0.7};
+	const char *name[] = {"DOP853", "CVODE"};
+	for (int k = 0; k < 2; k++) {
+		dps_integrator integ = k ? DPS_INTEGRATOR_CVODE : DPS_INTEGRATOR_DOP853;
+		dps_table *t1, *t2, *t3;
+		size_t last[2] = {0, 0};
+		dps_control c1 = {.integrator = integ, .threads = 1};
+		dps_control c2 = {.integrator = integ, .threads = 2, .progress = count_progress, .ud = last};
+		dps_control c3 = {.integrator = integ, .threads = 3};
+		dps_status s1 = dps_poincare(&eq, -1.0, psi0, 7, 30, &tol, &c1, &t1);
+		dps_status s2 = dps_poincare(&eq, -1.0, psi0, 7, 30, &tol, &c2, &t2);
+		dps_status s3 = dps_poincare(&eq, -1.0, psi0, 7, 30, &tol, &c3, &t3);
+		check(s1 == DPS_OK && s2 == DPS_OK && s3 == DPS_OK && same(t1, t2) && same(t1, t3)
+		          && c1.rhs_evals == c2.rhs_evals && last[0] == 7 && last[1] == 7,
+		      "%s: a Poincare section of 7 orbits at E = -1 (chaotic) on 1, 2 and 3 threads: "
+		      "the same table bit for bit, the same %ld RHS evaluations, progress at 7 of 7",
+		      name[k], c1.rhs_evals);
+		dps_table_free(t1);
+		dps_table_free(t2);
+		dps_table_free(t3);
+
+		s1 = dps_fscan(&eq, 0.3, A2, 9, &tol, &c1, &t1);
+		s2 = dps_fscan(&eq, 0.3, A2, 9, &tol, &c2, &t2);
+		check(s1 == DPS_OK && s2 == DPS_OK && same(t1, t2),
+		      "%s: fscan of 9 points on 1 and 2 threads: the same table bit for bit", name[k]);
+		dps_table_free(t1);
+		dps_table_free(t2);
+	}
+
+	/* a failing orbit stops the rest at the same place on any thread count */
+	const double bad[] = {0.1, 0.2, 2.5, 0.3};
+	dps_control c2 = {.threads = 2};
+	dps_table *t;
+	check(dps_poincare(&eq, -1.9, bad, 4, 5, &tol, &c2, &t) == DPS_ENOPHI0 && !t,
+	      "a psi0 without phi0 still fails the whole call before any work on 2 threads");
+	const double wild[] = {0.1, 0.2};
+	const dps_rods r = {1, 1};
+	dps_control c1 = {.threads = 1};
+	c2 = (dps_control){.threads = 2};
+	dps_table *u1, *u2;
+	dps_status s1 = dps_poincare(&r, -1.5, wild, 2, 5, &tol, &c1, &u1);
+	dps_status s2 = dps_poincare(&r, -1.5, wild, 2, 5, &tol, &c2, &u2);
+	check(s1 == DPS_OK && s2 == DPS_OK && same(u1, u2), "two orbits on 2 threads: the same rows");
+	dps_table_free(u1);
+	dps_table_free(u2);
+	return check_done();
+}
