@@ -1,0 +1,370 @@
+/* workloads.c: the paper's two heavy workloads, timed, with the accuracy
+ * they reach against independent references (make bench).
+ *   W1: NNM branches (Sec. 3.2.1), modes 1 and 2 of (mu, lambda) = (1, 1)
+ *       and (1, 4/3), A1 = 0.01 ... 0.70 step 0.01: 280 points.
+ *   W2: Poincare sections (Sec. 3.2), mu = lambda = 1, E = -1.9, -1.5, -1.0,
+ *       -0.8, 8 psi0 each spread over the range where phi0 exists, 200
+ *       crossings each: 6400 points.
+ * Usage: workloads [w1] [w2] [-i dop853|cvode] [-t threads] [-r reps]
+ *                  [-tol x] [-noref] */
+#include <math.h>
+#include <pthread.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "core/dps_core.h"
+#include "core/integrate.h"
+#include "../tests/unit/reference.h"
+
+static double now(void)
+{
+	struct timespec ts;
+	clock_gettime(CLOCK_MONOTONIC, &ts);
+	return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
+/* CPU time of the whole process (all threads): on a loaded machine the
+ * wall time also counts other programs' turns. */
+static double cpu(void)
+{
+	struct timespec ts;
+	clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+	return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
+typedef struct {
+	dps_integrator integ;
+	int threads, reps, ref;
+	double tol;
+} options;
+
+static const char *integ_name(dps_integrator k)
+{
+	return k == DPS_INTEGRATOR_CVODE ? "cvode" : "dop853";
+}
+
+/* Run fn(i, ud) for i in [0, n) on 2 threads (the references only). */
+typedef struct {
+	void (*fn)(size_t, void *);
+	void *ud;
+	size_t n, next;
+	pthread_mutex_t mu;
+} pool;
+
+static void *pool_worker(void *arg)
+{
+	pool *p = arg;
+	for (;;) {
+		pthread_mutex_lock(&p->mu);
+		size_t i = p->next++;
+		pthread_mutex_unlock(&p->mu);
+		if (i >= p->n)
+			return NULL;
+		p->fn(i, p->ud);
+	}
+}
+
+static void pool_run(size_t n, void (*fn)(size_t, void *), void *ud)
+{
+	pool p = {fn, ud, n, 0, PTHREAD_MUTEX_INITIALIZER};
+	pthread_t th;
+	int ok = pthread_create(&th, NULL, pool_worker, &p) == 0;
+	pool_worker(&p);
+	if (ok)
+		pthread_join(th, NULL);
+}
+
+/* ------------------------------------------------------------------ W1 */
+#define W1_N 70
+static const double w1_rods[2][2] = {{1, 1}, {1, 4.0 / 3.0}};
+
+typedef struct {
+	double A2[4][W1_N];      /* the run under test */
+	long double ref[4][W1_N];
+} w1_data;
+
+static void w1_ref_one(size_t idx, void *ud)
+{
+	w1_data *w = ud;
+	size_t b = idx / W1_N, i = idx % W1_N;
+	double mu = w1_rods[b / 2][0], la = w1_rods[b / 2][1];
+	ld A1 = (i + 1) / 100.0, A2 = w->A2[b][i], tau;
+	w->ref[b][i] = ref_nnm(mu, la, A1, A2, A2 * (1 + 1e-7L), 5e-4L, &tau);
+}
+
+static void w1(const options *o)
+{
+	static w1_data w;
+	double A1[W1_N];
+	for (int i = 0; i < W1_N; i++)
+		A1[i] = (i + 1) / 100.0;
+	const dps_tol tol = {o->tol, o->tol};
+	double best = INFINITY, sum = 0, bestcpu = INFINITY;
+	long evals = 0;
+	for (int rep = 0; rep < o->reps; rep++) {
+		long ev = 0;
+		double t0 = now(), c0 = cpu();
+		for (int b = 0; b < 4; b++) {
+			const dps_rods r = {w1_rods[b / 2][0], w1_rods[b / 2][1]};
+			dps_control ctl = {.integrator = o->integ, .threads = o->threads};
+			dps_table *t;
+			dps_status st = dps_nnm(&r, b % 2 + 1, A1, W1_N, &tol, &ctl, &t);
+			if (st != DPS_OK || t->nrows != W1_N) {
+				fprintf(stderr, "W1: branch %d: %s %s\n", b, dps_status_string(st), ctl.note);
+				exit(1);
+			}
+			for (int i = 0; i < W1_N; i++)
+				w.A2[b][i] = dps_table_get(t, i, 1);
+			dps_table_free(t);
+			ev += ctl.rhs_evals;
+		}
+		double dt = now() - t0;
+		bestcpu = fmin(bestcpu, cpu() - c0);
+		best = fmin(best, dt);
+		sum += dt;
+		evals = ev;
+	}
+	printf("W1 NNM branches (%s, rtol = atol = %g): 280 points\n", integ_name(o->integ), o->tol);
+	printf("  wall %.2f ms (best of %d; mean %.2f ms; CPU %.2f ms), %.0f points/s, %ld RHS evaluations (%.0f per point)\n",
+	       1e3 * best, o->reps, 1e3 * sum / o->reps, 1e3 * bestcpu, 280 / best, evals, evals / 280.0);
+	if (!o->ref)
+		return;
+	double t0 = now();
+	pool_run(4 * W1_N, w1_ref_one, &w);
+	double worst = 0;
+	for (int b = 0; b < 4; b++)
+		for (int i = 0; i < W1_N; i++)
+			worst = fmax(worst, (double)fabsl((w.A2[b][i] - w.ref[b][i]) / w.ref[b][i]));
+	printf("  accuracy: max |A2 - A2_ref|/|A2_ref| = %.1e (reference: long-double RK4, h = 5e-4,"
+	       " secant to 1e-16; %.1f s)\n", worst, now() - t0);
+}
+
+/* ------------------------------------------------------------------ W2 */
+#define W2_E 4
+#define W2_ORBITS 8
+#define W2_CROSS 200
+static const double w2_E[W2_E] = {-1.9, -1.5, -1.0, -0.8};
+static const dps_rods w2_rods = {1, 1};
+
+/* The largest |psi0| with a phi0 at energy E (Eq. 8 is even in psi0). */
+static double psi_range(double E)
+{
+	double phi, lo = 0, hi = DPS_PI;
+	if (dps_phi0_from_energy(&w2_rods, E, hi, &phi) == DPS_OK)
+		return hi;
+	for (int it = 0; it < 100; it++) {
+		double m = 0.5 * (lo + hi);
+		if (dps_phi0_from_energy(&w2_rods, E, m, &phi) == DPS_OK)
+			lo = m;
+		else
+			hi = m;
+	}
+	return lo;
+}
+
+typedef struct {
+	double psi0[W2_E][W2_ORBITS];
+	/* rows (t, phi, psi, dphi, dpsi) per crossing of the run under test,
+	 * of the references from rest, and of the per-crossing restart */
+	double run[W2_E][W2_ORBITS][W2_CROSS][5];
+	double refA[W2_E][W2_ORBITS][W2_CROSS][5];  /* the other integrator at 1e-15 */
+	double refB[W2_E][W2_ORBITS][W2_CROSS][5];  /* this integrator at 1e-15 */
+	double loc[W2_E][W2_ORBITS][W2_CROSS][5];   /* one crossing of the other at 1e-15 from run[k-1] */
+	int nA[W2_E][W2_ORBITS], nB[W2_E][W2_ORBITS];
+	double rk4[W2_E][W2_ORBITS][3][5];          /* long-double RK4 from rest, 3 crossings */
+	dps_integrator other, self;
+} w2_data;
+
+static void w2_orbit(dps_integrator kind, double tol, double E, double psi0, double out[][5],
+                     int *n)
+{
+	const dps_tol tl = {tol, tol};
+	dps_control ctl = {.integrator = kind, .threads = 1};
+	dps_table *t;
+	dps_poincare(&w2_rods, E, &psi0, 1, W2_CROSS, &tl, &ctl, &t);
+	*n = t ? (int)t->nrows : 0;
+	for (int k = 0; k < *n; k++) {
+		out[k][0] = dps_table_get(t, k, 3);
+		out[k][1] = dps_table_get(t, k, 4);
+		out[k][2] = dps_table_get(t, k, 1);
+		out[k][3] = dps_table_get(t, k, 6);
+		out[k][4] = dps_table_get(t, k, 2);
+	}
+	dps_table_free(t);
+}
+
+static void w2_ref_one(size_t idx, void *ud)
+{
+	w2_data *w = ud;
+	size_t e = idx / W2_ORBITS, j = idx % W2_ORBITS;
+	double E = w2_E[e], psi0 = w->psi0[e][j], phi0;
+	w2_orbit(w->other, 1e-15, E, psi0, w->refA[e][j], &w->nA[e][j]);
+	w2_orbit(w->self, 1e-15, E, psi0, w->refB[e][j], &w->nB[e][j]);
+	/* each crossing again from the run's previous one (dphi set to 0) */
+	const dps_tol tl = {1e-15, 1e-15};
+	dps_integ *in;
+	dps_integ_new_kind(&w2_rods, &tl, w->other, &in);
+	dps_phi0_from_energy(&w2_rods, E, psi0, &phi0);
+	for (int k = 0; k < W2_CROSS; k++) {
+		double y[4] = {phi0, psi0, 0, 0}, t0 = 0, tc;
+		if (k > 0) {
+			const double *p = w->run[e][j][k - 1];
+			y[0] = p[1], y[1] = p[2], y[2] = 0, y[3] = p[4];
+			t0 = p[0];
+		}
+		int found = 0;
+		dps_integ_start(in, y, DPS_EVENT_DPHI_DOWN);
+		dps_integ_until_event(in, 1e4, &tc, y, &found, NULL);
+		double *q = w->loc[e][j][k];
+		q[0] = found ? t0 + tc : NAN;
+		for (int i = 0; i < 4; i++)
+			q[1 + i] = found ? y[i] : NAN;
+	}
+	dps_integ_free(in, NULL);
+	/* the first 3 crossings from rest by the long-double RK4 of the tests */
+	ld Y[4] = {phi0, psi0, 0, 0}, tr = 0;
+	for (int k = 0; k < 3; k++) {
+		ref_until_event(1, 1, Y, &tr, 2, 5e-4L, 1e3L);
+		w->rk4[e][j][k][0] = (double)tr;
+		for (int i = 0; i < 4; i++)
+			w->rk4[e][j][k][1 + i] = (double)Y[i];
+	}
+}
+
+/* Point error: the larger of |dpsi|, |d dpsi| (the section's coordinates),
+ * and the crossing-time error. */
+static double pt_err(const double a[5], const double b[5])
+{
+	return fmax(fabs(a[2] - b[2]), fabs(a[4] - b[4]));
+}
+
+static void w2(const options *o)
+{
+	static w2_data w;
+	w.self = o->integ == DPS_INTEGRATOR_CVODE ? DPS_INTEGRATOR_CVODE : DPS_INTEGRATOR_DOP853;
+	w.other = w.self == DPS_INTEGRATOR_CVODE ? DPS_INTEGRATOR_DOP853 : DPS_INTEGRATOR_CVODE;
+	for (int e = 0; e < W2_E; e++) {
+		double pm = psi_range(w2_E[e]);
+		for (int j = 0; j < W2_ORBITS; j++)
+			w.psi0[e][j] = pm * (-1.0 + (2.0 * j + 1.0) / W2_ORBITS);
+	}
+	const dps_tol tol = {o->tol, o->tol};
+	double best = INFINITY, sum = 0, bestcpu = INFINITY;
+	long evals = 0;
+	for (int rep = 0; rep < o->reps; rep++) {
+		long ev = 0;
+		double t0 = now(), c0 = cpu();
+		for (int e = 0; e < W2_E; e++) {
+			dps_control ctl = {.integrator = o->integ, .threads = o->threads};
+			dps_table *t;
+			dps_status st = dps_poincare(&w2_rods, w2_E[e], w.psi0[e], W2_ORBITS, W2_CROSS, &tol,
+			                             &ctl, &t);
+			if (st != DPS_OK || t->nrows != W2_ORBITS * W2_CROSS) {
+				fprintf(stderr, "W2: E = %g: %s, %zu rows %s\n", w2_E[e], dps_status_string(st),
+				        t ? t->nrows : 0, ctl.note);
+				exit(1);
+			}
+			for (size_t r = 0; r < t->nrows; r++) {
+				double *p = w.run[e][r / W2_CROSS][r % W2_CROSS];
+				p[0] = dps_table_get(t, r, 3);
+				p[1] = dps_table_get(t, r, 4);
+				p[2] = dps_table_get(t, r, 1);
+				p[3] = dps_table_get(t, r, 6);
+				p[4] = dps_table_get(t, r, 2);
+			}
+			dps_table_free(t);
+			ev += ctl.rhs_evals;
+		}
+		double dt = now() - t0;
+		bestcpu = fmin(bestcpu, cpu() - c0);
+		best = fmin(best, dt);
+		sum += dt;
+		evals = ev;
+	}
+	printf("W2 Poincare sections (%s, rtol = atol = %g, threads = %d): 6400 points\n",
+	       integ_name(o->integ), o->tol, o->threads);
+	printf("  wall %.1f ms (best of %d; mean %.1f ms; CPU %.1f ms), %.0f points/s, %ld RHS evaluations (%.0f per point)\n",
+	       1e3 * best, o->reps, 1e3 * sum / o->reps, 1e3 * bestcpu, 6400 / best, evals, evals / 6400.0);
+	if (!o->ref)
+		return;
+	double t0 = now();
+	pool_run(W2_E * W2_ORBITS, w2_ref_one, &w);
+	printf("  references (%.1f s): A = %s at 1e-15 from rest, B = %s at 1e-15 from rest,\n"
+	       "  L = %s at 1e-15 restarted at each crossing of the run (local error per crossing)\n",
+	       now() - t0, integ_name(w.other), integ_name(w.self), integ_name(w.other));
+	double rk = 0;
+	for (int e = 0; e < W2_E; e++)
+		for (int j = 0; j < W2_ORBITS; j++)
+			for (int k = 0; k < 3; k++)
+				rk = fmax(rk, fmax(pt_err(w.refA[e][j][k], w.rk4[e][j][k]),
+				                   fabs(w.refA[e][j][k][0] - w.rk4[e][j][k][0])));
+	printf("  reference A vs long-double RK4 (h = 5e-4), first 3 crossings of all 32 orbits: %.1e\n", rk);
+	for (int e = 0; e < W2_E; e++) {
+		double loc = 0, loct = 0, full = 0, fullt = 0, full50 = 0, valid_err = 0;
+		int valid = W2_CROSS;
+		for (int j = 0; j < W2_ORBITS; j++) {
+			int n = W2_CROSS;
+			for (int k = 0; k < W2_CROSS; k++) {
+				loc = fmax(loc, pt_err(w.run[e][j][k], w.loc[e][j][k]));
+				loct = fmax(loct, fabs(w.run[e][j][k][0] - w.loc[e][j][k][0]));
+				if (k < w.nA[e][j] && k < w.nB[e][j] && n == W2_CROSS
+				    && (pt_err(w.refA[e][j][k], w.refB[e][j][k]) > 1e-10
+				        || fabs(w.refA[e][j][k][0] - w.refB[e][j][k][0]) > 1e-10))
+					n = k;
+			}
+			if (n < valid)
+				valid = n;
+			for (int k = 0; k < W2_CROSS && k < w.nA[e][j]; k++) {
+				double d = pt_err(w.run[e][j][k], w.refA[e][j][k]);
+				full = fmax(full, d);
+				fullt = fmax(fullt, fabs(w.run[e][j][k][0] - w.refA[e][j][k][0]));
+				if (k < 50)
+					full50 = fmax(full50, d);
+				if (k < n)
+					valid_err = fmax(valid_err, d);
+			}
+		}
+		printf("  E = %4.1f: per crossing (vs L): point %.1e, time %.1e | from rest (vs A): "
+		       "first 50 %.1e, all 200 %.1e (time %.1e) | A and B agree to 1e-10 over the first %d"
+		       " crossings of every orbit, error there %.1e\n",
+		       w2_E[e], loc, loct, full50, full, fullt, valid, valid_err);
+	}
+}
+
+int main(int argc, char **argv)
+{
+	options o = {DPS_INTEGRATOR_DOP853, 0, 5, 1, DPS_RTOL_DEFAULT};
+	int do1 = 0, do2 = 0;
+	for (int i = 1; i < argc; i++) {
+		if (!strcmp(argv[i], "w1"))
+			do1 = 1;
+		else if (!strcmp(argv[i], "w2"))
+			do2 = 1;
+		else if (!strcmp(argv[i], "-i") && i + 1 < argc)
+			o.integ = !strcmp(argv[++i], "cvode") ? DPS_INTEGRATOR_CVODE : DPS_INTEGRATOR_DOP853;
+		else if (!strcmp(argv[i], "-t") && i + 1 < argc)
+			o.threads = atoi(argv[++i]);
+		else if (!strcmp(argv[i], "-r") && i + 1 < argc)
+			o.reps = atoi(argv[++i]);
+		else if (!strcmp(argv[i], "-tol") && i + 1 < argc)
+			o.tol = atof(argv[++i]);
+		else if (!strcmp(argv[i], "-noref"))
+			o.ref = 0;
+		else {
+			fprintf(stderr, "usage: %s [w1] [w2] [-i dop853|cvode] [-t threads] [-r reps] [-tol x] [-noref]\n",
+			        argv[0]);
+			return 2;
+		}
+	}
+	if (!do1 && !do2)
+		do1 = do2 = 1;
+	if (o.reps < 1)
+		o.reps = 1;
+	if (do1)
+		w1(&o);
+	if (do2)
+		w2(&o);
+	return 0;
+}
