@@ -17,8 +17,12 @@
 #define NNM_MAX_WIDTH 0.5
 #define NNM_ERR_FACTOR 4.0
 #define NNM_MIN_WIDTH 0x1p-30
-/* Bracket width where the root is taken as found (|dA2| ~ 1e-13). */
+/* Bracket width where the root is taken as found (|dA2| ~ 1e-13), or |f|
+ * at the rounding level of the crossing's phi (saves the last shot Brent
+ * spends confirming the bracket; with |df/dA2| ~ 0.3 the root is then
+ * within ~3e-15). */
 #define NNM_XTOL 1e-13
+#define NNM_FZERO 1e-15
 /* f at the root must vanish; anything larger is a jump of the first
  * crossing, not a root. */
 #define NNM_FTOL 1e-8
@@ -47,6 +51,9 @@ typedef struct {
 	dps_event ev;
 	double A1, tmax;
 	dps_status st;
+	/* the last shot: the integrator still stands at its event */
+	double last_A2, last_tau;
+	int last_ok;
 } nnm_shooter;
 
 /* f(A2), or NAN when no crossing or when a shot failed (then s->st says why). */
@@ -56,6 +63,9 @@ static double nnm_f(nnm_shooter *s, double A2, double *tau)
 	if (s->st != DPS_OK)
 		return NAN;
 	s->st = dps_shoot(s->in, s->A1, A2, s->ev, s->tmax, s->ctl, &f, &t);
+	s->last_ok = s->st == DPS_OK;
+	s->last_A2 = A2;
+	s->last_tau = t;
 	if (tau)
 		*tau = t;
 	return f;
@@ -82,7 +92,7 @@ static double nnm_brent(nnm_shooter *s, double a, double fa, double b, double fb
 		}
 		double tol = 2.0 * 2.2e-16 * fabs(b) + 0.5 * NNM_XTOL;
 		double m = 0.5 * (c - b);
-		if (fabs(m) <= tol || fb == 0) {
+		if (fabs(m) <= tol || fabs(fb) <= NNM_FZERO) {
 			*fx = fb;
 			return b;
 		}
@@ -127,39 +137,36 @@ static double nnm_brent(nnm_shooter *s, double a, double fa, double b, double fb
 }
 
 /* A bracket [*lo, *hi] of a sign change of f nearest to the prediction p,
- * from p -+ w outward, doubling w up to |p| NNM_MAX_WIDTH; 0 when none. */
-static int nnm_bracket(nnm_shooter *s, double p, double w, double *lo, double *flo, double *hi,
-                       double *fhi)
+ * from p -+ w outward, doubling w up to |p| NNM_MAX_WIDTH; 0 when none.
+ * Each width tries the side `first` first (0: p + w, 1: p - w), the side
+ * where the previous point's root was found from its prediction. */
+static int nnm_bracket(nnm_shooter *s, double p, double w, int first, double *lo, double *flo,
+                       double *hi, double *fhi)
 {
-	double fp = nnm_f(s, p, NULL);
-	double xl = p, fl = fp, xh = p, fh = fp;
-	int left = !isnan(fp), right = left;
-	for (; w <= NNM_MAX_WIDTH * fabs(p) && (left || right) && s->st == DPS_OK; w *= 2) {
-		if (right) {
-			double x = p + w, fx = nnm_f(s, x, NULL);
-			if (isnan(fx))
-				right = 0;
-			else if (opposite(fh, fx)) {
-				*lo = xh; *flo = fh; *hi = x; *fhi = fx;
+	const double fp = nnm_f(s, p, NULL);
+	/* per side (0: above p, 1: below): the last point probed, its f, and
+	 * whether f was defined there */
+	double x[2] = {p, p}, fx[2] = {fp, fp};
+	int on[2] = {!isnan(fp), !isnan(fp)};
+	for (; w <= NNM_MAX_WIDTH * fabs(p) && (on[0] || on[1]) && s->st == DPS_OK; w *= 2)
+		for (int k = 0; k < 2; k++) {
+			const int side = k ^ first;
+			if (!on[side])
+				continue;
+			double xn = side ? p - w : p + w, fn = nnm_f(s, xn, NULL);
+			if (isnan(fn))
+				on[side] = 0;
+			else if (opposite(fx[side], fn)) {
+				*lo = side ? xn : x[side];
+				*flo = side ? fn : fx[side];
+				*hi = side ? x[side] : xn;
+				*fhi = side ? fx[side] : fn;
 				return 1;
 			} else {
-				xh = x;
-				fh = fx;
+				x[side] = xn;
+				fx[side] = fn;
 			}
 		}
-		if (left) {
-			double x = p - w, fx = nnm_f(s, x, NULL);
-			if (isnan(fx))
-				left = 0;
-			else if (opposite(fx, fl)) {
-				*lo = x; *flo = fx; *hi = xl; *fhi = fl;
-				return 1;
-			} else {
-				xl = x;
-				fl = fx;
-			}
-		}
-	}
 	return 0;
 }
 
@@ -170,12 +177,17 @@ static const char *const nnm_cols[] = {"A1", "A2", "omega", "period", "E", "retu
  * along the same run to one period 4 tau: the largest deviation of the
  * state from its start, and the energy drift.  (The run goes on from the
  * event instead of starting again: DOP853 takes the very same steps, and
- * the quarter is not integrated twice.) */
+ * the quarter is not integrated twice; when Brent's last shot was at A2
+ * itself, that shot is the one continued.) */
 static dps_status nnm_period(nnm_shooter *s, double A2, double *tau, double *err, double *dE)
 {
 	const double y0[4] = {s->A1, A2, 0, 0};
 	double y[4];
-	nnm_f(s, A2, tau);
+	if (s->last_ok && s->last_A2 == A2)
+		*tau = s->last_tau;
+	else
+		nnm_f(s, A2, tau);
+	s->last_ok = 0;  /* the run goes on past the event */
 	if (s->st != DPS_OK || !isfinite(*tau))
 		return s->st;
 	dps_status st = dps_integ_advance(s->in, 4.0 * *tau, 4.0 * *tau, y, s->ctl);
@@ -190,14 +202,15 @@ static dps_status nnm_period(nnm_shooter *s, double A2, double *tau, double *err
 
 /* The NNM at amplitude A1 near the prediction p: a full table row, or
  * DPS_EBRANCH with why[] saying why not. */
-static dps_status nnm_solve(nnm_shooter *s, double A1, double p, double w, double row[NNM_NCOLS],
-                            char *why, size_t nwhy)
+static dps_status nnm_solve(nnm_shooter *s, double A1, double p, double w, int first,
+                            double row[NNM_NCOLS], char *why, size_t nwhy)
 {
 	double lo, flo, hi, fhi, froot, tau, err, dE;
 	s->A1 = A1;
 	s->st = DPS_OK;
+	s->last_ok = 0;
 	s->ev = fabs(p / A1 - 1.0) < NNM_RATIO_NEAR_ONE ? DPS_EVENT_PHI_ZERO : DPS_EVENT_PHI_EQ_PSI;
-	if (!nnm_bracket(s, p, w, &lo, &flo, &hi, &fhi)) {
+	if (!nnm_bracket(s, p, w, first, &lo, &flo, &hi, &fhi)) {
 		if (s->st != DPS_OK)
 			return s->st;
 		snprintf(why, nwhy, "no root of f(A2) within %g of the prediction A2 = %.8g",
@@ -238,37 +251,46 @@ static dps_status nnm_solve(nnm_shooter *s, double A1, double p, double w, doubl
 	return DPS_OK;
 }
 
-/* The last two solved points of the branch, output or not, and how far
- * the last one was from its prediction. */
+/* The last three solved points of the branch (the latest at [2]), output
+ * or not, and how far the latest was from its prediction (root - p). */
 typedef struct {
-	double a1[2], a2[2];
+	double a1[3], a2[3];
 	double miss;
 	int n;
 } nnm_history;
 
 static void nnm_history_push(nnm_history *h, double a1, double a2, double p)
 {
-	h->miss = fabs(a2 - p);
-	h->a1[0] = h->a1[1];
-	h->a2[0] = h->a2[1];
-	h->a1[1] = a1;
-	h->a2[1] = a2;
-	if (h->n < 2)
+	h->miss = a2 - p;
+	for (int k = 0; k < 2; k++) {
+		h->a1[k] = h->a1[k + 1];
+		h->a2[k] = h->a2[k + 1];
+	}
+	h->a1[2] = a1;
+	h->a2[2] = a2;
+	if (h->n < 3)
 		h->n++;
 }
 
 /* The prediction for A2 at A1: the linear mode (Eq. 16) first, then the
- * ratio of the first point, then the secant through the last two. */
+ * ratio of the first point, then the secant through the last two, then
+ * the parabola through the last three (measured on mode 1 of mu = lambda
+ * = 1, step 0.01: it misses by ~1e-6 where the secant misses by 2e-4). */
 static double nnm_predict(const nnm_history *h, double A1, double ratio)
 {
 	if (h->n == 0)
 		return ratio * A1;
-	double a1 = h->a1[1], a2 = h->a2[1];
-	if (a1 == A1)
-		return a2;
-	if (h->n == 1 || h->a1[0] == a1)
-		return a2 * A1 / a1;
-	return a2 + (a2 - h->a2[0]) * (A1 - a1) / (a1 - h->a1[0]);
+	const double *x = h->a1, *y = h->a2;
+	if (x[2] == A1)
+		return y[2];
+	if (h->n == 1 || x[1] == x[2])
+		return y[2] * A1 / x[2];
+	double secant = y[2] + (y[2] - y[1]) * (A1 - x[2]) / (x[2] - x[1]);
+	if (h->n == 2 || x[0] == x[1] || x[0] == x[2])
+		return secant;
+	/* Newton's form: the secant plus the second divided difference */
+	double d2 = ((y[2] - y[1]) / (x[2] - x[1]) - (y[1] - y[0]) / (x[1] - x[0])) / (x[2] - x[0]);
+	return secant + d2 * (A1 - x[2]) * (A1 - x[1]);
 }
 
 dps_status dps_nnm(const dps_rods *r, int mode, const double *A1, size_t n,
@@ -300,13 +322,13 @@ dps_status dps_nnm(const dps_rods *r, int mode, const double *A1, size_t n,
 	char why[120] = "";
 	for (size_t i = 0; i < n && st == DPS_OK; i++) {
 		double row[NNM_NCOLS], a = A1[i];
-		const double from = h.n ? h.a1[1] : 0.0, step = A1[i] - from;
+		const double from = h.n ? h.a1[2] : 0.0, step = A1[i] - from;
 		for (int solves = 0;; solves++) {
 			const double p = nnm_predict(&h, a, ratio);
 			double w = NNM_FIRST_WIDTH * fabs(p);
-			if (h.n == 2)
-				w = fmin(w, fmax(NNM_MIN_WIDTH * fabs(p), NNM_ERR_FACTOR * h.miss));
-			st = nnm_solve(&s, a, p, w, row, why, sizeof why);
+			if (h.n >= 2)
+				w = fmin(w, fmax(NNM_MIN_WIDTH * fabs(p), NNM_ERR_FACTOR * fabs(h.miss)));
+			st = nnm_solve(&s, a, p, w, h.n >= 2 && h.miss < 0, row, why, sizeof why);
 			if (st == DPS_OK) {
 				nnm_history_push(&h, a, row[1], p);
 				if (a == A1[i])
@@ -315,9 +337,9 @@ dps_status dps_nnm(const dps_rods *r, int mode, const double *A1, size_t n,
 				continue;
 			}
 			/* halve toward the last point, within the bounds, or give up */
-			double half = h.n ? h.a1[1] + 0.5 * (a - h.a1[1]) : a;
+			double half = h.n ? h.a1[2] + 0.5 * (a - h.a1[2]) : a;
 			if (st != DPS_EBRANCH || h.n == 0 || solves + 1 >= NNM_SUBSTEPS || half * a <= 0
-			    || fabs(half - h.a1[1]) < fabs(step) / NNM_MIN_FRACTION)
+			    || fabs(half - h.a1[2]) < fabs(step) / NNM_MIN_FRACTION)
 				break;
 			a = half;
 		}
