@@ -7,10 +7,12 @@ src_core_libdpscore_a_SOURCES = \
 	src/core/model.c src/core/model.h \
 	src/core/linear.c src/core/linear.h \
 	src/core/integrate.c src/core/integrate.h \
+	src/core/dop853.c src/core/dop853.h \
 	src/core/simulate.c \
 	src/core/fscan.c \
 	src/core/nnm.c \
-	src/core/poincare.c
+	src/core/poincare.c \
+	src/core/parallel.c src/core/parallel.h
 CORE_LIBS = src/core/libdpscore.a $(SUNDIALS_LIBS) $(LIBS)
 # The approximations (Lindstedt-Poincare, harmonic balance) list themselves here.
 include $(srcdir)/src/core/approx.mk
