@@ -15,7 +15,7 @@ wait_line 'dps> nnm mode=1 A1='
 keys C-u
 
 # the first word: commands and keywords
-type_text 'he'
+type_text 'hel'
 keys Tab
 wait_line 'dps> help'
 keys C-u
