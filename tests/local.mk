@@ -5,6 +5,7 @@ include $(srcdir)/tests/unit/core.mk
 include $(srcdir)/tests/unit/approx.mk
 include $(srcdir)/tests/unit/plot.mk
 include $(srcdir)/tests/lang/lang.mk
+include $(srcdir)/tests/paper/paper.mk
 
 # Script tests: each NAME.dps runs through tests/dps-test.sh.
 TEST_EXTENSIONS = .dps .sh
