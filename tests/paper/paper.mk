@@ -1,5 +1,10 @@
-# tests/paper: every script under scripts/ runs in batch with its assertions.
+# tests/paper: every script under scripts/ runs in batch with its assertions,
+# and the documentation is checked against the program: the man page's
+# examples run, `help` and the man page agree, --version matches configure.ac.
 PAPER_TESTS = \
-	tests/paper/scripts.sh
+	tests/paper/scripts.sh \
+	tests/paper/man-examples.sh \
+	tests/paper/help-man.sh \
+	tests/paper/version.sh
 TESTS += $(PAPER_TESTS)
 EXTRA_DIST += $(PAPER_TESTS) scripts
