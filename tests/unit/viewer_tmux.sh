@@ -4,7 +4,10 @@
 # cleanly too; an animation pauses and steps; TERM=dumb is refused.
 # Skips (77) without tmux.  Polls the screen instead of sleeping.
 command -v tmux >/dev/null 2>&1 || { echo "tmux not installed"; exit 77; }
-demo=$(cd "$(dirname "$0")" && pwd)/viewer_demo
+# the demo is built in the build tree (the top, where tests run), which
+# differs from this script's directory in a VPATH build (make distcheck)
+demo=$(pwd)/tests/unit/viewer_demo
+test -x "$demo" || demo=$(cd "$(dirname "$0")" && pwd)/viewer_demo
 test -x "$demo" || { echo "no $demo"; exit 1; }
 work=$(mktemp -d /tmp/dps-viewer-XXXXXX) || exit 1
 # one tmux server per session: a new one on a just-killed socket races
