@@ -7,6 +7,7 @@ include $(srcdir)/tests/unit/plot.mk
 include $(srcdir)/tests/lang/lang.mk
 include $(srcdir)/tests/errors/errors.mk
 include $(srcdir)/tests/tui/tui.mk
+include $(srcdir)/tests/paper/paper.mk
 
 # Script tests: each NAME.dps runs through tests/dps-test.sh.
 TEST_EXTENSIONS = .dps .sh
