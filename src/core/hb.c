@@ -298,7 +298,7 @@ static dps_status hb_follow(hb_solver *s, hb_problem *p, int mode, const double 
 			if (!why)
 				why = hb_branch_check(p, cur, b, 0.0);
 			if (why) {
-				approx_note(ctl, "hb: NNM%d not found from the linear mode at A1 = %.6g: %s", mode,
+				approx_note(ctl, "NNM%d not found from the linear mode at A1 = %.6g: %s", mode,
 				            a_cur, why);
 				return DPS_EBRANCH;
 			}
@@ -324,7 +324,7 @@ static dps_status hb_follow(hb_solver *s, hb_problem *p, int mode, const double 
 			if (why) {
 				h *= 0.5;
 				if (h < HB_STEP_MIN) {
-					approx_note(ctl, "hb: NNM%d ended near A1 = %.6g: %s", mode, a_cur, why);
+					approx_note(ctl, "NNM%d ended near A1 = %.6g: %s", mode, a_cur, why);
 					return DPS_EBRANCH;
 				}
 				continue;

@@ -173,7 +173,7 @@ dps_status dps_lp(const dps_rods *r, int mode, const double *A1, size_t n, dps_c
 			s *= ratio * ratio * ratio;
 		}
 		if (lp_nnm_solve(&c, mode, A1[i], &s) != 0) {
-			approx_note(ctl, "lp: NNM%d lost at A1 = %.6g: Newton on Omega1 = Omega2 did not converge",
+			approx_note(ctl, "NNM%d lost at A1 = %.6g: Newton on Omega1 = Omega2 did not converge",
 			            mode, A1[i]);
 			st = DPS_EBRANCH;
 			break;
@@ -183,7 +183,7 @@ dps_status dps_lp(const dps_rods *r, int mode, const double *A1, size_t n, dps_c
 		/* the branch of mode k: the other coordinate stays the smaller and
 		 * A2/A1 keeps the sign of b_k */
 		if (!(fabs(s) < 0.5 * fabs(A1[i])) || A2 * A1[i] * c.b[k] <= 0) {
-			approx_note(ctl, "lp: NNM%d lost at A1 = %.6g: the root has A = %.6g, B = %.6g, off the mode's branch",
+			approx_note(ctl, "NNM%d lost at A1 = %.6g: the root has A = %.6g, B = %.6g, off the mode's branch",
 			            mode, A1[i], A, B);
 			st = DPS_EBRANCH;
 			break;

@@ -98,7 +98,7 @@ int analysis_result(dps_call *c, dps_table *t, value *out)
 
 int analysis_finish(dps_call *c, dps_status st, const dps_control *ctl, dps_table *t, value *out)
 {
-	if (st == DPS_EBRANCH && t) {
+	if (st == DPS_EBRANCH && t && t->nrows > 0) {
 		analysis_warn(c, "%s", ctl->note[0] ? ctl->note : "the work ended early");
 		return analysis_result(c, t, out);
 	}

@@ -24,7 +24,8 @@ int analysis_work(dps_call *c, double tau, double cells);
 int analysis_result(dps_call *c, dps_table *t, value *out);
 /* The end of every analysis: DPS_OK gives t as the result; DPS_EBRANCH with
  * rows gives them after a warning with ctl->note (a branch or an orbit
- * ended early); any other status frees t and raises its located error. */
+ * ended early); DPS_EBRANCH before the first row and any other status free
+ * t and raise a located error. */
 int analysis_finish(dps_call *c, dps_status st, const dps_control *ctl, dps_table *t, value *out);
 /* Check every element of list argument i: nonzero when nonzero is set,
  * |x| < limit; -1 after a located error. */

@@ -102,12 +102,14 @@ static int check_times(dps_call *c, int itend, int idt)
 static int cmd_lphistory(dps_call *c, value *out)
 {
 	dps_rods r;
-	if (analysis_rods(c, &r) || analysis_amplitudes(c, 0, 0, AMPLITUDE_LIMIT)
-	    || analysis_amplitudes(c, 1, 0, AMPLITUDE_LIMIT) || check_times(c, 2, 3))
+	if (analysis_rods(c, &r) || check_times(c, 2, 3))
 		return -1;
+	for (int i = 0; i < 2; i++)
+		if (fabs(call_num(c, i)) >= AMPLITUDE_LIMIT)
+			return call_error(c, i, "%s = %g is beyond the limit |%s| < pi", c->b->params[i].name,
+			                  call_num(c, i), c->b->params[i].name);
 	dps_table *t = NULL;
-	dps_status st = dps_lp_history(&r, call_list(c, 0)->v[0].num, call_list(c, 1)->v[0].num,
-	                               call_num(c, 2), call_num(c, 3), &t);
+	dps_status st = dps_lp_history(&r, call_num(c, 0), call_num(c, 1), call_num(c, 2), call_num(c, 3), &t);
 	dps_control none = {0};
 	return analysis_finish(c, st, &none, t, out);
 }
@@ -219,8 +221,8 @@ static const dps_param p_hb[] = {
 	{"harmonics", P_INT, "0", "0: the paper's Eqs. (46)-(50); H: odd harmonics 1..2H-1 on Eqs. (6)-(7)"},
 };
 static const dps_param p_lphistory[] = {
-	{"A1", P_NUMLIST, NULL, "phi(0), rad"},
-	{"A2", P_NUMLIST, NULL, "psi(0), rad"},
+	{"A1", P_NUM, NULL, "phi(0), rad"},
+	{"A2", P_NUM, NULL, "psi(0), rad"},
 	{"tend", P_NUM, NULL, "last time"},
 	{"dt", P_NUM, "0.01", "time between rows"},
 };

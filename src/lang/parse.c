@@ -731,9 +731,10 @@ static dps_node *statement(parser *P)
 			return NULL;
 		break;
 	case T_NAME:
+		/* a command word starts a command statement, unless it is assigned
+		 * to, called or its member taken; `plot [1, 2]` passes a list */
 		if (dps_command_find(t->str) && peek_at(P, 1)->kind != T_ASSIGN
-		    && peek_at(P, 1)->kind != T_LPAREN && peek_at(P, 1)->kind != T_DOT
-		    && peek_at(P, 1)->kind != T_LBRACK) {
+		    && peek_at(P, 1)->kind != T_LPAREN && peek_at(P, 1)->kind != T_DOT) {
 			n = command_statement(P);
 			break;
 		}
