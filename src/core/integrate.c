@@ -284,16 +284,15 @@ static double event_dense(dps_integ *in, double th)
 	return dop853_dense_at(d, in->event == DPS_EVENT_PHI_ZERO ? DPS_PHI : DPS_DPHI, th);
 }
 
-/* The event inside the last step, g(0) = g0 and g(1) = g1 of opposite
- * signs: the Illinois variant of regula falsi on the dense output (order
- * 7, so the root is as accurate as the step), to a bracket of a few
- * rounding units of t.  Returns theta at the root. */
-static double event_locate(dps_integ *in, double g0, double g1)
+/* The event inside the last step between theta = a and b, g(a) = ga and
+ * g(b) = gb of opposite signs: the Illinois variant of regula falsi on
+ * the dense output (order 7, so the root is as accurate as the step), to
+ * a bracket of a few rounding units of t.  Returns theta at the root. */
+static double event_locate(dps_integ *in, double a, double ga, double b, double gb)
 {
 	const dop853 *d = &in->dop;
-	if (g1 == 0)
-		return 1.0;
-	double a = 0, ga = g0, b = 1, gb = g1;
+	if (gb == 0)
+		return b;
 	const double ttol = 4.0 * 2.2e-16 * (fabs(d->told) + d->hold) / d->hold;
 	int side = 0;
 	for (int it = 0; it < 100 && b - a > ttol; it++) {
@@ -320,10 +319,54 @@ static double event_locate(dps_integ *in, double g0, double g1)
 	return b;
 }
 
+/* dg/dt of the event value at a state y with y' = f. */
+static double event_slope(dps_event ev, const double y[4], const double f[4])
+{
+	switch (ev) {
+	case DPS_EVENT_PHI_EQ_PSI: return y[DPS_DPHI] - y[DPS_DPSI];
+	case DPS_EVENT_PHI_ZERO: return y[DPS_DPHI];
+	case DPS_EVENT_DPHI_DOWN: return f[DPS_DPHI];
+	default: return 0;
+	}
+}
+
+/* A step whose ends have g of one sign can still cross zero twice, when g
+ * turns inside it: heading to zero at the start (g g' < 0) and away at
+ * the end (g g' > 0).  (Measured: a chaotic orbit of E = -1 has dphi
+ * rise above zero and fall back within one step at 1e-13.)  Then the
+ * extremum of g on the dense output, by golden section; *th at it and
+ * 1 when g has the other sign there. */
+static int event_turn(dps_integ *in, double g0, double s0, double g1, double s1, double *th)
+{
+	if (g0 == 0 || (g0 > 0) != (g1 > 0) || g0 * s0 >= 0 || g1 * s1 <= 0)
+		return 0;
+	const double sg = g0 > 0 ? 1.0 : -1.0, r = 0.6180339887498949;
+	double a = 0, b = 1, x1 = b - r * (b - a), x2 = a + r * (b - a);
+	double f1 = sg * event_dense(in, x1), f2 = sg * event_dense(in, x2);
+	for (int it = 0; it < 60 && f1 > 0 && f2 > 0; it++) {
+		if (f1 < f2) {
+			b = x2;
+			x2 = x1;
+			f2 = f1;
+			x1 = b - r * (b - a);
+			f1 = sg * event_dense(in, x1);
+		} else {
+			a = x1;
+			x1 = x2;
+			f1 = f2;
+			x2 = a + r * (b - a);
+			f2 = sg * event_dense(in, x2);
+		}
+	}
+	*th = f1 < f2 ? x1 : x2;
+	return fmin(f1, f2) <= 0;
+}
+
 /* DOP853 until the event or tmax: every accepted step is checked for the
- * event at its ends, the root then found on the dense output.  A step
- * that held an event is not searched again: the next call goes on from
- * its end (at most one event per step, as the step ends show it). */
+ * event at its ends (and for a turn of g inside, event_turn), the root
+ * then found on the dense output.  A step that held an event is not
+ * searched again: the next call goes on from its end (at most one event
+ * per step; the Poincare section, + to - only, cannot have two). */
 static dps_status dop_until_event(dps_integ *in, double tmax, double *t, double y[4],
                                   int *found, dps_control *ctl)
 {
@@ -332,12 +375,22 @@ static dps_status dop_until_event(dps_integ *in, double tmax, double *t, double 
 	for (long n = 0; d->t < tmax; n++) {
 		if (n % CHUNK_STEPS == 0 && dps_interrupted(ctl))
 			return integ_stopped(DPS_EINTERRUPTED, d->t, ctl);
-		double g0 = event_value(in->event, d->y);
+		double g0 = event_value(in->event, d->y), s0 = event_slope(in->event, d->y, d->f);
 		if (dop853_step(d, tmax) != 0)
 			return integ_stopped(DPS_EINTEGRATOR, d->t, ctl);
-		double g1 = event_value(in->event, d->y);
-		if (event_crossed(in->event, g0, g1)) {
-			double th = event_locate(in, g0, g1);
+		double g1 = event_value(in->event, d->y), s1 = event_slope(in->event, d->y, d->f);
+		double th = -1, tm;
+		if (event_crossed(in->event, g0, g1))
+			th = event_locate(in, 0, g0, 1, g1);
+		else if (in->event != DPS_EVENT_NONE && event_turn(in, g0, s0, g1, s1, &tm)) {
+			/* two roots: the first unless it is the - to + of dphi */
+			double gm = event_dense(in, tm);
+			if (event_crossed(in->event, g0, gm))
+				th = event_locate(in, 0, g0, tm, gm);
+			else if (event_crossed(in->event, gm, g1))
+				th = event_locate(in, tm, gm, 1, g1);
+		}
+		if (th >= 0) {
 			*t = in->t = th == 1.0 ? d->t : d->told + th * d->hold;
 			dop853_dense(d, in->t, y);
 			*found = 1;

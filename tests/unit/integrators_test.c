@@ -4,6 +4,7 @@
 #include <math.h>
 
 #include "core/dps_core.h"
+#include "core/integrate.h"
 #include "check.h"
 #include "reference.h"
 
@@ -97,8 +98,40 @@ static void poincare_both(double E, const double *psi0, size_t n, size_t crossin
 	dps_table_free(t[1]);
 }
 
+/* A chaotic orbit (E = -1, psi0 = -7 pi/8) where dphi once rises above 0
+ * and falls back within a single DOP853 step (crossing 36): every crossing
+ * interval of DOP853 equals CVODE's (at 1e-15) from the same previous
+ * crossing. */
+static void poincare_per_crossing(void)
+{
+	const dps_rods eq = {1, 1};
+	const double psi0 = -7 * DPS_PI / 8;
+	dps_control ctl = {.integrator = DPS_INTEGRATOR_DOP853};
+	dps_table *t;
+	dps_status st = dps_poincare(&eq, -1.0, &psi0, 1, 40, &tol, &ctl, &t);
+	const dps_tol tight = {1e-15, 1e-15};
+	dps_integ *in;
+	dps_integ_new_kind(&eq, &tight, DPS_INTEGRATOR_CVODE, &in);
+	double wt = 0, wp = 0;
+	for (size_t k = 1; st == DPS_OK && k < t->nrows; k++) {
+		double y[4] = {dps_table_get(t, k - 1, 4), dps_table_get(t, k - 1, 1), 0,
+		               dps_table_get(t, k - 1, 2)}, tc;
+		int found = 0;
+		dps_integ_start(in, y, DPS_EVENT_DPHI_DOWN);
+		dps_integ_until_event(in, 1e3, &tc, y, &found, NULL);
+		wt = fmax(wt, found ? fabs(dps_table_get(t, k, 3) - dps_table_get(t, k - 1, 3) - tc) : INFINITY);
+		wp = fmax(wp, fmax(fabs(dps_table_get(t, k, 1) - y[1]), fabs(dps_table_get(t, k, 2) - y[3])));
+	}
+	dps_integ_free(in, NULL);
+	check(st == DPS_OK && t->nrows == 40 && wt < 1e-9 && wp < 1e-9,
+	      "E = -1, psi0 = -7 pi/8 (chaotic, dphi grazes 0 within one step): each of 39 crossings "
+	      "from the previous one equals CVODE's at 1e-15 to 1e-9 (worst %.1e in t, %.1e in the point)", wt, wp);
+	dps_table_free(t);
+}
+
 int main(void)
 {
+	poincare_per_crossing();
 	nnm_both(1, 1, 1);
 	nnm_both(1, 1, 2);
 	nnm_both(1, 4.0 / 3.0, 1);
