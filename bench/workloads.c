@@ -6,7 +6,10 @@
  *       -0.8, 8 psi0 each spread over the range where phi0 exists, 200
  *       crossings each: 6400 points.
  * Usage: workloads [w1] [w2] [-i dop853|cvode] [-t threads] [-r reps]
- *                  [-tol x] [-noref] */
+ *                  [-tol x] [-pb] [-noref]
+ * -t: dps_control.threads of poincare (0: DPS_THREADS or the processors);
+ * -pb: W1's 4 independent branches on 2 threads (dps_nnm itself follows a
+ * branch point after point, each prediction from the points before). */
 #include <math.h>
 #include <pthread.h>
 #include <stdio.h>
@@ -37,6 +40,7 @@ static double cpu(void)
 typedef struct {
 	dps_integrator integ;
 	int threads, reps, ref;
+	int branches_parallel;  /* W1: the 4 branches on 2 threads */
 	double tol;
 } options;
 
@@ -83,7 +87,31 @@ static const double w1_rods[2][2] = {{1, 1}, {1, 4.0 / 3.0}};
 typedef struct {
 	double A2[4][W1_N];      /* the run under test */
 	long double ref[4][W1_N];
+	const options *o;
+	long evals[4];
 } w1_data;
+
+/* Branch b of W1 (mode b % 2 + 1 of rods b / 2). */
+static void w1_branch(size_t b, void *ud)
+{
+	w1_data *w = ud;
+	double A1[W1_N];
+	for (int i = 0; i < W1_N; i++)
+		A1[i] = (i + 1) / 100.0;
+	const dps_tol tol = {w->o->tol, w->o->tol};
+	const dps_rods r = {w1_rods[b / 2][0], w1_rods[b / 2][1]};
+	dps_control ctl = {.integrator = w->o->integ, .threads = w->o->threads};
+	dps_table *t;
+	dps_status st = dps_nnm(&r, (int)(b % 2) + 1, A1, W1_N, &tol, &ctl, &t);
+	if (st != DPS_OK || t->nrows != W1_N) {
+		fprintf(stderr, "W1: branch %zu: %s %s\n", b, dps_status_string(st), ctl.note);
+		exit(1);
+	}
+	for (int i = 0; i < W1_N; i++)
+		w->A2[b][i] = dps_table_get(t, i, 1);
+	dps_table_free(t);
+	w->evals[b] = ctl.rhs_evals;
+}
 
 static void w1_ref_one(size_t idx, void *ud)
 {
@@ -97,36 +125,27 @@ static void w1_ref_one(size_t idx, void *ud)
 static void w1(const options *o)
 {
 	static w1_data w;
-	double A1[W1_N];
-	for (int i = 0; i < W1_N; i++)
-		A1[i] = (i + 1) / 100.0;
-	const dps_tol tol = {o->tol, o->tol};
+	w.o = o;
 	double best = INFINITY, sum = 0, bestcpu = INFINITY;
 	long evals = 0;
 	for (int rep = 0; rep < o->reps; rep++) {
 		long ev = 0;
 		double t0 = now(), c0 = cpu();
-		for (int b = 0; b < 4; b++) {
-			const dps_rods r = {w1_rods[b / 2][0], w1_rods[b / 2][1]};
-			dps_control ctl = {.integrator = o->integ, .threads = o->threads};
-			dps_table *t;
-			dps_status st = dps_nnm(&r, b % 2 + 1, A1, W1_N, &tol, &ctl, &t);
-			if (st != DPS_OK || t->nrows != W1_N) {
-				fprintf(stderr, "W1: branch %d: %s %s\n", b, dps_status_string(st), ctl.note);
-				exit(1);
-			}
-			for (int i = 0; i < W1_N; i++)
-				w.A2[b][i] = dps_table_get(t, i, 1);
-			dps_table_free(t);
-			ev += ctl.rhs_evals;
-		}
+		if (o->branches_parallel)
+			pool_run(4, w1_branch, &w);
+		else
+			for (size_t b = 0; b < 4; b++)
+				w1_branch(b, &w);
+		for (int b = 0; b < 4; b++)
+			ev += w.evals[b];
 		double dt = now() - t0;
 		bestcpu = fmin(bestcpu, cpu() - c0);
 		best = fmin(best, dt);
 		sum += dt;
 		evals = ev;
 	}
-	printf("W1 NNM branches (%s, rtol = atol = %g): 280 points\n", integ_name(o->integ), o->tol);
+	printf("W1 NNM branches (%s, rtol = atol = %g, %s): 280 points\n", integ_name(o->integ), o->tol,
+	       o->branches_parallel ? "the 4 branches on 2 threads" : "one thread");
 	printf("  wall %.2f ms (best of %d; mean %.2f ms; CPU %.2f ms), %.0f points/s, %ld RHS evaluations (%.0f per point)\n",
 	       1e3 * best, o->reps, 1e3 * sum / o->reps, 1e3 * bestcpu, 280 / best, evals, evals / 280.0);
 	if (!o->ref)
@@ -302,40 +321,50 @@ static void w2(const options *o)
 				                   fabs(w.refA[e][j][k][0] - w.rk4[e][j][k][0])));
 	printf("  reference A vs long-double RK4 (h = 5e-4), first 3 crossings of all 32 orbits: %.1e\n", rk);
 	for (int e = 0; e < W2_E; e++) {
-		double loc = 0, loct = 0, full = 0, fullt = 0, full50 = 0, valid_err = 0;
-		int valid = W2_CROSS;
+		/* per crossing: every point against L.  From rest: each orbit over
+		 * the crossings where A and B (two methods at 1e-15) agree to 1e-10,
+		 * i.e. where a reference exists at all; on a chaotic orbit that
+		 * ends after a few crossings (Lyapunov growth), on a regular one it
+		 * covers all 200 */
+		double loc = 0, loct = 0, full = 0, fullt = 0, chaos = 0;
+		int nfull = 0, nmin = W2_CROSS, missing = 0;
 		for (int j = 0; j < W2_ORBITS; j++) {
-			int n = W2_CROSS;
+			int n = 0;
 			for (int k = 0; k < W2_CROSS; k++) {
+				if (isnan(w.loc[e][j][k][0]))
+					missing++;
 				loc = fmax(loc, pt_err(w.run[e][j][k], w.loc[e][j][k]));
 				loct = fmax(loct, fabs(w.run[e][j][k][0] - w.loc[e][j][k][0]));
-				if (k < w.nA[e][j] && k < w.nB[e][j] && n == W2_CROSS
-				    && (pt_err(w.refA[e][j][k], w.refB[e][j][k]) > 1e-10
-				        || fabs(w.refA[e][j][k][0] - w.refB[e][j][k][0]) > 1e-10))
-					n = k;
 			}
-			if (n < valid)
-				valid = n;
-			for (int k = 0; k < W2_CROSS && k < w.nA[e][j]; k++) {
-				double d = pt_err(w.run[e][j][k], w.refA[e][j][k]);
-				full = fmax(full, d);
-				fullt = fmax(fullt, fabs(w.run[e][j][k][0] - w.refA[e][j][k][0]));
-				if (k < 50)
-					full50 = fmax(full50, d);
-				if (k < n)
-					valid_err = fmax(valid_err, d);
+			while (n < w.nA[e][j] && n < w.nB[e][j] && pt_err(w.refA[e][j][n], w.refB[e][j][n]) <= 1e-10
+			       && fabs(w.refA[e][j][n][0] - w.refB[e][j][n][0]) <= 1e-10)
+				n++;
+			double oe = 0, ot = 0;
+			for (int k = 0; k < n; k++) {
+				oe = fmax(oe, pt_err(w.run[e][j][k], w.refA[e][j][k]));
+				ot = fmax(ot, fabs(w.run[e][j][k][0] - w.refA[e][j][k][0]));
 			}
+			if (n == W2_CROSS) {
+				nfull++;
+				full = fmax(full, oe);
+				fullt = fmax(fullt, ot);
+			} else
+				chaos = fmax(chaos, fmax(oe, ot));
+			if (n < nmin)
+				nmin = n;
 		}
-		printf("  E = %4.1f: per crossing (vs L): point %.1e, time %.1e | from rest (vs A): "
-		       "first 50 %.1e, all 200 %.1e (time %.1e) | A and B agree to 1e-10 over the first %d"
-		       " crossings of every orbit, error there %.1e\n",
-		       w2_E[e], loc, loct, full50, full, fullt, valid, valid_err);
+		printf("  E = %4.1f: per crossing (vs L, all 1600 points%s): point %.1e, time %.1e\n"
+		       "            from rest (vs A): %d of 8 orbits have a reference over all 200 crossings,"
+		       " error there %.1e (time %.1e);\n"
+		       "            the other %d only over their first >= %d crossings, error there %.1e\n",
+		       w2_E[e], missing ? ", SOME NOT FOUND" : "", loc, loct, nfull, full, fullt,
+		       W2_ORBITS - nfull, nmin, chaos);
 	}
 }
 
 int main(int argc, char **argv)
 {
-	options o = {DPS_INTEGRATOR_DOP853, 0, 5, 1, DPS_RTOL_DEFAULT};
+	options o = {DPS_INTEGRATOR_DOP853, 0, 5, 1, 0, DPS_RTOL_DEFAULT};
 	int do1 = 0, do2 = 0;
 	for (int i = 1; i < argc; i++) {
 		if (!strcmp(argv[i], "w1"))
@@ -350,10 +379,12 @@ int main(int argc, char **argv)
 			o.reps = atoi(argv[++i]);
 		else if (!strcmp(argv[i], "-tol") && i + 1 < argc)
 			o.tol = atof(argv[++i]);
+		else if (!strcmp(argv[i], "-pb"))
+			o.branches_parallel = 1;
 		else if (!strcmp(argv[i], "-noref"))
 			o.ref = 0;
 		else {
-			fprintf(stderr, "usage: %s [w1] [w2] [-i dop853|cvode] [-t threads] [-r reps] [-tol x] [-noref]\n",
+			fprintf(stderr, "usage: %s [w1] [w2] [-i dop853|cvode] [-t threads] [-r reps] [-tol x] [-pb] [-noref]\n",
 			        argv[0]);
 			return 2;
 		}
