@@ -322,7 +322,7 @@ static void w2(const options *o)
 	printf("  reference A vs long-double RK4 (h = 5e-4), first 3 crossings of all 32 orbits: %.1e\n", rk);
 	for (int e = 0; e < W2_E; e++) {
 		/* per crossing: every point against L.  From rest: each orbit over
-		 * the crossings where A and B (two methods at 1e-15) agree to 1e-10,
+		 * the crossings where A and B (two methods at 1e-15) agree to 1e-9,
 		 * i.e. where a reference exists at all; on a chaotic orbit that
 		 * ends after a few crossings (Lyapunov growth), on a regular one it
 		 * covers all 200 */
@@ -336,8 +336,8 @@ static void w2(const options *o)
 				loc = fmax(loc, pt_err(w.run[e][j][k], w.loc[e][j][k]));
 				loct = fmax(loct, fabs(w.run[e][j][k][0] - w.loc[e][j][k][0]));
 			}
-			while (n < w.nA[e][j] && n < w.nB[e][j] && pt_err(w.refA[e][j][n], w.refB[e][j][n]) <= 1e-10
-			       && fabs(w.refA[e][j][n][0] - w.refB[e][j][n][0]) <= 1e-10)
+			while (n < w.nA[e][j] && n < w.nB[e][j] && pt_err(w.refA[e][j][n], w.refB[e][j][n]) <= 1e-9
+			       && fabs(w.refA[e][j][n][0] - w.refB[e][j][n][0]) <= 1e-9)
 				n++;
 			double oe = 0, ot = 0;
 			for (int k = 0; k < n; k++) {
