@@ -5,6 +5,8 @@
 # integrator.  The goal is under 50 ms.
 DPS=${DPS:-src/dps}
 cmd='nnm mode=1 A1=0.01:0.01:0.7'
+t0=$(date +%s%N); "$DPS" -e '1' >/dev/null; t1=$(date +%s%N)
+echo "REPL: dps -e '1' alone (program start) takes $(( (t1 - t0) / 1000 )) us"
 for integ in dop853 cvode; do
 	times=
 	for i in 1 2 3 4 5 6 7 8 9 10 11; do

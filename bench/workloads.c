@@ -5,7 +5,8 @@
  *   W2: Poincare sections (Sec. 3.2), mu = lambda = 1, E = -1.9, -1.5, -1.0,
  *       -0.8, 8 psi0 each spread over the range where phi0 exists, 200
  *       crossings each: 6400 points.
- * Usage: workloads [w1] [w2] [-i dop853|cvode] [-t threads] [-r reps]
+ *   repl: the REPL's nnm mode=1 A1=0.01:0.01:0.7, in-process.
+ * Usage: workloads [w1] [w2] [repl] [-i dop853|cvode] [-t threads] [-r reps]
  *                  [-tol x] [-pb] [-noref]
  * -t: dps_control.threads of poincare (0: DPS_THREADS or the processors);
  * -pb: W1's 4 independent branches on 2 threads (dps_nnm itself follows a
@@ -158,6 +159,24 @@ static void w1(const options *o)
 			worst = fmax(worst, (double)fabsl((w.A2[b][i] - w.ref[b][i]) / w.ref[b][i]));
 	printf("  accuracy: max |A2 - A2_ref|/|A2_ref| = %.1e (reference: long-double RK4, h = 5e-4,"
 	       " secant to 1e-16; %.1f s)\n", worst, now() - t0);
+}
+
+/* The REPL's "nnm mode=1 A1=0.01:0.01:0.7" in-process: branch 0 of W1
+ * (mode 1 of mu = lambda = 1) at the default tolerances. */
+static void repl_nnm(const options *o)
+{
+	static w1_data w;
+	options d = *o;
+	d.tol = DPS_RTOL_DEFAULT;
+	w.o = &d;
+	double best = INFINITY;
+	for (int rep = 0; rep < o->reps; rep++) {
+		double t0 = now();
+		w1_branch(0, &w);
+		best = fmin(best, now() - t0);
+	}
+	printf("REPL nnm mode=1 A1=0.01:0.01:0.7 in-process (%s, default tolerances): %.2f ms (best of %d),"
+	       " %ld RHS evaluations\n", integ_name(o->integ), 1e3 * best, o->reps, w.evals[0]);
 }
 
 /* ------------------------------------------------------------------ W2 */
@@ -365,12 +384,14 @@ static void w2(const options *o)
 int main(int argc, char **argv)
 {
 	options o = {DPS_INTEGRATOR_DOP853, 0, 5, 1, 0, DPS_RTOL_DEFAULT};
-	int do1 = 0, do2 = 0;
+	int do1 = 0, do2 = 0, dorepl = 0;
 	for (int i = 1; i < argc; i++) {
 		if (!strcmp(argv[i], "w1"))
 			do1 = 1;
 		else if (!strcmp(argv[i], "w2"))
 			do2 = 1;
+		else if (!strcmp(argv[i], "repl"))
+			dorepl = 1;
 		else if (!strcmp(argv[i], "-i") && i + 1 < argc)
 			o.integ = !strcmp(argv[++i], "cvode") ? DPS_INTEGRATOR_CVODE : DPS_INTEGRATOR_DOP853;
 		else if (!strcmp(argv[i], "-t") && i + 1 < argc)
@@ -384,18 +405,20 @@ int main(int argc, char **argv)
 		else if (!strcmp(argv[i], "-noref"))
 			o.ref = 0;
 		else {
-			fprintf(stderr, "usage: %s [w1] [w2] [-i dop853|cvode] [-t threads] [-r reps] [-tol x] [-pb] [-noref]\n",
+			fprintf(stderr, "usage: %s [w1] [w2] [repl] [-i dop853|cvode] [-t threads] [-r reps] [-tol x] [-pb] [-noref]\n",
 			        argv[0]);
 			return 2;
 		}
 	}
-	if (!do1 && !do2)
-		do1 = do2 = 1;
+	if (!do1 && !do2 && !dorepl)
+		do1 = do2 = dorepl = 1;
 	if (o.reps < 1)
 		o.reps = 1;
 	if (do1)
 		w1(&o);
 	if (do2)
 		w2(&o);
+	if (dorepl)
+		repl_nnm(&o);
 	return 0;
 }

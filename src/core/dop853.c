@@ -103,12 +103,16 @@ static const double dd[4][12] = {
 #define FAC_MAX 6.0
 #define MAX_REJECTS 100
 
-/* f(y), counted; 0 when every component is finite. */
-static int rhs(dop853 *d, const double y[4], double f[4])
+/* f(y), counted. */
+static void rhs(dop853 *d, const double y[4], double f[4])
 {
 	d->nfev++;
 	dps_rhs(&d->rods, y, f);
-	return isfinite(f[0]) && isfinite(f[1]) && isfinite(f[2]) && isfinite(f[3]) ? 0 : -1;
+}
+
+static int finite4(const double v[4])
+{
+	return isfinite(v[0]) && isfinite(v[1]) && isfinite(v[2]) && isfinite(v[3]);
 }
 
 void dop853_init(dop853 *d, const dps_rods *r, double rtol, double atol)
@@ -125,7 +129,8 @@ int dop853_start(dop853 *d, const double y0[4])
 	d->rejected = 0;
 	for (int i = 0; i < 4; i++)
 		d->y[i] = d->yold[i] = y0[i];
-	if (rhs(d, d->y, d->f) != 0)
+	rhs(d, d->y, d->f);
+	if (!finite4(d->f))
 		return -1;
 	/* Hairer's HINIT: a step with h^8 |y''| ~ 0.01 in the error weights,
 	 * at most 100 times the explicit Euler guess */
@@ -138,7 +143,8 @@ int dop853_start(dop853 *d, const double y0[4])
 	double h = dnf <= 1e-10 || dny <= 1e-10 ? 1e-6 : 0.01 * sqrt(dny / dnf);
 	for (int i = 0; i < 4; i++)
 		y1[i] = d->y[i] + h * d->f[i];
-	if (rhs(d, y1, f1) != 0) {
+	rhs(d, y1, f1);
+	if (!finite4(f1)) {
 		d->h = h;
 		return 0;
 	}
@@ -175,40 +181,40 @@ int dop853_step(dop853 *d, double tend)
 		}
 		if (!(h > 16 * DBL_EPSILON * fabs(d->t)))
 			return -1;
-		int bad = 0;
 		COMB(ys, a21 * k1[i_]);
-		bad |= rhs(d, ys, k2);
+		rhs(d, ys, k2);
 		COMB(ys, a31 * k1[i_] + a32 * k2[i_]);
-		bad |= rhs(d, ys, k3);
+		rhs(d, ys, k3);
 		COMB(ys, a41 * k1[i_] + a43 * k3[i_]);
-		bad |= rhs(d, ys, k4);
+		rhs(d, ys, k4);
 		COMB(ys, a51 * k1[i_] + a53 * k3[i_] + a54 * k4[i_]);
-		bad |= rhs(d, ys, k5);
+		rhs(d, ys, k5);
 		COMB(ys, a61 * k1[i_] + a64 * k4[i_] + a65 * k5[i_]);
-		bad |= rhs(d, ys, k6);
+		rhs(d, ys, k6);
 		COMB(ys, a71 * k1[i_] + a74 * k4[i_] + a75 * k5[i_] + a76 * k6[i_]);
-		bad |= rhs(d, ys, k7);
+		rhs(d, ys, k7);
 		COMB(ys, a81 * k1[i_] + a84 * k4[i_] + a85 * k5[i_] + a86 * k6[i_] + a87 * k7[i_]);
-		bad |= rhs(d, ys, k8);
+		rhs(d, ys, k8);
 		COMB(ys, a91 * k1[i_] + a94 * k4[i_] + a95 * k5[i_] + a96 * k6[i_] + a97 * k7[i_]
 		             + a98 * k8[i_]);
-		bad |= rhs(d, ys, k9);
+		rhs(d, ys, k9);
 		COMB(ys, a101 * k1[i_] + a104 * k4[i_] + a105 * k5[i_] + a106 * k6[i_]
 		             + a107 * k7[i_] + a108 * k8[i_] + a109 * k9[i_]);
-		bad |= rhs(d, ys, k10);
+		rhs(d, ys, k10);
 		COMB(ys, a111 * k1[i_] + a114 * k4[i_] + a115 * k5[i_] + a116 * k6[i_]
 		             + a117 * k7[i_] + a118 * k8[i_] + a119 * k9[i_] + a1110 * k10[i_]);
-		bad |= rhs(d, ys, k11);
+		rhs(d, ys, k11);
 		COMB(ys, a121 * k1[i_] + a124 * k4[i_] + a125 * k5[i_] + a126 * k6[i_]
 		             + a127 * k7[i_] + a128 * k8[i_] + a129 * k9[i_] + a1210 * k10[i_]
 		             + a1211 * k11[i_]);
-		bad |= rhs(d, ys, k12);
+		rhs(d, ys, k12);
 		COMB(y1, b1 * k1[i_] + b6 * k6[i_] + b7 * k7[i_] + b8 * k8[i_] + b9 * k9[i_]
 		             + b10 * k10[i_] + b11 * k11[i_] + b12 * k12[i_]);
-		if (!bad)
-			bad |= rhs(d, y1, f1);
-		if (bad) {
-			/* like CVODE's recoverable RHS failure: retry a quarter of the step */
+		rhs(d, y1, f1);
+		/* a stage that was not finite leaves y1 or f1 so (checked once per
+		 * step, not per stage); like CVODE's recoverable RHS failure, the
+		 * step is retried at a quarter */
+		if (!finite4(y1) || !finite4(f1)) {
 			d->h = 0.25 * h;
 			d->rejected = 1;
 			continue;
@@ -229,7 +235,7 @@ int dop853_step(dop853 *d, double tend)
 		if (deno <= 0)
 			deno = 1;
 		err = h * err * sqrt(1.0 / (4.0 * deno));
-		double fac11 = pow(err, 1.0 / 8.0);
+		double fac11 = sqrt(sqrt(sqrt(err)));  /* err^(1/8), cheaper than pow */
 		double fac = fmax(1.0 / FAC_MAX, fmin(1.0 / FAC_MIN, fac11 / SAFE));
 		double hnew = h / fac;
 		if (!isfinite(err)) {
