@@ -7,7 +7,7 @@
  *       crossings each: 6400 points.
  *   repl: the REPL's nnm mode=1 A1=0.01:0.01:0.7, in-process.
  * Usage: workloads [w1] [w2] [repl] [-i dop853|cvode] [-t threads] [-r reps]
- *                  [-tol x] [-pb] [-noref]
+ *                  [-tol x] [-pb] [-v] [-noref]
  * -t: dps_control.threads of poincare (0: DPS_THREADS or the processors);
  * -pb: W1's 4 independent branches on 2 threads (dps_nnm itself follows a
  * branch point after point, each prediction from the points before). */
@@ -42,6 +42,7 @@ typedef struct {
 	dps_integrator integ;
 	int threads, reps, ref;
 	int branches_parallel;  /* W1: the 4 branches on 2 threads */
+	int verbose;            /* W2: each orbit's errors */
 	double tol;
 } options;
 
@@ -363,6 +364,14 @@ static void w2(const options *o)
 				oe = fmax(oe, pt_err(w.run[e][j][k], w.refA[e][j][k]));
 				ot = fmax(ot, fabs(w.run[e][j][k][0] - w.refA[e][j][k][0]));
 			}
+			if (o->verbose) {
+				double e50 = pt_err(w.run[e][j][49], w.refA[e][j][49]);
+				double e100 = pt_err(w.run[e][j][99], w.refA[e][j][99]);
+				double e200 = pt_err(w.run[e][j][199], w.refA[e][j][199]);
+				printf("    E = %4.1f orbit %d psi0 = %+.4f: reference over %3d crossings; error at "
+				       "crossing 50, 100, 200: %.1e %.1e %.1e; A - B at 200: %.1e\n", w2_E[e], j + 1,
+				       w.psi0[e][j], n, e50, e100, e200, pt_err(w.refA[e][j][199], w.refB[e][j][199]));
+			}
 			if (n == W2_CROSS) {
 				nfull++;
 				full = fmax(full, oe);
@@ -383,7 +392,7 @@ static void w2(const options *o)
 
 int main(int argc, char **argv)
 {
-	options o = {DPS_INTEGRATOR_DOP853, 0, 5, 1, 0, DPS_RTOL_DEFAULT};
+	options o = {DPS_INTEGRATOR_DOP853, 0, 5, 1, 0, 0, DPS_RTOL_DEFAULT};
 	int do1 = 0, do2 = 0, dorepl = 0;
 	for (int i = 1; i < argc; i++) {
 		if (!strcmp(argv[i], "w1"))
@@ -400,12 +409,14 @@ int main(int argc, char **argv)
 			o.reps = atoi(argv[++i]);
 		else if (!strcmp(argv[i], "-tol") && i + 1 < argc)
 			o.tol = atof(argv[++i]);
+		else if (!strcmp(argv[i], "-v"))
+			o.verbose = 1;
 		else if (!strcmp(argv[i], "-pb"))
 			o.branches_parallel = 1;
 		else if (!strcmp(argv[i], "-noref"))
 			o.ref = 0;
 		else {
-			fprintf(stderr, "usage: %s [w1] [w2] [repl] [-i dop853|cvode] [-t threads] [-r reps] [-tol x] [-pb] [-noref]\n",
+			fprintf(stderr, "usage: %s [w1] [w2] [repl] [-i dop853|cvode] [-t threads] [-r reps] [-tol x] [-pb] [-v] [-noref]\n",
 			        argv[0]);
 			return 2;
 		}
