@@ -53,20 +53,21 @@ int main(void)
 		dps_table_free(t2);
 	}
 
-	/* a failing orbit stops the rest at the same place on any thread count */
+	/* a psi0 without phi0 is found before any thread starts */
 	const double bad[] = {0.1, 0.2, 2.5, 0.3};
 	dps_control c2 = {.threads = 2};
 	dps_table *t;
 	check(dps_poincare(&eq, -1.9, bad, 4, 5, &tol, &c2, &t) == DPS_ENOPHI0 && !t,
 	      "a psi0 without phi0 still fails the whole call before any work on 2 threads");
-	const double wild[] = {0.1, 0.2};
-	const dps_rods r = {1, 1};
+	/* more threads than orbits */
+	const double two[] = {0.1, 0.2};
 	dps_control c1 = {.threads = 1};
-	c2 = (dps_control){.threads = 2};
+	c2 = (dps_control){.threads = 8};
 	dps_table *u1, *u2;
-	dps_status s1 = dps_poincare(&r, -1.5, wild, 2, 5, &tol, &c1, &u1);
-	dps_status s2 = dps_poincare(&r, -1.5, wild, 2, 5, &tol, &c2, &u2);
-	check(s1 == DPS_OK && s2 == DPS_OK && same(u1, u2), "two orbits on 2 threads: the same rows");
+	dps_status s1 = dps_poincare(&eq, -1.5, two, 2, 5, &tol, &c1, &u1);
+	dps_status s2 = dps_poincare(&eq, -1.5, two, 2, 5, &tol, &c2, &u2);
+	check(s1 == DPS_OK && s2 == DPS_OK && same(u1, u2),
+	      "two orbits with 8 threads asked for: the rows of one thread");
 	dps_table_free(u1);
 	dps_table_free(u2);
 	return check_done();
