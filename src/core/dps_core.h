@@ -96,14 +96,6 @@ typedef enum {
 
 typedef struct dps_control {
 	const volatile sig_atomic_t *interrupt;  /* polled; nonzero stops the work */
-	/* Set by the caller; 0 means the default.  integrator: a dps_integrator.
-	 * threads: how many threads poincare and fscan spread their orbits or
-	 * points over; 0 reads the environment variable DPS_THREADS, else takes
-	 * the number of online processors (at most DPS_THREADS_MAX).  The
-	 * results do not depend on it: each orbit or point is computed alone,
-	 * from a fresh start, and the rows are put back in order. */
-	int integrator;
-	int threads;
 	/* called now and then with work done out of total; may be NULL */
 	void (*progress)(void *ud, size_t done, size_t total);
 	void *ud;
@@ -111,6 +103,16 @@ typedef struct dps_control {
 	double t_reached;       /* time reached when an integration failed or was stopped */
 	long rhs_evals;         /* right-hand-side evaluations spent (accumulated) */
 	char note[160];         /* why a branch ended, etc.; "" when nothing to say */
+	/* Set by the caller (last, so that older initializers keep their
+	 * meaning); 0 means the default.  integrator: a dps_integrator.
+	 * threads: how many threads poincare and fscan spread their orbits or
+	 * points over; 0 reads the environment variable DPS_THREADS, else takes
+	 * the number of online processors (at most DPS_THREADS_MAX).  The
+	 * results do not depend on it: each orbit or point is computed alone,
+	 * from a fresh start, and the rows are put back in order.  progress is
+	 * called from the calling thread only. */
+	int integrator;
+	int threads;
 } dps_control;
 
 /* ---------------------------------------------------------------------------
