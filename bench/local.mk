@@ -13,6 +13,7 @@ EXTRA_DIST += bench/repl_nnm.sh
 BENCH_ARGS =
 bench: bench/workloads src/dps
 	bench/workloads $(BENCH_ARGS)
+	bench/workloads w1 -pb -noref $(BENCH_ARGS)
 	bench/workloads -i cvode $(BENCH_ARGS)
 	DPS='$(abs_top_builddir)/src/dps' $(SHELL) $(srcdir)/bench/repl_nnm.sh
 .PHONY: bench
