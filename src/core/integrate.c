@@ -22,6 +22,11 @@
 #define CHUNK_TIME 2.0
 /* DOP853 steps between two polls of the interrupt flag (~0.1 ms). */
 #define CHUNK_STEPS 64
+/* As CVODE's mxstep (1e5 steps a chunk): DOP853 may take at most this many
+ * steps for each CHUNK_TIME of tau.  More means a motion (a huge velocity)
+ * that the tolerance cannot follow: the run fails at the time it reached
+ * instead of running for hours. */
+#define DOP_MAX_STEPS 100000L
 
 struct dps_integ {
 	dps_rods rods;
@@ -35,6 +40,8 @@ struct dps_integ {
 	dps_event event;
 	double t;          /* current time */
 	long evals_done;   /* RHS evaluations of the runs before the current one */
+	double budget_t;   /* DOP853: start of the current CHUNK_TIME window ... */
+	long budget_n;     /* ... and the steps taken in it */
 };
 
 dps_status dps_tol_check(const dps_tol *tol)
@@ -217,6 +224,8 @@ dps_status dps_integ_start(dps_integ *in, const double y0[4], dps_event ev)
 			return DPS_EPARAM;
 	in->event = ev;
 	in->t = 0.0;
+	in->budget_t = 0.0;
+	in->budget_n = 0;
 	if (in->kind == DPS_INTEGRATOR_DOP853)
 		return dop853_start(&in->dop, y0) == 0 ? DPS_OK : DPS_EINTEGRATOR;
 	double *Y = N_VGetArrayPointer(in->y);
@@ -362,6 +371,20 @@ static int event_turn(dps_integ *in, double g0, double s0, double g1, double s1,
 	return fmin(f1, f2) <= 0;
 }
 
+/* One DOP853 step within the step budget; -1 when it fails or the budget
+ * of the current window is spent. */
+static int dop_step(dps_integ *in, double tend)
+{
+	dop853 *d = &in->dop;
+	if (d->t >= in->budget_t + CHUNK_TIME) {
+		in->budget_t = d->t;
+		in->budget_n = 0;
+	}
+	if (++in->budget_n > DOP_MAX_STEPS)
+		return -1;
+	return dop853_step(d, tend);
+}
+
 /* DOP853 until the event or tmax: every accepted step is checked for the
  * event at its ends (and for a turn of g inside, event_turn), the root
  * then found on the dense output.  A step that held an event is not
@@ -376,7 +399,7 @@ static dps_status dop_until_event(dps_integ *in, double tmax, double *t, double 
 		if (n % CHUNK_STEPS == 0 && dps_interrupted(ctl))
 			return integ_stopped(DPS_EINTERRUPTED, d->t, ctl);
 		double g0 = event_value(in->event, d->y), s0 = event_slope(in->event, d->y, d->f);
-		if (dop853_step(d, tmax) != 0)
+		if (dop_step(in, tmax) != 0)
 			return integ_stopped(DPS_EINTEGRATOR, d->t, ctl);
 		double g1 = event_value(in->event, d->y), s1 = event_slope(in->event, d->y, d->f);
 		double th = -1, tm;
@@ -409,7 +432,7 @@ static dps_status dop_advance(dps_integ *in, double tout, double tend, double y[
 	for (long n = 0; d->t < tout; n++) {
 		if (n % CHUNK_STEPS == 0 && dps_interrupted(ctl))
 			return integ_stopped(DPS_EINTERRUPTED, d->t, ctl);
-		if (dop853_step(d, tend) != 0)
+		if (dop_step(in, tend) != 0)
 			return integ_stopped(DPS_EINTEGRATOR, d->t, ctl);
 	}
 	in->t = tout;
