@@ -3,5 +3,6 @@
 # Each part lists itself in its own fragment.
 include $(srcdir)/tests/unit/core.mk
 include $(srcdir)/tests/unit/approx.mk
+include $(srcdir)/tests/unit/beyond.mk
 include $(srcdir)/tests/unit/plot.mk
 include $(srcdir)/tests/lang/lang.mk

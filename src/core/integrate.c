@@ -1,6 +1,7 @@
 /* integrate.c: CVODE (Adams, Newton with a dense difference-quotient
- * Jacobian) over Eqs. (6)-(7), with the event root functions, chunked so
- * that the interrupt flag is polled, and reused across many short runs. */
+ * Jacobian) over Eqs. (6)-(7) or a system that contains them (the state
+ * first), with the event root functions, chunked so that the interrupt
+ * flag is polled, and reused across many short runs. */
 #include <math.h>
 #include <stdlib.h>
 
@@ -20,6 +21,8 @@
 
 struct dps_integ {
 	dps_rods rods;
+	size_t dim;        /* DPS_NSTATE, or more for a system that extends it */
+	dps_integ_rhs rhs;
 	SUNContext ctx;
 	void *cv;
 	N_Vector y;
@@ -51,14 +54,20 @@ void dps_control_begin(dps_control *ctl)
 	ctl->note[0] = '\0';
 }
 
+static void integ_motion(const dps_rods *r, size_t dim, const double *y, double *dy)
+{
+	(void)dim;
+	dps_rhs(r, y, dy);
+}
+
 static int integ_rhs(sunrealtype t, N_Vector y, N_Vector dy, void *ud)
 {
 	const dps_integ *in = ud;
 	const double *Y = N_VGetArrayPointer(y);
 	double *D = N_VGetArrayPointer(dy);
 	(void)t;
-	dps_rhs(&in->rods, Y, D);
-	for (int i = 0; i < DPS_NSTATE; i++)
+	in->rhs(&in->rods, in->dim, Y, D);
+	for (size_t i = 0; i < in->dim; i++)
 		if (!isfinite(D[i]))
 			return 1;  /* recoverable: CVODE retries with a smaller step */
 	return 0;
@@ -102,13 +111,27 @@ static long integ_evals_now(const dps_integ *in)
 
 dps_status dps_integ_new(const dps_rods *r, const dps_tol *tol, dps_integ **out)
 {
+	return dps_integ_new_system(r, tol, DPS_NSTATE, integ_motion, out);
+}
+
+size_t dps_integ_dim(const dps_integ *in)
+{
+	return in->dim;
+}
+
+dps_status dps_integ_new_system(const dps_rods *r, const dps_tol *tol, size_t dim,
+                                dps_integ_rhs rhs, dps_integ **out)
+{
 	*out = NULL;
-	if (dps_rods_check(r) != DPS_OK || dps_tol_check(tol) != DPS_OK)
+	if (dps_rods_check(r) != DPS_OK || dps_tol_check(tol) != DPS_OK || dim < DPS_NSTATE
+	    || !rhs)
 		return DPS_EPARAM;
 	dps_integ *in = calloc(1, sizeof *in);
 	if (!in)
 		return DPS_ENOMEM;
 	in->rods = *r;
+	in->dim = dim;
+	in->rhs = rhs;
 #if SUNDIALS_VERSION_MAJOR >= 7
 	if (SUNContext_Create(SUN_COMM_NULL, &in->ctx) != 0)
 		goto fail;
@@ -119,7 +142,7 @@ dps_status dps_integ_new(const dps_rods *r, const dps_tol *tol, dps_integ **out)
 #if SUNDIALS_VERSION_MAJOR >= 7
 	SUNContext_ClearErrHandlers(in->ctx);  /* nothing printed (see integ_quiet) */
 #endif
-	in->y = N_VNew_Serial(DPS_NSTATE, in->ctx);
+	in->y = N_VNew_Serial((sunindextype)dim, in->ctx);
 	if (!in->y)
 		goto fail;
 	N_VConst(0.0, in->y);
@@ -138,7 +161,7 @@ dps_status dps_integ_new(const dps_rods *r, const dps_tol *tol, dps_integ **out)
 #endif
 	   )
 		goto fail;
-	in->A = SUNDenseMatrix(DPS_NSTATE, DPS_NSTATE, in->ctx);
+	in->A = SUNDenseMatrix((sunindextype)dim, (sunindextype)dim, in->ctx);
 	if (!in->A)
 		goto fail;
 	in->LS = SUNLinSol_Dense(in->y, in->A, in->ctx);
@@ -174,10 +197,10 @@ void dps_integ_free(dps_integ *in, dps_control *ctl)
 	free(in);
 }
 
-dps_status dps_integ_start(dps_integ *in, const double y0[4], dps_event ev)
+dps_status dps_integ_start(dps_integ *in, const double *y0, dps_event ev)
 {
 	double *Y = N_VGetArrayPointer(in->y);
-	for (int i = 0; i < DPS_NSTATE; i++) {
+	for (size_t i = 0; i < in->dim; i++) {
 		if (!isfinite(y0[i]))
 			return DPS_EPARAM;
 		Y[i] = y0[i];
@@ -196,7 +219,7 @@ dps_status dps_integ_start(dps_integ *in, const double y0[4], dps_event ev)
 
 /* One CVode call toward tout with the stop time tend re-armed first: in
  * 6.4.1 a stop time reached exactly stays armed and blocks the next call. */
-static dps_status integ_step_to(dps_integ *in, double tout, double tend, double y[4],
+static dps_status integ_step_to(dps_integ *in, double tout, double tend, double *y,
                                 int *root, dps_control *ctl)
 {
 	sunrealtype t = in->t;
@@ -206,7 +229,7 @@ static dps_status integ_step_to(dps_integ *in, double tout, double tend, double 
 	int flag = CVode(in->cv, tout, in->y, &t, CV_NORMAL);
 	in->t = t;
 	const double *Y = N_VGetArrayPointer(in->y);
-	for (int i = 0; i < DPS_NSTATE; i++)
+	for (size_t i = 0; i < in->dim; i++)
 		y[i] = Y[i];
 	if (flag < 0) {
 		if (ctl)
@@ -217,7 +240,7 @@ static dps_status integ_step_to(dps_integ *in, double tout, double tend, double 
 	return DPS_OK;
 }
 
-dps_status dps_integ_until_event(dps_integ *in, double tmax, double *t, double y[4],
+dps_status dps_integ_until_event(dps_integ *in, double tmax, double *t, double *y,
                                  int *found, dps_control *ctl)
 {
 	*found = 0;
@@ -241,7 +264,7 @@ dps_status dps_integ_until_event(dps_integ *in, double tmax, double *t, double y
 	return DPS_OK;
 }
 
-dps_status dps_integ_advance(dps_integ *in, double tout, double tend, double y[4],
+dps_status dps_integ_advance(dps_integ *in, double tout, double tend, double *y,
                              dps_control *ctl)
 {
 	while (in->t < tout) {
@@ -256,7 +279,7 @@ dps_status dps_integ_advance(dps_integ *in, double tout, double tend, double y[4
 			return st;
 	}
 	const double *Y = N_VGetArrayPointer(in->y);
-	for (int i = 0; i < DPS_NSTATE; i++)
+	for (size_t i = 0; i < in->dim; i++)
 		y[i] = Y[i];
 	return DPS_OK;
 }

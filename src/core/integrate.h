@@ -1,6 +1,8 @@
 /* integrate.h: the one integrator wrapper of the core (internal).  Every
  * analysis integrates Eqs. (6)-(7) through it: start from a state at t = 0,
- * advance to a time, or advance until an event, with interrupt polling. */
+ * advance to a time, or advance until an event, with interrupt polling.
+ * The state is the 4 of Eqs. (6)-(7), or a system that starts with them
+ * (e.g. the variational equations beside the orbit). */
 #ifndef DPS_INTEGRATE_H
 #define DPS_INTEGRATE_H
 
@@ -19,22 +21,33 @@ typedef struct dps_integ dps_integ;
 /* DPS_OK when rtol and atol are finite, > 0 and rtol >= 1e-15. */
 dps_status dps_tol_check(const dps_tol *tol);
 
-/* A solver for these rods and tolerances (both checked: DPS_EPARAM). */
+/* A solver of Eqs. (6)-(7) for these rods and tolerances (both checked:
+ * DPS_EPARAM). */
 dps_status dps_integ_new(const dps_rods *r, const dps_tol *tol, dps_integ **out);
+
+/* The right-hand side of a larger system: y and dy hold dim values, the
+ * first DPS_NSTATE of which are (phi, psi, dphi, dpsi) of Eqs. (6)-(7), so
+ * the events keep their meaning. */
+typedef void (*dps_integ_rhs)(const dps_rods *r, size_t dim, const double *y, double *dy);
+/* A solver of that system (dim >= DPS_NSTATE); every state array passed to
+ * the functions below then holds dim values. */
+dps_status dps_integ_new_system(const dps_rods *r, const dps_tol *tol, size_t dim,
+                                dps_integ_rhs rhs, dps_integ **out);
+size_t dps_integ_dim(const dps_integ *in);
 /* Adds the RHS evaluations spent to ctl->rhs_evals (ctl may be NULL). */
 void dps_integ_free(dps_integ *in, dps_control *ctl);
 
 /* Restart at t = 0 from y0 with event ev armed.  Reuses the solver's memory. */
-dps_status dps_integ_start(dps_integ *in, const double y0[4], dps_event ev);
+dps_status dps_integ_start(dps_integ *in, const double *y0, dps_event ev);
 
 /* Advance to tout (>= the current time), y = state there.  tend is the end of
  * the whole run, used as the stop time so no step goes past it. */
-dps_status dps_integ_advance(dps_integ *in, double tout, double tend, double y[4],
+dps_status dps_integ_advance(dps_integ *in, double tout, double tend, double *y,
                              dps_control *ctl);
 
 /* Advance until the armed event or tmax, whichever comes first.  *found = 1
  * and (t, y) at the event, or *found = 0 and (tmax, y(tmax)). */
-dps_status dps_integ_until_event(dps_integ *in, double tmax, double *t, double y[4],
+dps_status dps_integ_until_event(dps_integ *in, double tmax, double *t, double *y,
                                  int *found, dps_control *ctl);
 
 /* Shooting (fscan.c): start (A1, A2) at rest and stop at the first event ev

@@ -14,3 +14,4 @@ src_core_libdpscore_a_SOURCES = \
 CORE_LIBS = src/core/libdpscore.a $(SUNDIALS_LIBS) $(LIBS)
 # The approximations (Lindstedt-Poincare, harmonic balance) list themselves here.
 include $(srcdir)/src/core/approx.mk
+include $(srcdir)/src/core/beyond.mk

@@ -1,0 +1,116 @@
+/* beyond.h: the analyses past the paper's Sect. 3.2.1: the variational
+ * equations of Eqs. (6)-(7), monodromy matrices and Floquet multipliers,
+ * pseudo-arclength continuation of the NNM families, frequency-energy data
+ * and a largest-Lyapunov-exponent map.  Same conventions as dps_core.h. */
+#ifndef DPS_BEYOND_H
+#define DPS_BEYOND_H
+
+#include "core/dps_core.h"
+
+/* J = d(dps_rhs)/dy at y, 4 x 4 row-major: the linearisation of Eqs. (6)-(7). */
+void dps_rhs_jacobian(const dps_rods *r, const double y[4], double J[16]);
+
+/* grad E of dps_energy at y (Eqs. 1-2), d/d(phi, psi, dphi, dpsi). */
+void dps_energy_gradient(const dps_rods *r, const double y[4], double g[4]);
+
+/* Monodromy matrix M = dy(T)/dy(0) (4 x 4 row-major) of the orbit from y0
+ * over [0, T], from the variational equations integrated with the orbit
+ * (a 20-dimensional system).  yT (may be NULL) receives y(T). */
+dps_status dps_monodromy(const dps_rods *r, const double y0[4], double T, const dps_tol *tol,
+                         dps_control *ctl, double M[16], double yT[4]);
+
+/* Floquet multipliers of a periodic orbit of this 2-DOF Hamiltonian system
+ * from its monodromy matrix.  M is symplectic (in canonical coordinates,
+ * and similar to it in ours), so its characteristic polynomial is
+ * l^4 - a l^3 + b l^2 - a l + 1 with a = tr M, b = (a^2 - tr M^2)/2; with
+ * z = l + 1/l it is l^2 (z^2 - a z + b - 2).  One root z is the trivial
+ * pair (z = 2, l = 1 twice, the flow direction and the energy), the other
+ * z_n = 2 cos(theta) the non-trivial pair. */
+typedef struct {
+	double z_trivial;      /* the root nearer to 2 */
+	double z;              /* the non-trivial root: |z| <= 2 on the unit circle */
+	double re[4], im[4];   /* multipliers: [0], [1] the trivial pair, [2], [3] the other */
+	int stable;            /* the non-trivial pair on the unit circle within DPS_FLOQUET_TOL */
+} dps_floquet;
+
+/* |l| - 1 of the non-trivial pair up to which the orbit counts as stable.
+ * The pair is a double root at z = +-2, so an error e in M moves it off
+ * the unit circle by sqrt(e): 1e-4 covers e ~ 1e-9 of the integration. */
+#define DPS_FLOQUET_TOL 1e-4
+
+void dps_floquet_of(const double M[16], dps_floquet *f);
+
+/* Columns of dps_floquet_nnm: A1 A2 omega period re1 im1 re2 im2 stable
+ * z trivial_err (|z_trivial - 2|) det_err (|det M - 1|).  Orbits are those
+ * of dps_nnm (same arguments, same DPS_EBRANCH end); the multipliers
+ * (re1, im1), (re2, im2) are the non-trivial pair. */
+dps_status dps_floquet_nnm(const dps_rods *r, int mode, const double *A1, size_t n,
+                           const dps_tol *tol, dps_control *ctl, dps_table **out);
+
+/* Pseudo-arclength continuation of NNM family `mode` (1 or 2): brake
+ * orbits from rest at (A1, A2) that come to rest again at T/2, i.e.
+ * dphi(T/2) = dpsi(T/2) = 0, in the unknowns (A1, A2, T / T_lin), from the
+ * linear mode (Eq. 16) at amplitude DPS_CONT_START.  Newton's Jacobian is
+ * the half-period sensitivity from the variational equations; tangent
+ * predictor, arclength corrector, step halved on failure and grown after
+ * easy corrections, so folds in A1, A2 or E are passed.  Each accepted
+ * point gets its Floquet multipliers over the full period. */
+typedef enum {
+	DPS_CONT_STEPS,   /* every accepted continuation point */
+	DPS_CONT_A1,      /* land exactly on A1 = at[i] wherever the family crosses it */
+	DPS_CONT_A2,
+	DPS_CONT_E
+} dps_cont_by;
+
+typedef struct {
+	int mode;            /* 1 or 2 */
+	dps_cont_by by;
+	const double *at;    /* values of A1, A2 or E to land on (by != DPS_CONT_STEPS) */
+	size_t nat;
+	double Eend;         /* stop at this energy (NAN: Esep, Eq. 11) */
+	double ds;           /* first arclength step (> 0) */
+	size_t maxsteps;     /* bound on the continuation steps */
+} dps_cont_opts;
+
+#define DPS_CONT_START 1e-3
+/* The family counts as ending at a separatrix when T exceeds this many
+ * linear periods (the period grows like log at a saddle connection). */
+#define DPS_CONT_PERIOD_MAX 20.0
+
+/* Columns A1 A2 omega period E s fold stable re1 im1 re2 im2 z return_err:
+ * s the arclength, fold the number of folds of the output parameter (A1
+ * for DPS_CONT_STEPS) passed before the point, stable and the non-trivial
+ * multipliers as in dps_floquet, return_err = max |y(T) - y(0)|.  ctl->note
+ * lists the folds and stability changes (first few) and why the family
+ * ended: "energy E = ... reached", "period blow-up near a separatrix",
+ * "amplitude reached pi", "step too small", "step limit".  A family that
+ * ends before Eend is still DPS_OK: the end is part of the result.
+ * If fold_out is not NULL it receives a table (kind A1 A2 E omega):
+ * kind 1, 2, 3 for a fold in A1, A2, E (a sign change of its derivative
+ * along the family, located by the secant of that derivative), kind 4 and
+ * 5 where the non-trivial pair leaves the unit circle through +1 or -1,
+ * kind 6 and 7 where it returns (through +1, -1), and kind 0 the end. */
+dps_status dps_nnm_continue(const dps_rods *r, const dps_cont_opts *o, const dps_tol *tol,
+                            dps_control *ctl, dps_table **out, dps_table **fold_out);
+
+/* Frequency-energy data: both families landed on each E[i] (Emin < E <
+ * Esep), columns mode E omega stable rho p q A1 A2 period.  rho is the
+ * other family's linear frequency over this orbit's frequency (omega2/omega
+ * for mode 1, omega1/omega for mode 2, Eq. 15); p, q (gcd 1, both <= 5) is
+ * set on the row where rho passes p/q from the previous row of the same
+ * mode, else 0, 0.  A family folding in E gives several rows per E. */
+dps_status dps_fep(const dps_rods *r, const double *E, size_t n, const dps_tol *tol,
+                   dps_control *ctl, dps_table **out);
+
+/* Largest Lyapunov exponent from the variational equations, with the
+ * deviation renormalised every DPS_LYAP_RENORM time units and projected at
+ * each renormalisation onto the tangent space of the energy surface
+ * (its component along grad E removed).  Orbits from rest, phi0 from Eq. (8)
+ * (dps_phi0_from_energy) for each (E[i], psi0[j]), E outer.  Columns
+ * E psi0 phi0 lambda_max dE; phi0 = lambda_max = nan where no phi0 exists. */
+#define DPS_LYAP_RENORM 1.0
+dps_status dps_lyapunov(const dps_rods *r, const double *E, size_t nE, const double *psi0,
+                        size_t npsi, double tend, const dps_tol *tol, dps_control *ctl,
+                        dps_table **out);
+
+#endif

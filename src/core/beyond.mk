@@ -1,0 +1,6 @@
+# src/core: beyond the paper (beyond.h): variational equations, Floquet
+# multipliers, NNM continuation, frequency-energy data, Lyapunov exponents.
+src_core_libdpscore_a_SOURCES += \
+	src/core/beyond.h \
+	src/core/variational.c src/core/variational.h \
+	src/core/floquet.c

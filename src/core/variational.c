@@ -1,0 +1,114 @@
+/* variational.c: the linearisation of Eqs. (6)-(7) (Jacobian, energy
+ * gradient), the tangent system integrated beside the orbit, and the
+ * monodromy matrix built from it. */
+#include <math.h>
+
+#include "core/beyond.h"
+#include "core/integrate.h"
+#include "core/variational.h"
+
+void dps_rhs_jacobian(const dps_rods *r, const double y[4], double J[16])
+{
+	const double mu = r->mu, la = r->lambda;
+	const double d = y[DPS_PHI] - y[DPS_PSI];
+	const double c = cos(d), s = sin(d);
+	const double w1 = y[DPS_DPHI], w2 = y[DPS_DPSI];
+	/* dps_rhs: a1 = N1/det, a2 = N2/det with (Eqs. 6-7 solved for phi'', psi'')
+	 * F1 = -3 la mu s w2^2 - (6mu+3) sin phi,  F2 = 3 s w1^2 - 3 sin psi,
+	 * N1 = 2 la F1 - 3 la mu c F2,  N2 = (6mu+2) F2 - 3 c F1,
+	 * det = la (12 mu + 4 - 9 mu c^2).  Derivatives by (phi, psi, w1, w2);
+	 * d/dphi c = -s, d/dpsi c = s, d/dphi s = c, d/dpsi s = -c. */
+	const double F1 = -3.0 * la * mu * s * w2 * w2 - (6.0 * mu + 3.0) * sin(y[DPS_PHI]);
+	const double F2 = 3.0 * s * w1 * w1 - 3.0 * sin(y[DPS_PSI]);
+	const double det = la * (12.0 * mu + 4.0 - 9.0 * mu * c * c);
+	const double a1 = (2.0 * la * F1 - 3.0 * la * mu * c * F2) / det;
+	const double a2 = ((6.0 * mu + 2.0) * F2 - 3.0 * c * F1) / det;
+	const double F1x[4] = {-3.0 * la * mu * c * w2 * w2 - (6.0 * mu + 3.0) * cos(y[DPS_PHI]),
+	                       3.0 * la * mu * c * w2 * w2, 0.0, -6.0 * la * mu * s * w2};
+	const double F2x[4] = {3.0 * c * w1 * w1, -3.0 * c * w1 * w1 - 3.0 * cos(y[DPS_PSI]),
+	                       6.0 * s * w1, 0.0};
+	const double cx[4] = {-s, s, 0.0, 0.0};
+	const double detd = 18.0 * la * mu * c * s;   /* d det/d(phi - psi) */
+	const double detx[4] = {detd, -detd, 0.0, 0.0};
+	for (int j = 0; j < 4; j++) {
+		const double N1x = 2.0 * la * F1x[j] - 3.0 * la * mu * (cx[j] * F2 + c * F2x[j]);
+		const double N2x = (6.0 * mu + 2.0) * F2x[j] - 3.0 * (cx[j] * F1 + c * F1x[j]);
+		J[0 * 4 + j] = j == DPS_DPHI;
+		J[1 * 4 + j] = j == DPS_DPSI;
+		J[2 * 4 + j] = (N1x - a1 * detx[j]) / det;
+		J[3 * 4 + j] = (N2x - a2 * detx[j]) / det;
+	}
+}
+
+void dps_energy_gradient(const dps_rods *r, const double y[4], double g[4])
+{
+	const double mu = r->mu, la = r->lambda;
+	const double w1 = y[DPS_DPHI], w2 = y[DPS_DPSI];
+	const double d = y[DPS_PHI] - y[DPS_PSI];
+	const double k = 0.5 * mu * la * w1 * w2 * sin(d);
+	g[DPS_PHI] = -k + 0.5 * (2.0 * mu + 1.0) * sin(y[DPS_PHI]);
+	g[DPS_PSI] = k + 0.5 * la * mu * sin(y[DPS_PSI]);
+	g[DPS_DPHI] = (1.0 / 3.0 + mu) * w1 + 0.5 * mu * la * w2 * cos(d);
+	g[DPS_DPSI] = mu * la * la / 3.0 * w2 + 0.5 * mu * la * w1 * cos(d);
+}
+
+void dps_tangent_rhs(const dps_rods *r, size_t dim, const double *y, double *dy)
+{
+	double J[16];
+	dps_rhs(r, y, dy);
+	dps_rhs_jacobian(r, y, J);
+	for (size_t k = DPS_NSTATE; k + DPS_NSTATE <= dim; k += DPS_NSTATE) {
+		const double *v = y + k;
+		for (int i = 0; i < 4; i++)
+			dy[k + i] = J[4 * i] * v[0] + J[4 * i + 1] * v[1] + J[4 * i + 2] * v[2]
+			            + J[4 * i + 3] * v[3];
+	}
+}
+
+void dps_tangent_start(const double y0[4], double Y[DPS_TANGENT_DIM])
+{
+	for (int i = 0; i < DPS_NSTATE; i++)
+		Y[i] = y0[i];
+	for (int j = 0; j < 4; j++)
+		for (int i = 0; i < 4; i++)
+			Y[DPS_NSTATE + 4 * j + i] = i == j;
+}
+
+void dps_tangent_matrix(const double Y[DPS_TANGENT_DIM], double M[16])
+{
+	/* column j of M is the deviation that started as e_j */
+	for (int j = 0; j < 4; j++)
+		for (int i = 0; i < 4; i++)
+			M[4 * i + j] = Y[DPS_NSTATE + 4 * j + i];
+}
+
+dps_status dps_tangent_run(dps_integ *in, const double y0[4], double t, dps_control *ctl,
+                           double M[16], double yt[4])
+{
+	double Y[DPS_TANGENT_DIM];
+	dps_tangent_start(y0, Y);
+	dps_status st = dps_integ_start(in, Y, DPS_EVENT_NONE);
+	if (st == DPS_OK)
+		st = dps_integ_advance(in, t, t, Y, ctl);
+	if (st != DPS_OK)
+		return st;
+	dps_tangent_matrix(Y, M);
+	if (yt)
+		for (int i = 0; i < DPS_NSTATE; i++)
+			yt[i] = Y[i];
+	return DPS_OK;
+}
+
+dps_status dps_monodromy(const dps_rods *r, const double y0[4], double T, const dps_tol *tol,
+                         dps_control *ctl, double M[16], double yT[4])
+{
+	if (!(T > 0) || !isfinite(T))
+		return DPS_EPARAM;
+	dps_integ *in;
+	dps_status st = dps_integ_new_system(r, tol, DPS_TANGENT_DIM, dps_tangent_rhs, &in);
+	if (st != DPS_OK)
+		return st;
+	st = dps_tangent_run(in, y0, T, ctl, M, yT);
+	dps_integ_free(in, ctl);
+	return st;
+}

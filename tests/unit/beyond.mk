@@ -1,0 +1,4 @@
+# tests/unit/beyond.mk: the analyses beyond the paper (src/core/beyond.h)
+check_PROGRAMS += tests/unit/floquet_test
+tests_unit_floquet_test_LDADD = $(CORE_LIBS)
+TESTS += tests/unit/floquet_test
