@@ -3,4 +3,5 @@
 src_core_libdpscore_a_SOURCES += \
 	src/core/beyond.h \
 	src/core/variational.c src/core/variational.h \
-	src/core/floquet.c
+	src/core/floquet.c \
+	src/core/continuation.c

@@ -2,3 +2,6 @@
 check_PROGRAMS += tests/unit/floquet_test
 tests_unit_floquet_test_LDADD = $(CORE_LIBS)
 TESTS += tests/unit/floquet_test
+check_PROGRAMS += tests/unit/continuation_test
+tests_unit_continuation_test_LDADD = $(CORE_LIBS)
+TESTS += tests/unit/continuation_test

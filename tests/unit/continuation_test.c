@@ -1,0 +1,135 @@
+/* continuation_test.c: pseudo-arclength continuation of the NNM families
+ * (beyond.h) against dps_nnm's shooting, through folds where shooting in A1
+ * stops, the end at Esep (Eq. 11), and interruption. */
+#include <math.h>
+#include <signal.h>
+#include <string.h>
+
+#include "core/beyond.h"
+#include "check.h"
+
+static const dps_tol tol = {DPS_RTOL_DEFAULT, DPS_ATOL_DEFAULT};
+
+static dps_cont_opts by_A1(int mode, const double *A1, size_t n)
+{
+	return (dps_cont_opts){.mode = mode, .by = DPS_CONT_A1, .at = A1, .nat = n, .Eend = NAN,
+	                       .ds = 0.02, .maxsteps = 500};
+}
+
+/* landed on each A1, the family equals dps_nnm's branch: A2, omega to 1e-8 */
+static void check_against_nnm(double mu, double la, int mode)
+{
+	const double A1[] = {0.05, 0.1, 0.2, 0.3, 0.4, 0.5};
+	const size_t n = sizeof A1 / sizeof A1[0];
+	const dps_rods r = {mu, la};
+	dps_control ctl = {0};
+	dps_table *s, *c;
+	dps_status s1 = dps_nnm(&r, mode, A1, n, &tol, &ctl, &s);
+	const dps_cont_opts o = by_A1(mode, A1, n);
+	dps_status s2 = dps_nnm_continue(&r, &o, &tol, &ctl, &c, NULL);
+	size_t m = s1 == DPS_OK && s2 == DPS_OK && s->nrows == n && c->nrows == n ? n : 0;
+	double wA2 = m ? 0 : INFINITY, wom = wA2, wret = wA2;
+	for (size_t i = 0; i < m; i++) {
+		double a = dps_table_get(s, i, 1), b = dps_table_get(c, i, 1);
+		double wa = dps_table_get(s, i, 2), wb = dps_table_get(c, i, 2);
+		wA2 = fmax(wA2, fabs(a - b) / fabs(a));
+		wom = fmax(wom, fabs(wa - wb) / wa);
+		wret = fmax(wret, dps_table_get(c, i, 13));
+		if (dps_table_get(c, i, 0) != A1[i])
+			wA2 = INFINITY;
+	}
+	check(wA2 < 1e-8 && wom < 1e-8 && wret < 1e-8,
+	      "mu = %g, lambda = %g, mode %d: landed on A1 = 0.05 ... 0.5, continuation equals dps_nnm: A2, omega to 1e-8 relative (worst %.1e, %.1e), orbits close to %.1e",
+	      mu, la, mode, wA2, wom, wret);
+	dps_table_free(s);
+	dps_table_free(c);
+}
+
+int main(void)
+{
+	check_against_nnm(1, 1, 1);
+	check_against_nnm(1, 1, 2);
+	check_against_nnm(1, 4.0 / 3.0, 1);
+	check_against_nnm(1, 4.0 / 3.0, 2);
+
+	/* mu = 3, lambda = 0.5, mode 2: A2 runs from -1.9 to -2.19 while A1
+	 * turns at 0.2860 and back at 0.2839 (both below Esep = -2.75), so
+	 * three orbits start at A1 = 0.285.  Shooting in A1 steps of 0.05 ends
+	 * before 0.3, and with steps of 0.005 jumps from one sheet to the third. */
+	{
+		const dps_rods r = {3, 0.5};
+		const double A1s[] = {0.05, 0.1, 0.15, 0.2, 0.25, 0.3};
+		dps_control ctl = {0};
+		dps_table *s;
+		dps_status st = dps_nnm(&r, 2, A1s, 6, &tol, &ctl, &s);
+		check(st == DPS_EBRANCH && s->nrows < 6,
+		      "mu = 3, lambda = 0.5, mode 2: dps_nnm in A1 steps of 0.05 stops after %zu points: \"%s\"",
+		      s->nrows, ctl.note);
+		dps_table_free(s);
+
+		const double at = 0.285;
+		const dps_cont_opts o = by_A1(2, &at, 1);
+		dps_table *c, *ev;
+		st = dps_nnm_continue(&r, &o, &tol, &ctl, &c, &ev);
+		int sheets = st == DPS_OK && c->nrows == 3;
+		double worst = 0;
+		for (size_t i = 0; sheets && i < 3; i++) {
+			sheets &= dps_table_get(c, i, 6) == (double)i && dps_table_get(c, i, 0) == at;
+			worst = fmax(worst, dps_table_get(c, i, 13));
+		}
+		sheets &= sheets && dps_table_get(c, 0, 1) > dps_table_get(c, 1, 1)
+		          && dps_table_get(c, 1, 1) > dps_table_get(c, 2, 1);
+		check(sheets && worst < 1e-8,
+		      "mu = 3, lambda = 0.5, mode 2: continuation lands on A1 = 0.285 three times, fold count 0, 1, 2, A2 = %.6f, %.6f, %.6f, each orbit closing to %.1e < 1e-8",
+		      sheets ? dps_table_get(c, 0, 1) : NAN, sheets ? dps_table_get(c, 1, 1) : NAN,
+		      sheets ? dps_table_get(c, 2, 1) : NAN, worst);
+		size_t nf = 0;
+		double fA1[2] = {NAN, NAN};
+		for (size_t i = 0; i < ev->nrows; i++)
+			if (dps_table_get(ev, i, 0) == 1 && nf < 2)
+				fA1[nf++] = dps_table_get(ev, i, 1);
+		const double last = dps_table_get(ev, ev->nrows - 1, 3);
+		check(nf == 2 && fabs(fA1[0] - 0.28600) < 1e-4 && fabs(fA1[1] - 0.28387) < 1e-4
+		          && dps_table_get(ev, ev->nrows - 1, 0) == 0 && fabs(last + 2.75) < 1e-9
+		          && strstr(ctl.note, "energy reached") && strstr(ctl.note, "fold in A1"),
+		      "mu = 3, lambda = 0.5, mode 2: folds in A1 at %.5f and %.5f (1e-4 of 0.28600, 0.28387), the family ends at E = Esep = -2.75 to 1e-9: \"%s\"",
+		      fA1[0], fA1[1], ctl.note);
+		dps_table_free(c);
+		dps_table_free(ev);
+	}
+
+	/* landing on E: mu = lambda = 1, mode 1 at E = -1.5 equals landing on its A1 */
+	{
+		const dps_rods r = {1, 1};
+		const double E = -1.5;
+		dps_cont_opts o = by_A1(1, &E, 1);
+		o.by = DPS_CONT_E;
+		dps_control ctl = {0};
+		dps_table *c;
+		dps_status st = dps_nnm_continue(&r, &o, &tol, &ctl, &c, NULL);
+		double A1 = st == DPS_OK && c->nrows == 1 ? dps_table_get(c, 0, 0) : NAN;
+		double Ec = st == DPS_OK && c->nrows == 1 ? dps_table_get(c, 0, 4) : NAN;
+		dps_table *s = NULL;
+		double A2s = NAN;
+		if (dps_nnm(&r, 1, &A1, 1, &tol, &ctl, &s) == DPS_OK)
+			A2s = dps_table_get(s, 0, 1);
+		check(fabs(Ec - E) < 1e-12 && fabs(A2s - dps_table_get(c, 0, 1)) < 1e-8,
+		      "mu = lambda = 1, mode 1 landed on E = -1.5 (to %.1e): A1 = %.8f, and dps_nnm at that A1 gives the same A2 to 1e-8",
+		      fabs(Ec - E), A1);
+		dps_table_free(c);
+		dps_table_free(s);
+	}
+
+	volatile sig_atomic_t stop = 1;
+	dps_control ictl = {.interrupt = &stop};
+	const dps_rods eq = {1, 1};
+	dps_cont_opts o = by_A1(1, NULL, 0);
+	o.by = DPS_CONT_STEPS;
+	dps_table *t;
+	check(dps_nnm_continue(&eq, &o, &tol, &ictl, &t, NULL) == DPS_EINTERRUPTED,
+	      "a raised interrupt flag stops the continuation");
+	dps_table_free(t);
+	o.mode = 3;
+	check(dps_nnm_continue(&eq, &o, &tol, &ictl, &t, NULL) == DPS_EPARAM && !t, "mode 3 is DPS_EPARAM");
+	return check_done();
+}
