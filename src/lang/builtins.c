@@ -11,6 +11,7 @@
 
 const dps_builtin *const dps_builtin_groups[] = {
 	dps_analysis_commands,
+	dps_beyond_commands,
 	dps_math_builtins,
 	NULL,
 };

@@ -76,5 +76,6 @@ const char *call_str(const dps_call *c, int i);
 /* Modules' tables, joined in builtins.c. */
 extern const dps_builtin dps_math_builtins[];
 extern const dps_builtin dps_analysis_commands[];
+extern const dps_builtin dps_beyond_commands[];
 
 #endif

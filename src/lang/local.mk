@@ -14,4 +14,5 @@ src_lang_libdpslang_a_SOURCES = \
 	src/lang/builtins.c src/lang/command.h \
 	src/lang/help.c \
 	src/lang/analysis.c src/lang/analysis.h \
-	src/lang/commands.c
+	src/lang/commands.c \
+	src/lang/cmd_beyond.c

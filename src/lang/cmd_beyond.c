@@ -1,0 +1,280 @@
+/* cmd_beyond.c: the commands beyond the paper (core/beyond.h): floquet,
+ * nnmcont, nnmfolds, fep, lyapunov: argument checks, then the core. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "core/beyond.h"
+#include "lang/analysis.h"
+
+/* Amplitudes inside (-pi, pi), as for nnm (Sect. 2.2). */
+#define AMPLITUDE_LIMIT DPS_PI
+/* lyapunov: the grid times tend, in time units integrated (about 0.15 ms
+ * each with the default tolerances: 1e6 is a few minutes, interruptible). */
+#define LYAP_WORK_MAX 1e6
+#define CONT_STEPS_MAX 100000
+
+/* A list argument as a malloc'ed array of doubles, or NULL after an error. */
+static double *list_doubles(dps_call *c, int i, size_t *n)
+{
+	dps_list *l = call_list(c, i);
+	double *x = malloc(l->n * sizeof *x);
+	if (!x) {
+		call_error(c, -1, "out of memory");
+		return NULL;
+	}
+	for (size_t k = 0; k < l->n; k++)
+		x[k] = l->v[k].num;
+	*n = l->n;
+	return x;
+}
+
+/* The end of a core call: a table (with a warning for a branch that ended
+ * early) or a located error. */
+static int finish(dps_call *c, dps_status st, const dps_control *ctl, dps_table *t, value *out)
+{
+	if (st == DPS_EBRANCH && t) {
+		analysis_warn(c, "%s", ctl->note[0] ? ctl->note : "the branch ended early");
+		return analysis_result(c, t, out);
+	}
+	if (st != DPS_OK) {
+		dps_table_free(t);
+		return analysis_status_error(c, -1, st, ctl);
+	}
+	return analysis_result(c, t, out);
+}
+
+static int check_mode(dps_call *c, int i)
+{
+	double mode = call_num(c, i);
+	if (mode != 1 && mode != 2)
+		return call_error(c, i, "mode must be 1 or 2 (it is %g)", mode);
+	return 0;
+}
+
+static int cmd_floquet(dps_call *c, value *out)
+{
+	dps_rods r;
+	dps_tol tol;
+	if (analysis_rods(c, &r) || analysis_tol(c, &tol) || check_mode(c, 0)
+	    || analysis_amplitudes(c, 1, 1, AMPLITUDE_LIMIT))
+		return -1;
+	size_t n;
+	double *A1 = list_doubles(c, 1, &n);
+	if (!A1)
+		return -1;
+	dps_control ctl;
+	analysis_control(c, &ctl);
+	dps_table *t = NULL;
+	dps_status st = dps_floquet_nnm(&r, (int)call_num(c, 0), A1, n, &tol, &ctl, &t);
+	free(A1);
+	return finish(c, st, &ctl, t, out);
+}
+
+/* The options shared by nnmcont and nnmfolds: mode, Eend, ds, maxsteps at
+ * parameters 0, e, e + 1, e + 2. */
+static int cont_options(dps_call *c, const dps_rods *r, int e, dps_cont_opts *o)
+{
+	if (check_mode(c, 0))
+		return -1;
+	dps_levels lv;
+	dps_levels_of(r, &lv);
+	*o = (dps_cont_opts){.mode = (int)call_num(c, 0), .by = DPS_CONT_STEPS, .Eend = NAN,
+	                     .ds = call_num(c, e + 1), .maxsteps = (size_t)call_num(c, e + 2)};
+	if (c->given[e]) {
+		o->Eend = call_num(c, e);
+		if (!(o->Eend > lv.Emin && o->Eend <= lv.Emax))
+			return call_error(c, e, "Eend = %g is outside (Emin, Emax] = (%g, %g] (Eqs. 9-10)", o->Eend,
+			                  lv.Emin, lv.Emax);
+	}
+	if (!(o->ds > 0 && o->ds <= 0.1))
+		return call_error(c, e + 1, "ds must be in (0, 0.1] (it is %g)", o->ds);
+	double m = call_num(c, e + 2);
+	if (m < 1 || m > CONT_STEPS_MAX)
+		return call_error(c, e + 2, "maxsteps must be from 1 to %d (it is %g)", CONT_STEPS_MAX, m);
+	return 0;
+}
+
+static int cmd_nnmcont(dps_call *c, value *out)
+{
+	dps_rods r;
+	dps_tol tol;
+	dps_cont_opts o;
+	if (analysis_rods(c, &r) || analysis_tol(c, &tol) || cont_options(c, &r, 3, &o))
+		return -1;
+	static const char *const bys[] = {"steps", "A1", "A2", "E"};
+	const char *by = call_str(c, 1);
+	int k = 0;
+	while (k < 4 && strcmp(by, bys[k]) != 0)
+		k++;
+	if (k == 4)
+		return call_error(c, 1, "by must be \"steps\", \"A1\", \"A2\" or \"E\" (it is \"%s\")", by);
+	o.by = (dps_cont_by)k;
+	if (o.by == DPS_CONT_STEPS && c->given[2])
+		return call_error(c, 2, "at is for by = \"A1\", \"A2\" or \"E\"");
+	if (o.by != DPS_CONT_STEPS && !c->given[2])
+		return call_error(c, -1, "by = \"%s\" needs the values at=...", by);
+	double *at = NULL;
+	if (o.by != DPS_CONT_STEPS) {
+		at = list_doubles(c, 2, &o.nat);
+		if (!at)
+			return -1;
+		o.at = at;
+	}
+	dps_control ctl;
+	analysis_control(c, &ctl);
+	dps_table *t = NULL;
+	dps_status st = dps_nnm_continue(&r, &o, &tol, &ctl, &t, NULL);
+	free(at);
+	if (st == DPS_OK)
+		analysis_warn(c, "%s", ctl.note);
+	return finish(c, st, &ctl, t, out);
+}
+
+static int cmd_nnmfolds(dps_call *c, value *out)
+{
+	dps_rods r;
+	dps_tol tol;
+	dps_cont_opts o;
+	if (analysis_rods(c, &r) || analysis_tol(c, &tol) || cont_options(c, &r, 1, &o))
+		return -1;
+	dps_control ctl;
+	analysis_control(c, &ctl);
+	dps_table *t = NULL, *ev = NULL;
+	dps_status st = dps_nnm_continue(&r, &o, &tol, &ctl, &t, &ev);
+	dps_table_free(t);
+	return finish(c, st, &ctl, ev, out);
+}
+
+static int cmd_fep(dps_call *c, value *out)
+{
+	dps_rods r;
+	dps_tol tol;
+	if (analysis_rods(c, &r) || analysis_tol(c, &tol))
+		return -1;
+	dps_levels lv;
+	dps_levels_of(&r, &lv);
+	size_t n;
+	double *E = list_doubles(c, 0, &n);
+	if (!E)
+		return -1;
+	for (size_t k = 0; k < n; k++)
+		if (!(E[k] > lv.Emin && E[k] <= lv.Esep)) {
+			call_error(c, 0, "E = %g (element %zu) is outside (Emin, Esep] = (%g, %g] (Eqs. 9, 11)", E[k],
+			           k + 1, lv.Emin, lv.Esep);
+			free(E);
+			return -1;
+		}
+	dps_control ctl;
+	analysis_control(c, &ctl);
+	dps_table *t = NULL;
+	dps_status st = dps_fep(&r, E, n, &tol, &ctl, &t);
+	free(E);
+	return finish(c, st, &ctl, t, out);
+}
+
+static int cmd_lyapunov(dps_call *c, value *out)
+{
+	dps_rods r;
+	dps_tol tol;
+	if (analysis_rods(c, &r) || analysis_tol(c, &tol))
+		return -1;
+	const double tend = call_num(c, 2);
+	if (!(tend > 0))
+		return call_error(c, 2, "tend must be > 0 (it is %g)", tend);
+	dps_list *le = call_list(c, 0), *lp = call_list(c, 1);
+	if ((double)le->n * (double)lp->n * tend > LYAP_WORK_MAX)
+		return call_error(c, 2, "%zu x %zu orbits to tend = %g is more than the limit of %.0f time units",
+		                  le->n, lp->n, tend, LYAP_WORK_MAX);
+	size_t nE, np;
+	double *E = list_doubles(c, 0, &nE);
+	double *psi0 = E ? list_doubles(c, 1, &np) : NULL;
+	if (!psi0) {
+		free(E);
+		return -1;
+	}
+	dps_control ctl;
+	analysis_control(c, &ctl);
+	dps_table *t = NULL;
+	dps_status st = dps_lyapunov(&r, E, nE, psi0, np, tend, &tol, &ctl, &t);
+	free(E);
+	free(psi0);
+	return finish(c, st, &ctl, t, out);
+}
+
+static const dps_param p_floquet[] = {
+	{"mode", P_INT, NULL, "1: in-phase NNM1, 2: out-of-phase NNM2"},
+	{"A1", P_NUMLIST, NULL, "phi(0) amplitudes, rad, as for nnm"},
+};
+static const dps_param p_nnmcont[] = {
+	{"mode", P_INT, NULL, "1: in-phase family, 2: out-of-phase family"},
+	{"by", P_STR, "steps", "\"steps\": every continuation point; \"A1\", \"A2\", \"E\": land on the values `at`"},
+	{"at", P_NUMLIST, "0", "values of A1 (rad), A2 (rad) or E to land on, each wherever the family crosses it"},
+	{"Eend", P_NUM, "0", "stop at this energy; default Esep (Eq. 11)"},
+	{"ds", P_NUM, "0.02", "first arclength step in (A1, A2, T/T_lin), at most 0.1"},
+	{"maxsteps", P_INT, "2000", "bound on the continuation steps"},
+};
+static const dps_param p_nnmfolds[] = {
+	{"mode", P_INT, NULL, "1: in-phase family, 2: out-of-phase family"},
+	{"Eend", P_NUM, "0", "stop at this energy; default Esep (Eq. 11)"},
+	{"ds", P_NUM, "0.02", "first arclength step, at most 0.1"},
+	{"maxsteps", P_INT, "2000", "bound on the continuation steps"},
+};
+static const dps_param p_fep[] = {
+	{"E", P_NUMLIST, NULL, "energies in (Emin, Esep] (Eqs. 9, 11)"},
+};
+static const dps_param p_lyapunov[] = {
+	{"E", P_NUMLIST, NULL, "energies (Eq. 8)"},
+	{"psi0", P_NUMLIST, NULL, "psi(0) of each orbit, rad; phi0 from Eq. (8), at rest"},
+	{"tend", P_NUM, "200", "time of each orbit, non-dimensional"},
+};
+
+const dps_builtin dps_beyond_commands[] = {
+	{"floquet", 1, p_floquet, 2, 0, cmd_floquet, "Floquet multipliers of the NNM orbits",
+	 "A1 A2 omega period re1 im1 re2 im2 stable z trivial_err det_err", "Sect. 3.2.1 (orbits)",
+	 "The orbits of `nnm` (same arguments) and their monodromy matrix M, integrated with the "
+	 "variational equations of Eqs. (6)-(7) over one period.  M is symplectic, so with "
+	 "a = tr M, b = (a^2 - tr M^2)/2 the multipliers l solve z^2 - a z + b - 2 = 0, z = l + 1/l: "
+	 "the root nearer 2 is the trivial pair (l = 1), the other z the non-trivial pair "
+	 "(re1, im1), (re2, im2).  stable = 1 when that pair lies on the unit circle within 1e-4 "
+	 "(|z| <= 2); it leaves through +1 at z = 2, through -1 at z = -2.  trivial_err = |z_trivial - 2|, "
+	 "det_err = |det M - 1| check the integration.",
+	 "floquet mode=2 A1=0.2:0.2:0.6"},
+	{"nnmcont", 1, p_nnmcont, 6, 0, cmd_nnmcont, "NNM families by pseudo-arclength continuation",
+	 "A1 A2 omega period E s fold stable re1 im1 re2 im2 z return_err", "Eqs. (6)-(8), (11), (16)",
+	 "The family of linear mode `mode` (Eq. 16) continued as brake orbits: from rest at (A1, A2), "
+	 "at rest again at T/2 (dphi = dpsi = 0), in the unknowns (A1, A2, T/T_lin).  Newton uses the "
+	 "half-period sensitivities of the variational equations; tangent predictor, arclength corrector, "
+	 "step halved on failure and grown after easy steps, so folds are passed.  omega = 2 pi/period, "
+	 "E from Eq. (8), s the arclength, fold the number of folds of the output parameter (A1 for "
+	 "by = \"steps\") passed before the row, stable and the non-trivial multipliers as in `floquet`, "
+	 "return_err = max |y(T) - y(0)|.  The family ends at Eend (default Esep), at a period over 20 "
+	 "linear periods (a separatrix), at an amplitude near pi, or when the step gets below 1e-7; the "
+	 "warning names the end, the folds and the stability changes (see nnmfolds).",
+	 "nnmcont mode=2 by=\"A1\" at=0.1:0.1:0.3"},
+	{"nnmfolds", 1, p_nnmfolds, 4, 0, cmd_nnmfolds, "folds, bifurcations and the end of an NNM family",
+	 "kind A1 A2 E omega", "Eqs. (8), (11)",
+	 "The events met by `nnmcont` along family `mode`: kind 1, 2, 3 a fold in A1, A2, E (its "
+	 "derivative along the family changes sign; located by the secant of the derivative), "
+	 "kind 4, 5 the non-trivial Floquet pair leaving the unit circle through +1, -1 (stability "
+	 "lost), kind 6, 7 returning through +1, -1, kind 0 the last point of the family.",
+	 "nnmfolds mode=2 ds=0.05"},
+	{"fep", 1, p_fep, 1, 0, cmd_fep, "frequency-energy data of both NNM families",
+	 "mode E omega stable rho p q A1 A2 period", "Eqs. (8), (15)",
+	 "Both families continued (as in nnmcont) and landed on each E: one row per crossing, mode 1 "
+	 "rows first.  rho is the other family's linear frequency over this orbit's frequency: "
+	 "omega2/omega for mode 1, omega1/omega for mode 2 (Eq. 15).  p, q (coprime, at most 5) is "
+	 "the lowest-order ratio p/q that rho passes since the previous row of the same mode (the "
+	 "first row from the linear value), else 0, 0: an internal resonance p:q.",
+	 "fep E=-1.9:0.3:-1.3"},
+	{"lyapunov", 1, p_lyapunov, 3, 0, cmd_lyapunov, "largest Lyapunov exponent over a grid of (E, psi0)",
+	 "E psi0 phi0 lambda_max dE", "Eqs. (6)-(8)",
+	 "For each E (outer) and psi0, the orbit from rest with phi0 in [0, pi] from Eq. (8), and one "
+	 "deviation vector integrated with it (variational equations); every 1 time unit the deviation "
+	 "is projected onto the tangent space of the energy surface (its component along grad E "
+	 "removed) and renormalised; lambda_max = the mean log growth per time.  nan where no phi0 "
+	 "exists; dE = |E(tend) - E(0)|.  Regular orbits give a value decaying like log(tend)/tend, "
+	 "chaotic ones a positive limit.  The grid times tend is limited to 1e6.",
+	 "lyapunov E=[-1.9, -0.8] psi0=0 tend=50"},
+	{NULL, 0, NULL, 0, 0, NULL, NULL, NULL, NULL, NULL, NULL},
+};
