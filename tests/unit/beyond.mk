@@ -5,3 +5,6 @@ TESTS += tests/unit/floquet_test
 check_PROGRAMS += tests/unit/continuation_test
 tests_unit_continuation_test_LDADD = $(CORE_LIBS)
 TESTS += tests/unit/continuation_test
+check_PROGRAMS += tests/unit/lyapunov_test
+tests_unit_lyapunov_test_LDADD = $(CORE_LIBS)
+TESTS += tests/unit/lyapunov_test
