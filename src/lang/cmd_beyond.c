@@ -209,14 +209,14 @@ static const dps_param p_floquet[] = {
 static const dps_param p_nnmcont[] = {
 	{"mode", P_INT, NULL, "1: in-phase family, 2: out-of-phase family"},
 	{"by", P_STR, "steps", "\"steps\": every continuation point; \"A1\", \"A2\", \"E\": land on the values `at`"},
-	{"at", P_NUMLIST, "0", "values of A1 (rad), A2 (rad) or E to land on, each wherever the family crosses it"},
-	{"Eend", P_NUM, "0", "stop at this energy; default Esep (Eq. 11)"},
+	{"at", P_NUMLIST, "none", "values of A1 (rad), A2 (rad) or E to land on, each wherever the family crosses it"},
+	{"Eend", P_NUM, "Esep", "stop at this energy (Eq. 11 by default)"},
 	{"ds", P_NUM, "0.02", "first arclength step in (A1, A2, T/T_lin), at most 0.1"},
 	{"maxsteps", P_INT, "2000", "bound on the continuation steps"},
 };
 static const dps_param p_nnmfolds[] = {
 	{"mode", P_INT, NULL, "1: in-phase family, 2: out-of-phase family"},
-	{"Eend", P_NUM, "0", "stop at this energy; default Esep (Eq. 11)"},
+	{"Eend", P_NUM, "Esep", "stop at this energy (Eq. 11 by default)"},
 	{"ds", P_NUM, "0.02", "first arclength step, at most 0.1"},
 	{"maxsteps", P_INT, "2000", "bound on the continuation steps"},
 };

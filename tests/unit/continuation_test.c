@@ -98,6 +98,40 @@ int main(void)
 		dps_table_free(ev);
 	}
 
+	/* mu = 1, lambda = 0.5 (omega2/omega1 = 3.07, near 3:1), mode 1: the
+	 * family turns in A1 and in E near E = -1.29 and comes back to E = -1.74;
+	 * a periodic orbit family of a Hamiltonian system has its non-trivial
+	 * multiplier at +1 where E turns, so each fold in E must come with a
+	 * stability change through +1 at the same E */
+	{
+		const dps_rods r = {1, 0.5};
+		dps_cont_opts o = by_A1(1, NULL, 0);
+		o.by = DPS_CONT_STEPS;
+		dps_control ctl = {0};
+		dps_table *c, *ev;
+		dps_status st = dps_nnm_continue(&r, &o, &tol, &ctl, &c, &ev);
+		size_t nE = 0, nS = 0, nA1 = 0;
+		double worst = 0;
+		for (size_t i = 0; st == DPS_OK && i < ev->nrows; i++) {
+			const double k = dps_table_get(ev, i, 0);
+			nA1 += k == 1;
+			if (k != 3)
+				continue;
+			nE++;
+			double best = INFINITY;
+			for (size_t j = 0; j < ev->nrows; j++)
+				if (dps_table_get(ev, j, 0) == 4 || dps_table_get(ev, j, 0) == 6)
+					best = fmin(best, fabs(dps_table_get(ev, j, 3) - dps_table_get(ev, i, 3)));
+			nS += best < 1e-3;
+			worst = fmax(worst, best);
+		}
+		check(st == DPS_OK && nA1 == 1 && nE == 2 && nS == 2,
+		      "mu = 1, lambda = 0.5, mode 1: one fold in A1, two folds in E, each at a stability change through +1 to 1e-3 in E (worst %.1e)",
+		      worst);
+		dps_table_free(c);
+		dps_table_free(ev);
+	}
+
 	/* landing on E: mu = lambda = 1, mode 1 at E = -1.5 equals landing on its A1 */
 	{
 		const dps_rods r = {1, 1};
