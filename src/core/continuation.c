@@ -239,11 +239,16 @@ typedef struct {
 } landing;
 
 /* Land on every requested value passed on the way from a to b (half-open:
- * (p(a), p(b)]), in the order met, numbering the rows with `folds`. */
+ * (p(a), p(b)]), in the order met, numbering the rows with `folds`.  On
+ * the last step, b is the point landed on E = Eend, whose E may miss Eend
+ * by a rounding error: Eend itself (not NAN) still counts as reached. */
 static int cont_land(cont *c, const dps_cont_opts *o, const cont_point *a, const double xb[3],
-                     double folds, dps_table *t)
+                     double folds, double Eend, dps_table *t)
 {
-	const double pa = param_of(c->r, o->by, a->x), pb = param_of(c->r, o->by, xb);
+	const double pa = param_of(c->r, o->by, a->x);
+	double pb = param_of(c->r, o->by, xb);
+	if (o->by == DPS_CONT_E && !isnan(Eend) && pb > pa)
+		pb = fmax(pb, Eend);
 	landing l[64];
 	size_t nl = 0;
 	for (size_t i = 0; i < o->nat; i++) {
@@ -442,12 +447,13 @@ dps_status dps_nnm_continue(const dps_rods *r, const dps_cont_opts *o, const dps
 			for (int j = 0; j < 3; j++)
 				f.x[j] = p.x[j] + fold_theta * (q.x[j] - p.x[j]);
 			f.s = p.s + fold_theta * ds;
-			if (cont_land(&c, o, &p, f.x, folds, t) || cont_land(&c, o, &f, q.x, folds + 1, t)) {
+			if (cont_land(&c, o, &p, f.x, folds, NAN, t)
+			    || cont_land(&c, o, &f, q.x, folds + 1, ends_energy ? Eend : NAN, t)) {
 				st = c.st != DPS_OK ? c.st : DPS_ENOMEM;
 				goto done;
 			}
 			folds++;
-		} else if (cont_land(&c, o, &p, q.x, folds, t)) {
+		} else if (cont_land(&c, o, &p, q.x, folds, ends_energy ? Eend : NAN, t)) {
 			st = c.st != DPS_OK ? c.st : DPS_ENOMEM;
 			goto done;
 		}
