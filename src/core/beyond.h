@@ -27,8 +27,8 @@ dps_status dps_monodromy(const dps_rods *r, const double y0[4], double T, const 
  * pair (z = 2, l = 1 twice, the flow direction and the energy), the other
  * z_n = 2 cos(theta) the non-trivial pair. */
 typedef struct {
-	double z_trivial;      /* the root nearer to 2 */
-	double z;              /* the non-trivial root: |z| <= 2 on the unit circle */
+	double z_trivial;      /* the root nearer to 2 (a check: it should be 2) */
+	double z;              /* the non-trivial root a - 2: |z| <= 2 on the unit circle */
 	double re[4], im[4];   /* multipliers: [0], [1] the trivial pair, [2], [3] the other */
 	int stable;            /* the non-trivial pair on the unit circle within DPS_FLOQUET_TOL */
 } dps_floquet;

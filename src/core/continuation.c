@@ -289,6 +289,67 @@ static int cont_land(cont *c, const dps_cont_opts *o, const cont_point *a, const
 	return 0;
 }
 
+/* What changes sign at an event: the slope of A1, A2 or E along the
+ * family (a fold), or |z| - 2 (the non-trivial pair at +-1). */
+typedef enum { EV_SLOPE_A1, EV_SLOPE_A2, EV_SLOPE_E, EV_CIRCLE } cont_event;
+
+static double event_value(cont *c, cont_event e, const cont_point *pt)
+{
+	static const dps_cont_by by[3] = {DPS_CONT_A1, DPS_CONT_A2, DPS_CONT_E};
+	return e == EV_CIRCLE ? fabs(pt->f.z) - 2.0 : param_slope(c->r, by[e], pt->x, pt->t);
+}
+
+/* The point of the family between a and b (arclength ds apart, b found from
+ * a along a's tangent) where event e changes sign: regula falsi (Illinois)
+ * on the arclength from a, each trial corrected onto the family, to
+ * CONT_XTOL in arclength or CONT_LOCATE_ITER trials.  On a failed
+ * correction the last bracket's secant estimate stays (off the family by
+ * O(ds^2)).  Returns -1 only when the integrator failed. */
+#define CONT_LOCATE_ITER 30
+static int cont_locate(cont *c, cont_event e, const cont_point *a, const cont_point *b, double ds,
+                       cont_point *at)
+{
+	double s0 = 0, f0 = event_value(c, e, a), s1 = ds, f1 = event_value(c, e, b);
+	int side = 0;
+	*at = *b;
+	for (int it = 0; it < CONT_LOCATE_ITER; it++) {
+		const double sg = f0 != f1 ? s0 - f0 * (s1 - s0) / (f1 - f0) : 0.5 * (s0 + s1);
+		cont_point q = *a;
+		constraint k = {.kind = CON_LINEAR, .n = {a->t[0], a->t[1], a->t[2]}};
+		for (int j = 0; j < 3; j++)
+			q.x[j] = a->x[j] + sg * a->t[j];
+		k.v = a->t[0] * q.x[0] + a->t[1] * q.x[1] + a->t[2] * q.x[2];
+		const double sec = sg / ds;
+		for (int j = 0; j < 3; j++)
+			at->x[j] = a->x[j] + sec * (b->x[j] - a->x[j]);
+		at->s = a->s + sg;
+		if (cont_newton(c, q.x, &k, q.t) < 0)
+			return c->st != DPS_OK ? -1 : 0;
+		if (q.t[0] * a->t[0] + q.t[1] * a->t[1] + q.t[2] * a->t[2] < 0)
+			for (int j = 0; j < 3; j++)
+				q.t[j] = -q.t[j];
+		if (e == EV_CIRCLE && cont_floquet(c, &q))
+			return -1;
+		q.s = a->s + sg;
+		*at = q;
+		const double fg = event_value(c, e, &q);
+		if (fg == 0 || fabs(s1 - s0) < CONT_XTOL)
+			break;
+		if ((fg > 0) == (f0 > 0)) {
+			s0 = sg, f0 = fg;
+			if (side == -1)
+				f1 *= 0.5;
+			side = -1;
+		} else {
+			s1 = sg, f1 = fg;
+			if (side == 1)
+				f0 *= 0.5;
+			side = 1;
+		}
+	}
+	return 0;
+}
+
 dps_status dps_nnm_continue(const dps_rods *r, const dps_cont_opts *o, const dps_tol *tol,
                             dps_control *ctl, dps_table **out, dps_table **fold_out)
 {
@@ -379,43 +440,46 @@ dps_status dps_nnm_continue(const dps_rods *r, const dps_cont_opts *o, const dps
 			goto done;
 		}
 		/* folds: a sign change of dA1/ds, dA2/ds, dE/ds along the family */
-		static const dps_cont_by fold_params[3] = {DPS_CONT_A1, DPS_CONT_A2, DPS_CONT_E};
-		double fold_theta = -1;
-		for (int kp = 0; kp < 3; kp++) {
-			double d0 = param_slope(r, fold_params[kp], p.x, p.t);
-			double d1 = param_slope(r, fold_params[kp], q.x, q.t);
+		int fold_here = 0;
+		cont_point fold_at = q;
+		for (int kp = EV_SLOPE_A1; kp <= EV_SLOPE_E; kp++) {
+			const double d0 = event_value(&c, kp, &p), d1 = event_value(&c, kp, &q);
 			if (!((d0 > 0 && d1 <= 0) || (d0 < 0 && d1 >= 0)))
 				continue;
-			const double th = d0 / (d0 - d1);
-			double xf[3];
-			for (int j = 0; j < 3; j++)
-				xf[j] = p.x[j] + th * (q.x[j] - p.x[j]);
-			if (event_add(&c, ev, kp + 1, xf)) {
+			cont_point f;
+			if (cont_locate(&c, kp, &p, &q, ds, &f)) {
+				st = c.st;
+				goto done;
+			}
+			if (event_add(&c, ev, kp + 1, f.x)) {
 				st = DPS_ENOMEM;
 				goto done;
 			}
-			if (kp == 2)
-				note_add(ctl, "; fold in E at E = %.6g, A1 = %.6g", rest_energy(r, xf), xf[0]);
+			if (kp == EV_SLOPE_E)
+				note_add(ctl, "; fold in E at E = %.6g, A1 = %.6g", rest_energy(r, f.x), f.x[0]);
 			else
-				note_add(ctl, "; fold in A%d at A%d = %.6g, E = %.6g", kp + 1, kp + 1, xf[kp],
-				         rest_energy(r, xf));
-			if (fold_params[kp] == foldby)
-				fold_theta = th;
+				note_add(ctl, "; fold in A%d at A%d = %.6g, E = %.6g", kp + 1, kp + 1, f.x[kp],
+				         rest_energy(r, f.x));
+			if ((kp == EV_SLOPE_A1 && foldby == DPS_CONT_A1) || (kp == EV_SLOPE_A2 && foldby == DPS_CONT_A2)
+			    || (kp == EV_SLOPE_E && foldby == DPS_CONT_E)) {
+				fold_here = 1;
+				fold_at = f;
+			}
 		}
 		/* where the non-trivial pair leaves or rejoins the unit circle */
 		if (p.f.stable != q.f.stable) {
-			const double za = fabs(p.f.z) - 2.0, zb = fabs(q.f.z) - 2.0;
-			const double th = za != zb ? za / (za - zb) : 0.5;
-			double xf[3];
-			for (int j = 0; j < 3; j++)
-				xf[j] = p.x[j] + th * (q.x[j] - p.x[j]);
+			cont_point f;
+			if (cont_locate(&c, EV_CIRCLE, &p, &q, ds, &f)) {
+				st = c.st;
+				goto done;
+			}
 			const int plus = (q.f.stable ? p.f.z : q.f.z) > 0;
-			if (event_add(&c, ev, (q.f.stable ? 6 : 4) + !plus, xf)) {
+			if (event_add(&c, ev, (q.f.stable ? 6 : 4) + !plus, f.x)) {
 				st = DPS_ENOMEM;
 				goto done;
 			}
 			note_add(ctl, q.f.stable ? "; stable again at E = %.6g (%+g)" : "; unstable from E = %.6g (through %+g)",
-			         rest_energy(r, xf), plus ? 1.0 : -1.0);
+			         rest_energy(r, f.x), plus ? 1.0 : -1.0);
 		}
 		const int ends_energy = rest_energy(r, q.x) >= Eend;
 		if (ends_energy) {
@@ -435,20 +499,15 @@ dps_status dps_nnm_continue(const dps_rods *r, const dps_cont_opts *o, const dps
 			}
 		}
 		if (o->by == DPS_CONT_STEPS) {
-			if (fold_theta >= 0)
-				folds++;
+			folds += fold_here;
 			if (cont_emit(&c, t, &q, folds)) {
 				st = DPS_ENOMEM;
 				goto done;
 			}
-		} else if (fold_theta >= 0) {
+		} else if (fold_here) {
 			/* the parameter turns inside the step: land on each side */
-			cont_point f = p;
-			for (int j = 0; j < 3; j++)
-				f.x[j] = p.x[j] + fold_theta * (q.x[j] - p.x[j]);
-			f.s = p.s + fold_theta * ds;
-			if (cont_land(&c, o, &p, f.x, folds, NAN, t)
-			    || cont_land(&c, o, &f, q.x, folds + 1, ends_energy ? Eend : NAN, t)) {
+			if (cont_land(&c, o, &p, fold_at.x, folds, NAN, t)
+			    || cont_land(&c, o, &fold_at, q.x, folds + 1, ends_energy ? Eend : NAN, t)) {
 				st = c.st != DPS_OK ? c.st : DPS_ENOMEM;
 				goto done;
 			}

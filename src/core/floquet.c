@@ -41,10 +41,11 @@ void dps_floquet_of(const double M[16], dps_floquet *f)
 		z2 = t;
 	}
 	f->z_trivial = z1;
-	/* the sum of the roots is a: with the trivial root at 2 up to the
-	 * integration error, z = a - z_trivial keeps the other root exact
-	 * when the discriminant is near 0 (a pair near +1) */
-	f->z = a - z1;
+	/* the sum of the roots is a and the trivial root is exactly 2, so
+	 * z = a - 2 carries only the error of tr M; the root of the quadratic
+	 * would carry the square root of it near a double root (the pair
+	 * near +1, where stability changes) */
+	f->z = a - 2.0;
 	floquet_pair(f->z_trivial, f->re, f->im);
 	floquet_pair(f->z, f->re + 2, f->im + 2);
 	double mod = hypot(f->re[2], f->im[2]);

@@ -25,7 +25,10 @@ static void check_against_nnm(double mu, double la, int mode)
 	dps_control ctl = {0};
 	dps_table *s, *c;
 	dps_status s1 = dps_nnm(&r, mode, A1, n, &tol, &ctl, &s);
-	const dps_cont_opts o = by_A1(mode, A1, n);
+	dps_cont_opts o = by_A1(mode, A1, n);
+	/* no need to go on to Esep: a little past the last orbit */
+	if (s1 == DPS_OK)
+		o.Eend = dps_table_get(s, n - 1, 4) + 0.05;
 	dps_status s2 = dps_nnm_continue(&r, &o, &tol, &ctl, &c, NULL);
 	size_t m = s1 == DPS_OK && s2 == DPS_OK && s->nrows == n && c->nrows == n ? n : 0;
 	double wA2 = m ? 0 : INFINITY, wom = wA2, wret = wA2;
@@ -89,11 +92,27 @@ int main(void)
 			if (dps_table_get(ev, i, 0) == 1 && nf < 2)
 				fA1[nf++] = dps_table_get(ev, i, 1);
 		const double last = dps_table_get(ev, ev->nrows - 1, 3);
-		check(nf == 2 && fabs(fA1[0] - 0.28600) < 1e-4 && fabs(fA1[1] - 0.28387) < 1e-4
-		          && dps_table_get(ev, ev->nrows - 1, 0) == 0 && fabs(last + 2.75) < 1e-9
-		          && strstr(ctl.note, "energy reached") && strstr(ctl.note, "fold in A1"),
-		      "mu = 3, lambda = 0.5, mode 2: folds in A1 at %.5f and %.5f (1e-4 of 0.28600, 0.28387), the family ends at E = Esep = -2.75 to 1e-9: \"%s\"",
+		check(nf == 2 && fA1[0] > at && fA1[1] < at && dps_table_get(ev, ev->nrows - 1, 0) == 0
+		          && fabs(last + 2.75) < 1e-9 && strstr(ctl.note, "energy reached")
+		          && strstr(ctl.note, "fold in A1"),
+		      "mu = 3, lambda = 0.5, mode 2: folds in A1 at %.8f and %.8f, either side of the three orbits at 0.285; the family ends at E = Esep = -2.75 to 1e-9: \"%s\"",
 		      fA1[0], fA1[1], ctl.note);
+		/* the located folds do not depend on the steps that found them */
+		dps_cont_opts o2 = by_A1(2, &at, 1);
+		o2.ds = 0.05;
+		o2.Eend = -2.9;
+		dps_table *c2, *ev2;
+		double gA1[2] = {NAN, NAN};
+		size_t ng = 0;
+		if (dps_nnm_continue(&r, &o2, &tol, &ctl, &c2, &ev2) == DPS_OK)
+			for (size_t i = 0; i < ev2->nrows; i++)
+				if (dps_table_get(ev2, i, 0) == 1 && ng < 2)
+					gA1[ng++] = dps_table_get(ev2, i, 1);
+		check(ng == 2 && fabs(gA1[0] - fA1[0]) < 1e-8 && fabs(gA1[1] - fA1[1]) < 1e-8,
+		      "mu = 3, lambda = 0.5, mode 2: first step 0.05 instead of 0.02 locates the folds at the same A1 to 1e-8 (%.1e, %.1e)",
+		      fabs(gA1[0] - fA1[0]), fabs(gA1[1] - fA1[1]));
+		dps_table_free(c2);
+		dps_table_free(ev2);
 		dps_table_free(c);
 		dps_table_free(ev);
 	}
@@ -107,6 +126,7 @@ int main(void)
 		const dps_rods r = {1, 0.5};
 		dps_cont_opts o = by_A1(1, NULL, 0);
 		o.by = DPS_CONT_STEPS;
+		o.ds = 0.05;
 		dps_control ctl = {0};
 		dps_table *c, *ev;
 		dps_status st = dps_nnm_continue(&r, &o, &tol, &ctl, &c, &ev);

@@ -122,15 +122,15 @@ int main(void)
 		check_orbit(1, 4.0 / 3.0, mode, 0.3, 0);
 		check_orbit(1, 1, mode, 0.6, 0);
 	}
-	/* a hand-made symplectic-like M: rotation pair and a hyperbolic pair */
+	/* a hand-made M: the trivial Jordan block at 1 in (q1, p1) and a
+	 * hyperbolic pair 3, 1/3 in (q2, p2) */
 	{
-		const double l = 3.0, th = 0.7;
-		const double M[16] = {l, 0, 0, 0, 0, cos(th), 0, sin(th), 0, 0, 1 / l, 0, 0, -sin(th), 0, cos(th)};
+		const double M[16] = {1, 0, 1, 0, 0, 3, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1 / 3.0};
 		dps_floquet f;
 		dps_floquet_of(M, &f);
-		check(!f.stable && fabs(f.re[2] - 3) < 1e-12 && fabs(f.re[3] - 1 / 3.0) < 1e-12,
-		      "dps_floquet_of: a pair 3, 1/3 beside one on the circle: unstable, multipliers %.12g, %.12g (the rotation pair counts as trivial when nearer 2)",
-		      f.re[2], f.re[3]);
+		check(!f.stable && fabs(f.z_trivial - 2) < 1e-12 && fabs(f.re[2] - 3) < 1e-12 && fabs(f.re[3] - 1 / 3.0) < 1e-12,
+		      "dps_floquet_of: a Jordan block at 1 beside the pair 3, 1/3: z_trivial = %.12g, unstable, multipliers %.12g, %.12g",
+		      f.z_trivial, f.re[2], f.re[3]);
 	}
 	return check_done();
 }
