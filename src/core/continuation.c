@@ -460,8 +460,8 @@ dps_status dps_nnm_continue(const dps_rods *r, const dps_cont_opts *o, const dps
 			else
 				note_add(ctl, "; fold in A%d at A%d = %.6g, E = %.6g", kp + 1, kp + 1, f.x[kp],
 				         rest_energy(r, f.x));
-			if ((kp == EV_SLOPE_A1 && foldby == DPS_CONT_A1) || (kp == EV_SLOPE_A2 && foldby == DPS_CONT_A2)
-			    || (kp == EV_SLOPE_E && foldby == DPS_CONT_E)) {
+			/* EV_SLOPE_A1, A2, E are DPS_CONT_A1, A2, E less one */
+			if ((dps_cont_by)(kp + 1) == foldby) {
 				fold_here = 1;
 				fold_at = f;
 			}
