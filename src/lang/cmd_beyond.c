@@ -1,6 +1,7 @@
 /* cmd_beyond.c: the commands beyond the paper (core/beyond.h): floquet,
  * nnmcont, nnmfolds, fep, lyapunov: argument checks, then the core. */
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -160,8 +161,11 @@ static int cmd_fep(dps_call *c, value *out)
 		return -1;
 	for (size_t k = 0; k < n; k++)
 		if (!(E[k] > lv.Emin && E[k] <= lv.Esep)) {
-			call_error(c, 0, "E = %g (element %zu) is outside (Emin, Esep] = (%g, %g] (Eqs. 9, 11)", E[k],
-			           k + 1, lv.Emin, lv.Esep);
+			char at[32] = "";
+			if (n > 1)
+				snprintf(at, sizeof at, " (element %zu)", k + 1);
+			call_error(c, 0, "E = %g%s is outside (Emin, Esep] = (%g, %g] (Eqs. 9, 11)", E[k], at,
+			           lv.Emin, lv.Esep);
 			free(E);
 			return -1;
 		}
