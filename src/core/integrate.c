@@ -114,11 +114,6 @@ dps_status dps_integ_new(const dps_rods *r, const dps_tol *tol, dps_integ **out)
 	return dps_integ_new_system(r, tol, DPS_NSTATE, integ_motion, out);
 }
 
-size_t dps_integ_dim(const dps_integ *in)
-{
-	return in->dim;
-}
-
 dps_status dps_integ_new_system(const dps_rods *r, const dps_tol *tol, size_t dim,
                                 dps_integ_rhs rhs, dps_integ **out)
 {

@@ -33,7 +33,6 @@ typedef void (*dps_integ_rhs)(const dps_rods *r, size_t dim, const double *y, do
  * the functions below then holds dim values. */
 dps_status dps_integ_new_system(const dps_rods *r, const dps_tol *tol, size_t dim,
                                 dps_integ_rhs rhs, dps_integ **out);
-size_t dps_integ_dim(const dps_integ *in);
 /* Adds the RHS evaluations spent to ctl->rhs_evals (ctl may be NULL). */
 void dps_integ_free(dps_integ *in, dps_control *ctl);
 
