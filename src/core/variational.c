@@ -65,7 +65,8 @@ void dps_tangent_rhs(const dps_rods *r, size_t dim, const double *y, double *dy)
 	}
 }
 
-void dps_tangent_start(const double y0[4], double Y[DPS_TANGENT_DIM])
+/* Y = (y0, identity). */
+static void tangent_start(const double y0[4], double Y[DPS_TANGENT_DIM])
 {
 	for (int i = 0; i < DPS_NSTATE; i++)
 		Y[i] = y0[i];
@@ -74,9 +75,10 @@ void dps_tangent_start(const double y0[4], double Y[DPS_TANGENT_DIM])
 			Y[DPS_NSTATE + 4 * j + i] = i == j;
 }
 
-void dps_tangent_matrix(const double Y[DPS_TANGENT_DIM], double M[16])
+/* The fundamental matrix in Y, 4 x 4 row-major: column j is the deviation
+ * that started as e_j. */
+static void tangent_matrix(const double Y[DPS_TANGENT_DIM], double M[16])
 {
-	/* column j of M is the deviation that started as e_j */
 	for (int j = 0; j < 4; j++)
 		for (int i = 0; i < 4; i++)
 			M[4 * i + j] = Y[DPS_NSTATE + 4 * j + i];
@@ -86,13 +88,13 @@ dps_status dps_tangent_run(dps_integ *in, const double y0[4], double t, dps_cont
                            double M[16], double yt[4])
 {
 	double Y[DPS_TANGENT_DIM];
-	dps_tangent_start(y0, Y);
+	tangent_start(y0, Y);
 	dps_status st = dps_integ_start(in, Y, DPS_EVENT_NONE);
 	if (st == DPS_OK)
 		st = dps_integ_advance(in, t, t, Y, ctl);
 	if (st != DPS_OK)
 		return st;
-	dps_tangent_matrix(Y, M);
+	tangent_matrix(Y, M);
 	if (yt)
 		for (int i = 0; i < DPS_NSTATE; i++)
 			yt[i] = Y[i];

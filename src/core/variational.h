@@ -11,10 +11,6 @@
 
 /* dps_integ_rhs of the orbit plus (dim - 4)/4 deviation vectors. */
 void dps_tangent_rhs(const dps_rods *r, size_t dim, const double *y, double *dy);
-/* Y = (y0, identity). */
-void dps_tangent_start(const double y0[4], double Y[DPS_TANGENT_DIM]);
-/* The fundamental matrix in Y, 4 x 4 row-major. */
-void dps_tangent_matrix(const double Y[DPS_TANGENT_DIM], double M[16]);
 /* With a solver of the DPS_TANGENT_DIM system: M = dy(t)/dy0 and y(t)
  * (yt may be NULL) of the orbit from y0. */
 dps_status dps_tangent_run(dps_integ *in, const double y0[4], double t, dps_control *ctl,
