@@ -1,7 +1,8 @@
 /* integrate.c: the integrators over Eqs. (6)-(7): DOP853 (dop853.c) with
  * events located on its dense output, or CVODE (Adams, Newton with a dense
- * difference-quotient Jacobian) with its root finder; chunked so that the
- * interrupt flag is polled, and reused across many short runs. */
+ * difference-quotient Jacobian) with its root finder, which also takes a
+ * larger system that contains Eqs. (6)-(7) (the state first); chunked so
+ * that the interrupt flag is polled, and reused across many short runs. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -31,6 +32,8 @@
 struct dps_integ {
 	dps_rods rods;
 	dps_integrator kind;
+	size_t dim;        /* DPS_NSTATE, or more for a system that extends it (CVODE) */
+	dps_integ_rhs rhs;
 	dop853 dop;        /* DPS_INTEGRATOR_DOP853 */
 	SUNContext ctx;    /* DPS_INTEGRATOR_CVODE: the rest */
 	void *cv;
@@ -87,14 +90,20 @@ static double event_value(dps_event ev, const double Y[4])
 	return isfinite(v) ? v : 1.0;
 }
 
+static void integ_motion(const dps_rods *r, size_t dim, const double *y, double *dy)
+{
+	(void)dim;
+	dps_rhs(r, y, dy);
+}
+
 static int integ_rhs(sunrealtype t, N_Vector y, N_Vector dy, void *ud)
 {
 	const dps_integ *in = ud;
 	const double *Y = N_VGetArrayPointer(y);
 	double *D = N_VGetArrayPointer(dy);
 	(void)t;
-	dps_rhs(&in->rods, Y, D);
-	for (int i = 0; i < DPS_NSTATE; i++)
+	in->rhs(&in->rods, in->dim, Y, D);
+	for (size_t i = 0; i < in->dim; i++)
 		if (!isfinite(D[i]))
 			return 1;  /* recoverable: CVODE retries with a smaller step */
 	return 0;
@@ -140,7 +149,7 @@ static dps_status integ_new_cvode(dps_integ *in, const dps_tol *tol)
 	if (SUNContext_Create(NULL, &in->ctx) != 0)
 		return DPS_ENOMEM;
 #endif
-	in->y = N_VNew_Serial(DPS_NSTATE, in->ctx);
+	in->y = N_VNew_Serial((sunindextype)in->dim, in->ctx);
 	if (!in->y)
 		return DPS_ENOMEM;
 	N_VConst(0.0, in->y);
@@ -159,7 +168,7 @@ static dps_status integ_new_cvode(dps_integ *in, const dps_tol *tol)
 #endif
 	   )
 		return DPS_ENOMEM;
-	in->A = SUNDenseMatrix(DPS_NSTATE, DPS_NSTATE, in->ctx);
+	in->A = SUNDenseMatrix((sunindextype)in->dim, (sunindextype)in->dim, in->ctx);
 	if (!in->A)
 		return DPS_ENOMEM;
 	in->LS = SUNLinSol_Dense(in->y, in->A, in->ctx);
@@ -172,17 +181,21 @@ static dps_status integ_new_cvode(dps_integ *in, const dps_tol *tol)
 	return DPS_OK;
 }
 
-dps_status dps_integ_new_kind(const dps_rods *r, const dps_tol *tol, dps_integrator kind,
-                              dps_integ **out)
+/* A solver of kind `kind` for a system of dim states; DOP853 only for the
+ * motion itself (dim = DPS_NSTATE, rhs = integ_motion). */
+static dps_status integ_create(const dps_rods *r, const dps_tol *tol, dps_integrator kind, size_t dim,
+                               dps_integ_rhs rhs, dps_integ **out)
 {
 	*out = NULL;
-	if (dps_rods_check(r) != DPS_OK || dps_tol_check(tol) != DPS_OK)
+	if (dps_rods_check(r) != DPS_OK || dps_tol_check(tol) != DPS_OK || dim < DPS_NSTATE || !rhs)
 		return DPS_EPARAM;
 	dps_integ *in = calloc(1, sizeof *in);
 	if (!in)
 		return DPS_ENOMEM;
 	in->rods = *r;
-	in->kind = kind == DPS_INTEGRATOR_CVODE ? DPS_INTEGRATOR_CVODE : DPS_INTEGRATOR_DOP853;
+	in->dim = dim;
+	in->rhs = rhs;
+	in->kind = kind == DPS_INTEGRATOR_CVODE || dim != DPS_NSTATE ? DPS_INTEGRATOR_CVODE : DPS_INTEGRATOR_DOP853;
 	if (in->kind == DPS_INTEGRATOR_DOP853)
 		dop853_init(&in->dop, r, tol->rtol, tol->atol);
 	else if (integ_new_cvode(in, tol) != DPS_OK) {
@@ -193,9 +206,21 @@ dps_status dps_integ_new_kind(const dps_rods *r, const dps_tol *tol, dps_integra
 	return DPS_OK;
 }
 
+dps_status dps_integ_new_kind(const dps_rods *r, const dps_tol *tol, dps_integrator kind,
+                              dps_integ **out)
+{
+	return integ_create(r, tol, kind, DPS_NSTATE, integ_motion, out);
+}
+
 dps_status dps_integ_new(const dps_rods *r, const dps_tol *tol, dps_integ **out)
 {
 	return dps_integ_new_kind(r, tol, dps_integrator_of(NULL), out);
+}
+
+dps_status dps_integ_new_system(const dps_rods *r, const dps_tol *tol, size_t dim,
+                                dps_integ_rhs rhs, dps_integ **out)
+{
+	return integ_create(r, tol, DPS_INTEGRATOR_CVODE, dim, rhs, out);
 }
 
 void dps_integ_free(dps_integ *in, dps_control *ctl)
@@ -217,9 +242,9 @@ void dps_integ_free(dps_integ *in, dps_control *ctl)
 	free(in);
 }
 
-dps_status dps_integ_start(dps_integ *in, const double y0[4], dps_event ev)
+dps_status dps_integ_start(dps_integ *in, const double *y0, dps_event ev)
 {
-	for (int i = 0; i < DPS_NSTATE; i++)
+	for (size_t i = 0; i < in->dim; i++)
 		if (!isfinite(y0[i]))
 			return DPS_EPARAM;
 	in->event = ev;
@@ -229,7 +254,7 @@ dps_status dps_integ_start(dps_integ *in, const double y0[4], dps_event ev)
 	if (in->kind == DPS_INTEGRATOR_DOP853)
 		return dop853_start(&in->dop, y0) == 0 ? DPS_OK : DPS_EINTEGRATOR;
 	double *Y = N_VGetArrayPointer(in->y);
-	for (int i = 0; i < DPS_NSTATE; i++)
+	for (size_t i = 0; i < in->dim; i++)
 		Y[i] = y0[i];
 	in->evals_done += integ_evals_now(in);  /* ReInit zeroes the counters */
 	if (CVodeReInit(in->cv, 0.0, in->y) != CV_SUCCESS)
@@ -243,7 +268,7 @@ dps_status dps_integ_start(dps_integ *in, const double y0[4], dps_event ev)
 
 /* One CVode call toward tout with the stop time tend re-armed first: in
  * 6.4.1 a stop time reached exactly stays armed and blocks the next call. */
-static dps_status integ_step_to(dps_integ *in, double tout, double tend, double y[4],
+static dps_status integ_step_to(dps_integ *in, double tout, double tend, double *y,
                                 int *root, dps_control *ctl)
 {
 	sunrealtype t = in->t;
@@ -253,7 +278,7 @@ static dps_status integ_step_to(dps_integ *in, double tout, double tend, double 
 	int flag = CVode(in->cv, tout, in->y, &t, CV_NORMAL);
 	in->t = t;
 	const double *Y = N_VGetArrayPointer(in->y);
-	for (int i = 0; i < DPS_NSTATE; i++)
+	for (size_t i = 0; i < in->dim; i++)
 		y[i] = Y[i];
 	if (flag < 0) {
 		if (ctl)
@@ -440,7 +465,7 @@ static dps_status dop_advance(dps_integ *in, double tout, double tend, double y[
 	return DPS_OK;
 }
 
-dps_status dps_integ_until_event(dps_integ *in, double tmax, double *t, double y[4],
+dps_status dps_integ_until_event(dps_integ *in, double tmax, double *t, double *y,
                                  int *found, dps_control *ctl)
 {
 	if (in->kind == DPS_INTEGRATOR_DOP853)
@@ -463,7 +488,7 @@ dps_status dps_integ_until_event(dps_integ *in, double tmax, double *t, double y
 	return DPS_OK;
 }
 
-dps_status dps_integ_advance(dps_integ *in, double tout, double tend, double y[4],
+dps_status dps_integ_advance(dps_integ *in, double tout, double tend, double *y,
                              dps_control *ctl)
 {
 	if (in->kind == DPS_INTEGRATOR_DOP853)
@@ -477,7 +502,7 @@ dps_status dps_integ_advance(dps_integ *in, double tout, double tend, double y[4
 			return st;
 	}
 	const double *Y = N_VGetArrayPointer(in->y);
-	for (int i = 0; i < DPS_NSTATE; i++)
+	for (size_t i = 0; i < in->dim; i++)
 		y[i] = Y[i];
 	return DPS_OK;
 }

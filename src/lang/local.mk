@@ -15,4 +15,5 @@ src_lang_libdpslang_a_SOURCES = \
 	src/lang/help.c \
 	src/lang/analysis.c src/lang/analysis.h \
 	src/lang/commands.c \
-	src/lang/cmd_approx.c
+	src/lang/cmd_approx.c \
+	src/lang/cmd_beyond.c

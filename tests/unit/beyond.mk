@@ -1,0 +1,10 @@
+# tests/unit/beyond.mk: the analyses beyond the paper (src/core/beyond.h)
+check_PROGRAMS += tests/unit/floquet_test
+tests_unit_floquet_test_LDADD = $(CORE_LIBS)
+TESTS += tests/unit/floquet_test
+check_PROGRAMS += tests/unit/continuation_test
+tests_unit_continuation_test_LDADD = $(CORE_LIBS)
+TESTS += tests/unit/continuation_test
+check_PROGRAMS += tests/unit/lyapunov_test
+tests_unit_lyapunov_test_LDADD = $(CORE_LIBS)
+TESTS += tests/unit/lyapunov_test
