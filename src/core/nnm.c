@@ -30,12 +30,26 @@
  * is not accepted as periodic. */
 #define NNM_RETURN_TOL 1e-7
 /* When no root lies near the prediction, the step from the last point of
- * the branch is halved (solved points in between are not output, they only
- * improve the prediction), at most NNM_SUBSTEPS solves per requested A1 and
- * down to 1/NNM_MIN_FRACTION of the step.  Measured: mode 2 of mu = 2,
- * lambda = 0.5 has A2 going from -1.5 to -2.2 between A1 = 0.27 and 0.29. */
-#define NNM_SUBSTEPS 16
+ * the branch is halved, and after each substep that works doubled again
+ * (solved points in between are not output, they only improve the
+ * prediction), at most NNM_SUBSTEPS solves per requested A1 and down to
+ * 1/NNM_MIN_FRACTION of the step.  Measured: mode 2 of mu = 2, lambda =
+ * 0.5 has A2 going from -1.5 to -2.2 between A1 = 0.27 and 0.29. */
+#define NNM_SUBSTEPS 48
 #define NNM_MIN_FRACTION 64.0
+/* A fold of the family in A1 (where A1 turns back, Fig. 5 has none) shows
+ * in shooting as a change of the sign of df/dA2 at the root (the middle
+ * sheet of an S), or as a jump in A2 across it (from the first sheet to the
+ * third, the middle one skipped).  Where the branch is steep, |dA2/dA1|
+ * over NNM_STEEP times the linear ratio, the step is checked by bisecting
+ * it NNM_BISECT times: along a continuous branch the change of A2 over the
+ * last half left shrinks with it below NNM_GAP, across a fold it does not.
+ * Measured: mode 2 of mu = 3, lambda = 0.5 folds at A1 = 0.2839 and 0.2860
+ * and in one step it lands from A2 = -1.77 on -2.35; mode 2 of mu = 2,
+ * lambda = 0.5 is continuous but nearly vertical (dA2/dA1 ~ 50) at 0.29. */
+#define NNM_STEEP 4.0
+#define NNM_BISECT 14
+#define NNM_GAP 1e-3
 /* When the predicted A2/A1 is within this of 1, phi - psi stays small along
  * the orbit and its zero is ill-conditioned, so phi = 0 (f = psi there) is
  * used instead: the same quarter-period condition for an NNM, which crosses
@@ -200,10 +214,10 @@ static dps_status nnm_period(nnm_shooter *s, double A2, double *tau, double *err
 	return DPS_OK;
 }
 
-/* The NNM at amplitude A1 near the prediction p: a full table row, or
- * DPS_EBRANCH with why[] saying why not. */
+/* The NNM at amplitude A1 near the prediction p: a full table row and the
+ * sign of df/dA2 at the root, or DPS_EBRANCH with why[] saying why not. */
 static dps_status nnm_solve(nnm_shooter *s, double A1, double p, double w, int first,
-                            double row[NNM_NCOLS], char *why, size_t nwhy)
+                            double row[NNM_NCOLS], char *why, size_t nwhy, int *orient)
 {
 	double lo, flo, hi, fhi, froot, tau, err, dE;
 	s->A1 = A1;
@@ -217,6 +231,7 @@ static dps_status nnm_solve(nnm_shooter *s, double A1, double p, double w, int f
 		         NNM_MAX_WIDTH * fabs(p), p);
 		return DPS_EBRANCH;
 	}
+	*orient = fhi > flo ? 1 : -1;  /* the sign of df/dA2 at the root */
 	double A2 = nnm_brent(s, lo, flo, hi, fhi, &froot);
 	if (s->st == DPS_ENOROOT) {
 		snprintf(why, nwhy, "the quarter-period crossing vanished while refining A2 near %.8g", p);
@@ -254,33 +269,36 @@ static dps_status nnm_solve(nnm_shooter *s, double A1, double p, double w, int f
 /* The last three solved points of the branch (the latest at [2]), output
  * or not, and how far the latest was from its prediction (root - p). */
 typedef struct {
-	double a1[3], a2[3];
+	double a1[3], a2[3], om[3];
 	double miss;
 	int n;
 } nnm_history;
 
-static void nnm_history_push(nnm_history *h, double a1, double a2, double p)
+static void nnm_history_push(nnm_history *h, double a1, double a2, double om, double p)
 {
 	h->miss = a2 - p;
 	for (int k = 0; k < 2; k++) {
 		h->a1[k] = h->a1[k + 1];
 		h->a2[k] = h->a2[k + 1];
+		h->om[k] = h->om[k + 1];
 	}
 	h->a1[2] = a1;
 	h->a2[2] = a2;
+	h->om[2] = om;
 	if (h->n < 3)
 		h->n++;
 }
 
-/* The prediction for A2 at A1: the linear mode (Eq. 16) first, then the
- * ratio of the first point, then the secant through the last two, then
- * the parabola through the last three (measured on mode 1 of mu = lambda
- * = 1, step 0.01: it misses by ~1e-6 where the secant misses by 2e-4). */
-static double nnm_predict(const nnm_history *h, double A1, double ratio)
+/* The prediction at A1 of y (A2 or omega) from the history: ratio A1 with
+ * no history (the linear mode, Eq. 16, for A2), then proportional to the
+ * first point, then the secant through the last two, then the parabola
+ * through the last three (measured on mode 1 of mu = lambda = 1, step
+ * 0.01: it misses A2 by ~1e-6 where the secant misses by 2e-4). */
+static double nnm_extrapolate(const nnm_history *h, const double y[3], double A1, double ratio)
 {
 	if (h->n == 0)
 		return ratio * A1;
-	const double *x = h->a1, *y = h->a2;
+	const double *x = h->a1;
 	if (x[2] == A1)
 		return y[2];
 	if (h->n == 1 || x[1] == x[2])
@@ -291,6 +309,39 @@ static double nnm_predict(const nnm_history *h, double A1, double ratio)
 	/* Newton's form: the secant plus the second divided difference */
 	double d2 = ((y[2] - y[1]) / (x[2] - x[1]) - (y[1] - y[0]) / (x[1] - x[0])) / (x[2] - x[0]);
 	return secant + d2 * (A1 - x[2]) * (A1 - x[1]);
+}
+
+/* The orientation of the branch: the sign of df/dA2 at its roots, one for
+ * each crossing condition (f is phi at phi = psi, or psi at phi = 0), set
+ * by the first root found with it.  Whether a root keeps it. */
+static int nnm_keeps_orientation(int dir[2], const nnm_shooter *s, int orient)
+{
+	int *d = &dir[s->ev == DPS_EVENT_PHI_ZERO];
+	if (*d == 0)
+		*d = orient;
+	return *d == orient;
+}
+
+/* Whether A2 runs continuously from (b, A2b) to (a, A2a): the midpoint is
+ * solved from the straight line between them, must keep the orientation,
+ * and each half must be either not steep or continuous in turn, down to
+ * NNM_BISECT halvings. */
+static int nnm_continuous(nnm_shooter *s, double ratio, int dir[2], double b, double A2b, double a,
+                          double A2a, int depth)
+{
+	const double dA2 = fabs(A2a - A2b);
+	if (dA2 <= NNM_STEEP * fabs(ratio) * fabs(a - b))
+		return 1;
+	if (depth == 0)
+		return dA2 < NNM_GAP;
+	double row[NNM_NCOLS], m = 0.5 * (a + b), p = 0.5 * (A2a + A2b);
+	char why[200];
+	int orient;
+	if (nnm_solve(s, m, p, 0.25 * dA2, 0, row, why, sizeof why, &orient) != DPS_OK
+	    || !nnm_keeps_orientation(dir, s, orient))
+		return 0;
+	return nnm_continuous(s, ratio, dir, b, A2b, m, row[1], depth - 1)
+	       && nnm_continuous(s, ratio, dir, m, row[1], a, A2a, depth - 1);
 }
 
 dps_status dps_nnm(const dps_rods *r, int mode, const double *A1, size_t n,
@@ -319,29 +370,39 @@ dps_status dps_nnm(const dps_rods *r, int mode, const double *A1, size_t n,
 		return DPS_ENOMEM;
 	}
 	nnm_history h = {.n = 0};
-	char why[120] = "";
+	int dir[2] = {0, 0};   /* see nnm_keeps_orientation */
+	char why[200] = "";
 	for (size_t i = 0; i < n && st == DPS_OK; i++) {
 		double row[NNM_NCOLS], a = A1[i];
 		const double from = h.n ? h.a1[2] : 0.0, step = A1[i] - from;
+		double sub = step;  /* the substep tried from the last solved point */
 		for (int solves = 0;; solves++) {
-			const double p = nnm_predict(&h, a, ratio);
+			const double p = nnm_extrapolate(&h, h.a2, a, ratio);
 			double w = NNM_FIRST_WIDTH * fabs(p);
 			if (h.n >= 2)
 				w = fmin(w, fmax(NNM_MIN_WIDTH * fabs(p), NNM_ERR_FACTOR * fabs(h.miss)));
-			st = nnm_solve(&s, a, p, w, h.n >= 2 && h.miss < 0, row, why, sizeof why);
+			int orient;
+			st = nnm_solve(&s, a, p, w, h.n >= 2 && h.miss < 0, row, why, sizeof why, &orient);
+			if (st == DPS_OK && (!nnm_keeps_orientation(dir, &s, orient)
+			                     || !nnm_continuous(&s, ratio, dir, h.a1[2], h.a2[2], a, row[1], NNM_BISECT))) {
+				snprintf(why, sizeof why, "the branch folds (A1 turns back) before A2 = %.8g", row[1]);
+				st = dps_interrupted(ctl) ? DPS_EINTERRUPTED : DPS_EBRANCH;
+			}
 			if (st == DPS_OK) {
-				nnm_history_push(&h, a, row[1], p);
+				nnm_history_push(&h, a, row[1], row[2], p);
 				if (a == A1[i])
 					break;
-				a = A1[i];  /* try the rest of the step again from here */
+				/* on toward A1[i] with a substep twice the one that worked */
+				sub *= 2;
+				a = fabs(A1[i] - a) <= fabs(sub) ? A1[i] : a + sub;
 				continue;
 			}
-			/* halve toward the last point, within the bounds, or give up */
-			double half = h.n ? h.a1[2] + 0.5 * (a - h.a1[2]) : a;
-			if (st != DPS_EBRANCH || h.n == 0 || solves + 1 >= NNM_SUBSTEPS || half * a <= 0
-			    || fabs(half - h.a1[2]) < fabs(step) / NNM_MIN_FRACTION)
+			/* halve the substep from the last point, within the bounds, or give up */
+			sub *= 0.5;
+			if (st != DPS_EBRANCH || h.n == 0 || solves + 1 >= NNM_SUBSTEPS
+			    || fabs(sub) < fabs(step) / NNM_MIN_FRACTION || (h.a1[2] + sub) * a <= 0)
 				break;
-			a = half;
+			a = h.a1[2] + sub;
 		}
 		if (st == DPS_OK && dps_table_add_row(t, row) != 0)
 			st = DPS_ENOMEM;

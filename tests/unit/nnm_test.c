@@ -87,6 +87,27 @@ static void count_progress(void *ud, size_t done, size_t total)
 	calls[2] = total;
 }
 
+/* mu = 3, lambda = 0.5, mode 2 folds in A1 at 0.2839 and 0.2860 (an S:
+ * three orbits at A1 = 0.285, A2 = -1.774, -2.048, -2.273, found by
+ * continuation); in fine steps the branch must end at the first fold on
+ * its own sheet, not jump to the third. */
+static void check_fold(void)
+{
+	const dps_rods r = {3, 0.5};
+	double A1[100];
+	for (int i = 0; i < 100; i++)
+		A1[i] = 0.005 * (i + 1);
+	dps_control ctl = {0};
+	dps_table *t = NULL;
+	dps_status st = dps_nnm(&r, 2, A1, 100, &tol, &ctl, &t);
+	size_t n = t ? t->nrows : 0;
+	double a1 = n ? dps_table_get(t, n - 1, 0) : NAN, a2 = n ? dps_table_get(t, n - 1, 1) : NAN;
+	check(st == DPS_EBRANCH && a1 <= 0.2860 && a1 > 0.28 && a2 > -1.8,
+	      "mu = 3, lambda = 0.5, mode 2: the branch ends at the fold A1 = 0.2860 on its sheet "
+	      "(last A1 = %g, A2 = %.6f, A2 > -1.8): \"%s\"", a1, a2, ctl.note);
+	dps_table_free(t);
+}
+
 int main(void)
 {
 	check_paper(1, 0.42454241, 0.79605838);
@@ -165,5 +186,6 @@ int main(void)
 	check(dps_nnm(&eq, 1, &ok1, 1, &tol, &ictl, &t) == DPS_EINTERRUPTED, "a raised interrupt flag stops nnm");
 	dps_table_free(t);
 	check(dps_fscan(&eq, 0.1, A2s, 3, &tol, &ictl, &t) == DPS_EINTERRUPTED, "a raised interrupt flag stops fscan");
+	check_fold();
 	return check_done();
 }
