@@ -47,7 +47,7 @@ typedef struct dps_interp {
 #define DPS_WORK_PER_TAU 1000.0
 
 #define DPS_MAX_CALL_DEPTH 200
-#define DPS_MAX_EVAL_DEPTH 5000
+#define DPS_MAX_EVAL_DEPTH 1000
 
 /* A new interpreter with mu = lambda = 1, rtol, atol, pi, e, nan, inf and
  * args (the script arguments, each a number when it reads as one). */
