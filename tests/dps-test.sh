@@ -27,7 +27,7 @@ args=
 [ -f "$dir/$name.args" ] && args=$(cat "$dir/$name.args")
 cd "$tmp" || exit 99
 # shellcheck disable=SC2086
-LC_ALL=C.UTF-8 COLUMNS=80 LINES=24 NO_COLOR=1 "$dps" --plot=text $args "$base" >out 2>err </dev/null
+LC_ALL=C.UTF-8 COLUMNS=80 LINES=24 NO_COLOR=1 ${DPS_WRAPPER:-} "$dps" --plot=text $args "$base" >out 2>err </dev/null
 rc=$?
 fail=0
 if [ "$rc" != "$want_rc" ]; then

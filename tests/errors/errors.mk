@@ -3,3 +3,11 @@
 # save leaves the old file whole.
 TESTS += tests/errors/run.sh
 EXTRA_DIST += tests/errors/run.sh tests/errors/cases
+
+# make check-valgrind: the script tests and the bad-input table with every
+# run of dps under valgrind (errors or definite/indirect leaks fail a test).
+EXTRA_DIST += tests/errors/valgrind.sh tests/errors/valgrind.supp
+check-valgrind: all
+	DPS_WRAPPER='$(SHELL) $(abs_top_srcdir)/tests/errors/valgrind.sh' \
+	  $(MAKE) $(AM_MAKEFLAGS) check TESTS='$(LANG_TESTS) tests/errors/run.sh'
+.PHONY: check-valgrind
