@@ -187,6 +187,8 @@ int main(int argc, char **argv)
 	}
 	if (rc == 0 && in->quit)
 		rc = in->exit_code;
+	if (session_hangup)
+		rc = 128 + session_hangup;   /* as if the signal had ended us */
 	if (fflush(stdout) != 0 && rc == 0)
 		rc = 1;
 	session_end(in);

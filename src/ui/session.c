@@ -30,8 +30,7 @@ void session_interrupt_reset(void)
 
 static void on_hangup(int sig)
 {
-	(void)sig;
-	session_hangup = 1;
+	session_hangup = sig;
 	dps_interrupt_flag = 1;   /* stop what runs, so the session can end */
 }
 

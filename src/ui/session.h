@@ -8,7 +8,8 @@
 
 #include "lang/eval.h"
 
-/* Set by SIGHUP or SIGTERM: finish the statement, save, and leave. */
+/* Set to the signal by SIGHUP or SIGTERM: finish the statement, save, and
+ * leave with status 128 + that signal. */
 extern volatile sig_atomic_t session_hangup;
 
 void session_begin(dps_interp *in);
