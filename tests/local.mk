@@ -6,6 +6,7 @@ include $(srcdir)/tests/unit/approx.mk
 include $(srcdir)/tests/unit/plot.mk
 include $(srcdir)/tests/lang/lang.mk
 include $(srcdir)/tests/errors/errors.mk
+include $(srcdir)/tests/signals/signals.mk
 
 # Script tests: each NAME.dps runs through tests/dps-test.sh.
 TEST_EXTENSIONS = .dps .sh
