@@ -1,8 +1,8 @@
 # tests/errors: the table of bad inputs (cases: script, exit status, exact
 # stderr), run by tests/errors/run.sh; save-atomic.sh checks that a failed
 # save leaves the old file whole.
-TESTS += tests/errors/run.sh
-EXTRA_DIST += tests/errors/run.sh tests/errors/cases
+TESTS += tests/errors/run.sh tests/errors/save-atomic.sh
+EXTRA_DIST += tests/errors/run.sh tests/errors/cases tests/errors/save-atomic.sh
 
 # make check-valgrind: the script tests and the bad-input table with every
 # run of dps under valgrind (errors or definite/indirect leaks fail a test).
@@ -11,3 +11,9 @@ check-valgrind: all
 	DPS_WRAPPER='$(SHELL) $(abs_top_srcdir)/tests/errors/valgrind.sh' \
 	  $(MAKE) $(AM_MAKEFLAGS) check TESTS='$(LANG_TESTS) tests/errors/run.sh'
 .PHONY: check-valgrind
+
+# The REPL's promise, tested on the interpreter: an error leaves the session
+# and its variables intact.
+check_PROGRAMS += tests/unit/repl_state_test
+tests_unit_repl_state_test_LDADD = src/lang/libdpslang.a $(CORE_LIBS)
+TESTS += tests/unit/repl_state_test

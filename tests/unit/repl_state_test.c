@@ -1,0 +1,80 @@
+/* repl_state_test.c: what the REPL relies on: after an error (syntax,
+ * runtime, Ctrl-C) the interpreter keeps its variables and functions and
+ * runs the next line; incomplete input is told apart from a syntax error. */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "check.h"
+#include "lang/eval.h"
+
+static dps_interp *in;
+
+/* Run one REPL line as repl.c does: a "<stdin>" source, the error printed. */
+static int line(const char *text, char *msg, size_t n)
+{
+	const dps_source *src = dps_source_add("<stdin>", NULL, text, strlen(text));
+	int rc = dps_run_source(in, src);
+	if (msg) {
+		FILE *f = fmemopen(msg, n, "w");
+		if (rc)
+			dps_error_print(f, &in->err);
+		fclose(f);
+	}
+	return rc;
+}
+
+static double num(const char *name)
+{
+	value v;
+	return dps_get_var(in, name, &v) == 0 && v.kind == V_NUM ? v.num : -999;
+}
+
+static int incomplete(const char *text)
+{
+	dps_error e = {0};
+	const dps_source *src = dps_source_add("<stdin>", NULL, text, strlen(text));
+	return dps_check_source(src, &e) && e.incomplete;
+}
+
+int main(void)
+{
+	char msg[1024];
+	in = dps_interp_new(0, NULL);
+	in->out = in->text = fopen("/dev/null", "w");
+
+	check(line("x = 41; def f(a) { return a + 1 }", NULL, 0) == 0, "x and f are defined");
+	check(line("y = x +)", msg, sizeof msg) == 1, "a syntax error fails the line");
+	check(line("y = f(x) + nosuch", msg, sizeof msg) == 1, "an unknown name fails the line");
+	check(strcmp(msg, "<stdin>:1:12: error: unknown name 'nosuch'\n"
+	                  "y = f(x) + nosuch\n"
+	                  "           ^\n") == 0, "the runtime error is located in <stdin>: %s", msg);
+	value v;
+	check(dps_get_var(in, "y", &v) != 0, "the failed assignment set nothing");
+	int rc = line("x = 1; q = nosuch; x = 2", NULL, 0);
+	check(rc == 1 && num("x") == 1, "statements before the error ran, those after did not (x = %g)",
+	      num("x"));
+	rc = line("mu = -1; linear", msg, sizeof msg);
+	check(rc == 1 && strstr(msg, "linear: mu must be"), "a command error: %s", msg);
+	rc = line("mu = 1; z = f(x + 40)", NULL, 0);
+	check(rc == 0 && num("z") == 42, "the next line runs with x and f intact (z = %g)", num("z"));
+
+	dps_interrupt_flag = 1;   /* Ctrl-C, as the SIGINT handler leaves it */
+	rc = line("while 1 { x = x + 1 }", msg, sizeof msg);
+	check(rc == 1 && in->err.interrupted, "Ctrl-C stops a loop: %s", msg);
+	dps_interrupt_flag = 0;   /* session_interrupt_reset() before the next line */
+	rc = line("w = z", NULL, 0);
+	check(rc == 0 && num("w") == 42, "after Ctrl-C the session goes on (w = %g)", num("w"));
+
+	check(incomplete("if 1 {"), "an open brace asks for more");
+	check(incomplete("x = (1 +"), "an open parenthesis asks for more");
+	check(incomplete("print \"abc"), "an open string at the end asks for more");
+	check(!incomplete("x = 1)"), "an unmatched ')' is an error, not more input");
+	check(!incomplete("else { }"), "'else' alone is an error, not more input");
+
+	fclose(in->out);
+	dps_interp_free(in);
+	dps_sources_free();
+	dps_arenas_free();
+	return check_done();
+}
