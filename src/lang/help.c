@@ -37,6 +37,17 @@ static const struct {
 	 "t[2:5] rows 2 to 5, len(t) the number of rows, columns(t) the names.\n"
 	 "table(A1=list, A2=list) builds one; save t \"f.tsv\" writes it; load(\"f.tsv\") reads it.\n"
 	 "With --tsv every printed table goes to stdout as TSV.\n"},
+	{"limits",
+	 "Each is a located error, checked before the memory is taken:\n"
+	 "  a script or included file: 64 MiB      names: 255 characters\n"
+	 "  brackets ( [ { open at once: 256       nested blocks and expressions: 200\n"
+	 "  evaluation depth: 1000 (a chain 1+1+...+1 is as deep as it is long)\n"
+	 "  nested calls of functions: 200         nested includes: 64 (cycles are errors)\n"
+	 "  list or range: 10000000 elements       lists inside lists: 1000 deep\n"
+	 "  string: 64 MiB                         printf width or precision: 10000\n"
+	 "  table: 134217728 cells; a command's table: 10000000 rows\n"
+	 "  simulate: tend <= 1e7   poincare: crossings <= 1000000   amplitudes: |A| < pi\n"
+	 "Division by zero follows IEEE: 1/0 = inf, -1/0 = -inf, 0/0 = nan, x % 0 = nan.\n"},
 };
 
 static void param_usage(FILE *f, const dps_builtin *b)
@@ -95,7 +106,7 @@ int dps_help(FILE *f, const char *topic)
 			for (const dps_builtin *b = dps_builtin_groups[g]; b->name; b++)
 				if (!b->is_command)
 					fprintf(f, "  %-10s %s\n", b->name, b->summary);
-		fputs("Topics: help language, help variables, help ranges, help tables; help NAME for any command.\n", f);
+		fputs("Topics: help language, help variables, help ranges, help tables, help limits; help NAME for any command.\n", f);
 		return 0;
 	}
 	const dps_builtin *b = dps_builtin_find(topic);
