@@ -5,7 +5,7 @@ FUZZ_CC = clang
 FUZZ_FLAGS = -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
 FUZZ_TIME = 60
 FUZZ_INPUTS = fuzz/fuzz_script.c $(src_lang_libdpslang_a_SOURCES) $(src_core_libdpscore_a_SOURCES)
-EXTRA_DIST += fuzz/fuzz_script.c fuzz/fuzz.mk fuzz/run.sh fuzz/run-ci.sh fuzz/dps.dict fuzz/seeds
+EXTRA_DIST += fuzz/README fuzz/fuzz_script.c fuzz/fuzz.mk fuzz/run.sh fuzz/run-ci.sh fuzz/dps.dict fuzz/seeds
 
 fuzz/fuzz-script: $(FUZZ_INPUTS)
 	@mkdir -p fuzz
