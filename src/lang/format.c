@@ -146,6 +146,11 @@ int dps_format(dps_interp *in, dps_loc loc, const value *args, size_t n, char **
 					return dps_fail(in, loc, "'%%%c' needs a number >= 0, but value %zu is %g", conv, next - 1, v.num);
 				}
 			}
+			if (conv == 'c' && v.num > 255) {
+				free(b.s);
+				return dps_fail(in, loc, "'%%c' needs a character code from 0 to 255, but value %zu is %g",
+				                next - 1, v.num);
+			}
 			if (conv == 'c') {
 				spec[k++] = 'c';
 				spec[k] = '\0';
