@@ -822,6 +822,11 @@ static int eval_node(dps_interp *in, const dps_node *n, value *out)
 			*out = value_num(-a.num);
 			return 0;
 		}
+		if (a.kind != V_LIST) {
+			dps_fail(in, n->loc, "'-' needs a number or a list, not %s", value_kind_article(a));
+			value_unref(a);
+			return -1;
+		}
 		t = arith(in, T_STAR, a, value_num(-1), n->loc, out);
 		value_unref(a);
 		return t;
