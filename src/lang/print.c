@@ -7,6 +7,8 @@
 
 #define ELIDE_HEAD 10
 #define ELIDE_TAIL 5
+/* table() and load make at most 256 columns; wider tables print their first 256 */
+#define TABLE_MAX_COLS 256
 
 static void cell_text(char *buf, size_t n, double x)
 {
@@ -19,10 +21,10 @@ static void cell_text(char *buf, size_t n, double x)
 void table_print(FILE *f, const dps_table *t, size_t from, size_t to, int mode)
 {
 	size_t nc = t->ncols;
-	size_t width[64];
+	size_t width[TABLE_MAX_COLS];
 	char buf[64];
-	if (nc > 64)
-		nc = 64;
+	if (nc > TABLE_MAX_COLS)
+		nc = TABLE_MAX_COLS;
 	int elide = mode == TABLE_ELIDE && to - from > ELIDE_HEAD + ELIDE_TAIL + 1;
 	for (size_t j = 0; j < nc; j++) {
 		width[j] = strlen(t->names[j]);
