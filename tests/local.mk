@@ -9,6 +9,7 @@ include $(srcdir)/tests/lang/lang.mk
 include $(srcdir)/tests/errors/errors.mk
 include $(srcdir)/tests/tui/tui.mk
 include $(srcdir)/tests/paper/paper.mk
+include $(srcdir)/tests/signals/signals.mk
 
 # Script tests: each NAME.dps runs through tests/dps-test.sh.
 TEST_EXTENSIONS = .dps .sh
