@@ -3,6 +3,7 @@
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <unistd.h>
 
 #include "lang/analysis.h"
@@ -107,6 +108,28 @@ int analysis_finish(dps_call *c, dps_status st, const dps_control *ctl, dps_tabl
 		return analysis_status_error(c, -1, st, ctl);
 	}
 	return analysis_result(c, t, out);
+}
+
+double *analysis_doubles(dps_call *c, int i, size_t *n)
+{
+	dps_list *l = call_list(c, i);
+	double *x = malloc((l->n ? l->n : 1) * sizeof *x);
+	if (!x) {
+		call_error(c, -1, "out of memory");
+		return NULL;
+	}
+	for (size_t k = 0; k < l->n; k++)
+		x[k] = l->v[k].num;
+	*n = l->n;
+	return x;
+}
+
+int analysis_mode(dps_call *c, int i)
+{
+	double mode = call_num(c, i);
+	if (mode != 1 && mode != 2)
+		return call_error(c, i, "mode must be 1 or 2 (it is %g)", mode);
+	return 0;
 }
 
 int analysis_amplitudes(dps_call *c, int i, int nonzero, double limit)

@@ -27,6 +27,10 @@ int analysis_result(dps_call *c, dps_table *t, value *out);
  * ended early); DPS_EBRANCH before the first row and any other status free
  * t and raise a located error. */
 int analysis_finish(dps_call *c, dps_status st, const dps_control *ctl, dps_table *t, value *out);
+/* List argument i (numbers, checked) as a malloc'd array; NULL after an error. */
+double *analysis_doubles(dps_call *c, int i, size_t *n);
+/* Argument i is mode 1 (NNM1, in phase) or 2 (NNM2, out of phase). */
+int analysis_mode(dps_call *c, int i);
 /* Check every element of list argument i: nonzero when nonzero is set,
  * |x| < limit; -1 after a located error. */
 int analysis_amplitudes(dps_call *c, int i, int nonzero, double limit);

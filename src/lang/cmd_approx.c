@@ -15,24 +15,7 @@ static double *amplitudes(dps_call *c, int i, size_t *n)
 {
 	if (analysis_amplitudes(c, i, 1, AMPLITUDE_LIMIT))
 		return NULL;
-	dps_list *l = call_list(c, i);
-	double *x = malloc(l->n * sizeof *x);
-	if (!x) {
-		call_error(c, -1, "out of memory");
-		return NULL;
-	}
-	for (size_t k = 0; k < l->n; k++)
-		x[k] = l->v[k].num;
-	*n = l->n;
-	return x;
-}
-
-static int check_mode(dps_call *c, int i)
-{
-	double mode = call_num(c, i);
-	if (mode != 1 && mode != 2)
-		return call_error(c, i, "mode must be 1 or 2 (it is %g)", mode);
-	return 0;
+	return analysis_doubles(c, i, n);
 }
 
 static int check_harmonics(dps_call *c, int i)
@@ -57,11 +40,15 @@ static int cmd_lp(dps_call *c, value *out)
 {
 	dps_rods r;
 	size_t n;
-	if (analysis_rods(c, &r) || check_mode(c, 0))
+	if (analysis_rods(c, &r) || analysis_mode(c, 0))
 		return -1;
 	double *A1 = amplitudes(c, 1, &n);
 	if (!A1)
 		return -1;
+	if (analysis_work(c, 0, 7.0 * (double)n)) {
+		free(A1);
+		return -1;
+	}
 	dps_control ctl;
 	analysis_control(c, &ctl);
 	dps_table *t = NULL;
@@ -74,11 +61,15 @@ static int cmd_hb(dps_call *c, value *out)
 {
 	dps_rods r;
 	size_t n;
-	if (analysis_rods(c, &r) || check_mode(c, 0) || check_harmonics(c, 2))
+	if (analysis_rods(c, &r) || analysis_mode(c, 0) || check_harmonics(c, 2))
 		return -1;
 	double *A1 = amplitudes(c, 1, &n);
 	if (!A1)
 		return -1;
+	if (analysis_work(c, (double)n * (call_num(c, 2) + 2) * 4.0, (7.0 + 2 * call_num(c, 2)) * (double)n)) {
+		free(A1);
+		return -1;
+	}
 	dps_control ctl;
 	analysis_control(c, &ctl);
 	dps_table *t = NULL;
@@ -102,7 +93,8 @@ static int check_times(dps_call *c, int itend, int idt)
 static int cmd_lphistory(dps_call *c, value *out)
 {
 	dps_rods r;
-	if (analysis_rods(c, &r) || check_times(c, 2, 3))
+	if (analysis_rods(c, &r) || check_times(c, 2, 3)
+	    || analysis_work(c, 0, 5 * (call_num(c, 2) / call_num(c, 3) + 1)))
 		return -1;
 	for (int i = 0; i < 2; i++)
 		if (fabs(call_num(c, i)) >= AMPLITUDE_LIMIT)
@@ -117,7 +109,8 @@ static int cmd_lphistory(dps_call *c, value *out)
 static int cmd_hbhistory(dps_call *c, value *out)
 {
 	dps_rods r;
-	if (analysis_rods(c, &r) || check_mode(c, 0) || check_harmonics(c, 2) || check_times(c, 3, 4))
+	if (analysis_rods(c, &r) || analysis_mode(c, 0) || check_harmonics(c, 2) || check_times(c, 3, 4)
+	    || analysis_work(c, (call_num(c, 2) + 2) * 4.0, 3 * (call_num(c, 3) / call_num(c, 4) + 1)))
 		return -1;
 	double A1 = call_num(c, 1);
 	if (A1 == 0 || fabs(A1) >= AMPLITUDE_LIMIT)
@@ -151,7 +144,7 @@ static int cmd_compare(dps_call *c, value *out)
 	dps_rods r;
 	dps_tol tol;
 	size_t n;
-	if (analysis_rods(c, &r) || analysis_tol(c, &tol) || check_mode(c, 1) || check_harmonics(c, 3))
+	if (analysis_rods(c, &r) || analysis_tol(c, &tol) || analysis_mode(c, 1) || check_harmonics(c, 3))
 		return -1;
 	const char *method = call_str(c, 0);
 	int harmonics;
@@ -167,6 +160,10 @@ static int cmd_compare(dps_call *c, value *out)
 	double *A1 = amplitudes(c, 2, &n);
 	if (!A1)
 		return -1;
+	if (analysis_work(c, (double)n * (dps_tau_max(&r) + (call_num(c, 3) + 2) * 4.0), 8.0 * (double)n)) {
+		free(A1);
+		return -1;
+	}
 	int mode = (int)call_num(c, 1);
 	dps_control ctl;
 	analysis_control(c, &ctl);

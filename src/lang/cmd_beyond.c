@@ -15,53 +15,20 @@
 #define LYAP_WORK_MAX 1e6
 #define CONT_STEPS_MAX 100000
 
-/* A list argument as a malloc'ed array of doubles, or NULL after an error. */
-static double *list_doubles(dps_call *c, int i, size_t *n)
-{
-	dps_list *l = call_list(c, i);
-	double *x = malloc(l->n * sizeof *x);
-	if (!x) {
-		call_error(c, -1, "out of memory");
-		return NULL;
-	}
-	for (size_t k = 0; k < l->n; k++)
-		x[k] = l->v[k].num;
-	*n = l->n;
-	return x;
-}
-
-/* The end of a core call: a table (with a warning for a branch that ended
- * early) or a located error. */
-static int finish(dps_call *c, dps_status st, const dps_control *ctl, dps_table *t, value *out)
-{
-	if (st == DPS_EBRANCH && t) {
-		analysis_warn(c, "%s", ctl->note[0] ? ctl->note : "the branch ended early");
-		return analysis_result(c, t, out);
-	}
-	if (st != DPS_OK) {
-		dps_table_free(t);
-		return analysis_status_error(c, -1, st, ctl);
-	}
-	return analysis_result(c, t, out);
-}
-
-static int check_mode(dps_call *c, int i)
-{
-	double mode = call_num(c, i);
-	if (mode != 1 && mode != 2)
-		return call_error(c, i, "mode must be 1 or 2 (it is %g)", mode);
-	return 0;
-}
 
 static int cmd_floquet(dps_call *c, value *out)
 {
 	dps_rods r;
 	dps_tol tol;
-	if (analysis_rods(c, &r) || analysis_tol(c, &tol) || check_mode(c, 0)
+	if (analysis_rods(c, &r) || analysis_tol(c, &tol) || analysis_mode(c, 0)
 	    || analysis_amplitudes(c, 1, 1, AMPLITUDE_LIMIT))
 		return -1;
+	/* the shooting of nnm, then one period with the variational equations */
+	const double points = (double)call_list(c, 1)->n;
+	if (analysis_work(c, 6.0 * points * dps_tau_max(&r), 13.0 * points))
+		return -1;
 	size_t n;
-	double *A1 = list_doubles(c, 1, &n);
+	double *A1 = analysis_doubles(c, 1, &n);
 	if (!A1)
 		return -1;
 	dps_control ctl;
@@ -69,14 +36,14 @@ static int cmd_floquet(dps_call *c, value *out)
 	dps_table *t = NULL;
 	dps_status st = dps_floquet_nnm(&r, (int)call_num(c, 0), A1, n, &tol, &ctl, &t);
 	free(A1);
-	return finish(c, st, &ctl, t, out);
+	return analysis_finish(c, st, &ctl, t, out);
 }
 
 /* The options shared by nnmcont and nnmfolds: mode, Eend, ds, maxsteps at
  * parameters 0, e, e + 1, e + 2. */
 static int cont_options(dps_call *c, const dps_rods *r, int e, dps_cont_opts *o)
 {
-	if (check_mode(c, 0))
+	if (analysis_mode(c, 0))
 		return -1;
 	dps_levels lv;
 	dps_levels_of(r, &lv);
@@ -111,13 +78,17 @@ static int cmd_nnmcont(dps_call *c, value *out)
 	if (k == 4)
 		return call_error(c, 1, "by must be \"steps\", \"A1\", \"A2\" or \"E\" (it is \"%s\")", by);
 	o.by = (dps_cont_by)k;
+	/* each step: a Newton solve with the half-period sensitivities, then
+	 * the monodromy over one period */
+	if (analysis_work(c, 10.0 * (double)o.maxsteps * dps_tau_max(&r), 14.0 * (double)o.maxsteps))
+		return -1;
 	if (o.by == DPS_CONT_STEPS && c->given[2])
 		return call_error(c, 2, "at is for by = \"A1\", \"A2\" or \"E\"");
 	if (o.by != DPS_CONT_STEPS && !c->given[2])
 		return call_error(c, -1, "by = \"%s\" needs the values at=...", by);
 	double *at = NULL;
 	if (o.by != DPS_CONT_STEPS) {
-		at = list_doubles(c, 2, &o.nat);
+		at = analysis_doubles(c, 2, &o.nat);
 		if (!at)
 			return -1;
 		o.at = at;
@@ -129,7 +100,7 @@ static int cmd_nnmcont(dps_call *c, value *out)
 	free(at);
 	if (st == DPS_OK)
 		analysis_warn(c, "%s", ctl.note);
-	return finish(c, st, &ctl, t, out);
+	return analysis_finish(c, st, &ctl, t, out);
 }
 
 static int cmd_nnmfolds(dps_call *c, value *out)
@@ -142,9 +113,11 @@ static int cmd_nnmfolds(dps_call *c, value *out)
 	dps_control ctl;
 	analysis_control(c, &ctl);
 	dps_table *t = NULL, *ev = NULL;
+	if (analysis_work(c, 10.0 * (double)o.maxsteps * dps_tau_max(&r), 5.0 * (double)o.maxsteps))
+		return -1;
 	dps_status st = dps_nnm_continue(&r, &o, &tol, &ctl, &t, &ev);
 	dps_table_free(t);
-	return finish(c, st, &ctl, ev, out);
+	return analysis_finish(c, st, &ctl, ev, out);
 }
 
 static int cmd_fep(dps_call *c, value *out)
@@ -156,7 +129,7 @@ static int cmd_fep(dps_call *c, value *out)
 	dps_levels lv;
 	dps_levels_of(&r, &lv);
 	size_t n;
-	double *E = list_doubles(c, 0, &n);
+	double *E = analysis_doubles(c, 0, &n);
 	if (!E)
 		return -1;
 	for (size_t k = 0; k < n; k++)
@@ -172,9 +145,14 @@ static int cmd_fep(dps_call *c, value *out)
 	dps_control ctl;
 	analysis_control(c, &ctl);
 	dps_table *t = NULL;
+	/* a continuation of each family up to the energies */
+	if (analysis_work(c, 2 * 2000.0 * dps_tau_max(&r), 11.0 * (double)n)) {
+		free(E);
+		return -1;
+	}
 	dps_status st = dps_fep(&r, E, n, &tol, &ctl, &t);
 	free(E);
-	return finish(c, st, &ctl, t, out);
+	return analysis_finish(c, st, &ctl, t, out);
 }
 
 static int cmd_lyapunov(dps_call *c, value *out)
@@ -190,9 +168,11 @@ static int cmd_lyapunov(dps_call *c, value *out)
 	if ((double)le->n * (double)lp->n * tend > LYAP_WORK_MAX)
 		return call_error(c, 2, "%zu x %zu orbits to tend = %g is more than the limit of %.0f time units",
 		                  le->n, lp->n, tend, LYAP_WORK_MAX);
+	if (analysis_work(c, 2.0 * (double)le->n * (double)lp->n * tend, 5.0 * (double)le->n * (double)lp->n))
+		return -1;
 	size_t nE, np;
-	double *E = list_doubles(c, 0, &nE);
-	double *psi0 = E ? list_doubles(c, 1, &np) : NULL;
+	double *E = analysis_doubles(c, 0, &nE);
+	double *psi0 = E ? analysis_doubles(c, 1, &np) : NULL;
 	if (!psi0) {
 		free(E);
 		return -1;
@@ -203,7 +183,7 @@ static int cmd_lyapunov(dps_call *c, value *out)
 	dps_status st = dps_lyapunov(&r, E, nE, psi0, np, tend, &tol, &ctl, &t);
 	free(E);
 	free(psi0);
-	return finish(c, st, &ctl, t, out);
+	return analysis_finish(c, st, &ctl, t, out);
 }
 
 static const dps_param p_floquet[] = {

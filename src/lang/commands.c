@@ -147,11 +147,10 @@ static int cmd_fscan(dps_call *c, value *out)
 	dps_list *l = call_list(c, 1);
 	if (analysis_work(c, (double)l->n * dps_tau_max(&r), 3.0 * (double)l->n))
 		return -1;
-	double *A2 = malloc(l->n * sizeof *A2);
+	size_t n;
+	double *A2 = analysis_doubles(c, 1, &n);
 	if (!A2)
-		return call_error(c, -1, "out of memory");
-	for (size_t k = 0; k < l->n; k++)
-		A2[k] = l->v[k].num;
+		return -1;
 	dps_control ctl;
 	analysis_control(c, &ctl);
 	dps_table *t = NULL;
@@ -166,20 +165,17 @@ static int cmd_nnm(dps_call *c, value *out)
 	dps_tol tol;
 	if (analysis_rods(c, &r) || analysis_tol(c, &tol))
 		return -1;
-	double mode = call_num(c, 0);
-	if (mode != 1 && mode != 2)
-		return call_error(c, 0, "mode must be 1 or 2 (it is %g)", mode);
-	if (analysis_amplitudes(c, 1, 1, AMPLITUDE_LIMIT))
+	if (analysis_mode(c, 0) || analysis_amplitudes(c, 1, 1, AMPLITUDE_LIMIT))
 		return -1;
+	const double mode = call_num(c, 0);
 	dps_list *l = call_list(c, 1);
 	/* a few shots of up to tau_max per point, as measured */
 	if (analysis_work(c, (double)l->n * dps_tau_max(&r), 7.0 * (double)l->n))
 		return -1;
-	double *A1 = malloc(l->n * sizeof *A1);
+	size_t n;
+	double *A1 = analysis_doubles(c, 1, &n);
 	if (!A1)
-		return call_error(c, -1, "out of memory");
-	for (size_t k = 0; k < l->n; k++)
-		A1[k] = l->v[k].num;
+		return -1;
 	dps_control ctl;
 	analysis_control(c, &ctl);
 	dps_table *t = NULL;
