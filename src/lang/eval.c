@@ -965,7 +965,10 @@ static int assign(dps_interp *in, const dps_node *n)
 		value_unref(v);
 		return dps_fail(in, target->loc, "only an element of a list variable can be assigned to");
 	}
+	/* the list is changed where reading x would find it: a local, else the global */
 	value *slot = scope_get(in->scope, target->a->str);
+	if (!slot && in->scope != in->globals)
+		slot = scope_get(in->globals, target->a->str);
 	if (!slot) {
 		value_unref(v);
 		return dps_fail(in, target->a->loc, "unknown name '%s'", target->a->str);
