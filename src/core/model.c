@@ -2,7 +2,7 @@
  * the energy (1)-(2) and (8), the energy levels (9)-(12). */
 #include <math.h>
 
-#include "core/dps_core.h"
+#include "core/model.h"
 
 dps_status dps_rods_check(const dps_rods *r)
 {
@@ -13,19 +13,12 @@ dps_status dps_rods_check(const dps_rods *r)
 
 void dps_rhs(const dps_rods *r, const double y[4], double dy[4])
 {
-	const double mu = r->mu, la = r->lambda;
-	const double d = y[DPS_PHI] - y[DPS_PSI];
-	const double c = cos(d), s = sin(d);
-	const double w1 = y[DPS_DPHI], w2 = y[DPS_DPSI];
-	/* Eq. (6): (6mu+2) phi'' + 3 la mu c psi'' = F1;  Eq. (7): 3c phi'' + 2 la psi'' = F2 */
-	const double F1 = -3.0 * la * mu * s * w2 * w2 - (6.0 * mu + 3.0) * sin(y[DPS_PHI]);
-	const double F2 = 3.0 * s * w1 * w1 - 3.0 * sin(y[DPS_PSI]);
-	/* det = la (12 mu + 4 - 9 mu c^2) >= la (3 mu + 4) > 0 */
-	const double det = la * (12.0 * mu + 4.0 - 9.0 * mu * c * c);
-	dy[DPS_PHI] = w1;
-	dy[DPS_PSI] = w2;
-	dy[DPS_DPHI] = (2.0 * la * F1 - 3.0 * la * mu * c * F2) / det;
-	dy[DPS_DPSI] = ((6.0 * mu + 2.0) * F2 - 3.0 * c * F1) / det;
+	dps_model_terms m;
+	dps_model_terms_of(r, y, &m);
+	dy[DPS_PHI] = y[DPS_DPHI];
+	dy[DPS_PSI] = y[DPS_DPSI];
+	dy[DPS_DPHI] = m.a1;
+	dy[DPS_DPSI] = m.a2;
 }
 
 double dps_energy(const dps_rods *r, const double y[4])

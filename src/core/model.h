@@ -1,2 +1,35 @@
-/* model.h: nothing beyond dps_core.h; the model's API is declared there. */
+/* model.h: the terms of Eqs. (6)-(7) that the right-hand side and its
+ * Jacobian (variational.c) share, written once (internal to the core). */
+#ifndef DPS_MODEL_H
+#define DPS_MODEL_H
+
+#include <math.h>
+
 #include "core/dps_core.h"
+
+/* Eqs. (6)-(7) as M (phi'', psi'') = (F1, F2) with the mass matrix
+ * M = [[6mu+2, 3 la mu c], [3c, 2 la]], c = cos(phi - psi), s = sin(phi - psi);
+ * det M = la (12 mu + 4 - 9 mu c^2) >= la (3 mu + 4) > 0, so (a1, a2) =
+ * (phi'', psi'') in closed form. */
+typedef struct {
+	double c, s;
+	double F1, F2;
+	double det;
+	double a1, a2;
+} dps_model_terms;
+
+static inline void dps_model_terms_of(const dps_rods *r, const double y[4], dps_model_terms *m)
+{
+	const double mu = r->mu, la = r->lambda;
+	const double d = y[DPS_PHI] - y[DPS_PSI];
+	const double w1 = y[DPS_DPHI], w2 = y[DPS_DPSI];
+	m->c = cos(d);
+	m->s = sin(d);
+	m->F1 = -3.0 * la * mu * m->s * w2 * w2 - (6.0 * mu + 3.0) * sin(y[DPS_PHI]);
+	m->F2 = 3.0 * m->s * w1 * w1 - 3.0 * sin(y[DPS_PSI]);
+	m->det = la * (12.0 * mu + 4.0 - 9.0 * mu * m->c * m->c);
+	m->a1 = (2.0 * la * m->F1 - 3.0 * la * mu * m->c * m->F2) / m->det;
+	m->a2 = ((6.0 * mu + 2.0) * m->F2 - 3.0 * m->c * m->F1) / m->det;
+}
+
+#endif

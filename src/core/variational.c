@@ -4,25 +4,20 @@
 #include <math.h>
 
 #include "core/beyond.h"
+#include "core/model.h"
 #include "core/integrate.h"
 #include "core/variational.h"
 
 void dps_rhs_jacobian(const dps_rods *r, const double y[4], double J[16])
 {
 	const double mu = r->mu, la = r->lambda;
-	const double d = y[DPS_PHI] - y[DPS_PSI];
-	const double c = cos(d), s = sin(d);
 	const double w1 = y[DPS_DPHI], w2 = y[DPS_DPSI];
-	/* dps_rhs: a1 = N1/det, a2 = N2/det with (Eqs. 6-7 solved for phi'', psi'')
-	 * F1 = -3 la mu s w2^2 - (6mu+3) sin phi,  F2 = 3 s w1^2 - 3 sin psi,
-	 * N1 = 2 la F1 - 3 la mu c F2,  N2 = (6mu+2) F2 - 3 c F1,
-	 * det = la (12 mu + 4 - 9 mu c^2).  Derivatives by (phi, psi, w1, w2);
-	 * d/dphi c = -s, d/dpsi c = s, d/dphi s = c, d/dpsi s = -c. */
-	const double F1 = -3.0 * la * mu * s * w2 * w2 - (6.0 * mu + 3.0) * sin(y[DPS_PHI]);
-	const double F2 = 3.0 * s * w1 * w1 - 3.0 * sin(y[DPS_PSI]);
-	const double det = la * (12.0 * mu + 4.0 - 9.0 * mu * c * c);
-	const double a1 = (2.0 * la * F1 - 3.0 * la * mu * c * F2) / det;
-	const double a2 = ((6.0 * mu + 2.0) * F2 - 3.0 * c * F1) / det;
+	/* dps_rhs: a1 = N1/det, a2 = N2/det (model.h) with
+	 * N1 = 2 la F1 - 3 la mu c F2,  N2 = (6mu+2) F2 - 3 c F1.  Derivatives by
+	 * (phi, psi, w1, w2); d/dphi c = -s, d/dpsi c = s, d/dphi s = c, d/dpsi s = -c. */
+	dps_model_terms m;
+	dps_model_terms_of(r, y, &m);
+	const double c = m.c, s = m.s, F1 = m.F1, F2 = m.F2, det = m.det, a1 = m.a1, a2 = m.a2;
 	const double F1x[4] = {-3.0 * la * mu * c * w2 * w2 - (6.0 * mu + 3.0) * cos(y[DPS_PHI]),
 	                       3.0 * la * mu * c * w2 * w2, 0.0, -6.0 * la * mu * s * w2};
 	const double F2x[4] = {3.0 * c * w1 * w1, -3.0 * c * w1 * w1 - 3.0 * cos(y[DPS_PSI]),
