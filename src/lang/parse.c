@@ -359,40 +359,42 @@ static dps_node *unary(parser *P)
 	return power(P);
 }
 
-/* term -> unary { ('*' | '/' | '%') unary } */
-static dps_node *term(parser *P)
+static dps_node *negation(parser *P);
+
+/* The left-associative binary levels, loosest first; the level after
+ * 'and' is negation ('not' binds looser than comparisons). */
+enum { LEVEL_OR, LEVEL_AND, LEVEL_NOT, LEVEL_CMP, LEVEL_SUM, LEVEL_TERM, NLEVELS };
+static const dps_tok_kind level_ops[NLEVELS][7] = {
+	[LEVEL_OR] = {T_OR},
+	[LEVEL_AND] = {T_AND},
+	[LEVEL_CMP] = {T_EQ, T_NE, T_LT, T_LE, T_GT, T_GE},
+	[LEVEL_SUM] = {T_PLUS, T_MINUS},
+	[LEVEL_TERM] = {T_STAR, T_SLASH, T_PERCENT},
+};
+
+static int at_level_op(const parser *P, int level)
 {
-	dps_node *l = unary(P);
-	while (l && (at(P, T_STAR) || at(P, T_SLASH) || at(P, T_PERCENT))) {
-		const dps_token *t = next(P);
-		l = binop(P, t->kind, t->loc, l, unary(P));
-	}
-	return l;
+	for (const dps_tok_kind *k = level_ops[level]; *k != T_EOF; k++)
+		if (at(P, *k))
+			return 1;
+	return 0;
 }
 
-/* sum -> term { ('+' | '-') term } */
-static dps_node *sum(parser *P)
+/* disjunction  -> conjunction { 'or' conjunction }
+ * conjunction  -> negation { 'and' negation }
+ * comparison   -> sum { ('==' | '!=' | '<' | '<=' | '>' | '>=') sum }
+ * sum          -> term { ('+' | '-') term }
+ * term         -> unary { ('*' | '/' | '%') unary } */
+static dps_node *binary(parser *P, int level)
 {
-	dps_node *l = term(P);
-	while (l && (at(P, T_PLUS) || at(P, T_MINUS))) {
+	if (level == LEVEL_NOT)
+		return negation(P);
+	if (level == NLEVELS)
+		return unary(P);
+	dps_node *l = binary(P, level + 1);
+	while (l && at_level_op(P, level)) {
 		const dps_token *t = next(P);
-		l = binop(P, t->kind, t->loc, l, term(P));
-	}
-	return l;
-}
-
-static int is_comparison(dps_tok_kind k)
-{
-	return k == T_EQ || k == T_NE || k == T_LT || k == T_LE || k == T_GT || k == T_GE;
-}
-
-/* comparison -> sum { ('==' | '!=' | '<' | '<=' | '>' | '>=') sum } */
-static dps_node *comparison(parser *P)
-{
-	dps_node *l = sum(P);
-	while (l && is_comparison(peek(P)->kind)) {
-		const dps_token *t = next(P);
-		l = binop(P, t->kind, t->loc, l, sum(P));
+		l = binop(P, t->kind, t->loc, l, binary(P, level + 1));
 	}
 	return l;
 }
@@ -413,29 +415,12 @@ static dps_node *negation(parser *P)
 			n->a = x;
 		return n;
 	}
-	return comparison(P);
+	return binary(P, LEVEL_CMP);
 }
 
-/* conjunction -> negation { 'and' negation } */
-static dps_node *conjunction(parser *P)
-{
-	dps_node *l = negation(P);
-	while (l && at(P, T_AND)) {
-		dps_loc loc = next(P)->loc;
-		l = binop(P, T_AND, loc, l, negation(P));
-	}
-	return l;
-}
-
-/* disjunction -> conjunction { 'or' conjunction } */
 static dps_node *disjunction(parser *P)
 {
-	dps_node *l = conjunction(P);
-	while (l && at(P, T_OR)) {
-		dps_loc loc = next(P)->loc;
-		l = binop(P, T_OR, loc, l, conjunction(P));
-	}
-	return l;
+	return binary(P, LEVEL_OR);
 }
 
 /* expr -> disjunction [ ':' disjunction [ ':' disjunction ] ]
