@@ -42,11 +42,12 @@
  * sheet of an S), or as a jump in A2 across it (from the first sheet to the
  * third, the middle one skipped).  Where the branch is steep, |dA2/dA1|
  * over NNM_STEEP times the linear ratio, the step is checked by bisecting
- * it NNM_BISECT times: along a continuous branch the change of A2 over the
- * last half left shrinks with it below NNM_GAP, across a fold it does not.
+ * it NNM_BISECT times toward its larger change of A2: along a continuous
+ * branch that change shrinks below NNM_GAP, across a fold it does not.
  * Measured: mode 2 of mu = 3, lambda = 0.5 folds at A1 = 0.2839 and 0.2860
- * and in one step it lands from A2 = -1.77 on -2.35; mode 2 of mu = 2,
- * lambda = 0.5 is continuous but nearly vertical (dA2/dA1 ~ 50) at 0.29. */
+ * and in one step it lands from A2 = -1.77 on -2.35 (now it ends at 0.285:
+ * 0.09 s for A1 = 0.005:0.005:0.5); mode 2 of mu = 2, lambda = 0.5 is
+ * continuous but nearly vertical (dA2/dA1 ~ 50) at 0.29 and is followed. */
 #define NNM_STEEP 4.0
 #define NNM_BISECT 14
 #define NNM_GAP 1e-3
@@ -322,26 +323,35 @@ static int nnm_keeps_orientation(int dir[2], const nnm_shooter *s, int orient)
 	return *d == orient;
 }
 
-/* Whether A2 runs continuously from (b, A2b) to (a, A2a): the midpoint is
- * solved from the straight line between them, must keep the orientation,
- * and each half must be either not steep or continuous in turn, down to
- * NNM_BISECT halvings. */
+/* Whether A2 runs continuously from (b, A2b) to (a, A2a): while the step
+ * is steep, its midpoint is solved (from the straight line between the
+ * ends) and must keep the orientation, and the half with the larger change
+ * of A2 is bisected in turn.  Along a continuous branch that change shrinks
+ * with the interval; at a jump it stays, so after NNM_BISECT halvings it
+ * must be below NNM_GAP. */
 static int nnm_continuous(nnm_shooter *s, double ratio, int dir[2], double b, double A2b, double a,
-                          double A2a, int depth)
+                          double A2a)
 {
-	const double dA2 = fabs(A2a - A2b);
-	if (dA2 <= NNM_STEEP * fabs(ratio) * fabs(a - b))
-		return 1;
-	if (depth == 0)
-		return dA2 < NNM_GAP;
-	double row[NNM_NCOLS], m = 0.5 * (a + b), p = 0.5 * (A2a + A2b);
-	char why[200];
-	int orient;
-	if (nnm_solve(s, m, p, 0.25 * dA2, 0, row, why, sizeof why, &orient) != DPS_OK
-	    || !nnm_keeps_orientation(dir, s, orient))
-		return 0;
-	return nnm_continuous(s, ratio, dir, b, A2b, m, row[1], depth - 1)
-	       && nnm_continuous(s, ratio, dir, m, row[1], a, A2a, depth - 1);
+	for (int depth = 0;; depth++) {
+		const double dA2 = fabs(A2a - A2b);
+		if (dA2 <= NNM_STEEP * fabs(ratio) * fabs(a - b))
+			return 1;
+		if (depth == NNM_BISECT)
+			return dA2 < NNM_GAP;
+		double row[NNM_NCOLS], m = 0.5 * (a + b);
+		char why[200];
+		int orient;
+		if (nnm_solve(s, m, 0.5 * (A2a + A2b), 0.25 * dA2, 0, row, why, sizeof why, &orient) != DPS_OK
+		    || !nnm_keeps_orientation(dir, s, orient))
+			return 0;
+		if (fabs(row[1] - A2b) > fabs(A2a - row[1])) {
+			a = m;
+			A2a = row[1];
+		} else {
+			b = m;
+			A2b = row[1];
+		}
+	}
 }
 
 dps_status dps_nnm(const dps_rods *r, int mode, const double *A1, size_t n,
@@ -384,7 +394,7 @@ dps_status dps_nnm(const dps_rods *r, int mode, const double *A1, size_t n,
 			int orient;
 			st = nnm_solve(&s, a, p, w, h.n >= 2 && h.miss < 0, row, why, sizeof why, &orient);
 			if (st == DPS_OK && (!nnm_keeps_orientation(dir, &s, orient)
-			                     || !nnm_continuous(&s, ratio, dir, h.a1[2], h.a2[2], a, row[1], NNM_BISECT))) {
+			                     || !nnm_continuous(&s, ratio, dir, h.a1[2], h.a2[2], a, row[1]))) {
 				snprintf(why, sizeof why, "the branch folds (A1 turns back) before A2 = %.8g", row[1]);
 				st = dps_interrupted(ctl) ? DPS_EINTERRUPTED : DPS_EBRANCH;
 			}
