@@ -21,12 +21,16 @@ typedef struct {
 static inline void dps_model_terms_of(const dps_rods *r, const double y[4], dps_model_terms *m)
 {
 	const double mu = r->mu, la = r->lambda;
-	const double d = y[DPS_PHI] - y[DPS_PSI];
 	const double w1 = y[DPS_DPHI], w2 = y[DPS_DPSI];
-	m->c = cos(d);
-	m->s = sin(d);
-	m->F1 = -3.0 * la * mu * m->s * w2 * w2 - (6.0 * mu + 3.0) * sin(y[DPS_PHI]);
-	m->F2 = 3.0 * m->s * w1 * w1 - 3.0 * sin(y[DPS_PSI]);
+	/* two sine-cosine pairs instead of four calls: the sines and cosines
+	 * are half the right-hand side's cost (callgrind) */
+	double sp, cp, ss, cs;
+	sincos(y[DPS_PHI], &sp, &cp);
+	sincos(y[DPS_PSI], &ss, &cs);
+	m->c = cp * cs + sp * ss;   /* cos(phi - psi) */
+	m->s = sp * cs - cp * ss;   /* sin(phi - psi) */
+	m->F1 = -3.0 * la * mu * m->s * w2 * w2 - (6.0 * mu + 3.0) * sp;
+	m->F2 = 3.0 * m->s * w1 * w1 - 3.0 * ss;
 	m->det = la * (12.0 * mu + 4.0 - 9.0 * mu * m->c * m->c);
 	m->a1 = (2.0 * la * m->F1 - 3.0 * la * mu * m->c * m->F2) / m->det;
 	m->a2 = ((6.0 * mu + 2.0) * m->F2 - 3.0 * m->c * m->F1) / m->det;
