@@ -174,20 +174,26 @@ static int enter(parser *P)
 	return 1;
 }
 
+/* argument -> [ NAME '=' ] expr   (of a call or a command statement) */
+static int argument(parser *P, nodevec *v)
+{
+	const char *name = NULL;
+	dps_loc nloc = peek(P)->loc;
+	if (at(P, T_NAME) && peek_at(P, 1)->kind == T_ASSIGN) {
+		name = keep_str(P, next(P));
+		next(P);
+	}
+	dps_node *a = expr(P);
+	return !a || vec_push(P, v, a, name, nloc) ? -1 : 0;
+}
+
 /* args -> ( NAME '=' expr | expr ) { ',' ... }   until ')' */
 static int call_args(parser *P, dps_node *call)
 {
 	nodevec v = {0};
 	if (!at(P, T_RPAREN)) {
 		do {
-			const char *name = NULL;
-			dps_loc nloc = peek(P)->loc;
-			if (at(P, T_NAME) && peek_at(P, 1)->kind == T_ASSIGN) {
-				name = keep_str(P, next(P));
-				next(P);
-			}
-			dps_node *a = expr(P);
-			if (!a || vec_push(P, &v, a, name, nloc)) {
+			if (argument(P, &v)) {
 				vec_drop(&v);
 				return -1;
 			}
@@ -484,14 +490,7 @@ static dps_node *command_statement(parser *P)
 	n->str = keep_str(P, t);
 	nodevec v = {0};
 	while (!at_statement_end(P)) {
-		const char *name = NULL;
-		dps_loc nloc = peek(P)->loc;
-		if (at(P, T_NAME) && peek_at(P, 1)->kind == T_ASSIGN) {
-			name = keep_str(P, next(P));
-			next(P);
-		}
-		dps_node *a = expr(P);
-		if (!a || vec_push(P, &v, a, name, nloc)) {
+		if (argument(P, &v)) {
 			vec_drop(&v);
 			return NULL;
 		}
