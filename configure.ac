@@ -106,6 +106,25 @@ AC_CHECK_HEADER([curses.h], [],
   [AC_MSG_ERROR([curses.h not found (Debian: apt-get install libncurses-dev)])])
 CPPFLAGS=$dps_save_CPPFLAGS
 
+dnl ---------------------------------------------------------------------------
+dnl The bash completion (make install): bash-completion's completionsdir from
+dnl pkg-config, under this prefix (so /usr gives /usr/share/bash-completion/
+dnl completions and /usr/local the /usr/local one, which bash-completion also
+dnl reads), else DATADIR/bash-completion/completions.
+dnl ---------------------------------------------------------------------------
+AC_ARG_WITH([bash-completion-dir],
+  [AS_HELP_STRING([--with-bash-completion-dir=DIR],
+    [install the bash completion in DIR (default: bash-completion's completionsdir under this prefix, else DATADIR/bash-completion/completions)])],
+  [bashcompletiondir=$withval],
+  [AS_IF([test -n "$PKG_CONFIG"],
+     [bashcompletiondir=`$PKG_CONFIG --define-variable=prefix='${prefix}' --define-variable=datadir='${datadir}' \
+                          --variable=completionsdir bash-completion 2>/dev/null`])])
+AS_IF([test -z "$bashcompletiondir" || test "x$bashcompletiondir" = xyes || test "x$bashcompletiondir" = xno],
+      [bashcompletiondir='${datadir}/bash-completion/completions'])
+AC_MSG_CHECKING([where the bash completion goes])
+AC_MSG_RESULT([$bashcompletiondir])
+AC_SUBST([bashcompletiondir])
+
 AC_PATH_PROG([TMUX], [tmux])
 AC_PATH_PROG([VALGRIND], [valgrind])
 

@@ -9,7 +9,8 @@ EXTRA_DIST += fuzz/README fuzz/fuzz_script.c fuzz/fuzz.mk fuzz/run.sh fuzz/run-c
 
 fuzz/fuzz-script: $(FUZZ_INPUTS)
 	@mkdir -p fuzz
-	cd $(srcdir) && $(FUZZ_CC) $(FUZZ_FLAGS) -std=c11 -D_GNU_SOURCE -Isrc -I$(abs_top_builddir) \
+	cd $(srcdir) && $(FUZZ_CC) $(FUZZ_FLAGS) -std=c11 -D_GNU_SOURCE -DDPS_PKGDATADIR='"$(pkgdatadir)"' \
+	  -Isrc -I$(abs_top_builddir) \
 	  $(SUNDIALS_CPPFLAGS) -o $(abs_top_builddir)/fuzz/fuzz-script \
 	  `for f in $(FUZZ_INPUTS); do case $$f in *.c) echo $$f;; esac; done` \
 	  $(SUNDIALS_LIBS) $(LIBS)

@@ -10,11 +10,17 @@ include $(srcdir)/tests/errors/errors.mk
 include $(srcdir)/tests/tui/tui.mk
 include $(srcdir)/tests/paper/paper.mk
 include $(srcdir)/tests/signals/signals.mk
+include $(srcdir)/tests/install/install.mk
 
 # Script tests: each NAME.dps runs through tests/dps-test.sh.
 TEST_EXTENSIONS = .dps .sh
 DPS_LOG_COMPILER = $(SHELL) $(top_srcdir)/tests/dps-test.sh
 SH_LOG_COMPILER = $(SHELL)
+# The script search path: only the installed directory (the tests name it
+# DPS_PKGDATADIR), never a DPS_PATH of whoever runs them; and the scripts
+# make install puts there (scripts/local.mk).
 AM_TESTS_ENVIRONMENT = DPS='$(abs_top_builddir)/src/dps'; export DPS; \
-	DPS_SRCDIR='$(abs_top_srcdir)'; export DPS_SRCDIR;
+	DPS_SRCDIR='$(abs_top_srcdir)'; export DPS_SRCDIR; \
+	DPS_PKGDATADIR='$(pkgdatadir)'; export DPS_PKGDATADIR; unset DPS_PATH; \
+	DPS_SCRIPTS_INSTALLED='$(DPS_SCRIPTS_INSTALLED)'; export DPS_SCRIPTS_INSTALLED;
 EXTRA_DIST += tests/dps-test.sh

@@ -15,6 +15,7 @@
 #include "lang/parse.h"
 #include "lang/print.h"
 #include "lang/readfile.h"
+#include "lang/scriptpath.h"
 #include "lang/scope.h"
 
 volatile sig_atomic_t dps_interrupt_flag;
@@ -1152,9 +1153,15 @@ static int exec_include(dps_interp *in, const dps_node *n)
 		value_unref(p);
 		return -1;
 	}
-	char path[4096];
-	/* relative to the including file as it was named, so messages show short paths */
-	dps_resolve_path(n->loc.src->path ? n->loc.src->name : NULL, as_str(p)->s, path, sizeof path);
+	char path[4096], why[400];
+	/* beside the including file as it was named (so messages show short
+	 * paths), else on the search path (scriptpath.h) */
+	if (dps_script_find(n->loc.src->path ? n->loc.src->name : NULL, as_str(p)->s, path, sizeof path, why,
+	                    sizeof why)) {
+		dps_fail(in, n->a->loc, "cannot include '%s': %s", as_str(p)->s, why);
+		value_unref(p);
+		return -1;
+	}
 	value_unref(p);
 	char real[4096];
 	if (!dps_realpath(path, real, sizeof real))
@@ -1166,7 +1173,6 @@ static int exec_include(dps_interp *in, const dps_node *n)
 		return dps_fail(in, n->a->loc, "includes nested too deeply");
 	char *text;
 	size_t len;
-	char why[256];
 	if (dps_read_file(path, &text, &len, why, sizeof why))
 		return dps_fail(in, n->a->loc, "cannot include '%s': %s", path, why);
 	const dps_source *src = dps_source_add(path, real, text, len);

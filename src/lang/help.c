@@ -4,6 +4,7 @@
 
 #include "lang/command.h"
 #include "lang/eval.h"
+#include "lang/scriptpath.h"
 
 static const struct {
 	const char *name;
@@ -48,6 +49,8 @@ static const struct {
 	 "  table: 134217728 cells; a command's table: 10000000 rows\n"
 	 "  simulate: tend <= 1e7   poincare: crossings <= 1000000   amplitudes: |A| < pi\n"
 	 "Division by zero follows IEEE: 1/0 = inf, -1/0 = -inf, 0/0 = nan, x % 0 = nan.\n"},
+	/* read from the disk when asked: DPS_PATH and the installed scripts */
+	{"scripts", NULL},
 };
 
 static void param_usage(FILE *f, const dps_builtin *b)
@@ -106,7 +109,8 @@ int dps_help(FILE *f, const char *topic)
 			for (const dps_builtin *b = dps_builtin_groups[g]; b->name; b++)
 				if (!b->is_command)
 					fprintf(f, "  %-10s %s\n", b->name, b->summary);
-		fputs("Topics: help language, help variables, help ranges, help tables, help limits; help NAME for any command.\n", f);
+		fputs("Topics: help language, help variables, help ranges, help tables, help limits,\n"
+		      "help scripts (the scripts dps finds by name); help NAME for any command.\n", f);
 		return 0;
 	}
 	const dps_builtin *b = dps_builtin_find(topic);
@@ -116,7 +120,10 @@ int dps_help(FILE *f, const char *topic)
 	}
 	for (size_t i = 0; i < sizeof topics / sizeof topics[0]; i++)
 		if (strcmp(topics[i].name, topic) == 0) {
-			fputs(topics[i].text, f);
+			if (topics[i].text)
+				fputs(topics[i].text, f);
+			else
+				dps_script_list(f);
 			return 0;
 		}
 	static const char *const keywords[] = {"if", "else", "for", "in", "while", "break", "continue", "def",

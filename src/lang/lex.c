@@ -44,6 +44,11 @@ const char *dps_tok_describe(dps_tok_kind k)
 	return (k >= 0 && k < T_NTOKENS && tok_names[k]) ? tok_names[k] : "a token";
 }
 
+const char *dps_keyword(size_t i)
+{
+	return i < sizeof keywords / sizeof keywords[0] ? keywords[i].word : NULL;
+}
+
 typedef struct {
 	const dps_source *src;
 	const char *p;        /* next byte */

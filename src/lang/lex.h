@@ -2,6 +2,8 @@
 #ifndef DPS_LEX_H
 #define DPS_LEX_H
 
+#include <stddef.h>
+
 #include "lang/diag.h"
 
 typedef enum {
@@ -37,5 +39,8 @@ int dps_lex(const dps_source *src, dps_tokens *out, dps_error *e);
 void dps_tokens_free(dps_tokens *t);
 /* "'+'", "a number", "end of input": for messages. */
 const char *dps_tok_describe(dps_tok_kind k);
+/* The i-th keyword ("if", "for", ...), NULL past the last: the one list,
+ * for dps --list-names and so for the editor and shell support files. */
+const char *dps_keyword(size_t i);
 
 #endif

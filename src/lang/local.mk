@@ -11,8 +11,10 @@ src_lang_libdpslang_a_SOURCES = \
 	src/lang/format.c src/lang/format.h \
 	src/lang/print.c src/lang/print.h \
 	src/lang/readfile.c src/lang/readfile.h \
+	src/lang/scriptpath.c src/lang/scriptpath.h \
 	src/lang/builtins.c src/lang/command.h \
 	src/lang/help.c \
+	src/lang/names.c src/lang/names.h \
 	src/lang/analysis.c src/lang/analysis.h \
 	src/lang/commands.c \
 	src/lang/cmd_approx.c \

@@ -10,7 +10,9 @@
 
 #include "config.h"
 #include "lang/eval.h"
+#include "lang/names.h"
 #include "lang/readfile.h"
+#include "lang/scriptpath.h"
 #include "ui/cmd_plot.h"
 #include "ui/repl.h"
 #include "ui/session.h"
@@ -27,11 +29,14 @@ static void usage(FILE *f)
 	      "      --plot=MODE         auto (viewer on a terminal, else text), tui, text, none\n"
 	      "      --warnings          show warnings even when stderr is not a terminal\n"
 	      "  -q, --quiet             no banner in the REPL\n"
+	      "      --list-scripts      list the scripts found by name from any directory\n"
 	      "  -h, --help              show this help and exit\n"
 	      "  -V, --version           show the version and exit\n"
 	      "\n"
 	      "With no FILE and no -e, dps reads statements: the REPL on a terminal, else the\n"
-	      "script from standard input.  Type `help` in dps for the commands.\n"
+	      "script from standard input.  A FILE not in the working directory is looked\n"
+	      "for in DPS_PATH, then in the installed scripts (dps --list-scripts).\n"
+	      "Type `help` in dps for the commands.\n"
 	      "Exit status: 0 success, 1 an error in the script, 2 a usage error, 130 interrupted.\n",
 	      f);
 }
@@ -74,15 +79,16 @@ static int run_text(dps_interp *in, const char *name, const char *path, const ch
 	return 0;
 }
 
-static int run_file(dps_interp *in, const char *path)
+static int run_file(dps_interp *in, const char *name)
 {
 	char *text;
 	size_t len;
-	char why[256];
-	if (strcmp(path, "-") == 0)
+	char path[4096], why[1400];
+	if (strcmp(name, "-") == 0)
 		return run_file(in, "/dev/stdin");
-	if (dps_read_file(path, &text, &len, why, sizeof why)) {
-		fprintf(stderr, "dps: cannot read '%s': %s\n", path, why);
+	if (dps_script_find(NULL, name, path, sizeof path, why, sizeof why)
+	    || dps_read_file(path, &text, &len, why, sizeof why)) {
+		fprintf(stderr, "dps: cannot read '%s': %s\n", name, why);
 		return 1;
 	}
 	int rc = run_text(in, path, path, text, len);
@@ -116,12 +122,14 @@ int main(int argc, char **argv)
 		{"plot", required_argument, NULL, 'p'},
 		{"warnings", no_argument, NULL, 'w'},
 		{"quiet", no_argument, NULL, 'q'},
+		{"list-scripts", no_argument, NULL, 'L'},
+		{"list-names", no_argument, NULL, 'N'},   /* for tools: not in --help */
 		{"help", no_argument, NULL, 'h'},
 		{"version", no_argument, NULL, 'V'},
 		{NULL, 0, NULL, 0},
 	};
 	const char **evals = calloc((size_t)argc, sizeof *evals);
-	int nevals = 0, tsv = 0, quiet = 0;
+	int nevals = 0, tsv = 0, quiet = 0, list_names = 0;
 	dps_plot_mode plot = PLOT_AUTO;
 	if (!evals)
 		return 1;
@@ -135,6 +143,11 @@ int main(int argc, char **argv)
 		case 't': tsv = 1; break;
 		case 'w': dps_show_warnings = 1; break;
 		case 'q': quiet = 1; break;
+		case 'N': list_names = 1; break;
+		case 'L':
+			dps_script_list(stdout);
+			free(evals);
+			return fflush(stdout) == 0 ? 0 : 1;
 		case 'p':
 			if (strcmp(optarg, "auto") == 0) plot = PLOT_AUTO;
 			else if (strcmp(optarg, "tui") == 0) plot = PLOT_TUI;
@@ -169,6 +182,13 @@ int main(int argc, char **argv)
 		fputs("dps: out of memory\n", stderr);
 		free(evals);
 		return 1;
+	}
+	if (list_names) {
+		int bad = dps_names_print(stdout, in) != 0;
+		bad |= fflush(stdout) != 0;
+		dps_interp_free(in);
+		free(evals);
+		return bad;
 	}
 	in->tsv = tsv;
 	in->plot_mode = plot;

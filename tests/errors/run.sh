@@ -10,20 +10,26 @@
 #   the exact stderr expected, up to the next ===, a line "+++" or the end
 #   +++            then, if present, the exact stdout expected
 # Each case runs as  $DPS_WRAPPER $DPS --plot=none ...  <  /dev/null.
+# An expected text may name the installed scripts' directory, the script
+# search path's last place, as @pkgdatadir@ (make check exports the real one
+# as DPS_PKGDATADIR); DPS_PATH is unset so that only that place is searched.
 # Prints ok/FAIL per case; exit 0 when all pass (Automake's protocol).
 set -u
 cases=${1:-$(dirname "$0")/cases}
 dps=${DPS:-$(pwd)/src/dps}
+pkgdatadir=${DPS_PKGDATADIR:-/usr/local/share/dps}
+unset DPS_PATH
 work=$(mktemp -d "${TMPDIR:-/tmp}/dps-errors.XXXXXX") || exit 99
 trap 'chmod -R u+w "$work"; rm -rf "$work"' EXIT INT TERM
 # split the table: one directory per case, with files script, directives,
 # status, err and (when given) out
-awk -v dir="$work" '
+awk -v dir="$work" -v pkgdatadir="$pkgdatadir" '
 	function file(name) { return dir "/" n "/" name }
 	/^=== / { n++; system("mkdir -p " dir "/" n); print $2 > file("name"); part = "script"; next }
 	/^--- / { part = "err"; print $2 > file("status"); printf "" > file("err"); next }
 	/^\+\+\+$/ && part == "err" { part = "out"; printf "" > file("out"); next }
 	part == "script" && /^!/ { print > file("directives"); next }
+	part == "err" || part == "out" { gsub(/@pkgdatadir@/, pkgdatadir) }
 	part != "" { print > file(part) }
 ' "$cases" || exit 99
 fail=0 total=0
