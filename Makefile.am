@@ -13,7 +13,7 @@ noinst_PROGRAMS =
 check_PROGRAMS =
 check_LIBRARIES =
 TESTS =
-EXTRA_DIST = bootstrap README NEWS COPYING .ci/run
+EXTRA_DIST = bootstrap README NEWS COPYING .ci/run .ci/deb
 CLEANFILES =
 dist_man_MANS = man/dps.1
 
@@ -26,6 +26,7 @@ include $(srcdir)/editors/local.mk
 include $(srcdir)/tests/local.mk
 include $(srcdir)/bench/local.mk
 include $(srcdir)/fuzz/fuzz.mk
+include $(srcdir)/debian/local.mk
 
 # Directories in EXTRA_DIST come whole: drop what test runs left in them.
 dist-hook:

@@ -1,6 +1,7 @@
 #!/bin/sh
 # version.sh: `dps --version` prints "dps VERSION" with the VERSION of
-# AC_INIT in configure.ac (the one source of the version), and `-V` agrees.
+# AC_INIT in configure.ac (the one source of the version), and `-V` agrees;
+# the man page's header and debian/changelog's newest entry say the same.
 set -u
 dps=${DPS:-$(pwd)/src/dps}
 srcdir=${DPS_SRCDIR:-.}
@@ -17,6 +18,13 @@ done
 # the man page's header names the same version
 if ! grep -q "^\.TH DPS 1 .*\"dps $want\"" "$srcdir/man/dps.1"; then
 	echo "FAIL: man/dps.1's .TH line does not say \"dps $want\""
+	fail=1
+fi
+# the Debian package's version (a native package: no Debian revision)
+deb=$(sed -n '1s/^dps (\([^)]*\)) .*/\1/p' "$srcdir/debian/changelog")
+if [ "$deb" != "$want" ]; then
+	echo "FAIL: debian/changelog's newest entry is version '$deb', configure.ac says '$want':"
+	echo "  add an entry first, e.g. dch -v $want 'Release $want.' (devscripts), or by hand"
 	fail=1
 fi
 [ $fail = 0 ] && echo "PASS: dps --version = dps $want"
