@@ -103,7 +103,7 @@ static int search_dirs(search_dir *d)
 		size_t len = k;
 		while (len > 1 && p[len - 1] == '/')
 			len--;
-		if (k > 0 && k <= PATH_MAX)
+		if (k > 0)   /* one too long for a path fails below, with ENAMETOOLONG */
 			d[nd++] = (search_dir){p, (int)len, p[0] != '/'};
 		p += k;
 		if (*p == ':')
