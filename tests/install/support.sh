@@ -196,6 +196,7 @@ echo "== dps --plot=";   c 'dps --plot='
 echo "== dps --plot t";  c 'dps --plot t'
 echo "== dps ";          c 'dps '
 echo "== dps -e x ";     c 'dps -e x '
+echo "== dps --plot text "; c 'dps --plot text '
 echo "== dps mine.dps "; c 'dps mine.dps '
 echo "== dps mine.dps --"; c 'dps mine.dps --'
 EOF
@@ -206,6 +207,7 @@ EOF
 		echo "== dps --plot t"; grep '^t' "$tmp/modes"
 		echo "== dps "; printf '%s\n' folder libscript.dps mine.dps
 		echo "== dps -e x "; printf '%s\n' folder libscript.dps mine.dps
+		echo "== dps --plot text "; printf '%s\n' folder libscript.dps mine.dps
 		echo "== dps mine.dps "
 		echo "== dps mine.dps --"
 	} >"$tmp/complete.want"
