@@ -137,7 +137,8 @@ int dps_script_find(const char *from, const char *name, char *out, size_t n, cha
 	}
 	char cand[PATH_MAX];
 	dps_resolve_path(from, name, cand, sizeof cand);
-	int err = probe(cand);
+	/* a full buffer may be a cut name: never look that up */
+	int err = strlen(cand) + 1 >= sizeof cand ? ENAMETOOLONG : probe(cand);
 	if (err == 0)
 		return give(out, n, cand, why, nwhy);
 	if (!searchable(name) || (err != ENOENT && err != ENOTDIR)) {
@@ -155,8 +156,10 @@ int dps_script_find(const char *from, const char *name, char *out, size_t n, cha
 	 * checked (other than "not there") ends the search with its error */
 	char tried_buf[1024], skipped_buf[512];
 	text tried, skipped;
-	text_init(&tried, tried_buf, sizeof tried_buf);
-	text_init(&skipped, skipped_buf, sizeof skipped_buf);
+	/* room in why for both lists, the error and the brackets, so that a
+	 * long list ends in "..." rather than being cut by snprintf */
+	text_init(&tried, tried_buf, nwhy * 3 / 5 < sizeof tried_buf ? nwhy * 3 / 5 : sizeof tried_buf);
+	text_init(&skipped, skipped_buf, nwhy / 5 < sizeof skipped_buf ? nwhy / 5 : sizeof skipped_buf);
 	text_add(&tried, cand);
 	search_dir d[DPS_PATH_MAX_DIRS + 1];
 	int nd = search_dirs(d);
