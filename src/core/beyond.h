@@ -42,19 +42,26 @@ void dps_floquet_of(const double M[16], dps_floquet *f);
 
 /* Columns of dps_floquet_nnm: A1 A2 omega period re1 im1 re2 im2 stable
  * z trivial_err (|z_trivial - 2|) det_err (|det M - 1|).  Orbits are those
- * of dps_nnm (same arguments, same DPS_EBRANCH end); the multipliers
- * (re1, im1), (re2, im2) are the non-trivial pair. */
+ * of dps_nnm (same arguments, same DPS_EBRANCH end, same ctl->note, and
+ * see DPS_FLOQUET_ERR); the multipliers (re1, im1), (re2, im2) are the
+ * non-trivial pair. */
 dps_status dps_floquet_nnm(const dps_rods *r, int mode, const double *A1, size_t n,
                            const dps_tol *tol, dps_control *ctl, dps_table **out);
+/* An orbit whose trivial_err or det_err is over this has its multipliers
+ * named in ctl->note as good to that only. */
+#define DPS_FLOQUET_ERR 1e-9
 
-/* Pseudo-arclength continuation of NNM family `mode` (1 or 2): brake
- * orbits from rest at (A1, A2) that come to rest again at T/2, i.e.
- * dphi(T/2) = dpsi(T/2) = 0, in the unknowns (A1, A2, T / T_lin), from the
- * linear mode (Eq. 16) at amplitude DPS_CONT_START.  Newton's Jacobian is
- * the half-period sensitivity from the variational equations; tangent
- * predictor, arclength corrector, step halved on failure and grown after
+/* Pseudo-arclength continuation of NNM family `mode` (1 or 2): orbits
+ * from rest at (A1, A2) through phi = psi = 0 at T/4 (the quarter-period
+ * condition of dps_nnm; by the symmetries of Eqs. (6)-(7) such an orbit is
+ * at rest at -(A1, A2) at T/2 and back at T), in the unknowns (A1, A2,
+ * T / T_lin), from the linear mode (Eq. 16) at amplitude DPS_CONT_START.
+ * Newton's Jacobian is the quarter-period sensitivity from the variational
+ * equations; predictor along the tangent bent by the last point's
+ * curvature, arclength corrector, step halved on failure and grown after
  * easy corrections, so folds in A1, A2 or E are passed.  Each accepted
- * point gets its Floquet multipliers over the full period. */
+ * point gets its Floquet multipliers over the full period and the harmonic
+ * content of its first quarter. */
 typedef enum {
 	DPS_CONT_STEPS,   /* every accepted continuation point */
 	DPS_CONT_A1,      /* land exactly on A1 = at[i] wherever the family crosses it */
@@ -77,21 +84,35 @@ typedef struct {
  * linear periods (the period grows like log at a saddle connection). */
 #define DPS_CONT_PERIOD_MAX 20.0
 
-/* Columns A1 A2 omega period E s fold stable re1 im1 re2 im2 z return_err:
- * s the arclength, fold the number of folds of the output parameter (A1
- * for DPS_CONT_STEPS) passed before the point, stable and the non-trivial
- * multipliers as in dps_floquet, return_err = max |y(T) - y(0)|.  ctl->note
- * lists the folds and stability changes (first few) and why the family
- * ended: "energy E = ... reached", "period blow-up near a separatrix",
- * "amplitude reached pi", "step too small", "step limit".  A family that
+/* Columns A1 A2 omega period E s fold stable re1 im1 re2 im2 z return_err
+ * dE: s the arclength, fold the number of folds of the output parameter
+ * (A1 for DPS_CONT_STEPS) passed before the point, stable and the
+ * non-trivial multipliers as in dps_floquet, return_err = max |y(T) -
+ * y(0)|, dE = |E(T) - E(0)|.  ctl->note lists the folds and stability
+ * changes (first few) and why the family ended: "energy reached" (Eend),
+ * "period blow-up near a separatrix", "amplitude reached pi", "phi (or
+ * psi) has most power in overtones (mostly harmonic k)" (the fundamental
+ * keeps less than half of its mean square: no longer a normal mode, an
+ * internal resonance k:1 or a light coordinate driven by the other's
+ * harmonics; located where it keeps half), "step too small" (the family
+ * lost), "step limit"; and rows good to less than 1e-10.  A family that
  * ends before Eend is still DPS_OK: the end is part of the result.
- * If fold_out is not NULL it receives a table (kind A1 A2 E omega):
+ * If fold_out is not NULL it receives a table (kind A1 A2 E omega err):
  * kind 1, 2, 3 for a fold in A1, A2, E (a sign change of its derivative
- * along the family, located by the secant of that derivative), kind 4 and
- * 5 where the non-trivial pair leaves the unit circle through +1 or -1,
- * kind 6 and 7 where it returns (through +1, -1), and kind 0 the end. */
+ * along the family, located by regula falsi on it, each tangent from the
+ * Jacobian at its own point), kind 4 and 5 where the non-trivial pair
+ * leaves the unit circle through +1 or -1, kind 6 and 7 where it returns
+ * (through +1, -1), and kind 0 the end; err is how far along the family
+ * (arclength in x) the event may be from its row: the noise of its
+ * function (from a second correction started 1e-7 away) over its slope,
+ * or the last bracket; 0 for an end that is not located (the last point,
+ * or the landing on Eend). */
 dps_status dps_nnm_continue(const dps_rods *r, const dps_cont_opts *o, const dps_tol *tol,
                             dps_control *ctl, dps_table **out, dps_table **fold_out);
+/* An event located only to more than this arclength (its err) is named in
+ * ctl->note: its A1 .. omega are off by about err times their rates along
+ * the family. */
+#define DPS_CONT_EVENT_ERR 1e-9
 
 /* Frequency-energy data: both families landed on each E[i] (Emin < E <
  * Esep), columns mode E omega stable rho p q A1 A2 period.  rho is the

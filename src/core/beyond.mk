@@ -4,6 +4,7 @@ src_core_libdpscore_a_SOURCES += \
 	src/core/beyond.h \
 	src/core/variational.c src/core/variational.h \
 	src/core/floquet.c \
-	src/core/continuation.c \
+	src/core/quarter.c src/core/quarter.h \
+	src/core/family.h src/core/continuation.c \
 	src/core/fep.c \
 	src/core/lyapunov.c

@@ -1,17 +1,31 @@
-/* continuation.c: pseudo-arclength continuation of the NNM families as
- * brake orbits (beyond.h), with folds, stability changes and the end of a
- * family reported, and output landed exactly on requested A1, A2 or E. */
+/* continuation.c: the follower of the NNM families (family.h):
+ * pseudo-arclength continuation of the quarter-period condition from the
+ * linear mode, with folds, stability changes and the end of a family
+ * reported, and output landed exactly on requested A1, A2 or E; and
+ * dps_nnm_continue on it. */
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <string.h>
 
-#include "core/beyond.h"
+#include "core/family.h"
+#include "core/quarter.h"
 #include "core/variational.h"
 
-/* Newton stops when the update is below this (in A1, A2, T/T_lin): the
- * integration at the default tolerances is good to ~1e-12. */
-#define CONT_XTOL 1e-10
+/* Newton stops when the correction that the orbit's own check would still
+ * make is below CONT_XTOL, in A1 and A2 relative to the amplitude
+ * (dps_quarter_scale) and in T/T_lin: the integration at the default
+ * tolerances is good to ~1e-12 relative.  The check (one run of the orbit
+ * alone, the run that gives its row) is tried once the last correction is
+ * below CONT_NEAR, where the next one is ~its square.  Where the residual's
+ * rounding noise (different step sequences for nearby starts) over its
+ * sensitivity keeps the corrections above CONT_XTOL, they stop shrinking:
+ * then the point is taken if they are below CONT_XTOL_NOISE, with that
+ * much error (measured: 4e-10 at the start of mode 1 of mu = 1, lambda =
+ * 1e3, where omega2/omega1 = 41 and the quarter period is 40 time units). */
+#define CONT_XTOL 1e-11
+#define CONT_NEAR 1e-6
+#define CONT_XTOL_NOISE 1e-9
 #define CONT_MAXITER 10
 /* A correction taking more than CONT_EASY iterations keeps the step; one
  * taking at most that grows it by CONT_GROW, up to CONT_DS_MAX. */
@@ -25,22 +39,47 @@
 #define CONT_COS_MIN 0.9
 /* An amplitude this close to pi is the upright rod: the family ends. */
 #define CONT_AMPLITUDE_MAX (DPS_PI - 1e-3)
+/* A normal mode vibrates at one frequency: the family ends where phi or
+ * psi has less than this fraction of its mean square in the fundamental,
+ * most of it in higher harmonics (an internal resonance k:1, or a light
+ * coordinate driven by the other's harmonics). */
+#define CONT_FUNDAMENTAL_MIN 0.5
 
-/* x = (A1, A2, T/T_lin); the third equation of Newton's system. */
+/* x = (A1, A2, T/T_lin); the third equation of Newton's system: a
+ * hyperplane n . x = v (coord >= 0 when it is x[coord] = v) or the energy. */
 typedef enum { CON_LINEAR, CON_ENERGY } con_kind;
 typedef struct {
 	con_kind kind;
-	double n[3];   /* CON_LINEAR: n . x = v */
+	double n[3];
+	int coord;
 	double v;      /* CON_ENERGY: E(A1, A2) at rest (Eq. 8) = v */
 } constraint;
 
+static constraint on_coord(int j, double v)
+{
+	constraint k = {.kind = CON_LINEAR, .coord = j, .v = v};
+	k.n[j] = 1;
+	return k;
+}
+
 typedef struct {
 	const dps_rods *r;
-	dps_integ *in;      /* DPS_TANGENT_DIM system */
+	dps_quarter q;      /* the residual and the orbit's check */
+	dps_integ *mono;    /* DPS_TANGENT_DIM, for the multipliers; NULL when shooting */
 	dps_control *ctl;
 	double Tlin;        /* 2 pi/omega of the linear mode (Eq. 15) */
+	int shooting;       /* dps_nnm's rules (family.h) */
 	dps_status st;      /* an integrator failure or interruption */
+	double worst;       /* the largest error estimate of a row, and its A1 */
+	double worst_A1;
 } cont;
+
+typedef struct {
+	double x[3], t[3], s;
+	double err;             /* the error Newton leaves, in the norm of CONT_XTOL */
+	dps_quarter_orbit o;
+	dps_floquet f;
+} cont_point;
 
 static double rest_energy(const dps_rods *r, const double x[3])
 {
@@ -51,27 +90,8 @@ static double rest_energy(const dps_rods *r, const double x[3])
 static int in_range(const double x[3])
 {
 	return isfinite(x[0]) && isfinite(x[1]) && isfinite(x[2]) && fabs(x[0]) < DPS_PI
-	       && fabs(x[1]) < DPS_PI && x[2] > 0 && x[2] < 2.0 * DPS_CONT_PERIOD_MAX;
-}
-
-/* G(x) = (dphi, dpsi)(T/2) from rest at (A1, A2) and its 2 x 3 Jacobian DG:
- * d/dA1, d/dA2 from the half-period fundamental matrix, d/d(T/T_lin) from
- * the vector field at T/2. */
-static int cont_residual(cont *c, const double x[3], double G[2], double DG[6])
-{
-	const double y0[4] = {x[0], x[1], 0, 0}, th = 0.5 * c->Tlin * x[2];
-	double M[16], yh[4], f[4];
-	c->st = dps_tangent_run(c->in, y0, th, c->ctl, M, yh);
-	if (c->st != DPS_OK)
-		return -1;
-	dps_rhs(c->r, yh, f);
-	for (int k = 0; k < 2; k++) {
-		G[k] = yh[DPS_DPHI + k];
-		DG[3 * k + 0] = M[4 * (DPS_DPHI + k) + 0];
-		DG[3 * k + 1] = M[4 * (DPS_DPHI + k) + 1];
-		DG[3 * k + 2] = 0.5 * c->Tlin * f[DPS_DPHI + k];
-	}
-	return 0;
+	       && fabs(x[1]) < DPS_PI && x[2] > 0 && x[2] < 2.0 * DPS_CONT_PERIOD_MAX
+	       && dps_quarter_scale(x) > 0;
 }
 
 /* A x = b for 3 x 3 A (row-major, overwritten) by Gaussian elimination with
@@ -118,74 +138,141 @@ static void cross_tangent(const double DG[6], double t[3])
 		t[i] /= n;
 }
 
-/* Newton on G(x) = 0 with the constraint; on success the unit tangent
- * (null vector of DG, the cross product of its rows) goes to t and the
- * iteration count is returned; -1 on failure (c->st says if the
- * integrator failed). */
-static int cont_newton(cont *c, double x[3], const constraint *k, double t[3])
+/* The Newton correction b at x from the residual G, its Jacobian DG and
+ * the constraint; -1 when the system is singular. */
+static int newton_correction(const cont *c, const double x[3], const double G[2],
+                             const double DG[6], const constraint *k, double b[3])
 {
-	double G[2], DG[6];
+	double A[9] = {DG[0], DG[1], DG[2], DG[3], DG[4], DG[5]};
+	b[0] = -G[0];
+	b[1] = -G[1];
+	if (k->kind == CON_LINEAR) {
+		for (int j = 0; j < 3; j++)
+			A[6 + j] = k->n[j];
+		b[2] = k->v - (k->n[0] * x[0] + k->n[1] * x[1] + k->n[2] * x[2]);
+	} else {
+		const double y[4] = {x[0], x[1], 0, 0};
+		double g[4];
+		dps_energy_gradient(c->r, y, g);
+		A[6] = g[0], A[7] = g[1], A[8] = 0;
+		b[2] = k->v - rest_energy(c->r, x);
+	}
+	return solve3(A, b);
+}
+
+/* |b| with A1, A2 relative to the amplitude of x. */
+static double scaled_norm(const double x[3], const double b[3])
+{
+	const double a = dps_quarter_scale(x);
+	return fmax(fmax(fabs(b[0]), fabs(b[1])) / a, fabs(b[2]));
+}
+
+/* Newton on the quarter-period condition with the constraint, from p->x;
+ * on success p holds the point, its unit tangent (the null vector of DG,
+ * the cross product of its rows, up to sign; DG from the last iterate,
+ * within CONT_NEAR of the point), its error estimate and its orbit's
+ * check, and the iteration count is returned; -1 on failure (c->st says if
+ * the integrator failed). */
+static int cont_newton(cont *c, cont_point *p, const constraint *k)
+{
+	double G[2], DG[6], b[3];
+	double *x = p->x, last = INFINITY;
 	for (int it = 1; it <= CONT_MAXITER; it++) {
-		if (!in_range(x) || cont_residual(c, x, G, DG))
+		if (!in_range(x))
 			return -1;
-		double A[9] = {DG[0], DG[1], DG[2], DG[3], DG[4], DG[5]}, b[3] = {-G[0], -G[1], 0};
-		if (k->kind == CON_LINEAR) {
-			for (int j = 0; j < 3; j++)
-				A[6 + j] = k->n[j];
-			b[2] = k->v - (k->n[0] * x[0] + k->n[1] * x[1] + k->n[2] * x[2]);
-		} else {
-			const double y[4] = {x[0], x[1], 0, 0};
-			double g[4];
-			dps_energy_gradient(c->r, y, g);
-			A[6] = g[0], A[7] = g[1], A[8] = 0;
-			b[2] = k->v - rest_energy(c->r, x);
+		if (dps_quarter_residual(&c->q, x, G, DG)) {
+			c->st = c->q.st;
+			return -1;
 		}
-		if (solve3(A, b))
+		if (newton_correction(c, x, G, DG, k, b))
 			return -1;
-		double step = fmax(fabs(b[0]), fmax(fabs(b[1]), fabs(b[2])));
+		/* the convergence test relative to the amplitude, the guard
+		 * against a wild step absolute (the landing on an energy near Emin
+		 * may double a small amplitude) */
+		const double step = scaled_norm(x, b);
+		const double wild = fmax(fabs(b[0]), fmax(fabs(b[1]), fabs(b[2])));
 		for (int j = 0; j < 3; j++)
 			x[j] += b[j];
-		if (!(step < 0.5))
+		if (k->kind == CON_LINEAR && k->coord >= 0)
+			x[k->coord] = k->v;
+		if (!(wild < 0.5) || !in_range(x))
 			return -1;
-		if (step < CONT_XTOL) {
-			cross_tangent(DG, t);
-			return it;
+		if (step < CONT_NEAR) {
+			if (dps_quarter_orbit_of(&c->q, x, &p->o)) {
+				c->st = c->q.st;
+				return -1;
+			}
+			/* the simplified Newton correction the check's residual asks for */
+			if (newton_correction(c, x, p->o.G, DG, k, b))
+				return -1;
+			const double next = scaled_norm(x, b);
+			/* converged, or no longer converging at the noise */
+			if (next < CONT_XTOL || (next < CONT_XTOL_NOISE && next > 0.5 * fmin(step, last))) {
+				p->err = fmax(next, CONT_XTOL);
+				cross_tangent(DG, p->t);
+				return it;
+			}
 		}
+		last = step;
 	}
 	return -1;
 }
 
-/* The point's row: Floquet multipliers over the full period. */
-static const char *const cont_cols[] = {"A1", "A2", "omega", "period", "E", "s", "fold",
-                                        "stable", "re1", "im1", "re2", "im2", "z", "return_err"};
-#define CONT_NCOLS 14
+/* The tangent at p from DG at p itself (cont_newton's is from the last
+ * iterate): for locating events on it.  -1 when the integrator failed. */
+static int exact_tangent(cont *c, cont_point *p)
+{
+	double G[2], DG[6], t[3];
+	if (dps_quarter_residual(&c->q, p->x, G, DG)) {
+		c->st = c->q.st;
+		return -1;
+	}
+	cross_tangent(DG, t);
+	if (t[0] * p->t[0] + t[1] * p->t[1] + t[2] * p->t[2] < 0)
+		for (int j = 0; j < 3; j++)
+			t[j] = -t[j];
+	for (int j = 0; j < 3; j++)
+		p->t[j] = t[j];
+	return 0;
+}
 
-typedef struct {
-	double x[3], t[3], s;
-	dps_floquet f;
-	double err;
-} cont_point;
+static void orient(double t[3], const double ref[3])
+{
+	if (t[0] * ref[0] + t[1] * ref[1] + t[2] * ref[2] < 0)
+		for (int j = 0; j < 3; j++)
+			t[j] = -t[j];
+}
 
 static int cont_floquet(cont *c, cont_point *p)
 {
+	if (!c->mono)
+		return 0;
 	const double y0[4] = {p->x[0], p->x[1], 0, 0};
-	double M[16], yT[4];
-	c->st = dps_tangent_run(c->in, y0, c->Tlin * p->x[2], c->ctl, M, yT);
+	double M[16];
+	c->st = dps_tangent_run(c->mono, y0, c->Tlin * p->x[2], c->ctl, M, NULL);
 	if (c->st != DPS_OK)
 		return -1;
 	dps_floquet_of(M, &p->f);
-	p->err = 0;
-	for (int i = 0; i < 4; i++)
-		p->err = fmax(p->err, fabs(yT[i] - y0[i]));
 	return 0;
 }
+
+static const char *const cont_cols[DPS_FAM_NCOLS] = {
+	"A1", "A2", "omega", "period", "E", "s", "fold", "stable", "re1", "im1", "re2", "im2", "z",
+	"return_err", "dE"};
 
 static int cont_emit(cont *c, dps_table *t, const cont_point *p, double folds)
 {
 	const double T = c->Tlin * p->x[2];
-	double row[CONT_NCOLS] = {p->x[0], p->x[1], 2.0 * DPS_PI / T, T, rest_energy(c->r, p->x),
-	                          p->s, folds, p->f.stable, p->f.re[2], p->f.im[2], p->f.re[3],
-	                          p->f.im[3], p->f.z, p->err};
+	const dps_floquet *f = &p->f;
+	const int m = c->mono != NULL;
+	double row[DPS_FAM_NCOLS] = {p->x[0], p->x[1], 2.0 * DPS_PI / T, T, rest_energy(c->r, p->x),
+	                             p->s, folds, m ? f->stable : NAN, m ? f->re[2] : NAN,
+	                             m ? f->im[2] : NAN, m ? f->re[3] : NAN, m ? f->im[3] : NAN,
+	                             m ? f->z : NAN, p->o.return_err, p->o.dE};
+	if (p->err > c->worst) {
+		c->worst = p->err;
+		c->worst_A1 = p->x[0];
+	}
 	return dps_table_add_row(t, row);
 }
 
@@ -224,13 +311,17 @@ __attribute__((format(printf, 2, 3))) static void note_add(dps_control *ctl, con
 	va_end(ap);
 }
 
-static const char *const event_cols[] = {"kind", "A1", "A2", "E", "omega"};
+static const char *const event_cols[] = {"kind", "A1", "A2", "E", "omega", "err"};
 
-static int event_add(cont *c, dps_table *ev, int kind, const double x[3])
+/* An event row; one located to worse than DPS_CONT_EVENT_ERR is named in
+ * the note. */
+static int event_add(cont *c, dps_table *ev, int kind, const double x[3], double err)
 {
+	if (err > DPS_CONT_EVENT_ERR)
+		note_add(c->ctl, "; the event at E = %.6g is located to ~%.0e only", rest_energy(c->r, x), err);
 	if (!ev)
 		return 0;
-	double row[5] = {kind, x[0], x[1], rest_energy(c->r, x), 2.0 * DPS_PI / (c->Tlin * x[2])};
+	double row[6] = {kind, x[0], x[1], rest_energy(c->r, x), 2.0 * DPS_PI / (c->Tlin * x[2]), err};
 	return dps_table_add_row(ev, row);
 }
 
@@ -271,14 +362,19 @@ static int cont_land(cont *c, const dps_cont_opts *o, const cont_point *a, const
 		cont_point p = *a;
 		for (int j = 0; j < 3; j++)
 			p.x[j] = a->x[j] + l[i].theta * (xb[j] - a->x[j]);
-		constraint k = {.kind = o->by == DPS_CONT_E ? CON_ENERGY : CON_LINEAR, .v = l[i].v};
-		k.n[o->by == DPS_CONT_A2 ? 1 : 0] = 1;
-		if (cont_newton(c, p.x, &k, p.t) < 0) {
+		constraint k = o->by == DPS_CONT_E ? (constraint){.kind = CON_ENERGY, .coord = -1, .v = l[i].v}
+		                                   : on_coord(o->by == DPS_CONT_A2 ? 1 : 0, l[i].v);
+		if (cont_newton(c, &p, &k) < 0) {
 			if (c->st != DPS_OK)
 				return -1;
 			note_add(c->ctl, "; Newton failed landing on %g", l[i].v);
 			continue;
 		}
+		/* shooting lands only before the fold in A1 that ends it: A1 = v
+		 * also cuts the family past the fold */
+		orient(p.t, a->t);
+		if (c->shooting && !(p.t[0] > 0))
+			continue;
 		double dx = 0;
 		for (int j = 0; j < 3; j++)
 			dx += (p.x[j] - a->x[j]) * (p.x[j] - a->x[j]);
@@ -290,13 +386,23 @@ static int cont_land(cont *c, const dps_cont_opts *o, const cont_point *a, const
 }
 
 /* What changes sign at an event: the slope of A1, A2 or E along the
- * family (a fold), or |z| - 2 (the non-trivial pair at +-1). */
-typedef enum { EV_SLOPE_A1, EV_SLOPE_A2, EV_SLOPE_E, EV_CIRCLE } cont_event;
+ * family (a fold), |z| - 2 (the non-trivial pair at +-1), or the least
+ * fundamental fraction of phi and psi less CONT_FUNDAMENTAL_MIN. */
+typedef enum { EV_SLOPE_A1, EV_SLOPE_A2, EV_SLOPE_E, EV_CIRCLE, EV_HARMONIC } cont_event;
 
 static double event_value(cont *c, cont_event e, const cont_point *pt)
 {
 	static const dps_cont_by by[3] = {DPS_CONT_A1, DPS_CONT_A2, DPS_CONT_E};
-	return e == EV_CIRCLE ? fabs(pt->f.z) - 2.0 : param_slope(c->r, by[e], pt->x, pt->t);
+	switch (e) {
+	case EV_CIRCLE: return fabs(pt->f.z) - 2.0;
+	case EV_HARMONIC: return fmin(pt->o.p1[0], pt->o.p1[1]) - CONT_FUNDAMENTAL_MIN;
+	default: return param_slope(c->r, by[e], pt->x, pt->t);
+	}
+}
+
+static int changes_sign(double d0, double d1)
+{
+	return (d0 > 0 && d1 <= 0) || (d0 < 0 && d1 >= 0);
 }
 
 /* The point of the family between a and b (arclength ds apart, b found from
@@ -304,37 +410,60 @@ static double event_value(cont *c, cont_event e, const cont_point *pt)
  * on the arclength from a, each trial corrected onto the family, to
  * CONT_XTOL in arclength or CONT_LOCATE_ITER trials.  On a failed
  * correction the last bracket's secant estimate stays (off the family by
- * O(ds^2)).  Returns -1 only when the integrator failed. */
+ * O(ds^2)).  *err: how far along the family the event may be from the
+ * point: the event value's noise (from a second correction of the point,
+ * started 1e-7 away) over its slope, or the last bracket if wider (an
+ * event that is nearly flat along the family is located only that well;
+ * measured over the folds of tests/unit: 1e-15 to 1.4e-11).  Returns -1
+ * only when the integrator failed. */
 #define CONT_LOCATE_ITER 30
-static int cont_locate(cont *c, cont_event e, const cont_point *a, const cont_point *b, double ds,
-                       cont_point *at)
+static int cont_locate(cont *c, cont_event e, const cont_point *a0, const cont_point *b0, double ds,
+                       cont_point *at, double *err)
 {
-	double s0 = 0, f0 = event_value(c, e, a), s1 = ds, f1 = event_value(c, e, b);
+	/* a fold is where a tangent component vanishes: every tangent from DG
+	 * at its own point */
+	const int slope = e == EV_SLOPE_A1 || e == EV_SLOPE_A2 || e == EV_SLOPE_E;
+	cont_point a = *a0, b = *b0;
+	if (slope && (exact_tangent(c, &a) || exact_tangent(c, &b)))
+		return -1;
+	double s0 = 0, f0 = event_value(c, e, &a), s1 = ds, f1 = event_value(c, e, &b);
 	int side = 0;
-	*at = *b;
+	*at = b;
+	*err = ds;
 	for (int it = 0; it < CONT_LOCATE_ITER; it++) {
 		const double sg = f0 != f1 ? s0 - f0 * (s1 - s0) / (f1 - f0) : 0.5 * (s0 + s1);
-		cont_point q = *a;
-		constraint k = {.kind = CON_LINEAR, .n = {a->t[0], a->t[1], a->t[2]}};
+		cont_point q = a;
+		constraint k = {.kind = CON_LINEAR, .n = {a.t[0], a.t[1], a.t[2]}, .coord = -1};
 		for (int j = 0; j < 3; j++)
-			q.x[j] = a->x[j] + sg * a->t[j];
-		k.v = a->t[0] * q.x[0] + a->t[1] * q.x[1] + a->t[2] * q.x[2];
+			q.x[j] = a.x[j] + sg * a.t[j];
+		k.v = a.t[0] * q.x[0] + a.t[1] * q.x[1] + a.t[2] * q.x[2];
 		const double sec = sg / ds;
 		for (int j = 0; j < 3; j++)
-			at->x[j] = a->x[j] + sec * (b->x[j] - a->x[j]);
-		at->s = a->s + sg;
-		if (cont_newton(c, q.x, &k, q.t) < 0)
+			at->x[j] = a.x[j] + sec * (b.x[j] - a.x[j]);
+		at->s = a.s + sg;
+		if (cont_newton(c, &q, &k) < 0)
 			return c->st != DPS_OK ? -1 : 0;
-		if (q.t[0] * a->t[0] + q.t[1] * a->t[1] + q.t[2] * a->t[2] < 0)
-			for (int j = 0; j < 3; j++)
-				q.t[j] = -q.t[j];
-		if (e == EV_CIRCLE && cont_floquet(c, &q))
+		orient(q.t, a.t);
+		if ((slope && exact_tangent(c, &q)) || (e == EV_CIRCLE && cont_floquet(c, &q)))
 			return -1;
-		q.s = a->s + sg;
+		q.s = a.s + sg;
 		*at = q;
 		const double fg = event_value(c, e, &q);
-		if (fg == 0 || fabs(s1 - s0) < CONT_XTOL)
+		if (fg == 0 || fabs(s1 - s0) < CONT_XTOL || it + 1 == CONT_LOCATE_ITER) {
+			cont_point r = q;
+			for (int j = 0; j < 3; j++)
+				r.x[j] = q.x[j] * (1 + 1e-7 * (j + 1));
+			const double slp = fabs(f1 - f0) / fabs(s1 - s0);
+			*err = fabs(s1 - s0);
+			if (cont_newton(c, &r, &k) > 0) {
+				orient(r.t, a.t);
+				if ((slope && exact_tangent(c, &r)) || (e == EV_CIRCLE && cont_floquet(c, &r)))
+					return -1;
+				*err = fmax(*err, (fabs(event_value(c, e, &r) - fg) + fabs(fg)) / slp);
+			} else if (c->st != DPS_OK)
+				return -1;
 			break;
+		}
 		if ((fg > 0) == (f0 > 0)) {
 			s0 = sg, f0 = fg;
 			if (side == -1)
@@ -350,15 +479,117 @@ static int cont_locate(cont *c, cont_event e, const cont_point *a, const cont_po
 	return 0;
 }
 
-dps_status dps_nnm_continue(const dps_rods *r, const dps_cont_opts *o, const dps_tol *tol,
-                            dps_control *ctl, dps_table **out, dps_table **fold_out)
+/* The predictor from p at arclength sigma: along the tangent, bent by the
+ * curvature the previous point r shows (the quadratic through r with p's
+ * tangent at p), or the tangent alone without r. */
+typedef struct {
+	double x[3], t[3], c2[3];
+} predictor;
+
+static void predictor_of(const cont_point *p, const cont_point *r, predictor *pr)
+{
+	const double sr = r ? r->s - p->s : 0;
+	for (int j = 0; j < 3; j++) {
+		pr->x[j] = p->x[j];
+		pr->t[j] = p->t[j];
+		pr->c2[j] = sr < 0 ? (r->x[j] - p->x[j] - sr * p->t[j]) / (sr * sr) : 0;
+	}
+}
+
+static void predict(const predictor *pr, double sigma, double x[3])
+{
+	for (int j = 0; j < 3; j++)
+		x[j] = pr->x[j] + sigma * (pr->t[j] + sigma * pr->c2[j]);
+}
+
+/* The arclength at which the predicted A1 is a (0 < sigma <= dsmax, A1
+ * rising along the way), or 0 when there is none. */
+static double predict_landing(const predictor *pr, double a, double dsmax)
+{
+	const double d = a - pr->x[0], t0 = pr->t[0], c = pr->c2[0];
+	if (!(d > 0) || !(t0 > 0))
+		return 0;
+	double sg = d / t0;
+	for (int it = 0; it < 4; it++) {
+		const double dd = 2.0 * c * sg + t0;
+		if (!(dd > 0))
+			return 0;
+		sg -= (sg * (t0 + c * sg) - d) / dd;
+	}
+	return sg > 0 && sg <= dsmax && 2.0 * c * sg + t0 > 0 ? sg : 0;
+}
+
+/* Where A1 rises steadily (t0 >= CONT_HERMITE_T0 at p and at the point r
+ * before it) the family is a graph over A1 there, and the cubic that
+ * matches x and dx/dA1 = t/t0 at r and p predicts x at A1 = a to O(h^4),
+ * h the step in A1 (the quadratic in the arclength only to O(h^3)): a
+ * landing then needs one Newton correction, not two.  0 when not so. */
+#define CONT_HERMITE_T0 0.2
+static int predict_hermite(const cont_point *p, const cont_point *r, double a, double x[3])
+{
+	const double h = p->x[0] - r->x[0], xi = a - p->x[0];
+	if (!(p->t[0] >= CONT_HERMITE_T0 && r->t[0] >= CONT_HERMITE_T0 && h > 0 && xi > 0))
+		return 0;
+	for (int j = 0; j < 3; j++) {
+		const double mp = p->t[j] / p->t[0], mr = r->t[j] / r->t[0];
+		/* x(xi) = p + xi mp + al xi^2 + be xi^3 through r at xi = -h */
+		const double D = r->x[j] - p->x[j] + h * mp, E = mr - mp;
+		const double be = (E + 2.0 * D / h) / (h * h), al = D / (h * h) + be * h;
+		x[j] = p->x[j] + xi * (mp + xi * (al + xi * be));
+	}
+	x[0] = a;
+	return 1;
+}
+
+const char *dps_fam_end_string(const dps_fam_result *e, char *buf, size_t n)
+{
+	switch (e->why) {
+	case DPS_FAM_ENERGY: snprintf(buf, n, "energy reached"); break;
+	case DPS_FAM_PERIOD: snprintf(buf, n, "period blow-up near a separatrix"); break;
+	case DPS_FAM_AMPLITUDE: snprintf(buf, n, "amplitude reached pi"); break;
+	case DPS_FAM_HARMONIC:
+		snprintf(buf, n, "%s has most power in overtones (mostly harmonic %d)", e->coord ? "psi" : "phi",
+		         e->harmonic);
+		break;
+	case DPS_FAM_FOLD_A1: snprintf(buf, n, "fold in A1"); break;
+	case DPS_FAM_STEP: snprintf(buf, n, "step too small"); break;
+	case DPS_FAM_DONE: snprintf(buf, n, "every requested point reached"); break;
+	default: snprintf(buf, n, "step limit"); break;
+	}
+	return buf;
+}
+
+/* Progress once per row found, for shooting. */
+static void report_rows(dps_control *ctl, const dps_table *t, size_t n, size_t *reported)
+{
+	for (; ctl && ctl->progress && *reported < t->nrows; ++*reported)
+		ctl->progress(ctl->ud, *reported + 1, n);
+}
+
+/* A candidate end inside a step: the earliest along the family wins (1
+ * when p does). */
+static int end_candidate(int *have, cont_point *end, dps_fam_end *why, const cont_point *p,
+                         dps_fam_end w)
+{
+	if (*have && p->s >= end->s)
+		return 0;
+	*end = *p;
+	*why = w;
+	*have = 1;
+	return 1;
+}
+
+dps_status dps_family_follow(const dps_rods *r, const dps_cont_opts *o, int shooting,
+                             const dps_tol *tol, dps_control *ctl, dps_table **out,
+                             dps_table **fold_out, dps_fam_result *res)
 {
 	*out = NULL;
 	if (fold_out)
 		*fold_out = NULL;
 	dps_control_begin(ctl);
 	if (dps_rods_check(r) != DPS_OK || (o->mode != 1 && o->mode != 2) || !(o->ds > 0)
-	    || !isfinite(o->ds) || o->maxsteps == 0 || (o->by != DPS_CONT_STEPS && (!o->at || o->nat == 0)))
+	    || !isfinite(o->ds) || o->maxsteps == 0 || (o->by != DPS_CONT_STEPS && (!o->at || o->nat == 0))
+	    || (shooting && o->by != DPS_CONT_A1))
 		return DPS_EPARAM;
 	dps_levels lv;
 	dps_levels_of(r, &lv);
@@ -366,92 +597,164 @@ dps_status dps_nnm_continue(const dps_rods *r, const dps_cont_opts *o, const dps
 	if (!(Eend > lv.Emin && Eend <= lv.Emax))
 		return DPS_EPARAM;
 	for (size_t i = 0; o->by != DPS_CONT_STEPS && i < o->nat; i++)
-		if (!isfinite(o->at[i]))
+		if (!isfinite(o->at[i]) || (shooting && (!(o->at[i] > 0) || (i > 0 && !(o->at[i] > o->at[i - 1])))))
 			return DPS_EPARAM;
 	dps_linear lm;
 	dps_linear_modes(r, &lm);
 	const double b = lm.ratio[o->mode - 1];
-	cont c = {.r = r, .ctl = ctl, .Tlin = 2.0 * DPS_PI / lm.omega[o->mode - 1], .st = DPS_OK};
-	dps_status st = dps_integ_new_system(r, tol, DPS_TANGENT_DIM, dps_tangent_rhs, &c.in);
+	cont c = {.r = r, .ctl = ctl, .Tlin = 2.0 * DPS_PI / lm.omega[o->mode - 1], .shooting = shooting,
+	          .st = DPS_OK};
+	dps_status st = dps_quarter_new(&c.q, r, c.Tlin, tol, dps_integrator_of(ctl), ctl);
 	if (st != DPS_OK)
 		return st;
-	dps_table *t = dps_table_new(CONT_NCOLS, cont_cols);
-	dps_table *ev = fold_out ? dps_table_new(5, event_cols) : NULL;
-	if (!t || (fold_out && !ev)) {
+	if (!shooting)
+		st = dps_integ_new_system(r, tol, DPS_INTEGRATOR_CVODE, DPS_TANGENT_DIM, dps_tangent_rhs,
+		                          &c.mono);
+	dps_table *t = st == DPS_OK ? dps_table_new(DPS_FAM_NCOLS, cont_cols) : NULL;
+	dps_table *ev = fold_out && t ? dps_table_new(6, event_cols) : NULL;
+	if (st == DPS_OK && (!t || (fold_out && !ev)))
 		st = DPS_ENOMEM;
+	if (st != DPS_OK)
 		goto done;
-	}
-	/* the linear mode (Eq. 16) at amplitude DPS_CONT_START, A1 held fixed */
-	cont_point p = {.x = {DPS_CONT_START / sqrt(1 + b * b), b * DPS_CONT_START / sqrt(1 + b * b), 1.0}};
-	constraint k0 = {.kind = CON_LINEAR, .n = {1, 0, 0}, .v = p.x[0]};
-	if (cont_newton(&c, p.x, &k0, p.t) < 0 || cont_floquet(&c, &p)) {
+	/* the linear mode (Eq. 16) at amplitude DPS_CONT_START, A1 held fixed;
+	 * shooting starts at the first requested A1 when it is smaller */
+	double A1_0 = DPS_CONT_START / sqrt(1 + b * b);
+	if (shooting)
+		A1_0 = fmin(A1_0, o->at[0]);
+	cont_point p = {.x = {A1_0, b * A1_0, 1.0}};
+	const constraint k0 = on_coord(0, A1_0);
+	if (cont_newton(&c, &p, &k0) < 0 || cont_floquet(&c, &p)) {
 		st = c.st != DPS_OK ? c.st : DPS_ESOLVER;
 		goto done;
 	}
 	if (p.t[0] + b * p.t[1] < 0)
 		for (int j = 0; j < 3; j++)
 			p.t[j] = -p.t[j];
-	if (o->by == DPS_CONT_STEPS && cont_emit(&c, t, &p, 0)) {
+	if ((o->by == DPS_CONT_STEPS || (shooting && A1_0 == o->at[0])) && cont_emit(&c, t, &p, 0)) {
 		st = DPS_ENOMEM;
 		goto done;
 	}
 	const dps_cont_by foldby = o->by == DPS_CONT_STEPS ? DPS_CONT_A1 : o->by;
 	double folds = 0;
 	double ds = o->ds;
-	const char *why = "step limit";
+	dps_fam_result e = {.why = DPS_FAM_LIMIT};
+	cont_point prev;
+	int have_prev = 0;
+	size_t reported = 0;   /* shooting: the rows progress was told of */
 	size_t step;
 	for (step = 0; step < o->maxsteps; step++) {
 		if (dps_interrupted(ctl)) {
 			st = DPS_EINTERRUPTED;
 			goto done;
 		}
+		if (shooting && t->nrows == o->nat) {
+			report_rows(ctl, t, o->nat, &reported);
+			e.why = DPS_FAM_DONE;
+			break;
+		}
+		/* the step: onto the next requested A1 (shooting) when the
+		 * prediction reaches it within ds, else ds along the family */
+		predictor pr;
+		predictor_of(&p, have_prev ? &prev : NULL, &pr);
 		cont_point q = p;
-		constraint k = {.kind = CON_LINEAR, .n = {p.t[0], p.t[1], p.t[2]}};
-		for (int j = 0; j < 3; j++)
-			q.x[j] = p.x[j] + ds * p.t[j];
-		k.v = p.t[0] * q.x[0] + p.t[1] * q.x[1] + p.t[2] * q.x[2];
+		double sg_land = 0;
+		if (shooting && t->nrows < o->nat) {
+			const double a = o->at[t->nrows];
+			if (have_prev && predict_hermite(&p, &prev, a, q.x)) {
+				sg_land = sqrt((q.x[0] - p.x[0]) * (q.x[0] - p.x[0]) + (q.x[1] - p.x[1]) * (q.x[1] - p.x[1])
+				               + (q.x[2] - p.x[2]) * (q.x[2] - p.x[2]));
+				if (!(sg_land <= ds))
+					sg_land = 0;
+			} else if ((sg_land = predict_landing(&pr, a, ds)) > 0)
+				predict(&pr, sg_land, q.x);
+		}
+		const double sg = sg_land > 0 ? sg_land : ds;
+		if (!(sg_land > 0))
+			predict(&pr, sg, q.x);
+		constraint k = sg_land > 0 ? on_coord(0, o->at[t->nrows])
+		                           : (constraint){.kind = CON_LINEAR, .n = {p.t[0], p.t[1], p.t[2]}, .coord = -1};
+		if (!(sg_land > 0))
+			k.v = p.t[0] * q.x[0] + p.t[1] * q.x[1] + p.t[2] * q.x[2];
 		const double xp[3] = {q.x[0], q.x[1], q.x[2]};
-		int it = cont_newton(&c, q.x, &k, q.t);
+		int it = cont_newton(&c, &q, &k);
 		if (it < 0 && c.st != DPS_OK) {
 			st = c.st;
 			goto done;
 		}
 		double cosang = 0, moved = 0;
 		if (it > 0) {
-			if (q.t[0] * p.t[0] + q.t[1] * p.t[1] + q.t[2] * p.t[2] < 0)
-				for (int j = 0; j < 3; j++)
-					q.t[j] = -q.t[j];
+			orient(q.t, p.t);
 			for (int j = 0; j < 3; j++) {
 				cosang += q.t[j] * p.t[j];
 				moved += (q.x[j] - xp[j]) * (q.x[j] - xp[j]);
 			}
 		}
-		if (it < 0 || cosang < CONT_COS_MIN || sqrt(moved) > ds) {
-			ds *= 0.5;
+		if (it < 0 || cosang < CONT_COS_MIN || sqrt(moved) > sg) {
+			ds = fmin(ds, sg) * 0.5;
 			if (ds < CONT_DS_MIN) {
-				why = "step too small";
+				e.why = DPS_FAM_STEP;
 				break;
 			}
 			continue;
 		}
-		q.s = p.s + ds;
+		q.s = p.s + sg;
 		if (cont_floquet(&c, &q)) {
 			st = c.st;
 			goto done;
 		}
+		/* the ends inside the step: the first fold in A1 (shooting), the
+		 * loss of the fundamental, Eend; the earliest along the family
+		 * becomes the step's end */
+		int have_end = 0;
+		cont_point end;
+		double end_err = 0;
+		dps_fam_end why = DPS_FAM_ENERGY;
+		const cont_event ends[2] = {EV_SLOPE_A1, EV_HARMONIC};
+		for (int i = !shooting; i < 2; i++)
+			if (changes_sign(event_value(&c, ends[i], &p), event_value(&c, ends[i], &q))) {
+				cont_point f;
+				double err;
+				if (cont_locate(&c, ends[i], &p, &q, sg, &f, &err)) {
+					st = c.st;
+					goto done;
+				}
+				if (end_candidate(&have_end, &end, &why, &f, i ? DPS_FAM_HARMONIC : DPS_FAM_FOLD_A1))
+					end_err = err;
+			}
+		if (rest_energy(r, q.x) >= Eend) {
+			/* the point exactly at Eend */
+			const constraint ke = {.kind = CON_ENERGY, .coord = -1, .v = Eend};
+			const double ea = rest_energy(r, p.x), eb = rest_energy(r, q.x);
+			const double th = (Eend - ea) / (eb - ea);
+			cont_point en = q;
+			for (int j = 0; j < 3; j++)
+				en.x[j] = p.x[j] + th * (q.x[j] - p.x[j]);
+			if (cont_newton(&c, &en, &ke) > 0 && cont_floquet(&c, &en) == 0) {
+				orient(en.t, p.t);
+				en.s = p.s + th * sg;
+			} else if (c.st != DPS_OK) {
+				st = c.st;
+				goto done;
+			} else
+				en = q;
+			if (end_candidate(&have_end, &end, &why, &en, DPS_FAM_ENERGY))
+				end_err = 0;
+		}
+		if (have_end)
+			q = end;
 		/* folds: a sign change of dA1/ds, dA2/ds, dE/ds along the family */
 		int fold_here = 0;
 		cont_point fold_at = q;
-		for (int kp = EV_SLOPE_A1; kp <= EV_SLOPE_E; kp++) {
-			const double d0 = event_value(&c, kp, &p), d1 = event_value(&c, kp, &q);
-			if (!((d0 > 0 && d1 <= 0) || (d0 < 0 && d1 >= 0)))
+		for (int kp = EV_SLOPE_A1; kp <= EV_SLOPE_E && !shooting; kp++) {
+			if (!changes_sign(event_value(&c, kp, &p), event_value(&c, kp, &q)))
 				continue;
 			cont_point f;
-			if (cont_locate(&c, kp, &p, &q, ds, &f)) {
+			double err;
+			if (cont_locate(&c, kp, &p, &q, q.s - p.s, &f, &err)) {
 				st = c.st;
 				goto done;
 			}
-			if (event_add(&c, ev, kp + 1, f.x)) {
+			if (event_add(&c, ev, kp + 1, f.x, err)) {
 				st = DPS_ENOMEM;
 				goto done;
 			}
@@ -467,87 +770,92 @@ dps_status dps_nnm_continue(const dps_rods *r, const dps_cont_opts *o, const dps
 			}
 		}
 		/* where the non-trivial pair leaves or rejoins the unit circle */
-		if (p.f.stable != q.f.stable) {
+		if (c.mono && p.f.stable != q.f.stable) {
 			cont_point f;
-			if (cont_locate(&c, EV_CIRCLE, &p, &q, ds, &f)) {
+			double err;
+			if (cont_locate(&c, EV_CIRCLE, &p, &q, q.s - p.s, &f, &err)) {
 				st = c.st;
 				goto done;
 			}
 			const int plus = (q.f.stable ? p.f.z : q.f.z) > 0;
-			if (event_add(&c, ev, (q.f.stable ? 6 : 4) + !plus, f.x)) {
+			if (event_add(&c, ev, (q.f.stable ? 6 : 4) + !plus, f.x, err)) {
 				st = DPS_ENOMEM;
 				goto done;
 			}
 			note_add(ctl, q.f.stable ? "; stable again at E = %.6g (%+g)" : "; unstable from E = %.6g (through %+g)",
 			         rest_energy(r, f.x), plus ? 1.0 : -1.0);
 		}
-		const int ends_energy = rest_energy(r, q.x) >= Eend;
-		if (ends_energy) {
-			/* the last point exactly at Eend */
-			constraint ke = {.kind = CON_ENERGY, .v = Eend};
-			const double ea = rest_energy(r, p.x), eb = rest_energy(r, q.x);
-			const double th = (Eend - ea) / (eb - ea);
-			cont_point e = q;
-			for (int j = 0; j < 3; j++)
-				e.x[j] = p.x[j] + th * (q.x[j] - p.x[j]);
-			if (cont_newton(&c, e.x, &ke, e.t) > 0 && cont_floquet(&c, &e) == 0) {
-				e.s = p.s + th * ds;
-				q = e;
-			} else if (c.st != DPS_OK) {
-				st = c.st;
-				goto done;
-			}
-		}
+		const double Elast = have_end && why == DPS_FAM_ENERGY ? Eend : NAN;
+		int fail = 0;
 		if (o->by == DPS_CONT_STEPS) {
 			folds += fold_here;
-			if (cont_emit(&c, t, &q, folds)) {
-				st = DPS_ENOMEM;
-				goto done;
-			}
-		} else if (fold_here) {
+			fail = cont_emit(&c, t, &q, folds);
+		} else if (shooting && sg_land > 0 && !have_end)
+			fail = cont_emit(&c, t, &q, 0);
+		else if (fold_here) {
 			/* the parameter turns inside the step: land on each side */
-			if (cont_land(&c, o, &p, fold_at.x, folds, NAN, t)
-			    || cont_land(&c, o, &fold_at, q.x, folds + 1, ends_energy ? Eend : NAN, t)) {
-				st = c.st != DPS_OK ? c.st : DPS_ENOMEM;
-				goto done;
-			}
+			fail = cont_land(&c, o, &p, fold_at.x, folds, NAN, t)
+			       || cont_land(&c, o, &fold_at, q.x, folds + 1, Elast, t);
 			folds++;
-		} else if (cont_land(&c, o, &p, q.x, folds, ends_energy ? Eend : NAN, t)) {
+		} else
+			fail = cont_land(&c, o, &p, q.x, folds, Elast, t);
+		if (fail) {
 			st = c.st != DPS_OK ? c.st : DPS_ENOMEM;
 			goto done;
 		}
+		prev = p;
+		have_prev = 1;
 		p = q;
-		if (ctl && ctl->progress)
+		/* shooting: once per requested point found */
+		if (ctl && ctl->progress && !shooting)
 			ctl->progress(ctl->ud, step + 1, o->maxsteps);
-		if (ends_energy) {
-			why = "energy reached";
+		if (shooting)
+			report_rows(ctl, t, o->nat, &reported);
+		if (have_end) {
+			e.why = why;
+			e.err = end_err;
 			break;
 		}
 		if (p.x[2] > DPS_CONT_PERIOD_MAX) {
-			why = "period blow-up near a separatrix";
+			e.why = DPS_FAM_PERIOD;
 			break;
 		}
 		if (fabs(p.x[0]) > CONT_AMPLITUDE_MAX || fabs(p.x[1]) > CONT_AMPLITUDE_MAX) {
-			why = "amplitude reached pi";
+			e.why = DPS_FAM_AMPLITUDE;
 			break;
 		}
 		if (it <= CONT_EASY)
 			ds = fmin(ds * CONT_GROW, CONT_DS_MAX);
 	}
-	if (event_add(&c, ev, 0, p.x)) {
+	for (int j = 0; j < 3; j++)
+		e.x[j] = p.x[j];
+	e.E = rest_energy(r, p.x);
+	e.steps = step;
+	e.worst = c.worst;
+	e.worst_A1 = c.worst_A1;
+	if (e.why == DPS_FAM_HARMONIC) {
+		e.coord = p.o.p1[1] < p.o.p1[0];
+		e.harmonic = dps_quarter_dominant(&c.q, &p.o, e.coord);
+	}
+	if (event_add(&c, ev, 0, p.x, e.err)) {
 		st = DPS_ENOMEM;
 		goto done;
 	}
+	if (res)
+		*res = e;
 	/* the end goes first so that a long list of folds cannot crowd it out */
 	if (ctl) {
-		char rest[sizeof ctl->note];
+		char rest[sizeof ctl->note], why[100];
 		snprintf(rest, sizeof rest, "%s", ctl->note);
 		snprintf(ctl->note, sizeof ctl->note, "mode %d ends at E = %.6g: %s after %zu steps",
-		         o->mode, rest_energy(r, p.x), why, step);
+		         o->mode, e.E, dps_fam_end_string(&e, why, sizeof why), step);
+		if (e.worst > DPS_FAM_ERR_NOTE)
+			note_add(ctl, "; rows near A1 = %.6g good to ~%.0e only", e.worst_A1, e.worst);
 		note_add(ctl, "%s", rest);
 	}
 done:
-	dps_integ_free(c.in, ctl);
+	dps_quarter_free(&c.q);
+	dps_integ_free(c.mono, ctl);
 	if (st != DPS_OK && st != DPS_EINTERRUPTED) {
 		dps_table_free(t);
 		dps_table_free(ev);
@@ -559,4 +867,10 @@ done:
 	else
 		dps_table_free(ev);
 	return st;
+}
+
+dps_status dps_nnm_continue(const dps_rods *r, const dps_cont_opts *o, const dps_tol *tol,
+                            dps_control *ctl, dps_table **out, dps_table **fold_out)
+{
+	return dps_family_follow(r, o, 0, tol, ctl, out, fold_out, NULL);
 }

@@ -1,9 +1,10 @@
 /* dop853.c: DOP853 of Hairer, Norsett and Wanner ("Solving Ordinary
  * Differential Equations I", 2nd ed., Sec. II.10), its step-size control
- * and its dense output, written for the 4 states of Eqs. (6)-(7).  For so
- * small a system SUNDIALS' generic vector operations cost more than the
- * RHS itself (design/SUNDIALS-6.4-NOTES.md, section 6); here each stage is
- * a few fused loops over 4 doubles. */
+ * and its dense output, written for the 4 states of Eqs. (6)-(7) and the
+ * systems that extend them (the variational equations beside the orbit).
+ * For so small a system SUNDIALS' generic vector operations cost more than
+ * the RHS itself (design/SUNDIALS-6.4-NOTES.md, section 6); here each stage
+ * is a few fused loops over 4 doubles (the step is compiled apart for 4). */
 #include <float.h>
 #include <math.h>
 
@@ -104,52 +105,63 @@ static const double dd[4][12] = {
 #define MAX_REJECTS 100
 
 /* f(y), counted. */
-static void rhs(dop853 *d, const double y[4], double f[4])
+static inline void rhs(dop853 *d, const double *y, double *f, size_t n)
 {
 	d->nfev++;
-	dps_rhs(&d->rods, y, f);
+	if (n == DPS_NSTATE)
+		dps_rhs(&d->rods, y, f);
+	else
+		d->sys(&d->rods, n, y, f);
 }
 
-static int finite4(const double v[4])
+static int finite_n(const double *v, size_t n)
 {
-	return isfinite(v[0]) && isfinite(v[1]) && isfinite(v[2]) && isfinite(v[3]);
+	for (size_t i = 0; i < n; i++)
+		if (!isfinite(v[i]))
+			return 0;
+	return 1;
 }
 
-void dop853_init(dop853 *d, const dps_rods *r, double rtol, double atol)
+int dop853_init(dop853 *d, const dps_rods *r, double rtol, double atol, size_t dim,
+                dop853_rhs sys)
 {
-	*d = (dop853){.rods = *r, .rtol = rtol, .atol = atol};
+	if (dim < DPS_NSTATE || dim > DOP853_MAXDIM || (dim > DPS_NSTATE && !sys))
+		return -1;
+	*d = (dop853){.rods = *r, .rtol = rtol, .atol = atol, .dim = dim, .sys = sys};
+	return 0;
 }
 
-int dop853_start(dop853 *d, const double y0[4])
+int dop853_start(dop853 *d, const double *y0)
 {
+	const size_t n = d->dim;
 	d->t = d->told = 0;
 	d->hold = 0;
 	d->have_cont = 0;
 	d->facold = 1e-4;
 	d->rejected = 0;
-	for (int i = 0; i < 4; i++)
+	for (size_t i = 0; i < n; i++)
 		d->y[i] = d->yold[i] = y0[i];
-	rhs(d, d->y, d->f);
-	if (!finite4(d->f))
+	rhs(d, d->y, d->f, n);
+	if (!finite_n(d->f, n))
 		return -1;
 	/* Hairer's HINIT: a step with h^8 |y''| ~ 0.01 in the error weights,
 	 * at most 100 times the explicit Euler guess */
-	double dnf = 0, dny = 0, y1[4], f1[4];
-	for (int i = 0; i < 4; i++) {
+	double dnf = 0, dny = 0, y1[DOP853_MAXDIM], f1[DOP853_MAXDIM];
+	for (int i = 0; i < DPS_NSTATE; i++) {
 		double sk = d->atol + d->rtol * fabs(d->y[i]);
 		dnf += (d->f[i] / sk) * (d->f[i] / sk);
 		dny += (d->y[i] / sk) * (d->y[i] / sk);
 	}
 	double h = dnf <= 1e-10 || dny <= 1e-10 ? 1e-6 : 0.01 * sqrt(dny / dnf);
-	for (int i = 0; i < 4; i++)
+	for (size_t i = 0; i < n; i++)
 		y1[i] = d->y[i] + h * d->f[i];
-	rhs(d, y1, f1);
-	if (!finite4(f1)) {
+	rhs(d, y1, f1, n);
+	if (!finite_n(f1, n)) {
 		d->h = h;
 		return 0;
 	}
 	double der2 = 0;
-	for (int i = 0; i < 4; i++) {
+	for (int i = 0; i < DPS_NSTATE; i++) {
 		double sk = d->atol + d->rtol * fabs(d->y[i]);
 		der2 += ((f1[i] - d->f[i]) / sk) * ((f1[i] - d->f[i]) / sk);
 	}
@@ -160,18 +172,25 @@ int dop853_start(dop853 *d, const double y0[4])
 	return 0;
 }
 
-/* y + h (sum of w_j k_j) for the stages listed. */
+/* y + h (sum of w_j k_j) for the stages listed, over the n states. */
 #define COMB(out, ...)                                                                 \
 	do {                                                                            \
-		for (int i_ = 0; i_ < 4; i_++)                                              \
+		for (size_t i_ = 0; i_ < n; i_++)                                           \
 			out[i_] = y[i_] + h * (__VA_ARGS__);                                    \
 	} while (0)
 
-int dop853_step(dop853 *d, double tend)
+/* One step over n = d->dim states; inlined twice by dop853_step, once with
+ * n = 4 known to the compiler (the loops unrolled) and once for a system.
+ * Only the first DPS_NSTATE states (the orbit) enter the error estimate:
+ * the deviation vectors of a system ride along with the orbit's steps, so
+ * the orbit is integrated exactly as it is alone. */
+static inline __attribute__((always_inline)) int step_n(dop853 *d, double tend, const size_t n)
 {
 	const double *y = d->y, *k1 = d->f;
-	double k2[4], k3[4], k4[4], k5[4], k6[4], k7[4], k8[4], k9[4], k10[4], k11[4], k12[4];
-	double ys[4], y1[4], f1[4];
+	double k2[DOP853_MAXDIM], k3[DOP853_MAXDIM], k4[DOP853_MAXDIM], k5[DOP853_MAXDIM];
+	double k6[DOP853_MAXDIM], k7[DOP853_MAXDIM], k8[DOP853_MAXDIM], k9[DOP853_MAXDIM];
+	double k10[DOP853_MAXDIM], k11[DOP853_MAXDIM], k12[DOP853_MAXDIM];
+	double ys[DOP853_MAXDIM], y1[DOP853_MAXDIM], f1[DOP853_MAXDIM];
 	for (int rejects = 0; rejects < MAX_REJECTS; rejects++) {
 		double h = d->h;
 		int last = 0;
@@ -182,46 +201,46 @@ int dop853_step(dop853 *d, double tend)
 		if (!(h > 16 * DBL_EPSILON * fabs(d->t)))
 			return -1;
 		COMB(ys, a21 * k1[i_]);
-		rhs(d, ys, k2);
+		rhs(d, ys, k2, n);
 		COMB(ys, a31 * k1[i_] + a32 * k2[i_]);
-		rhs(d, ys, k3);
+		rhs(d, ys, k3, n);
 		COMB(ys, a41 * k1[i_] + a43 * k3[i_]);
-		rhs(d, ys, k4);
+		rhs(d, ys, k4, n);
 		COMB(ys, a51 * k1[i_] + a53 * k3[i_] + a54 * k4[i_]);
-		rhs(d, ys, k5);
+		rhs(d, ys, k5, n);
 		COMB(ys, a61 * k1[i_] + a64 * k4[i_] + a65 * k5[i_]);
-		rhs(d, ys, k6);
+		rhs(d, ys, k6, n);
 		COMB(ys, a71 * k1[i_] + a74 * k4[i_] + a75 * k5[i_] + a76 * k6[i_]);
-		rhs(d, ys, k7);
+		rhs(d, ys, k7, n);
 		COMB(ys, a81 * k1[i_] + a84 * k4[i_] + a85 * k5[i_] + a86 * k6[i_] + a87 * k7[i_]);
-		rhs(d, ys, k8);
+		rhs(d, ys, k8, n);
 		COMB(ys, a91 * k1[i_] + a94 * k4[i_] + a95 * k5[i_] + a96 * k6[i_] + a97 * k7[i_]
 		             + a98 * k8[i_]);
-		rhs(d, ys, k9);
+		rhs(d, ys, k9, n);
 		COMB(ys, a101 * k1[i_] + a104 * k4[i_] + a105 * k5[i_] + a106 * k6[i_]
 		             + a107 * k7[i_] + a108 * k8[i_] + a109 * k9[i_]);
-		rhs(d, ys, k10);
+		rhs(d, ys, k10, n);
 		COMB(ys, a111 * k1[i_] + a114 * k4[i_] + a115 * k5[i_] + a116 * k6[i_]
 		             + a117 * k7[i_] + a118 * k8[i_] + a119 * k9[i_] + a1110 * k10[i_]);
-		rhs(d, ys, k11);
+		rhs(d, ys, k11, n);
 		COMB(ys, a121 * k1[i_] + a124 * k4[i_] + a125 * k5[i_] + a126 * k6[i_]
 		             + a127 * k7[i_] + a128 * k8[i_] + a129 * k9[i_] + a1210 * k10[i_]
 		             + a1211 * k11[i_]);
-		rhs(d, ys, k12);
+		rhs(d, ys, k12, n);
 		COMB(y1, b1 * k1[i_] + b6 * k6[i_] + b7 * k7[i_] + b8 * k8[i_] + b9 * k9[i_]
 		             + b10 * k10[i_] + b11 * k11[i_] + b12 * k12[i_]);
-		rhs(d, y1, f1);
+		rhs(d, y1, f1, n);
 		/* a stage that was not finite leaves y1 or f1 so (checked once per
 		 * step, not per stage); like CVODE's recoverable RHS failure, the
 		 * step is retried at a quarter */
-		if (!finite4(y1) || !finite4(f1)) {
+		if (!finite_n(y1, n) || !finite_n(f1, n)) {
 			d->h = 0.25 * h;
 			d->rejected = 1;
 			continue;
 		}
 		/* the error estimate: order 5, weighted against order 3 (Hairer) */
 		double err = 0, err2 = 0;
-		for (int i = 0; i < 4; i++) {
+		for (int i = 0; i < DPS_NSTATE; i++) {
 			double sk = d->atol + d->rtol * fmax(fabs(y[i]), fabs(y1[i]));
 			double e3 = b1 * k1[i] + b6 * k6[i] + b7 * k7[i] + b8 * k8[i] + b9 * k9[i]
 			            + b10 * k10[i] + b11 * k11[i] + b12 * k12[i]
@@ -255,7 +274,7 @@ int dop853_step(dop853 *d, double tend)
 		d->rejected = 0;
 		d->told = d->t;
 		d->hold = h;
-		for (int i = 0; i < 4; i++) {
+		for (size_t i = 0; i < n; i++) {
 			d->yold[i] = y[i];
 			d->k[0][i] = k1[i];
 			d->k[1][i] = k6[i];
@@ -269,7 +288,7 @@ int dop853_step(dop853 *d, double tend)
 		}
 		d->have_cont = 0;
 		d->t = last ? tend : d->t + h;
-		for (int i = 0; i < 4; i++) {
+		for (size_t i = 0; i < n; i++) {
 			d->y[i] = y1[i];
 			d->f[i] = f1[i];
 		}
@@ -281,24 +300,30 @@ int dop853_step(dop853 *d, double tend)
 	return -1;
 }
 
+int dop853_step(dop853 *d, double tend)
+{
+	return d->dim == DPS_NSTATE ? step_n(d, tend, DPS_NSTATE) : step_n(d, tend, d->dim);
+}
+
 /* The coefficients of the dense output of the last step (Hairer's CONTD8),
  * with the 3 extra stages at c14, c15, c16. */
-static void dense_prepare(dop853 *d)
+static inline __attribute__((always_inline)) void dense_prepare_n(dop853 *d, const size_t n)
 {
 	const double h = d->hold, *y = d->yold;
 	const double *k1 = d->k[0], *k6 = d->k[1], *k7 = d->k[2], *k8 = d->k[3], *k9 = d->k[4],
 	             *k10 = d->k[5], *k11 = d->k[6], *k12 = d->k[7], *k13 = d->k[8];
-	double ys[4], k14[4], k15[4], k16[4];
+	/* (ys zeroed only to tell the compiler that every state gets set) */
+	double ys[DOP853_MAXDIM] = {0}, k14[DOP853_MAXDIM], k15[DOP853_MAXDIM], k16[DOP853_MAXDIM];
 	COMB(ys, a141 * k1[i_] + a147 * k7[i_] + a148 * k8[i_] + a149 * k9[i_] + a1410 * k10[i_]
 	             + a1411 * k11[i_] + a1412 * k12[i_] + a1413 * k13[i_]);
-	rhs(d, ys, k14);
+	rhs(d, ys, k14, n);
 	COMB(ys, a151 * k1[i_] + a156 * k6[i_] + a157 * k7[i_] + a158 * k8[i_] + a1511 * k11[i_]
 	             + a1512 * k12[i_] + a1513 * k13[i_] + a1514 * k14[i_]);
-	rhs(d, ys, k15);
+	rhs(d, ys, k15, n);
 	COMB(ys, a161 * k1[i_] + a166 * k6[i_] + a167 * k7[i_] + a168 * k8[i_] + a169 * k9[i_]
 	             + a1613 * k13[i_] + a1614 * k14[i_] + a1615 * k15[i_]);
-	rhs(d, ys, k16);
-	for (int i = 0; i < 4; i++) {
+	rhs(d, ys, k16, n);
+	for (size_t i = 0; i < n; i++) {
 		const double kk[12] = {k1[i], k6[i], k7[i], k8[i], k9[i], k10[i],
 		                       k11[i], k12[i], k13[i], k14[i], k15[i], k16[i]};
 		double ydiff = d->y[i] - y[i], bspl = h * k1[i] - ydiff;
@@ -316,24 +341,32 @@ static void dense_prepare(dop853 *d)
 	d->have_cont = 1;
 }
 
+static void dense_prepare(dop853 *d)
+{
+	if (d->dim == DPS_NSTATE)
+		dense_prepare_n(d, DPS_NSTATE);
+	else
+		dense_prepare_n(d, d->dim);
+}
+
 double dop853_dense_at(dop853 *d, int i, double th)
 {
 	if (!d->have_cont)
 		dense_prepare(d);
 	const double th1 = 1.0 - th;
-	const double (*c)[4] = (const double (*)[4])d->cont;
+	const double (*c)[DOP853_MAXDIM] = (const double (*)[DOP853_MAXDIM])d->cont;
 	double conpar = c[4][i] + th * (c[5][i] + th1 * (c[6][i] + th * c[7][i]));
 	return c[0][i] + th * (c[1][i] + th1 * (c[2][i] + th * (c[3][i] + th1 * conpar)));
 }
 
-void dop853_dense(dop853 *d, double t, double y[4])
+void dop853_dense(dop853 *d, double t, double *y)
 {
 	if (t == d->t) {
-		for (int i = 0; i < 4; i++)
+		for (size_t i = 0; i < d->dim; i++)
 			y[i] = d->y[i];
 		return;
 	}
 	const double th = d->hold > 0 ? (t - d->told) / d->hold : 0.0;
-	for (int i = 0; i < 4; i++)
+	for (size_t i = 0; i < d->dim; i++)
 		y[i] = dop853_dense_at(d, i, th);
 }

@@ -127,9 +127,9 @@ typedef struct dps_control {
 dps_status dps_simulate(const dps_rods *r, const double y0[4], double tend, double dt,
                         const dps_tol *tol, dps_control *ctl, dps_table **out);
 
-/* The bound on tau searched by fscan and nnm: DPS_TAU_MAX_PERIODS linear
- * periods of the slowest mode, 2 pi/omega1 each (Eq. 15).  A quarter period
- * of an NNM is far below it at the amplitudes of the paper. */
+/* The bound on tau searched by fscan: DPS_TAU_MAX_PERIODS linear periods
+ * of the slowest mode, 2 pi/omega1 each (Eq. 15).  A quarter period of an
+ * NNM is far below it at the amplitudes of the paper. */
 #define DPS_TAU_MAX_PERIODS 2.0
 double dps_tau_max(const dps_rods *r);
 
@@ -141,20 +141,26 @@ dps_status dps_fscan_point(const dps_rods *r, double A1, double A2, const dps_to
 dps_status dps_fscan(const dps_rods *r, double A1, const double *A2, size_t n,
                      const dps_tol *tol, dps_control *ctl, dps_table **out);
 
-/* NNM branch of linear mode `mode` (1 or 2) by shooting on Eqs. (6)-(7),
- * followed along A1[0..n) (each finite, nonzero, |A1| < pi).  Columns
- * A1 A2 omega period, then E (energy of the orbit), return_err (largest
- * |y(period) - y(0)| of the four states) and dE (|E(period) - E(0)|).
- * A2 is sought within |p|/2 of the prediction p (the linear mode b A1 at
- * the first point, then extrapolated linearly in A1); where none is found
- * the step in A1 is halved (up to 16 solves per point, down to 1/64 of the
- * step; the points in between are not output).  The quarter period
- * is the first phi = psi crossing as in Fig. 4, or the first phi = 0
- * crossing (f = psi there) when p/A1 is within 0.5 of 1 and phi - psi is
- * ill-conditioned.  When the branch ends early (no root near p, a jump of
- * f instead of a root, an orbit that does not close to 1e-7), returns
- * DPS_EBRANCH with the rows found and ctl->note saying where and why
- * (DPS_EINTERRUPTED also keeps the rows found). */
+/* NNM family of linear mode `mode` (1 or 2) at the amplitudes A1[0..n)
+ * (each finite, nonzero, |A1| < pi, in any order; the orbit at -A1 is the
+ * mirror image of the one at A1).  A row is the orbit from rest at (A1, A2)
+ * that passes phi = psi = 0 at its quarter period tau (f(A2) = 0 of Sec.
+ * 3.2.1, at the quarter period, as an equation in A2 and tau together),
+ * the orbit of the family followed continuously from the linear mode
+ * (Eq. 16) by the continuation of beyond.h, landed on each |A1| in
+ * increasing order with whatever steps it takes between them.  Columns A1
+ * A2 omega period (= 4 tau), then E (energy of the orbit), return_err
+ * (largest |y(period) - y(0)| of the four states) and dE (|E(period) -
+ * E(0)|).  At the default tolerances A2 and omega are good to ~1e-11
+ * relative for any A1 from 1e-8 up (the absolute tolerance scales with the
+ * amplitude); rows good to less than 1e-10 (the quarter-period condition
+ * ill-conditioned, near an internal resonance) are named in ctl->note.
+ * The family ends where dps_nnm_continue's does (Esep, a period over 20
+ * linear periods, an amplitude near pi, phi or psi with most of its power
+ * above the fundamental, no step possible) or at its first fold in A1,
+ * where A1 turns back: when that comes before an asked |A1|, returns
+ * DPS_EBRANCH with the rows before the first such A1 in the order asked and
+ * ctl->note saying where and why (DPS_EINTERRUPTED also keeps the rows). */
 dps_status dps_nnm(const dps_rods *r, int mode, const double *A1, size_t n,
                    const dps_tol *tol, dps_control *ctl, dps_table **out);
 

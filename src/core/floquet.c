@@ -2,6 +2,8 @@
  * matrix (the symplectic characteristic polynomial of beyond.h), and the
  * multipliers of the NNM orbits that dps_nnm finds by shooting. */
 #include <math.h>
+#include <stdio.h>
+#include <string.h>
 
 #include "core/beyond.h"
 
@@ -117,6 +119,12 @@ dps_status dps_floquet_nnm(const dps_rods *r, int mode, const double *A1, size_t
 		if (dps_table_add_row(t, row) != 0) {
 			st = DPS_ENOMEM;
 			break;
+		}
+		if (fmax(row[10], row[11]) > DPS_FLOQUET_ERR && ctl) {
+			const size_t len = strlen(ctl->note);
+			snprintf(ctl->note + len, sizeof ctl->note - len,
+			         "%sthe multipliers at A1 = %.8g are good to ~%.0e only (trivial_err, det_err)",
+			         len ? "; " : "", y0[0], fmax(row[10], row[11]));
 		}
 		st = branch;
 	}

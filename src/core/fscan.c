@@ -14,20 +14,22 @@ double dps_tau_max(const dps_rods *r)
 	return DPS_TAU_MAX_PERIODS * 2.0 * DPS_PI / lm.omega[0];
 }
 
-dps_status dps_shoot(dps_integ *in, double A1, double A2, dps_event ev, double tmax,
-                     dps_control *ctl, double *f, double *tau)
+/* Start (A1, A2) at rest and stop at the first phi = psi before tmax: *tau
+ * is its time and *f = phi there (Fig. 4); both NAN when none comes. */
+static dps_status shoot(dps_integ *in, double A1, double A2, double tmax, dps_control *ctl,
+                        double *f, double *tau)
 {
 	const double y0[4] = {A1, A2, 0, 0};
 	double y[4], t;
 	int found;
 	*f = *tau = NAN;
-	dps_status st = dps_integ_start(in, y0, ev);
+	dps_status st = dps_integ_start(in, y0, DPS_EVENT_PHI_EQ_PSI);
 	if (st == DPS_OK)
 		st = dps_integ_until_event(in, tmax, &t, y, &found, ctl);
 	if (st != DPS_OK || !found)
 		return st;
 	*tau = t;
-	*f = ev == DPS_EVENT_PHI_ZERO ? y[DPS_PSI] : y[DPS_PHI];
+	*f = y[DPS_PHI];
 	return DPS_OK;
 }
 
@@ -47,7 +49,7 @@ dps_status dps_fscan_point(const dps_rods *r, double A1, double A2, const dps_to
 	dps_status st = dps_integ_new_kind(r, tol, dps_integrator_of(ctl), &in);
 	if (st != DPS_OK)
 		return st;
-	st = dps_shoot(in, A1, A2, DPS_EVENT_PHI_EQ_PSI, dps_tau_max(r), ctl, f, tau);
+	st = shoot(in, A1, A2, dps_tau_max(r), ctl, f, tau);
 	dps_integ_free(in, ctl);
 	return st;
 }
@@ -76,8 +78,7 @@ static dps_status fscan_one(void *ud, int w, size_t i, dps_control *wctl)
 	}
 	double *row = j->rows + 3 * i;
 	row[0] = j->A2[i];
-	return dps_shoot(j->in[w], j->A1, j->A2[i], DPS_EVENT_PHI_EQ_PSI, j->tmax, wctl, &row[1],
-	                 &row[2]);
+	return shoot(j->in[w], j->A1, j->A2[i], j->tmax, wctl, &row[1], &row[2]);
 }
 
 dps_status dps_fscan(const dps_rods *r, double A1, const double *A2, size_t n,

@@ -1,8 +1,8 @@
-/* integrate.c: the integrators over Eqs. (6)-(7): DOP853 (dop853.c) with
- * events located on its dense output, or CVODE (Adams, Newton with a dense
- * difference-quotient Jacobian) with its root finder, which also takes a
- * larger system that contains Eqs. (6)-(7) (the state first); chunked so
- * that the interrupt flag is polled, and reused across many short runs. */
+/* integrate.c: the integrators over Eqs. (6)-(7), or a larger system that
+ * contains them (the state first): DOP853 (dop853.c) with events located
+ * on its dense output, or CVODE (Adams, Newton with a dense
+ * difference-quotient Jacobian) with its root finder; chunked so that the
+ * interrupt flag is polled, and reused across many short runs. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -32,7 +32,8 @@
 struct dps_integ {
 	dps_rods rods;
 	dps_integrator kind;
-	size_t dim;        /* DPS_NSTATE, or more for a system that extends it (CVODE) */
+	size_t dim;        /* DPS_NSTATE, or more for a system that extends it */
+	double rtol, atol; /* as asked; the absolute one scaled by dps_integ_scale_atol */
 	dps_integ_rhs rhs;
 	dop853 dop;        /* DPS_INTEGRATOR_DOP853 */
 	SUNContext ctx;    /* DPS_INTEGRATOR_CVODE: the rest */
@@ -83,7 +84,6 @@ static double event_value(dps_event ev, const double Y[4])
 	double v;
 	switch (ev) {
 	case DPS_EVENT_PHI_EQ_PSI: v = Y[DPS_PHI] - Y[DPS_PSI]; break;
-	case DPS_EVENT_PHI_ZERO: v = Y[DPS_PHI]; break;
 	case DPS_EVENT_DPHI_DOWN: v = Y[DPS_DPHI]; break;
 	default: v = 1.0; break;
 	}
@@ -181,13 +181,14 @@ static dps_status integ_new_cvode(dps_integ *in, const dps_tol *tol)
 	return DPS_OK;
 }
 
-/* A solver of kind `kind` for a system of dim states; DOP853 only for the
- * motion itself (dim = DPS_NSTATE, rhs = integ_motion). */
+/* A solver of kind `kind` (CVODE or DOP853) for a system of dim states;
+ * DOP853 up to DOP853_MAXDIM, the motion itself by dps_rhs. */
 static dps_status integ_create(const dps_rods *r, const dps_tol *tol, dps_integrator kind, size_t dim,
                                dps_integ_rhs rhs, dps_integ **out)
 {
 	*out = NULL;
-	if (dps_rods_check(r) != DPS_OK || dps_tol_check(tol) != DPS_OK || dim < DPS_NSTATE || !rhs)
+	if (dps_rods_check(r) != DPS_OK || dps_tol_check(tol) != DPS_OK || dim < DPS_NSTATE || !rhs
+	    || (kind == DPS_INTEGRATOR_DOP853 && dim > DOP853_MAXDIM))
 		return DPS_EPARAM;
 	dps_integ *in = calloc(1, sizeof *in);
 	if (!in)
@@ -195,9 +196,11 @@ static dps_status integ_create(const dps_rods *r, const dps_tol *tol, dps_integr
 	in->rods = *r;
 	in->dim = dim;
 	in->rhs = rhs;
-	in->kind = kind == DPS_INTEGRATOR_CVODE || dim != DPS_NSTATE ? DPS_INTEGRATOR_CVODE : DPS_INTEGRATOR_DOP853;
+	in->rtol = tol->rtol;
+	in->atol = tol->atol;
+	in->kind = kind == DPS_INTEGRATOR_CVODE ? DPS_INTEGRATOR_CVODE : DPS_INTEGRATOR_DOP853;
 	if (in->kind == DPS_INTEGRATOR_DOP853)
-		dop853_init(&in->dop, r, tol->rtol, tol->atol);
+		dop853_init(&in->dop, r, tol->rtol, tol->atol, dim, dim == DPS_NSTATE ? NULL : rhs);
 	else if (integ_new_cvode(in, tol) != DPS_OK) {
 		dps_integ_free(in, NULL);
 		return DPS_ENOMEM;
@@ -217,10 +220,22 @@ dps_status dps_integ_new(const dps_rods *r, const dps_tol *tol, dps_integ **out)
 	return dps_integ_new_kind(r, tol, dps_integrator_of(NULL), out);
 }
 
-dps_status dps_integ_new_system(const dps_rods *r, const dps_tol *tol, size_t dim,
-                                dps_integ_rhs rhs, dps_integ **out)
+dps_status dps_integ_new_system(const dps_rods *r, const dps_tol *tol, dps_integrator kind,
+                                size_t dim, dps_integ_rhs rhs, dps_integ **out)
 {
-	return integ_create(r, tol, DPS_INTEGRATOR_CVODE, dim, rhs, out);
+	return integ_create(r, tol, kind, dim, rhs, out);
+}
+
+dps_status dps_integ_scale_atol(dps_integ *in, double scale)
+{
+	const double atol = in->atol * scale;
+	if (!(atol > 0) || !isfinite(atol))
+		return DPS_EPARAM;
+	if (in->kind == DPS_INTEGRATOR_DOP853) {
+		in->dop.atol = atol;
+		return DPS_OK;
+	}
+	return CVodeSStolerances(in->cv, in->rtol, atol) == CV_SUCCESS ? DPS_OK : DPS_EINTEGRATOR;
 }
 
 void dps_integ_free(dps_integ *in, dps_control *ctl)
@@ -315,7 +330,7 @@ static double event_dense(dps_integ *in, double th)
 	dop853 *d = &in->dop;
 	if (in->event == DPS_EVENT_PHI_EQ_PSI)
 		return dop853_dense_at(d, DPS_PHI, th) - dop853_dense_at(d, DPS_PSI, th);
-	return dop853_dense_at(d, in->event == DPS_EVENT_PHI_ZERO ? DPS_PHI : DPS_DPHI, th);
+	return dop853_dense_at(d, DPS_DPHI, th);
 }
 
 /* The event inside the last step between theta = a and b, g(a) = ga and
@@ -358,7 +373,6 @@ static double event_slope(dps_event ev, const double y[4], const double f[4])
 {
 	switch (ev) {
 	case DPS_EVENT_PHI_EQ_PSI: return y[DPS_DPHI] - y[DPS_DPSI];
-	case DPS_EVENT_PHI_ZERO: return y[DPS_DPHI];
 	case DPS_EVENT_DPHI_DOWN: return f[DPS_DPHI];
 	default: return 0;
 	}
@@ -415,7 +429,7 @@ static int dop_step(dps_integ *in, double tend)
  * then found on the dense output.  A step that held an event is not
  * searched again: the next call goes on from its end (at most one event
  * per step; the Poincare section, + to - only, cannot have two). */
-static dps_status dop_until_event(dps_integ *in, double tmax, double *t, double y[4],
+static dps_status dop_until_event(dps_integ *in, double tmax, double *t, double *y,
                                   int *found, dps_control *ctl)
 {
 	dop853 *d = &in->dop;
@@ -450,7 +464,7 @@ static dps_status dop_until_event(dps_integ *in, double tmax, double *t, double 
 	return DPS_OK;
 }
 
-static dps_status dop_advance(dps_integ *in, double tout, double tend, double y[4],
+static dps_status dop_advance(dps_integ *in, double tout, double tend, double *y,
                               dps_control *ctl)
 {
 	dop853 *d = &in->dop;

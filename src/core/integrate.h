@@ -12,7 +12,6 @@
 typedef enum {
 	DPS_EVENT_NONE,
 	DPS_EVENT_PHI_EQ_PSI,  /* phi - psi = 0, either direction (f(A2), Fig. 4) */
-	DPS_EVENT_PHI_ZERO,    /* phi = 0, either direction (NNM of rods with b ~ 1) */
 	DPS_EVENT_DPHI_DOWN    /* dphi = 0 from + to - (Poincare section) */
 } dps_event;
 
@@ -35,10 +34,16 @@ dps_status dps_integ_new(const dps_rods *r, const dps_tol *tol, dps_integ **out)
  * first DPS_NSTATE of which are (phi, psi, dphi, dpsi) of Eqs. (6)-(7), so
  * the events keep their meaning. */
 typedef void (*dps_integ_rhs)(const dps_rods *r, size_t dim, const double *y, double *dy);
-/* A solver of that system (dim >= DPS_NSTATE), always CVODE; every state
- * array passed to the functions below then holds dim values. */
-dps_status dps_integ_new_system(const dps_rods *r, const dps_tol *tol, size_t dim,
-                                dps_integ_rhs rhs, dps_integ **out);
+/* A solver of that system (dim >= DPS_NSTATE; DOP853 up to 20 states, its
+ * steps chosen for the first DPS_NSTATE alone, CVODE for any dim, its
+ * steps for all of them); every state array passed to the functions below
+ * then holds dim values. */
+dps_status dps_integ_new_system(const dps_rods *r, const dps_tol *tol, dps_integrator kind,
+                                size_t dim, dps_integ_rhs rhs, dps_integ **out);
+/* The absolute tolerance from the next start on: tol->atol times scale
+ * (> 0), e.g. the amplitude of a small orbit, so that its error is
+ * relative to its size (an atol of 1e-13 is 1e-5 of an orbit of 1e-8). */
+dps_status dps_integ_scale_atol(dps_integ *in, double scale);
 /* Adds the RHS evaluations spent to ctl->rhs_evals (ctl may be NULL). */
 void dps_integ_free(dps_integ *in, dps_control *ctl);
 
@@ -54,13 +59,6 @@ dps_status dps_integ_advance(dps_integ *in, double tout, double tend, double *y,
  * and (t, y) at the event, or *found = 0 and (tmax, y(tmax)). */
 dps_status dps_integ_until_event(dps_integ *in, double tmax, double *t, double *y,
                                  int *found, dps_control *ctl);
-
-/* Shooting (fscan.c): start (A1, A2) at rest and stop at the first event ev
- * (DPS_EVENT_PHI_EQ_PSI or DPS_EVENT_PHI_ZERO) before tmax; *tau is its
- * time and *f = phi there for phi = psi (Fig. 4), psi there for phi = 0.
- * Both NAN when no event comes before tmax. */
-dps_status dps_shoot(dps_integ *in, double A1, double A2, dps_event ev, double tmax,
-                     dps_control *ctl, double *f, double *tau);
 
 /* 1 when the caller's interrupt flag is raised (ctl and its flag may be NULL). */
 int dps_interrupted(const dps_control *ctl);

@@ -66,7 +66,7 @@ dps_status dps_lyapunov(const dps_rods *r, const double *E, size_t nE, const dou
 	if ((double)nE * (double)npsi * 5 > (double)DPS_TABLE_MAX_CELLS)
 		return DPS_ENOMEM;
 	dps_integ *in;
-	dps_status st = dps_integ_new_system(r, tol, LYAP_DIM, dps_tangent_rhs, &in);
+	dps_status st = dps_integ_new_system(r, tol, DPS_INTEGRATOR_CVODE, LYAP_DIM, dps_tangent_rhs, &in);
 	if (st != DPS_OK)
 		return st;
 	dps_table *t = dps_table_new(5, lyap_cols);

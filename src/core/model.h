@@ -12,6 +12,7 @@
  * det M = la (12 mu + 4 - 9 mu c^2) >= la (3 mu + 4) > 0, so (a1, a2) =
  * (phi'', psi'') in closed form. */
 typedef struct {
+	double sp, cp, ss, cs;   /* sin, cos of phi and of psi */
 	double c, s;
 	double F1, F2;
 	double det;
@@ -27,6 +28,7 @@ static inline void dps_model_terms_of(const dps_rods *r, const double y[4], dps_
 	double sp, cp, ss, cs;
 	sincos(y[DPS_PHI], &sp, &cp);
 	sincos(y[DPS_PSI], &ss, &cs);
+	m->sp = sp, m->cp = cp, m->ss = ss, m->cs = cs;
 	m->c = cp * cs + sp * ss;   /* cos(phi - psi) */
 	m->s = sp * cs - cp * ss;   /* sin(phi - psi) */
 	m->F1 = -3.0 * la * mu * m->s * w2 * w2 - (6.0 * mu + 3.0) * sp;

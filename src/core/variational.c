@@ -8,20 +8,18 @@
 #include "core/integrate.h"
 #include "core/variational.h"
 
-void dps_rhs_jacobian(const dps_rods *r, const double y[4], double J[16])
+/* J from the terms m of Eqs. (6)-(7) at y. */
+static void jacobian_of(const dps_rods *r, const double y[4], const dps_model_terms *m, double J[16])
 {
 	const double mu = r->mu, la = r->lambda;
 	const double w1 = y[DPS_DPHI], w2 = y[DPS_DPSI];
 	/* dps_rhs: a1 = N1/det, a2 = N2/det (model.h) with
 	 * N1 = 2 la F1 - 3 la mu c F2,  N2 = (6mu+2) F2 - 3 c F1.  Derivatives by
 	 * (phi, psi, w1, w2); d/dphi c = -s, d/dpsi c = s, d/dphi s = c, d/dpsi s = -c. */
-	dps_model_terms m;
-	dps_model_terms_of(r, y, &m);
-	const double c = m.c, s = m.s, F1 = m.F1, F2 = m.F2, det = m.det, a1 = m.a1, a2 = m.a2;
-	const double F1x[4] = {-3.0 * la * mu * c * w2 * w2 - (6.0 * mu + 3.0) * cos(y[DPS_PHI]),
+	const double c = m->c, s = m->s, F1 = m->F1, F2 = m->F2, det = m->det, a1 = m->a1, a2 = m->a2;
+	const double F1x[4] = {-3.0 * la * mu * c * w2 * w2 - (6.0 * mu + 3.0) * m->cp,
 	                       3.0 * la * mu * c * w2 * w2, 0.0, -6.0 * la * mu * s * w2};
-	const double F2x[4] = {3.0 * c * w1 * w1, -3.0 * c * w1 * w1 - 3.0 * cos(y[DPS_PSI]),
-	                       6.0 * s * w1, 0.0};
+	const double F2x[4] = {3.0 * c * w1 * w1, -3.0 * c * w1 * w1 - 3.0 * m->cs, 6.0 * s * w1, 0.0};
 	const double cx[4] = {-s, s, 0.0, 0.0};
 	const double detd = 18.0 * la * mu * c * s;   /* d det/d(phi - psi) */
 	const double detx[4] = {detd, -detd, 0.0, 0.0};
@@ -33,6 +31,13 @@ void dps_rhs_jacobian(const dps_rods *r, const double y[4], double J[16])
 		J[2 * 4 + j] = (N1x - a1 * detx[j]) / det;
 		J[3 * 4 + j] = (N2x - a2 * detx[j]) / det;
 	}
+}
+
+void dps_rhs_jacobian(const dps_rods *r, const double y[4], double J[16])
+{
+	dps_model_terms m;
+	dps_model_terms_of(r, y, &m);
+	jacobian_of(r, y, &m, J);
 }
 
 void dps_energy_gradient(const dps_rods *r, const double y[4], double g[4])
@@ -49,14 +54,23 @@ void dps_energy_gradient(const dps_rods *r, const double y[4], double g[4])
 
 void dps_tangent_rhs(const dps_rods *r, size_t dim, const double *y, double *dy)
 {
+	/* the terms once for the orbit (the same values as dps_rhs, so the
+	 * orbit integrated with its deviations is the orbit alone) and J */
+	dps_model_terms m;
 	double J[16];
-	dps_rhs(r, y, dy);
-	dps_rhs_jacobian(r, y, J);
+	dps_model_terms_of(r, y, &m);
+	dy[DPS_PHI] = y[DPS_DPHI];
+	dy[DPS_PSI] = y[DPS_DPSI];
+	dy[DPS_DPHI] = m.a1;
+	dy[DPS_DPSI] = m.a2;
+	jacobian_of(r, y, &m, J);
+	/* rows 0 and 1 of J select the velocities */
 	for (size_t k = DPS_NSTATE; k + DPS_NSTATE <= dim; k += DPS_NSTATE) {
 		const double *v = y + k;
-		for (int i = 0; i < 4; i++)
-			dy[k + i] = J[4 * i] * v[0] + J[4 * i + 1] * v[1] + J[4 * i + 2] * v[2]
-			            + J[4 * i + 3] * v[3];
+		dy[k + 0] = v[2];
+		dy[k + 1] = v[3];
+		dy[k + 2] = J[8] * v[0] + J[9] * v[1] + J[10] * v[2] + J[11] * v[3];
+		dy[k + 3] = J[12] * v[0] + J[13] * v[1] + J[14] * v[2] + J[15] * v[3];
 	}
 }
 
@@ -102,7 +116,7 @@ dps_status dps_monodromy(const dps_rods *r, const double y0[4], double T, const 
 	if (!(T > 0) || !isfinite(T))
 		return DPS_EPARAM;
 	dps_integ *in;
-	dps_status st = dps_integ_new_system(r, tol, DPS_TANGENT_DIM, dps_tangent_rhs, &in);
+	dps_status st = dps_integ_new_system(r, tol, DPS_INTEGRATOR_CVODE, DPS_TANGENT_DIM, dps_tangent_rhs, &in);
 	if (st != DPS_OK)
 		return st;
 	st = dps_tangent_run(in, y0, T, ctl, M, yT);

@@ -173,6 +173,8 @@ static int cmd_compare(dps_call *c, value *out)
 		if (st == DPS_EBRANCH)
 			analysis_warn(c, "%s: %s", method, ctl.note);
 		st = dps_nnm(&r, mode, A1, n, &tol, &ctl, &ts);
+		if (st == DPS_OK && ctl.note[0])
+			analysis_warn(c, "shooting: %s", ctl.note);
 		if (st == DPS_EBRANCH && ts) {
 			analysis_warn(c, "shooting: %s", ctl.note);
 			st = DPS_OK;

@@ -36,6 +36,9 @@ static int cmd_floquet(dps_call *c, value *out)
 	dps_table *t = NULL;
 	dps_status st = dps_floquet_nnm(&r, (int)call_num(c, 0), A1, n, &tol, &ctl, &t);
 	free(A1);
+	/* the orbits of nnm: all of them, but some only to fewer digits */
+	if (st == DPS_OK && ctl.note[0])
+		analysis_warn(c, "%s", ctl.note);
 	return analysis_finish(c, st, &ctl, t, out);
 }
 
@@ -117,6 +120,11 @@ static int cmd_nnmfolds(dps_call *c, value *out)
 		return -1;
 	dps_status st = dps_nnm_continue(&r, &o, &tol, &ctl, &t, &ev);
 	dps_table_free(t);
+	/* the events known to fewer digits than printed (the end itself is in the table) */
+	for (size_t i = 0; st == DPS_OK && i < ev->nrows; i++)
+		if (dps_table_get(ev, i, 5) > DPS_CONT_EVENT_ERR)
+			analysis_warn(c, "the event of kind %g at E = %.6g is located to ~%.0e only (err)",
+			              dps_table_get(ev, i, 0), dps_table_get(ev, i, 3), dps_table_get(ev, i, 5));
 	return analysis_finish(c, st, &ctl, ev, out);
 }
 
@@ -216,32 +224,41 @@ static const dps_param p_lyapunov[] = {
 const dps_builtin dps_beyond_commands[] = {
 	{"floquet", 1, p_floquet, 2, 0, cmd_floquet, "Floquet multipliers of the NNM orbits",
 	 "A1 A2 omega period re1 im1 re2 im2 stable z trivial_err det_err", "Sect. 3.2.1 (orbits)",
-	 "The orbits of `nnm` (same arguments) and their monodromy matrix M, integrated with the "
-	 "variational equations of Eqs. (6)-(7) over one period.  M is symplectic, so with "
+	 "The orbits of `nnm` (same arguments, same end and warnings) and their monodromy matrix M, "
+	 "integrated with the variational equations of Eqs. (6)-(7) over one period.  M is symplectic, so with "
 	 "a = tr M, b = (a^2 - tr M^2)/2 the multipliers l solve z^2 - a z + b - 2 = 0, z = l + 1/l: "
 	 "the root nearer 2 is the trivial pair (l = 1), the other z the non-trivial pair "
 	 "(re1, im1), (re2, im2).  stable = 1 when that pair lies on the unit circle within 1e-4 "
-	 "(|z| <= 2); it leaves through +1 at z = 2, through -1 at z = -2.  trivial_err = |z_trivial - 2|, "
-	 "det_err = |det M - 1| check the integration.",
+	 "(|z| <= 2); it leaves through +1 at z = 2, through -1 at z = -2.  The multipliers are good to "
+	 "about the error of M, 1e-10 to 1e-9 at the default tolerances; trivial_err = |z_trivial - 2| and "
+	 "det_err = |det M - 1| measure it for each orbit, and a warning names orbits where either is "
+	 "over 1e-9.",
 	 "floquet mode=2 A1=0.2:0.2:0.6"},
 	{"nnmcont", 1, p_nnmcont, 6, 0, cmd_nnmcont, "NNM families by pseudo-arclength continuation",
-	 "A1 A2 omega period E s fold stable re1 im1 re2 im2 z return_err", "Eqs. (6)-(8), (11), (16)",
-	 "The family of linear mode `mode` (Eq. 16) continued as brake orbits: from rest at (A1, A2), "
-	 "at rest again at T/2 (dphi = dpsi = 0), in the unknowns (A1, A2, T/T_lin).  Newton uses the "
-	 "half-period sensitivities of the variational equations; tangent predictor, arclength corrector, "
-	 "step halved on failure and grown after easy steps, so folds are passed.  omega = 2 pi/period, "
-	 "E from Eq. (8), s the arclength, fold the number of folds of the output parameter (A1 for "
-	 "by = \"steps\") passed before the row, stable and the non-trivial multipliers as in `floquet`, "
-	 "return_err = max |y(T) - y(0)|.  The family ends at Eend (default Esep), at a period over 20 "
-	 "linear periods (a separatrix), at an amplitude near pi, or when the step gets below 1e-7; the "
-	 "warning names the end, the folds and the stability changes (see nnmfolds).",
+	 "A1 A2 omega period E s fold stable re1 im1 re2 im2 z return_err dE", "Eqs. (6)-(8), (11), (16)",
+	 "The family of linear mode `mode` (Eq. 16) continued as the orbits from rest at (A1, A2) "
+	 "through phi = psi = 0 at T/4 (as for nnm; at rest again at -(A1, A2) at T/2), in the unknowns "
+	 "(A1, A2, T/T_lin).  Newton uses the quarter-period sensitivities of the variational equations; "
+	 "tangent predictor bent by the last point's curvature, arclength corrector, step halved on "
+	 "failure and grown after easy steps, so folds are passed.  omega = 2 pi/period, E from Eq. (8), "
+	 "s the arclength, fold the number of folds of the output parameter (A1 for by = \"steps\") passed "
+	 "before the row, stable and the non-trivial multipliers as in `floquet`, return_err = "
+	 "max |y(T) - y(0)|, dE = |E(T) - E(0)|.  A2 and omega are good to about 1e-11 relative, as for "
+	 "nnm.  The family ends at Eend (default Esep), where phi or psi has most of its power above the "
+	 "fundamental (no longer a normal mode: an internal resonance), at a period over 20 linear periods "
+	 "(a separatrix), at an amplitude near pi, or when the step gets below 1e-7; the warning names the "
+	 "end, the folds and the stability changes (see nnmfolds), and rows good to fewer than 10 digits.",
 	 "nnmcont mode=2 by=\"A1\" at=0.1:0.1:0.3"},
 	{"nnmfolds", 1, p_nnmfolds, 4, 0, cmd_nnmfolds, "folds, bifurcations and the end of an NNM family",
-	 "kind A1 A2 E omega", "Eqs. (8), (11)",
+	 "kind A1 A2 E omega err", "Eqs. (8), (11)",
 	 "The events met by `nnmcont` along family `mode`: kind 1, 2, 3 a fold in A1, A2, E (its "
-	 "derivative along the family changes sign; located by the secant of the derivative), "
+	 "derivative along the family changes sign; located by regula falsi on it), "
 	 "kind 4, 5 the non-trivial Floquet pair leaving the unit circle through +1, -1 (stability "
-	 "lost), kind 6, 7 returning through +1, -1, kind 0 the last point of the family.",
+	 "lost), kind 6, 7 returning through +1, -1, kind 0 the last point of the family.  err is how "
+	 "far along the family (arclength in A1, A2, T/T_lin) the event may be from its row: the noise "
+	 "of what changes sign there over its slope, 1e-11 or less for a sharp fold, 0 for an end that "
+	 "is not located (the last point reached, or the landing on Eend); A1 .. omega are good to about "
+	 "err times their rates along the family, and a warning names an event with err over 1e-9.",
 	 "nnmfolds mode=2 ds=0.05"},
 	{"fep", 1, p_fep, 1, 0, cmd_fep, "frequency-energy data of both NNM families",
 	 "mode E omega stable rho p q A1 A2 period", "Eqs. (8), (15)",

@@ -181,6 +181,9 @@ static int cmd_nnm(dps_call *c, value *out)
 	dps_table *t = NULL;
 	dps_status st = dps_nnm(&r, (int)mode, A1, l->n, &tol, &ctl, &t);
 	free(A1);
+	/* all rows, but some only to fewer digits than printed */
+	if (st == DPS_OK && ctl.note[0])
+		analysis_warn(c, "%s", ctl.note);
 	return analysis_finish(c, st, &ctl, t, out);
 }
 
@@ -257,7 +260,7 @@ static const dps_param p_fscan[] = {
 };
 static const dps_param p_nnm[] = {
 	{"mode", P_INT, NULL, "1: in-phase NNM1, 2: out-of-phase NNM2"},
-	{"A1", P_NUMLIST, NULL, "phi(0) amplitudes, rad, in the order the branch is followed"},
+	{"A1", P_NUMLIST, NULL, "phi(0) amplitudes, rad, any order (-A1: the mirror image of A1)"},
 };
 static const dps_param p_poincare[] = {
 	{"E", P_NUM, NULL, "energy, in [Emin, Emax]"},
@@ -294,9 +297,15 @@ const dps_builtin dps_analysis_commands[] = {
 	 "fscan A1=0.3 A2=-0.6:0.3:0.6"},
 	{"nnm", 1, p_nnm, 2, 0, cmd_nnm, "nonlinear normal modes by shooting",
 	 "A1 A2 omega period", "Sect. 3.2.1, Figs. 5-6",
-	 "For each A1, the A2 with f(A2) = 0 on the branch of linear mode `mode`, followed along "
-	 "the A1 list from the linear ratio; omega = 2 pi/period, period = 4 tau.  The branch ends "
-	 "(with a warning) where no root lies near the prediction.",
+	 "For each A1, the orbit from rest at (A1, A2) through phi = psi = 0 at its quarter period "
+	 "tau (f(A2) = 0 at the quarter period, A2 and tau solved together), on the family of linear "
+	 "mode `mode` (Eq. 16) followed continuously from it as nnmcont follows it; omega = 2 pi/period, "
+	 "period = 4 tau.  Then E, return_err = max |y(period) - y(0)| and dE = |E(period) - E(0)|.  "
+	 "A2 and omega are good to about 1e-11 relative at the default tolerances, for any A1 from "
+	 "1e-8 up.  The family ends (a warning says where and why; the rows before the first A1 past "
+	 "the end are kept) at its first fold in A1, at Esep (Eq. 11), where phi or psi has most of its "
+	 "power above the fundamental (an internal resonance), at a period over 20 linear periods, or "
+	 "where it cannot be followed; a warning also names rows good to fewer than 10 digits.",
 	 "nnm mode=1 A1=0.1:0.1:0.3"},
 	{"poincare", 1, p_poincare, 3, 0, cmd_poincare, "Poincare section at fixed energy",
 	 "orbit psi dpsi", "Sect. 2.2, Fig. 3",

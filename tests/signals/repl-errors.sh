@@ -15,7 +15,7 @@ sleep 0.5
 type 'x = 5' Enter
 type 'y = x +)' Enter
 type 'print nosuch' Enter
-type 'nnm mode=1 A1=0.001:0.001:3' Enter
+type 'nnm mode=1 A1=0.00001:0.00001:1' Enter
 type C-c
 type 'print x + 1' Enter
 type 'mu = nan; linear' Enter
@@ -31,9 +31,9 @@ dps> print nosuch
 <stdin>:1:7: error: unknown name 'nosuch'
 print nosuch
       ^
-dps> nnm mode=1 A1=0.001:0.001:3
+dps> nnm mode=1 A1=0.00001:0.00001:1
 <stdin>:1:1: error: nnm: interrupted
-nnm mode=1 A1=0.001:0.001:3
+nnm mode=1 A1=0.00001:0.00001:1
 ^
 dps> print x + 1
 6

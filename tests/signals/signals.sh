@@ -33,7 +33,7 @@ stop() {
 	fi
 }
 
-stop INT 130 "<eval>:1:1: error: nnm: interrupted" "nnm mode=1 A1=0.001:0.001:3"
+stop INT 130 "<eval>:1:1: error: nnm: interrupted" "nnm mode=1 A1=0.00001:0.00001:1"
 stop INT 130 "<eval>:1:1: error: poincare: interrupted" "poincare E=-1.9 psi0=0.1 crossings=100000"
 stop INT 130 "<eval>:1:1: error: simulate: interrupted" "simulate phi0=1 psi0=1.2 tend=1e6 dt=1"
 stop INT 130 "<eval>:1:8: error: fscan: interrupted" "x = 1; fscan(A1=0.3, A2=-1:0.000001:1)"
@@ -43,7 +43,7 @@ if "$dps" -e 'help hb' > /dev/null 2>&1; then
 else
 	echo "skip: no hb command in this build"
 fi
-stop TERM 143 "<eval>:1:1: error: nnm: interrupted" "nnm mode=1 A1=0.001:0.001:3"
+stop TERM 143 "<eval>:1:1: error: nnm: interrupted" "nnm mode=1 A1=0.00001:0.00001:1"
 stop HUP 129 "<eval>:1:1: error: interrupted" "while 1 { x = 1 }"
 
 # A reader that goes away: no message, whatever the status (SIGPIPE's 141).

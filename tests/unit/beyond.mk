@@ -8,3 +8,6 @@ TESTS += tests/unit/continuation_test
 check_PROGRAMS += tests/unit/lyapunov_test
 tests_unit_lyapunov_test_LDADD = $(CORE_LIBS)
 TESTS += tests/unit/lyapunov_test
+check_PROGRAMS += tests/unit/family_test
+tests_unit_family_test_LDADD = $(CORE_LIBS)
+TESTS += tests/unit/family_test

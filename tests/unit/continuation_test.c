@@ -7,6 +7,7 @@
 
 #include "core/beyond.h"
 #include "check.h"
+#include "reference.h"
 
 static const dps_tol tol = {DPS_RTOL_DEFAULT, DPS_ATOL_DEFAULT};
 
@@ -48,8 +49,111 @@ static void check_against_nnm(double mu, double la, int mode)
 	dps_table_free(c);
 }
 
+/* The reference point of the family with amplitude `fix` (0: A1, 1: A2)
+ * held at v: RK4 of 600 and 1200 steps a quarter, extrapolated. */
+typedef struct {
+	ld A1, A2, tq, E;
+} refpt;
+
+static int ref_point(ld mu, ld la, int fix, ld v, refpt *p)
+{
+	ld a[2] = {p->A1, p->A1}, b[2] = {p->A2, p->A2}, t[2] = {p->tq, p->tq};
+	for (int k = 0; k < 2; k++) {
+		if (fix)
+			b[k] = v;
+		else
+			a[k] = v;
+		if (!ref_nnm_quarter_fix(mu, la, &a[k], &b[k], fix, &t[k], 600 << k))
+			return 0;
+	}
+	p->A1 = a[1] + (a[1] - a[0]) / 15;
+	p->A2 = b[1] + (b[1] - b[0]) / 15;
+	p->tq = t[1] + (t[1] - t[0]) / 15;
+	const ld y[4] = {p->A1, p->A2, 0, 0};
+	p->E = ref_energy(mu, la, y);
+	return 1;
+}
+
+/* An independent fold: where the quantity q (0: A1, 3: E) of the family
+ * is extreme along it, the family parametrised by amplitude `fix` near the
+ * guess: the quartic through five reference points h apart, its extremum
+ * by Newton, the family solved there, twice.  h trades the quartic's error
+ * against the reference's rounding over h: 1e-3 where the fold is wide
+ * (mu = 3, lambda = 0.5), 1e-4 near the 3:1 resonance (mu = 1, lambda =
+ * 0.5: 3e-8 off in A2 with 1e-3, 9e-11 with 1e-4). */
+static int ref_fold(ld mu, ld la, int fix, int q, ld h, refpt *g)
+{
+	for (int pass = 0; pass < 2; pass++) {
+		const ld u0 = fix ? g->A2 : g->A1;
+		ld f[5];
+		for (int j = 0; j < 5; j++) {
+			refpt p = *g;
+			if (!ref_point(mu, la, fix, u0 + (j - 2) * h, &p))
+				return 0;
+			f[j] = q ? p.E : p.A1;
+		}
+		/* f(u) = sum c_j u^j through u = -2h .. 2h (Lagrange), f'(u) = 0 near 0 */
+		ld u = 0;
+		for (int it = 0; it < 20; it++) {
+			ld d1 = 0, d2 = 0;
+			for (int j = 0; j < 5; j++) {
+				/* the derivatives of the j-th Lagrange basis at u by differences */
+				const ld e = 1e-6L * h;
+				ld lp = 1, lm = 1, l0 = 1;
+				for (int m = 0; m < 5; m++)
+					if (m != j) {
+						const ld den = (j - m) * h;
+						lp *= (u + e - (m - 2) * h) / den;
+						lm *= (u - e - (m - 2) * h) / den;
+						l0 *= (u - (m - 2) * h) / den;
+					}
+				d1 += f[j] * (lp - lm) / (2 * e);
+				d2 += f[j] * (lp - 2 * l0 + lm) / (e * e);
+			}
+			u -= d1 / d2;
+		}
+		if (!ref_point(mu, la, fix, u0 + u, g))
+			return 0;
+	}
+	return 1;
+}
+
+/* Issue 12, section 3: the folds of nnmfolds against the independent fold
+ * to 1e-9 (A1, A2, E absolute, omega relative), each with its err. */
+static void check_fold_against_reference(double mu, double la, int mode, int kind, int fix, double h)
+{
+	const dps_rods r = {mu, la};
+	dps_cont_opts o = by_A1(mode, NULL, 0);
+	o.by = DPS_CONT_STEPS;
+	dps_control ctl = {0};
+	dps_table *c = NULL, *ev = NULL;
+	dps_status st = dps_nnm_continue(&r, &o, &tol, &ctl, &c, &ev);
+	size_t i = 0;
+	while (st == DPS_OK && i < ev->nrows && dps_table_get(ev, i, 0) != kind)
+		i++;
+	const int have = st == DPS_OK && i < ev->nrows;
+	refpt g = {have ? dps_table_get(ev, i, 1) : 0, have ? dps_table_get(ev, i, 2) : 0,
+	           have ? 0.5L * DPS_PI / dps_table_get(ev, i, 4) : 0, 0};
+	const int ok = have && ref_fold(mu, la, fix, kind == 1 ? 0 : 3, h, &g);
+	const double dA1 = ok ? fabs(dps_table_get(ev, i, 1) - (double)g.A1) : INFINITY;
+	const double dA2 = ok ? fabs(dps_table_get(ev, i, 2) - (double)g.A2) : INFINITY;
+	const double dE = ok ? fabs(dps_table_get(ev, i, 3) - (double)g.E) : INFINITY;
+	const ld om = 0.5L * DPS_PI / g.tq;
+	const double dw = ok ? (double)fabsl((dps_table_get(ev, i, 4) - om) / om) : INFINITY;
+	const double err = have ? dps_table_get(ev, i, 5) : INFINITY;
+	check(fmax(fmax(dA1, dA2), fmax(dE, dw)) < 1e-9 && err < 1e-9,
+	      "mu = %g, lambda = %g, mode %d: the first fold in %s of nnmfolds equals the reference's to 1e-9 "
+	      "(A1 %.1e, A2 %.1e, E %.1e, omega %.1e; err %.1e)",
+	      mu, la, mode, kind == 1 ? "A1" : "E", dA1, dA2, dE, dw, err);
+	dps_table_free(c);
+	dps_table_free(ev);
+}
+
 int main(void)
 {
+	check_fold_against_reference(3, 0.5, 2, 1, 1, 1e-3);
+	check_fold_against_reference(1, 0.5, 1, 1, 1, 1e-4);
+	check_fold_against_reference(1, 0.5, 1, 3, 1, 1e-4);
 	check_against_nnm(1, 1, 1);
 	check_against_nnm(1, 1, 2);
 	check_against_nnm(1, 4.0 / 3.0, 1);
@@ -118,10 +222,13 @@ int main(void)
 	}
 
 	/* mu = 1, lambda = 0.5 (omega2/omega1 = 3.07, near 3:1), mode 1: the
-	 * family turns in A1 and in E near E = -1.29 and comes back to E = -1.74;
-	 * a periodic orbit family of a Hamiltonian system has its non-trivial
-	 * multiplier at +1 where E turns, so each fold in E must come with a
-	 * stability change through +1 at the same E */
+	 * family turns in A1 and in E near E = -1.29; a periodic orbit family
+	 * of a Hamiltonian system has its non-trivial multiplier at +1 where E
+	 * turns, so the fold in E must come with a stability change through +1
+	 * at the same E.  On the way back down in E psi takes up the third
+	 * harmonic (the 3:1 internal resonance) until most of its power is
+	 * there: the family ends, as an NNM1, where the fundamental keeps half
+	 * of it; the reference's own Fourier analysis of that orbit agrees. */
 	{
 		const dps_rods r = {1, 0.5};
 		dps_cont_opts o = by_A1(1, NULL, 0);
@@ -145,9 +252,19 @@ int main(void)
 			nS += best < 1e-3;
 			worst = fmax(worst, best);
 		}
-		check(st == DPS_OK && nA1 == 1 && nE == 2 && nS == 2,
-		      "mu = 1, lambda = 0.5, mode 1: one fold in A1, two folds in E, each at a stability change through +1 to 1e-3 in E (worst %.1e)",
+		check(st == DPS_OK && nA1 == 1 && nE == 1 && nS == 1,
+		      "mu = 1, lambda = 0.5, mode 1: one fold in A1, one fold in E at a stability change through +1 to 1e-3 in E (%.1e)",
 		      worst);
+		const size_t last = st == DPS_OK ? ev->nrows - 1 : 0;
+		const ld A1 = st == DPS_OK ? dps_table_get(ev, last, 1) : NAN;
+		const ld A2 = st == DPS_OK ? dps_table_get(ev, last, 2) : NAN;
+		const ld tq = st == DPS_OK ? 0.5L * DPS_PI / dps_table_get(ev, last, 4) : NAN;
+		const ld p1 = ref_harmonic_fraction(1, 0.5, A1, A2, tq, 2000, 1, 1);
+		const ld p3 = ref_harmonic_fraction(1, 0.5, A1, A2, tq, 2000, 1, 3);
+		check(st == DPS_OK && dps_table_get(ev, last, 0) == 0 && strstr(ctl.note, "psi has most power in overtones (mostly harmonic 3)")
+		          && fabsl(p1 - 0.5L) < 1e-6L && p3 > 0.4L,
+		      "mu = 1, lambda = 0.5, mode 1: the family ends at E = %.6f where psi keeps %.7Lf of its power in the fundamental and %.4Lf in harmonic 3 (reference): \"%s\"",
+		      st == DPS_OK ? dps_table_get(ev, last, 3) : NAN, p1, p3, ctl.note);
 		dps_table_free(c);
 		dps_table_free(ev);
 	}

@@ -17,7 +17,8 @@ static dps_table *nnm_with(dps_integrator k, const dps_rods *r, int mode, const 
 	dps_table *t;
 	dps_status st = dps_nnm(r, mode, A1, n, &tol, &ctl, &t);
 	*evals = ctl.rhs_evals;
-	if (st != DPS_OK) {
+	/* a family that ends early (NNM2 of mu = 2, lambda = 0.5 at Esep) keeps its rows */
+	if (st != DPS_OK && st != DPS_EBRANCH) {
 		dps_table_free(t);
 		return NULL;
 	}
@@ -33,17 +34,18 @@ static void nnm_both(double mu, double la, int mode)
 	dps_table *d = nnm_with(DPS_INTEGRATOR_DOP853, &r, mode, A1, n, &ed);
 	dps_table *c = nnm_with(DPS_INTEGRATOR_CVODE, &r, mode, A1, n, &ec);
 	double wA2 = 0, wom = 0, wret = 0;
-	for (size_t i = 0; d && c && i < n; i++) {
+	const int same = d && c && d->nrows == c->nrows && d->nrows > 0;
+	for (size_t i = 0; same && i < d->nrows; i++) {
 		double a = dps_table_get(d, i, 1), b = dps_table_get(c, i, 1);
 		wA2 = fmax(wA2, fabs((a - b) / b));
 		a = dps_table_get(d, i, 2), b = dps_table_get(c, i, 2);
 		wom = fmax(wom, fabs((a - b) / b));
 		wret = fmax(wret, dps_table_get(d, i, 5));
 	}
-	check(d && c && wA2 < 1e-9 && wom < 1e-9 && wret < 1e-9,
-	      "mu = %g, lambda = %g, NNM%d: DOP853 and CVODE give A2 and omega equal to 1e-9 "
+	check(same && wA2 < 1e-9 && wom < 1e-9 && wret < 1e-9,
+	      "mu = %g, lambda = %g, NNM%d: DOP853 and CVODE give the same %zu rows, A2 and omega equal to 1e-9 "
 	      "(worst %.1e, %.1e; DOP853 orbit returns to %.1e; RHS evaluations %ld and %ld)",
-	      mu, la, mode, wA2, wom, wret, ed, ec);
+	      mu, la, mode, same ? d->nrows : 0, wA2, wom, wret, ed, ec);
 	dps_table_free(d);
 	dps_table_free(c);
 }

@@ -13,7 +13,10 @@
 
 static const dps_tol tol = {DPS_RTOL_DEFAULT, DPS_ATOL_DEFAULT};
 
-static void check_against_reference(double mu, double la, int mode)
+/* The branch over A1 = 0.01 ... 0.7 against the reference's shooting on
+ * the first phi = 0 crossing (Sec. 3.2.1), from each of its A2; a family
+ * that reaches Esep before 0.7 ends there (end = 1). */
+static void check_against_reference(double mu, double la, int mode, int end)
 {
 	const double A1[] = {0.01, 0.05, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7};
 	const size_t n = sizeof A1 / sizeof A1[0];
@@ -21,12 +24,17 @@ static void check_against_reference(double mu, double la, int mode)
 	dps_control ctl = {0};
 	dps_table *t;
 	dps_status st = dps_nnm(&r, mode, A1, n, &tol, &ctl, &t);
-	check(st == DPS_OK && t->nrows == n,
-	      "mu = %g, lambda = %g, mode %d: branch followed over A1 = 0.01 ... 0.7 (%s%s%s)",
-	      mu, la, mode, dps_status_string(st), ctl.note[0] ? ": " : "", ctl.note);
+	dps_levels lv;
+	dps_levels_of(&r, &lv);
+	const size_t k = t ? t->nrows : 0;
+	const double Elast = k ? dps_table_get(t, k - 1, 4) : NAN;
+	check(end ? st == DPS_EBRANCH && k > 1 && k < n && strstr(ctl.note, "separatrix energy") && Elast < lv.Esep
+	          : st == DPS_OK && k == n,
+	      "mu = %g, lambda = %g, mode %d: branch followed over A1 = 0.01 ... 0.7%s (%zu rows; %s%s%s)", mu,
+	      la, mode, end ? " up to Esep" : "", k, dps_status_string(st), ctl.note[0] ? ": " : "", ctl.note);
 	double wA2 = 0, wom = 0, wret = 0, wdE = 0;
 	int sign_ok = 1;
-	for (size_t i = 0; i < t->nrows; i++) {
+	for (size_t i = 0; i < k; i++) {
 		ld A2 = dps_table_get(t, i, 1), tau;
 		sign_ok &= mode == 1 ? A2 > 0 : A2 < 0;
 		ld ref = ref_nnm(mu, la, A1[i], A2, A2 * (1 + 1e-7L), REF_STEP, &tau);
@@ -44,6 +52,40 @@ static void check_against_reference(double mu, double la, int mode)
 	check(wret < 1e-8 && wdE < 1e-10,
 	      "mu = %g, lambda = %g, mode %d: each orbit returns to its start after one period (worst %.1e) with |dE| %.1e",
 	      mu, la, mode, wret, wdE);
+	dps_table_free(t);
+}
+
+/* Issue 12, section 3: A2 and omega to 1e-9 relative at every amplitude
+ * from 1e-8 up with the default tolerances (the absolute one scales with
+ * the amplitude), against the linear limit (Eqs. 15-16: the O(A1^2)
+ * correction is below 1e-11 up to A1 = 1e-6) and against the reference's
+ * quarter-period solution (RK4 of 600 and 1200 steps, extrapolated). */
+static void check_small_amplitudes(double mu, double la, int mode)
+{
+	const double A1[] = {1e-8, 1e-7, 1e-6, 1e-5, 1e-4, 1e-3};
+	const size_t n = sizeof A1 / sizeof A1[0];
+	const dps_rods r = {mu, la};
+	dps_control ctl = {0};
+	dps_table *t;
+	dps_status st = dps_nnm(&r, mode, A1, n, &tol, &ctl, &t);
+	ld om, b;
+	ref_linear(mu, la, mode, &om, &b);
+	double wlin = 0, wref = 0, wret = 0;
+	for (size_t i = 0; st == DPS_OK && i < n; i++) {
+		const double A2 = dps_table_get(t, i, 1), w = dps_table_get(t, i, 2);
+		if (A1[i] <= 1e-6)
+			wlin = fmax(wlin, fmax((double)fabsl((A2 / A1[i] - b) / b), (double)fabsl((w - om) / om)));
+		ld a1 = A2, t1 = 0.5L * DPS_PI / w, a2 = a1, t2 = t1;
+		ref_nnm_quarter(mu, la, A1[i], &a1, &t1, 600);
+		ref_nnm_quarter(mu, la, A1[i], &a2, &t2, 1200);
+		const ld ar = a2 + (a2 - a1) / 15, tr = t2 + (t2 - t1) / 15, wr = 0.5L * DPS_PI / tr;
+		wref = fmax(wref, fmax((double)fabsl((A2 - ar) / ar), (double)fabsl((w - wr) / wr)));
+		wret = fmax(wret, dps_table_get(t, i, 5) / A1[i]);
+	}
+	check(st == DPS_OK && wlin < 1e-9 && wref < 1e-9 && wret < 1e-8,
+	      "mu = %g, lambda = %g, mode %d, A1 = 1e-8 ... 1e-3: omega and A2/A1 equal the linear omega%d, b%d to %.1e "
+	      "(A1 <= 1e-6) and the reference to %.1e; return_err/A1 %.1e",
+	      mu, la, mode, mode, mode, wlin, wref, wret);
 	dps_table_free(t);
 }
 
@@ -113,14 +155,13 @@ int main(void)
 	check_paper(1, 0.42454241, 0.79605838);
 	check_paper(2, -0.44290717, 1.78554782);
 
-	/* mode 2 of mu = 2, lambda = 0.5 turns steeply near A1 = 0.28 (A2 from
-	 * -1.5 to -2.2 within 0.02 of A1): the steps of 0.1 of the list are
-	 * halved there to follow it */
 	const double rods[4][2] = {{1, 1}, {1, 4.0 / 3.0}, {0.5, 2}, {2, 0.5}};
 	for (int k = 0; k < 4; k++)
 		for (int mode = 1; mode <= 2; mode++) {
-			check_against_reference(rods[k][0], rods[k][1], mode);
+			/* mode 2 of mu = 2, lambda = 0.5 reaches Esep = -2 at A1 = 0.331 */
+			check_against_reference(rods[k][0], rods[k][1], mode, k == 3 && mode == 2);
 			check_linear_limit(rods[k][0], rods[k][1], mode);
+			check_small_amplitudes(rods[k][0], rods[k][1], mode);
 		}
 
 	/* a branch that ends: mode 1 of mu = 0.5, lambda = 2 past A1 = 1 */

@@ -1,7 +1,9 @@
 /* reference.h: an independent integration for the core's tests: classical
  * RK4 in long double at a small fixed step, on the Euler-Lagrange equations
  * written out here again, with events located inside a step by Newton on
- * the step length.  Slow and simple; shares nothing with src/core. */
+ * the step length, and the NNM condition at a quarter period solved by
+ * Newton with a difference Jacobian.  Slow and simple; shares nothing with
+ * src/core. */
 #ifndef DPS_TEST_REFERENCE_H
 #define DPS_TEST_REFERENCE_H
 
@@ -109,6 +111,103 @@ static inline ld ref_nnm(ld mu, ld la, ld A1, ld x0, ld x1, ld h, ld *tau)
 			break;
 	}
 	return x1;
+}
+
+/* Eqs. (15)-(16) in closed form: omega_k and b_k = A2/A1 of mode k. */
+static inline void ref_linear(ld mu, ld la, int mode, ld *omega, ld *b)
+{
+	const ld sg = mode == 1 ? -1 : 1;
+	const ld root = sqrtl((1 + 3 * mu) * (1 + 3 * mu) + (la + 2 * la * mu) * (la + 2 * la * mu)
+	                      + la * (-2 - mu + 6 * mu * mu));
+	*omega = sqrtl(3.0L) * sqrtl((1 + la + 3 * mu + 2 * la * mu + sg * root) / (la * (4 + 3 * mu)));
+	*b = (-1 + la - 3 * mu + 2 * la * mu - sg * root) / (3 * la * mu);
+}
+
+/* E of Eqs. (1)-(2), non-dimensional (E = (T + V)/(m1 g l1)). */
+static inline ld ref_energy(ld mu, ld la, const ld y[4])
+{
+	const ld T = (1.0L / 3 + mu) * y[2] * y[2] / 2 + mu * la * la * y[3] * y[3] / 6
+	             + mu * la * y[2] * y[3] * cosl(y[0] - y[1]) / 2;
+	return T - (la * mu * cosl(y[1]) + (2 * mu + 1) * cosl(y[0])) / 2;
+}
+
+/* From rest at (A1, A2), n RK4 steps of tq/n: (phi, psi) at tq into G, and
+ * phi, psi after each step into s[0][0..n], s[1][0..n] when s is not NULL. */
+static inline void ref_quarter(ld mu, ld la, ld A1, ld A2, ld tq, int n, ld G[2], ld (*s)[2])
+{
+	ld y[4] = {A1, A2, 0, 0};
+	if (s)
+		s[0][0] = A1, s[0][1] = A2;
+	for (int i = 1; i <= n; i++) {
+		ld yn[4];
+		ref_step(mu, la, y, tq / n, yn);
+		for (int j = 0; j < 4; j++)
+			y[j] = yn[j];
+		if (s)
+			s[i][0] = y[0], s[i][1] = y[1];
+	}
+	G[0] = y[0];
+	G[1] = y[1];
+}
+
+/* The NNM through (A1, A2) with one of them held (fix = 0: A1, 1: A2) as
+ * the quarter-period condition (phi, psi)(tq) = 0 in the unknowns (the
+ * other amplitude, tq): Newton with a difference Jacobian from the values
+ * given, to 1e-15 relative.  1 when it converged. */
+static inline int ref_nnm_quarter_fix(ld mu, ld la, ld *A1, ld *A2, int fix, ld *tq, int n)
+{
+	ld *u = fix ? A1 : A2;
+	for (int it = 0; it < 30; it++) {
+		ld G[2], Ga[2], Gt[2];
+		const ld ha = 1e-8L * fabsl(*u), ht = 1e-8L * *tq;
+		ref_quarter(mu, la, *A1, *A2, *tq, n, G, NULL);
+		*u += ha;
+		ref_quarter(mu, la, *A1, *A2, *tq, n, Ga, NULL);
+		*u -= ha;
+		ref_quarter(mu, la, *A1, *A2, *tq + ht, n, Gt, NULL);
+		const ld j00 = (Ga[0] - G[0]) / ha, j01 = (Gt[0] - G[0]) / ht;
+		const ld j10 = (Ga[1] - G[1]) / ha, j11 = (Gt[1] - G[1]) / ht;
+		const ld det = j00 * j11 - j01 * j10;
+		if (!(fabsl(det) > 0))
+			return 0;
+		const ld da = -(j11 * G[0] - j01 * G[1]) / det, dt = -(j00 * G[1] - j10 * G[0]) / det;
+		*u += da;
+		*tq += dt;
+		if (!isfinite((double)*u) || !isfinite((double)*tq) || *tq <= 0)
+			return 0;
+		if (fabsl(da) <= 1e-15L * fabsl(*u) && fabsl(dt) <= 1e-15L * *tq)
+			return 1;
+	}
+	return 0;
+}
+
+/* The NNM at A1: A2 and tq from the values given (ref_nnm_quarter_fix). */
+static inline int ref_nnm_quarter(ld mu, ld la, ld A1, ld *A2, ld *tq, int n)
+{
+	return ref_nnm_quarter_fix(mu, la, &A1, A2, 0, tq, n);
+}
+
+/* The fraction of the mean square of coordinate c (0 phi, 1 psi) in the
+ * odd harmonic k of the NNM from rest at (A1, A2) with quarter period tq,
+ * from n RK4 steps of the first quarter (the orbit is symmetric about
+ * T/4: a_k = (8/T) int_0^T/4 q cos(k w t) dt and the mean square is
+ * (4/T) int_0^T/4 q^2 dt, both by the trapezoid rule). */
+#define REF_HARMONIC_MAXN 4096
+static inline ld ref_harmonic_fraction(ld mu, ld la, ld A1, ld A2, ld tq, int n, int c, int k)
+{
+	static ld s[REF_HARMONIC_MAXN + 1][2];
+	ld G[2], a = 0, m = 0;
+	if (n > REF_HARMONIC_MAXN)
+		n = REF_HARMONIC_MAXN;
+	ref_quarter(mu, la, A1, A2, tq, n, G, s);
+	for (int i = 0; i <= n; i++) {
+		const ld w = i == 0 || i == n ? 0.5L : 1.0L;
+		a += w * s[i][c] * cosl(0.5L * 3.14159265358979323846264338L * k * i / n);
+		m += w * s[i][c] * s[i][c];
+	}
+	a *= 2.0L / n;
+	m /= n;
+	return a * a / 2 / m;
 }
 
 #endif
