@@ -116,10 +116,15 @@ dps_status dps_nnm_continue(const dps_rods *r, const dps_cont_opts *o, const dps
 
 /* Frequency-energy data: both families landed on each E[i] (Emin < E <
  * Esep), columns mode E omega stable rho p q A1 A2 period.  rho is the
- * other family's linear frequency over this orbit's frequency (omega2/omega
- * for mode 1, omega1/omega for mode 2, Eq. 15); p, q (gcd 1, both <= 5) is
- * set on the row where rho passes p/q from the previous row of the same
- * mode, else 0, 0.  A family folding in E gives several rows per E. */
+ * other family's frequency at the same energy over this orbit's frequency
+ * (omega_NNM2(E)/omega for mode 1, omega_NNM1(E)/omega for mode 2; the
+ * other family's first orbit at E, before any fold in E; nan where that
+ * family has ended below E): internal resonance is where they are
+ * commensurate at one energy.  p, q (gcd 1, both <= 5) is set on the row
+ * where rho passes p/q from the previous row of the same mode (the first
+ * row from the linear ratio of Eq. 15), else 0, 0.  A family folding in E
+ * gives several rows per E.  ctl->note names rows good to less than 1e-10
+ * (else it is empty). */
 dps_status dps_fep(const dps_rods *r, const double *E, size_t n, const dps_tol *tol,
                    dps_control *ctl, dps_table **out);
 

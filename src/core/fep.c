@@ -1,10 +1,12 @@
 /* fep.c: frequency-energy data of both NNM families (beyond.h): each
  * family continued and landed on the requested energies, with its
- * stability and the internal resonances p:q it passes. */
+ * stability and the internal resonances p:q it passes, where its frequency
+ * and the other family's at the same energy are in the ratio q:p. */
 #include <math.h>
 #include <stdio.h>
+#include <string.h>
 
-#include "core/beyond.h"
+#include "core/family.h"
 
 static int gcd(int a, int b)
 {
@@ -33,6 +35,20 @@ static void fep_resonance(double rho0, double rho, double *p, double *q)
 static const char *const fep_cols[] = {"mode", "E", "omega", "stable", "rho", "p", "q",
                                        "A1", "A2", "period"};
 #define FEP_NCOLS 10
+/* Rows of the two families landed on the same requested E (each to the
+ * Newton tolerance) match to this, relative. */
+#define FEP_SAME_E 1e-8
+
+/* The frequency of family t's first orbit at energy e (the one before any
+ * fold in E: the rows landed on each E come in the order the family meets
+ * them), NAN when it has none: the family ended below e. */
+static double omega_at(const dps_table *t, double e)
+{
+	for (size_t i = 0; t && i < t->nrows; i++)
+		if (fabs(dps_table_get(t, i, 4) - e) <= FEP_SAME_E * fmax(1.0, fabs(e)))
+			return dps_table_get(t, i, 2);
+	return NAN;
+}
 
 dps_status dps_fep(const dps_rods *r, const double *E, size_t n, const dps_tol *tol,
                    dps_control *ctl, dps_table **out)
@@ -42,43 +58,47 @@ dps_status dps_fep(const dps_rods *r, const double *E, size_t n, const dps_tol *
 		return DPS_EPARAM;
 	dps_linear lm;
 	dps_linear_modes(r, &lm);
-	dps_table *t = dps_table_new(FEP_NCOLS, fep_cols);
+	dps_table *t = dps_table_new(FEP_NCOLS, fep_cols), *c[2] = {NULL, NULL};
 	if (!t)
 		return DPS_ENOMEM;
 	dps_status st = DPS_OK;
-	char first[sizeof ctl->note] = "";
+	dps_fam_result end[2] = {{.worst = 0}, {.worst = 0}};
 	for (int mode = 1; mode <= 2 && st == DPS_OK; mode++) {
 		const dps_cont_opts o = {.mode = mode, .by = DPS_CONT_E, .at = E, .nat = n,
 		                         .Eend = NAN, .ds = 0.02, .maxsteps = 2000};
-		dps_table *c;
-		st = dps_nnm_continue(r, &o, tol, ctl, &c, NULL);
-		if (st != DPS_OK && st != DPS_EINTERRUPTED)
-			break;
-		/* the other family's linear frequency (Eq. 15) */
-		const double other = lm.omega[2 - mode];
-		double rho0 = other / lm.omega[mode - 1];
-		for (size_t i = 0; i < c->nrows; i++) {
-			const double om = dps_table_get(c, i, 2), rho = other / om;
-			double row[FEP_NCOLS] = {mode, dps_table_get(c, i, 4), om, dps_table_get(c, i, 7), rho,
-			                         0, 0, dps_table_get(c, i, 0), dps_table_get(c, i, 1),
-			                         dps_table_get(c, i, 3)};
-			fep_resonance(rho0, rho, &row[5], &row[6]);
+		st = dps_family_follow(r, &o, 0, tol, ctl, &c[mode - 1], NULL, &end[mode - 1]);
+	}
+	/* ctl->note: only rows known to fewer digits than printed */
+	if (ctl) {
+		ctl->note[0] = '\0';
+		for (int m = 0; m < 2; m++)
+			if (end[m].worst > DPS_FAM_ERR_NOTE) {
+				const size_t len = strlen(ctl->note);
+				snprintf(ctl->note + len, sizeof ctl->note - len, "%smode %d: rows near A1 = %.6g good to ~%.0e only",
+				         len ? "; " : "", m + 1, end[m].worst_A1, end[m].worst);
+			}
+	}
+	for (int mode = 1; mode <= 2 && (st == DPS_OK || st == DPS_EINTERRUPTED); mode++) {
+		const dps_table *own = c[mode - 1], *other = c[2 - mode];
+		/* rho from the linear frequencies at Emin (Eq. 15), where both start */
+		double rho0 = lm.omega[2 - mode] / lm.omega[mode - 1];
+		for (size_t i = 0; own && i < own->nrows; i++) {
+			const double e = dps_table_get(own, i, 4), om = dps_table_get(own, i, 2);
+			const double rho = omega_at(other, e) / om;
+			double row[FEP_NCOLS] = {mode, e, om, dps_table_get(own, i, 7), rho, 0, 0,
+			                         dps_table_get(own, i, 0), dps_table_get(own, i, 1),
+			                         dps_table_get(own, i, 3)};
+			if (!isnan(rho0) && !isnan(rho))
+				fep_resonance(rho0, rho, &row[5], &row[6]);
 			rho0 = rho;
 			if (dps_table_add_row(t, row) != 0) {
 				st = DPS_ENOMEM;
 				break;
 			}
 		}
-		dps_table_free(c);
-		/* each continuation restarts ctl->note: keep both ends */
-		if (ctl && mode == 1)
-			snprintf(first, sizeof first, "%s", ctl->note);
-		else if (ctl) {
-			char second[sizeof ctl->note];
-			snprintf(second, sizeof second, "%s", ctl->note);
-			snprintf(ctl->note, sizeof ctl->note, "%.78s | %.78s", first, second);
-		}
 	}
+	dps_table_free(c[0]);
+	dps_table_free(c[1]);
 	if (st != DPS_OK && st != DPS_EINTERRUPTED) {
 		dps_table_free(t);
 		return st;

@@ -160,6 +160,8 @@ static int cmd_fep(dps_call *c, value *out)
 	}
 	dps_status st = dps_fep(&r, E, n, &tol, &ctl, &t);
 	free(E);
+	if (st == DPS_OK && ctl.note[0])
+		analysis_warn(c, "%s", ctl.note);
 	return analysis_finish(c, st, &ctl, t, out);
 }
 
@@ -262,11 +264,15 @@ const dps_builtin dps_beyond_commands[] = {
 	 "nnmfolds mode=2 ds=0.05"},
 	{"fep", 1, p_fep, 1, 0, cmd_fep, "frequency-energy data of both NNM families",
 	 "mode E omega stable rho p q A1 A2 period", "Eqs. (8), (15)",
-	 "Both families continued (as in nnmcont) and landed on each E: one row per crossing, mode 1 "
-	 "rows first.  rho is the other family's linear frequency over this orbit's frequency: "
-	 "omega2/omega for mode 1, omega1/omega for mode 2 (Eq. 15).  p, q (coprime, at most 5) is "
-	 "the lowest-order ratio p/q that rho passes since the previous row of the same mode (the "
-	 "first row from the linear value), else 0, 0: an internal resonance p:q.",
+	 "Both families continued (as in nnmcont, with its accuracy and ends) and landed on each E: one "
+	 "row per crossing, mode 1 rows first.  rho is the other family's frequency at the same energy "
+	 "over this orbit's frequency: omega_NNM2(E)/omega for mode 1, omega_NNM1(E)/omega for mode 2 "
+	 "(the other family's first orbit at E; nan where it ended below E).  p, q (coprime, at most 5) "
+	 "is the lowest-order ratio p/q that rho passes since the previous row of the same mode (the "
+	 "first row from the linear ratio of Eq. 15), else 0, 0: an internal resonance p:q, where the "
+	 "two families at one energy have commensurate frequencies; it is labelled on both families, "
+	 "p:q on one and q:p on the other, between the same two energies.  A warning names rows good to "
+	 "fewer than 10 digits.",
 	 "fep E=-1.9:0.3:-1.3"},
 	{"lyapunov", 1, p_lyapunov, 3, 0, cmd_lyapunov, "largest Lyapunov exponent over a grid of (E, psi0)",
 	 "E psi0 phi0 lambda_max dE", "Eqs. (6)-(8)",

@@ -149,11 +149,61 @@ static void check_fold_against_reference(double mu, double la, int mode, int kin
 	dps_table_free(ev);
 }
 
+/* Issue 12, section 4: fep's internal resonance is where the two families'
+ * frequencies at one energy are commensurate.  For mu = 2, lambda = 0.75
+ * omega_NNM2(E) = 3 omega_NNM1(E) near E = -3.21 (the linear ratio is 3.20,
+ * so a label from the other mode's linear frequency would be elsewhere):
+ * both families labelled between the same two energies, where the
+ * reference's frequencies of fep's orbits (RK4, extrapolated; each at the
+ * energy of its row) cross 3:1. */
+static void check_fep_resonance(void)
+{
+	const dps_rods r = {2, 0.75};
+	double E[8];
+	for (int i = 0; i < 8; i++)
+		E[i] = -3.245 + 0.01 * i;
+	dps_control ctl = {0};
+	dps_table *t = NULL;
+	dps_status st = dps_fep(&r, E, 8, &tol, &ctl, &t);
+	int lab[2] = {-1, -1}, nlab = 0, rows = st == DPS_OK && t->nrows == 16;
+	for (size_t i = 0; rows && i < 16; i++)
+		if (dps_table_get(t, i, 5) != 0) {
+			const int m = (int)dps_table_get(t, i, 0);
+			const int want_p = m == 1 ? 3 : 1, want_q = m == 1 ? 1 : 3;
+			nlab++;
+			if (dps_table_get(t, i, 5) == want_p && dps_table_get(t, i, 6) == want_q)
+				lab[m - 1] = (int)(i % 8);
+		}
+	/* the reference's omega of both families at the two energies around the label */
+	ld dw[2] = {NAN, NAN}, dE = 0;
+	for (int k = 0; rows && lab[0] > 0 && k < 2; k++) {
+		ld om[2];
+		for (int m = 0; m < 2; m++) {
+			const size_t i = 8 * m + lab[0] - 1 + k;
+			ld A2 = dps_table_get(t, i, 8), tq = 0.25L * dps_table_get(t, i, 9);
+			const ld A1 = dps_table_get(t, i, 7);
+			ld a = A2, t1 = tq, b = A2, t2 = tq;
+			ref_nnm_quarter(2, 0.75, A1, &a, &t1, 600);
+			ref_nnm_quarter(2, 0.75, A1, &b, &t2, 1200);
+			const ld y[4] = {A1, b + (b - a) / 15, 0, 0};
+			dE = fmaxl(dE, fabsl(ref_energy(2, 0.75, y) - E[lab[0] - 1 + k]));
+			om[m] = 0.5L * DPS_PI / (t2 + (t2 - t1) / 15);
+		}
+		dw[k] = om[1] - 3 * om[0];
+	}
+	check(rows && nlab == 2 && lab[0] > 0 && lab[0] == lab[1] && dw[0] * dw[1] < 0 && dE < 1e-9,
+	      "mu = 2, lambda = 0.75: fep labels 3:1 on NNM1 and 1:3 on NNM2 at E = %g, the reference's "
+	      "omega_NNM2 - 3 omega_NNM1 changes sign from E = %g (%.2Le) to there (%.2Le), orbits at their E to %.1Le",
+	      lab[0] > 0 ? E[lab[0]] : NAN, lab[0] > 0 ? E[lab[0] - 1] : NAN, dw[0], dw[1], dE);
+	dps_table_free(t);
+}
+
 int main(void)
 {
 	check_fold_against_reference(3, 0.5, 2, 1, 1, 1e-3);
 	check_fold_against_reference(1, 0.5, 1, 1, 1, 1e-4);
 	check_fold_against_reference(1, 0.5, 1, 3, 1, 1e-4);
+	check_fep_resonance();
 	check_against_nnm(1, 1, 1);
 	check_against_nnm(1, 1, 2);
 	check_against_nnm(1, 4.0 / 3.0, 1);

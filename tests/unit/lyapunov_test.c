@@ -48,9 +48,10 @@ int main(void)
 	}
 
 	/* fep, mu = lambda = 1: omega falls with E from 0.85569 and 2.29517
-	 * (Eq. 17); rho = omega1/omega of mode 2 rises from 0.373 past 2/5,
-	 * 1/2 and 3/5 by E = -1.54, rho = omega2/omega of mode 1 (2.68 to 2.75)
-	 * passes no p/q with p, q <= 5 */
+	 * (Eq. 17); rho = omega_NNM1(E)/omega of mode 2 rises from 0.373 past
+	 * 2/5, 1/2 and 3/5 by E = -1.54, and rho = omega_NNM2(E)/omega of
+	 * mode 1, its inverse at each E, falls past 5/2, 2 and 5/3 there: the
+	 * same resonances, labelled on both families at the same rows */
 	{
 		const dps_rods r = {1, 1};
 		double E[10];
@@ -60,20 +61,24 @@ int main(void)
 		dps_table *t;
 		dps_status st = dps_fep(&r, E, 10, &tol, &ctl, &t);
 		int ok = st == DPS_OK && t->nrows == 20, labels = 0, mono = 1;
-		double w0 = ok ? dps_table_get(t, 0, 2) : NAN;
+		double w0 = ok ? dps_table_get(t, 0, 2) : NAN, inv = 0;
 		for (size_t i = 0; ok && i < 20; i++) {
 			const double rho = dps_table_get(t, i, 4), p = dps_table_get(t, i, 5), q = dps_table_get(t, i, 6);
 			if (i % 10 && dps_table_get(t, i, 2) >= dps_table_get(t, i - 1, 2))
 				mono = 0;
+			if (i < 10)
+				inv = fmax(inv, fabs(rho * dps_table_get(t, i + 10, 4) - 1));
 			if (p != 0) {
 				const double prev = i % 10 ? dps_table_get(t, i - 1, 4) : NAN;
 				labels++;
-				ok &= i >= 10 && prev < p / q && rho >= p / q;
+				ok &= i >= 10 ? prev < p / q && rho >= p / q : prev > p / q && rho <= p / q;
+				ok &= i >= 10 || (dps_table_get(t, i + 10, 5) == q && dps_table_get(t, i + 10, 6) == p);
 			}
 		}
-		check(ok && labels == 3 && mono && fabs(w0 - 0.85569) < 1e-3,
-		      "fep mu = lambda = 1, E = -1.99 ... -1.54: 20 rows, omega falls with E in both families (omega1 %.5f at E = -1.99), three labels, all in mode 2, each where rho passes its p/q",
-		      w0);
+		check(ok && labels == 6 && mono && inv < 1e-12 && fabs(w0 - 0.85569) < 1e-3,
+		      "fep mu = lambda = 1, E = -1.99 ... -1.54: 20 rows, omega falls with E in both families (omega1 %.5f at E = -1.99), "
+		      "rho of mode 1 the inverse of mode 2's at each E (to %.1e), three labels on each, p:q on one where q:p on the other",
+		      w0, inv);
 		dps_table_free(t);
 	}
 	return check_done();
