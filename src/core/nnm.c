@@ -11,8 +11,8 @@
 #include "core/family.h"
 #include "core/integrate.h"
 
-/* Continuation steps allowed besides one per requested A1: the family to
- * Esep takes 10 to 100 (measured over the rods of tests/unit/family_test). */
+/* Continuation steps allowed besides one per requested A1: a whole family
+ * takes 2 to 44 (measured over the rods of tests/unit/family_test). */
 #define NNM_STEPS 2000
 /* The first continuation step (as nnmcont's default). */
 #define NNM_DS 0.02
