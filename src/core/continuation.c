@@ -625,6 +625,9 @@ dps_status dps_family_follow(const dps_rods *r, const dps_cont_opts *o, int shoo
 	const constraint k0 = on_coord(0, A1_0);
 	if (cont_newton(&c, &p, &k0) < 0 || cont_floquet(&c, &p)) {
 		st = c.st != DPS_OK ? c.st : DPS_ESOLVER;
+		if (st == DPS_ESOLVER && ctl)
+			snprintf(ctl->note, sizeof ctl->note,
+			         "mode %d: Newton found no orbit at the linear mode's A1 = %.3g (Eq. 16)", o->mode, A1_0);
 		goto done;
 	}
 	if (p.t[0] + b * p.t[1] < 0)

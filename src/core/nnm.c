@@ -89,7 +89,7 @@ dps_status dps_nnm(const dps_rods *r, int mode, const double *A1, size_t n,
 	const dps_cont_opts o = {.mode = mode, .by = DPS_CONT_A1, .at = at, .nat = nat, .Eend = NAN,
 	                         .ds = NNM_DS, .maxsteps = NNM_STEPS + nat};
 	dps_table *f = NULL;
-	dps_fam_result e;
+	dps_fam_result e = {.why = DPS_FAM_DONE};
 	dps_status st = dps_family_follow(r, &o, 1, tol, ctl, &f, NULL, &e);
 	if (st != DPS_OK && st != DPS_EINTERRUPTED) {
 		free(at);

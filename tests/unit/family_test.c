@@ -178,6 +178,26 @@ static void check_case(const fcase *fc)
 	check(on && wA2 < 1e-9 && wom < 1e-9 && reason && expected,
 	      "mu = %g, lambda = %g, mode %d, A1 to %g: %d/%d rows on the family (to %.1e, %.1e); end: %s: \"%s\"",
 	      fc->mu, fc->la, fc->mode, fc->amax, k, MAXROWS, wA2, wom, why, ctl.note);
+	/* whatever is asked, the same orbits: the last row alone with its sign
+	 * flipped (the mirror image), and the rows in reverse order */
+	if (k > 0) {
+		double rev[MAXROWS], neg = -a[k - 1];
+		for (int i = 0; i < k; i++)
+			rev[i] = a[k - 1 - i];
+		dps_control c1 = {0}, c2 = {0};
+		dps_table *t1 = NULL, *t2 = NULL;
+		dps_status s1 = dps_nnm(&r, fc->mode, &neg, 1, &tol, &c1, &t1);
+		dps_status s2 = dps_nnm(&r, fc->mode, rev, (size_t)k, &tol, &c2, &t2);
+		double d = s1 == DPS_OK && t1->nrows == 1 && k <= kr
+		           ? (double)fabsl((-dps_table_get(t1, 0, 1) - ref[k - 1].A2) / ref[k - 1].A2) : INFINITY;
+		for (int i = 0; s2 == DPS_OK && (int)t2->nrows == k && i < k && i < kr; i++)
+			d = fmax(d, (double)fabsl((dps_table_get(t2, i, 1) - ref[k - 1 - i].A2) / ref[k - 1 - i].A2));
+		check(s2 == DPS_OK && d < 1e-9,
+		      "mu = %g, lambda = %g, mode %d: A1 = %g alone and the %d rows reversed give the same orbits (to %.1e)",
+		      fc->mu, fc->la, fc->mode, neg, k, d);
+		dps_table_free(t1);
+		dps_table_free(t2);
+	}
 	/* nnmcont ends where nnm does, unless nnm stopped at a fold it passes */
 	if (k < MAXROWS) {
 		dps_cont_opts o = {.mode = fc->mode, .by = DPS_CONT_STEPS, .Eend = NAN, .ds = 0.02, .maxsteps = 2000};

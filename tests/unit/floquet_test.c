@@ -5,6 +5,7 @@
 
 #include "core/beyond.h"
 #include "check.h"
+#include "reference.h"
 
 static const dps_tol tol = {DPS_RTOL_DEFAULT, DPS_ATOL_DEFAULT};
 
@@ -110,8 +111,59 @@ static void check_orbit(double mu, double la, int mode, double A1, int linear_li
 	dps_table_free(t);
 }
 
+/* Issue 12, section 1: floquet takes nnm's orbits, so it inherits the
+ * family followed from the linear mode.  mu = 0.5, lambda = 2, NNM1 at
+ * A1 = 1.0 alone (once another family's orbit, A2 = 2.858, "unstable" with
+ * a multiplier of 60): the orbit is the one of the A1 grid 0.05 ... 1.0, it
+ * closes under the reference's quarter-period solve, and its z = tr M - 2
+ * equals that of the reference's monodromy (central differences of its
+ * RK4 flow over the period, 4800 steps) to 1e-7: stable. */
+static void check_inherited(void)
+{
+	const dps_rods r = {0.5, 2};
+	const double A1 = 1.0;
+	double grid[20];
+	for (int i = 0; i < 20; i++)
+		grid[i] = 0.05 * (i + 1);
+	dps_control ctl = {0};
+	dps_table *f = NULL, *g = NULL;
+	dps_status sf = dps_floquet_nnm(&r, 1, &A1, 1, &tol, &ctl, &f);
+	dps_status sg = dps_nnm(&r, 1, grid, 20, &tol, &ctl, &g);
+	const int ok = sf == DPS_OK && sg == DPS_OK && f->nrows == 1 && g->nrows == 20;
+	const double A2 = ok ? dps_table_get(f, 0, 1) : NAN, T = ok ? dps_table_get(f, 0, 3) : NAN;
+	ld a2 = A2, tq = 0.25L * T;
+	ref_nnm_quarter(0.5, 2, A1, &a2, &tq, 1200);
+	ld M[4][4];
+	const int n = 4800;
+	const ld h = 1e-6L;
+	for (int j = 0; j < 4; j++) {
+		ld yp[4] = {A1, A2, 0, 0}, ym[4] = {A1, A2, 0, 0};
+		yp[j] += h;
+		ym[j] -= h;
+		for (int i = 0; i < n; i++) {
+			ld tp[4], tm[4];
+			ref_step(0.5, 2, yp, (ld)T / n, tp);
+			ref_step(0.5, 2, ym, (ld)T / n, tm);
+			for (int k = 0; k < 4; k++)
+				yp[k] = tp[k], ym[k] = tm[k];
+		}
+		for (int k = 0; k < 4; k++)
+			M[k][j] = (yp[k] - ym[k]) / (2 * h);
+	}
+	const ld zref = M[0][0] + M[1][1] + M[2][2] + M[3][3] - 2;
+	const double z = ok ? dps_table_get(f, 0, 9) : NAN;
+	check(ok && fabs(A2 - dps_table_get(g, 19, 1)) < 1e-12 && fabsl((a2 - A2) / A2) < 1e-9
+	          && fabsl(z - zref) < 1e-7 && dps_table_get(f, 0, 8) == 1,
+	      "mu = 0.5, lambda = 2, NNM1 at A1 = 1.0 alone: A2 = %.10f, the grid's, the reference's to %.1Le; "
+	      "z = %.9f, the reference monodromy's to %.1Le; stable",
+	      A2, fabsl((a2 - A2) / A2), z, fabsl(z - zref));
+	dps_table_free(f);
+	dps_table_free(g);
+}
+
 int main(void)
 {
+	check_inherited();
 	const double y[4] = {0.7, -0.4, 0.3, -1.1};
 	const dps_rods rods[] = {{1, 1}, {1, 4.0 / 3.0}, {0.5, 2}, {2, 0.5}};
 	for (int k = 0; k < 4; k++)
