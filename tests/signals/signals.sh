@@ -36,7 +36,10 @@ stop() {
 stop INT 130 "<eval>:1:1: error: nnm: interrupted" "nnm mode=1 A1=0.00001:0.00001:1"
 stop INT 130 "<eval>:1:1: error: poincare: interrupted" "poincare E=-1.9 psi0=0.1 crossings=100000"
 stop INT 130 "<eval>:1:1: error: simulate: interrupted" "simulate phi0=1 psi0=1.2 tend=1e6 dt=1"
-stop INT 130 "<eval>:1:8: error: fscan: interrupted" "x = 1; fscan(A1=0.3, A2=-1:0.000001:1)"
+# 1e5 points: a few seconds of work, and a list built in a few ms, so that
+# the signal lands in fscan even on a loaded machine (2e6 points took longer
+# than 0.3 s to build under load, and the signal came before fscan began)
+stop INT 130 "<eval>:1:8: error: fscan: interrupted" "x = 1; fscan(A1=0.3, A2=-1:0.00002:1)"
 stop INT 130 "<eval>:1:1: error: interrupted" "while 1 { x = 1 }"
 if "$dps" -e 'help hb' > /dev/null 2>&1; then
 	stop INT 130 "<eval>:1:1: error: hb: interrupted" "hb mode=1 A1=0.001:0.00001:0.7 harmonics=12"
