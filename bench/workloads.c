@@ -222,7 +222,7 @@ static void w2_orbit(dps_integrator kind, double tol, double E, double psi0, dou
 	const dps_tol tl = {tol, tol};
 	dps_control ctl = {.integrator = kind, .threads = 1};
 	dps_table *t;
-	dps_poincare(&w2_rods, E, &psi0, 1, W2_CROSS, &tl, &ctl, &t);
+	dps_poincare(&w2_rods, E, &psi0, 1, W2_CROSS, 0, &tl, &ctl, &t);
 	*n = t ? (int)t->nrows : 0;
 	for (int k = 0; k < *n; k++) {
 		out[k][0] = dps_table_get(t, k, 3);
@@ -298,7 +298,7 @@ static void w2(const options *o)
 		for (int e = 0; e < W2_E; e++) {
 			dps_control ctl = {.integrator = o->integ, .threads = o->threads};
 			dps_table *t;
-			dps_status st = dps_poincare(&w2_rods, w2_E[e], w.psi0[e], W2_ORBITS, W2_CROSS, &tol,
+			dps_status st = dps_poincare(&w2_rods, w2_E[e], w.psi0[e], W2_ORBITS, W2_CROSS, 0, &tol,
 			                             &ctl, &t);
 			if (st != DPS_OK || t->nrows != W2_ORBITS * W2_CROSS) {
 				fprintf(stderr, "W2: E = %g: %s, %zu rows %s\n", w2_E[e], dps_status_string(st),

@@ -10,8 +10,6 @@
 /* About 0.1 s of the slowest work per input under the sanitizers. */
 #define FUZZ_WORK_LIMIT 1e5
 
-extern int dps_show_warnings;
-
 int LLVMFuzzerInitialize(int *argc, char ***argv);
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 
@@ -22,7 +20,6 @@ int LLVMFuzzerInitialize(int *argc, char ***argv)
 	(void)argc, (void)argv;
 	sink = fopen("/dev/null", "w");
 	dps_file_access = 0;      /* inputs may name any path: read or write none */
-	dps_show_warnings = 0;
 	return sink ? 0 : -1;
 }
 
@@ -33,6 +30,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 		return 0;
 	in->out = in->text = sink;
 	in->plot_mode = PLOT_NONE;
+	in->warnings = DPS_WARN_SILENT;   /* stderr stays quiet */
 	in->work_limit = FUZZ_WORK_LIMIT;
 	const dps_source *src = dps_source_add("<fuzz>", NULL, (const char *)data, size);
 	if (src && dps_run_source(in, src))

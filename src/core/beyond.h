@@ -10,9 +10,6 @@
 /* J = d(dps_rhs)/dy at y, 4 x 4 row-major: the linearisation of Eqs. (6)-(7). */
 void dps_rhs_jacobian(const dps_rods *r, const double y[4], double J[16]);
 
-/* grad E of dps_energy at y (Eqs. 1-2), d/d(phi, psi, dphi, dpsi). */
-void dps_energy_gradient(const dps_rods *r, const double y[4], double g[4]);
-
 /* Monodromy matrix M = dy(T)/dy(0) (4 x 4 row-major) of the orbit from y0
  * over [0, T], from the variational equations integrated with the orbit
  * (a 20-dimensional system).  yT (may be NULL) receives y(T). */

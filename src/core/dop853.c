@@ -120,6 +120,26 @@ void dop853_init(dop853 *d, const dps_rods *r, double rtol, double atol)
 	*d = (dop853){.rods = *r, .rtol = rtol, .atol = atol};
 }
 
+/* The energy (1)-(2) is a first integral of Eqs. (6)-(7), but DOP853 is
+ * not symplectic: its local errors drift E by about 1e-13 per unit time at
+ * rtol = 1e-13 (measured: 9.6e-10 over tau = 1e4 near E = 1.9), a drift of
+ * the truncation error, not of rounding (compensated summation of the
+ * step gave 8.9e-10).  The orthogonal projection back onto E = E0 (Hairer,
+ * Lubich and Wanner, Geometric Numerical Integration, Sec. IV.4) keeps the
+ * order and here the orbit no less accurate (tests/unit/simulate_test.c). */
+static void project_energy(const dop853 *d, double y[4])
+{
+	double g[4], gg = 0;
+	const double e = dps_energy(&d->rods, y) - d->E0;
+	dps_energy_gradient(&d->rods, y, g);
+	for (int i = 0; i < 4; i++)
+		gg += g[i] * g[i];
+	if (!(gg > 0) || !isfinite(e))
+		return;   /* at an equilibrium E is stationary: nothing to correct */
+	for (int i = 0; i < 4; i++)
+		y[i] -= e / gg * g[i];
+}
+
 int dop853_start(dop853 *d, const double y0[4])
 {
 	d->t = d->told = 0;
@@ -129,6 +149,7 @@ int dop853_start(dop853 *d, const double y0[4])
 	d->rejected = 0;
 	for (int i = 0; i < 4; i++)
 		d->y[i] = d->yold[i] = y0[i];
+	d->E0 = dps_energy(&d->rods, y0);
 	rhs(d, d->y, d->f);
 	if (!finite4(d->f))
 		return -1;
@@ -269,6 +290,10 @@ int dop853_step(dop853 *d, double tend)
 		}
 		d->have_cont = 0;
 		d->t = last ? tend : d->t + h;
+		/* f1 stays that of the unprojected y1: the two differ by far less
+		 * than the next step's error */
+		if (d->conserve)
+			project_energy(d, y1);
 		for (int i = 0; i < 4; i++) {
 			d->y[i] = y1[i];
 			d->f[i] = f1[i];

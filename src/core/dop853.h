@@ -20,17 +20,24 @@ typedef struct {
 	double cont[8][4];      /* the dense-output coefficients, once computed */
 	int have_cont;
 	long nfev;              /* RHS evaluations, accumulated */
+	/* Set by the caller: project every accepted step onto the energy of
+	 * the start, E0 (set by dop853_start). */
+	int conserve;
+	double E0;
 } dop853;
 
 void dop853_init(dop853 *d, const dps_rods *r, double rtol, double atol);
 
-/* Start at t = 0 from y0: f(y0) and the first step size (2 RHS calls).
- * -1 when the RHS is not finite there. */
+/* Start at t = 0 from y0: f(y0), the first step size (2 RHS calls) and
+ * E0 = E(y0).  -1 when the RHS is not finite there. */
 int dop853_start(dop853 *d, const double y0[4]);
 
 /* One accepted step, ending at tend if the step would pass it (a stop
  * time: no step goes beyond).  -1 when the step size collapses or the RHS
- * stays non-finite; the state is then that of the last accepted step. */
+ * stays non-finite; the state is then that of the last accepted step.
+ * With conserve set, the new state is moved onto E(y) = E0 along grad E
+ * (one Newton step, the correction being of the local error's size), and
+ * the dense output of the step ends there. */
 int dop853_step(dop853 *d, double tend);
 
 /* The state at t in [told, t] of the last step, from the dense output of

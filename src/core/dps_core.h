@@ -36,7 +36,14 @@ typedef struct {
 	double lambda;
 } dps_rods;
 
-/* DPS_OK when both are finite and > 0, else DPS_EPARAM. */
+/* The rods dps is checked on: mu and lambda from 1e-3 to 1e3, where
+ * model_test holds Eqs. (15)-(16) to the eigenproblem det(K - w^2 M) = 0
+ * (worst 1e-12 relative).  Far outside, the model loses its digits: at
+ * mu = 1e300 omega1 underflows to 0 and omega2 overflows to inf. */
+#define DPS_RODS_MIN 1e-3
+#define DPS_RODS_MAX 1e3
+
+/* DPS_OK when both are in [DPS_RODS_MIN, DPS_RODS_MAX], else DPS_EPARAM. */
 dps_status dps_rods_check(const dps_rods *r);
 
 /* State y = (phi, psi, dphi, dpsi) in non-dimensional time tau (Eq. 5). */
@@ -48,6 +55,20 @@ void dps_rhs(const dps_rods *r, const double y[4], double dy[4]);
 
 /* E = (T + V)/(m1 g l1), Eqs. (1)-(2) non-dimensional; at rest it is Eq. (8). */
 double dps_energy(const dps_rods *r, const double y[4]);
+/* grad E of dps_energy at y (Eqs. 1-2), d/d(phi, psi, dphi, dpsi). */
+void dps_energy_gradient(const dps_rods *r, const double y[4], double g[4]);
+
+/* The starting states dps trusts: angles within DPS_ANGLE_MAX rad and
+ * velocities within DPS_VELOCITY_MAX.  An angle x is only known to about
+ * |x| 1e-16, and the integrator holds it to rtol |x|: measured, phi0 = 0.5 +
+ * 2 pi k follows the orbit of k = 0 to 1.3e-12 over tau = 100 for k = 100,
+ * to 1.4e-10 for k = 1e4, and at phi0 = 1e300 phi cannot move at all.  The
+ * velocities are checked against the long-double reference up to 1e3. */
+#define DPS_ANGLE_MAX 1e3
+#define DPS_VELOCITY_MAX 1e3
+
+/* x as an angle in (-pi, pi]. */
+double dps_angle_wrap(double x);
 
 /* Eqs. (9)-(12). */
 typedef struct {
@@ -102,7 +123,7 @@ typedef struct dps_control {
 	/* filled on return */
 	double t_reached;       /* time reached when an integration failed or was stopped */
 	long rhs_evals;         /* right-hand-side evaluations spent (accumulated) */
-	char note[160];         /* why a branch ended, etc.; "" when nothing to say */
+	char note[256];         /* why a branch ended, etc.; "" when nothing to say */
 	/* Set by the caller (last, so that older initializers keep their
 	 * meaning); 0 means the default.  integrator: a dps_integrator.
 	 * threads: how many threads poincare and fscan spread their orbits or
@@ -121,10 +142,17 @@ typedef struct dps_control {
  * ------------------------------------------------------------------------- */
 
 /* Columns t phi psi dphi dpsi E; rows at t = 0, dt, 2 dt, ..., and tend
- * itself.  DPS_EPARAM unless tend >= 0 and dt > 0; DPS_ENOMEM when the rows
- * would exceed DPS_TABLE_MAX_CELLS (checked first).  On DPS_EINTEGRATOR or
- * DPS_EINTERRUPTED *out holds the rows computed before ctl->t_reached. */
-dps_status dps_simulate(const dps_rods *r, const double y0[4], double tend, double dt,
+ * itself.  DPS_EPARAM unless tend >= 0, dt > 0, the angles of y0 within
+ * DPS_ANGLE_MAX and its velocities within DPS_VELOCITY_MAX; DPS_ENOMEM when
+ * the rows would exceed DPS_TABLE_MAX_CELLS (checked first).  With conserve
+ * set, DOP853 projects each step back onto the energy of y0 (dop853.h):
+ * |E(t) - E(0)| stays below 1e-10 over tau = 1e4 at the default tolerances
+ * (measured at most 1.1e-11, from the dense output between steps), where
+ * without it E drifts by about 1e-13 per unit time, and with CVODE, which
+ * cannot project, by up to 3e-12 per unit time.  ctl->note tells when phi or psi passes
+ * DPS_ANGLE_MAX.  On DPS_EINTEGRATOR or DPS_EINTERRUPTED *out holds the rows
+ * computed before ctl->t_reached. */
+dps_status dps_simulate(const dps_rods *r, const double y0[4], double tend, double dt, int conserve,
                         const dps_tol *tol, dps_control *ctl, dps_table **out);
 
 /* The bound on tau searched by fscan and nnm: DPS_TAU_MAX_PERIODS linear
@@ -161,14 +189,19 @@ dps_status dps_nnm(const dps_rods *r, int mode, const double *A1, size_t n,
 /* Poincare section at energy E: for each psi0, phi0 = dps_phi0_from_energy,
  * at rest; a point (psi, dpsi) at each dphi = 0 crossing from + to -, t > 0,
  * `crossings` points per orbit.  Columns orbit psi dpsi, then t phi E dphi
- * (orbit is the 1-based index of psi0; E and dphi at the point check the
- * integration).  A psi0 without phi0 fails the whole call before any work,
- * with its status (DPS_EENERGY, DPS_ENOPHI0) and ctl->note naming it.  Each
- * orbit is integrated at most to t = crossings * 20 * 2 pi/omega1; one that
- * gets there with fewer points keeps them, and ctl->note says so.
- * DPS_EINTERRUPTED and DPS_EINTEGRATOR also keep the points found. */
+ * psi0 (orbit is the 1-based index of psi0, psi0 its seed; E and dphi at
+ * the point check the integration).  With wrap set, psi and phi are given
+ * in (-pi, pi] (dps_angle_wrap), else as integrated, continuous in t.  A
+ * psi0 without phi0 (DPS_ENOPHI0) is skipped and ctl->note says so; when
+ * none has one the call fails with DPS_ENOPHI0 before any work, as it does
+ * with the status of a bad E or a psi0 that is not finite or beyond
+ * DPS_ANGLE_MAX (DPS_EPARAM).  Each orbit is integrated at most to
+ * t = crossings * 20 * 2 pi/omega1; one that gets there with fewer points
+ * keeps them, and ctl->note says so, as it says which orbits wind past
+ * DPS_ANGLE_MAX.  DPS_EINTERRUPTED and DPS_EINTEGRATOR also keep the
+ * points found. */
 dps_status dps_poincare(const dps_rods *r, double E, const double *psi0, size_t n,
-                        size_t crossings, const dps_tol *tol, dps_control *ctl,
+                        size_t crossings, int wrap, const dps_tol *tol, dps_control *ctl,
                         dps_table **out);
 
 #endif

@@ -242,6 +242,11 @@ void dps_integ_free(dps_integ *in, dps_control *ctl)
 	free(in);
 }
 
+void dps_integ_conserve_energy(dps_integ *in, int on)
+{
+	in->dop.conserve = on;
+}
+
 dps_status dps_integ_start(dps_integ *in, const double *y0, dps_event ev)
 {
 	for (size_t i = 0; i < in->dim; i++)

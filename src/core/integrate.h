@@ -42,6 +42,11 @@ dps_status dps_integ_new_system(const dps_rods *r, const dps_tol *tol, size_t di
 /* Adds the RHS evaluations spent to ctl->rhs_evals (ctl may be NULL). */
 void dps_integ_free(dps_integ *in, dps_control *ctl);
 
+/* Hold the energy (1)-(2) of each run's start: every DOP853 step is
+ * projected back onto it (dop853.h).  CVODE Adams has no projection
+ * (SUNDIALS offers one only with BDF): there this does nothing. */
+void dps_integ_conserve_energy(dps_integ *in, int on);
+
 /* Restart at t = 0 from y0 with event ev armed.  Reuses the solver's memory. */
 dps_status dps_integ_start(dps_integ *in, const double *y0, dps_event ev);
 

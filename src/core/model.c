@@ -1,12 +1,14 @@
 /* model.c: the double compound pendulum itself: equations of motion (6)-(7),
- * the energy (1)-(2) and (8), the energy levels (9)-(12). */
+ * the energy (1)-(2) and (8) and its gradient, the energy levels (9)-(12). */
 #include <math.h>
 
 #include "core/model.h"
 
 dps_status dps_rods_check(const dps_rods *r)
 {
-	if (!isfinite(r->mu) || !isfinite(r->lambda) || r->mu <= 0 || r->lambda <= 0)
+	/* written so that nan fails too */
+	if (!(r->mu >= DPS_RODS_MIN && r->mu <= DPS_RODS_MAX && r->lambda >= DPS_RODS_MIN
+	      && r->lambda <= DPS_RODS_MAX))
 		return DPS_EPARAM;
 	return DPS_OK;
 }
@@ -30,6 +32,18 @@ double dps_energy(const dps_rods *r, const double y[4])
 	/* Eq. (8): the potential part */
 	const double V = -0.5 * (la * mu * cos(y[DPS_PSI]) + (2.0 * mu + 1.0) * cos(y[DPS_PHI]));
 	return T + V;
+}
+
+void dps_energy_gradient(const dps_rods *r, const double y[4], double g[4])
+{
+	const double mu = r->mu, la = r->lambda;
+	const double w1 = y[DPS_DPHI], w2 = y[DPS_DPSI];
+	const double d = y[DPS_PHI] - y[DPS_PSI];
+	const double k = 0.5 * mu * la * w1 * w2 * sin(d);
+	g[DPS_PHI] = -k + 0.5 * (2.0 * mu + 1.0) * sin(y[DPS_PHI]);
+	g[DPS_PSI] = k + 0.5 * la * mu * sin(y[DPS_PSI]);
+	g[DPS_DPHI] = (1.0 / 3.0 + mu) * w1 + 0.5 * mu * la * w2 * cos(d);
+	g[DPS_DPSI] = mu * la * la / 3.0 * w2 + 0.5 * mu * la * w1 * cos(d);
 }
 
 void dps_levels_of(const dps_rods *r, dps_levels *lv)
@@ -59,4 +73,11 @@ dps_status dps_phi0_from_energy(const dps_rods *r, double E, double psi0, double
 	}
 	*phi0 = acos(c);
 	return DPS_OK;
+}
+
+double dps_angle_wrap(double x)
+{
+	/* remainder is exact: [-pi, pi], then -pi goes to the other end */
+	double w = remainder(x, 2.0 * DPS_PI);
+	return w <= -DPS_PI ? w + 2.0 * DPS_PI : w;
 }

@@ -2,9 +2,10 @@
  * orbits from rest with phi0 from Eq. (8), a point at each dphi = 0
  * crossing from + to -, located by the integrator's root finder. */
 #include <math.h>
+#include <stdarg.h>
 #include <stdio.h>
-
 #include <stdlib.h>
+#include <string.h>
 
 #include "core/integrate.h"
 #include "core/parallel.h"
@@ -15,26 +16,33 @@
 #define POINCARE_PERIODS_PER_POINT 20.0
 
 /* The orbits of one section, shared by the workers: each orbit i fills
- * its own table rows[i] and count k[i]; worker w owns in[w]. */
+ * its own table rows[i], count k[i] and, when it winds past
+ * DPS_ANGLE_MAX, the time wound[i] (else NAN); worker w owns in[w].
+ * phi0[i] is NAN for a psi0 that Eq. (8) cannot start at energy E. */
 typedef struct {
 	const dps_rods *r;
 	double E, tmax;
-	const double *psi0;
+	const double *psi0, *phi0;
 	size_t crossings;
+	int wrap;
 	const dps_tol *tol;
 	dps_integrator kind;
 	dps_integ *in[DPS_THREADS_MAX];
 	dps_table **rows;
 	size_t *k;
+	double *wound;
 } poincare_job;
 
-static const char *const poincare_cols[] = {"orbit", "psi", "dpsi", "t", "phi", "E", "dphi"};
-#define POINCARE_NCOLS 7
+static const char *const poincare_cols[] = {"orbit", "psi", "dpsi", "t", "phi", "E", "dphi", "psi0"};
+#define POINCARE_NCOLS 8
 
 /* Orbit i from rest: its points until `crossings` of them or tmax. */
 static dps_status poincare_orbit(void *ud, int w, size_t i, dps_control *wctl)
 {
 	poincare_job *j = ud;
+	j->wound[i] = NAN;
+	if (isnan(j->phi0[i]))
+		return DPS_OK;   /* skipped: no start at this energy */
 	if (!j->in[w]) {
 		dps_status st = dps_integ_new_kind(j->r, j->tol, j->kind, &j->in[w]);
 		if (st != DPS_OK)
@@ -43,8 +51,7 @@ static dps_status poincare_orbit(void *ud, int w, size_t i, dps_control *wctl)
 	dps_table *t = j->rows[i] = dps_table_new(POINCARE_NCOLS, poincare_cols);
 	if (!t)
 		return DPS_ENOMEM;
-	double y[4] = {0, j->psi0[i], 0, 0}, tc;
-	dps_phi0_from_energy(j->r, j->E, j->psi0[i], &y[DPS_PHI]);
+	double y[4] = {j->phi0[i], j->psi0[i], 0, 0}, tc;
 	dps_status st = dps_integ_start(j->in[w], y, DPS_EVENT_DPHI_DOWN);
 	size_t k = 0;
 	while (st == DPS_OK && k < j->crossings) {
@@ -52,8 +59,18 @@ static dps_status poincare_orbit(void *ud, int w, size_t i, dps_control *wctl)
 		st = dps_integ_until_event(j->in[w], j->tmax, &tc, y, &found, wctl);
 		if (st != DPS_OK || !found)
 			break;
-		const double row[POINCARE_NCOLS] = {(double)(i + 1), y[DPS_PSI], y[DPS_DPSI], tc,
-		                                    y[DPS_PHI], dps_energy(j->r, y), y[DPS_DPHI]};
+		if (isnan(j->wound[i])
+		    && (fabs(y[DPS_PHI]) > DPS_ANGLE_MAX || fabs(y[DPS_PSI]) > DPS_ANGLE_MAX))
+			j->wound[i] = tc;
+		const double row[POINCARE_NCOLS] = {
+			(double)(i + 1),
+			j->wrap ? dps_angle_wrap(y[DPS_PSI]) : y[DPS_PSI],
+			y[DPS_DPSI],
+			tc,
+			j->wrap ? dps_angle_wrap(y[DPS_PHI]) : y[DPS_PHI],
+			dps_energy(j->r, y),
+			y[DPS_DPHI],
+			j->psi0[i]};
 		if (dps_table_add_row(t, row) != 0)
 			st = DPS_ENOMEM;
 		k++;
@@ -62,8 +79,59 @@ static dps_status poincare_orbit(void *ud, int w, size_t i, dps_control *wctl)
 	return st;
 }
 
+/* Append "; " and a clause to the note while it has room. */
+__attribute__((format(printf, 2, 3))) static void note_add(dps_control *ctl, const char *fmt, ...)
+{
+	size_t len = strlen(ctl->note);
+	if (len + 3 >= sizeof ctl->note)
+		return;
+	if (len)
+		len += (size_t)snprintf(ctl->note + len, sizeof ctl->note - len, "; ");
+	va_list ap;
+	va_start(ap, fmt);
+	vsnprintf(ctl->note + len, sizeof ctl->note - len, fmt, ap);
+	va_end(ap);
+}
+
+/* Whether y (at rest) is an equilibrium of Eqs. (6)-(7): nothing moves. */
+static int at_equilibrium(const dps_rods *r, const double y[4])
+{
+	double d[4];
+	dps_rhs(r, y, d);
+	return d[DPS_DPHI] == 0 && d[DPS_DPSI] == 0;
+}
+
+/* What the caller should know of a finished section: psi0 skipped, orbits
+ * that stopped short, orbits that wound past DPS_ANGLE_MAX. */
+static void poincare_note(const poincare_job *j, size_t n, size_t fail, dps_control *ctl)
+{
+	size_t skipped = 0, first_skipped = 0, shorts = 0, first_short = 0, wound = 0, first_wound = 0;
+	for (size_t i = 0; i < n && i < fail; i++) {
+		if (isnan(j->phi0[i])) {
+			if (skipped++ == 0)
+				first_skipped = i;
+		} else if (j->k[i] < j->crossings && shorts++ == 0)
+			first_short = i;
+		if (!isnan(j->wound[i]) && wound++ == 0)
+			first_wound = i;
+	}
+	if (skipped)
+		note_add(ctl, "%zu of %zu psi0 skipped, no phi0 gives E = %.8g at rest (Eq. 8) (first: orbit %zu, "
+		         "psi0 = %.8g)", skipped, n, j->E, first_skipped + 1, j->psi0[first_skipped]);
+	if (shorts) {
+		const double y0[4] = {j->phi0[first_short], j->psi0[first_short], 0, 0};
+		note_add(ctl, "%zu of %zu orbits stopped at t = %.6g before %zu crossings (first: orbit %zu%s)",
+		         shorts, n - skipped, j->tmax, j->crossings, first_short + 1,
+		         at_equilibrium(j->r, y0) ? ", at rest at an equilibrium" : "");
+	}
+	if (wound)
+		note_add(ctl, "orbits that wind past %g rad: %zu (first: orbit %zu at t = %.6g), where the angles "
+		         "carry errors of about rtol x |angle|", DPS_ANGLE_MAX, wound, first_wound + 1,
+		         j->wound[first_wound]);
+}
+
 dps_status dps_poincare(const dps_rods *r, double E, const double *psi0, size_t n,
-                        size_t crossings, const dps_tol *tol, dps_control *ctl,
+                        size_t crossings, int wrap, const dps_tol *tol, dps_control *ctl,
                         dps_table **out)
 {
 	*out = NULL;
@@ -73,53 +141,67 @@ dps_status dps_poincare(const dps_rods *r, double E, const double *psi0, size_t 
 		return DPS_EPARAM;
 	if ((double)n * (double)crossings * POINCARE_NCOLS > (double)DPS_TABLE_MAX_CELLS)
 		return DPS_ENOMEM;
-	/* every phi0 first, so a bad psi0 fails before any work */
+	double *phi0 = calloc(n, sizeof *phi0);
+	if (!phi0)
+		return DPS_ENOMEM;
+	/* every phi0 first: one that Eq. (8) cannot give is skipped, all of
+	 * them or a bad E fail before any work */
+	size_t started = 0;
 	for (size_t i = 0; i < n; i++) {
-		double p;
-		dps_status st = dps_phi0_from_energy(r, E, psi0[i], &p);
-		if (st != DPS_OK) {
+		dps_status st = dps_phi0_from_energy(r, E, psi0[i], &phi0[i]);
+		if (st == DPS_OK && fabs(psi0[i]) > DPS_ANGLE_MAX)
+			st = DPS_EPARAM;
+		if (st == DPS_ENOPHI0)
+			phi0[i] = NAN;
+		else if (st != DPS_OK) {
 			if (ctl)
-				snprintf(ctl->note, sizeof ctl->note, "orbit %zu: psi0 = %.8g: %s", i + 1,
-				         psi0[i], dps_status_string(st));
+				snprintf(ctl->note, sizeof ctl->note, "orbit %zu: psi0 = %.8g: %s", i + 1, psi0[i],
+				         dps_status_string(st));
+			free(phi0);
 			return st;
-		}
+		} else
+			started++;
+	}
+	if (started == 0) {
+		if (ctl)
+			snprintf(ctl->note, sizeof ctl->note, "no phi0 gives E = %.8g at rest with any of the %zu psi0 (Eq. 8)",
+			         E, n);
+		free(phi0);
+		return DPS_ENOPHI0;
 	}
 	dps_linear lm;
 	dps_linear_modes(r, &lm);
-	poincare_job j = {.r = r, .E = E, .psi0 = psi0, .crossings = crossings, .tol = tol,
-	                  .kind = dps_integrator_of(ctl)};
+	poincare_job j = {.r = r, .E = E, .psi0 = psi0, .phi0 = phi0, .crossings = crossings,
+	                  .wrap = wrap, .tol = tol, .kind = dps_integrator_of(ctl)};
 	j.tmax = (double)crossings * POINCARE_PERIODS_PER_POINT * 2.0 * DPS_PI / lm.omega[0];
 	j.rows = calloc(n, sizeof *j.rows);
 	j.k = calloc(n, sizeof *j.k);
+	j.wound = calloc(n, sizeof *j.wound);
 	dps_table *t = dps_table_new(POINCARE_NCOLS, poincare_cols);
 	dps_status st = DPS_ENOMEM;
 	size_t fail = 0;
-	if (j.rows && j.k && t)
+	if (j.rows && j.k && j.wound && t)
 		st = dps_parallel_for(n, dps_threads_of(ctl), poincare_orbit, &j, ctl, &fail);
 	for (int w = 0; w < DPS_THREADS_MAX; w++)
 		dps_integ_free(j.in[w], ctl);
 	/* the orbits up to the first that failed (its points kept), in order */
-	size_t short_orbits = 0, first_short = 0;
 	for (size_t i = 0; j.rows && i < n; i++) {
-		if (j.rows[i] && i <= fail && t) {
+		if (j.rows[i] && i <= fail && t)
 			for (size_t q = 0; q < j.rows[i]->nrows; q++)
 				if (dps_table_add_row(t, j.rows[i]->data + q * POINCARE_NCOLS) != 0)
 					st = DPS_ENOMEM;
-			if (i < fail && j.k[i] < crossings && short_orbits++ == 0)
-				first_short = i + 1;
-		}
 		dps_table_free(j.rows[i]);
 	}
+	if (st == DPS_OK && ctl)
+		poincare_note(&j, n, fail, ctl);
 	free(j.rows);
 	free(j.k);
+	free(j.wound);
+	free(phi0);
 	if (st != DPS_OK && st != DPS_EINTERRUPTED && st != DPS_EINTEGRATOR) {
 		dps_table_free(t);
 		return st;
 	}
-	if (st == DPS_OK && short_orbits && ctl)
-		snprintf(ctl->note, sizeof ctl->note,
-		         "%zu of %zu orbits (first: %zu) stopped at t = %.6g before %zu crossings",
-		         short_orbits, n, first_short, j.tmax, crossings);
 	*out = t;
 	return st;
 }

@@ -1,13 +1,15 @@
 /* simulate.c: a trajectory of the exact Eqs. (6)-(7), sampled every dt,
- * with the energy (1)-(2) alongside as a check of the integration. */
+ * with the energy (1)-(2) alongside: held to its start by projection, or,
+ * without it, a check of the integration. */
 #include <math.h>
+#include <stdio.h>
 
 #include "core/integrate.h"
 
 static const char *const simulate_cols[] = {"t", "phi", "psi", "dphi", "dpsi", "E"};
 #define SIMULATE_NCOLS 6
 
-dps_status dps_simulate(const dps_rods *r, const double y0[4], double tend, double dt,
+dps_status dps_simulate(const dps_rods *r, const double y0[4], double tend, double dt, int conserve,
                         const dps_tol *tol, dps_control *ctl, dps_table **out)
 {
 	*out = NULL;
@@ -16,7 +18,7 @@ dps_status dps_simulate(const dps_rods *r, const double y0[4], double tend, doub
 	    || !isfinite(dt) || tend < 0 || dt <= 0)
 		return DPS_EPARAM;
 	for (int i = 0; i < DPS_NSTATE; i++)
-		if (!isfinite(y0[i]))
+		if (!(fabs(y0[i]) <= (i < DPS_DPHI ? DPS_ANGLE_MAX : DPS_VELOCITY_MAX)))
 			return DPS_EPARAM;
 	/* rows at k dt, then tend itself unless the last k dt is tend to rounding */
 	double steps = floor(tend / dt * (1.0 + 1e-12));
@@ -35,7 +37,9 @@ dps_status dps_simulate(const dps_rods *r, const double y0[4], double tend, doub
 		dps_integ_free(in, ctl);
 		return DPS_ENOMEM;
 	}
+	dps_integ_conserve_energy(in, conserve);
 	st = dps_integ_start(in, y0, DPS_EVENT_NONE);
+	int wound = 0;
 	for (size_t k = 0; k < nrows && st == DPS_OK; k++) {
 		double tk = k + 1 == nrows ? tend : (double)k * dt;
 		double row[SIMULATE_NCOLS];
@@ -44,6 +48,13 @@ dps_status dps_simulate(const dps_rods *r, const double y0[4], double tend, doub
 			break;
 		row[0] = tk;
 		row[5] = dps_energy(r, row + 1);
+		for (int a = DPS_PHI; a <= DPS_PSI && !wound; a++)
+			if (fabs(row[1 + a]) > DPS_ANGLE_MAX && ctl) {
+				wound = 1;
+				snprintf(ctl->note, sizeof ctl->note, "%s passes %g rad at t = %.6g (the rods spin): from "
+				         "there the angles carry errors of about rtol x |angle|", a == DPS_PHI ? "phi" : "psi",
+				         DPS_ANGLE_MAX, tk);
+			}
 		if (dps_table_add_row(t, row) != 0)
 			st = DPS_ENOMEM;
 		if (ctl && ctl->progress && (k % 1024 == 0 || k + 1 == nrows))

@@ -1,6 +1,6 @@
-/* variational.c: the linearisation of Eqs. (6)-(7) (Jacobian, energy
- * gradient), the tangent system integrated beside the orbit, and the
- * monodromy matrix built from it. */
+/* variational.c: the linearisation of Eqs. (6)-(7) (the Jacobian), the
+ * tangent system integrated beside the orbit, and the monodromy matrix
+ * built from it. */
 #include <math.h>
 
 #include "core/beyond.h"
@@ -33,18 +33,6 @@ void dps_rhs_jacobian(const dps_rods *r, const double y[4], double J[16])
 		J[2 * 4 + j] = (N1x - a1 * detx[j]) / det;
 		J[3 * 4 + j] = (N2x - a2 * detx[j]) / det;
 	}
-}
-
-void dps_energy_gradient(const dps_rods *r, const double y[4], double g[4])
-{
-	const double mu = r->mu, la = r->lambda;
-	const double w1 = y[DPS_DPHI], w2 = y[DPS_DPSI];
-	const double d = y[DPS_PHI] - y[DPS_PSI];
-	const double k = 0.5 * mu * la * w1 * w2 * sin(d);
-	g[DPS_PHI] = -k + 0.5 * (2.0 * mu + 1.0) * sin(y[DPS_PHI]);
-	g[DPS_PSI] = k + 0.5 * la * mu * sin(y[DPS_PSI]);
-	g[DPS_DPHI] = (1.0 / 3.0 + mu) * w1 + 0.5 * mu * la * w2 * cos(d);
-	g[DPS_DPSI] = mu * la * la / 3.0 * w2 + 0.5 * mu * la * w1 * cos(d);
 }
 
 void dps_tangent_rhs(const dps_rods *r, size_t dim, const double *y, double *dy)

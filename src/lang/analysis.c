@@ -4,12 +4,9 @@
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
-#include <unistd.h>
 
 #include "lang/analysis.h"
 #include "lang/eval.h"
-
-int dps_show_warnings = -1;   /* -1: when stderr is a terminal */
 
 static int positive_var(dps_call *c, const char *name, double *x)
 {
@@ -31,6 +28,11 @@ int analysis_rods(dps_call *c, dps_rods *r)
 {
 	if (positive_var(c, "mu", &r->mu) || positive_var(c, "lambda", &r->lambda))
 		return -1;
+	const struct { const char *name; double v; } rod[] = {{"mu", r->mu}, {"lambda", r->lambda}};
+	for (int k = 0; k < 2; k++)
+		if (rod[k].v < DPS_RODS_MIN || rod[k].v > DPS_RODS_MAX)
+			return call_error(c, -1, "%s = %g is outside the supported range [%g, %g], where the model is "
+			                  "verified", rod[k].name, rod[k].v, DPS_RODS_MIN, DPS_RODS_MAX);
 	return 0;
 }
 
@@ -68,22 +70,15 @@ int analysis_status_error(dps_call *c, int i, dps_status st, const dps_control *
 	return call_error(c, i, "%s", dps_status_string(st));
 }
 
-void analysis_warn(dps_call *c, const char *fmt, ...)
+int analysis_warn(dps_call *c, int i, const char *fmt, ...)
 {
-	int show = dps_show_warnings >= 0 ? dps_show_warnings : isatty(STDERR_FILENO);
-	if (!show)
-		return;
 	char msg[400];
 	va_list ap;
 	va_start(ap, fmt);
 	vsnprintf(msg, sizeof msg, fmt, ap);
 	va_end(ap);
-	fflush(stdout);
-	if (c->loc.src)
-		fprintf(stderr, "%s:%d:%d: warning: %s: %s\n", c->loc.src->name, c->loc.line, c->loc.col,
-		        c->b->name, msg);
-	else
-		fprintf(stderr, "dps: warning: %s: %s\n", c->b->name, msg);
+	return dps_warn(c->in->warnings, &c->in->err, i >= 0 ? c->arg_loc[i] : c->loc, "%s: %s",
+	                c->b->name, msg);
 }
 
 int analysis_work(dps_call *c, double tau, double cells)
@@ -97,15 +92,25 @@ int analysis_result(dps_call *c, dps_table *t, value *out)
 	return out->o ? 0 : call_error(c, -1, "out of memory");
 }
 
-int analysis_finish(dps_call *c, dps_status st, const dps_control *ctl, dps_table *t, value *out)
+int analysis_finish(dps_call *c, dps_status st, const dps_control *ctl, dps_table *t, size_t asked,
+                    value *out)
 {
-	if (st == DPS_EBRANCH && t && t->nrows > 0) {
-		analysis_warn(c, "%s", ctl->note[0] ? ctl->note : "the work ended early");
-		return analysis_result(c, t, out);
-	}
-	if (st != DPS_OK) {
+	const int ended = st == DPS_EBRANCH && t && t->nrows > 0;   /* the rows found, and a warning */
+	if (st != DPS_OK && !ended) {
 		dps_table_free(t);
 		return analysis_status_error(c, -1, st, ctl);
+	}
+	const char *why = ctl->note[0] ? ctl->note : "the work ended early";
+	int bad = 0;
+	if (t->nrows == 0)
+		bad = analysis_warn(c, -1, "no rows: %s", why);
+	else if (t->nrows < asked)
+		bad = analysis_warn(c, -1, "%zu of %zu rows: %s", t->nrows, asked, why);
+	else if (ended || ctl->note[0])
+		bad = analysis_warn(c, -1, "%s", why);
+	if (bad) {
+		dps_table_free(t);
+		return -1;
 	}
 	return analysis_result(c, t, out);
 }
@@ -147,4 +152,41 @@ int analysis_amplitudes(dps_call *c, int i, int nonzero, double limit)
 			return call_error(c, i, "%s = %g is beyond the limit |%s| < %g%s", name, x, name, limit, at);
 	}
 	return 0;
+}
+
+int analysis_bounded(dps_call *c, int i, double limit, const char *why)
+{
+	const value v = c->arg[i];
+	const int one = v.kind == V_NUM;
+	const size_t n = one ? 1 : as_list(v)->n;
+	const char *name = c->b->params[i].name;
+	for (size_t k = 0; k < n; k++) {
+		const double x = one ? v.num : as_list(v)->v[k].num;
+		if (fabs(x) <= limit)
+			continue;
+		char at[32] = "";
+		if (n > 1)
+			snprintf(at, sizeof at, " (element %zu)", k + 1);
+		return call_error(c, i, "%s = %g%s is outside |%s| <= %g%s", name, x, at, name, limit, why);
+	}
+	return 0;
+}
+
+int analysis_angles(dps_call *c, int i)
+{
+	return analysis_bounded(c, i, DPS_ANGLE_MAX, " rad, where an angle keeps the digits of its position "
+	                        "(give it modulo 2 pi)");
+}
+
+int analysis_velocities(dps_call *c, int i)
+{
+	return analysis_bounded(c, i, DPS_VELOCITY_MAX, ", the velocities dps is checked on");
+}
+
+size_t analysis_nans(const dps_table *t, size_t col)
+{
+	size_t n = 0;
+	for (size_t i = 0; t && i < t->nrows; i++)
+		n += isnan(dps_table_get(t, i, col)) != 0;
+	return n;
 }

@@ -15,18 +15,24 @@ int analysis_tol(dps_call *c, dps_tol *tol);
 void analysis_control(dps_call *c, dps_control *ctl);
 /* A located error for a core status (argument i, or the call when i < 0). */
 int analysis_status_error(dps_call *c, int i, dps_status st, const dps_control *ctl);
-/* A warning on stderr, located at the call (when warnings are shown). */
-void analysis_warn(dps_call *c, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+/* A warning "NAME: MESSAGE" located at argument i (the call when i < 0),
+ * through dps_warn: 0, or -1 when --strict made it the call's error. */
+int analysis_warn(dps_call *c, int i, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
 /* Charge the work a command is about to do (see dps_interp.work_limit):
  * tau units of time integrated and cells of the table it builds. */
 int analysis_work(dps_call *c, double tau, double cells);
 /* Wrap a core table as the call's result. */
 int analysis_result(dps_call *c, dps_table *t, value *out);
-/* The end of every analysis: DPS_OK gives t as the result; DPS_EBRANCH with
- * rows gives them after a warning with ctl->note (a branch or an orbit
- * ended early); DPS_EBRANCH before the first row and any other status free
- * t and raise a located error. */
-int analysis_finish(dps_call *c, dps_status st, const dps_control *ctl, dps_table *t, value *out);
+/* The end of every analysis: DPS_OK, and DPS_EBRANCH with rows (a branch
+ * or an orbit ended early), give t as the result; DPS_EBRANCH before the
+ * first row and any other status free t and raise a located error.  asked
+ * is the number of rows the call asks for (0 when not known in advance): a
+ * table with fewer, or with none, comes with a warning that says how many
+ * and why (ctl->note), so that a short result is never silent.  A note
+ * left with full rows is a doubt about them and is warned too: a command
+ * whose core notes what is only information clears the note first. */
+int analysis_finish(dps_call *c, dps_status st, const dps_control *ctl, dps_table *t, size_t asked,
+                    value *out);
 /* List argument i (numbers, checked) as a malloc'd array; NULL after an error. */
 double *analysis_doubles(dps_call *c, int i, size_t *n);
 /* Argument i is mode 1 (NNM1, in phase) or 2 (NNM2, out of phase). */
@@ -34,5 +40,17 @@ int analysis_mode(dps_call *c, int i);
 /* Check every element of list argument i: nonzero when nonzero is set,
  * |x| < limit; -1 after a located error. */
 int analysis_amplitudes(dps_call *c, int i, int nonzero, double limit);
+
+/* Number or list argument i within |x| <= limit, else a located error
+ * naming the range and why (appended to "|x| <= limit": " rad, where ..."):
+ * 0 or -1. */
+int analysis_bounded(dps_call *c, int i, double limit, const char *why);
+/* An angle of a starting state (|x| <= DPS_ANGLE_MAX), a velocity
+ * (|x| <= DPS_VELOCITY_MAX): analysis_bounded with the reason. */
+int analysis_angles(dps_call *c, int i);
+int analysis_velocities(dps_call *c, int i);
+/* How many rows of t (may be NULL) have nan in column col: results the
+ * command could not give, for its warning. */
+size_t analysis_nans(const dps_table *t, size_t col);
 
 #endif

@@ -54,7 +54,7 @@ static int cmd_lp(dps_call *c, value *out)
 	dps_table *t = NULL;
 	dps_status st = branch(&r, (int)call_num(c, 0), A1, n, -1, &ctl, &t);
 	free(A1);
-	return analysis_finish(c, st, &ctl, t, out);
+	return analysis_finish(c, st, &ctl, t, n, out);
 }
 
 static int cmd_hb(dps_call *c, value *out)
@@ -75,7 +75,7 @@ static int cmd_hb(dps_call *c, value *out)
 	dps_table *t = NULL;
 	dps_status st = branch(&r, (int)call_num(c, 0), A1, n, (int)call_num(c, 2), &ctl, &t);
 	free(A1);
-	return analysis_finish(c, st, &ctl, t, out);
+	return analysis_finish(c, st, &ctl, t, n, out);
 }
 
 static int check_times(dps_call *c, int itend, int idt)
@@ -103,7 +103,7 @@ static int cmd_lphistory(dps_call *c, value *out)
 	dps_table *t = NULL;
 	dps_status st = dps_lp_history(&r, call_num(c, 0), call_num(c, 1), call_num(c, 2), call_num(c, 3), &t);
 	dps_control none = {0};
-	return analysis_finish(c, st, &none, t, out);
+	return analysis_finish(c, st, &none, t, 0, out);
 }
 
 static int cmd_hbhistory(dps_call *c, value *out)
@@ -135,7 +135,7 @@ static int cmd_hbhistory(dps_call *c, value *out)
 	dps_table_free(branch_t);
 	dps_table *t = NULL;
 	st = dps_hb_history(nh, a, cc, omega, call_num(c, 3), call_num(c, 4), &t);
-	return analysis_finish(c, st, &ctl, t, out);
+	return analysis_finish(c, st, &ctl, t, 0, out);
 }
 
 /* compare: the approximation against shooting at the same A1 */
@@ -168,17 +168,26 @@ static int cmd_compare(dps_call *c, value *out)
 	dps_control ctl;
 	analysis_control(c, &ctl);
 	dps_table *ta = NULL, *ts = NULL, *dev = NULL;
+	/* both branches as far as they go: the table has the rows of the shorter */
+	int bad = 0;
 	dps_status st = branch(&r, mode, A1, n, harmonics, &ctl, &ta);
-	if (st == DPS_OK || (st == DPS_EBRANCH && ta)) {
-		if (st == DPS_EBRANCH)
-			analysis_warn(c, "%s: %s", method, ctl.note);
+	if (st == DPS_EBRANCH && ta && ta->nrows > 0) {
+		bad = analysis_warn(c, -1, "%s: %zu of %zu rows: %s", method, ta->nrows, n, ctl.note);
+		st = DPS_OK;
+	}
+	if (st == DPS_OK && !bad) {
 		st = dps_nnm(&r, mode, A1, n, &tol, &ctl, &ts);
-		if (st == DPS_EBRANCH && ts) {
-			analysis_warn(c, "shooting: %s", ctl.note);
+		if (st == DPS_EBRANCH && ts && ts->nrows > 0) {
+			bad = analysis_warn(c, -1, "shooting: %zu of %zu rows: %s", ts->nrows, n, ctl.note);
 			st = DPS_OK;
 		}
 	}
 	free(A1);
+	if (bad) {
+		dps_table_free(ta);
+		dps_table_free(ts);
+		return -1;
+	}
 	double A1_limit = NAN;
 	if (st == DPS_OK)
 		st = dps_approx_validity(ta, ts, limit, &A1_limit, &dev);

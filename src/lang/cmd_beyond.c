@@ -36,7 +36,7 @@ static int cmd_floquet(dps_call *c, value *out)
 	dps_table *t = NULL;
 	dps_status st = dps_floquet_nnm(&r, (int)call_num(c, 0), A1, n, &tol, &ctl, &t);
 	free(A1);
-	return analysis_finish(c, st, &ctl, t, out);
+	return analysis_finish(c, st, &ctl, t, n, out);
 }
 
 /* The options shared by nnmcont and nnmfolds: mode, Eend, ds, maxsteps at
@@ -61,6 +61,24 @@ static int cont_options(dps_call *c, const dps_rods *r, int e, dps_cont_opts *o)
 	if (m < 1 || m > CONT_STEPS_MAX)
 		return call_error(c, e + 2, "maxsteps must be from 1 to %d (it is %g)", CONT_STEPS_MAX, m);
 	return 0;
+}
+
+/* How many of v[0..n) no row of t has in column col (to 1e-8, the
+ * landing's accuracy many times over), with the first such in *first;
+ * only rows whose column key equals keyval count (key < 0: every row). */
+static size_t unreached(const dps_table *t, size_t col, long key, double keyval, const double *v,
+                        size_t n, double *first)
+{
+	size_t miss = 0;
+	for (size_t k = 0; k < n; k++) {
+		size_t i = 0;
+		while (i < t->nrows && !((key < 0 || dps_table_get(t, i, (size_t)key) == keyval)
+		                         && fabs(dps_table_get(t, i, col) - v[k]) <= 1e-8 * fmax(1, fabs(v[k]))))
+			i++;
+		if (i == t->nrows && miss++ == 0)
+			*first = v[k];
+	}
+	return miss;
 }
 
 static int cmd_nnmcont(dps_call *c, value *out)
@@ -97,10 +115,31 @@ static int cmd_nnmcont(dps_call *c, value *out)
 	analysis_control(c, &ctl);
 	dps_table *t = NULL;
 	dps_status st = dps_nnm_continue(&r, &o, &tol, &ctl, &t, NULL);
+	/* the end of a family is part of the result; a warning only when it
+	 * comes before Eend or leaves a value of `at` without a row */
+	int bad = 0;
+	if (st == DPS_OK && t->nrows > 0) {
+		static const size_t col[] = {0, 0, 1, 4};   /* A1, A2, E of the table */
+		dps_levels lv;
+		dps_levels_of(&r, &lv);
+		double first = NAN, Eend = isnan(o.Eend) ? lv.Esep : o.Eend;
+		const double Elast = dps_table_get(t, t->nrows - 1, 4);
+		size_t miss = at ? unreached(t, col[o.by], -1, 0, at, o.nat, &first) : 0;
+		if (miss)
+			bad = analysis_warn(c, -1, "%zu of %zu values of at have no row (the first: %s = %g): %s", miss,
+			                    o.nat, by, first, ctl.note);
+		else if (!at && !(Elast >= Eend - 1e-9 * fmax(1, fabs(Eend))))
+			bad = analysis_warn(c, -1, "the family ends at E = %.8g, before Eend = %g: %s", Elast, Eend,
+			                    ctl.note);
+	}
 	free(at);
-	if (st == DPS_OK)
-		analysis_warn(c, "%s", ctl.note);
-	return analysis_finish(c, st, &ctl, t, out);
+	if (bad) {
+		dps_table_free(t);
+		return -1;
+	}
+	if (st == DPS_OK && t->nrows > 0)
+		ctl.note[0] = '\0';   /* the end, folds and stability changes: judged above */
+	return analysis_finish(c, st, &ctl, t, 0, out);
 }
 
 static int cmd_nnmfolds(dps_call *c, value *out)
@@ -117,7 +156,9 @@ static int cmd_nnmfolds(dps_call *c, value *out)
 		return -1;
 	dps_status st = dps_nnm_continue(&r, &o, &tol, &ctl, &t, &ev);
 	dps_table_free(t);
-	return analysis_finish(c, st, &ctl, ev, out);
+	if (st == DPS_OK)
+		ctl.note[0] = '\0';   /* the events table holds what the note says */
+	return analysis_finish(c, st, &ctl, ev, 0, out);
 }
 
 static int cmd_fep(dps_call *c, value *out)
@@ -151,15 +192,45 @@ static int cmd_fep(dps_call *c, value *out)
 		return -1;
 	}
 	dps_status st = dps_fep(&r, E, n, &tol, &ctl, &t);
+	/* every family at every E, or a warning naming the first gap: below
+	 * the family's first point (the linear mode at amplitude DPS_CONT_START,
+	 * Eq. 16) or past its end (ctl.note) */
+	int bad = 0, warned = 0;
+	dps_linear lm;
+	dps_linear_modes(&r, &lm);
+	for (int mode = 1; mode <= 2 && st == DPS_OK && !bad; mode++) {
+		double first = NAN;
+		size_t miss = unreached(t, 1, 0, mode, E, n, &first);
+		if (!miss)
+			continue;
+		warned = 1;
+		const double b = lm.ratio[mode - 1], a = DPS_CONT_START / sqrt(1 + b * b);
+		const double Estart = dps_energy(&r, (const double[4]){a, b * a, 0, 0});
+		if (first < Estart)
+			bad = analysis_warn(c, 0, "NNM%d has no row at %zu of %zu energies: E = %.10g is below its "
+			                    "first point, E = %.10g at amplitude %g", mode, miss, n, first, Estart,
+			                    DPS_CONT_START);
+		else
+			bad = analysis_warn(c, 0, "NNM%d has no row at %zu of %zu energies (the first: E = %g): %s",
+			                    mode, miss, n, first, ctl.note);
+	}
 	free(E);
-	return analysis_finish(c, st, &ctl, t, out);
+	if (bad) {
+		dps_table_free(t);
+		return -1;
+	}
+	if (warned)
+		return analysis_result(c, t, out);   /* already said, and better than "no rows" */
+	if (st == DPS_OK)
+		ctl.note[0] = '\0';   /* where the families end: every E has its rows */
+	return analysis_finish(c, st, &ctl, t, 0, out);
 }
 
 static int cmd_lyapunov(dps_call *c, value *out)
 {
 	dps_rods r;
 	dps_tol tol;
-	if (analysis_rods(c, &r) || analysis_tol(c, &tol))
+	if (analysis_rods(c, &r) || analysis_tol(c, &tol) || analysis_angles(c, 1))
 		return -1;
 	const double tend = call_num(c, 2);
 	if (!(tend > 0))
@@ -183,7 +254,14 @@ static int cmd_lyapunov(dps_call *c, value *out)
 	dps_status st = dps_lyapunov(&r, E, nE, psi0, np, tend, &tol, &ctl, &t);
 	free(E);
 	free(psi0);
-	return analysis_finish(c, st, &ctl, t, out);
+	/* a nan row is visible and documented; a table of nothing but is not a result */
+	if (st == DPS_OK && analysis_nans(t, 3) == t->nrows
+	    && analysis_warn(c, -1, "lambda_max is nan at every (E, psi0): no phi0 gives any of those E at rest "
+	                     "(Eq. 8)")) {
+		dps_table_free(t);
+		return -1;
+	}
+	return analysis_finish(c, st, &ctl, t, nE * np, out);
 }
 
 static const dps_param p_floquet[] = {
@@ -209,7 +287,7 @@ static const dps_param p_fep[] = {
 };
 static const dps_param p_lyapunov[] = {
 	{"E", P_NUMLIST, NULL, "energies (Eq. 8)"},
-	{"psi0", P_NUMLIST, NULL, "psi(0) of each orbit, rad; phi0 from Eq. (8), at rest"},
+	{"psi0", P_NUMLIST, NULL, "psi(0) of each orbit, rad, |psi0| <= 1000; phi0 from Eq. (8), at rest"},
 	{"tend", P_NUM, "200", "time of each orbit, non-dimensional"},
 };
 
@@ -233,8 +311,9 @@ const dps_builtin dps_beyond_commands[] = {
 	 "E from Eq. (8), s the arclength, fold the number of folds of the output parameter (A1 for "
 	 "by = \"steps\") passed before the row, stable and the non-trivial multipliers as in `floquet`, "
 	 "return_err = max |y(T) - y(0)|.  The family ends at Eend (default Esep), at a period over 20 "
-	 "linear periods (a separatrix), at an amplitude near pi, or when the step gets below 1e-7; the "
-	 "warning names the end, the folds and the stability changes (see nnmfolds).",
+	 "linear periods (a separatrix), at an amplitude near pi, or when the step gets below 1e-7.  A "
+	 "warning names the end, with the folds and stability changes met, when the family ends before "
+	 "Eend or a value of `at` has no row (see nnmfolds for all the events).",
 	 "nnmcont mode=2 by=\"A1\" at=0.1:0.1:0.3"},
 	{"nnmfolds", 1, p_nnmfolds, 4, 0, cmd_nnmfolds, "folds, bifurcations and the end of an NNM family",
 	 "kind A1 A2 E omega", "Eqs. (8), (11)",
@@ -249,7 +328,9 @@ const dps_builtin dps_beyond_commands[] = {
 	 "rows first.  rho is the other family's linear frequency over this orbit's frequency: "
 	 "omega2/omega for mode 1, omega1/omega for mode 2 (Eq. 15).  p, q (coprime, at most 5) is "
 	 "the lowest-order ratio p/q that rho passes since the previous row of the same mode (the "
-	 "first row from the linear value), else 0, 0: an internal resonance p:q.",
+	 "first row from the linear value), else 0, 0: an internal resonance p:q.  An energy that a "
+	 "family does not reach (below its first point, the linear mode at amplitude 1e-3, or past its "
+	 "end) has no row of that family, with a warning.",
 	 "fep E=-1.9:0.3:-1.3"},
 	{"lyapunov", 1, p_lyapunov, 3, 0, cmd_lyapunov, "largest Lyapunov exponent over a grid of (E, psi0)",
 	 "E psi0 phi0 lambda_max dE", "Eqs. (6)-(8)",
@@ -257,8 +338,9 @@ const dps_builtin dps_beyond_commands[] = {
 	 "deviation vector integrated with it (variational equations); every 1 time unit the deviation "
 	 "is projected onto the tangent space of the energy surface (its component along grad E "
 	 "removed) and renormalised; lambda_max = the mean log growth per time.  nan where no phi0 "
-	 "exists; dE = |E(tend) - E(0)|.  Regular orbits give a value decaying like log(tend)/tend, "
-	 "chaotic ones a positive limit.  The grid times tend is limited to 1e6.",
+	 "exists (a warning when that is every row); dE = |E(tend) - E(0)|.  Regular orbits give a "
+	 "value decaying like log(tend)/tend, chaotic ones a positive limit.  The grid times tend is "
+	 "limited to 1e6.",
 	 "lyapunov E=[-1.9, -0.8] psi0=0 tend=50"},
 	{NULL, 0, NULL, 0, 0, NULL, NULL, NULL, NULL, NULL, NULL},
 };

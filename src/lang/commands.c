@@ -49,7 +49,8 @@ static int cmd_levels(dps_call *c, value *out)
 static int cmd_energy(dps_call *c, value *out)
 {
 	dps_rods r;
-	if (analysis_rods(c, &r))
+	if (analysis_rods(c, &r) || analysis_angles(c, 0) || analysis_angles(c, 1) || analysis_velocities(c, 2)
+	    || analysis_velocities(c, 3))
 		return -1;
 	dps_list *l[4];
 	size_t n = 1;
@@ -85,7 +86,7 @@ static int cmd_energy(dps_call *c, value *out)
 static int cmd_emap(dps_call *c, value *out)
 {
 	dps_rods r;
-	if (analysis_rods(c, &r))
+	if (analysis_rods(c, &r) || analysis_angles(c, 0) || analysis_angles(c, 1))
 		return -1;
 	dps_list *a = call_list(c, 0), *b = call_list(c, 1);
 	if ((double)a->n * (double)b->n > MAX_ROWS)
@@ -112,10 +113,11 @@ static int cmd_simulate(dps_call *c, value *out)
 {
 	dps_rods r;
 	dps_tol tol;
-	if (analysis_rods(c, &r) || analysis_tol(c, &tol))
+	if (analysis_rods(c, &r) || analysis_tol(c, &tol) || analysis_angles(c, 0) || analysis_angles(c, 1)
+	    || analysis_velocities(c, 2) || analysis_velocities(c, 3))
 		return -1;
 	double y0[4] = {call_num(c, 0), call_num(c, 1), call_num(c, 2), call_num(c, 3)};
-	double tend = call_num(c, 4), dt = call_num(c, 5);
+	double tend = call_num(c, 4), dt = call_num(c, 5), project = call_num(c, 6);
 	if (tend <= 0)
 		return call_error(c, 4, "tend must be > 0 (it is %g)", tend);
 	if (tend > 1e7)
@@ -124,13 +126,15 @@ static int cmd_simulate(dps_call *c, value *out)
 		return call_error(c, 5, "dt must be > 0 (it is %g)", dt);
 	if (tend / dt + 1 > MAX_ROWS)
 		return call_error(c, 5, "tend/dt gives %.0f rows, more than the limit %.0f", floor(tend / dt) + 1, MAX_ROWS);
+	if (project != 0 && project != 1)
+		return call_error(c, 6, "project must be 1 (E held to E(0)) or 0 (E left free) (it is %g)", project);
 	if (analysis_work(c, tend, 6 * (tend / dt + 1)))
 		return -1;
 	dps_control ctl;
 	analysis_control(c, &ctl);
 	dps_table *t = NULL;
-	dps_status st = dps_simulate(&r, y0, tend, dt, &tol, &ctl, &t);
-	return analysis_finish(c, st, &ctl, t, out);
+	dps_status st = dps_simulate(&r, y0, tend, dt, (int)project, &tol, &ctl, &t);
+	return analysis_finish(c, st, &ctl, t, 0, out);
 }
 
 static int cmd_fscan(dps_call *c, value *out)
@@ -156,7 +160,14 @@ static int cmd_fscan(dps_call *c, value *out)
 	dps_table *t = NULL;
 	dps_status st = dps_fscan(&r, A1, A2, l->n, &tol, &ctl, &t);
 	free(A2);
-	return analysis_finish(c, st, &ctl, t, out);
+	/* a nan row is visible and documented; a table of nothing but is not a result */
+	if (st == DPS_OK && analysis_nans(t, 1) == n
+	    && analysis_warn(c, 1, "f is nan at every A2: no phi = psi crossing within tau = %.6g, %g linear "
+	                     "periods of mode 1 (Eq. 15)", dps_tau_max(&r), DPS_TAU_MAX_PERIODS)) {
+		dps_table_free(t);
+		return -1;
+	}
+	return analysis_finish(c, st, &ctl, t, n, out);
 }
 
 static int cmd_nnm(dps_call *c, value *out)
@@ -181,75 +192,80 @@ static int cmd_nnm(dps_call *c, value *out)
 	dps_table *t = NULL;
 	dps_status st = dps_nnm(&r, (int)mode, A1, l->n, &tol, &ctl, &t);
 	free(A1);
-	return analysis_finish(c, st, &ctl, t, out);
+	return analysis_finish(c, st, &ctl, t, n, out);
 }
 
 static int cmd_poincare(dps_call *c, value *out)
 {
 	dps_rods r;
 	dps_tol tol;
-	if (analysis_rods(c, &r) || analysis_tol(c, &tol))
+	if (analysis_rods(c, &r) || analysis_tol(c, &tol) || analysis_angles(c, 1))
 		return -1;
 	double E = call_num(c, 0);
 	dps_levels lv;
 	dps_levels_of(&r, &lv);
 	if (E < lv.Emin || E > lv.Emax)
 		return call_error(c, 0, "E = %g is outside [Emin, Emax] = [%g, %g] (Eqs. 9-10)", E, lv.Emin, lv.Emax);
-	dps_list *l = call_list(c, 1);
-	double *psi0 = malloc(l->n * sizeof *psi0);
+	size_t n;
+	double *psi0 = analysis_doubles(c, 1, &n);
 	if (!psi0)
-		return call_error(c, -1, "out of memory");
-	for (size_t k = 0; k < l->n; k++) {
-		double phi0;
-		psi0[k] = l->v[k].num;
-		if (dps_phi0_from_energy(&r, E, psi0[k], &phi0) != DPS_OK) {
-			free(psi0);
-			char at[32] = "";
-			if (l->n > 1)
-				snprintf(at, sizeof at, " (element %zu)", k + 1);
-			return call_error(c, 1, "no phi0 gives E = %g at rest with psi0 = %g%s (Eq. 8)", E, l->v[k].num, at);
-		}
+		return -1;
+	/* a psi0 without phi0 is skipped (the core says so), but not all */
+	size_t k = 0;
+	double phi0;
+	while (k < n && dps_phi0_from_energy(&r, E, psi0[k], &phi0) != DPS_OK)
+		k++;
+	if (k == n) {
+		free(psi0);
+		if (n == 1)
+			return call_error(c, 1, "no phi0 gives E = %g at rest with psi0 = %g (Eq. 8)", E, call_list(c, 1)->v[0].num);
+		return call_error(c, 1, "no phi0 gives E = %g at rest with any of the %zu psi0 (Eq. 8)", E, n);
 	}
-	double crossings = call_num(c, 2);
+	double crossings = call_num(c, 2), wrap = call_num(c, 3);
 	if (crossings < 1 || crossings > 1000000) {
 		free(psi0);
 		return call_error(c, 2, "crossings must be from 1 to 1000000 (it is %g)", crossings);
 	}
-	if ((double)l->n * crossings > MAX_ROWS) {
+	if ((double)n * crossings > MAX_ROWS) {
 		free(psi0);
-		return call_error(c, 2, "%zu orbits x %g crossings is more than the limit %.0f points", l->n, crossings, MAX_ROWS);
+		return call_error(c, 2, "%zu orbits x %g crossings is more than the limit %.0f points", n, crossings, MAX_ROWS);
+	}
+	if (wrap != 0 && wrap != 1) {
+		free(psi0);
+		return call_error(c, 3, "wrap must be 1 (angles in (-pi, pi]) or 0 (as integrated) (it is %g)", wrap);
 	}
 	/* about one linear period of mode 1 per crossing */
-	if (analysis_work(c, (double)l->n * crossings * dps_tau_max(&r) / DPS_TAU_MAX_PERIODS,
-	                  7.0 * (double)l->n * crossings)) {
+	if (analysis_work(c, (double)n * crossings * dps_tau_max(&r) / DPS_TAU_MAX_PERIODS,
+	                  8.0 * (double)n * crossings)) {
 		free(psi0);
 		return -1;
 	}
 	dps_control ctl;
 	analysis_control(c, &ctl);
 	dps_table *t = NULL;
-	dps_status st = dps_poincare(&r, E, psi0, l->n, (size_t)crossings, &tol, &ctl, &t);
+	dps_status st = dps_poincare(&r, E, psi0, n, (size_t)crossings, (int)wrap, &tol, &ctl, &t);
 	free(psi0);
-	return analysis_finish(c, st, &ctl, t, out);
+	return analysis_finish(c, st, &ctl, t, n * (size_t)crossings, out);
 }
 
 static const dps_param p_energy[] = {
-	{"phi0", P_NUMLIST, NULL, "angle of the upper rod, rad"},
-	{"psi0", P_NUMLIST, NULL, "angle of the lower rod, rad"},
-	{"dphi0", P_NUMLIST, "0", "d phi/d tau"},
-	{"dpsi0", P_NUMLIST, "0", "d psi/d tau"},
+	{"phi0", P_NUMLIST, NULL, "angle of the upper rod, rad, |phi0| <= 1000"},
+	{"psi0", P_NUMLIST, NULL, "angle of the lower rod, rad, |psi0| <= 1000"},
+	{"dphi0", P_NUMLIST, "0", "d phi/d tau, |dphi0| <= 1000"},
+	{"dpsi0", P_NUMLIST, "0", "d psi/d tau, |dpsi0| <= 1000"},
 };
 static const dps_param p_emap[] = {
-	{"phi0", P_NUMLIST, NULL, "angles of the upper rod, rad (a range)"},
-	{"psi0", P_NUMLIST, NULL, "angles of the lower rod, rad (a range)"},
+	{"phi0", P_NUMLIST, NULL, "angles of the upper rod, rad (a range), |phi0| <= 1000"},
+	{"psi0", P_NUMLIST, NULL, "angles of the lower rod, rad (a range), |psi0| <= 1000"},
 };
 static const dps_param p_simulate[] = {
-	{"phi0", P_NUM, NULL, "angle of the upper rod at tau = 0, rad"},
-	{"psi0", P_NUM, NULL, "angle of the lower rod at tau = 0, rad"},
-	{"dphi0", P_NUM, "0", "d phi/d tau at tau = 0"},
-	{"dpsi0", P_NUM, "0", "d psi/d tau at tau = 0"},
+	{"phi0", P_NUM, NULL, "angle of the upper rod at tau = 0, rad, |phi0| <= 1000"},
+	{"psi0", P_NUM, NULL, "angle of the lower rod at tau = 0, rad, |psi0| <= 1000"},
+	{"dphi0", P_NUM, "0", "d phi/d tau at tau = 0, |dphi0| <= 1000"},
+	{"dpsi0", P_NUM, "0", "d psi/d tau at tau = 0, |dpsi0| <= 1000"},
 	{"tend", P_NUM, NULL, "last time, non-dimensional (tau = t sqrt(g/l1))"},
 	{"dt", P_NUM, "0.01", "time between rows"},
+	{"project", P_INT, "1", "1: each step projected back onto the energy E(0); 0: E left free, a check of the integration"},
 };
 static const dps_param p_fscan[] = {
 	{"A1", P_NUM, NULL, "phi(0), rad"},
@@ -261,8 +277,9 @@ static const dps_param p_nnm[] = {
 };
 static const dps_param p_poincare[] = {
 	{"E", P_NUM, NULL, "energy, in [Emin, Emax]"},
-	{"psi0", P_NUMLIST, NULL, "psi(0) of each orbit, rad; phi0 from Eq. (8)"},
+	{"psi0", P_NUMLIST, NULL, "psi(0) of each orbit, rad, |psi0| <= 1000; phi0 from Eq. (8)"},
 	{"crossings", P_INT, "200", "points per orbit"},
+	{"wrap", P_INT, "1", "1: psi and phi in (-pi, pi]; 0: as integrated, continuous in t"},
 };
 
 const dps_builtin dps_analysis_commands[] = {
@@ -283,14 +300,20 @@ const dps_builtin dps_analysis_commands[] = {
 	 "phi0 psi0 E", "Eq. (8), Fig. 2",
 	 "One row per grid point, phi0 outer, psi0 inner: the surface of Fig. 2a.",
 	 "emap phi0=-3:1:3 psi0=-3:1:3"},
-	{"simulate", 1, p_simulate, 6, 0, cmd_simulate, "integrate the exact equations of motion",
+	{"simulate", 1, p_simulate, 7, 0, cmd_simulate, "integrate the exact equations of motion",
 	 "t phi psi dphi dpsi E", "Eqs. (6)-(7)",
-	 "Rows at t = 0, dt, 2dt, ..., tend; E is the energy of each row (it stays constant).",
+	 "Rows at t = 0, dt, 2dt, ..., tend; E is the energy of each row.  The exact flow keeps E "
+	 "constant; with project=1 (DOP853, the default integrator) every step is projected back onto "
+	 "E(0), so |E - E(0)| stays below 1e-10 over tau = 1e4 at every energy (measured: at most 1.1e-11) "
+	 "and the orbit is as accurate as without; with project=0, and always with DPS_INTEGRATOR=cvode "
+	 "(CVODE cannot project), E drifts by about 1e-13 (CVODE up to 3e-12) per unit time and shows the "
+	 "integration error.  A warning when phi or psi passes 1000 rad, where angles lose digits.",
 	 "simulate phi0=0.5 psi0=0.7 tend=2 dt=0.5"},
 	{"fscan", 1, p_fscan, 2, 0, cmd_fscan, "the shooting function f(A2) for fixed A1",
 	 "A2 f tau", "Fig. 4",
 	 "Start at (A1, A2) at rest; tau is the first time > 0 with phi = psi and f = phi there; "
-	 "nan when no such time comes within two linear periods of mode 1.",
+	 "nan when no such time comes within two linear periods of mode 1 (a warning when that is so "
+	 "for every A2).",
 	 "fscan A1=0.3 A2=-0.6:0.3:0.6"},
 	{"nnm", 1, p_nnm, 2, 0, cmd_nnm, "nonlinear normal modes by shooting",
 	 "A1 A2 omega period", "Sect. 3.2.1, Figs. 5-6",
@@ -298,10 +321,14 @@ const dps_builtin dps_analysis_commands[] = {
 	 "the A1 list from the linear ratio; omega = 2 pi/period, period = 4 tau.  The branch ends "
 	 "(with a warning) where no root lies near the prediction.",
 	 "nnm mode=1 A1=0.1:0.1:0.3"},
-	{"poincare", 1, p_poincare, 3, 0, cmd_poincare, "Poincare section at fixed energy",
+	{"poincare", 1, p_poincare, 4, 0, cmd_poincare, "Poincare section at fixed energy",
 	 "orbit psi dpsi", "Sect. 2.2, Fig. 3",
 	 "For each psi0, phi0 = acos(...) from Eq. (8) at rest; a point (psi, dpsi) at every "
-	 "crossing of dphi = 0 from + to -, t > 0.",
+	 "crossing of dphi = 0 from + to -, t > 0; then the columns t, phi, E and dphi there (E and "
+	 "dphi check the integration) and psi0, the orbit's seed.  psi and phi are in (-pi, pi] "
+	 "unless wrap=0.  A psi0 that Eq. (8) cannot start at E is skipped with a warning (with none, "
+	 "an error); a warning also flags orbits that make fewer crossings within 20 linear periods "
+	 "each, and orbits that wind past 1000 rad.",
 	 "poincare E=-1.9 psi0=0.2 crossings=5"},
 	{NULL, 0, NULL, 0, 0, NULL, NULL, NULL, NULL, NULL, NULL},
 };

@@ -1,5 +1,6 @@
 /* diag.c: keeps the sources and prints located diagnostics (one format for
- * every error: lexer, parser, evaluator and commands alike). */
+ * every error: lexer, parser, evaluator and commands alike, and one for
+ * every warning), and decides what becomes of a warning. */
 #include <stdlib.h>
 #include <string.h>
 
@@ -75,6 +76,38 @@ static size_t col_offset(const char *line, size_t n, int col)
 	return i;
 }
 
+/* "FILE:LINE:COL: KIND: MSG" (or "dps: KIND: MSG" without a source). */
+static void print_head(FILE *f, const dps_loc *loc, const char *kind, const char *msg)
+{
+	if (loc->src)
+		fprintf(f, "%s:%d:%d: %s: %s\n", loc->src->name, loc->line, loc->col, kind, msg);
+	else
+		fprintf(f, "dps: %s: %s\n", kind, msg);
+}
+
+void dps_warning_print(FILE *f, dps_loc loc, const char *msg)
+{
+	print_head(f, &loc, "warning", msg);
+}
+
+int dps_warn(dps_warn_mode mode, dps_error *e, dps_loc loc, const char *fmt, ...)
+{
+	if (mode == DPS_WARN_SILENT)
+		return 0;
+	char msg[sizeof e->msg - 16];
+	va_list ap;
+	va_start(ap, fmt);
+	vsnprintf(msg, sizeof msg, fmt, ap);
+	va_end(ap);
+	if (mode == DPS_WARN_ERROR) {
+		dps_error_set(e, loc, "%s (--strict)", msg);
+		return -1;
+	}
+	fflush(stdout);
+	dps_warning_print(stderr, loc, msg);
+	return 0;
+}
+
 #define QUOTE_MAX 200   /* a longer line is quoted only around the error */
 
 /* The caret line keeps the source line's tabs so that it lines up in any
@@ -82,11 +115,9 @@ static size_t col_offset(const char *line, size_t n, int col)
 void dps_error_print(FILE *f, const dps_error *e)
 {
 	const dps_source *s = e->loc.src;
-	if (!s) {
-		fprintf(f, "dps: error: %s\n", e->msg);
+	print_head(f, &e->loc, "error", e->msg);
+	if (!s)
 		return;
-	}
-	fprintf(f, "%s:%d:%d: error: %s\n", s->name, e->loc.line, e->loc.col, e->msg);
 	if (e->loc.offset < 0 || (size_t)e->loc.offset > s->len)
 		return;
 	const char *line = s->text + e->loc.offset;

@@ -1,5 +1,7 @@
-/* diag.h: source texts, locations and the one formatter of located
- * diagnostics: "FILE:LINE:COL: error: MESSAGE", the source line, a caret. */
+/* diag.h: source texts, locations and the formatters of located
+ * diagnostics: errors as "FILE:LINE:COL: error: MESSAGE", the source line
+ * and a caret; warnings as the one line "FILE:LINE:COL: warning: MESSAGE",
+ * and the one place that decides what becomes of a warning. */
 #ifndef DPS_DIAG_H
 #define DPS_DIAG_H
 
@@ -40,5 +42,19 @@ void dps_error_vset(dps_error *e, dps_loc loc, const char *fmt, va_list ap);
 
 /* Print e to f in the contract's format, with the source line and a caret. */
 void dps_error_print(FILE *f, const dps_error *e);
+
+/* What a warning becomes (design/LANGUAGE.md v2): shown on stderr (the
+ * default), silenced (--no-warnings) or turned into an error (--strict). */
+typedef enum { DPS_WARN_SHOW = 0, DPS_WARN_SILENT, DPS_WARN_ERROR } dps_warn_mode;
+
+/* Print a warning at loc to f, one line in the contract's format. */
+void dps_warning_print(FILE *f, dps_loc loc, const char *msg);
+
+/* Every warning goes through here: DPS_WARN_SHOW prints it on stderr
+ * (stdout flushed first, so that the two keep their order in one file)
+ * and returns 0; DPS_WARN_SILENT returns 0; DPS_WARN_ERROR sets e to the
+ * message marked "(--strict)" and returns -1, for the caller to fail. */
+int dps_warn(dps_warn_mode mode, dps_error *e, dps_loc loc, const char *fmt, ...)
+	__attribute__((format(printf, 4, 5)));
 
 #endif

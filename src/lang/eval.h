@@ -26,6 +26,7 @@ typedef struct dps_interp {
 	FILE *out;                /* tables */
 	FILE *text;               /* print and printf */
 	dps_error err;
+	dps_warn_mode warnings;   /* what a warning becomes (main: --no-warnings, --strict) */
 	int depth;                /* function calls in progress */
 	int eval_depth;           /* expressions being evaluated, nested */
 	int block_depth;          /* 0 at top level: expression statements print */

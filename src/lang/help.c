@@ -21,8 +21,8 @@ static const struct {
 	 "Operators, loosest first: : or and not == != < <= > >= + - * / % unary- ^ call index .col\n"
 	 "Lists compute element-wise; t.col is a column, t[i] a row, len(t) the row count.\n"},
 	{"variables",
-	 "mu      m2/m1, the mass ratio (default 1)          Eq. (5)\n"
-	 "lambda  l2/l1, the length ratio (default 1)        Eq. (5)\n"
+	 "mu      m2/m1, the mass ratio (default 1)          Eq. (5), from 1e-3 to 1e3\n"
+	 "lambda  l2/l1, the length ratio (default 1)        Eq. (5), from 1e-3 to 1e3\n"
 	 "rtol    relative tolerance of the integrator (default 1e-13)\n"
 	 "atol    absolute tolerance of the integrator (default 1e-13)\n"
 	 "args    the script's arguments (numbers where they read as numbers)\n"
@@ -47,6 +47,8 @@ static const struct {
 	 "  string: 64 MiB                         printf width or precision: 10000\n"
 	 "  table: 134217728 cells; a command's table: 10000000 rows\n"
 	 "  simulate: tend <= 1e7   poincare: crossings <= 1000000   amplitudes: |A| < pi\n"
+	 "  mu, lambda: 1e-3 to 1e3 (where the model is verified)\n"
+	 "  starting angles: |phi0|, |psi0| <= 1000 rad   starting velocities: <= 1000\n"
 	 "Division by zero follows IEEE: 1/0 = inf, -1/0 = -inf, 0/0 = nan, x % 0 = nan.\n"},
 };
 

@@ -15,8 +15,6 @@
 #include "ui/repl.h"
 #include "ui/session.h"
 
-extern int dps_show_warnings;
-
 static void usage(FILE *f)
 {
 	fputs("Usage: dps [OPTIONS] [FILE.dps [ARG...]]\n"
@@ -25,7 +23,9 @@ static void usage(FILE *f)
 	      "  -e, --eval=STATEMENTS   run these statements (repeatable, in order), then FILE\n"
 	      "      --tsv               print every table as TSV on stdout, nothing else there\n"
 	      "      --plot=MODE         auto (viewer on a terminal, else text), tui, text, none\n"
-	      "      --warnings          show warnings even when stderr is not a terminal\n"
+	      "      --no-warnings       do not show warnings (they go to stderr by default)\n"
+	      "      --strict            make every warning an error (exit status 1)\n"
+	      "      --warnings          accepted and ignored (warnings are shown by default)\n"
 	      "  -q, --quiet             no banner in the REPL\n"
 	      "  -h, --help              show this help and exit\n"
 	      "  -V, --version           show the version and exit\n"
@@ -115,6 +115,8 @@ int main(int argc, char **argv)
 		{"tsv", no_argument, NULL, 't'},
 		{"plot", required_argument, NULL, 'p'},
 		{"warnings", no_argument, NULL, 'w'},
+		{"no-warnings", no_argument, NULL, 'W'},
+		{"strict", no_argument, NULL, 'S'},
 		{"quiet", no_argument, NULL, 'q'},
 		{"help", no_argument, NULL, 'h'},
 		{"version", no_argument, NULL, 'V'},
@@ -122,6 +124,7 @@ int main(int argc, char **argv)
 	};
 	const char **evals = calloc((size_t)argc, sizeof *evals);
 	int nevals = 0, tsv = 0, quiet = 0;
+	dps_warn_mode warnings = DPS_WARN_SHOW;   /* the last of --no-warnings, --strict */
 	dps_plot_mode plot = PLOT_AUTO;
 	if (!evals)
 		return 1;
@@ -133,7 +136,9 @@ int main(int argc, char **argv)
 		switch (c) {
 		case 'e': evals[nevals++] = optarg; break;
 		case 't': tsv = 1; break;
-		case 'w': dps_show_warnings = 1; break;
+		case 'w': break;   /* the default since contract v2 */
+		case 'W': warnings = DPS_WARN_SILENT; break;
+		case 'S': warnings = DPS_WARN_ERROR; break;
 		case 'q': quiet = 1; break;
 		case 'p':
 			if (strcmp(optarg, "auto") == 0) plot = PLOT_AUTO;
@@ -171,6 +176,7 @@ int main(int argc, char **argv)
 		return 1;
 	}
 	in->tsv = tsv;
+	in->warnings = warnings;
 	in->plot_mode = plot;
 	if (tsv)
 		in->text = stderr;   /* stdout carries nothing but the tables */

@@ -7,4 +7,4 @@ PAPER_TESTS = \
 	tests/paper/help-man.sh \
 	tests/paper/version.sh
 TESTS += $(PAPER_TESTS)
-EXTRA_DIST += $(PAPER_TESTS) scripts
+EXTRA_DIST += $(PAPER_TESTS) scripts tests/paper/warnings

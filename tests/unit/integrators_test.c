@@ -54,7 +54,7 @@ static void poincare_both(double E, const double *psi0, size_t n, size_t crossin
 	dps_table *t[2];
 	for (int k = 0; k < 2; k++) {
 		dps_control ctl = {.integrator = k ? DPS_INTEGRATOR_CVODE : DPS_INTEGRATOR_DOP853};
-		if (dps_poincare(&eq, E, psi0, n, crossings, &tol, &ctl, &t[k]) != DPS_OK) {
+		if (dps_poincare(&eq, E, psi0, n, crossings, 0, &tol, &ctl, &t[k]) != DPS_OK) {
 			dps_table_free(t[k]);
 			t[k] = NULL;
 		}
@@ -108,7 +108,7 @@ static void poincare_per_crossing(void)
 	const double psi0 = -7 * DPS_PI / 8;
 	dps_control ctl = {.integrator = DPS_INTEGRATOR_DOP853};
 	dps_table *t;
-	dps_status st = dps_poincare(&eq, -1.0, &psi0, 1, 40, &tol, &ctl, &t);
+	dps_status st = dps_poincare(&eq, -1.0, &psi0, 1, 40, 0, &tol, &ctl, &t);
 	const dps_tol tight = {1e-15, 1e-15};
 	dps_integ *in;
 	dps_integ_new_kind(&eq, &tight, DPS_INTEGRATOR_CVODE, &in);

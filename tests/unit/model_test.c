@@ -96,5 +96,16 @@ int main(void)
 	check(fabs(dE) < 1e-8, "mu = 0.5, lambda = 2: dE/dt along Eqs. (6)-(7) is %.1e", dE);
 	const dps_rods bad = {1, NAN};
 	check(dps_rods_check(&bad) == DPS_EPARAM && dps_rods_check(&eq) == DPS_OK, "lambda = nan is DPS_EPARAM");
+	/* the checked domain is the grid above, [1e-3, 1e3]; beyond it the
+	 * model loses its digits (mu = 1e300: omega1 = 0, omega2 = inf) */
+	const dps_rods corners[] = {{1e-3, 1e-3}, {1e-3, 1e3}, {1e3, 1e-3}, {1e3, 1e3}};
+	const dps_rods outside[] = {{1e300, 1}, {1e12, 1}, {1, 1e-4}, {1.001e3, 1}, {1, 0.999e-3}, {0, 1}, {1, INFINITY}};
+	int in = 1, out = 1;
+	for (size_t i = 0; i < 4; i++)
+		in &= dps_rods_check(&corners[i]) == DPS_OK;
+	for (size_t i = 0; i < sizeof outside / sizeof outside[0]; i++)
+		out &= dps_rods_check(&outside[i]) == DPS_EPARAM;
+	check(in && out, "mu, lambda in [DPS_RODS_MIN, DPS_RODS_MAX] = [%g, %g] are accepted, 1e300, 1e12, 1e-4 "
+	      "and the like refused", DPS_RODS_MIN, DPS_RODS_MAX);
 	return check_done();
 }

@@ -24,7 +24,7 @@ static int run(void *arg)
 		const double A1[] = {0.1, 0.2, 0.3, 0.4, 0.5};
 		j->st = dps_nnm(&r, (int)j->x, A1, 5, &tol, &ctl, &j->t);
 	} else
-		j->st = dps_poincare(&r, -2.0, &j->x, 1, 40, &tol, &ctl, &j->t);
+		j->st = dps_poincare(&r, -2.0, &j->x, 1, 40, 1, &tol, &ctl, &j->t);
 	return 0;
 }
 

@@ -33,9 +33,9 @@ int main(void)
 		dps_control c1 = {.integrator = integ, .threads = 1};
 		dps_control c2 = {.integrator = integ, .threads = 2, .progress = count_progress, .ud = last};
 		dps_control c3 = {.integrator = integ, .threads = 3};
-		dps_status s1 = dps_poincare(&eq, -1.0, psi0, 7, 30, &tol, &c1, &t1);
-		dps_status s2 = dps_poincare(&eq, -1.0, psi0, 7, 30, &tol, &c2, &t2);
-		dps_status s3 = dps_poincare(&eq, -1.0, psi0, 7, 30, &tol, &c3, &t3);
+		dps_status s1 = dps_poincare(&eq, -1.0, psi0, 7, 30, 1, &tol, &c1, &t1);
+		dps_status s2 = dps_poincare(&eq, -1.0, psi0, 7, 30, 1, &tol, &c2, &t2);
+		dps_status s3 = dps_poincare(&eq, -1.0, psi0, 7, 30, 1, &tol, &c3, &t3);
 		check(s1 == DPS_OK && s2 == DPS_OK && s3 == DPS_OK && same(t1, t2) && same(t1, t3)
 		          && c1.rhs_evals == c2.rhs_evals && last[0] == 7 && last[1] == 7,
 		      "%s: a Poincare section of 7 orbits at E = -1 (chaotic) on 1, 2 and 3 threads: "
@@ -53,19 +53,23 @@ int main(void)
 		dps_table_free(t2);
 	}
 
-	/* a psi0 without phi0 is found before any thread starts */
+	/* a psi0 without phi0 is skipped: the same rows on 1 and 2 threads */
 	const double bad[] = {0.1, 0.2, 2.5, 0.3};
-	dps_control c2 = {.threads = 2};
-	dps_table *t;
-	check(dps_poincare(&eq, -1.9, bad, 4, 5, &tol, &c2, &t) == DPS_ENOPHI0 && !t,
-	      "a psi0 without phi0 still fails the whole call before any work on 2 threads");
+	dps_control c2 = {.threads = 2}, c0 = {.threads = 1};
+	dps_table *t, *t0;
+	dps_status sb = dps_poincare(&eq, -1.9, bad, 4, 5, 1, &tol, &c2, &t);
+	dps_status s0 = dps_poincare(&eq, -1.9, bad, 4, 5, 1, &tol, &c0, &t0);
+	check(sb == DPS_OK && s0 == DPS_OK && same(t, t0) && t->nrows == 15 && strcmp(c2.note, c0.note) == 0,
+	      "a psi0 without phi0 is skipped alike on 1 and 2 threads (15 rows): \"%s\"", c2.note);
+	dps_table_free(t);
+	dps_table_free(t0);
 	/* more threads than orbits */
 	const double two[] = {0.1, 0.2};
 	dps_control c1 = {.threads = 1};
 	c2 = (dps_control){.threads = 8};
 	dps_table *u1, *u2;
-	dps_status s1 = dps_poincare(&eq, -1.5, two, 2, 5, &tol, &c1, &u1);
-	dps_status s2 = dps_poincare(&eq, -1.5, two, 2, 5, &tol, &c2, &u2);
+	dps_status s1 = dps_poincare(&eq, -1.5, two, 2, 5, 1, &tol, &c1, &u1);
+	dps_status s2 = dps_poincare(&eq, -1.5, two, 2, 5, 1, &tol, &c2, &u2);
 	check(s1 == DPS_OK && s2 == DPS_OK && same(u1, u2),
 	      "two orbits with 8 threads asked for: the rows of one thread");
 	dps_table_free(u1);
