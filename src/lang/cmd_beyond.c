@@ -1,6 +1,7 @@
 /* cmd_beyond.c: the commands beyond the paper (core/beyond.h): floquet,
  * nnmcont, nnmfolds, fep, lyapunov: argument checks, then the core. */
 #include <math.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -63,21 +64,43 @@ static int cont_options(dps_call *c, const dps_rods *r, int e, dps_cont_opts *o)
 	return 0;
 }
 
+static int cmp_double(const void *a, const void *b)
+{
+	const double x = *(const double *)a, y = *(const double *)b;
+	return (x > y) - (x < y);
+}
+
 /* How many of v[0..n) no row of t has in column col (to 1e-8, the
  * landing's accuracy many times over), with the first such in *first;
- * only rows whose column key equals keyval count (key < 0: every row). */
+ * only rows whose column key equals keyval count (key < 0: every row).
+ * Sorted and searched: (n + rows) log rows, whatever the lengths.
+ * SIZE_MAX when out of memory. */
 static size_t unreached(const dps_table *t, size_t col, long key, double keyval, const double *v,
                         size_t n, double *first)
 {
-	size_t miss = 0;
+	double *x = malloc((t->nrows ? t->nrows : 1) * sizeof *x);
+	if (!x)
+		return SIZE_MAX;
+	size_t m = 0, miss = 0;
+	for (size_t i = 0; i < t->nrows; i++)
+		if (key < 0 || dps_table_get(t, i, (size_t)key) == keyval)
+			x[m++] = dps_table_get(t, i, col);
+	qsort(x, m, sizeof *x, cmp_double);
 	for (size_t k = 0; k < n; k++) {
-		size_t i = 0;
-		while (i < t->nrows && !((key < 0 || dps_table_get(t, i, (size_t)key) == keyval)
-		                         && fabs(dps_table_get(t, i, col) - v[k]) <= 1e-8 * fmax(1, fabs(v[k]))))
-			i++;
-		if (i == t->nrows && miss++ == 0)
+		/* the first x >= v - tol, then whether it is within tol */
+		const double tol = 1e-8 * fmax(1, fabs(v[k]));
+		size_t lo = 0, hi = m;
+		while (lo < hi) {
+			size_t mid = lo + (hi - lo) / 2;
+			if (x[mid] < v[k] - tol)
+				lo = mid + 1;
+			else
+				hi = mid;
+		}
+		if (!(lo < m && x[lo] <= v[k] + tol) && miss++ == 0)
 			*first = v[k];
 	}
+	free(x);
 	return miss;
 }
 
@@ -125,7 +148,9 @@ static int cmd_nnmcont(dps_call *c, value *out)
 		double first = NAN, Eend = isnan(o.Eend) ? lv.Esep : o.Eend;
 		const double Elast = dps_table_get(t, t->nrows - 1, 4);
 		size_t miss = at ? unreached(t, col[o.by], -1, 0, at, o.nat, &first) : 0;
-		if (miss)
+		if (miss == SIZE_MAX)
+			bad = call_error(c, -1, "out of memory");
+		else if (miss)
 			bad = analysis_warn(c, -1, "%zu of %zu values of at have no row (the first: %s = %g): %s", miss,
 			                    o.nat, by, first, ctl.note);
 		else if (!at && !(Elast >= Eend - 1e-9 * fmax(1, fabs(Eend))))
@@ -203,6 +228,10 @@ static int cmd_fep(dps_call *c, value *out)
 		size_t miss = unreached(t, 1, 0, mode, E, n, &first);
 		if (!miss)
 			continue;
+		if (miss == SIZE_MAX) {
+			bad = call_error(c, -1, "out of memory");
+			break;
+		}
 		warned = 1;
 		const double b = lm.ratio[mode - 1], a = DPS_CONT_START / sqrt(1 + b * b);
 		const double Estart = dps_energy(&r, (const double[4]){a, b * a, 0, 0});

@@ -32,7 +32,8 @@ static void usage(FILE *f)
 	      "\n"
 	      "With no FILE and no -e, dps reads statements: the REPL on a terminal, else the\n"
 	      "script from standard input.  Type `help` in dps for the commands.\n"
-	      "Exit status: 0 success, 1 an error in the script, 2 a usage error, 130 interrupted.\n",
+	      "Exit status: 0 success, 1 an error in the script (with --strict, a warning),\n"
+	      "2 a usage error, 130 interrupted.\n",
 	      f);
 }
 
