@@ -17,8 +17,6 @@
 #include "ui/repl.h"
 #include "ui/session.h"
 
-extern int dps_show_warnings;
-
 static void usage(FILE *f)
 {
 	fputs("Usage: dps [OPTIONS] [FILE.dps [ARG...]]\n"
@@ -27,7 +25,9 @@ static void usage(FILE *f)
 	      "  -e, --eval=STATEMENTS   run these statements (repeatable, in order), then FILE\n"
 	      "      --tsv               print every table as TSV on stdout, nothing else there\n"
 	      "      --plot=MODE         auto (viewer on a terminal, else text), tui, text, none\n"
-	      "      --warnings          show warnings even when stderr is not a terminal\n"
+	      "      --no-warnings       do not show warnings (they go to stderr by default)\n"
+	      "      --strict            make every warning an error (exit status 1)\n"
+	      "      --warnings          accepted and ignored (warnings are shown by default)\n"
 	      "  -q, --quiet             no banner in the REPL\n"
 	      "      --list-scripts      list the scripts found by name from any directory\n"
 	      "  -h, --help              show this help and exit\n"
@@ -37,7 +37,8 @@ static void usage(FILE *f)
 	      "script from standard input.  A FILE not in the working directory is looked\n"
 	      "for in DPS_PATH, then in the installed scripts (dps --list-scripts).\n"
 	      "Type `help` in dps for the commands.\n"
-	      "Exit status: 0 success, 1 an error in the script, 2 a usage error, 130 interrupted.\n",
+	      "Exit status: 0 success, 1 an error in the script (with --strict, a warning),\n"
+	      "2 a usage error, 130 interrupted.\n",
 	      f);
 }
 
@@ -121,6 +122,8 @@ int main(int argc, char **argv)
 		{"tsv", no_argument, NULL, 't'},
 		{"plot", required_argument, NULL, 'p'},
 		{"warnings", no_argument, NULL, 'w'},
+		{"no-warnings", no_argument, NULL, 'W'},
+		{"strict", no_argument, NULL, 'S'},
 		{"quiet", no_argument, NULL, 'q'},
 		{"list-scripts", no_argument, NULL, 'L'},
 		{"list-names", no_argument, NULL, 'N'},   /* for tools: not in --help */
@@ -130,6 +133,7 @@ int main(int argc, char **argv)
 	};
 	const char **evals = calloc((size_t)argc, sizeof *evals);
 	int nevals = 0, tsv = 0, quiet = 0, list_names = 0;
+	dps_warn_mode warnings = DPS_WARN_SHOW;   /* the last of --no-warnings, --strict */
 	dps_plot_mode plot = PLOT_AUTO;
 	if (!evals)
 		return 1;
@@ -141,7 +145,9 @@ int main(int argc, char **argv)
 		switch (c) {
 		case 'e': evals[nevals++] = optarg; break;
 		case 't': tsv = 1; break;
-		case 'w': dps_show_warnings = 1; break;
+		case 'w': break;   /* the default since contract v2 */
+		case 'W': warnings = DPS_WARN_SILENT; break;
+		case 'S': warnings = DPS_WARN_ERROR; break;
 		case 'q': quiet = 1; break;
 		case 'N': list_names = 1; break;
 		case 'L':
@@ -191,6 +197,7 @@ int main(int argc, char **argv)
 		return bad;
 	}
 	in->tsv = tsv;
+	in->warnings = warnings;
 	in->plot_mode = plot;
 	if (tsv)
 		in->text = stderr;   /* stdout carries nothing but the tables */
