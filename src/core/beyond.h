@@ -71,7 +71,7 @@ typedef struct {
 	dps_cont_by by;
 	const double *at;    /* values of A1, A2 or E to land on (by != DPS_CONT_STEPS) */
 	size_t nat;
-	double Eend;         /* stop at this energy (NAN: Esep, Eq. 11) */
+	double Eend;         /* stop at this energy (NAN: dps_levels_saddle, Eqs. 11-12) */
 	double ds;           /* first arclength step (> 0) */
 	size_t maxsteps;     /* bound on the continuation steps */
 } dps_cont_opts;

@@ -593,7 +593,7 @@ dps_status dps_family_follow(const dps_rods *r, const dps_cont_opts *o, int shoo
 		return DPS_EPARAM;
 	dps_levels lv;
 	dps_levels_of(r, &lv);
-	const double Eend = isnan(o->Eend) ? lv.Esep : o->Eend;
+	const double Eend = isnan(o->Eend) ? dps_levels_saddle(&lv) : o->Eend;
 	if (!(Eend > lv.Emin && Eend <= lv.Emax))
 		return DPS_EPARAM;
 	for (size_t i = 0; o->by != DPS_CONT_STEPS && i < o->nat; i++)
@@ -848,12 +848,12 @@ dps_status dps_family_follow(const dps_rods *r, const dps_cont_opts *o, int shoo
 		*res = e;
 	/* the end goes first so that a long list of folds cannot crowd it out */
 	if (ctl) {
+		ctl->row_err = e.worst;
+		ctl->row_err_A1 = e.worst_A1;
 		char rest[sizeof ctl->note], why[100];
 		snprintf(rest, sizeof rest, "%s", ctl->note);
 		snprintf(ctl->note, sizeof ctl->note, "mode %d ends at E = %.6g: %s after %zu steps",
 		         o->mode, e.E, dps_fam_end_string(&e, why, sizeof why), step);
-		if (e.worst > DPS_FAM_ERR_NOTE)
-			note_add(ctl, "; rows near A1 = %.6g good to ~%.0e only", e.worst_A1, e.worst);
 		note_add(ctl, "%s", rest);
 	}
 done:

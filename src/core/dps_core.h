@@ -75,6 +75,11 @@ typedef struct {
 	double Emin, Esep, Es, Emax;
 } dps_levels;
 void dps_levels_of(const dps_rods *r, dps_levels *lv);
+/* The first separatrix met from Emin: the lower of the two saddles,
+ * Esep (Eq. 11) or, when lambda mu > 2 mu + 1, Es (Eq. 12).  Below it the
+ * motion stays in the well around the centre (0, 0) (Fig. 2); the NNM
+ * families end there unless asked to go on. */
+double dps_levels_saddle(const dps_levels *lv);
 
 /* phi0 in [0, pi] with Eq. (8) equal to E for this psi0 (at rest).
  * DPS_EENERGY when E is outside [Emin, Emax], DPS_ENOPHI0 when no phi0 exists. */
@@ -124,6 +129,10 @@ typedef struct dps_control {
 	double t_reached;       /* time reached when an integration failed or was stopped */
 	long rhs_evals;         /* right-hand-side evaluations spent (accumulated) */
 	char note[256];         /* why a branch ended, etc.; "" when nothing to say */
+	/* The NNM family followers (nnm, floquet, nnmcont, fep): the largest
+	 * relative error estimate of a returned row (Newton's last correction,
+	 * relative to the amplitude) and that row's A1; 0 when none. */
+	double row_err, row_err_A1;
 	/* Set by the caller (last, so that older initializers keep their
 	 * meaning); 0 means the default.  integrator: a dps_integrator.
 	 * threads: how many threads poincare and fscan spread their orbits or
@@ -135,6 +144,12 @@ typedef struct dps_control {
 	int integrator;
 	int threads;
 } dps_control;
+
+/* Rows whose error estimate (dps_control.row_err) is above this are
+ * known to fewer than the 10 significant digits tables print: the caller
+ * says so.  It happens where the quarter-period condition is so
+ * ill-conditioned that the integration's rounding noise shows. */
+#define DPS_ROW_ERR_WARN 1e-10
 
 /* ---------------------------------------------------------------------------
  * Analyses.  Each fills a table whose first columns are those of
@@ -183,7 +198,8 @@ dps_status dps_fscan(const dps_rods *r, double A1, const double *A2, size_t n,
  * relative for any A1 from 1e-8 up (the absolute tolerance scales with the
  * amplitude); rows good to less than 1e-10 (the quarter-period condition
  * ill-conditioned, near an internal resonance) are named in ctl->note.
- * The family ends where dps_nnm_continue's does (Esep, a period over 20
+ * The family ends where dps_nnm_continue's does (the lower separatrix
+ * energy of dps_levels_saddle, a period over 20
  * linear periods, an amplitude near pi, phi or psi with most of its power
  * above the fundamental, no step possible) or at its first fold in A1,
  * where A1 turns back: when that comes before an asked |A1|, returns
@@ -191,6 +207,10 @@ dps_status dps_fscan(const dps_rods *r, double A1, const double *A2, size_t n,
  * ctl->note saying where and why (DPS_EINTERRUPTED also keeps the rows). */
 dps_status dps_nnm(const dps_rods *r, int mode, const double *A1, size_t n,
                    const dps_tol *tol, dps_control *ctl, dps_table **out);
+/* The same, ending at the energy Eend in (Emin, Emax] instead (NAN: the
+ * default, dps_levels_saddle). */
+dps_status dps_nnm_to(const dps_rods *r, int mode, const double *A1, size_t n, double Eend,
+                      const dps_tol *tol, dps_control *ctl, dps_table **out);
 
 /* Poincare section at energy E: for each psi0, phi0 = dps_phi0_from_energy,
  * at rest; a point (psi, dpsi) at each dphi = 0 crossing from + to -, t > 0,

@@ -10,7 +10,7 @@
 
 /* Why a family ended. */
 typedef enum {
-	DPS_FAM_ENERGY,      /* the energy reached Eend (default Esep, Eq. 11) */
+	DPS_FAM_ENERGY,      /* the energy reached Eend (default dps_levels_saddle) */
 	DPS_FAM_PERIOD,      /* the period passed DPS_CONT_PERIOD_MAX linear periods */
 	DPS_FAM_AMPLITUDE,   /* |A1| or |A2| came within 1e-3 of pi */
 	DPS_FAM_HARMONIC,    /* phi or psi has most of its power above the fundamental */
@@ -33,11 +33,6 @@ typedef struct {
 	double worst;       /* the largest error estimate of a row (relative, as Newton's test) */
 	double worst_A1;    /* and its A1 */
 } dps_fam_result;
-
-/* Rows whose error estimate is above this (the printed 10 digits) are
- * named in the note: where the quarter-period condition is so
- * ill-conditioned that the integration's rounding noise shows. */
-#define DPS_FAM_ERR_NOTE 1e-10
 
 
 /* The phrase for an end ("energy reached", ...): into buf, which it returns. */

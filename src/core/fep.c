@@ -68,15 +68,15 @@ dps_status dps_fep(const dps_rods *r, const double *E, size_t n, const dps_tol *
 		                         .Eend = NAN, .ds = 0.02, .maxsteps = 2000};
 		st = dps_family_follow(r, &o, 0, tol, ctl, &c[mode - 1], NULL, &end[mode - 1]);
 	}
-	/* ctl->note: only rows known to fewer digits than printed */
+	/* the note: where each family ends (an energy past it has no row) */
 	if (ctl) {
-		ctl->note[0] = '\0';
-		for (int m = 0; m < 2; m++)
-			if (end[m].worst > DPS_FAM_ERR_NOTE) {
-				const size_t len = strlen(ctl->note);
-				snprintf(ctl->note + len, sizeof ctl->note - len, "%smode %d: rows near A1 = %.6g good to ~%.0e only",
-				         len ? "; " : "", m + 1, end[m].worst_A1, end[m].worst);
-			}
+		char why[2][100];
+		snprintf(ctl->note, sizeof ctl->note, "mode 1 ends at E = %.6g (%s); mode 2 ends at E = %.6g (%s)",
+		         end[0].E, dps_fam_end_string(&end[0], why[0], sizeof why[0]), end[1].E,
+		         dps_fam_end_string(&end[1], why[1], sizeof why[1]));
+		const int m = end[1].worst > end[0].worst;
+		ctl->row_err = end[m].worst;
+		ctl->row_err_A1 = end[m].worst_A1;
 	}
 	for (int mode = 1; mode <= 2 && (st == DPS_OK || st == DPS_EINTERRUPTED); mode++) {
 		const dps_table *own = c[mode - 1], *other = c[2 - mode];

@@ -67,6 +67,7 @@ void dps_control_begin(dps_control *ctl)
 		return;
 	ctl->t_reached = 0;
 	ctl->note[0] = '\0';
+	ctl->row_err = ctl->row_err_A1 = 0;
 }
 
 dps_integrator dps_integrator_of(const dps_control *ctl)

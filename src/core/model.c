@@ -46,6 +46,11 @@ void dps_energy_gradient(const dps_rods *r, const double y[4], double g[4])
 	g[DPS_DPSI] = mu * la * la / 3.0 * w2 + 0.5 * mu * la * w1 * cos(d);
 }
 
+double dps_levels_saddle(const dps_levels *lv)
+{
+	return fmin(lv->Esep, lv->Es);
+}
+
 void dps_levels_of(const dps_rods *r, dps_levels *lv)
 {
 	const double lm = r->lambda * r->mu, m2 = 2.0 * r->mu + 1.0;

@@ -42,7 +42,7 @@ static size_t find(const double *at, size_t n, double v)
 
 /* ctl->note for an end before the requested A1 = missing. */
 static void nnm_note(dps_control *ctl, int mode, const dps_fam_result *e, double missing,
-                     const dps_levels *lv)
+                     const dps_levels *lv, double Eend)
 {
 	char why[80];
 	if (fabs(missing) < e->x[0]) {
@@ -51,8 +51,12 @@ static void nnm_note(dps_control *ctl, int mode, const dps_fam_result *e, double
 		         missing, e->x[0]);
 		return;
 	}
-	if (e->why == DPS_FAM_ENERGY)
-		snprintf(why, sizeof why, "the separatrix energy Esep = %.6g of Eq. 11", lv->Esep);
+	if (e->why == DPS_FAM_ENERGY && isnan(Eend))
+		snprintf(why, sizeof why, lv->Es < lv->Esep ? "the separatrix energy Es = %.6g of Eq. 12"
+		                                            : "the separatrix energy Esep = %.6g of Eq. 11",
+		         dps_levels_saddle(lv));
+	else if (e->why == DPS_FAM_ENERGY)
+		snprintf(why, sizeof why, "Eend = %.6g", Eend);
 	else
 		dps_fam_end_string(e, why, sizeof why);
 	snprintf(ctl->note, sizeof ctl->note, "mode %d ends at A1 = %.8g, E = %.6g (%.55s): no orbit at A1 = %.8g",
@@ -61,6 +65,12 @@ static void nnm_note(dps_control *ctl, int mode, const dps_fam_result *e, double
 
 dps_status dps_nnm(const dps_rods *r, int mode, const double *A1, size_t n,
                    const dps_tol *tol, dps_control *ctl, dps_table **out)
+{
+	return dps_nnm_to(r, mode, A1, n, NAN, tol, ctl, out);
+}
+
+dps_status dps_nnm_to(const dps_rods *r, int mode, const double *A1, size_t n, double Eend,
+                      const dps_tol *tol, dps_control *ctl, dps_table **out)
 {
 	*out = NULL;
 	dps_control_begin(ctl);
@@ -86,7 +96,7 @@ dps_status dps_nnm(const dps_rods *r, int mode, const double *A1, size_t n,
 	for (size_t i = 0; i < n; i++)
 		if (nat == 0 || at[i] != at[nat - 1])
 			at[nat++] = at[i];
-	const dps_cont_opts o = {.mode = mode, .by = DPS_CONT_A1, .at = at, .nat = nat, .Eend = NAN,
+	const dps_cont_opts o = {.mode = mode, .by = DPS_CONT_A1, .at = at, .nat = nat, .Eend = Eend,
 	                         .ds = NNM_DS, .maxsteps = NNM_STEPS + nat};
 	dps_table *f = NULL;
 	dps_fam_result e = {.why = DPS_FAM_DONE};
@@ -128,15 +138,10 @@ dps_status dps_nnm(const dps_rods *r, int mode, const double *A1, size_t n,
 		if (ctl) {
 			dps_levels lv;
 			dps_levels_of(r, &lv);
-			nnm_note(ctl, mode, &e, A1[i], &lv);
+			nnm_note(ctl, mode, &e, A1[i], &lv, Eend);
 		}
 	} else if (st == DPS_OK && ctl)
 		ctl->note[0] = '\0';
-	if ((st == DPS_OK || st == DPS_EBRANCH) && ctl && e.worst > DPS_FAM_ERR_NOTE) {
-		const size_t len = strlen(ctl->note);
-		snprintf(ctl->note + len, sizeof ctl->note - len, "%smode %d: the rows near A1 = %.8g are good to ~%.0e only",
-		         len ? "; " : "", mode, e.worst_A1, e.worst);
-	}
 	free(row);
 	free(at);
 	dps_table_free(f);

@@ -108,11 +108,29 @@ int analysis_finish(dps_call *c, dps_status st, const dps_control *ctl, dps_tabl
 		bad = analysis_warn(c, -1, "%zu of %zu rows: %s", t->nrows, asked, why);
 	else if (ended || ctl->note[0])
 		bad = analysis_warn(c, -1, "%s", why);
+	if (!bad && ctl->row_err > DPS_ROW_ERR_WARN)
+		bad = analysis_warn(c, -1, "the rows near A1 = %.8g are good to ~%.0e (relative) only", ctl->row_err_A1,
+		                    ctl->row_err);
 	if (bad) {
 		dps_table_free(t);
 		return -1;
 	}
 	return analysis_result(c, t, out);
+}
+
+int analysis_energy_end(dps_call *c, int i, const dps_rods *r, double *Eend)
+{
+	*Eend = NAN;
+	if (!c->given[i])
+		return 0;
+	dps_levels lv;
+	dps_levels_of(r, &lv);
+	const double E = call_num(c, i);
+	if (!(E > lv.Emin && E <= lv.Emax))
+		return call_error(c, i, "Eend = %g is outside (Emin, Emax] = (%g, %g] (Eqs. 9-10)", E, lv.Emin,
+		                  lv.Emax);
+	*Eend = E;
+	return 0;
 }
 
 double *analysis_doubles(dps_call *c, int i, size_t *n)

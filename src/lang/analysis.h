@@ -33,6 +33,10 @@ int analysis_result(dps_call *c, dps_table *t, value *out);
  * whose core notes what is only information clears the note first. */
 int analysis_finish(dps_call *c, dps_status st, const dps_control *ctl, dps_table *t, size_t asked,
                     value *out);
+/* Argument i, Eend: where an NNM family is to end, in (Emin, Emax]
+ * (Eqs. 9-10); NAN when not given (the lower separatrix energy,
+ * dps_levels_saddle).  0, or -1 after a located error. */
+int analysis_energy_end(dps_call *c, int i, const dps_rods *r, double *Eend);
 /* List argument i (numbers, checked) as a malloc'd array; NULL after an error. */
 double *analysis_doubles(dps_call *c, int i, size_t *n);
 /* Argument i is mode 1 (NNM1, in phase) or 2 (NNM2, out of phase). */

@@ -46,16 +46,10 @@ static int cont_options(dps_call *c, const dps_rods *r, int e, dps_cont_opts *o)
 {
 	if (analysis_mode(c, 0))
 		return -1;
-	dps_levels lv;
-	dps_levels_of(r, &lv);
-	*o = (dps_cont_opts){.mode = (int)call_num(c, 0), .by = DPS_CONT_STEPS, .Eend = NAN,
+	*o = (dps_cont_opts){.mode = (int)call_num(c, 0), .by = DPS_CONT_STEPS,
 	                     .ds = call_num(c, e + 1), .maxsteps = (size_t)call_num(c, e + 2)};
-	if (c->given[e]) {
-		o->Eend = call_num(c, e);
-		if (!(o->Eend > lv.Emin && o->Eend <= lv.Emax))
-			return call_error(c, e, "Eend = %g is outside (Emin, Emax] = (%g, %g] (Eqs. 9-10)", o->Eend,
-			                  lv.Emin, lv.Emax);
-	}
+	if (analysis_energy_end(c, e, r, &o->Eend))
+		return -1;
 	if (!(o->ds > 0 && o->ds <= 0.1))
 		return call_error(c, e + 1, "ds must be in (0, 0.1] (it is %g)", o->ds);
 	double m = call_num(c, e + 2);
@@ -145,7 +139,7 @@ static int cmd_nnmcont(dps_call *c, value *out)
 		static const size_t col[] = {0, 0, 1, 4};   /* A1, A2, E of the table */
 		dps_levels lv;
 		dps_levels_of(&r, &lv);
-		double first = NAN, Eend = isnan(o.Eend) ? lv.Esep : o.Eend;
+		double first = NAN, Eend = isnan(o.Eend) ? dps_levels_saddle(&lv) : o.Eend;
 		const double Elast = dps_table_get(t, t->nrows - 1, 4);
 		size_t miss = at ? unreached(t, col[o.by], -1, 0, at, o.nat, &first) : 0;
 		if (miss == SIZE_MAX)
@@ -206,13 +200,18 @@ static int cmd_fep(dps_call *c, value *out)
 	double *E = analysis_doubles(c, 0, &n);
 	if (!E)
 		return -1;
+	const double top = dps_levels_saddle(&lv);
 	for (size_t k = 0; k < n; k++)
-		if (!(E[k] > lv.Emin && E[k] <= lv.Esep)) {
+		if (!(E[k] > lv.Emin && E[k] <= top)) {
 			char at[32] = "";
 			if (n > 1)
 				snprintf(at, sizeof at, " (element %zu)", k + 1);
-			call_error(c, 0, "E = %g%s is outside (Emin, Esep] = (%g, %g] (Eqs. 9, 11)", E[k], at,
-			           lv.Emin, lv.Esep);
+			if (lv.Es < lv.Esep)
+				call_error(c, 0, "E = %g%s is outside (Emin, Es] = (%g, %g] (Eqs. 9, 12)", E[k], at,
+				           lv.Emin, top);
+			else
+				call_error(c, 0, "E = %g%s is outside (Emin, Esep] = (%g, %g] (Eqs. 9, 11)", E[k], at,
+				           lv.Emin, top);
 			free(E);
 			return -1;
 		}
@@ -256,7 +255,7 @@ static int cmd_fep(dps_call *c, value *out)
 		dps_table_free(t);
 		return -1;
 	}
-	if (warned)
+	if (warned && t->nrows == 0)
 		return analysis_result(c, t, out);   /* already said, and better than "no rows" */
 	if (st == DPS_OK)
 		ctl.note[0] = '\0';   /* where the families end: every E has its rows */
@@ -309,18 +308,18 @@ static const dps_param p_nnmcont[] = {
 	{"mode", P_INT, NULL, "1: in-phase family, 2: out-of-phase family"},
 	{"by", P_STR, "steps", "\"steps\": every continuation point; \"A1\", \"A2\", \"E\": land on the values `at`"},
 	{"at", P_NUMLIST, "none", "values of A1 (rad), A2 (rad) or E to land on, each wherever the family crosses it"},
-	{"Eend", P_NUM, "Esep", "stop at this energy (Eq. 11 by default)"},
+	{"Eend", P_NUM, "min(Esep,Es)", "stop at this energy (by default the lower separatrix, Eqs. 11-12)"},
 	{"ds", P_NUM, "0.02", "first arclength step in (A1, A2, T/T_lin), at most 0.1"},
 	{"maxsteps", P_INT, "2000", "bound on the continuation steps"},
 };
 static const dps_param p_nnmfolds[] = {
 	{"mode", P_INT, NULL, "1: in-phase family, 2: out-of-phase family"},
-	{"Eend", P_NUM, "Esep", "stop at this energy (Eq. 11 by default)"},
+	{"Eend", P_NUM, "min(Esep,Es)", "stop at this energy (by default the lower separatrix, Eqs. 11-12)"},
 	{"ds", P_NUM, "0.02", "first arclength step, at most 0.1"},
 	{"maxsteps", P_INT, "2000", "bound on the continuation steps"},
 };
 static const dps_param p_fep[] = {
-	{"E", P_NUMLIST, NULL, "energies in (Emin, Esep] (Eqs. 9, 11)"},
+	{"E", P_NUMLIST, NULL, "energies in (Emin, min(Esep, Es)] (Eqs. 9, 11-12)"},
 };
 static const dps_param p_lyapunov[] = {
 	{"E", P_NUMLIST, NULL, "energies (Eq. 8)"},
@@ -351,7 +350,7 @@ const dps_builtin dps_beyond_commands[] = {
 	 "s the arclength, fold the number of folds of the output parameter (A1 for by = \"steps\") passed "
 	 "before the row, stable and the non-trivial multipliers as in `floquet`, return_err = "
 	 "max |y(T) - y(0)|, dE = |E(T) - E(0)|.  A2 and omega are good to about 1e-11 relative, as for "
-	 "nnm.  The family ends at Eend (default Esep), where phi or psi has most of its power above the "
+	 "nnm.  The family ends at Eend (default the lower separatrix energy, min(Esep, Es)), where phi or psi has most of its power above the "
 	 "fundamental (no longer a normal mode: an internal resonance), at a period over 20 linear periods "
 	 "(a separatrix), at an amplitude near pi, or when the step gets below 1e-7; a warning names "
 	 "the end, with the folds and stability changes met (see nnmfolds for all the events), when the "

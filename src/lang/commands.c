@@ -187,10 +187,15 @@ static int cmd_nnm(dps_call *c, value *out)
 	double *A1 = analysis_doubles(c, 1, &n);
 	if (!A1)
 		return -1;
+	double Eend;
+	if (analysis_energy_end(c, 2, &r, &Eend)) {
+		free(A1);
+		return -1;
+	}
 	dps_control ctl;
 	analysis_control(c, &ctl);
 	dps_table *t = NULL;
-	dps_status st = dps_nnm(&r, (int)mode, A1, l->n, &tol, &ctl, &t);
+	dps_status st = dps_nnm_to(&r, (int)mode, A1, l->n, Eend, &tol, &ctl, &t);
 	free(A1);
 	return analysis_finish(c, st, &ctl, t, n, out);
 }
@@ -274,6 +279,7 @@ static const dps_param p_fscan[] = {
 static const dps_param p_nnm[] = {
 	{"mode", P_INT, NULL, "1: in-phase NNM1, 2: out-of-phase NNM2"},
 	{"A1", P_NUMLIST, NULL, "phi(0) amplitudes, rad, any order (-A1: the mirror image of A1)"},
+	{"Eend", P_NUM, "min(Esep,Es)", "end the family at this energy (by default the lower separatrix, Eqs. 11-12)"},
 };
 static const dps_param p_poincare[] = {
 	{"E", P_NUM, NULL, "energy, in [Emin, Emax]"},
@@ -315,7 +321,7 @@ const dps_builtin dps_analysis_commands[] = {
 	 "nan when no such time comes within two linear periods of mode 1 (a warning when that is so "
 	 "for every A2).",
 	 "fscan A1=0.3 A2=-0.6:0.3:0.6"},
-	{"nnm", 1, p_nnm, 2, 0, cmd_nnm, "nonlinear normal modes by shooting",
+	{"nnm", 1, p_nnm, 3, 0, cmd_nnm, "nonlinear normal modes by shooting",
 	 "A1 A2 omega period", "Sect. 3.2.1, Figs. 5-6",
 	 "For each A1, the orbit from rest at (A1, A2) through phi = psi = 0 at its quarter period "
 	 "tau (f(A2) = 0 at the quarter period, A2 and tau solved together), on the family of linear "
@@ -323,7 +329,8 @@ const dps_builtin dps_analysis_commands[] = {
 	 "period = 4 tau.  Then E, return_err = max |y(period) - y(0)| and dE = |E(period) - E(0)|.  "
 	 "A2 and omega are good to about 1e-11 relative at the default tolerances, for any A1 from "
 	 "1e-8 up.  The family ends (a warning says where and why; the rows before the first A1 past "
-	 "the end are kept) at its first fold in A1, at Esep (Eq. 11), where phi or psi has most of its "
+	 "the end are kept) at its first fold in A1, at Eend (by default the lower separatrix energy, "
+	 "min(Esep, Es) of Eqs. 11-12), where phi or psi has most of its "
 	 "power above the fundamental (an internal resonance), at a period over 20 linear periods, or "
 	 "where it cannot be followed; a warning also names rows good to fewer than 10 digits.",
 	 "nnm mode=1 A1=0.1:0.1:0.3"},

@@ -41,9 +41,10 @@ for name in $names; do
 		continue
 	fi
 	"$dps" -e "help $name" >"$tmp/h" || { echo "FAIL: help $name: exit status $?"; fail=1; continue; }
-	# arguments: "  NAME  (default X)  text" or "  NAME  (required)  text"
+	# arguments: "  NAME  (default X)  text" or "  NAME  (required)  text";
+	# X may hold one level of parentheses, as min(Esep,Es)
 	awk '/^arguments:/ { on = 1; next } /^[^ ]/ { on = 0 }
-	     on && match($0, /\((default [^)]*|required)\)/) {
+	     on && match($0, /\((default ([^()]|\([^()]*\))*|required)\)/) {
 	         split($0, w, " "); d = substr($0, RSTART, RLENGTH)
 	         if (d == "(default )") d = "(default \"\")"
 	         print w[1] " " d }' "$tmp/h" >"$tmp/args"

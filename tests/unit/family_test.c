@@ -110,6 +110,7 @@ typedef struct {
 	int mode;
 	double amax;   /* rows asked at amax (i + 1) / MAXROWS */
 	const char *end;  /* the end expected, or NULL when every row is on the family */
+	int upper;        /* asked to go on to Esep (Eq. 11) when Es (Eq. 12) is the lower separatrix */
 } fcase;
 
 static const char *const ENERGY = "separatrix energy", *const FOLD = "fold in A1",
@@ -123,14 +124,15 @@ static void check_case(const fcase *fc)
 		a[i] = fc->amax * (i + 1) / MAXROWS;
 	dps_levels lv;
 	dps_levels_of(&r, &lv);
+	const double Eend = fc->upper ? lv.Esep : NAN;
 	/* dps */
 	dps_control ctl = {0};
 	dps_table *t = NULL;
-	dps_status st = dps_nnm(&r, fc->mode, a, MAXROWS, &tol, &ctl, &t);
+	dps_status st = dps_nnm_to(&r, fc->mode, a, MAXROWS, Eend, &tol, &ctl, &t);
 	const int k = t ? (int)t->nrows : 0;
 	/* where its family ends (the follower under dps_nnm) */
 	const dps_cont_opts so = {.mode = fc->mode, .by = DPS_CONT_A1, .at = a, .nat = MAXROWS,
-	                          .Eend = NAN, .ds = 0.02, .maxsteps = 2000 + MAXROWS};
+	                          .Eend = Eend, .ds = 0.02, .maxsteps = 2000 + MAXROWS};
 	dps_control sctl = {0};
 	dps_table *ft = NULL;
 	dps_fam_result fe = {0};
@@ -161,12 +163,14 @@ static void check_case(const fcase *fc)
 			reason = kr == k && last.A1 <= fe.x[0] * (1 + 1e-9) && fe.x[0] - last.A1 < h;
 			snprintf(why, sizeof why, "fold in A1 at %.8f (here: no step past %.8Lf)", fe.x[0], last.A1);
 		} else if (strstr(ctl.note, ENERGY)) {
-			/* here the family goes on past that A1 with E > Esep */
+			/* here the family goes on past that A1 with E above the lower
+			 * separatrix: Esep (Eq. 11), or Es (Eq. 12) when lambda mu > 2 mu + 1 */
+			const double Esad = fc->upper ? lv.Esep : lv.Es < lv.Esep ? lv.Es : lv.Esep;
 			const refpt *past = kr > k ? &ref[k] : &last;
-			reason = past->A1 > fe.x[0] && past->E > lv.Esep && (k == 0 || ref[k - 1].E < lv.Esep)
-			         && fabs(fe.E - lv.Esep) < 1e-9 * fabs(lv.Esep);
-			snprintf(why, sizeof why, "E = Esep = %.6g at A1 = %.8f (here: E = %.6Lg at A1 = %.6Lg)", lv.Esep,
-			         fe.x[0], past->E, past->A1);
+			reason = past->A1 > fe.x[0] && past->E > Esad && (k == 0 || ref[k - 1].E < Esad)
+			         && fabs(fe.E - Esad) < 1e-9 * fabs(Esad);
+			snprintf(why, sizeof why, "E = %s = %.6g at A1 = %.8f (here: E = %.6Lg at A1 = %.6Lg)",
+			         lv.Es < lv.Esep ? "Es" : "Esep", Esad, fe.x[0], past->E, past->A1);
 		} else if (strstr(ctl.note, OVERTONES)) {
 			const int c = strstr(ctl.note, "psi") != NULL;
 			reason = kr > k && ref[k].p1[c] < 0.5L && (k == 0 || ref[k - 1].p1[c] > 0.5L);
@@ -186,8 +190,8 @@ static void check_case(const fcase *fc)
 			rev[i] = a[k - 1 - i];
 		dps_control c1 = {0}, c2 = {0};
 		dps_table *t1 = NULL, *t2 = NULL;
-		dps_status s1 = dps_nnm(&r, fc->mode, &neg, 1, &tol, &c1, &t1);
-		dps_status s2 = dps_nnm(&r, fc->mode, rev, (size_t)k, &tol, &c2, &t2);
+		dps_status s1 = dps_nnm_to(&r, fc->mode, &neg, 1, Eend, &tol, &c1, &t1);
+		dps_status s2 = dps_nnm_to(&r, fc->mode, rev, (size_t)k, Eend, &tol, &c2, &t2);
 		double d = s1 == DPS_OK && t1->nrows == 1 && k <= kr
 		           ? (double)fabsl((-dps_table_get(t1, 0, 1) - ref[k - 1].A2) / ref[k - 1].A2) : INFINITY;
 		for (int i = 0; s2 == DPS_OK && (int)t2->nrows == k && i < k && i < kr; i++)
@@ -200,7 +204,7 @@ static void check_case(const fcase *fc)
 	}
 	/* nnmcont ends where nnm does, unless nnm stopped at a fold it passes */
 	if (k < MAXROWS) {
-		dps_cont_opts o = {.mode = fc->mode, .by = DPS_CONT_STEPS, .Eend = NAN, .ds = 0.02, .maxsteps = 2000};
+		dps_cont_opts o = {.mode = fc->mode, .by = DPS_CONT_STEPS, .Eend = Eend, .ds = 0.02, .maxsteps = 2000};
 		dps_control cctl = {0};
 		dps_table *c = NULL, *ev = NULL;
 		dps_status cs = dps_nnm_continue(&r, &o, &tol, &cctl, &c, &ev);
@@ -239,7 +243,8 @@ int main(void)
 		{1e-3, 1, 1, 0.015, FOLD},
 		{1e3, 1, 2, 1.0, ENERGY},
 		{1, 1e-3, 2, 4.2e-4, FOLD},
-		{1, 1e3, 1, 0.36, FOLD},
+		{1, 1e3, 1, 0.06, ENERGY},        /* at Es (Eq. 12): lambda mu > 2 mu + 1 */
+		{1, 1e3, 1, 0.36, FOLD, 1},       /* on past Es to its fold */
 		{1e-3, 1e3, 2, 3.0, OVERTONES},
 		{1e3, 1e-3, 1, 0.06, ENERGY},
 		{1e3, 1e3, 2, 0.05, NULL},
