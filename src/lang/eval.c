@@ -32,12 +32,16 @@ typedef struct {
 static int eval(dps_interp *in, const dps_node *n, value *out);
 static exec_status exec_block(dps_interp *in, const dps_node *b, flow *fl);
 
+/* An error raised while Ctrl-C is pending (a blocked open of a FIFO that
+ * the signal ended, a command stopped part way) counts as interrupted:
+ * the run ends with status 130. */
 int dps_fail(dps_interp *in, dps_loc loc, const char *fmt, ...)
 {
 	va_list ap;
 	va_start(ap, fmt);
 	dps_error_vset(&in->err, loc, fmt, ap);
 	va_end(ap);
+	in->err.interrupted = dps_interrupt_flag != 0;
 	return -1;
 }
 
@@ -59,7 +63,6 @@ static int interrupted(dps_interp *in, dps_loc loc)
 	if (!dps_interrupt_flag)
 		return 0;
 	dps_fail(in, loc, "interrupted");
-	in->err.interrupted = 1;
 	return 1;
 }
 
@@ -646,8 +649,10 @@ static value default_value(const dps_param *p)
 
 static int call_builtin(dps_interp *in, const dps_builtin *b, dps_loc loc, arglist *a, value *out)
 {
-	if (interrupted(in, loc))
-		return -1;
+	/* named as when the command itself sees it, whether Ctrl-C came while
+	 * its arguments were made or while it ran */
+	if (dps_interrupt_flag)
+		return dps_fail(in, loc, "%s: interrupted", b->name);
 	int np = b->nparams;
 	dps_call c = {.in = in, .b = b, .loc = loc};
 	if (b->variadic) {
@@ -910,36 +915,63 @@ static int eval(dps_interp *in, const dps_node *n, value *out)
 /* ------------------------------------------------------------------ */
 /* Output                                                               */
 
-static void emit_table(dps_interp *in, const dps_table *t, size_t from, size_t to)
+/* A write that failed (a full disk, /dev/full) is an error of the
+ * statement that wrote: nothing is reported as done that was not written.
+ * The streams are flushed here, at the end of every statement that
+ * prints, so that the failure is seen while its errno is known. */
+static int output_check(dps_interp *in, dps_loc loc)
 {
+	FILE *const streams[2] = {in->out, in->text};
+	for (int k = 0; k < 2; k++) {
+		FILE *f = streams[k];
+		errno = 0;
+		if (fflush(f) == 0 && !ferror(f))
+			continue;
+		int e = errno;
+		clearerr(f);
+		const char *name = f == stdout ? "standard output" : f == stderr ? "standard error" : "the output";
+		if (e)
+			return dps_fail(in, loc, "cannot write to %s: %s", name, strerror(e));
+		return dps_fail(in, loc, "cannot write to %s", name);
+	}
+	return 0;
+}
+
+/* Printing stopped part way: by Ctrl-C, or by a failed write. */
+static int output_stopped(dps_interp *in, dps_loc loc)
+{
+	if (interrupted(in, loc))
+		return -1;
+	return output_check(in, loc) ? -1 : dps_fail(in, loc, "cannot write the output");
+}
+
+static int emit_table(dps_interp *in, dps_loc loc, const dps_table *t, size_t from, size_t to)
+{
+	int stopped;
 	if (in->tsv) {
 		if (in->tables_written++)
 			fputc('\n', in->out);   /* a blank line between tables */
-		if (from == 0 && to == t->nrows) {
-			table_print_tsv(in->out, t);
-		} else {
-			dps_table row = *t;
-			row.data = t->data + from * t->ncols;
-			row.nrows = to - from;
-			table_print_tsv(in->out, &row);
-		}
+		dps_table rows = *t;
+		rows.data = t->data + from * t->ncols;
+		rows.nrows = to - from;
+		stopped = table_print_tsv(in->out, &rows);
 	} else {
-		table_print(in->out, t, from, to, in->interactive ? TABLE_ELIDE : TABLE_ALL);
+		stopped = table_print(in->out, t, from, to, in->interactive ? TABLE_ELIDE : TABLE_ALL);
 	}
-	fflush(in->out);
+	return stopped ? output_stopped(in, loc) : 0;
 }
 
 /* Show a value the way a statement prints it: tables to the table stream. */
-static void emit_value(dps_interp *in, value v)
+static int emit_value(dps_interp *in, dps_loc loc, value v)
 {
-	if (v.kind == V_TABLE) {
-		emit_table(in, as_table(v), 0, as_table(v)->nrows);
-	} else if (v.kind == V_ROW) {
-		emit_table(in, as_table(as_row(v)->table), as_row(v)->i, as_row(v)->i + 1);
-	} else {
-		value_print(in->text, v);
-		fputc('\n', in->text);
-	}
+	if (v.kind == V_TABLE)
+		return emit_table(in, loc, as_table(v), 0, as_table(v)->nrows);
+	if (v.kind == V_ROW)
+		return emit_table(in, loc, as_table(as_row(v)->table), as_row(v)->i, as_row(v)->i + 1);
+	if (value_print(in->text, v))
+		return output_stopped(in, loc);
+	fputc('\n', in->text);
+	return 0;
 }
 
 /* ------------------------------------------------------------------ */
@@ -1081,23 +1113,25 @@ static int exec_print(dps_interp *in, const dps_node *n)
 		value v;
 		if (eval(in, n->items[i], &v))
 			return -1;
+		int rc;
 		if (v.kind == V_TABLE || v.kind == V_ROW) {
 			if (pending)
 				fputc('\n', in->text);
 			pending = 0;
-			fflush(in->text);
-			emit_value(in, v);
+			fflush(in->text);   /* before the table, which may go to another stream */
+			rc = emit_value(in, n->loc, v);
 		} else {
 			if (pending)
 				fputc(' ', in->text);
-			value_print(in->text, v);
+			rc = value_print(in->text, v) ? output_stopped(in, n->loc) : 0;
 			pending = 1;
 		}
 		value_unref(v);
+		if (rc)
+			return -1;
 	}
 	if (pending || n->n == 0)
 		fputc('\n', in->text);
-	fflush(in->text);
 	return 0;
 }
 
@@ -1110,10 +1144,8 @@ static int exec_printf(dps_interp *in, const dps_node *n)
 	char *s = NULL;
 	size_t len = 0;
 	int rc = dps_format(in, n->items[0]->loc, a.v, a.n, &s, &len);
-	if (rc == 0) {
+	if (rc == 0)
 		fwrite(s, 1, len, in->text);
-		fflush(in->text);
-	}
 	free(s);
 	args_free(&a);
 	return rc;
@@ -1205,22 +1237,39 @@ static int exec_save(dps_interp *in, const dps_node *n)
 	return rc;
 }
 
+static exec_status exec_node(dps_interp *in, const dps_node *n, flow *fl);
+
+/* A statement; those that print are done only once their output is
+ * written. */
 static exec_status exec(dps_interp *in, const dps_node *n, flow *fl)
+{
+	if (dps_charge(in, n->loc, 1))
+		return EX_ERR;
+	exec_status st = exec_node(in, n, fl);
+	switch (n->kind) {
+	case N_EXPR: case N_COMMAND: case N_PRINT: case N_PRINTF: case N_HELP:
+		if (st != EX_ERR && output_check(in, n->loc))
+			return EX_ERR;
+		break;
+	default:
+		break;
+	}
+	return st;
+}
+
+static exec_status exec_node(dps_interp *in, const dps_node *n, flow *fl)
 {
 	value v;
 	int t;
-	if (dps_charge(in, n->loc, 1))
-		return EX_ERR;
 	switch (n->kind) {
 	case N_ASSIGN:
 		return assign(in, n) ? EX_ERR : EX_OK;
 	case N_EXPR:
 		if (eval(in, n->a, &v))
 			return EX_ERR;
-		if (in->block_depth == 0 && v.kind != V_NONE)
-			emit_value(in, v);
+		t = in->block_depth == 0 && v.kind != V_NONE ? emit_value(in, n->loc, v) : 0;
 		value_unref(v);
-		return EX_OK;
+		return t ? EX_ERR : EX_OK;
 	case N_COMMAND: {
 		const dps_builtin *b = dps_command_find(n->str);
 		arglist a;
@@ -1230,10 +1279,9 @@ static exec_status exec(dps_interp *in, const dps_node *n, flow *fl)
 		args_free(&a);
 		if (t)
 			return EX_ERR;
-		if (v.kind != V_NONE)
-			emit_value(in, v);
+		t = v.kind != V_NONE ? emit_value(in, n->loc, v) : 0;
 		value_unref(v);
-		return EX_OK;
+		return t ? EX_ERR : EX_OK;
 	}
 	case N_PRINT:
 		return exec_print(in, n) ? EX_ERR : EX_OK;
@@ -1278,7 +1326,6 @@ static exec_status exec(dps_interp *in, const dps_node *n, flow *fl)
 			dps_fail(in, n->loc, "no help for '%s' (type help for the list)", n->str);
 			return EX_ERR;
 		}
-		fflush(in->text);
 		return EX_OK;
 	case N_QUIT:
 		in->exit_code = 0;
@@ -1342,6 +1389,12 @@ int dps_run_source(dps_interp *in, const dps_source *src)
 	flow fl = {VNONE, {0}};
 	int rc = 0;
 	for (size_t i = 0; i < prog->n && !in->quit; i++) {
+		/* none starts once Ctrl-C or SIGTERM has come, even when the one
+		 * before ended without seeing it (loops and calls look themselves) */
+		if (interrupted(in, prog->items[i]->loc)) {
+			rc = 1;
+			break;
+		}
 		exec_status st = exec(in, prog->items[i], &fl);
 		if (st == EX_ERR) {
 			rc = 1;

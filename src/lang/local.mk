@@ -11,6 +11,7 @@ src_lang_libdpslang_a_SOURCES = \
 	src/lang/format.c src/lang/format.h \
 	src/lang/print.c src/lang/print.h \
 	src/lang/readfile.c src/lang/readfile.h \
+	src/lang/outfile.c src/lang/outfile.h \
 	src/lang/builtins.c src/lang/command.h \
 	src/lang/help.c \
 	src/lang/analysis.c src/lang/analysis.h \

@@ -174,13 +174,27 @@ static int enter(parser *P)
 	return 1;
 }
 
-/* argument -> [ NAME '=' ] expr   (of a call or a command statement) */
+/* A keyword's own text: "save" for T_SAVE (dps_tok_describe gives "'save'"). */
+static const char *keyword_text(parser *P, dps_tok_kind k)
+{
+	const char *d = dps_tok_describe(k);
+	return dps_arena_strdup(P->arena, d + 1, strlen(d) - 2);
+}
+
+static int is_keyword(dps_tok_kind k)
+{
+	return k >= T_IF && k <= T_NONE;
+}
+
+/* argument -> [ NAME '=' ] expr   (of a call or a command statement); a
+ * keyword names an argument too: plot's save="fig.tsv" */
 static int argument(parser *P, nodevec *v)
 {
 	const char *name = NULL;
 	dps_loc nloc = peek(P)->loc;
-	if (at(P, T_NAME) && peek_at(P, 1)->kind == T_ASSIGN) {
-		name = keep_str(P, next(P));
+	if ((at(P, T_NAME) || is_keyword(peek(P)->kind)) && peek_at(P, 1)->kind == T_ASSIGN) {
+		const dps_token *t = next(P);
+		name = t->kind == T_NAME ? keep_str(P, t) : keyword_text(P, t->kind);
 		next(P);
 	}
 	dps_node *a = expr(P);
@@ -690,10 +704,8 @@ static dps_node *statement(parser *P)
 			const dps_token *topic = next(P);
 			if (topic->kind == T_NAME || topic->kind == T_STR) {
 				n->str = keep_str(P, topic);
-			} else if (topic->kind >= T_IF && topic->kind <= T_NONE) {
-				/* keywords have help topics too: strip the quotes of "'if'" */
-				const char *d = dps_tok_describe(topic->kind);
-				n->str = dps_arena_strdup(P->arena, d + 1, strlen(d) - 2);
+			} else if (is_keyword(topic->kind)) {
+				n->str = keyword_text(P, topic->kind);   /* keywords have help topics too */
 			} else {
 				P->i--;
 				return unexpected(P, "a command or topic name after 'help'");

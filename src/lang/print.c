@@ -2,6 +2,7 @@
 #include <math.h>
 #include <string.h>
 
+#include "lang/eval.h"
 #include "lang/print.h"
 #include "lang/value.h"
 
@@ -18,7 +19,7 @@ static void cell_text(char *buf, size_t n, double x)
 		snprintf(buf, n, "%.10g", x == 0 ? 0.0 : x);
 }
 
-void table_print(FILE *f, const dps_table *t, size_t from, size_t to, int mode)
+int table_print(FILE *f, const dps_table *t, size_t from, size_t to, int mode)
 {
 	size_t nc = t->ncols;
 	size_t width[TABLE_MAX_COLS];
@@ -29,6 +30,8 @@ void table_print(FILE *f, const dps_table *t, size_t from, size_t to, int mode)
 	for (size_t j = 0; j < nc; j++) {
 		width[j] = strlen(t->names[j]);
 		for (size_t i = from; i < to; i++) {
+			if (dps_interrupt_flag)
+				return -1;
 			if (elide && i == from + ELIDE_HEAD)
 				i = to - ELIDE_TAIL;
 			cell_text(buf, sizeof buf, dps_table_get(t, i, j));
@@ -41,6 +44,8 @@ void table_print(FILE *f, const dps_table *t, size_t from, size_t to, int mode)
 		fprintf(f, "%s%*s", j ? "  " : "", (int)width[j], t->names[j]);
 	fputc('\n', f);
 	for (size_t i = from; i < to; i++) {
+		if (dps_interrupt_flag || ferror(f))
+			return -1;
 		if (elide && i == from + ELIDE_HEAD) {
 			fprintf(f, "  ... %zu more rows ...\n", to - from - ELIDE_HEAD - ELIDE_TAIL);
 			i = to - ELIDE_TAIL;
@@ -53,15 +58,18 @@ void table_print(FILE *f, const dps_table *t, size_t from, size_t to, int mode)
 	}
 	if (to == from)
 		fputs("(no rows)\n", f);
+	return 0;
 }
 
-void table_print_tsv(FILE *f, const dps_table *t)
+int table_print_tsv(FILE *f, const dps_table *t)
 {
 	char buf[64];
 	for (size_t j = 0; j < t->ncols; j++)
 		fprintf(f, "%s%s", j ? "\t" : "", t->names[j]);
 	fputc('\n', f);
 	for (size_t i = 0; i < t->nrows; i++) {
+		if (dps_interrupt_flag || ferror(f))
+			return -1;
 		for (size_t j = 0; j < t->ncols; j++) {
 			double x = dps_table_get(t, i, j);
 			if (isnan(x) || isinf(x))
@@ -72,4 +80,5 @@ void table_print_tsv(FILE *f, const dps_table *t)
 		}
 		fputc('\n', f);
 	}
+	return 0;
 }

@@ -11,9 +11,11 @@ enum {
 	TABLE_ELIDE = 1,   /* long tables: first and last rows, a count between */
 };
 
-/* Rows [from, to) of t, right-aligned under a header. */
-void table_print(FILE *f, const dps_table *t, size_t from, size_t to, int mode);
-/* Header of names separated by tabs, then rows, every number with %.15g. */
-void table_print_tsv(FILE *f, const dps_table *t);
+/* Rows [from, to) of t, right-aligned under a header.  0, or -1 when Ctrl-C
+ * (dps_interrupt_flag) or a failed write (ferror) stopped it part way. */
+int table_print(FILE *f, const dps_table *t, size_t from, size_t to, int mode);
+/* Header of names separated by tabs, then rows, every number with %.15g;
+ * 0, or -1 as table_print. */
+int table_print_tsv(FILE *f, const dps_table *t);
 
 #endif

@@ -1,5 +1,6 @@
 /* readfile.c: file input and output for scripts. */
 #include <errno.h>
+#include <fcntl.h>
 #include <limits.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -7,6 +8,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "lang/outfile.h"
 #include "lang/print.h"
 #include "lang/readfile.h"
 
@@ -18,50 +20,65 @@ static int access_off(char *why, size_t nwhy)
 	return -1;
 }
 
+static int read_error(char *why, size_t nwhy, int e)
+{
+	snprintf(why, nwhy, "%s", e == EINTR ? "interrupted" : strerror(e));
+	return -1;
+}
+
 int dps_read_file(const char *path, char **text, size_t *len, char *why, size_t nwhy)
 {
 	if (!dps_file_access)
 		return access_off(why, nwhy);
-	FILE *f = fopen(path, "rb");
-	if (!f) {
-		snprintf(why, nwhy, "%s", strerror(errno));
-		return -1;
-	}
+	int fd = open(path, O_RDONLY | O_CLOEXEC);   /* a FIFO blocks here until a writer comes */
+	if (fd < 0)
+		return read_error(why, nwhy, errno);
 	struct stat st;
-	if (fstat(fileno(f), &st) == 0 && S_ISDIR(st.st_mode)) {
-		fclose(f);
+	int regular = fstat(fd, &st) == 0 && S_ISREG(st.st_mode);
+	if (!regular && S_ISDIR(st.st_mode)) {
+		close(fd);
 		snprintf(why, nwhy, "it is a directory");
 		return -1;
 	}
-	size_t cap = 4096, n = 0;
-	char *buf = malloc(cap);
-	while (buf) {
-		if (n + 1 >= cap) {
-			if (cap > DPS_MAX_SOURCE) {
-				free(buf);
-				fclose(f);
-				snprintf(why, nwhy, "larger than %u MiB", DPS_MAX_SOURCE >> 20);
-				return -1;
-			}
-			char *nb = realloc(buf, cap *= 2);
+	if (regular && st.st_size > (off_t)DPS_MAX_SOURCE) {
+		close(fd);
+		snprintf(why, nwhy, "larger than %u MiB", DPS_MAX_SOURCE >> 20);
+		return -1;
+	}
+	/* a pipe or a device has no size: read until the end or past the limit */
+	size_t cap = regular ? (size_t)st.st_size + 1 : 4096, n = 0;
+	char *buf = malloc(cap + 1);
+	int e = buf ? 0 : ENOMEM;
+	while (!e) {
+		if (n == cap) {
+			size_t ncap = cap > DPS_MAX_SOURCE / 2 ? DPS_MAX_SOURCE + 1 : 2 * cap;
+			char *nb = realloc(buf, ncap + 1);
 			if (!nb) {
-				free(buf);
-				buf = NULL;
+				e = ENOMEM;
 				break;
 			}
 			buf = nb;
+			cap = ncap;
 		}
-		size_t got = fread(buf + n, 1, cap - n - 1, f);
-		n += got;
+		ssize_t got = read(fd, buf + n, cap - n);
+		if (got < 0) {
+			e = errno;
+			break;
+		}
 		if (got == 0)
 			break;
+		n += (size_t)got;
+		if (n > DPS_MAX_SOURCE) {
+			free(buf);
+			close(fd);
+			snprintf(why, nwhy, "larger than %u MiB", DPS_MAX_SOURCE >> 20);
+			return -1;
+		}
 	}
-	int err = ferror(f);
-	fclose(f);
-	if (!buf || err) {
+	close(fd);
+	if (e) {
 		free(buf);
-		snprintf(why, nwhy, "%s", buf ? "read error" : "out of memory");
-		return -1;
+		return read_error(why, nwhy, e);
 	}
 	buf[n] = '\0';
 	*text = buf;
@@ -87,73 +104,19 @@ char *dps_realpath(const char *path, char *out, size_t n)
 	return out;
 }
 
-/* A device, a pipe or a terminal is written in place: renaming a temp file
- * over /dev/stdout or /dev/full would replace the device itself (as root). */
-static int save_in_place(const dps_table *t, const char *path, char *why, size_t nwhy)
-{
-	FILE *f = fopen(path, "w");
-	if (!f) {
-		snprintf(why, nwhy, "%s", strerror(errno));
-		return -1;
-	}
-	table_print_tsv(f, t);
-	int bad = fflush(f) != 0 || ferror(f);
-	int saved = errno;
-	if (fclose(f) != 0 && !bad) {
-		bad = 1;
-		saved = errno;
-	}
-	if (bad)
-		snprintf(why, nwhy, "%s", strerror(saved));
-	return bad ? -1 : 0;
-}
-
 int dps_save_tsv(const dps_table *t, const char *path, char *why, size_t nwhy)
 {
 	if (!dps_file_access)
 		return access_off(why, nwhy);
-	struct stat st;
-	if (stat(path, &st) == 0 && !S_ISREG(st.st_mode)) {
-		if (S_ISDIR(st.st_mode)) {
-			snprintf(why, nwhy, "it is a directory");
-			return -1;
-		}
-		return save_in_place(t, path, why, nwhy);
-	}
-	/* a symbolic link keeps pointing at the file: replace what it names */
-	char target[PATH_MAX];
-	if (lstat(path, &st) == 0 && S_ISLNK(st.st_mode) && realpath(path, target))
-		path = target;
-	char tmp[4096];
-	if (snprintf(tmp, sizeof tmp, "%s.tmpXXXXXX", path) >= (int)sizeof tmp) {
-		snprintf(why, nwhy, "file name too long");
+	dps_outfile *of = dps_outfile_open(path, why, nwhy);
+	if (!of)
 		return -1;
-	}
-	int fd = mkstemp(tmp);
-	if (fd < 0) {
-		snprintf(why, nwhy, "%s", strerror(errno));
+	int stopped = table_print_tsv(dps_outfile_stream(of), t);
+	if (dps_outfile_close(of, !stopped, why, nwhy))
 		return -1;
-	}
-	FILE *f = fdopen(fd, "w");
-	if (!f) {
-		snprintf(why, nwhy, "%s", strerror(errno));
-		close(fd);
-		unlink(tmp);
-		return -1;
-	}
-	mode_t um = umask(0);
-	umask(um);
-	fchmod(fd, 0666 & ~um);   /* mkstemp made it 0600; give it the usual mode */
-	table_print_tsv(f, t);
-	int bad = fflush(f) != 0 || ferror(f) || fsync(fd) != 0;
-	int saved = errno;
-	bad |= fclose(f) != 0;
-	if (bad || rename(tmp, path) != 0) {
-		snprintf(why, nwhy, "%s", strerror(bad ? saved : errno));
-		unlink(tmp);
-		return -1;
-	}
-	return 0;
+	if (stopped)
+		snprintf(why, nwhy, "interrupted");
+	return stopped ? -1 : 0;
 }
 
 /* Split s in place at tabs into at most max fields. */

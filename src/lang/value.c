@@ -4,6 +4,7 @@
 #include <string.h>
 
 #include "lang/ast.h"
+#include "lang/eval.h"
 #include "lang/print.h"
 #include "lang/value.h"
 
@@ -226,22 +227,28 @@ void format_number(char *buf, size_t n, double x)
 		snprintf(buf, n, "%.12g", x == 0 ? 0.0 : x);   /* never "-0" */
 }
 
-static void print_list(FILE *f, value v)
+static int print_list(FILE *f, value v)
 {
 	dps_list *l = as_list(v);
 	fputc('[', f);
 	for (size_t i = 0; i < l->n; i++) {
+		if (dps_interrupt_flag)
+			return -1;
 		if (i)
 			fputs(", ", f);
-		if (l->v[i].kind == V_STR)
-			fprintf(f, "\"%s\"", as_str(l->v[i])->s);
-		else
-			value_print(f, l->v[i]);
+		if (l->v[i].kind == V_STR) {
+			fputc('"', f);
+			fwrite(as_str(l->v[i])->s, 1, as_str(l->v[i])->len, f);
+			fputc('"', f);
+		} else if (value_print(f, l->v[i])) {
+			return -1;
+		}
 	}
 	fputc(']', f);
+	return 0;
 }
 
-void value_print(FILE *f, value v)
+int value_print(FILE *f, value v)
 {
 	char buf[64];
 	switch (v.kind) {
@@ -253,17 +260,14 @@ void value_print(FILE *f, value v)
 		fputs(buf, f);
 		break;
 	case V_STR:
-		fputs(as_str(v)->s, f);
+		fwrite(as_str(v)->s, 1, as_str(v)->len, f);
 		break;
 	case V_LIST:
-		print_list(f, v);
-		break;
+		return print_list(f, v);
 	case V_TABLE:
-		table_print(f, as_table(v), 0, as_table(v)->nrows, TABLE_ALL);
-		break;
+		return table_print(f, as_table(v), 0, as_table(v)->nrows, TABLE_ALL);
 	case V_ROW:
-		table_print(f, as_table(as_row(v)->table), as_row(v)->i, as_row(v)->i + 1, TABLE_ALL);
-		break;
+		return table_print(f, as_table(as_row(v)->table), as_row(v)->i, as_row(v)->i + 1, TABLE_ALL);
 	case V_FUNC:
 		fprintf(f, "<function %s>", ((dps_func *)v.o)->def->str);
 		break;
@@ -274,4 +278,5 @@ void value_print(FILE *f, value v)
 		fprintf(f, "<%s>", ((dps_object *)v.o)->type->name);
 		break;
 	}
+	return 0;
 }

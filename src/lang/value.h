@@ -111,7 +111,8 @@ int value_equal(value a, value b);
 /* Numbers as text for people: %.12g, "nan", "inf", "-inf". */
 void format_number(char *buf, size_t n, double x);
 /* Print a value for people (print statement): strings raw, lists [a, b],
- * tables aligned (see table_print). */
-void value_print(FILE *f, value v);
+ * tables aligned (see table_print).  0, or -1 when Ctrl-C
+ * (dps_interrupt_flag) stopped it part way. */
+int value_print(FILE *f, value v);
 
 #endif

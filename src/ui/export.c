@@ -1,66 +1,29 @@
 /* export.c: a plot's data as TSV and as a self-contained gnuplot script
- * (data inline as datablocks), both written atomically: a temporary file
- * in the same directory, then rename, so readers never see half a file. */
-#if !defined _XOPEN_SOURCE || _XOPEN_SOURCE < 700  /* mkstemp, fchmod, fdopen */
-#undef _XOPEN_SOURCE
-#define _XOPEN_SOURCE 700
-#endif
-#include <errno.h>
+ * (data inline as datablocks), both through lang's one writer, so that a
+ * file is replaced atomically and readers never see half of it. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
-#include <unistd.h>
 
+#include "lang/outfile.h"
 #include "ui/layout.h"
 #include "ui/ticks.h"
 
-/* An open temporary beside path; NULL (errno set) on failure. */
-static FILE *atomic_open(const char *path, char **tmp)
+/* The plot files go through lang's one writer (outfile.h: regular files
+ * replaced atomically keeping their mode, devices and FIFOs written in
+ * place, links kept).  NULL, errno set, on failure. */
+static FILE *atomic_open(const char *path, dps_outfile **out)
 {
-	size_t n = strlen(path);
-	*tmp = malloc(n + 8);
-	if (!*tmp)
-		return NULL;
-	memcpy(*tmp, path, n);
-	memcpy(*tmp + n, ".XXXXXX", 8);
-	int fd = mkstemp(*tmp);
-	if (fd < 0) {
-		free(*tmp);
-		*tmp = NULL;
-		return NULL;
-	}
-	/* mkstemp makes it 0600; give it the mode a plain fopen would */
-	mode_t mask = umask(0);
-	umask(mask);
-	fchmod(fd, 0666 & ~mask);
-	FILE *f = fdopen(fd, "w");
-	if (!f) {
-		int e = errno;
-		close(fd);
-		unlink(*tmp);
-		free(*tmp);
-		*tmp = NULL;
-		errno = e;
-	}
-	return f;
+	char why[256];
+	*out = dps_outfile_open(path, why, sizeof why);
+	return *out ? dps_outfile_stream(*out) : NULL;
 }
 
-/* Close and move into place; on any error remove the temporary. */
-static int atomic_commit(FILE *f, char *tmp, const char *path, int ok)
+/* Put the file in place (ok) or drop it; -1 with errno set on failure. */
+static int atomic_commit(dps_outfile *out, int ok)
 {
-	ok = ok && fflush(f) == 0 && !ferror(f);
-	int e = errno;
-	ok = fclose(f) == 0 && ok;
-	if (ok && rename(tmp, path) != 0)
-		ok = 0;
-	if (!ok) {
-		e = errno ? errno : EIO;
-		unlink(tmp);
-	}
-	free(tmp);
-	errno = e;
-	return ok ? 0 : -1;
+	char why[256];
+	return dps_outfile_close(out, ok, why, sizeof why);
 }
 
 static double at(const double *v, const dps_series *s, size_t i)
@@ -94,8 +57,8 @@ static void heatmap_xy(const dps_heatmap *h, size_t i, size_t j, double *x, doub
 
 int dps_plot_write_tsv(const dps_plot *p, const char *path)
 {
-	char *tmp;
-	FILE *f = atomic_open(path, &tmp);
+	dps_outfile *out;
+	FILE *f = atomic_open(path, &out);
 	if (!f)
 		return -1;
 	const dps_heatmap *h = p->kind == DPS_PLOT_HEATMAP ? p->heatmap : NULL;
@@ -124,7 +87,7 @@ int dps_plot_write_tsv(const dps_plot *p, const char *path)
 			put_number(f, at(s->y, s, i)), fputc('\n', f);
 		}
 	}
-	return atomic_commit(f, tmp, path, 1);
+	return atomic_commit(out, 1);
 }
 
 /* ------------------------------------------------------------------------
@@ -272,8 +235,8 @@ static void gp_levels(FILE *f, const dps_heatmap *h)
 
 int dps_plot_write_gnuplot(const dps_plot *p, const char *path)
 {
-	char *tmp;
-	FILE *f = atomic_open(path, &tmp);
+	dps_outfile *out;
+	FILE *f = atomic_open(path, &out);
 	if (!f)
 		return -1;
 	const dps_heatmap *h = p->kind == DPS_PLOT_HEATMAP && p->heatmap && p->heatmap->nx
@@ -337,5 +300,5 @@ int dps_plot_write_gnuplot(const dps_plot *p, const char *path)
 	if (n == 0)  /* gnuplot refuses a plot command with nothing in it */
 		fputs("NaN notitle", f);
 	fputc('\n', f);
-	return atomic_commit(f, tmp, path, 1);
+	return atomic_commit(out, 1);
 }

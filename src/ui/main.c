@@ -1,5 +1,6 @@
 /* main.c: the command line of dps (LANGUAGE.md): options, then -e
  * statements, a script file, the script on stdin, or the REPL. */
+#include <errno.h>
 #include <getopt.h>
 #include <locale.h>
 #include <signal.h>
@@ -83,7 +84,7 @@ static int run_file(dps_interp *in, const char *path)
 		return run_file(in, "/dev/stdin");
 	if (dps_read_file(path, &text, &len, why, sizeof why)) {
 		fprintf(stderr, "dps: cannot read '%s': %s\n", path, why);
-		return 1;
+		return dps_interrupt_flag ? 130 : 1;
 	}
 	int rc = run_text(in, path, path, text, len);
 	free(text);
@@ -97,11 +98,25 @@ static int run_stdin(dps_interp *in)
 	char why[256];
 	if (dps_read_file("/dev/stdin", &text, &len, why, sizeof why)) {
 		fprintf(stderr, "dps: cannot read standard input: %s\n", why);
-		return 1;
+		return dps_interrupt_flag ? 130 : 1;
 	}
 	int rc = run_text(in, "<stdin>", NULL, text, len);
 	free(text);
 	return rc;
+}
+
+/* What was printed last must be written too (coreutils' close_stdout):
+ * `dps -e linear > /dev/full` fails, it does not report success. */
+static int stdout_close_error(void)
+{
+	errno = 0;
+	if (fflush(stdout) == 0 && !ferror(stdout))
+		return 0;
+	if (errno)
+		fprintf(stderr, "dps: error: cannot write to standard output: %s\n", strerror(errno));
+	else
+		fputs("dps: error: cannot write to standard output\n", stderr);
+	return 1;
 }
 
 int main(int argc, char **argv)
@@ -191,7 +206,7 @@ int main(int argc, char **argv)
 		rc = in->exit_code;
 	if (session_hangup)
 		rc = 128 + session_hangup;   /* as if the signal had ended us */
-	if (fflush(stdout) != 0 && rc == 0)
+	if (stdout_close_error() && rc == 0)
 		rc = 1;
 	session_end(in);
 	dps_interp_free(in);

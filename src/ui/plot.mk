@@ -12,4 +12,4 @@ src_ui_libdpsplot_a_SOURCES = \
 	src/ui/textplot.c \
 	src/ui/export.c \
 	src/ui/viewer.c src/ui/viewer.h
-PLOT_LIBS = src/ui/libdpsplot.a $(NCURSESW_LIBS) -lm
+PLOT_LIBS = src/ui/libdpsplot.a src/lang/libdpslang.a $(NCURSESW_LIBS) -lm

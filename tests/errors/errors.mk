@@ -1,8 +1,11 @@
 # tests/errors: the table of bad inputs (cases: script, exit status, exact
 # stderr), run by tests/errors/run.sh; save-atomic.sh checks that a failed
-# save leaves the old file whole.
-TESTS += tests/errors/run.sh tests/errors/save-atomic.sh
-EXTRA_DIST += tests/errors/run.sh tests/errors/cases tests/errors/save-atomic.sh
+# save leaves the old file whole, writer.sh the writer's policy for links,
+# FIFOs, devices, stdout and modes, output.sh that a failed write to stdout
+# fails the run.
+ERRORS_SH = tests/errors/save-atomic.sh tests/errors/writer.sh tests/errors/output.sh
+TESTS += tests/errors/run.sh $(ERRORS_SH)
+EXTRA_DIST += tests/errors/run.sh tests/errors/cases $(ERRORS_SH)
 
 # make check-valgrind: the script tests and the bad-input table with every
 # run of dps under valgrind (errors or definite/indirect leaks fail a test).

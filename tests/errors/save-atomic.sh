@@ -20,8 +20,8 @@ fi
 if [ "$(cat t.tsv)" != "$(printf 'old\t1')" ]; then
 	echo "FAIL: the old t.tsv was changed by the failed save"; fail=1
 fi
-if ls t.tsv.tmp* > /dev/null 2>&1; then
-	echo "FAIL: the failed save left a temp file"; fail=1
+if [ "$(ls -A)" != "$(printf 'err\nt.tsv')" ]; then
+	echo "FAIL: the failed save left a temp file:" $(ls -A); fail=1
 fi
 # and without the limit the same save replaces it
 ${DPS_WRAPPER:-} "$dps" -e "$big" -e 'save t "t.tsv"' -e 'u = load("t.tsv")' -e 'assert len(u) == 10001'
