@@ -200,6 +200,9 @@ static int bi_append(dps_call *c, value *out)
 	dps_list *l = call_list(c, 0);
 	if (list_too_deep(c->arg[1]))
 		return call_error(c, 1, "lists nested too deeply (at most %d levels)", DPS_MAX_LIST_NESTING);
+	if (list_too_big(c->arg[0], c->arg[1], NULL))
+		return call_error(c, 1, "the list would hold more than %d elements, counting those of the lists inside it",
+		                  DPS_MAX_LIST);
 	value r = value_list(l->n + 1);
 	if (!r.o)
 		return call_error(c, -1, "out of memory");
@@ -215,8 +218,8 @@ static int bi_linspace(dps_call *c, value *out)
 	double a = call_num(c, 0), b = call_num(c, 1), n = call_num(c, 2);
 	if (!isfinite(a) || !isfinite(b))
 		return call_error(c, isfinite(a) ? 1 : 0, "needs finite ends");
-	if (n < 1 || n > 10000000)
-		return call_error(c, 2, "n must be from 1 to 10000000 (it is %g)", n);
+	if (n < 1 || n > DPS_MAX_LIST)
+		return call_error(c, 2, "n must be from 1 to %d (it is %g)", DPS_MAX_LIST, n);
 	if (dps_charge(c->in, c->loc, n))
 		return -1;
 	value r = value_list((size_t)n);

@@ -19,9 +19,6 @@
 
 volatile sig_atomic_t dps_interrupt_flag;
 
-/* Ranges and lists longer than this are refused before they are built. */
-#define DPS_MAX_LIST 10000000
-
 typedef enum { EX_OK, EX_ERR, EX_BREAK, EX_CONTINUE, EX_RETURN, EX_QUIT } exec_status;
 
 typedef struct {
@@ -56,6 +53,17 @@ int dps_charge(dps_interp *in, dps_loc loc, double units)
 static int oom(dps_interp *in, dps_loc loc)
 {
 	return dps_fail(in, loc, "out of memory");
+}
+
+static int too_big(dps_interp *in, dps_loc loc)
+{
+	return dps_fail(in, loc, "the list would hold more than %d elements, counting those of the lists inside it",
+	                DPS_MAX_LIST);
+}
+
+static int too_deep(dps_interp *in, dps_loc loc)
+{
+	return dps_fail(in, loc, "lists nested too deeply (at most %d levels)", DPS_MAX_LIST_NESTING);
 }
 
 static int interrupted(dps_interp *in, dps_loc loc)
@@ -233,6 +241,7 @@ static int arith(dps_interp *in, int op, value a, value b, dps_loc loc, value *o
 		if ((a.kind != V_LIST && a.kind != V_NUM) || (b.kind != V_LIST && b.kind != V_NUM))
 			goto bad;
 		size_t n = a.kind == V_LIST ? na : nb;
+		/* each level charges its own elements: in all, what is touched */
 		if (dps_charge(in, loc, (double)n))
 			return -1;
 		value r = value_list(n);
@@ -368,6 +377,10 @@ static int index_value(dps_interp *in, value x, value iv, dps_loc loc, value *ou
 			if (index_of(in, il->v[k], n, loc, &i)) {
 				value_unref(r);
 				return -1;
+			}
+			if (list_too_big(r, as_list(x)->v[i], NULL)) {
+				value_unref(r);
+				return too_big(in, loc);
 			}
 			list_push(r, value_ref(as_list(x)->v[i]));
 		}
@@ -675,7 +688,7 @@ static int call_builtin(dps_interp *in, const dps_builtin *b, dps_loc loc, argli
 	}
 	double size = 0;
 	for (size_t i = 0; i < a->n; i++)
-		size += a->v[i].kind == V_LIST ? (double)as_list(a->v[i])->n : 0;
+		size += (double)value_elements(a->v[i]);
 	if (dps_charge(in, loc, size))
 		return -1;
 	int rc = -1;
@@ -807,11 +820,11 @@ static int eval_node(dps_interp *in, const dps_node *n, value *out)
 				value_unref(r);
 				return -1;
 			}
-			if (list_too_deep(a)) {
+			if (list_too_deep(a) || list_too_big(r, a, NULL)) {
+				int deep = list_too_deep(a);
 				value_unref(a);
 				value_unref(r);
-				return dps_fail(in, n->items[i]->loc, "lists nested too deeply (at most %d levels)",
-				                DPS_MAX_LIST_NESTING);
+				return deep ? too_deep(in, n->items[i]->loc) : too_big(in, n->items[i]->loc);
 			}
 			list_push(r, a);
 		}
@@ -1034,8 +1047,12 @@ static int assign(dps_interp *in, const dps_node *n)
 		value_unref(*slot);
 		*slot = c;
 	}
-	value_unref(as_list(*slot)->v[i]);
-	as_list(*slot)->v[i] = v;
+	if (list_too_deep(v) || list_too_big(*slot, v, &as_list(*slot)->v[i])) {
+		int deep = list_too_deep(v);
+		value_unref(v);
+		return deep ? too_deep(in, n->b->loc) : too_big(in, n->b->loc);
+	}
+	list_set(*slot, i, v);
 	return 0;
 }
 

@@ -13,7 +13,7 @@
 typedef struct {
 	char *s;
 	size_t n, cap;
-	int bad;         /* 1: no memory, 2: longer than DPS_MAX_STRING */
+	int bad;         /* 1: no memory, 2: longer than DPS_MAX_STRING, 3: Ctrl-C */
 } strbuf;
 
 static void sb_add(strbuf *b, const char *s, size_t n)
@@ -41,20 +41,26 @@ static void sb_add(strbuf *b, const char *s, size_t n)
 	b->s[b->n] = '\0';
 }
 
-/* A value as %s shows it: like print, lists in brackets. */
+static ssize_t sb_write(void *cookie, const char *buf, size_t n)
+{
+	strbuf *b = cookie;
+	sb_add(b, buf, n);
+	return b->bad ? -1 : (ssize_t)n;
+}
+
+/* A value as %s shows it: like print, lists in brackets.  It is printed
+ * straight into b, so that printing stops at the first byte past the
+ * limit (a list holding one long string many times) or at Ctrl-C. */
 static void sb_value(strbuf *b, value v)
 {
-	char *text = NULL;
-	size_t len = 0;
-	FILE *f = open_memstream(&text, &len);
+	FILE *f = fopencookie(b, "w", (cookie_io_functions_t){.write = sb_write});
 	if (!f) {
 		b->bad = 1;
 		return;
 	}
-	value_print(f, v);
+	if (value_print(f, v) && dps_interrupt_flag)
+		b->bad = 3;
 	fclose(f);
-	sb_add(b, text, len);
-	free(text);
 }
 
 int dps_format(dps_interp *in, dps_loc loc, const value *args, size_t n, char **out, size_t *len)
@@ -183,6 +189,8 @@ int dps_format(dps_interp *in, dps_loc loc, const value *args, size_t n, char **
 	}
 	if (b.bad) {
 		free(b.s);
+		if (b.bad == 3)
+			return dps_fail(in, loc, "interrupted");
 		if (b.bad == 2)
 			return dps_fail(in, loc, "the text would be longer than the limit of %u bytes", DPS_MAX_STRING);
 		return dps_fail(in, loc, "out of memory");

@@ -1,5 +1,6 @@
 /* value.c: constructing, sharing and printing values. */
 #include <math.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -137,6 +138,23 @@ void value_unref(value v)
 	free(v.o);
 }
 
+/* The weight of an element in its list's size: itself and what it holds. */
+static size_t weight(value v)
+{
+	size_t n = value_elements(v);
+	return n == SIZE_MAX ? n : n + 1;
+}
+
+static size_t add_sat(size_t a, size_t b)
+{
+	return a > SIZE_MAX - b ? SIZE_MAX : a + b;
+}
+
+size_t value_elements(value v)
+{
+	return v.kind == V_LIST ? as_list(v)->size : 0;
+}
+
 int list_push(value list, value item)
 {
 	dps_list *l = as_list(list);
@@ -153,12 +171,31 @@ int list_push(value list, value item)
 	l->v[l->n++] = item;
 	if (item.kind == V_LIST && as_list(item)->depth + 1 > l->depth)
 		l->depth = as_list(item)->depth + 1;
+	l->size = add_sat(l->size, weight(item));
 	return 0;
+}
+
+/* The depth may stay above the truth when the deepest element goes: a
+ * bound is all it is used for. */
+void list_set(value list, size_t i, value item)
+{
+	dps_list *l = as_list(list);
+	l->size = add_sat(l->size - weight(l->v[i]), weight(item));
+	if (item.kind == V_LIST && as_list(item)->depth + 1 > l->depth)
+		l->depth = as_list(item)->depth + 1;
+	value_unref(l->v[i]);
+	l->v[i] = item;
 }
 
 int list_too_deep(value v)
 {
 	return v.kind == V_LIST && as_list(v)->depth + 1 >= DPS_MAX_LIST_NESTING;
+}
+
+int list_too_big(value list, value item, const value *old)
+{
+	size_t now = as_list(list)->size - (old ? weight(*old) : 0);
+	return add_sat(now, weight(item)) > DPS_MAX_LIST;
 }
 
 const char *value_kind_name(dps_vkind k)
@@ -232,7 +269,7 @@ static int print_list(FILE *f, value v)
 	dps_list *l = as_list(v);
 	fputc('[', f);
 	for (size_t i = 0; i < l->n; i++) {
-		if (dps_interrupt_flag)
+		if (dps_interrupt_flag || ferror(f))
 			return -1;
 		if (i)
 			fputs(", ", f);

@@ -35,11 +35,17 @@ typedef struct {
 	dps_obj h;
 	size_t n, cap;
 	size_t depth;            /* levels of lists inside (0: none); list_push keeps it */
+	size_t size;             /* elements, counting those of the lists inside, each
+	                          * time a shared one appears; list_push keeps it */
 	value *v;
 } dps_list;
 
 /* Lists nest at most this deep: printing, comparing and freeing them recurse. */
 #define DPS_MAX_LIST_NESTING 1000
+/* A list holds at most this many elements, counting those of the lists
+ * inside it: x = [x, x] ten times over shares one list a thousand times,
+ * and printing or adding to it touches every one of them. */
+#define DPS_MAX_LIST 10000000
 
 typedef struct {
 	dps_obj h;
@@ -94,8 +100,15 @@ value value_ref(value v);
 void value_unref(value v);
 
 int list_push(value list, value item);    /* takes item's reference; -1 on no memory */
+/* Replace element i (0-based) of a list nobody else holds; takes item. */
+void list_set(value list, size_t i, value item);
 /* 1 when a list holding v would nest deeper than DPS_MAX_LIST_NESTING. */
 int list_too_deep(value v);
+/* 1 when list with item added (in place of element *old, or NULL) would
+ * hold more than DPS_MAX_LIST elements. */
+int list_too_big(value list, value item, const value *old);
+/* The elements an operation on v touches: a list's size, else 0. */
+size_t value_elements(value v);
 
 static inline dps_str *as_str(value v) { return (dps_str *)v.o; }
 static inline dps_list *as_list(value v) { return (dps_list *)v.o; }
@@ -112,7 +125,7 @@ int value_equal(value a, value b);
 void format_number(char *buf, size_t n, double x);
 /* Print a value for people (print statement): strings raw, lists [a, b],
  * tables aligned (see table_print).  0, or -1 when Ctrl-C
- * (dps_interrupt_flag) stopped it part way. */
+ * (dps_interrupt_flag) or a failed write (ferror) stopped it part way. */
 int value_print(FILE *f, value v);
 
 #endif
