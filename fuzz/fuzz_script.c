@@ -39,7 +39,6 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 		dps_error_print(sink, &in->err);   /* the caret code is under test too */
 	dps_interp_free(in);
 	dps_sources_free();
-	dps_arenas_free();
 	dps_interrupt_flag = 0;
 	return 0;
 }

@@ -1,5 +1,8 @@
-/* ast.h: syntax trees.  Nodes live in arenas that are kept until exit, so a
- * function defined on one REPL line can still run on the next. */
+/* ast.h: syntax trees.  Nodes live in arenas, one per top-level statement,
+ * freed when the statement has run unless a function defined in it holds
+ * the arena (a reference count): a function defined on one REPL line still
+ * runs on the next, and a script or an include in a loop does not keep
+ * every tree it ran. */
 #ifndef DPS_AST_H
 #define DPS_AST_H
 
@@ -28,16 +31,26 @@ typedef struct dps_node {
 	const char **names;       /* argument / parameter names (NULL for positional) */
 	dps_loc *name_locs;       /* where each name stands */
 	size_t n;
+	const struct dps_name_index *params;   /* N_DEF: the parameters by name */
 } dps_node;
 
 typedef struct dps_arena dps_arena;
 
+/* A new arena with one reference. */
 dps_arena *dps_arena_new(void);
 void *dps_arena_alloc(dps_arena *a, size_t size);   /* zeroed; NULL on no memory */
 char *dps_arena_strdup(dps_arena *a, const char *s, size_t len);
-/* Keep an arena until dps_arenas_free() at exit. */
-void dps_arena_keep(dps_arena *a);
-void dps_arena_free(dps_arena *a);
-void dps_arenas_free(void);
+dps_arena *dps_arena_ref(dps_arena *a);
+/* Drop a reference; the last frees the arena and every node in it. */
+void dps_arena_unref(dps_arena *a);
+
+/* The positions of n names (in arena a, which keeps it): found in O(1), so
+ * that a def of 100000 parameters, or a call naming 30000 arguments, is
+ * linear.  NULL on no memory; *dup is the position of the first name that
+ * repeats one before it, n when none does. */
+typedef struct dps_name_index dps_name_index;
+dps_name_index *dps_name_index_new(dps_arena *a, const char *const *names, size_t n, size_t *dup);
+/* The position of name among the names the index was made of, or -1. */
+long dps_name_index_find(const dps_name_index *ix, const char *const *names, const char *name);
 
 #endif

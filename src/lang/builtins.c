@@ -33,7 +33,7 @@ static const dps_builtin *find_in(const char *name, int commands_only)
 {
 	for (size_t g = 0; dps_builtin_groups[g]; g++)
 		for (const dps_builtin *b = dps_builtin_groups[g]; b->name; b++)
-			if (strcmp(b->name, name) == 0 && (!commands_only || b->is_command))
+			if (b->name[0] == name[0] && strcmp(b->name, name) == 0 && (!commands_only || b->is_command))
 				return b;
 	return NULL;
 }

@@ -143,6 +143,7 @@ void dps_interp_free(dps_interp *in)
 	if (!in)
 		return;
 	scope_free(in->globals);
+	free(in->included);
 	free(in);
 }
 
@@ -480,8 +481,9 @@ static int eval_args(dps_interp *in, const dps_node *call, arglist *a)
 	return 0;
 }
 
-static int call_user(dps_interp *in, const dps_node *def, dps_loc loc, arglist *a, value *out)
+static int call_user(dps_interp *in, const dps_func *fn, dps_loc loc, arglist *a, value *out)
 {
+	const dps_node *def = fn->def;
 	if (in->depth >= DPS_MAX_CALL_DEPTH)
 		return dps_fail(in, loc, "recursion too deep: more than %d nested calls of functions",
 		                DPS_MAX_CALL_DEPTH);
@@ -492,6 +494,8 @@ static int call_user(dps_interp *in, const dps_node *def, dps_loc loc, arglist *
 	char *given = calloc(np ? np : 1, 1);
 	dps_scope *locals = scope_new();
 	dps_scope *saved = in->scope;
+	dps_arena *saved_arena = in->arena;
+	in->arena = fn->arena;   /* a def in the body keeps the body's tree */
 	int rc = -1;
 	if (!bound || !given || !locals) {
 		oom(in, loc);
@@ -501,8 +505,8 @@ static int call_user(dps_interp *in, const dps_node *def, dps_loc loc, arglist *
 	for (size_t i = 0; i < a->n; i++) {
 		size_t k;
 		if (a->name[i]) {
-			for (k = 0; k < np && strcmp(def->names[k], a->name[i]) != 0; k++)
-				;
+			long at = dps_name_index_find(def->params, def->names, a->name[i]);
+			k = at < 0 ? np : (size_t)at;
 			if (k == np) {
 				dps_fail(in, a->loc[i], "%s() has no parameter '%s'", def->str, a->name[i]);
 				goto done;
@@ -555,6 +559,7 @@ static int call_user(dps_interp *in, const dps_node *def, dps_loc loc, arglist *
 	*out = st == EX_RETURN ? fl.retval : VNONE;
 	rc = 0;
 done:
+	in->arena = saved_arena;
 	for (size_t k = 0; bound && k < np; k++)
 		value_unref(bound[k]);
 	free(bound);
@@ -753,7 +758,7 @@ done:
 static int call_value(dps_interp *in, value f, dps_loc loc, arglist *a, value *out)
 {
 	if (f.kind == V_FUNC)
-		return call_user(in, ((dps_func *)f.o)->def, loc, a, out);
+		return call_user(in, (const dps_func *)f.o, loc, a, out);
 	if (f.kind == V_BUILTIN)
 		return call_builtin(in, ((dps_builtinval *)f.o)->b, loc, a, out);
 	return dps_fail(in, loc, "%s cannot be called", value_kind_article(f));
@@ -1191,6 +1196,38 @@ static int exec_assert(dps_interp *in, const dps_node *n)
 	return dps_fail(in, n->loc, "assertion failed: %s", buf);
 }
 
+/* A file included before: its source, and whether its syntax is known to
+ * be right (then an include in a loop parses it once per run, not twice). */
+typedef struct dps_included {
+	const dps_source *src;
+	int checked;
+} included;
+
+/* The entry of a file included before when it still holds the same text,
+ * else a new one: sources are kept until exit for the diagnostics that
+ * quote them, so each text is kept once.  NULL on no memory. */
+static included *included_source(dps_interp *in, const char *name, const char *real, const char *text,
+                                 size_t len)
+{
+	for (size_t i = 0; i < in->nincluded; i++) {
+		const dps_source *s = in->included[i].src;
+		if (strcmp(s->path, real) == 0 && strcmp(s->name, name) == 0 && s->len == len
+		    && memcmp(s->text, text, len) == 0)
+			return &in->included[i];
+	}
+	included *grown = realloc(in->included, (in->nincluded + 1) * sizeof *grown);
+	if (!grown)
+		return NULL;
+	in->included = grown;
+	const dps_source *s = dps_source_add(name, real, text, len);
+	if (!s)
+		return NULL;
+	grown[in->nincluded] = (included){s, 0};
+	return &grown[in->nincluded++];
+}
+
+static int run_checked(dps_interp *in, const dps_source *src);
+
 static int exec_include(dps_interp *in, const dps_node *n)
 {
 	value p;
@@ -1218,14 +1255,17 @@ static int exec_include(dps_interp *in, const dps_node *n)
 	char why[256];
 	if (dps_read_file(path, &text, &len, why, sizeof why))
 		return dps_fail(in, n->a->loc, "cannot include '%s': %s", path, why);
-	const dps_source *src = dps_source_add(path, real, text, len);
+	included *inc = included_source(in, path, real, text, len);
 	free(text);
-	if (!src)
+	if (!inc)
 		return oom(in, n->loc);
+	if (!inc->checked && dps_check_source(inc->src, &in->err))
+		return -1;
+	inc->checked = 1;
 	/* the included file's own top level prints like a script's */
 	int saved_block = in->block_depth;
 	in->block_depth = 0;
-	int rc = dps_run_source(in, src);
+	int rc = run_checked(in, inc->src);
 	in->block_depth = saved_block;
 	return rc ? -1 : 0;
 }
@@ -1328,7 +1368,7 @@ static exec_status exec_node(dps_interp *in, const dps_node *n, flow *fl)
 			return EX_ERR;
 		return EX_RETURN;
 	case N_DEF:
-		v = value_func(n);
+		v = value_func(n, in->arena);
 		if (!v.o || dps_set_var(in, n->str, v)) {
 			oom(in, n->loc);
 			return EX_ERR;
@@ -1378,57 +1418,83 @@ static exec_status exec_block(dps_interp *in, const dps_node *b, flow *fl)
 	return st;
 }
 
+/* Each statement parsed into an arena of its own, dropped at once: the
+ * memory is that of the longest statement, not of the source. */
 int dps_check_source(const dps_source *src, dps_error *e)
 {
-	dps_arena *a = dps_arena_new();
-	if (!a)
-		return 1;
-	dps_node *prog = dps_parse(src, a, e);
-	dps_arena_free(a);
-	return prog ? 0 : 1;
+	dps_parser *P = dps_parser_new(src, e);
+	int r = P ? 1 : -1;
+	while (r == 1) {
+		dps_arena *a = dps_arena_new();
+		dps_node *stmt;
+		if (!a) {
+			dps_error_set(e, (dps_loc){src, 1, 1, 0}, "out of memory");
+			break;
+		}
+		r = dps_parse_statement(P, a, &stmt);
+		dps_arena_unref(a);
+	}
+	dps_parser_free(P);
+	return r == 0 ? 0 : 1;
 }
 
+static int run_statements(dps_interp *in, dps_parser *P);
+
+/* The whole source is checked first, so that a syntax error anywhere runs
+ * nothing; then it is parsed again a statement at a time, each run and its
+ * tree dropped (unless a function defined in it keeps it). */
 int dps_run_source(dps_interp *in, const dps_source *src)
 {
-	dps_arena *a = dps_arena_new();
-	if (!a) {
-		dps_fail(in, (dps_loc){src, 1, 1, 0}, "out of memory");
-		return 1;
-	}
 	memset(&in->err, 0, sizeof in->err);
-	dps_node *prog = dps_parse(src, a, &in->err);
-	if (!prog) {
-		dps_arena_free(a);
+	if (dps_check_source(src, &in->err))
 		return 1;
-	}
-	dps_arena_keep(a);   /* functions defined here refer to the tree */
+	return run_checked(in, src);
+}
+
+static int run_checked(dps_interp *in, const dps_source *src)
+{
+	dps_parser *P = dps_parser_new(src, &in->err);
+	if (!P)
+		return 1;
 	in->includes[in->ninclude++] = src;
+	int rc = run_statements(in, P);
+	in->ninclude--;
+	dps_parser_free(P);
+	return rc;
+}
+
+static int run_statements(dps_interp *in, dps_parser *P)
+{
+	dps_arena *saved = in->arena;
 	flow fl = {VNONE, {0}};
 	int rc = 0;
-	for (size_t i = 0; i < prog->n && !in->quit; i++) {
+	while (!in->quit && rc == 0) {
+		dps_arena *a = dps_arena_new();
+		dps_node *stmt;
+		int r = a ? dps_parse_statement(P, a, &stmt) : -1;
+		if (r <= 0) {
+			if (!a)
+				dps_error_set(&in->err, (dps_loc){0}, "out of memory");
+			dps_arena_unref(a);
+			rc = r < 0;
+			break;
+		}
 		/* none starts once Ctrl-C or SIGTERM has come, even when the one
 		 * before ended without seeing it (loops and calls look themselves) */
-		if (interrupted(in, prog->items[i]->loc)) {
-			rc = 1;
-			break;
+		exec_status st = EX_ERR;
+		if (!interrupted(in, stmt->loc)) {
+			in->arena = a;
+			st = exec(in, stmt, &fl);
+			in->arena = saved;
 		}
-		exec_status st = exec(in, prog->items[i], &fl);
-		if (st == EX_ERR) {
-			rc = 1;
-			break;
-		}
-		if (st == EX_BREAK || st == EX_CONTINUE) {
+		if (st == EX_BREAK || st == EX_CONTINUE)
 			dps_fail(in, fl.flow_loc, "'%s' outside a loop", st == EX_BREAK ? "break" : "continue");
-			rc = 1;
-			break;
-		}
 		if (st == EX_RETURN) {
 			value_unref(fl.retval);
 			dps_fail(in, fl.flow_loc, "'return' outside a function");
-			rc = 1;
-			break;
 		}
+		rc = st == EX_ERR || st == EX_BREAK || st == EX_CONTINUE || st == EX_RETURN;
+		dps_arena_unref(a);
 	}
-	in->ninclude--;
 	return rc;
 }

@@ -29,8 +29,11 @@ typedef struct dps_interp {
 	int depth;                /* function calls in progress */
 	int eval_depth;           /* expressions being evaluated, nested */
 	int block_depth;          /* 0 at top level: expression statements print */
+	struct dps_arena *arena;  /* the tree being run: a def made now holds it */
 	const dps_source *includes[64];
 	int ninclude;
+	struct dps_included *included;   /* every file included so far, once */
+	size_t nincluded;
 	int quit, exit_code;      /* quit / exit seen */
 	int tables_written;       /* --tsv: a blank line goes between tables */
 	/* progress of long commands (the ui sets it; may be NULL) */

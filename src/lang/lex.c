@@ -1,13 +1,10 @@
 /* lex.c: turns source text into tokens.  Newlines end statements, except
  * inside ( or [ and after a binary operator or a comma (LANGUAGE.md). */
-#include <ctype.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "lang/lex.h"
-
-#define MAX_BRACKET_DEPTH 256
 
 static const struct {
 	const char *word;
@@ -44,29 +41,25 @@ const char *dps_tok_describe(dps_tok_kind k)
 	return (k >= 0 && k < T_NTOKENS && tok_names[k]) ? tok_names[k] : "a token";
 }
 
-typedef struct {
-	const dps_source *src;
-	const char *p;        /* next byte */
-	int line, col, line_offset;
-	char brackets[MAX_BRACKET_DEPTH];
-	size_t opener[MAX_BRACKET_DEPTH];   /* token index of each open bracket */
-	int depth;
-	dps_tokens *out;
-	dps_error *e;
-} lexer;
+/* ASCII only: <ctype.h> follows the locale, where 0xE4 may be a letter. */
+static int is_digit(int c) { return c >= '0' && c <= '9'; }
+static int is_alpha(int c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z'); }
+static int is_name_char(int c) { return is_alpha(c) || is_digit(c) || c == '_'; }
+static int is_print(int c) { return c >= 0x20 && c < 0x7f; }
 
-static dps_loc here(const lexer *L)
+static dps_loc here(const dps_lexer *L)
 {
 	return (dps_loc){L->src, L->line, L->col, L->line_offset};
 }
 
-/* Length of the UTF-8 sequence at p, or 0 when it is not valid UTF-8. */
-static int utf8_len(const unsigned char *p)
+/* Length of the UTF-8 sequence at p (before end), or 0 when it is not
+ * valid UTF-8. */
+static int utf8_len(const unsigned char *p, const unsigned char *end)
 {
 	if (p[0] < 0x80)
 		return 1;
 	int n = (p[0] & 0xE0) == 0xC0 ? 2 : (p[0] & 0xF0) == 0xE0 ? 3 : (p[0] & 0xF8) == 0xF0 ? 4 : 0;
-	if (n == 0 || (n == 2 && p[0] < 0xC2))
+	if (n == 0 || (n == 2 && p[0] < 0xC2) || end - p < n)
 		return 0;
 	for (int i = 1; i < n; i++)
 		if ((p[i] & 0xC0) != 0x80)
@@ -74,7 +67,7 @@ static int utf8_len(const unsigned char *p)
 	return n;
 }
 
-static void advance(lexer *L, int bytes)
+static void advance(dps_lexer *L, int bytes)
 {
 	for (int i = 0; i < bytes; i++) {
 		if (*L->p == '\n') {
@@ -88,41 +81,49 @@ static void advance(lexer *L, int bytes)
 	}
 }
 
-static int push(lexer *L, dps_tok_kind k, dps_loc loc, double num, const char *s, size_t len)
+/* Room for n bytes and a NUL in t's own buffer. */
+static int reserve(dps_lexer *L, dps_token *t, size_t n)
 {
-	dps_tokens *t = L->out;
-	if (t->n == t->cap) {
-		size_t cap = t->cap ? 2 * t->cap : 256;
-		dps_token *nt = realloc(t->tok, cap * sizeof *nt);
-		if (!nt) {
-			dps_error_set(L->e, loc, "out of memory");
-			return -1;
-		}
-		t->tok = nt;
-		t->cap = cap;
+	if (n + 1 <= t->cap)
+		return 0;
+	size_t cap = t->cap ? t->cap : 32;
+	while (cap < n + 1)
+		cap *= 2;
+	char *ns = realloc(t->str, cap);
+	if (!ns) {
+		dps_error_set(L->e, t->loc, "out of memory");
+		return -1;
 	}
-	dps_token *tk = &t->tok[t->n];
-	memset(tk, 0, sizeof *tk);
-	tk->kind = k;
-	tk->loc = loc;
-	tk->num = num;
-	if (s) {
-		tk->str = malloc(len + 1);
-		if (!tk->str) {
-			dps_error_set(L->e, loc, "out of memory");
-			return -1;
-		}
-		memcpy(tk->str, s, len);
-		tk->str[len] = '\0';
-		tk->len = len;
-	}
-	t->n++;
+	t->str = ns;
+	t->cap = cap;
 	return 0;
 }
 
-static dps_tok_kind last_kind(const lexer *L)
+/* Store len bytes as t's text. */
+static int set_text(dps_lexer *L, dps_token *t, const char *s, size_t len)
 {
-	return L->out->n ? L->out->tok[L->out->n - 1].kind : T_NEWLINE;
+	if (reserve(L, t, len))
+		return -1;
+	memcpy(t->str, s, len);
+	t->str[len] = '\0';
+	t->len = len;
+	return 0;
+}
+
+static int make(dps_lexer *L, dps_token *t, dps_tok_kind k, dps_loc loc)
+{
+	t->kind = k;
+	t->loc = loc;
+	t->len = 0;
+	L->last = k;
+	L->last_loc = loc;
+	return 0;
+}
+
+void dps_token_free(dps_token *t)
+{
+	free(t->str);
+	memset(t, 0, sizeof *t);
 }
 
 /* A newline after one of these continues the statement. */
@@ -138,24 +139,24 @@ static int continues_line(dps_tok_kind k)
 	}
 }
 
-static int lex_number(lexer *L)
+static int lex_number(dps_lexer *L, dps_token *t)
 {
 	dps_loc loc = here(L);
 	const char *s = L->p;
 	const char *q = s;
-	while (isdigit((unsigned char)*q))
+	while (is_digit((unsigned char)*q))
 		q++;
 	if (*q == '.') {
 		q++;
-		while (isdigit((unsigned char)*q))
+		while (is_digit((unsigned char)*q))
 			q++;
 	}
 	if (*q == 'e' || *q == 'E') {
 		const char *r = q + 1;
 		if (*r == '+' || *r == '-')
 			r++;
-		if (isdigit((unsigned char)*r)) {
-			while (isdigit((unsigned char)*r))
+		if (is_digit((unsigned char)*r)) {
+			while (is_digit((unsigned char)*r))
 				r++;
 			q = r;
 		} else {
@@ -163,7 +164,7 @@ static int lex_number(lexer *L)
 			return -1;
 		}
 	}
-	if (isalpha((unsigned char)*q) || *q == '_') {
+	if (is_alpha((unsigned char)*q) || *q == '_') {
 		dps_error_set(L->e, loc, "malformed number: '%c' after the digits", *q);
 		return -1;
 	}
@@ -175,36 +176,32 @@ static int lex_number(lexer *L)
 	}
 	memcpy(buf, s, n);
 	buf[n] = '\0';
-	double v = strtod(buf, NULL);   /* LC_NUMERIC is always "C" */
 	advance(L, (int)n);
-	return push(L, T_NUM, loc, v, NULL, 0);
+	make(L, t, T_NUM, loc);
+	t->num = strtod(buf, NULL);   /* LC_NUMERIC is always "C" */
+	return 0;
 }
 
-static int lex_string(lexer *L)
+static int lex_string(dps_lexer *L, dps_token *t)
 {
 	dps_loc loc = here(L);
 	advance(L, 1);
-	size_t cap = 64, n = 0;
-	char *buf = malloc(cap);
-	if (!buf) {
-		dps_error_set(L->e, loc, "out of memory");
+	t->loc = loc;
+	t->len = 0;
+	if (set_text(L, t, "", 0))
 		return -1;
-	}
 	for (;;) {
 		unsigned char c = (unsigned char)*L->p;
-		if (c == '\0' && L->p == L->src->text + L->src->len) {
-			free(buf);
+		if (L->p == L->end) {
 			dps_error_set(L->e, loc, "unterminated string");
 			L->e->incomplete = 1;
 			return -1;
 		}
 		if (c == '\0') {
-			free(buf);
 			dps_error_set(L->e, here(L), "NUL byte in source");
 			return -1;
 		}
 		if (c == '\n') {
-			free(buf);
 			dps_error_set(L->e, loc, "unterminated string (a string ends on its line)");
 			return -1;
 		}
@@ -214,68 +211,69 @@ static int lex_string(lexer *L)
 		int len = 1;
 		if (c == '\\') {
 			dps_loc eloc = here(L);
-			switch (L->p[1]) {
+			switch (L->p + 1 < L->end ? L->p[1] : '\0') {
 			case 'n': out = '\n'; break;
 			case 't': out = '\t'; break;
 			case '"': out = '"'; break;
 			case '\\': out = '\\'; break;
 			default:
-				free(buf);
 				dps_error_set(L->e, eloc, "unknown escape '\\%c' in string (use \\n \\t \\\" \\\\)",
-				              L->p[1] ? L->p[1] : ' ');
+				              L->p + 1 < L->end && is_print((unsigned char)L->p[1]) ? L->p[1] : ' ');
 				return -1;
 			}
 			len = 2;
 		} else if (c >= 0x80) {
-			len = utf8_len((const unsigned char *)L->p);
+			len = utf8_len((const unsigned char *)L->p, (const unsigned char *)L->end);
 			if (len == 0) {
-				free(buf);
 				dps_error_set(L->e, here(L), "invalid UTF-8 in string");
 				return -1;
 			}
 		}
-		if (n + 4 >= cap) {
-			char *nb = realloc(buf, cap *= 2);
-			if (!nb) {
-				free(buf);
-				dps_error_set(L->e, loc, "out of memory");
-				return -1;
-			}
-			buf = nb;
-		}
+		if (reserve(L, t, t->len + (size_t)len))
+			return -1;
 		if (c == '\\' || c < 0x80)
-			buf[n++] = out;
+			t->str[t->len++] = out;
 		else
 			for (int i = 0; i < len; i++)
-				buf[n++] = L->p[i];
+				t->str[t->len++] = L->p[i];
+		t->str[t->len] = '\0';
 		advance(L, len);
 	}
 	advance(L, 1);
-	int rc = push(L, T_STR, loc, 0, buf, n);
-	free(buf);
-	return rc;
+	t->kind = T_STR;
+	L->last = T_STR;
+	L->last_loc = loc;
+	return 0;
 }
 
-static int lex_name(lexer *L)
+/* The name characters at p: 1 for ASCII, 2 for an alias (alias set), 0 when
+ * p does not continue a name. */
+static int name_char(const dps_lexer *L, const unsigned char *p, const char **alias)
+{
+	*alias = NULL;
+	if (is_name_char(*p))
+		return 1;
+	if ((const char *)p + 1 >= L->end)
+		return 0;
+	if (p[0] == 0xCE && p[1] == 0xBC)   /* μ U+03BC */
+		*alias = "mu";
+	else if (p[0] == 0xC2 && p[1] == 0xB5)   /* µ U+00B5 micro sign */
+		*alias = "mu";
+	else if (p[0] == 0xCE && p[1] == 0xBB)   /* λ U+03BB */
+		*alias = "lambda";
+	return *alias ? 2 : 0;
+}
+
+static int lex_name(dps_lexer *L, dps_token *t)
 {
 	dps_loc loc = here(L);
 	char buf[256];
 	size_t n = 0;
 	for (;;) {
-		const unsigned char *p = (const unsigned char *)L->p;
-		const char *alias = NULL;
-		int len = 0;
-		if (isalnum(*p) || *p == '_') {
-			len = 1;
-		} else if (p[0] == 0xCE && p[1] == 0xBC) {   /* μ U+03BC */
-			alias = "mu", len = 2;
-		} else if (p[0] == 0xC2 && p[1] == 0xB5) {   /* µ U+00B5 micro sign */
-			alias = "mu", len = 2;
-		} else if (p[0] == 0xCE && p[1] == 0xBB) {   /* λ U+03BB */
-			alias = "lambda", len = 2;
-		} else {
+		const char *alias;
+		int len = L->p < L->end ? name_char(L, (const unsigned char *)L->p, &alias) : 0;
+		if (!len)
 			break;
-		}
 		size_t add = alias ? strlen(alias) : 1;
 		if (n + add >= sizeof buf) {
 			dps_error_set(L->e, loc, "name too long (at most %d characters)", (int)sizeof buf - 1);
@@ -284,29 +282,30 @@ static int lex_name(lexer *L)
 		if (alias)
 			memcpy(buf + n, alias, add);
 		else
-			buf[n] = (char)*p;
+			buf[n] = *L->p;
 		n += add;
 		advance(L, len);
 	}
 	buf[n] = '\0';
 	for (size_t i = 0; i < sizeof keywords / sizeof keywords[0]; i++)
-		if (strcmp(buf, keywords[i].word) == 0)
-			return push(L, keywords[i].kind, loc, 0, NULL, 0);
-	return push(L, T_NAME, loc, 0, buf, n);
+		if (keywords[i].word[0] == buf[0] && strcmp(buf, keywords[i].word) == 0)
+			return make(L, t, keywords[i].kind, loc);
+	make(L, t, T_NAME, loc);
+	return set_text(L, t, buf, n);
 }
 
-static int open_bracket(lexer *L, char c, dps_loc loc)
+static int open_bracket(dps_lexer *L, char c, dps_loc loc)
 {
-	if (L->depth >= MAX_BRACKET_DEPTH) {
-		dps_error_set(L->e, loc, "brackets nested too deeply (at most %d)", MAX_BRACKET_DEPTH);
+	if (L->depth >= DPS_MAX_BRACKET_DEPTH) {
+		dps_error_set(L->e, loc, "brackets nested too deeply (at most %d)", DPS_MAX_BRACKET_DEPTH);
 		return -1;
 	}
-	L->opener[L->depth] = L->out->n;
+	L->opener[L->depth] = loc;
 	L->brackets[L->depth++] = c;
 	return 0;
 }
 
-static int close_bracket(lexer *L, char c, dps_loc loc)
+static int close_bracket(dps_lexer *L, char c, dps_loc loc)
 {
 	char want = c == ')' ? '(' : c == ']' ? '[' : '{';
 	if (L->depth == 0 || L->brackets[L->depth - 1] != want) {
@@ -317,58 +316,80 @@ static int close_bracket(lexer *L, char c, dps_loc loc)
 	return 0;
 }
 
-int dps_lex(const dps_source *src, dps_tokens *out, dps_error *e)
+void dps_lexer_init(dps_lexer *L, const dps_source *src, dps_error *e)
 {
-	lexer L = {.src = src, .p = src->text, .line = 1, .col = 1, .out = out, .e = e};
-	memset(out, 0, sizeof *out);
-	const char *end = src->text + src->len;
-	while (L.p < end) {
-		unsigned char c = (unsigned char)*L.p;
-		dps_loc loc = here(&L);
+	memset(L, 0, sizeof *L);
+	L->src = src;
+	L->p = src->text;
+	L->end = src->text + src->len;
+	L->line = L->col = 1;
+	L->last = T_NEWLINE;
+	L->e = e;
+	/* a byte order mark, as some editors write: not part of the script */
+	if (src->len >= 3 && memcmp(src->text, "\xEF\xBB\xBF", 3) == 0)
+		L->p += 3;
+}
+
+/* The end of the text: an open bracket or a trailing operator means the
+ * statement goes on (the REPL asks for another line). */
+static int lex_end(dps_lexer *L, dps_token *t)
+{
+	if (L->at_end)
+		return make(L, t, T_EOF, here(L));
+	if (L->depth > 0) {
+		dps_error_set(L->e, L->opener[L->depth - 1], "'%c' is never closed", L->brackets[L->depth - 1]);
+		L->e->incomplete = 1;
+		return -1;
+	}
+	if (continues_line(L->last) && L->last_loc.src) {
+		dps_error_set(L->e, L->last_loc, "the statement ends after %s", dps_tok_describe(L->last));
+		L->e->incomplete = 1;
+		return -1;
+	}
+	L->at_end = 1;
+	return make(L, t, T_NEWLINE, here(L));
+}
+
+int dps_lex_next(dps_lexer *L, dps_token *t)
+{
+	while (L->p < L->end) {
+		unsigned char c = (unsigned char)*L->p;
+		dps_loc loc = here(L);
 		if (c == '\0') {
-			dps_error_set(e, loc, "NUL byte in source");
+			dps_error_set(L->e, loc, "NUL byte in source");
 			return -1;
 		}
 		if (c == ' ' || c == '\t' || c == '\r') {
-			advance(&L, 1);
+			advance(L, 1);
 			continue;
 		}
 		if (c == '#') {
-			while (L.p < end && *L.p != '\n')
-				advance(&L, 1);
+			while (L->p < L->end && *L->p != '\n')
+				advance(L, 1);
 			continue;
 		}
-		if (c == '\\' && (L.p[1] == '\n' || (L.p[1] == '\r' && L.p[2] == '\n'))) {
-			advance(&L, L.p[1] == '\n' ? 2 : 3);   /* explicit line continuation */
+		size_t left = (size_t)(L->end - L->p);
+		if (c == '\\' && left > 1 && (L->p[1] == '\n' || (L->p[1] == '\r' && left > 2 && L->p[2] == '\n'))) {
+			advance(L, L->p[1] == '\n' ? 2 : 3);   /* explicit line continuation */
 			continue;
 		}
 		if (c == '\n') {
-			int in_parens = L.depth > 0 && L.brackets[L.depth - 1] != '{';
-			dps_tok_kind k = last_kind(&L);
+			int in_parens = L->depth > 0 && L->brackets[L->depth - 1] != '{';
+			dps_tok_kind k = L->last;
+			advance(L, 1);
 			if (!in_parens && !continues_line(k) && k != T_NEWLINE && k != T_LBRACE)
-				if (push(&L, T_NEWLINE, loc, 0, NULL, 0))
-					return -1;
-			advance(&L, 1);
+				return make(L, t, T_NEWLINE, loc);
 			continue;
 		}
-		if (isdigit(c) || (c == '.' && isdigit((unsigned char)L.p[1])
-		                   && last_kind(&L) != T_NAME && last_kind(&L) != T_RPAREN
-		                   && last_kind(&L) != T_RBRACK)) {
-			if (lex_number(&L))
-				return -1;
-			continue;
-		}
-		if (c == '"') {
-			if (lex_string(&L))
-				return -1;
-			continue;
-		}
-		if (isalpha(c) || c == '_' || (c == 0xCE && ((unsigned char)L.p[1] == 0xBC || (unsigned char)L.p[1] == 0xBB))
-		    || (c == 0xC2 && (unsigned char)L.p[1] == 0xB5)) {
-			if (lex_name(&L))
-				return -1;
-			continue;
-		}
+		unsigned char c1 = left > 1 ? (unsigned char)L->p[1] : 0;
+		if (is_digit(c) || (c == '.' && is_digit(c1) && L->last != T_NAME && L->last != T_RPAREN
+		                    && L->last != T_RBRACK))
+			return lex_number(L, t);
+		if (c == '"')
+			return lex_string(L, t);
+		const char *alias;
+		if (is_alpha(c) || c == '_' || name_char(L, (const unsigned char *)L->p, &alias) == 2)
+			return lex_name(L, t);
 		dps_tok_kind k = T_EOF;
 		int len = 1;
 		switch (c) {
@@ -388,61 +409,58 @@ int dps_lex(const dps_source *src, dps_tokens *out, dps_error *e)
 		case '/': k = T_SLASH; break;
 		case '%': k = T_PERCENT; break;
 		case '^': k = T_CARET; break;
-		case '=': k = L.p[1] == '=' ? (len = 2, T_EQ) : T_ASSIGN; break;
+		case '=': k = c1 == '=' ? (len = 2, T_EQ) : T_ASSIGN; break;
 		case '!':
-			if (L.p[1] == '=') {
+			if (c1 == '=') {
 				k = T_NE;
 				len = 2;
 			}
 			break;
-		case '<': k = L.p[1] == '=' ? (len = 2, T_LE) : T_LT; break;
-		case '>': k = L.p[1] == '=' ? (len = 2, T_GE) : T_GT; break;
+		case '<': k = c1 == '=' ? (len = 2, T_LE) : T_LT; break;
+		case '>': k = c1 == '=' ? (len = 2, T_GE) : T_GT; break;
 		default: break;
 		}
 		if (k == T_EOF) {
-			int ul = utf8_len((const unsigned char *)L.p);
+			int ul = utf8_len((const unsigned char *)L->p, (const unsigned char *)L->end);
 			if (ul == 0)
-				dps_error_set(e, loc, "invalid UTF-8 byte 0x%02x in source", c);
+				dps_error_set(L->e, loc, "invalid UTF-8 byte 0x%02x in source", c);
 			else if (c >= 0x80)
-				dps_error_set(e, loc, "unexpected character '%.*s'", ul, L.p);
+				dps_error_set(L->e, loc, "unexpected character '%.*s'", ul, L->p);
 			else if (c == '!')
-				dps_error_set(e, loc, "unexpected character '!' (use 'not' or '!=')");
-			else if (isprint(c))
-				dps_error_set(e, loc, "unexpected character '%c'", c);
+				dps_error_set(L->e, loc, "unexpected character '!' (use 'not' or '!=')");
+			else if (is_print(c))
+				dps_error_set(L->e, loc, "unexpected character '%c'", c);
 			else
-				dps_error_set(e, loc, "unexpected control character 0x%02x", c);
+				dps_error_set(L->e, loc, "unexpected control character 0x%02x", c);
 			return -1;
 		}
-		if ((k == T_LPAREN || k == T_LBRACK || k == T_LBRACE) && open_bracket(&L, (char)c, loc))
+		if ((k == T_LPAREN || k == T_LBRACK || k == T_LBRACE) && open_bracket(L, (char)c, loc))
 			return -1;
-		if ((k == T_RPAREN || k == T_RBRACK || k == T_RBRACE) && close_bracket(&L, (char)c, loc))
+		if ((k == T_RPAREN || k == T_RBRACK || k == T_RBRACE) && close_bracket(L, (char)c, loc))
 			return -1;
-		if (push(&L, k, loc, 0, NULL, 0))
-			return -1;
-		advance(&L, len);
+		advance(L, len);
+		return make(L, t, k, loc);
 	}
-	if (L.depth > 0) {
-		dps_error_set(e, out->tok[L.opener[L.depth - 1]].loc, "'%c' is never closed",
-		              L.brackets[L.depth - 1]);
-		e->incomplete = 1;
-		return -1;
-	}
-	if (continues_line(last_kind(&L)) && out->n) {
-		dps_error_set(e, out->tok[out->n - 1].loc, "the statement ends after %s",
-		              dps_tok_describe(last_kind(&L)));
-		e->incomplete = 1;
-		return -1;
-	}
-	dps_loc loc = here(&L);
-	if (push(&L, T_NEWLINE, loc, 0, NULL, 0) || push(&L, T_EOF, loc, 0, NULL, 0))
-		return -1;
-	return 0;
+	return lex_end(L, t);
 }
 
-void dps_tokens_free(dps_tokens *t)
+int dps_lex_line(dps_lex_state *st, const char *text, size_t len)
 {
-	for (size_t i = 0; i < t->n; i++)
-		free(t->tok[i].str);
-	free(t->tok);
-	memset(t, 0, sizeof *t);
+	dps_source src = {.name = "", .text = (char *)text, .len = len};
+	dps_error e = {0};
+	dps_lexer L;
+	dps_lexer_init(&L, &src, &e);
+	L.depth = st->depth;
+	memcpy(L.brackets, st->brackets, sizeof L.brackets);
+	L.last = st->last == T_EOF ? T_NEWLINE : st->last;   /* zeroed: the first line */
+	if (L.last != T_NEWLINE)
+		L.last_loc = (dps_loc){&src, 1, 1, 0};   /* an operator that ended the line before */
+	dps_token t = {0};
+	while (dps_lex_next(&L, &t) == 0 && !L.at_end)
+		;
+	dps_token_free(&t);
+	st->depth = L.depth;
+	memcpy(st->brackets, L.brackets, sizeof st->brackets);
+	st->last = L.last;
+	return e.incomplete;
 }

@@ -1,4 +1,6 @@
-/* lex.h: the tokens of the dps language and the lexer that makes them. */
+/* lex.h: the tokens of the dps language and the lexer that makes them.
+ * Bytes are classified the same in every locale: names are ASCII letters,
+ * digits and _ (and the aliases of mu and lambda); the text is UTF-8. */
 #ifndef DPS_LEX_H
 #define DPS_LEX_H
 
@@ -22,19 +24,53 @@ typedef struct {
 	dps_tok_kind kind;
 	dps_loc loc;
 	double num;      /* T_NUM */
-	char *str;       /* T_STR (unescaped) and T_NAME; owned by the token list */
+	char *str;       /* T_STR (unescaped) and T_NAME, NUL-terminated; the
+	                  * token's own buffer, reused by the next token lexed
+	                  * into it (dps_token_free releases it) */
 	size_t len;      /* of str */
+	size_t cap;      /* of the buffer */
 } dps_token;
 
-typedef struct {
-	dps_token *tok;
-	size_t n, cap;
-} dps_tokens;
+void dps_token_free(dps_token *t);
 
-/* Tokenize a whole source.  0 on success; -1 with e set (e->incomplete when
- * the text ends inside a string or an open bracket). */
-int dps_lex(const dps_source *src, dps_tokens *out, dps_error *e);
-void dps_tokens_free(dps_tokens *t);
+#define DPS_MAX_BRACKET_DEPTH 256
+
+/* The lexer makes one token at a time, on demand: the parser keeps only a
+ * few in hand, so memory does not grow with the length of a script. */
+typedef struct {
+	const dps_source *src;
+	const char *p, *end;      /* next byte; the end of the text */
+	int line, col, line_offset;
+	int depth;                /* open brackets */
+	char brackets[DPS_MAX_BRACKET_DEPTH];
+	dps_loc opener[DPS_MAX_BRACKET_DEPTH];   /* where each stands */
+	dps_tok_kind last;        /* the last token made; T_NEWLINE at the start */
+	dps_loc last_loc;
+	int at_end;               /* the final NEWLINE made: EOF next */
+	dps_error *e;
+} dps_lexer;
+
+/* Start at the beginning of src (a UTF-8 byte order mark there is skipped). */
+void dps_lexer_init(dps_lexer *L, const dps_source *src, dps_error *e);
+/* The next token into t: 0, or -1 with L->e set (e->incomplete when the
+ * text ends inside a string or an open bracket, or after an operator).
+ * The text ends with T_NEWLINE then T_EOF, T_EOF again after that. */
+int dps_lex_next(dps_lexer *L, dps_token *t);
+
+/* A statement typed a line at a time (the REPL): state carried from line
+ * to line, so that each line is lexed once. */
+typedef struct {
+	int depth;
+	char brackets[DPS_MAX_BRACKET_DEPTH];
+	dps_tok_kind last;
+} dps_lex_state;
+
+/* Lex one more line (text without its newline) of the statement st holds
+ * (zeroed for the first).  1 when it needs more lines to be parsed (an
+ * open bracket, a string open at the end, a trailing operator), 0 when it
+ * may be complete or has an error (the parser then tells which). */
+int dps_lex_line(dps_lex_state *st, const char *text, size_t len);
+
 /* "'+'", "a number", "end of input": for messages. */
 const char *dps_tok_describe(dps_tok_kind k);
 

@@ -1,7 +1,9 @@
 /* parse.c: recursive-descent parser of the dps language.  Each function
  * carries its grammar rule; expressions follow LANGUAGE.md's precedence,
  * loosest first: range ':', or, and, not, comparisons, + -, * / %, unary -,
- * ^ (right), then call, index, member. */
+ * ^ (right), then call, index, member.  Tokens come from the lexer one at
+ * a time and the parser returns one top-level statement at a time, so a
+ * long script is never held as tokens or as one tree. */
 #include <stdlib.h>
 #include <string.h>
 
@@ -10,27 +12,47 @@
 #include "lang/parse.h"
 
 #define MAX_NESTING 200
+/* Tokens looked at ahead of the current one: NAME '=', and 'else' after
+ * a newline (the lexer never makes two newlines in a row). */
+#define LOOKAHEAD 4
 
-typedef struct {
-	dps_tokens toks;
-	size_t i;
-	dps_arena *arena;
+struct dps_parser {
+	dps_lexer L;
+	dps_token ring[LOOKAHEAD];   /* the current token and those after it */
+	size_t first, count;         /* where the current one is; how many are lexed */
+	dps_token eof;               /* what a lexer error leaves: no more tokens */
+	int lex_failed;
+	dps_arena *arena;            /* of the statement being parsed */
 	dps_error *e;
 	int depth;
-} parser;
+};
 
-static const dps_token *peek(const parser *P)
+typedef struct dps_parser parser;
+
+/* Token k after the current one.  The pointer lasts until the parser has
+ * moved LOOKAHEAD tokens on: callers keep a token's kind and place, not
+ * the pointer, across the parsing of anything long. */
+static const dps_token *peek_at(parser *P, size_t k)
 {
-	return &P->toks.tok[P->i];
+	while (!P->lex_failed && P->count <= k) {
+		dps_token *t = &P->ring[(P->first + P->count) % LOOKAHEAD];
+		if (dps_lex_next(&P->L, t)) {
+			P->lex_failed = 1;
+			P->eof.kind = T_EOF;
+			P->eof.loc = P->L.e->loc;
+			break;
+		}
+		P->count++;
+	}
+	return P->count > k ? &P->ring[(P->first + k) % LOOKAHEAD] : &P->eof;
 }
 
-static const dps_token *peek_at(const parser *P, size_t k)
+static const dps_token *peek(parser *P)
 {
-	size_t j = P->i + k;
-	return &P->toks.tok[j < P->toks.n ? j : P->toks.n - 1];
+	return peek_at(P, 0);
 }
 
-static int at(const parser *P, dps_tok_kind k)
+static int at(parser *P, dps_tok_kind k)
 {
 	return peek(P)->kind == k;
 }
@@ -38,8 +60,10 @@ static int at(const parser *P, dps_tok_kind k)
 static const dps_token *next(parser *P)
 {
 	const dps_token *t = peek(P);
-	if (t->kind != T_EOF)
-		P->i++;
+	if (t->kind != T_EOF && P->count) {
+		P->first = (P->first + 1) % LOOKAHEAD;
+		P->count--;
+	}
 	return t;
 }
 
@@ -52,14 +76,20 @@ static int accept(parser *P, dps_tok_kind k)
 	return 0;
 }
 
-static void *fail(parser *P, const dps_token *t, const char *fmt, const char *what)
+/* The first error stands (a lexer error is already there); one at the end
+ * of the input means more input could complete the statement. */
+static void *fail_at(parser *P, dps_loc loc, int at_eof, const char *fmt, const char *what)
 {
 	if (!P->e->msg[0]) {
-		dps_error_set(P->e, t->loc, fmt, what);
-		if (t->kind == T_EOF)
-			P->e->incomplete = 1;
+		dps_error_set(P->e, loc, fmt, what);
+		P->e->incomplete = at_eof;
 	}
 	return NULL;
+}
+
+static void *fail(parser *P, const dps_token *t, const char *fmt, const char *what)
+{
+	return fail_at(P, t->loc, t->kind == T_EOF, fmt, what);
 }
 
 static void *unexpected(parser *P, const char *wanted)
@@ -158,7 +188,22 @@ static void vec_drop(nodevec *v)
 
 static const char *keep_str(parser *P, const dps_token *t)
 {
-	return dps_arena_strdup(P->arena, t->str ? t->str : "", t->len);
+	const char *s = dps_arena_strdup(P->arena, t->str ? t->str : "", t->len);
+	if (!s)
+		dps_error_set(P->e, t->loc, "out of memory");
+	return s;
+}
+
+/* A keyword's own text: "save" for T_SAVE (dps_tok_describe gives "'save'"). */
+static const char *keyword_text(parser *P, dps_tok_kind k)
+{
+	const char *d = dps_tok_describe(k);
+	return dps_arena_strdup(P->arena, d + 1, strlen(d) - 2);
+}
+
+static int is_keyword(dps_tok_kind k)
+{
+	return k >= T_IF && k <= T_NONE;
 }
 
 static dps_node *expr(parser *P);
@@ -174,18 +219,6 @@ static int enter(parser *P)
 	return 1;
 }
 
-/* A keyword's own text: "save" for T_SAVE (dps_tok_describe gives "'save'"). */
-static const char *keyword_text(parser *P, dps_tok_kind k)
-{
-	const char *d = dps_tok_describe(k);
-	return dps_arena_strdup(P->arena, d + 1, strlen(d) - 2);
-}
-
-static int is_keyword(dps_tok_kind k)
-{
-	return k >= T_IF && k <= T_NONE;
-}
-
 /* argument -> [ NAME '=' ] expr   (of a call or a command statement); a
  * keyword names an argument too: plot's save="fig.tsv" */
 static int argument(parser *P, nodevec *v)
@@ -196,6 +229,8 @@ static int argument(parser *P, nodevec *v)
 		const dps_token *t = next(P);
 		name = t->kind == T_NAME ? keep_str(P, t) : keyword_text(P, t->kind);
 		next(P);
+		if (!name)
+			return -1;
 	}
 	dps_node *a = expr(P);
 	return !a || vec_push(P, v, a, name, nloc) ? -1 : 0;
@@ -225,36 +260,33 @@ static int call_args(parser *P, dps_node *call)
 static dps_node *primary(parser *P)
 {
 	const dps_token *t = peek(P);
+	dps_loc loc = t->loc;
 	dps_node *n;
 	switch (t->kind) {
 	case T_NUM:
-		next(P);
-		if (!(n = node_new(P, N_NUM, t->loc)))
+		if (!(n = node_new(P, N_NUM, loc)))
 			return NULL;
-		n->num = t->num;
+		n->num = next(P)->num;
 		return n;
 	case T_TRUE:
 	case T_FALSE:
-		next(P);
-		if (!(n = node_new(P, N_NUM, t->loc)))
+		if (!(n = node_new(P, N_NUM, loc)))
 			return NULL;
-		n->num = t->kind == T_TRUE;
+		n->num = next(P)->kind == T_TRUE;
 		return n;
 	case T_NONE:
 		next(P);
-		return node_new(P, N_NONE, t->loc);
+		return node_new(P, N_NONE, loc);
 	case T_STR:
-		next(P);
-		if (!(n = node_new(P, N_STR, t->loc)))
+		if (!(n = node_new(P, N_STR, loc)) || !(n->str = keep_str(P, t)))
 			return NULL;
-		n->str = keep_str(P, t);
 		n->len = t->len;
+		next(P);
 		return n;
 	case T_NAME:
-		next(P);
-		if (!(n = node_new(P, N_NAME, t->loc)))
+		if (!(n = node_new(P, N_NAME, loc)) || !(n->str = keep_str(P, t)))
 			return NULL;
-		n->str = keep_str(P, t);
+		next(P);
 		return n;
 	case T_LPAREN:
 		next(P);
@@ -264,7 +296,7 @@ static dps_node *primary(parser *P)
 		return n;
 	case T_LBRACK: {
 		next(P);
-		if (!(n = node_new(P, N_LIST, t->loc)))
+		if (!(n = node_new(P, N_LIST, loc)))
 			return NULL;
 		nodevec v = {0};
 		if (!at(P, T_RBRACK)) {
@@ -293,9 +325,10 @@ static dps_node *postfix(parser *P)
 	dps_node *n = primary(P);
 	while (n) {
 		const dps_token *t = peek(P);
+		dps_loc loc = t->loc;
 		if (t->kind == T_LPAREN) {
 			next(P);
-			dps_node *c = node_new(P, N_CALL, t->loc);
+			dps_node *c = node_new(P, N_CALL, loc);
 			if (!c)
 				return NULL;
 			c->a = n;
@@ -304,7 +337,7 @@ static dps_node *postfix(parser *P)
 			n = c;
 		} else if (t->kind == T_LBRACK) {
 			next(P);
-			dps_node *ix = node_new(P, N_INDEX, t->loc);
+			dps_node *ix = node_new(P, N_INDEX, loc);
 			if (!ix)
 				return NULL;
 			ix->a = n;
@@ -316,12 +349,11 @@ static dps_node *postfix(parser *P)
 			const dps_token *name = peek(P);
 			if (name->kind != T_NAME)
 				return unexpected(P, "a column name after '.'");
-			next(P);
 			dps_node *m = node_new(P, N_MEMBER, name->loc);
-			if (!m)
+			if (!m || !(m->str = keep_str(P, name)))
 				return NULL;
+			next(P);
 			m->a = n;
-			m->str = keep_str(P, name);
 			n = m;
 		} else {
 			break;
@@ -365,13 +397,15 @@ static dps_node *unary(parser *P)
 {
 	if (at(P, T_MINUS) || at(P, T_PLUS)) {
 		const dps_token *t = next(P);
+		dps_tok_kind k = t->kind;
+		dps_loc loc = t->loc;
 		if (!enter(P))
 			return NULL;
 		dps_node *x = unary(P);
 		P->depth--;
-		if (!x || t->kind == T_PLUS)
+		if (!x || k == T_PLUS)
 			return x;
-		dps_node *n = node_new(P, N_NEG, t->loc);
+		dps_node *n = node_new(P, N_NEG, loc);
 		if (n)
 			n->a = x;
 		return n;
@@ -392,7 +426,7 @@ static const dps_tok_kind level_ops[NLEVELS][7] = {
 	[LEVEL_TERM] = {T_STAR, T_SLASH, T_PERCENT},
 };
 
-static int at_level_op(const parser *P, int level)
+static int at_level_op(parser *P, int level)
 {
 	for (const dps_tok_kind *k = level_ops[level]; *k != T_EOF; k++)
 		if (at(P, *k))
@@ -414,7 +448,10 @@ static dps_node *binary(parser *P, int level)
 	dps_node *l = binary(P, level + 1);
 	while (l && at_level_op(P, level)) {
 		const dps_token *t = next(P);
-		l = binop(P, t->kind, t->loc, l, binary(P, level + 1));
+		dps_tok_kind op = t->kind;
+		dps_loc loc = t->loc;
+		dps_node *r = binary(P, level + 1);
+		l = binop(P, op, loc, l, r);
 	}
 	return l;
 }
@@ -472,7 +509,7 @@ static dps_node *expr(parser *P)
 	return a;
 }
 
-static int at_statement_end(const parser *P)
+static int at_statement_end(parser *P)
 {
 	dps_tok_kind k = peek(P)->kind;
 	return k == T_NEWLINE || k == T_SEMI || k == T_RBRACE || k == T_EOF;
@@ -497,11 +534,11 @@ static int expr_list(parser *P, dps_node *n)
 /* command -> NAME { NAME '=' expr | expr } with optional ',' between */
 static dps_node *command_statement(parser *P)
 {
-	const dps_token *t = next(P);
+	const dps_token *t = peek(P);
 	dps_node *n = node_new(P, N_COMMAND, t->loc);
-	if (!n)
+	if (!n || !(n->str = keep_str(P, t)))
 		return NULL;
-	n->str = keep_str(P, t);
+	next(P);
 	nodevec v = {0};
 	while (!at_statement_end(P)) {
 		if (argument(P, &v)) {
@@ -520,13 +557,12 @@ static dps_node *if_statement(parser *P)
 	dps_node *n = node_new(P, N_IF, loc);
 	if (!n || !(n->a = expr(P)) || !(n->b = block(P)))
 		return NULL;
-	/* 'else' may start the next line: look past newlines for it */
-	size_t k = 0;
-	while (peek_at(P, k)->kind == T_NEWLINE)
-		k++;
+	/* 'else' may start the next line: look past the newline for it */
+	size_t k = at(P, T_NEWLINE) ? 1 : 0;
 	if (peek_at(P, k)->kind != T_ELSE)
 		return n;
-	P->i += k;
+	if (k)
+		next(P);
 	next(P);
 	if (at(P, T_IF)) {
 		if (!enter(P))
@@ -545,11 +581,10 @@ static dps_node *def_statement(parser *P)
 	const dps_token *name = peek(P);
 	if (name->kind != T_NAME)
 		return unexpected(P, "a function name after 'def'");
-	next(P);
 	dps_node *n = node_new(P, N_DEF, loc);
-	if (!n)
+	if (!n || !(n->str = keep_str(P, name)))
 		return NULL;
-	n->str = keep_str(P, name);
+	next(P);
 	if (!expect(P, T_LPAREN))
 		return NULL;
 	nodevec v = {0};
@@ -561,14 +596,14 @@ static dps_node *def_statement(parser *P)
 				vec_drop(&v);
 				return unexpected(P, "a parameter name");
 			}
-			next(P);
+			dps_loc ploc = p->loc;
 			const char *pname = keep_str(P, p);
-			for (size_t j = 0; j < v.n; j++)
-				if (strcmp(v.names[j], pname) == 0) {
-					vec_drop(&v);
-					return fail(P, p, "parameter '%s' appears twice", pname);
-				}
+			next(P);
 			dps_node *def = NULL;
+			if (!pname) {
+				vec_drop(&v);
+				return NULL;
+			}
 			if (accept(P, T_ASSIGN)) {
 				if (!(def = expr(P))) {
 					vec_drop(&v);
@@ -577,9 +612,9 @@ static dps_node *def_statement(parser *P)
 				seen_default = 1;
 			} else if (seen_default) {
 				vec_drop(&v);
-				return fail(P, p, "parameter '%s' without a default follows one with a default", pname);
+				return fail_at(P, ploc, 0, "parameter '%s' without a default follows one with a default", pname);
 			}
-			if (vec_push(P, &v, def, pname, p->loc)) {
+			if (vec_push(P, &v, def, pname, ploc)) {
 				vec_drop(&v);
 				return NULL;
 			}
@@ -591,6 +626,13 @@ static dps_node *def_statement(parser *P)
 	}
 	if (vec_finish(P, &v, n))
 		return NULL;
+	/* the parameters by name, for calls with named arguments; a name
+	 * given twice is found as the index is made, in one pass */
+	size_t dup;
+	if (!(n->params = dps_name_index_new(P->arena, n->names, n->n, &dup)))
+		return fail_at(P, loc, 0, "%s", "out of memory");
+	if (dup < n->n)
+		return fail_at(P, n->name_locs[dup], 0, "parameter '%s' appears twice", n->names[dup]);
 	return (n->a = block(P)) ? n : NULL;
 }
 
@@ -598,11 +640,12 @@ static dps_node *def_statement(parser *P)
 static dps_node *block(parser *P)
 {
 	const dps_token *open = peek(P);
+	dps_loc loc = open->loc;
 	if (!expect(P, T_LBRACE))
 		return NULL;
 	if (!enter(P))
 		return NULL;
-	dps_node *n = node_new(P, N_BLOCK, open->loc);
+	dps_node *n = node_new(P, N_BLOCK, loc);
 	if (!n)
 		return NULL;
 	nodevec v = {0};
@@ -619,9 +662,7 @@ static dps_node *block(parser *P)
 	}
 	if (!at(P, T_RBRACE)) {
 		vec_drop(&v);
-		fail(P, open, "%s", "'{' is never closed");
-		P->e->incomplete = 1;
-		return NULL;
+		return fail_at(P, loc, 1, "%s", "'{' is never closed");
 	}
 	next(P);
 	P->depth--;
@@ -640,8 +681,10 @@ static dps_node *simple(parser *P, dps_node_kind kind)
 static dps_node *statement(parser *P)
 {
 	const dps_token *t = peek(P);
+	dps_tok_kind kind = t->kind;
+	dps_loc loc = t->loc;
 	dps_node *n = NULL;
-	switch (t->kind) {
+	switch (kind) {
 	case T_IF:
 		n = if_statement(P);
 		break;
@@ -650,17 +693,16 @@ static dps_node *statement(parser *P)
 		const dps_token *name = peek(P);
 		if (name->kind != T_NAME)
 			return unexpected(P, "a loop variable after 'for'");
-		next(P);
-		if (!(n = node_new(P, N_FOR, t->loc)))
+		if (!(n = node_new(P, N_FOR, loc)) || !(n->str = keep_str(P, name)))
 			return NULL;
-		n->str = keep_str(P, name);
+		next(P);
 		if (!expect(P, T_IN) || !(n->a = expr(P)) || !(n->b = block(P)))
 			return NULL;
 		break;
 	}
 	case T_WHILE:
 		next(P);
-		if (!(n = node_new(P, N_WHILE, t->loc)) || !(n->a = expr(P)) || !(n->b = block(P)))
+		if (!(n = node_new(P, N_WHILE, loc)) || !(n->a = expr(P)) || !(n->b = block(P)))
 			return NULL;
 		break;
 	case T_DEF:
@@ -682,10 +724,10 @@ static dps_node *statement(parser *P)
 		break;
 	case T_PRINT:
 	case T_PRINTF:
-		if (!(n = simple(P, t->kind == T_PRINT ? N_PRINT : N_PRINTF)) || expr_list(P, n))
+		if (!(n = simple(P, kind == T_PRINT ? N_PRINT : N_PRINTF)) || expr_list(P, n))
 			return NULL;
 		if (n->kind == N_PRINTF && n->n == 0)
-			return fail(P, t, "%s", "printf needs a format string");
+			return fail_at(P, loc, 0, "%s", "printf needs a format string");
 		break;
 	case T_ASSERT:
 		if (!(n = simple(P, N_ASSERT)) || !(n->a = expr(P)))
@@ -701,15 +743,16 @@ static dps_node *statement(parser *P)
 		if (!(n = simple(P, N_HELP)))
 			return NULL;
 		if (!at_statement_end(P)) {
-			const dps_token *topic = next(P);
+			const dps_token *topic = peek(P);
 			if (topic->kind == T_NAME || topic->kind == T_STR) {
-				n->str = keep_str(P, topic);
+				if (!(n->str = keep_str(P, topic)))
+					return NULL;
 			} else if (is_keyword(topic->kind)) {
 				n->str = keyword_text(P, topic->kind);   /* keywords have help topics too */
 			} else {
-				P->i--;
 				return unexpected(P, "a command or topic name after 'help'");
 			}
+			next(P);
 		}
 		break;
 	case T_QUIT:
@@ -740,10 +783,11 @@ static dps_node *statement(parser *P)
 		if (!x)
 			return NULL;
 		if (at(P, T_ASSIGN)) {
-			const dps_token *eq = next(P);
+			dps_loc eq = peek(P)->loc;
 			if (x->kind != N_NAME && x->kind != N_INDEX)
-				return fail(P, eq, "%s", "only a name or an element x[i] can be assigned to");
-			if (!(n = node_new(P, N_ASSIGN, eq->loc)) || !(n->b = expr(P)))
+				return fail(P, peek(P), "%s", "only a name or an element x[i] can be assigned to");
+			next(P);
+			if (!(n = node_new(P, N_ASSIGN, eq)) || !(n->b = expr(P)))
 				return NULL;
 			n->a = x;
 		} else {
@@ -760,36 +804,65 @@ static dps_node *statement(parser *P)
 	return n;
 }
 
-/* program -> { statement ( NEWLINE | ';' ) } EOF */
-dps_node *dps_parse(const dps_source *src, dps_arena *a, dps_error *e)
+dps_parser *dps_parser_new(const dps_source *src, dps_error *e)
 {
-	parser P = {.arena = a, .e = e};
-	if (dps_lex(src, &P.toks, e)) {
-		dps_tokens_free(&P.toks);
+	dps_parser *P = calloc(1, sizeof *P);
+	if (!P) {
+		dps_error_set(e, (dps_loc){src, 1, 1, 0}, "out of memory");
 		return NULL;
 	}
-	dps_node *prog = node_new(&P, N_BLOCK, P.toks.tok[0].loc);
-	nodevec v = {0};
-	while (prog) {
-		while (accept(&P, T_NEWLINE) || accept(&P, T_SEMI))
-			;
-		if (at(&P, T_EOF))
-			break;
-		if (at(&P, T_RBRACE)) {
-			unexpected(&P, "a statement");
-			prog = NULL;
-			break;
-		}
-		dps_node *s = statement(&P);
-		if (!s || vec_push(&P, &v, s, NULL, s->loc)) {
-			prog = NULL;
-			break;
-		}
+	dps_lexer_init(&P->L, src, e);
+	P->e = e;
+	return P;
+}
+
+void dps_parser_free(dps_parser *P)
+{
+	if (!P)
+		return;
+	for (size_t i = 0; i < LOOKAHEAD; i++)
+		dps_token_free(&P->ring[i]);
+	free(P);
+}
+
+/* After a syntax error, an error the lexer finds further on is the one
+ * told, as if the whole text had been lexed first: `x = (1 + 2` and then
+ * more lines is "'(' is never closed", not a complaint about the next line.
+ * Only the lexer's state is kept while it runs on: no tokens. */
+static void prefer_lexer_error(parser *P)
+{
+	dps_error parse_error = *P->e;
+	memset(P->e, 0, sizeof *P->e);
+	dps_token t = {0};
+	while (dps_lex_next(&P->L, &t) == 0 && t.kind != T_EOF)
+		;
+	dps_token_free(&t);
+	P->lex_failed = 1;
+	if (!P->e->msg[0])
+		*P->e = parse_error;
+}
+
+/* program -> { statement ( NEWLINE | ';' ) } EOF */
+int dps_parse_statement(dps_parser *P, dps_arena *a, dps_node **out)
+{
+	P->arena = a;
+	P->depth = 0;
+	while (accept(P, T_NEWLINE) || accept(P, T_SEMI))
+		;
+	if (P->e->msg[0])
+		return -1;
+	if (at(P, T_EOF))
+		return 0;
+	if (at(P, T_RBRACE)) {
+		unexpected(P, "a statement");
+		return -1;
 	}
-	if (prog && vec_finish(&P, &v, prog))
-		prog = NULL;
-	if (!prog)
-		vec_drop(&v);
-	dps_tokens_free(&P.toks);
-	return prog;
+	*out = statement(P);
+	/* a lexer error reads as the end of the input: the statement before it
+	 * may look whole */
+	if (*out && !P->e->msg[0])
+		return 1;
+	if (!P->lex_failed)
+		prefer_lexer_error(P);
+	return -1;
 }

@@ -74,11 +74,13 @@ value value_row(value table, size_t i)
 	return wrap(V_ROW, p);
 }
 
-value value_func(const struct dps_node *def)
+value value_func(const struct dps_node *def, struct dps_arena *arena)
 {
 	dps_func *p = malloc(sizeof *p);
-	if (p)
+	if (p) {
 		p->def = def;
+		p->arena = dps_arena_ref(arena);
+	}
 	return wrap(V_FUNC, p);
 }
 
@@ -126,6 +128,9 @@ void value_unref(value v)
 		break;
 	case V_ROW:
 		value_unref(as_row(v)->table);
+		break;
+	case V_FUNC:
+		dps_arena_unref(((dps_func *)v.o)->arena);
 		break;
 	case V_OBJECT: {
 		dps_object *ob = (dps_object *)v.o;

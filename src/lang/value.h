@@ -13,6 +13,7 @@
 typedef enum { V_NONE, V_NUM, V_STR, V_LIST, V_TABLE, V_ROW, V_FUNC, V_BUILTIN, V_OBJECT } dps_vkind;
 
 struct dps_node;
+struct dps_arena;
 struct dps_builtin;
 
 typedef struct dps_obj {
@@ -60,7 +61,8 @@ typedef struct {
 
 typedef struct {
 	dps_obj h;
-	const struct dps_node *def;   /* the N_DEF node (arena kept until exit) */
+	const struct dps_node *def;   /* the N_DEF node */
+	struct dps_arena *arena;      /* which holds it: a reference */
 } dps_func;
 
 typedef struct {
@@ -92,7 +94,7 @@ value value_strz(const char *s);
 value value_list(size_t cap);
 value value_table(dps_table *t);          /* takes ownership of t */
 value value_row(value table, size_t i);   /* takes a new reference to table */
-value value_func(const struct dps_node *def);
+value value_func(const struct dps_node *def, struct dps_arena *arena);   /* takes a new reference to arena */
 value value_builtin(const struct dps_builtin *b);
 value value_object(const dps_objtype *type, void *p);   /* takes ownership of p */
 

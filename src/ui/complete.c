@@ -12,11 +12,16 @@
 
 static dps_interp *interp;
 
-/* The candidates of one completion, gathered up front. */
+/* The candidates of one completion, gathered up front: only those that
+ * complete the word typed.  Readline sorts them and drops duplicates
+ * (rl_ignore_completion_duplicates), in n log n: Tab among 100000
+ * variables answers at once. */
 static struct {
 	char **v;
 	size_t n, cap;
 	size_t next;
+	const char *word;
+	size_t word_len;
 } cand;
 
 static void cand_clear(void)
@@ -28,6 +33,8 @@ static void cand_clear(void)
 
 static void cand_add(const char *s, const char *suffix)
 {
+	if (strncmp(s, cand.word, cand.word_len) != 0)
+		return;
 	if (cand.n == cand.cap) {
 		size_t cap = cand.cap ? 2 * cand.cap : 64;
 		char **nv = realloc(cand.v, cap * sizeof *nv);
@@ -42,11 +49,6 @@ static void cand_add(const char *s, const char *suffix)
 		return;
 	memcpy(p, s, a);
 	memcpy(p + a, suffix, b + 1);
-	for (size_t i = 0; i < cand.n; i++)
-		if (strcmp(cand.v[i], p) == 0) {
-			free(p);
-			return;
-		}
 	cand.v[cand.n++] = p;
 }
 
@@ -70,14 +72,8 @@ static void add_builtins(int commands_only)
 
 static char *generator(const char *text, int state)
 {
-	(void)state;
-	size_t n = strlen(text);
-	while (cand.next < cand.n) {
-		const char *c = cand.v[cand.next++];
-		if (strncmp(c, text, n) == 0)
-			return strdup(c);
-	}
-	return NULL;
+	(void)text, (void)state;
+	return cand.next < cand.n ? strdup(cand.v[cand.next++]) : NULL;
 }
 
 /* The first word of the statement that the cursor is in, or "" */
@@ -112,6 +108,8 @@ static char **complete(const char *text, int start, int end)
 		return rl_completion_matches(text, rl_filename_completion_function);
 	}
 	cand_clear();
+	cand.word = text;
+	cand.word_len = strlen(text);
 	char head[64];
 	statement_head(start, head, sizeof head);
 	rl_completion_append_character = ' ';

@@ -17,6 +17,7 @@
 
 #include "config.h"
 #include "lang/command.h"
+#include "lang/lex.h"
 #include "ui/complete.h"
 #include "ui/repl.h"
 #include "ui/session.h"
@@ -280,18 +281,51 @@ static int read_line(const char *prompt, char **out)
 
 /* ------------------------------------------------------------------ */
 
-static int append(char **buf, size_t *len, const char *line)
+/* The lines of the statement being typed, joined by newlines. */
+typedef struct {
+	char *s;
+	size_t len, cap;
+	dps_lex_state lex;   /* the lexer's state at its end */
+} pending;
+
+static int append(pending *p, const char *line)
 {
 	size_t n = strlen(line);
-	char *nb = realloc(*buf, *len + n + 2);
-	if (!nb)
-		return -1;
-	if (*len)
-		nb[(*len)++] = '\n';
-	memcpy(nb + *len, line, n + 1);
-	*len += n;
-	*buf = nb;
+	if (p->len + n + 2 > p->cap) {
+		size_t cap = p->cap ? p->cap : 256;
+		while (cap < p->len + n + 2)
+			cap *= 2;
+		char *ns = realloc(p->s, cap);
+		if (!ns)
+			return -1;
+		p->s = ns;
+		p->cap = cap;
+	}
+	if (p->len)
+		p->s[p->len++] = '\n';
+	memcpy(p->s + p->len, line, n + 1);
+	p->len += n;
 	return 0;
+}
+
+static void pending_clear(pending *p)
+{
+	free(p->s);
+	memset(p, 0, sizeof *p);
+}
+
+/* Whether the statement needs more lines.  Each line is lexed once, with
+ * the state of those before it, and the statement parsed only when the
+ * lexer sees it closed: pasting a long statement a line at a time costs
+ * its length, not its length squared, in time and in memory (no source is
+ * kept before the statement is complete). */
+static int needs_more(pending *p, const char *line)
+{
+	if (dps_lex_line(&p->lex, line, strlen(line)))
+		return 1;
+	dps_source whole = {.name = "<stdin>", .text = p->s, .len = p->len};
+	dps_error e = {0};
+	return dps_check_source(&whole, &e) && e.incomplete;
 }
 
 static int blank(const char *s)
@@ -311,50 +345,44 @@ int repl_run(dps_interp *in, int quiet)
 	if (!quiet)
 		printf("%s: normal modes of a double pendulum.  Type help for the commands, quit to leave.\n",
 		       PACKAGE_STRING);
-	char *buf = NULL;
-	size_t len = 0;
+	pending stmt = {0};
 	int status = 0;
 	for (;;) {
 		char *line = NULL;
-		int r = read_line(len ? PROMPT2 : PROMPT, &line);
+		int r = read_line(stmt.len ? PROMPT2 : PROMPT, &line);
 		if (r == READ_HANGUP) {
 			status = 128 + session_hangup;
 			break;
 		}
 		if (r == READ_INTERRUPT) {
-			free(buf);
-			buf = NULL;
-			len = 0;
+			pending_clear(&stmt);
 			continue;
 		}
 		if (r == READ_EOF) {
 			fputc('\n', rl_outstream);
 			break;
 		}
-		int bad = append(&buf, &len, line);
-		free(line);
-		if (bad) {
+		if (append(&stmt, line)) {
+			free(line);
 			fputs("dps: out of memory\n", stderr);
 			break;
 		}
-		if (blank(buf)) {
-			free(buf);
-			buf = NULL;
-			len = 0;
+		if (blank(stmt.s)) {
+			free(line);
+			pending_clear(&stmt);
 			continue;
 		}
-		dps_source *src = dps_source_add("<stdin>", NULL, buf, len);
+		int more = needs_more(&stmt, line);
+		free(line);
+		if (more)
+			continue;   /* an open bracket or string: read another line */
+		dps_source *src = dps_source_add("<stdin>", NULL, stmt.s, stmt.len);
 		if (!src) {
 			fputs("dps: out of memory\n", stderr);
 			break;
 		}
-		dps_error e = {0};
-		if (dps_check_source(src, &e) && e.incomplete)
-			continue;   /* an open bracket or string: read another line */
-		history_remember(buf);
-		free(buf);
-		buf = NULL;
-		len = 0;
+		history_remember(stmt.s);
+		pending_clear(&stmt);
 		session_interrupt_reset();
 		if (dps_run_source(in, src)) {
 			session_progress_clear();
@@ -371,7 +399,7 @@ int repl_run(dps_interp *in, int quiet)
 			break;
 		}
 	}
-	free(buf);
+	pending_clear(&stmt);
 	history_close();
 	return status;
 }

@@ -28,6 +28,7 @@ wait_line '42'
 
 # at the prompt: the typed line is dropped, a fresh prompt shown
 type_text 'print 999'
+wait_line 'dps> print 999'   # read by readline before the signal, not after
 keys C-c
 wait_line 'dps> print 999^C'
 wait_line 'dps>'
@@ -41,6 +42,7 @@ type_text 'if 1 {'
 keys Enter
 wait_line '...>'
 type_text 'print 7'
+wait_line '...> print 7'
 keys C-c
 wait_line '...> print 7^C'
 type_text 'print 6'

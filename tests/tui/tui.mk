@@ -11,6 +11,7 @@ TUI_TESTS = \
 	tests/tui/paste.sh \
 	tests/tui/stop.sh \
 	tests/tui/table.sh \
-	tests/tui/pipe.sh
+	tests/tui/pipe.sh \
+	tests/tui/scale.sh
 TESTS += $(TUI_TESTS)
 EXTRA_DIST += $(TUI_TESTS) tests/tui/lib.sh

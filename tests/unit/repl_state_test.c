@@ -75,6 +75,5 @@ int main(void)
 	fclose(in->out);
 	dps_interp_free(in);
 	dps_sources_free();
-	dps_arenas_free();
 	return check_done();
 }
