@@ -4,6 +4,7 @@
 #include <string.h>
 
 #include "lang/diag.h"
+#include "lang/escape.h"
 
 static dps_source *sources;
 
@@ -50,10 +51,15 @@ void dps_sources_free(void)
 	}
 }
 
+/* A message quotes what it is about (a column name from a file, a string,
+ * a path): any control character in it is escaped before it can reach a
+ * terminal. */
 void dps_error_vset(dps_error *e, dps_loc loc, const char *fmt, va_list ap)
 {
 	e->loc = loc;
-	vsnprintf(e->msg, sizeof e->msg, fmt, ap);
+	char raw[sizeof e->msg];
+	vsnprintf(raw, sizeof raw, fmt, ap);
+	dps_escape(e->msg, sizeof e->msg, raw, strlen(raw));
 }
 
 void dps_error_set(dps_error *e, dps_loc loc, const char *fmt, ...)

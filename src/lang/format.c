@@ -83,28 +83,30 @@ int dps_format(dps_interp *in, dps_loc loc, const value *args, size_t n, char **
 			f += 2;
 			continue;
 		}
-		/* %[flags][width][.precision]conversion */
-		char spec[32];
-		size_t k = 0;
-		spec[k++] = *f++;
-		while (*f && strchr("-+ #0", *f) && k < 8)
-			spec[k++] = *f++;
-		long width = 0, prec = 0;
-		while (*f >= '0' && *f <= '9' && k < 14) {
-			width = width * 10 + (*f - '0');
-			spec[k++] = *f++;
-		}
-		if (*f == '.') {
-			spec[k++] = *f++;
-			while (*f >= '0' && *f <= '9' && k < 20) {
-				prec = prec * 10 + (*f - '0');
-				spec[k++] = *f++;
-			}
-		}
+		/* %[flags][width][.precision]conversion, as C reads it: a flag may
+		 * come any number of times (%0000005d is %05d); the spec given to
+		 * the C library has each flag once and the numbers as numbers */
+		char flags[6] = "";
+		size_t nflags = 0;
+		for (f++; *f && strchr("-+ #0", *f); f++)
+			if (!strchr(flags, *f))
+				flags[nflags++] = *f;
+		long width = -1, prec = -1;
+		for (; *f >= '0' && *f <= '9'; f++)
+			width = (width < 0 ? 0 : width > FORMAT_MAX_WIDTH ? FORMAT_MAX_WIDTH + 1 : width * 10) + (*f - '0');
+		if (*f == '.')
+			for (prec = 0, f++; *f >= '0' && *f <= '9'; f++)
+				prec = (prec > FORMAT_MAX_WIDTH ? FORMAT_MAX_WIDTH + 1 : prec * 10) + (*f - '0');
 		if (width > FORMAT_MAX_WIDTH || prec > FORMAT_MAX_WIDTH) {
 			free(b.s);
 			return dps_fail(in, loc, "a width or precision in the format is more than %d", FORMAT_MAX_WIDTH);
 		}
+		char spec[48];
+		size_t k = (size_t)snprintf(spec, 32, "%%%s", flags);
+		if (width >= 0)
+			k += (size_t)snprintf(spec + k, 32 - k, "%ld", width);
+		if (prec >= 0)
+			k += (size_t)snprintf(spec + k, 32 - k, ".%ld", prec);
 		char conv = *f;
 		if (!conv || !strchr("diuxXocfFeEgGs", conv)) {
 			free(b.s);
@@ -152,10 +154,12 @@ int dps_format(dps_interp *in, dps_loc loc, const value *args, size_t n, char **
 					return dps_fail(in, loc, "'%%%c' needs a number >= 0, but value %zu is %g", conv, next - 1, v.num);
 				}
 			}
-			if (conv == 'c' && v.num > 255) {
+			/* strings never hold a NUL byte: everything that takes one (file
+			 * names, messages, the C library) would see it end there */
+			if (conv == 'c' && (v.num < 1 || v.num > 255)) {
 				free(b.s);
-				return dps_fail(in, loc, "'%%c' needs a character code from 0 to 255, but value %zu is %g",
-				                next - 1, v.num);
+				return dps_fail(in, loc, "'%%c' needs a character code from 1 to 255 (a string holds no NUL byte), "
+				                "but value %zu is %g", next - 1, v.num);
 			}
 			if (conv == 'c') {
 				spec[k++] = 'c';

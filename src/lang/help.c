@@ -43,8 +43,9 @@ static const struct {
 	 "  brackets ( [ { open at once: 256       nested blocks and expressions: 200\n"
 	 "  evaluation depth: 1000 (a chain 1+1+...+1 is as deep as it is long)\n"
 	 "  nested calls of functions: 200         nested includes: 64 (cycles are errors)\n"
-	 "  list or range: 10000000 elements       lists inside lists: 1000 deep\n"
-	 "  string: 64 MiB                         printf width or precision: 10000\n"
+	 "  list or range: 10000000 elements, counting those of the lists inside (each time)\n"
+	 "  lists inside lists: 1000 deep          printf width or precision: 10000\n"
+	 "  string: 64 MiB, never a NUL byte (%c takes 1 to 255)\n"
 	 "  table: 134217728 cells; a command's table: 10000000 rows\n"
 	 "  simulate: tend <= 1e7   poincare: crossings <= 1000000   amplitudes: |A| < pi\n"
 	 "Division by zero follows IEEE: 1/0 = inf, -1/0 = -inf, 0/0 = nan, x % 0 = nan.\n"},

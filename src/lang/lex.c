@@ -4,6 +4,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "lang/escape.h"
 #include "lang/lex.h"
 
 static const struct {
@@ -50,21 +51,6 @@ static int is_print(int c) { return c >= 0x20 && c < 0x7f; }
 static dps_loc here(const dps_lexer *L)
 {
 	return (dps_loc){L->src, L->line, L->col, L->line_offset};
-}
-
-/* Length of the UTF-8 sequence at p (before end), or 0 when it is not
- * valid UTF-8. */
-static int utf8_len(const unsigned char *p, const unsigned char *end)
-{
-	if (p[0] < 0x80)
-		return 1;
-	int n = (p[0] & 0xE0) == 0xC0 ? 2 : (p[0] & 0xF0) == 0xE0 ? 3 : (p[0] & 0xF8) == 0xF0 ? 4 : 0;
-	if (n == 0 || (n == 2 && p[0] < 0xC2) || end - p < n)
-		return 0;
-	for (int i = 1; i < n; i++)
-		if ((p[i] & 0xC0) != 0x80)
-			return 0;
-	return n;
 }
 
 static void advance(dps_lexer *L, int bytes)
@@ -223,7 +209,7 @@ static int lex_string(dps_lexer *L, dps_token *t)
 			}
 			len = 2;
 		} else if (c >= 0x80) {
-			len = utf8_len((const unsigned char *)L->p, (const unsigned char *)L->end);
+			len = dps_utf8_len((const unsigned char *)L->p, (const unsigned char *)L->end);
 			if (len == 0) {
 				dps_error_set(L->e, here(L), "invalid UTF-8 in string");
 				return -1;
@@ -421,7 +407,7 @@ int dps_lex_next(dps_lexer *L, dps_token *t)
 		default: break;
 		}
 		if (k == T_EOF) {
-			int ul = utf8_len((const unsigned char *)L->p, (const unsigned char *)L->end);
+			int ul = dps_utf8_len((const unsigned char *)L->p, (const unsigned char *)L->end);
 			if (ul == 0)
 				dps_error_set(L->e, loc, "invalid UTF-8 byte 0x%02x in source", c);
 			else if (c >= 0x80)

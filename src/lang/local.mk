@@ -2,6 +2,7 @@
 noinst_LIBRARIES += src/lang/libdpslang.a
 src_lang_libdpslang_a_SOURCES = \
 	src/lang/diag.c src/lang/diag.h \
+	src/lang/escape.c src/lang/escape.h \
 	src/lang/lex.c src/lang/lex.h \
 	src/lang/ast.c src/lang/ast.h \
 	src/lang/parse.c src/lang/parse.h \

@@ -1,7 +1,9 @@
-/* print.c: writes tables as aligned text or TSV. */
+/* print.c: writes tables as aligned text (names escaped) or TSV (as they are). */
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
+#include "lang/escape.h"
 #include "lang/eval.h"
 #include "lang/print.h"
 #include "lang/value.h"
@@ -19,19 +21,40 @@ static void cell_text(char *buf, size_t n, double x)
 		snprintf(buf, n, "%.10g", x == 0 ? 0.0 : x);
 }
 
+/* A column name as people see it: a name from a file may hold control
+ * characters, shown escaped (escape.h).  NULL: show the name itself. */
+static char *escaped_name(const char *name)
+{
+	size_t len = strlen(name);
+	if (!dps_needs_escape(name, len))
+		return NULL;
+	size_t n = dps_escape(NULL, 0, name, len) + 1;
+	char *s = malloc(n);
+	if (s)
+		dps_escape(s, n, name, len);
+	return s;
+}
+
 int table_print(FILE *f, const dps_table *t, size_t from, size_t to, int mode)
 {
 	size_t nc = t->ncols;
 	size_t width[TABLE_MAX_COLS];
+	const char *name[TABLE_MAX_COLS];
+	char *escaped[TABLE_MAX_COLS];
 	char buf[64];
+	int rc = -1;
 	if (nc > TABLE_MAX_COLS)
 		nc = TABLE_MAX_COLS;
+	for (size_t j = 0; j < nc; j++) {
+		escaped[j] = escaped_name(t->names[j]);
+		name[j] = escaped[j] ? escaped[j] : t->names[j];
+	}
 	int elide = mode == TABLE_ELIDE && to - from > ELIDE_HEAD + ELIDE_TAIL + 1;
 	for (size_t j = 0; j < nc; j++) {
-		width[j] = strlen(t->names[j]);
+		width[j] = strlen(name[j]);
 		for (size_t i = from; i < to; i++) {
 			if (dps_interrupt_flag)
-				return -1;
+				goto done;
 			if (elide && i == from + ELIDE_HEAD)
 				i = to - ELIDE_TAIL;
 			cell_text(buf, sizeof buf, dps_table_get(t, i, j));
@@ -41,11 +64,11 @@ int table_print(FILE *f, const dps_table *t, size_t from, size_t to, int mode)
 		}
 	}
 	for (size_t j = 0; j < nc; j++)
-		fprintf(f, "%s%*s", j ? "  " : "", (int)width[j], t->names[j]);
+		fprintf(f, "%s%*s", j ? "  " : "", (int)width[j], name[j]);
 	fputc('\n', f);
 	for (size_t i = from; i < to; i++) {
 		if (dps_interrupt_flag || ferror(f))
-			return -1;
+			goto done;
 		if (elide && i == from + ELIDE_HEAD) {
 			fprintf(f, "  ... %zu more rows ...\n", to - from - ELIDE_HEAD - ELIDE_TAIL);
 			i = to - ELIDE_TAIL;
@@ -58,7 +81,11 @@ int table_print(FILE *f, const dps_table *t, size_t from, size_t to, int mode)
 	}
 	if (to == from)
 		fputs("(no rows)\n", f);
-	return 0;
+	rc = 0;
+done:
+	for (size_t j = 0; j < nc; j++)
+		free(escaped[j]);
+	return rc;
 }
 
 int table_print_tsv(FILE *f, const dps_table *t)

@@ -2,6 +2,7 @@
 #include <errno.h>
 #include <fcntl.h>
 #include <limits.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -136,6 +137,44 @@ static size_t split_tabs(char *s, char **field, size_t max)
 	return n;
 }
 
+/* The line number of byte p of text. */
+static int line_of(const char *text, const char *p)
+{
+	int n = 1;
+	for (const char *q = text; q < p; q++)
+		n += *q == '\n';
+	return n;
+}
+
+/* Only blank lines from p to end. */
+static int all_blank(const char *p, const char *end)
+{
+	for (; p < end; p++)
+		if (*p != '\n' && *p != '\r')
+			return 0;
+	return 1;
+}
+
+/* The header's names: each given, none twice (as table() wants them). */
+static int check_names(char **field, size_t n, char *why, size_t nwhy)
+{
+	for (size_t j = 0; j < n; j++) {
+		if (!field[j][0]) {
+			snprintf(why, nwhy, "column %zu of the header (line 1) has no name", j + 1);
+			return -1;
+		}
+		for (size_t k = 0; k < j; k++)
+			if (strcmp(field[k], field[j]) == 0) {
+				snprintf(why, nwhy, "the header (line 1) names column '%.60s' twice", field[j]);
+				return -1;
+			}
+	}
+	return 0;
+}
+
+/* A file holds one table: a header line of names, then rows of numbers,
+ * nothing after a blank line but more blank lines.  A number too large for
+ * a double (1e400) is an error, not inf; "inf" and "nan" read as written. */
 int dps_load_tsv(const char *path, dps_table **out, char *why, size_t nwhy)
 {
 	char *text;
@@ -144,19 +183,30 @@ int dps_load_tsv(const char *path, dps_table **out, char *why, size_t nwhy)
 		return -1;
 	enum { MAXC = 256 };
 	char *field[MAXC];
-	char *line = text;
-	int lineno = 0;
-	dps_table *t = NULL;
 	double row[MAXC];
-	while (line && *line) {
-		char *nl = strchr(line, '\n');
+	dps_table *t = NULL;
+	const char *nul = memchr(text, '\0', len);
+	if (nul) {
+		snprintf(why, nwhy, "line %d holds a NUL byte (this is not a text file)", line_of(text, nul));
+		goto fail;
+	}
+	char *line = text, *end = text + len;
+	if (len >= 3 && memcmp(text, "\xEF\xBB\xBF", 3) == 0)
+		line += 3;   /* a byte order mark, as some spreadsheets write */
+	int lineno = 0;
+	while (line < end) {
+		char *nl = memchr(line, '\n', (size_t)(end - line));
 		if (nl)
 			*nl = '\0';
 		lineno++;
 		size_t l = strlen(line);
 		if (l && line[l - 1] == '\r')
 			line[--l] = '\0';
-		if (l == 0 && t) {   /* a blank line ends the first table */
+		if (l == 0) {
+			if (nl && !all_blank(nl + 1, end)) {
+				snprintf(why, nwhy, "line %d is empty, and more follows: a file holds one table", lineno);
+				goto fail;
+			}
 			break;
 		}
 		size_t nf = split_tabs(line, field, MAXC);
@@ -165,6 +215,8 @@ int dps_load_tsv(const char *path, dps_table **out, char *why, size_t nwhy)
 			goto fail;
 		}
 		if (!t) {
+			if (check_names(field, nf, why, nwhy))
+				goto fail;
 			t = dps_table_new(nf, (const char *const *)field);
 			if (!t) {
 				snprintf(why, nwhy, "out of memory");
@@ -176,10 +228,16 @@ int dps_load_tsv(const char *path, dps_table **out, char *why, size_t nwhy)
 				goto fail;
 			}
 			for (size_t j = 0; j < nf; j++) {
-				char *end;
-				row[j] = strtod(field[j], &end);
-				if (end == field[j] || *end) {
+				char *endp;
+				errno = 0;
+				row[j] = strtod(field[j], &endp);
+				if (endp == field[j] || *endp) {
 					snprintf(why, nwhy, "line %d, column %zu: '%.40s' is not a number", lineno, j + 1, field[j]);
+					goto fail;
+				}
+				if (errno == ERANGE && isinf(row[j])) {
+					snprintf(why, nwhy, "line %d, column %zu: '%.40s' is beyond the range of numbers (about 1.8e308)",
+					         lineno, j + 1, field[j]);
 					goto fail;
 				}
 			}
@@ -188,7 +246,7 @@ int dps_load_tsv(const char *path, dps_table **out, char *why, size_t nwhy)
 				goto fail;
 			}
 		}
-		line = nl ? nl + 1 : NULL;
+		line = nl ? nl + 1 : end;
 	}
 	if (!t) {
 		snprintf(why, nwhy, "the file is empty (no header line)");

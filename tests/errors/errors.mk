@@ -2,9 +2,10 @@
 # stderr), run by tests/errors/run.sh; save-atomic.sh checks that a failed
 # save leaves the old file whole, writer.sh the writer's policy for links,
 # FIFOs, devices, stdout and modes, output.sh that a failed write to stdout
-# fails the run, limits.sh that memory and work follow what a run does.
+# fails the run, limits.sh that memory and work follow what a run does,
+# locale.sh that scripts read alike in every locale.
 ERRORS_SH = tests/errors/save-atomic.sh tests/errors/writer.sh tests/errors/output.sh \
-	tests/errors/limits.sh
+	tests/errors/limits.sh tests/errors/locale.sh
 TESTS += tests/errors/run.sh $(ERRORS_SH)
 EXTRA_DIST += tests/errors/run.sh tests/errors/cases $(ERRORS_SH)
 
