@@ -8,7 +8,7 @@
  *   repl: the REPL's nnm mode=1 A1=0.01:0.01:0.7, in-process.
  * Usage: workloads [w1] [w2] [repl] [-i dop853|cvode] [-t threads] [-r reps]
  *                  [-tol x] [-pb] [-v] [-noref]
- * -t: dps_control.threads of poincare (0: DPS_THREADS or the processors);
+ * -t: dps_control.threads of poincare (0: the processors);
  * -pb: W1's 4 independent branches on 2 threads (dps_nnm itself follows a
  * branch point after point, each prediction from the points before). */
 #include <math.h>

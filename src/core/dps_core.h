@@ -83,8 +83,8 @@ typedef struct {
  * Runge-Kutta 8(5,3) with its dense output of order 7, events located on
  * that output) is about 2-4x faster than CVODE for these 4 states, where
  * SUNDIALS' per-step overhead dominates; CVODE Adams (Newton, dense) stays
- * selectable.  DPS_INTEGRATOR_DEFAULT reads the environment variable
- * DPS_INTEGRATOR ("dop853" or "cvode") and otherwise takes DOP853. */
+ * selectable.  DPS_INTEGRATOR_DEFAULT is DOP853; the core reads no
+ * environment (dps's main reads DPS_INTEGRATOR and passes it down). */
 typedef enum {
 	DPS_INTEGRATOR_DEFAULT = 0,
 	DPS_INTEGRATOR_DOP853,
@@ -106,8 +106,8 @@ typedef struct dps_control {
 	/* Set by the caller (last, so that older initializers keep their
 	 * meaning); 0 means the default.  integrator: a dps_integrator.
 	 * threads: how many threads poincare and fscan spread their orbits or
-	 * points over; 0 reads the environment variable DPS_THREADS, else takes
-	 * the number of online processors (at most DPS_THREADS_MAX).  The
+	 * points over; 0 takes the number of online processors (at most
+	 * DPS_THREADS_MAX; dps's main reads DPS_THREADS and passes it down).  The
 	 * results do not depend on it: each orbit or point is computed alone,
 	 * from a fresh start, and the rows are put back in order.  progress is
 	 * called from the calling thread only. */

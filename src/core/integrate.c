@@ -70,10 +70,9 @@ void dps_control_begin(dps_control *ctl)
 
 dps_integrator dps_integrator_of(const dps_control *ctl)
 {
-	if (ctl && (ctl->integrator == DPS_INTEGRATOR_DOP853 || ctl->integrator == DPS_INTEGRATOR_CVODE))
-		return ctl->integrator;
-	const char *e = getenv("DPS_INTEGRATOR");
-	return e && strcmp(e, "cvode") == 0 ? DPS_INTEGRATOR_CVODE : DPS_INTEGRATOR_DOP853;
+	if (ctl && ctl->integrator == DPS_INTEGRATOR_CVODE)
+		return DPS_INTEGRATOR_CVODE;
+	return DPS_INTEGRATOR_DOP853;
 }
 
 /* The value whose zero is the event, O(1) in the angles and never NaN: a

@@ -21,8 +21,8 @@ typedef struct dps_integ dps_integ;
 /* DPS_OK when rtol and atol are finite, > 0 and rtol >= 1e-15. */
 dps_status dps_tol_check(const dps_tol *tol);
 
-/* The integrator ctl asks for (ctl may be NULL): its own choice, else the
- * environment variable DPS_INTEGRATOR ("cvode" or "dop853"), else DOP853. */
+/* The integrator ctl asks for (ctl may be NULL): its own choice, else
+ * DOP853.  (The program reads DPS_INTEGRATOR and passes it down.) */
 dps_integrator dps_integrator_of(const dps_control *ctl);
 
 /* A solver of this kind for these rods and tolerances (both checked:

@@ -2,20 +2,13 @@
  * items.  The queue is a counter under a mutex: items are taken in order,
  * so the first failure stops the handing out with every earlier item done. */
 #include <pthread.h>
-#include <stdlib.h>
 #include <unistd.h>
 
 #include "core/parallel.h"
 
 int dps_threads_of(const dps_control *ctl)
 {
-	long n = ctl && ctl->threads > 0 ? ctl->threads : 0;
-	if (n == 0) {
-		const char *e = getenv("DPS_THREADS");
-		n = e ? strtol(e, NULL, 10) : 0;
-	}
-	if (n <= 0)
-		n = sysconf(_SC_NPROCESSORS_ONLN);
+	long n = ctl && ctl->threads > 0 ? ctl->threads : sysconf(_SC_NPROCESSORS_ONLN);
 	return n < 1 ? 1 : n > DPS_THREADS_MAX ? DPS_THREADS_MAX : (int)n;
 }
 

@@ -8,8 +8,7 @@
 #include "core/dps_core.h"
 
 /* The threads ctl asks for (ctl may be NULL): its own count, else the
- * environment variable DPS_THREADS, else the online processors; always in
- * [1, DPS_THREADS_MAX]. */
+ * online processors; always in [1, DPS_THREADS_MAX]. */
 int dps_threads_of(const dps_control *ctl);
 
 /* Item i on worker w (0 <= w < the threads used), with the worker's own

@@ -51,6 +51,8 @@ void analysis_control(dps_call *c, dps_control *ctl)
 	ctl->interrupt = &dps_interrupt_flag;
 	ctl->progress = c->in->progress;
 	ctl->ud = c->in->progress_ud;
+	ctl->threads = c->in->threads;
+	ctl->integrator = c->in->integrator;
 }
 
 int analysis_status_error(dps_call *c, int i, dps_status st, const dps_control *ctl)

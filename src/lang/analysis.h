@@ -11,7 +11,8 @@
 int analysis_rods(dps_call *c, dps_rods *r);
 /* rtol and atol from the variables, checked. */
 int analysis_tol(dps_call *c, dps_tol *tol);
-/* A control block wired to Ctrl-C and the progress bar. */
+/* A control block wired to Ctrl-C and the progress bar, with the run's
+ * threads and integrator (DPS_THREADS, DPS_INTEGRATOR as main read them). */
 void analysis_control(dps_call *c, dps_control *ctl);
 /* A located error for a core status (argument i, or the call when i < 0). */
 int analysis_status_error(dps_call *c, int i, dps_status st, const dps_control *ctl);

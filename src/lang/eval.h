@@ -21,6 +21,8 @@ typedef struct dps_interp {
 	dps_scope *globals;
 	dps_scope *scope;         /* innermost: the globals or a function's locals */
 	int tsv;                  /* --tsv: tables to stdout as TSV, other text to stderr */
+	int threads;              /* for the analyses' dps_control (0: the processors) */
+	int integrator;           /* a dps_integrator (0: the default, DOP853) */
 	int interactive;          /* the REPL: long tables elided */
 	dps_plot_mode plot_mode;
 	FILE *out;                /* tables */

@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include "config.h"
+#include "lang/escape.h"
 #include "lang/eval.h"
 #include "lang/readfile.h"
 #include "ui/cmd_plot.h"
@@ -105,6 +106,47 @@ static int run_stdin(dps_interp *in)
 	return rc;
 }
 
+/* A warning about the environment, told once at the start (not silenced
+ * unless warnings are off); the value quoted is escaped. */
+static void env_warning(const char *var, const char *given, const char *want, const char *instead)
+{
+	if (dps_show_warnings == 0)
+		return;
+	char shown[200];
+	dps_escape(shown, sizeof shown, given, strlen(given));
+	fprintf(stderr, "dps: warning: %s must be %s, not '%s': using %s\n", var, want, shown, instead);
+}
+
+/* The environment the core must not read itself, read once here and
+ * passed down through the interpreter into every analysis's dps_control:
+ * DPS_THREADS (a whole number from 1 to DPS_THREADS_MAX) and
+ * DPS_INTEGRATOR (dop853 or cvode).  Unset or empty means the default. */
+static void read_environment(dps_interp *in)
+{
+	const char *e = getenv("DPS_THREADS");
+	if (e && *e) {
+		char *end;
+		errno = 0;
+		long n = strtol(e, &end, 10);
+		if (*end || errno || n < 1 || n > DPS_THREADS_MAX) {
+			char want[64];
+			snprintf(want, sizeof want, "a whole number from 1 to %d", DPS_THREADS_MAX);
+			env_warning("DPS_THREADS", e, want, "the processors");
+		} else {
+			in->threads = (int)n;
+		}
+	}
+	e = getenv("DPS_INTEGRATOR");
+	if (e && *e) {
+		if (strcmp(e, "dop853") == 0)
+			in->integrator = DPS_INTEGRATOR_DOP853;
+		else if (strcmp(e, "cvode") == 0)
+			in->integrator = DPS_INTEGRATOR_CVODE;
+		else
+			env_warning("DPS_INTEGRATOR", e, "dop853 or cvode", "dop853");
+	}
+}
+
 /* What was printed last must be written too (coreutils' close_stdout):
  * `dps -e linear > /dev/full` fails, it does not report success. */
 static int stdout_close_error(void)
@@ -187,6 +229,7 @@ int main(int argc, char **argv)
 	}
 	in->tsv = tsv;
 	in->plot_mode = plot;
+	read_environment(in);
 	if (tsv)
 		in->text = stderr;   /* stdout carries nothing but the tables */
 	session_begin(in);

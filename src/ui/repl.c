@@ -17,6 +17,7 @@
 
 #include "config.h"
 #include "lang/command.h"
+#include "lang/escape.h"
 #include "lang/lex.h"
 #include "ui/complete.h"
 #include "ui/repl.h"
@@ -61,11 +62,39 @@ static void history_dedupe(void)
 /* The file as it is now (other sessions may have appended to it),
  * deduplicated and capped.  Entries are preceded by a "#TIME" line, so
  * that a statement of several lines reads back as one entry. */
+/* The history file cannot be used (a directory, /dev/full, a path below a
+ * file): said once, and the session's history is kept in memory only. */
+static void history_unusable(int err)
+{
+	char shown[300];
+	dps_escape(shown, sizeof shown, histfile, strlen(histfile));
+	fprintf(stderr, "dps: warning: cannot use the history file '%s': %s (this session's history will not be saved)\n",
+	        shown, strerror(err));
+	histfile[0] = '\0';
+}
+
+/* append_history needs the file to exist: made 0600 when it does not (at
+ * the start, or when something removed it since). */
+static void history_create(void)
+{
+	if (!histfile[0])
+		return;
+	int fd = open(histfile, O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0600);
+	if (fd < 0)
+		history_unusable(errno);
+	else
+		close(fd);
+}
+
+/* A device (DPS_HISTFILE=/dev/null) is written to but has nothing to read:
+ * readline refuses to read anything but a regular file. */
 static void history_load(void)
 {
 	clear_history();
-	if (histfile[0])
-		read_history(histfile);
+	struct stat st;
+	int err = histfile[0] && (stat(histfile, &st) != 0 || S_ISREG(st.st_mode)) ? read_history(histfile) : 0;
+	if (err && err != ENOENT)
+		history_unusable(err);
 	history_dedupe();
 }
 
@@ -80,16 +109,21 @@ static void history_open(void)
 		snprintf(histfile, sizeof histfile, "%s/dps/history", state);
 	else if (home && *home)
 		snprintf(histfile, sizeof histfile, "%s/.local/state/dps/history", home);
-	else
+	else {
 		histfile[0] = '\0';
+		fputs("dps: warning: no history file: DPS_HISTFILE, XDG_STATE_HOME and HOME are all unset "
+		      "(this session's history will not be saved)\n", stderr);
+	}
 	using_history();
 	stifle_history(HISTORY_MAX);
 	/* with these, a file that begins with a "#TIME" line reads as
 	 * multi-line entries; an older file of plain lines still reads */
 	history_comment_char = '#';
 	history_write_timestamps = 1;
-	if (histfile[0])
+	if (histfile[0]) {
 		make_parent_dirs(histfile);
+		history_create();
+	}
 	history_load();
 }
 
@@ -119,12 +153,10 @@ static void history_remember(const char *stmt)
 	}
 	add_history(e);
 	free(e);
-	if (histfile[0]) {
-		int fd = open(histfile, O_WRONLY | O_CREAT | O_APPEND, 0600);
-		if (fd >= 0)
-			close(fd);
-		append_history(1, histfile);
-	}
+	history_create();
+	int err = histfile[0] ? append_history(1, histfile) : 0;
+	if (err)
+		history_unusable(err);
 }
 
 /* At the end the file is rewritten: this session's entries and any other
@@ -133,7 +165,9 @@ static void history_close(void)
 {
 	if (histfile[0]) {
 		history_load();
-		write_history(histfile);
+		int err = histfile[0] ? write_history(histfile) : 0;
+		if (err)
+			history_unusable(err);
 	}
 }
 

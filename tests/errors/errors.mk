@@ -3,9 +3,10 @@
 # save leaves the old file whole, writer.sh the writer's policy for links,
 # FIFOs, devices, stdout and modes, output.sh that a failed write to stdout
 # fails the run, limits.sh that memory and work follow what a run does,
-# locale.sh that scripts read alike in every locale.
+# locale.sh that scripts read alike in every locale, environment.sh that
+# DPS_INTEGRATOR and DPS_THREADS are passed down and bad values said.
 ERRORS_SH = tests/errors/save-atomic.sh tests/errors/writer.sh tests/errors/output.sh \
-	tests/errors/limits.sh tests/errors/locale.sh
+	tests/errors/limits.sh tests/errors/locale.sh tests/errors/environment.sh
 TESTS += tests/errors/run.sh $(ERRORS_SH)
 EXTRA_DIST += tests/errors/run.sh tests/errors/cases $(ERRORS_SH)
 

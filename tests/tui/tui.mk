@@ -12,6 +12,7 @@ TUI_TESTS = \
 	tests/tui/stop.sh \
 	tests/tui/table.sh \
 	tests/tui/pipe.sh \
-	tests/tui/scale.sh
+	tests/tui/scale.sh \
+	tests/tui/histfile.sh
 TESTS += $(TUI_TESTS)
 EXTRA_DIST += $(TUI_TESTS) tests/tui/lib.sh

@@ -1,5 +1,5 @@
 # tests/unit/core.mk
-EXTRA_DIST += tests/unit/check.h
+EXTRA_DIST += tests/unit/check.h tests/unit/integrator.h
 check_PROGRAMS += tests/unit/simulate_test
 tests_unit_simulate_test_LDADD = $(CORE_LIBS)
 TESTS += tests/unit/simulate_test

@@ -1,6 +1,8 @@
 #!/bin/sh
 # cvode_tests.sh: the core's unit tests with DPS_INTEGRATOR=cvode, so that
 # CVODE, which stays selectable, keeps passing everything DOP853 passes.
+# (The core reads no environment: each test passes the choice down in
+# dps_control, tests/unit/integrator.h.)
 status=0
 for t in simulate_test model_test nnm_test poincare_test reentrant_test threads_test; do
 	DPS_INTEGRATOR=cvode ./tests/unit/$t >tests/unit/cvode-$t.out 2>&1 || {

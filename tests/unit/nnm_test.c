@@ -7,6 +7,7 @@
 
 #include "core/dps_core.h"
 #include "check.h"
+#include "integrator.h"
 #include "reference.h"
 
 #define REF_STEP 5e-4L
@@ -18,7 +19,7 @@ static void check_against_reference(double mu, double la, int mode)
 	const double A1[] = {0.01, 0.05, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7};
 	const size_t n = sizeof A1 / sizeof A1[0];
 	const dps_rods r = {mu, la};
-	dps_control ctl = {0};
+	dps_control ctl = {.integrator = test_integrator()};
 	dps_table *t;
 	dps_status st = dps_nnm(&r, mode, A1, n, &tol, &ctl, &t);
 	check(st == DPS_OK && t->nrows == n,
@@ -51,7 +52,7 @@ static void check_paper(int mode, double A2p, double omp)
 {
 	const dps_rods r = {1, 4.0 / 3.0};
 	const double A1 = 0.3;
-	dps_control ctl = {0};
+	dps_control ctl = {.integrator = test_integrator()};
 	dps_table *t;
 	dps_status st = dps_nnm(&r, mode, &A1, 1, &tol, &ctl, &t);
 	double A2 = st == DPS_OK ? dps_table_get(t, 0, 1) : NAN, om = st == DPS_OK ? dps_table_get(t, 0, 2) : NAN;
@@ -67,7 +68,7 @@ static void check_linear_limit(double mu, double la, int mode)
 	dps_linear lm;
 	dps_linear_modes(&r, &lm);
 	const double A1[] = {1e-3, 1e-2};
-	dps_control ctl = {0};
+	dps_control ctl = {.integrator = test_integrator()};
 	dps_table *t;
 	dps_status st = dps_nnm(&r, mode, A1, 2, &tol, &ctl, &t);
 	double w = lm.omega[mode - 1];
@@ -97,7 +98,7 @@ static void check_fold(void)
 	double A1[100];
 	for (int i = 0; i < 100; i++)
 		A1[i] = 0.005 * (i + 1);
-	dps_control ctl = {0};
+	dps_control ctl = {.integrator = test_integrator()};
 	dps_table *t = NULL;
 	dps_status st = dps_nnm(&r, 2, A1, 100, &tol, &ctl, &t);
 	size_t n = t ? t->nrows : 0;
@@ -129,7 +130,7 @@ int main(void)
 		double A1[16];
 		for (int i = 0; i < 16; i++)
 			A1[i] = 0.9 + 0.02 * i;
-		dps_control ctl = {0};
+		dps_control ctl = {.integrator = test_integrator()};
 		dps_table *t;
 		dps_status st = dps_nnm(&r, 1, A1, 16, &tol, &ctl, &t);
 		size_t len = strlen(ctl.note);
@@ -145,7 +146,7 @@ int main(void)
 
 	const dps_rods eq = {1, 1};
 	dps_table *t;
-	dps_control ctl = {0};
+	dps_control ctl = {.integrator = test_integrator()};
 	const double bad[] = {0.1, 0};
 	check(dps_nnm(&eq, 1, bad, 2, &tol, &ctl, &t) == DPS_EPARAM && !t, "A1 = 0 is DPS_EPARAM");
 	const double big = DPS_PI, nan1 = NAN, ok1 = 0.1;
@@ -174,7 +175,7 @@ int main(void)
 
 	size_t calls[3] = {0, 0, 0};
 	const double A1p[] = {0.1, 0.2, 0.3};
-	dps_control pctl = {.progress = count_progress, .ud = calls};
+	dps_control pctl = {.progress = count_progress, .ud = calls, .integrator = test_integrator()};
 	st = dps_nnm(&eq, 2, A1p, 3, &tol, &pctl, &t);
 	check(st == DPS_OK && calls[0] == 3 && calls[1] == 3 && calls[2] == 3 && pctl.rhs_evals > 0,
 	      "nnm reports progress per point (%zu calls) and counts %ld RHS evaluations", calls[0],
@@ -182,7 +183,7 @@ int main(void)
 	dps_table_free(t);
 
 	volatile sig_atomic_t stop = 1;
-	dps_control ictl = {.interrupt = &stop};
+	dps_control ictl = {.interrupt = &stop, .integrator = test_integrator()};
 	check(dps_nnm(&eq, 1, &ok1, 1, &tol, &ictl, &t) == DPS_EINTERRUPTED, "a raised interrupt flag stops nnm");
 	dps_table_free(t);
 	check(dps_fscan(&eq, 0.1, A2s, 3, &tol, &ictl, &t) == DPS_EINTERRUPTED, "a raised interrupt flag stops fscan");

@@ -6,6 +6,7 @@
 
 #include "core/dps_core.h"
 #include "check.h"
+#include "integrator.h"
 #include "reference.h"
 
 int main(void)
@@ -14,7 +15,7 @@ int main(void)
 	const dps_rods eq = {1, 1};
 	const double E = -1.5, psi0[] = {0.1, 0.5, -0.3};
 	const size_t n = 3, crossings = 5;
-	dps_control ctl = {0};
+	dps_control ctl = {.integrator = test_integrator()};
 	dps_table *t;
 	dps_status st = dps_poincare(&eq, E, psi0, n, crossings, &tol, &ctl, &t);
 	check(st == DPS_OK && t->nrows == n * crossings && dps_table_col(t, "orbit") == 0
@@ -65,7 +66,7 @@ int main(void)
 	check(dps_poincare(&bad, -1.5, psi0, 1, 5, &tol, &ctl, &t) == DPS_EPARAM, "lambda = 0 is DPS_EPARAM");
 
 	volatile sig_atomic_t stop = 1;
-	dps_control ictl = {.interrupt = &stop};
+	dps_control ictl = {.interrupt = &stop, .integrator = test_integrator()};
 	st = dps_poincare(&eq, -1.5, psi0, 3, 100000, &tol, &ictl, &t);
 	check(st == DPS_EINTERRUPTED, "a raised interrupt flag stops poincare");
 	dps_table_free(t);

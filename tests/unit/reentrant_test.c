@@ -6,6 +6,7 @@
 
 #include "core/dps_core.h"
 #include "check.h"
+#include "integrator.h"
 
 typedef struct {
 	int nnm;             /* 1: an NNM branch, 0: a Poincare section */
@@ -19,7 +20,7 @@ static int run(void *arg)
 	job *j = arg;
 	const dps_rods r = {1, 4.0 / 3.0};
 	const dps_tol tol = {DPS_RTOL_DEFAULT, DPS_ATOL_DEFAULT};
-	dps_control ctl = {0};
+	dps_control ctl = {.integrator = test_integrator()};
 	if (j->nnm) {
 		const double A1[] = {0.1, 0.2, 0.3, 0.4, 0.5};
 		j->st = dps_nnm(&r, (int)j->x, A1, 5, &tol, &ctl, &j->t);

@@ -5,6 +5,7 @@
 
 #include "core/dps_core.h"
 #include "check.h"
+#include "integrator.h"
 
 static double max_energy_drift(const dps_table *t)
 {
@@ -18,7 +19,7 @@ int main(void)
 {
 	const dps_rods eq = {1, 1};
 	const dps_tol tol = {DPS_RTOL_DEFAULT, DPS_ATOL_DEFAULT};
-	dps_control ctl = {0};
+	dps_control ctl = {.integrator = test_integrator()};
 	dps_table *t;
 
 	const double starts[2][4] = {{0.5, 0.7, 0, 0}, {1.0, 1.2, 0, 0}};
@@ -81,7 +82,7 @@ int main(void)
 	dps_table_free(t);
 
 	volatile sig_atomic_t stop = 1;
-	dps_control ictl = {.interrupt = &stop};
+	dps_control ictl = {.interrupt = &stop, .integrator = test_integrator()};
 	st = dps_simulate(&eq, y0, 1e6, 1.0, &tol, &ictl, &t);
 	check(st == DPS_EINTERRUPTED && ictl.t_reached < 1,
 	      "a raised interrupt flag stops simulate at once (t reached %g)", ictl.t_reached);

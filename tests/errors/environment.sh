@@ -1,0 +1,42 @@
+#!/bin/sh
+# tests/errors/environment.sh: DPS_INTEGRATOR and DPS_THREADS, read by main
+# and passed down (the core reads no environment).  cvode reaches the core:
+# its last digits differ from DOP853's, while the two agree to 1e-9 (both
+# integrate Eqs. (6)-(7) at rtol = atol = 1e-13); dop853 and unset are the
+# same.  A value that cannot be used is said once on stderr, the default is
+# taken, and the results are those of the default.
+set -u
+dps=${DPS:-$(pwd)/src/dps}
+fail=0
+sim='simulate phi0=1 psi0=1.2 tend=50 dt=50'
+run() { env "$@" "$dps" --tsv -e "$sim" 2> "$tmp_err"; }
+tmp_err=$(mktemp "${TMPDIR:-/tmp}/dps-env.XXXXXX") || exit 99
+trap 'rm -f "$tmp_err"' EXIT
+bad() { echo "FAIL: $*"; fail=1; }
+
+default=$(run DPS_INTEGRATOR=) || bad "default run"
+dop=$(run DPS_INTEGRATOR=dop853) || bad "dop853 run"
+cvode=$(run DPS_INTEGRATOR=cvode) || bad "cvode run"
+[ "$dop" = "$default" ] || bad "dop853 differs from the default"
+[ "$cvode" != "$dop" ] || bad "DPS_INTEGRATOR=cvode gave DOP853's digits: it did not reach the core"
+# the final state (phi, psi, dphi, dpsi, E at t = 50) of both agrees to 1e-9
+echo "$dop
+$cvode" | awk -F'\t' 'NR == 3 { for (i = 2; i <= 6; i++) a[i] = $i }
+	NR == 6 { for (i = 2; i <= 6; i++) { d = $i - a[i]; if (d < 0) d = -d; if (d > 1e-9) exit 1 } }' ||
+	bad "cvode and dop853 disagree beyond 1e-9: $dop / $cvode"
+
+garbage=$(run DPS_INTEGRATOR=garbage)
+[ "$garbage" = "$dop" ] || bad "DPS_INTEGRATOR=garbage did not take dop853"
+[ "$(cat "$tmp_err")" = "dps: warning: DPS_INTEGRATOR must be dop853 or cvode, not 'garbage': using dop853" ] ||
+	bad "DPS_INTEGRATOR=garbage: stderr '$(cat "$tmp_err")'"
+
+pc='poincare E=-1 psi0=[-0.5, 0.2, 0.6] crossings=5'
+one=$(DPS_THREADS=1 "$dps" --tsv -e "$pc" 2> "$tmp_err") && [ ! -s "$tmp_err" ] || bad "DPS_THREADS=1"
+for v in garbage 0 65 -3 '2 '; do
+	got=$(DPS_THREADS="$v" "$dps" --tsv -e "$pc" 2> "$tmp_err")
+	[ "$got" = "$one" ] || bad "DPS_THREADS='$v' changed the results"
+	[ "$(cat "$tmp_err")" = "dps: warning: DPS_THREADS must be a whole number from 1 to 64, not '$v': using the processors" ] ||
+		bad "DPS_THREADS='$v': stderr '$(cat "$tmp_err")'"
+done
+[ $fail = 0 ] && echo "ok: DPS_INTEGRATOR and DPS_THREADS reach the core; bad values are said once"
+exit $fail
