@@ -1259,8 +1259,11 @@ static int exec_include(dps_interp *in, const dps_node *n)
 	free(text);
 	if (!inc)
 		return oom(in, n->loc);
-	if (!inc->checked && dps_check_source(inc->src, &in->err))
+	dps_error syntax = {0};
+	if (!inc->checked && dps_check_source(inc->src, &syntax)) {
+		in->err = syntax;
 		return -1;
+	}
 	inc->checked = 1;
 	/* the included file's own top level prints like a script's */
 	int saved_block = in->block_depth;
@@ -1438,7 +1441,7 @@ int dps_check_source(const dps_source *src, dps_error *e)
 	return r == 0 ? 0 : 1;
 }
 
-static int run_statements(dps_interp *in, dps_parser *P);
+static int run_statements(dps_interp *in, dps_parser *P, const dps_error *syntax);
 
 /* The whole source is checked first, so that a syntax error anywhere runs
  * nothing; then it is parsed again a statement at a time, each run and its
@@ -1451,19 +1454,24 @@ int dps_run_source(dps_interp *in, const dps_source *src)
 	return run_checked(in, src);
 }
 
+/* The parser has its own error: one a statement raised and got over must
+ * not read as a syntax error of the next. */
 static int run_checked(dps_interp *in, const dps_source *src)
 {
-	dps_parser *P = dps_parser_new(src, &in->err);
-	if (!P)
+	dps_error syntax = {0};
+	dps_parser *P = dps_parser_new(src, &syntax);
+	if (!P) {
+		in->err = syntax;
 		return 1;
+	}
 	in->includes[in->ninclude++] = src;
-	int rc = run_statements(in, P);
+	int rc = run_statements(in, P, &syntax);
 	in->ninclude--;
 	dps_parser_free(P);
 	return rc;
 }
 
-static int run_statements(dps_interp *in, dps_parser *P)
+static int run_statements(dps_interp *in, dps_parser *P, const dps_error *syntax)
 {
 	dps_arena *saved = in->arena;
 	flow fl = {VNONE, {0}};
@@ -1475,6 +1483,8 @@ static int run_statements(dps_interp *in, dps_parser *P)
 		if (r <= 0) {
 			if (!a)
 				dps_error_set(&in->err, (dps_loc){0}, "out of memory");
+			else if (r < 0)
+				in->err = *syntax;   /* only no memory, once the source is checked */
 			dps_arena_unref(a);
 			rc = r < 0;
 			break;

@@ -181,6 +181,7 @@ static int lex_string(dps_lexer *L, dps_token *t)
 		if (L->p == L->end) {
 			dps_error_set(L->e, loc, "unterminated string");
 			L->e->incomplete = 1;
+			L->in_string = 1;
 			return -1;
 		}
 		if (c == '\0') {
@@ -432,6 +433,8 @@ int dps_lex_next(dps_lexer *L, dps_token *t)
 
 int dps_lex_line(dps_lex_state *st, const char *text, size_t len)
 {
+	if (st->in_string)
+		return 0;
 	dps_source src = {.name = "", .text = (char *)text, .len = len};
 	dps_error e = {0};
 	dps_lexer L;
@@ -448,5 +451,6 @@ int dps_lex_line(dps_lex_state *st, const char *text, size_t len)
 	st->depth = L.depth;
 	memcpy(st->brackets, L.brackets, sizeof st->brackets);
 	st->last = L.last;
+	st->in_string = L.in_string;
 	return e.incomplete;
 }

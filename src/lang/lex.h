@@ -47,6 +47,7 @@ typedef struct {
 	dps_tok_kind last;        /* the last token made; T_NEWLINE at the start */
 	dps_loc last_loc;
 	int at_end;               /* the final NEWLINE made: EOF next */
+	int in_string;            /* the text ended inside a string */
 	dps_error *e;
 } dps_lexer;
 
@@ -63,12 +64,14 @@ typedef struct {
 	int depth;
 	char brackets[DPS_MAX_BRACKET_DEPTH];
 	dps_tok_kind last;
+	int in_string;
 } dps_lex_state;
 
 /* Lex one more line (text without its newline) of the statement st holds
  * (zeroed for the first).  1 when it needs more lines to be parsed (an
  * open bracket, a string open at the end, a trailing operator), 0 when it
- * may be complete or has an error (the parser then tells which). */
+ * may be complete or has an error (the parser then tells which: a line
+ * after one that ended inside a string is that error). */
 int dps_lex_line(dps_lex_state *st, const char *text, size_t len);
 
 /* "'+'", "a number", "end of input": for messages. */

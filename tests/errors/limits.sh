@@ -31,12 +31,20 @@ check() {
 	fi
 }
 
-awk 'BEGIN { for (i = 0; i < 1200000; i++) print "x = 1 + 2 * 3 - 4 / 5"; print "print x" }' > long.dps
-check "a 26 MB script in 300 MB" 0 6.2 "-v $memory" long.dps
+# a sanitizer build reserves terabytes of address space for its shadow
+# memory: it cannot start under any such limit, and the memory checks skip
+if (ulimit -v $memory; exec "$dps" -e 'x = 1') > /dev/null 2>&1; then
+	awk 'BEGIN { for (i = 0; i < 1200000; i++) print "x = 1 + 2 * 3 - 4 / 5"; print "print x" }' > long.dps
+	check "a 26 MB script in 300 MB" 0 6.2 "-v $memory" long.dps
 
-awk 'BEGIN { for (i = 0; i < 740; i++) print "y = y + 2 * 3 - 5" }' > part.dps
-printf 'y = 0\nfor i in 1:1000 { include "part.dps" }\nprint y\n' > loop.dps
-check "a 14 KB file included 1000 times in 300 MB" 0 740000 "-v $memory" loop.dps
+	awk 'BEGIN { for (i = 0; i < 740; i++) print "y = y + 2 * 3 - 5" }' > part.dps
+	printf 'y = 0\nfor i in 1:1000 { include "part.dps" }\nprint y\n' > loop.dps
+	check "a 14 KB file included 1000 times in 300 MB" 0 740000 "-v $memory" loop.dps
+	lim="-v $memory"
+else
+	echo "skip: dps does not start under ulimit -v $memory (a sanitizer build): no memory checks"
+	lim="-t $cpu"
+fi
 
 awk 'BEGIN {
 	printf "def f("
@@ -54,12 +62,12 @@ size=67108864
 printf 'print "read"\n' > max.dps
 head -c $((size - 14)) /dev/zero | tr '\0' '#' >> max.dps
 echo >> max.dps
-check "a script of exactly 64 MiB" 0 read "-v $memory" max.dps
+check "a script of exactly 64 MiB" 0 read "$lim" max.dps
 cp max.dps over.dps
 echo >> over.dps
-check "a script of 64 MiB and a byte" 1 "" "-v $memory" over.dps
+check "a script of 64 MiB and a byte" 1 "" "$lim" over.dps
 [ "$(cat err)" = "dps: cannot read 'over.dps': larger than 64 MiB" ] || { echo "FAIL: 64 MiB + 1: $(cat err)"; fail=1; }
-check "an include of 64 MiB and a byte" 1 "" "-v $memory" -e 'include "over.dps"'
+check "an include of 64 MiB and a byte" 1 "" "$lim" -e 'include "over.dps"'
 [ "$(head -n 1 err)" = "<eval>:1:9: error: cannot include 'over.dps': larger than 64 MiB" ] ||
 	{ echo "FAIL: include of 64 MiB + 1: $(cat err)"; fail=1; }
 exit $fail

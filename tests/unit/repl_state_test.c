@@ -1,12 +1,14 @@
 /* repl_state_test.c: what the REPL relies on: after an error (syntax,
  * runtime, Ctrl-C) the interpreter keeps its variables and functions and
- * runs the next line; incomplete input is told apart from a syntax error. */
+ * runs the next line; incomplete input is told apart from a syntax error,
+ * also when the lines are lexed one at a time. */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "check.h"
 #include "lang/eval.h"
+#include "lang/lex.h"
 
 static dps_interp *in;
 
@@ -71,6 +73,27 @@ int main(void)
 	check(incomplete("print \"abc"), "an open string at the end asks for more");
 	check(!incomplete("x = 1)"), "an unmatched ')' is an error, not more input");
 	check(!incomplete("else { }"), "'else' alone is an error, not more input");
+
+	/* the REPL's line-at-a-time lexing agrees with lexing the whole text */
+	static const struct {
+		const char *lines[4];
+		int more[4];   /* after each line: 1 when more lines are needed */
+		const char *why;
+	} typed[] = {
+		{{"def f() {", "return 1", "}"}, {1, 1, 0}, "a block"},
+		{{"x = 1 +", "", "2"}, {1, 1, 0}, "a trailing operator, a blank line"},
+		{{"x = (1,", "# a comment", "2)"}, {1, 1, 0}, "an open parenthesis, a comment line"},
+		{{"print \"abc", "x\""}, {1, 0}, "a string open at the end of a line, then an error"},
+		{{"x = [1, 2", "]]"}, {1, 0}, "a bracket closed twice: an error for the parser"},
+		{{"if 1 { print [", "1] }"}, {1, 0}, "brackets inside a block"},
+	};
+	for (size_t k = 0; k < sizeof typed / sizeof typed[0]; k++) {
+		dps_lex_state st = {0};
+		int ok = 1;
+		for (size_t i = 0; i < 4 && typed[k].lines[i]; i++)
+			ok &= dps_lex_line(&st, typed[k].lines[i], strlen(typed[k].lines[i])) == typed[k].more[i];
+		check(ok, "line by line: %s", typed[k].why);
+	}
 
 	fclose(in->out);
 	dps_interp_free(in);
