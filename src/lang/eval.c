@@ -20,9 +20,6 @@
 
 volatile sig_atomic_t dps_interrupt_flag;
 
-/* Ranges and lists longer than this are refused before they are built. */
-#define DPS_MAX_LIST 10000000
-
 typedef enum { EX_OK, EX_ERR, EX_BREAK, EX_CONTINUE, EX_RETURN, EX_QUIT } exec_status;
 
 typedef struct {
@@ -33,12 +30,16 @@ typedef struct {
 static int eval(dps_interp *in, const dps_node *n, value *out);
 static exec_status exec_block(dps_interp *in, const dps_node *b, flow *fl);
 
+/* An error raised while Ctrl-C is pending (a blocked open of a FIFO that
+ * the signal ended, a command stopped part way) counts as interrupted:
+ * the run ends with status 130. */
 int dps_fail(dps_interp *in, dps_loc loc, const char *fmt, ...)
 {
 	va_list ap;
 	va_start(ap, fmt);
 	dps_error_vset(&in->err, loc, fmt, ap);
 	va_end(ap);
+	in->err.interrupted = dps_interrupt_flag != 0;
 	return -1;
 }
 
@@ -55,12 +56,22 @@ static int oom(dps_interp *in, dps_loc loc)
 	return dps_fail(in, loc, "out of memory");
 }
 
+static int too_big(dps_interp *in, dps_loc loc)
+{
+	return dps_fail(in, loc, "the list would hold more than %d elements, counting those of the lists inside it",
+	                DPS_MAX_LIST);
+}
+
+static int too_deep(dps_interp *in, dps_loc loc)
+{
+	return dps_fail(in, loc, "lists nested too deeply (at most %d levels)", DPS_MAX_LIST_NESTING);
+}
+
 static int interrupted(dps_interp *in, dps_loc loc)
 {
 	if (!dps_interrupt_flag)
 		return 0;
 	dps_fail(in, loc, "interrupted");
-	in->err.interrupted = 1;
 	return 1;
 }
 
@@ -133,6 +144,7 @@ void dps_interp_free(dps_interp *in)
 	if (!in)
 		return;
 	scope_free(in->globals);
+	free(in->included);
 	free(in);
 }
 
@@ -231,6 +243,7 @@ static int arith(dps_interp *in, int op, value a, value b, dps_loc loc, value *o
 		if ((a.kind != V_LIST && a.kind != V_NUM) || (b.kind != V_LIST && b.kind != V_NUM))
 			goto bad;
 		size_t n = a.kind == V_LIST ? na : nb;
+		/* each level charges its own elements: in all, what is touched */
 		if (dps_charge(in, loc, (double)n))
 			return -1;
 		value r = value_list(n);
@@ -367,6 +380,10 @@ static int index_value(dps_interp *in, value x, value iv, dps_loc loc, value *ou
 				value_unref(r);
 				return -1;
 			}
+			if (list_too_big(r, as_list(x)->v[i], NULL)) {
+				value_unref(r);
+				return too_big(in, loc);
+			}
 			list_push(r, value_ref(as_list(x)->v[i]));
 		}
 		*out = r;
@@ -465,8 +482,9 @@ static int eval_args(dps_interp *in, const dps_node *call, arglist *a)
 	return 0;
 }
 
-static int call_user(dps_interp *in, const dps_node *def, dps_loc loc, arglist *a, value *out)
+static int call_user(dps_interp *in, const dps_func *fn, dps_loc loc, arglist *a, value *out)
 {
+	const dps_node *def = fn->def;
 	if (in->depth >= DPS_MAX_CALL_DEPTH)
 		return dps_fail(in, loc, "recursion too deep: more than %d nested calls of functions",
 		                DPS_MAX_CALL_DEPTH);
@@ -477,6 +495,8 @@ static int call_user(dps_interp *in, const dps_node *def, dps_loc loc, arglist *
 	char *given = calloc(np ? np : 1, 1);
 	dps_scope *locals = scope_new();
 	dps_scope *saved = in->scope;
+	dps_arena *saved_arena = in->arena;
+	in->arena = fn->arena;   /* a def in the body keeps the body's tree */
 	int rc = -1;
 	if (!bound || !given || !locals) {
 		oom(in, loc);
@@ -486,8 +506,8 @@ static int call_user(dps_interp *in, const dps_node *def, dps_loc loc, arglist *
 	for (size_t i = 0; i < a->n; i++) {
 		size_t k;
 		if (a->name[i]) {
-			for (k = 0; k < np && strcmp(def->names[k], a->name[i]) != 0; k++)
-				;
+			long at = dps_name_index_find(def->params, def->names, a->name[i]);
+			k = at < 0 ? np : (size_t)at;
 			if (k == np) {
 				dps_fail(in, a->loc[i], "%s() has no parameter '%s'", def->str, a->name[i]);
 				goto done;
@@ -540,6 +560,7 @@ static int call_user(dps_interp *in, const dps_node *def, dps_loc loc, arglist *
 	*out = st == EX_RETURN ? fl.retval : VNONE;
 	rc = 0;
 done:
+	in->arena = saved_arena;
 	for (size_t k = 0; bound && k < np; k++)
 		value_unref(bound[k]);
 	free(bound);
@@ -647,8 +668,10 @@ static value default_value(const dps_param *p)
 
 static int call_builtin(dps_interp *in, const dps_builtin *b, dps_loc loc, arglist *a, value *out)
 {
-	if (interrupted(in, loc))
-		return -1;
+	/* named as when the command itself sees it, whether Ctrl-C came while
+	 * its arguments were made or while it ran */
+	if (dps_interrupt_flag)
+		return dps_fail(in, loc, "%s: interrupted", b->name);
 	int np = b->nparams;
 	dps_call c = {.in = in, .b = b, .loc = loc};
 	if (b->variadic) {
@@ -671,7 +694,7 @@ static int call_builtin(dps_interp *in, const dps_builtin *b, dps_loc loc, argli
 	}
 	double size = 0;
 	for (size_t i = 0; i < a->n; i++)
-		size += a->v[i].kind == V_LIST ? (double)as_list(a->v[i])->n : 0;
+		size += (double)value_elements(a->v[i]);
 	if (dps_charge(in, loc, size))
 		return -1;
 	int rc = -1;
@@ -736,7 +759,7 @@ done:
 static int call_value(dps_interp *in, value f, dps_loc loc, arglist *a, value *out)
 {
 	if (f.kind == V_FUNC)
-		return call_user(in, ((dps_func *)f.o)->def, loc, a, out);
+		return call_user(in, (const dps_func *)f.o, loc, a, out);
 	if (f.kind == V_BUILTIN)
 		return call_builtin(in, ((dps_builtinval *)f.o)->b, loc, a, out);
 	return dps_fail(in, loc, "%s cannot be called", value_kind_article(f));
@@ -803,11 +826,11 @@ static int eval_node(dps_interp *in, const dps_node *n, value *out)
 				value_unref(r);
 				return -1;
 			}
-			if (list_too_deep(a)) {
+			if (list_too_deep(a) || list_too_big(r, a, NULL)) {
+				int deep = list_too_deep(a);
 				value_unref(a);
 				value_unref(r);
-				return dps_fail(in, n->items[i]->loc, "lists nested too deeply (at most %d levels)",
-				                DPS_MAX_LIST_NESTING);
+				return deep ? too_deep(in, n->items[i]->loc) : too_big(in, n->items[i]->loc);
 			}
 			list_push(r, a);
 		}
@@ -911,36 +934,63 @@ static int eval(dps_interp *in, const dps_node *n, value *out)
 /* ------------------------------------------------------------------ */
 /* Output                                                               */
 
-static void emit_table(dps_interp *in, const dps_table *t, size_t from, size_t to)
+/* A write that failed (a full disk, /dev/full) is an error of the
+ * statement that wrote: nothing is reported as done that was not written.
+ * The streams are flushed here, at the end of every statement that
+ * prints, so that the failure is seen while its errno is known. */
+static int output_check(dps_interp *in, dps_loc loc)
 {
+	FILE *const streams[2] = {in->out, in->text};
+	for (int k = 0; k < 2; k++) {
+		FILE *f = streams[k];
+		errno = 0;
+		if (fflush(f) == 0 && !ferror(f))
+			continue;
+		int e = errno;
+		clearerr(f);
+		const char *name = f == stdout ? "standard output" : f == stderr ? "standard error" : "the output";
+		if (e)
+			return dps_fail(in, loc, "cannot write to %s: %s", name, strerror(e));
+		return dps_fail(in, loc, "cannot write to %s", name);
+	}
+	return 0;
+}
+
+/* Printing stopped part way: by Ctrl-C, or by a failed write. */
+static int output_stopped(dps_interp *in, dps_loc loc)
+{
+	if (interrupted(in, loc))
+		return -1;
+	return output_check(in, loc) ? -1 : dps_fail(in, loc, "cannot write the output");
+}
+
+static int emit_table(dps_interp *in, dps_loc loc, const dps_table *t, size_t from, size_t to)
+{
+	int stopped;
 	if (in->tsv) {
 		if (in->tables_written++)
 			fputc('\n', in->out);   /* a blank line between tables */
-		if (from == 0 && to == t->nrows) {
-			table_print_tsv(in->out, t);
-		} else {
-			dps_table row = *t;
-			row.data = t->data + from * t->ncols;
-			row.nrows = to - from;
-			table_print_tsv(in->out, &row);
-		}
+		dps_table rows = *t;
+		rows.data = t->data + from * t->ncols;
+		rows.nrows = to - from;
+		stopped = table_print_tsv(in->out, &rows);
 	} else {
-		table_print(in->out, t, from, to, in->interactive ? TABLE_ELIDE : TABLE_ALL);
+		stopped = table_print(in->out, t, from, to, in->interactive ? TABLE_ELIDE : TABLE_ALL);
 	}
-	fflush(in->out);
+	return stopped ? output_stopped(in, loc) : 0;
 }
 
 /* Show a value the way a statement prints it: tables to the table stream. */
-static void emit_value(dps_interp *in, value v)
+static int emit_value(dps_interp *in, dps_loc loc, value v)
 {
-	if (v.kind == V_TABLE) {
-		emit_table(in, as_table(v), 0, as_table(v)->nrows);
-	} else if (v.kind == V_ROW) {
-		emit_table(in, as_table(as_row(v)->table), as_row(v)->i, as_row(v)->i + 1);
-	} else {
-		value_print(in->text, v);
-		fputc('\n', in->text);
-	}
+	if (v.kind == V_TABLE)
+		return emit_table(in, loc, as_table(v), 0, as_table(v)->nrows);
+	if (v.kind == V_ROW)
+		return emit_table(in, loc, as_table(as_row(v)->table), as_row(v)->i, as_row(v)->i + 1);
+	if (value_print(in->text, v))
+		return output_stopped(in, loc);
+	fputc('\n', in->text);
+	return 0;
 }
 
 /* ------------------------------------------------------------------ */
@@ -1003,8 +1053,12 @@ static int assign(dps_interp *in, const dps_node *n)
 		value_unref(*slot);
 		*slot = c;
 	}
-	value_unref(as_list(*slot)->v[i]);
-	as_list(*slot)->v[i] = v;
+	if (list_too_deep(v) || list_too_big(*slot, v, &as_list(*slot)->v[i])) {
+		int deep = list_too_deep(v);
+		value_unref(v);
+		return deep ? too_deep(in, n->b->loc) : too_big(in, n->b->loc);
+	}
+	list_set(*slot, i, v);
 	return 0;
 }
 
@@ -1082,23 +1136,25 @@ static int exec_print(dps_interp *in, const dps_node *n)
 		value v;
 		if (eval(in, n->items[i], &v))
 			return -1;
+		int rc;
 		if (v.kind == V_TABLE || v.kind == V_ROW) {
 			if (pending)
 				fputc('\n', in->text);
 			pending = 0;
-			fflush(in->text);
-			emit_value(in, v);
+			fflush(in->text);   /* before the table, which may go to another stream */
+			rc = emit_value(in, n->loc, v);
 		} else {
 			if (pending)
 				fputc(' ', in->text);
-			value_print(in->text, v);
+			rc = value_print(in->text, v) ? output_stopped(in, n->loc) : 0;
 			pending = 1;
 		}
 		value_unref(v);
+		if (rc)
+			return -1;
 	}
 	if (pending || n->n == 0)
 		fputc('\n', in->text);
-	fflush(in->text);
 	return 0;
 }
 
@@ -1111,10 +1167,8 @@ static int exec_printf(dps_interp *in, const dps_node *n)
 	char *s = NULL;
 	size_t len = 0;
 	int rc = dps_format(in, n->items[0]->loc, a.v, a.n, &s, &len);
-	if (rc == 0) {
+	if (rc == 0)
 		fwrite(s, 1, len, in->text);
-		fflush(in->text);
-	}
 	free(s);
 	args_free(&a);
 	return rc;
@@ -1142,6 +1196,38 @@ static int exec_assert(dps_interp *in, const dps_node *n)
 	value_unref(m);
 	return dps_fail(in, n->loc, "assertion failed: %s", buf);
 }
+
+/* A file included before: its source, and whether its syntax is known to
+ * be right (then an include in a loop parses it once per run, not twice). */
+typedef struct dps_included {
+	const dps_source *src;
+	int checked;
+} included;
+
+/* The entry of a file included before when it still holds the same text,
+ * else a new one: sources are kept until exit for the diagnostics that
+ * quote them, so each text is kept once.  NULL on no memory. */
+static included *included_source(dps_interp *in, const char *name, const char *real, const char *text,
+                                 size_t len)
+{
+	for (size_t i = 0; i < in->nincluded; i++) {
+		const dps_source *s = in->included[i].src;
+		if (strcmp(s->path, real) == 0 && strcmp(s->name, name) == 0 && s->len == len
+		    && memcmp(s->text, text, len) == 0)
+			return &in->included[i];
+	}
+	included *grown = realloc(in->included, (in->nincluded + 1) * sizeof *grown);
+	if (!grown)
+		return NULL;
+	in->included = grown;
+	const dps_source *s = dps_source_add(name, real, text, len);
+	if (!s)
+		return NULL;
+	grown[in->nincluded] = (included){s, 0};
+	return &grown[in->nincluded++];
+}
+
+static int run_checked(dps_interp *in, const dps_source *src);
 
 static int exec_include(dps_interp *in, const dps_node *n)
 {
@@ -1175,14 +1261,20 @@ static int exec_include(dps_interp *in, const dps_node *n)
 	size_t len;
 	if (dps_read_file(path, &text, &len, why, sizeof why))
 		return dps_fail(in, n->a->loc, "cannot include '%s': %s", path, why);
-	const dps_source *src = dps_source_add(path, real, text, len);
+	included *inc = included_source(in, path, real, text, len);
 	free(text);
-	if (!src)
+	if (!inc)
 		return oom(in, n->loc);
+	dps_error syntax = {0};
+	if (!inc->checked && dps_check_source(inc->src, &syntax)) {
+		in->err = syntax;
+		return -1;
+	}
+	inc->checked = 1;
 	/* the included file's own top level prints like a script's */
 	int saved_block = in->block_depth;
 	in->block_depth = 0;
-	int rc = dps_run_source(in, src);
+	int rc = run_checked(in, inc->src);
 	in->block_depth = saved_block;
 	return rc ? -1 : 0;
 }
@@ -1211,22 +1303,39 @@ static int exec_save(dps_interp *in, const dps_node *n)
 	return rc;
 }
 
+static exec_status exec_node(dps_interp *in, const dps_node *n, flow *fl);
+
+/* A statement; those that print are done only once their output is
+ * written. */
 static exec_status exec(dps_interp *in, const dps_node *n, flow *fl)
+{
+	if (dps_charge(in, n->loc, 1))
+		return EX_ERR;
+	exec_status st = exec_node(in, n, fl);
+	switch (n->kind) {
+	case N_EXPR: case N_COMMAND: case N_PRINT: case N_PRINTF: case N_HELP:
+		if (st != EX_ERR && output_check(in, n->loc))
+			return EX_ERR;
+		break;
+	default:
+		break;
+	}
+	return st;
+}
+
+static exec_status exec_node(dps_interp *in, const dps_node *n, flow *fl)
 {
 	value v;
 	int t;
-	if (dps_charge(in, n->loc, 1))
-		return EX_ERR;
 	switch (n->kind) {
 	case N_ASSIGN:
 		return assign(in, n) ? EX_ERR : EX_OK;
 	case N_EXPR:
 		if (eval(in, n->a, &v))
 			return EX_ERR;
-		if (in->block_depth == 0 && v.kind != V_NONE)
-			emit_value(in, v);
+		t = in->block_depth == 0 && v.kind != V_NONE ? emit_value(in, n->loc, v) : 0;
 		value_unref(v);
-		return EX_OK;
+		return t ? EX_ERR : EX_OK;
 	case N_COMMAND: {
 		const dps_builtin *b = dps_command_find(n->str);
 		arglist a;
@@ -1236,10 +1345,9 @@ static exec_status exec(dps_interp *in, const dps_node *n, flow *fl)
 		args_free(&a);
 		if (t)
 			return EX_ERR;
-		if (v.kind != V_NONE)
-			emit_value(in, v);
+		t = v.kind != V_NONE ? emit_value(in, n->loc, v) : 0;
 		value_unref(v);
-		return EX_OK;
+		return t ? EX_ERR : EX_OK;
 	}
 	case N_PRINT:
 		return exec_print(in, n) ? EX_ERR : EX_OK;
@@ -1269,7 +1377,7 @@ static exec_status exec(dps_interp *in, const dps_node *n, flow *fl)
 			return EX_ERR;
 		return EX_RETURN;
 	case N_DEF:
-		v = value_func(n);
+		v = value_func(n, in->arena);
 		if (!v.o || dps_set_var(in, n->str, v)) {
 			oom(in, n->loc);
 			return EX_ERR;
@@ -1284,7 +1392,6 @@ static exec_status exec(dps_interp *in, const dps_node *n, flow *fl)
 			dps_fail(in, n->loc, "no help for '%s' (type help for the list)", n->str);
 			return EX_ERR;
 		}
-		fflush(in->text);
 		return EX_OK;
 	case N_QUIT:
 		in->exit_code = 0;
@@ -1320,51 +1427,90 @@ static exec_status exec_block(dps_interp *in, const dps_node *b, flow *fl)
 	return st;
 }
 
+/* Each statement parsed into an arena of its own, dropped at once: the
+ * memory is that of the longest statement, not of the source. */
 int dps_check_source(const dps_source *src, dps_error *e)
 {
-	dps_arena *a = dps_arena_new();
-	if (!a)
-		return 1;
-	dps_node *prog = dps_parse(src, a, e);
-	dps_arena_free(a);
-	return prog ? 0 : 1;
+	dps_parser *P = dps_parser_new(src, e);
+	int r = P ? 1 : -1;
+	while (r == 1) {
+		dps_arena *a = dps_arena_new();
+		dps_node *stmt;
+		if (!a) {
+			dps_error_set(e, (dps_loc){src, 1, 1, 0}, "out of memory");
+			break;
+		}
+		r = dps_parse_statement(P, a, &stmt);
+		dps_arena_unref(a);
+	}
+	dps_parser_free(P);
+	return r == 0 ? 0 : 1;
 }
 
+static int run_statements(dps_interp *in, dps_parser *P, const dps_error *syntax);
+
+/* The whole source is checked first, so that a syntax error anywhere runs
+ * nothing; then it is parsed again a statement at a time, each run and its
+ * tree dropped (unless a function defined in it keeps it). */
 int dps_run_source(dps_interp *in, const dps_source *src)
 {
-	dps_arena *a = dps_arena_new();
-	if (!a) {
-		dps_fail(in, (dps_loc){src, 1, 1, 0}, "out of memory");
-		return 1;
-	}
 	memset(&in->err, 0, sizeof in->err);
-	dps_node *prog = dps_parse(src, a, &in->err);
-	if (!prog) {
-		dps_arena_free(a);
+	if (dps_check_source(src, &in->err))
+		return 1;
+	return run_checked(in, src);
+}
+
+/* The parser has its own error: one a statement raised and got over must
+ * not read as a syntax error of the next. */
+static int run_checked(dps_interp *in, const dps_source *src)
+{
+	dps_error syntax = {0};
+	dps_parser *P = dps_parser_new(src, &syntax);
+	if (!P) {
+		in->err = syntax;
 		return 1;
 	}
-	dps_arena_keep(a);   /* functions defined here refer to the tree */
 	in->includes[in->ninclude++] = src;
+	int rc = run_statements(in, P, &syntax);
+	in->ninclude--;
+	dps_parser_free(P);
+	return rc;
+}
+
+static int run_statements(dps_interp *in, dps_parser *P, const dps_error *syntax)
+{
+	dps_arena *saved = in->arena;
 	flow fl = {VNONE, {0}};
 	int rc = 0;
-	for (size_t i = 0; i < prog->n && !in->quit; i++) {
-		exec_status st = exec(in, prog->items[i], &fl);
-		if (st == EX_ERR) {
-			rc = 1;
+	while (!in->quit && rc == 0) {
+		dps_arena *a = dps_arena_new();
+		dps_node *stmt;
+		int r = a ? dps_parse_statement(P, a, &stmt) : -1;
+		if (r <= 0) {
+			if (!a)
+				dps_error_set(&in->err, (dps_loc){0}, "out of memory");
+			else if (r < 0)
+				in->err = *syntax;   /* only no memory, once the source is checked */
+			dps_arena_unref(a);
+			rc = r < 0;
 			break;
 		}
-		if (st == EX_BREAK || st == EX_CONTINUE) {
+		/* none starts once Ctrl-C or SIGTERM has come, even when the one
+		 * before ended without seeing it (loops and calls look themselves) */
+		exec_status st = EX_ERR;
+		if (!interrupted(in, stmt->loc)) {
+			in->arena = a;
+			st = exec(in, stmt, &fl);
+			in->arena = saved;
+		}
+		if (st == EX_BREAK || st == EX_CONTINUE)
 			dps_fail(in, fl.flow_loc, "'%s' outside a loop", st == EX_BREAK ? "break" : "continue");
-			rc = 1;
-			break;
-		}
 		if (st == EX_RETURN) {
 			value_unref(fl.retval);
 			dps_fail(in, fl.flow_loc, "'return' outside a function");
-			rc = 1;
-			break;
 		}
+		rc = st == EX_ERR || st == EX_BREAK || st == EX_CONTINUE || st == EX_RETURN;
+		dps_arena_unref(a);
 	}
-	in->ninclude--;
 	return rc;
 }

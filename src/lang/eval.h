@@ -21,6 +21,8 @@ typedef struct dps_interp {
 	dps_scope *globals;
 	dps_scope *scope;         /* innermost: the globals or a function's locals */
 	int tsv;                  /* --tsv: tables to stdout as TSV, other text to stderr */
+	int threads;              /* for the analyses' dps_control (0: the processors) */
+	int integrator;           /* a dps_integrator (0: the default, DOP853) */
 	int interactive;          /* the REPL: long tables elided */
 	dps_plot_mode plot_mode;
 	FILE *out;                /* tables */
@@ -30,8 +32,11 @@ typedef struct dps_interp {
 	int depth;                /* function calls in progress */
 	int eval_depth;           /* expressions being evaluated, nested */
 	int block_depth;          /* 0 at top level: expression statements print */
+	struct dps_arena *arena;  /* the tree being run: a def made now holds it */
 	const dps_source *includes[64];
 	int ninclude;
+	struct dps_included *included;   /* every file included so far, once */
+	size_t nincluded;
 	int quit, exit_code;      /* quit / exit seen */
 	int tables_written;       /* --tsv: a blank line goes between tables */
 	/* progress of long commands (the ui sets it; may be NULL) */

@@ -13,7 +13,7 @@
 typedef struct {
 	char *s;
 	size_t n, cap;
-	int bad;         /* 1: no memory, 2: longer than DPS_MAX_STRING */
+	int bad;         /* 1: no memory, 2: longer than DPS_MAX_STRING, 3: Ctrl-C */
 } strbuf;
 
 static void sb_add(strbuf *b, const char *s, size_t n)
@@ -41,20 +41,26 @@ static void sb_add(strbuf *b, const char *s, size_t n)
 	b->s[b->n] = '\0';
 }
 
-/* A value as %s shows it: like print, lists in brackets. */
+static ssize_t sb_write(void *cookie, const char *buf, size_t n)
+{
+	strbuf *b = cookie;
+	sb_add(b, buf, n);
+	return b->bad ? -1 : (ssize_t)n;
+}
+
+/* A value as %s shows it: like print, lists in brackets.  It is printed
+ * straight into b, so that printing stops at the first byte past the
+ * limit (a list holding one long string many times) or at Ctrl-C. */
 static void sb_value(strbuf *b, value v)
 {
-	char *text = NULL;
-	size_t len = 0;
-	FILE *f = open_memstream(&text, &len);
+	FILE *f = fopencookie(b, "w", (cookie_io_functions_t){.write = sb_write});
 	if (!f) {
 		b->bad = 1;
 		return;
 	}
-	value_print(f, v);
+	if (value_print(f, v) && dps_interrupt_flag)
+		b->bad = 3;
 	fclose(f);
-	sb_add(b, text, len);
-	free(text);
 }
 
 int dps_format(dps_interp *in, dps_loc loc, const value *args, size_t n, char **out, size_t *len)
@@ -77,28 +83,30 @@ int dps_format(dps_interp *in, dps_loc loc, const value *args, size_t n, char **
 			f += 2;
 			continue;
 		}
-		/* %[flags][width][.precision]conversion */
-		char spec[32];
-		size_t k = 0;
-		spec[k++] = *f++;
-		while (*f && strchr("-+ #0", *f) && k < 8)
-			spec[k++] = *f++;
-		long width = 0, prec = 0;
-		while (*f >= '0' && *f <= '9' && k < 14) {
-			width = width * 10 + (*f - '0');
-			spec[k++] = *f++;
-		}
-		if (*f == '.') {
-			spec[k++] = *f++;
-			while (*f >= '0' && *f <= '9' && k < 20) {
-				prec = prec * 10 + (*f - '0');
-				spec[k++] = *f++;
-			}
-		}
+		/* %[flags][width][.precision]conversion, as C reads it: a flag may
+		 * come any number of times (%0000005d is %05d); the spec given to
+		 * the C library has each flag once and the numbers as numbers */
+		char flags[6] = "";
+		size_t nflags = 0;
+		for (f++; *f && strchr("-+ #0", *f); f++)
+			if (!strchr(flags, *f))
+				flags[nflags++] = *f;
+		long width = -1, prec = -1;
+		for (; *f >= '0' && *f <= '9'; f++)
+			width = (width < 0 ? 0 : width > FORMAT_MAX_WIDTH ? FORMAT_MAX_WIDTH + 1 : width * 10) + (*f - '0');
+		if (*f == '.')
+			for (prec = 0, f++; *f >= '0' && *f <= '9'; f++)
+				prec = (prec > FORMAT_MAX_WIDTH ? FORMAT_MAX_WIDTH + 1 : prec * 10) + (*f - '0');
 		if (width > FORMAT_MAX_WIDTH || prec > FORMAT_MAX_WIDTH) {
 			free(b.s);
 			return dps_fail(in, loc, "a width or precision in the format is more than %d", FORMAT_MAX_WIDTH);
 		}
+		char spec[48];
+		size_t k = (size_t)snprintf(spec, 32, "%%%s", flags);
+		if (width >= 0)
+			k += (size_t)snprintf(spec + k, 32 - k, "%ld", width);
+		if (prec >= 0)
+			k += (size_t)snprintf(spec + k, 32 - k, ".%ld", prec);
 		char conv = *f;
 		if (!conv || !strchr("diuxXocfFeEgGs", conv)) {
 			free(b.s);
@@ -146,10 +154,12 @@ int dps_format(dps_interp *in, dps_loc loc, const value *args, size_t n, char **
 					return dps_fail(in, loc, "'%%%c' needs a number >= 0, but value %zu is %g", conv, next - 1, v.num);
 				}
 			}
-			if (conv == 'c' && v.num > 255) {
+			/* strings never hold a NUL byte: everything that takes one (file
+			 * names, messages, the C library) would see it end there */
+			if (conv == 'c' && (v.num < 1 || v.num > 255)) {
 				free(b.s);
-				return dps_fail(in, loc, "'%%c' needs a character code from 0 to 255, but value %zu is %g",
-				                next - 1, v.num);
+				return dps_fail(in, loc, "'%%c' needs a character code from 1 to 255 (a string holds no NUL byte), "
+				                "but value %zu is %g", next - 1, v.num);
 			}
 			if (conv == 'c') {
 				spec[k++] = 'c';
@@ -183,6 +193,8 @@ int dps_format(dps_interp *in, dps_loc loc, const value *args, size_t n, char **
 	}
 	if (b.bad) {
 		free(b.s);
+		if (b.bad == 3)
+			return dps_fail(in, loc, "interrupted");
 		if (b.bad == 2)
 			return dps_fail(in, loc, "the text would be longer than the limit of %u bytes", DPS_MAX_STRING);
 		return dps_fail(in, loc, "out of memory");

@@ -2,6 +2,7 @@
 noinst_LIBRARIES += src/lang/libdpslang.a
 src_lang_libdpslang_a_SOURCES = \
 	src/lang/diag.c src/lang/diag.h \
+	src/lang/escape.c src/lang/escape.h \
 	src/lang/lex.c src/lang/lex.h \
 	src/lang/ast.c src/lang/ast.h \
 	src/lang/parse.c src/lang/parse.h \
@@ -12,6 +13,7 @@ src_lang_libdpslang_a_SOURCES = \
 	src/lang/print.c src/lang/print.h \
 	src/lang/readfile.c src/lang/readfile.h \
 	src/lang/scriptpath.c src/lang/scriptpath.h \
+	src/lang/outfile.c src/lang/outfile.h \
 	src/lang/builtins.c src/lang/command.h \
 	src/lang/help.c \
 	src/lang/names.c src/lang/names.h \

@@ -1,9 +1,11 @@
 /* value.c: constructing, sharing and printing values. */
 #include <math.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "lang/ast.h"
+#include "lang/eval.h"
 #include "lang/print.h"
 #include "lang/value.h"
 
@@ -72,11 +74,13 @@ value value_row(value table, size_t i)
 	return wrap(V_ROW, p);
 }
 
-value value_func(const struct dps_node *def)
+value value_func(const struct dps_node *def, struct dps_arena *arena)
 {
 	dps_func *p = malloc(sizeof *p);
-	if (p)
+	if (p) {
 		p->def = def;
+		p->arena = dps_arena_ref(arena);
+	}
 	return wrap(V_FUNC, p);
 }
 
@@ -125,6 +129,9 @@ void value_unref(value v)
 	case V_ROW:
 		value_unref(as_row(v)->table);
 		break;
+	case V_FUNC:
+		dps_arena_unref(((dps_func *)v.o)->arena);
+		break;
 	case V_OBJECT: {
 		dps_object *ob = (dps_object *)v.o;
 		ob->type->destroy(ob->p);
@@ -134,6 +141,23 @@ void value_unref(value v)
 		break;
 	}
 	free(v.o);
+}
+
+/* The weight of an element in its list's size: itself and what it holds. */
+static size_t weight(value v)
+{
+	size_t n = value_elements(v);
+	return n == SIZE_MAX ? n : n + 1;
+}
+
+static size_t add_sat(size_t a, size_t b)
+{
+	return a > SIZE_MAX - b ? SIZE_MAX : a + b;
+}
+
+size_t value_elements(value v)
+{
+	return v.kind == V_LIST ? as_list(v)->size : 0;
 }
 
 int list_push(value list, value item)
@@ -152,12 +176,31 @@ int list_push(value list, value item)
 	l->v[l->n++] = item;
 	if (item.kind == V_LIST && as_list(item)->depth + 1 > l->depth)
 		l->depth = as_list(item)->depth + 1;
+	l->size = add_sat(l->size, weight(item));
 	return 0;
+}
+
+/* The depth may stay above the truth when the deepest element goes: a
+ * bound is all it is used for. */
+void list_set(value list, size_t i, value item)
+{
+	dps_list *l = as_list(list);
+	l->size = add_sat(l->size - weight(l->v[i]), weight(item));
+	if (item.kind == V_LIST && as_list(item)->depth + 1 > l->depth)
+		l->depth = as_list(item)->depth + 1;
+	value_unref(l->v[i]);
+	l->v[i] = item;
 }
 
 int list_too_deep(value v)
 {
 	return v.kind == V_LIST && as_list(v)->depth + 1 >= DPS_MAX_LIST_NESTING;
+}
+
+int list_too_big(value list, value item, const value *old)
+{
+	size_t now = as_list(list)->size - (old ? weight(*old) : 0);
+	return add_sat(now, weight(item)) > DPS_MAX_LIST;
 }
 
 const char *value_kind_name(dps_vkind k)
@@ -226,22 +269,28 @@ void format_number(char *buf, size_t n, double x)
 		snprintf(buf, n, "%.12g", x == 0 ? 0.0 : x);   /* never "-0" */
 }
 
-static void print_list(FILE *f, value v)
+static int print_list(FILE *f, value v)
 {
 	dps_list *l = as_list(v);
 	fputc('[', f);
 	for (size_t i = 0; i < l->n; i++) {
+		if (dps_interrupt_flag || ferror(f))
+			return -1;
 		if (i)
 			fputs(", ", f);
-		if (l->v[i].kind == V_STR)
-			fprintf(f, "\"%s\"", as_str(l->v[i])->s);
-		else
-			value_print(f, l->v[i]);
+		if (l->v[i].kind == V_STR) {
+			fputc('"', f);
+			fwrite(as_str(l->v[i])->s, 1, as_str(l->v[i])->len, f);
+			fputc('"', f);
+		} else if (value_print(f, l->v[i])) {
+			return -1;
+		}
 	}
 	fputc(']', f);
+	return 0;
 }
 
-void value_print(FILE *f, value v)
+int value_print(FILE *f, value v)
 {
 	char buf[64];
 	switch (v.kind) {
@@ -253,17 +302,14 @@ void value_print(FILE *f, value v)
 		fputs(buf, f);
 		break;
 	case V_STR:
-		fputs(as_str(v)->s, f);
+		fwrite(as_str(v)->s, 1, as_str(v)->len, f);
 		break;
 	case V_LIST:
-		print_list(f, v);
-		break;
+		return print_list(f, v);
 	case V_TABLE:
-		table_print(f, as_table(v), 0, as_table(v)->nrows, TABLE_ALL);
-		break;
+		return table_print(f, as_table(v), 0, as_table(v)->nrows, TABLE_ALL);
 	case V_ROW:
-		table_print(f, as_table(as_row(v)->table), as_row(v)->i, as_row(v)->i + 1, TABLE_ALL);
-		break;
+		return table_print(f, as_table(as_row(v)->table), as_row(v)->i, as_row(v)->i + 1, TABLE_ALL);
 	case V_FUNC:
 		fprintf(f, "<function %s>", ((dps_func *)v.o)->def->str);
 		break;
@@ -274,4 +320,5 @@ void value_print(FILE *f, value v)
 		fprintf(f, "<%s>", ((dps_object *)v.o)->type->name);
 		break;
 	}
+	return 0;
 }

@@ -13,6 +13,7 @@
 typedef enum { V_NONE, V_NUM, V_STR, V_LIST, V_TABLE, V_ROW, V_FUNC, V_BUILTIN, V_OBJECT } dps_vkind;
 
 struct dps_node;
+struct dps_arena;
 struct dps_builtin;
 
 typedef struct dps_obj {
@@ -35,11 +36,17 @@ typedef struct {
 	dps_obj h;
 	size_t n, cap;
 	size_t depth;            /* levels of lists inside (0: none); list_push keeps it */
+	size_t size;             /* elements, counting those of the lists inside, each
+	                          * time a shared one appears; list_push keeps it */
 	value *v;
 } dps_list;
 
 /* Lists nest at most this deep: printing, comparing and freeing them recurse. */
 #define DPS_MAX_LIST_NESTING 1000
+/* A list holds at most this many elements, counting those of the lists
+ * inside it: x = [x, x] ten times over shares one list a thousand times,
+ * and printing or adding to it touches every one of them. */
+#define DPS_MAX_LIST 10000000
 
 typedef struct {
 	dps_obj h;
@@ -54,7 +61,8 @@ typedef struct {
 
 typedef struct {
 	dps_obj h;
-	const struct dps_node *def;   /* the N_DEF node (arena kept until exit) */
+	const struct dps_node *def;   /* the N_DEF node */
+	struct dps_arena *arena;      /* which holds it: a reference */
 } dps_func;
 
 typedef struct {
@@ -86,7 +94,7 @@ value value_strz(const char *s);
 value value_list(size_t cap);
 value value_table(dps_table *t);          /* takes ownership of t */
 value value_row(value table, size_t i);   /* takes a new reference to table */
-value value_func(const struct dps_node *def);
+value value_func(const struct dps_node *def, struct dps_arena *arena);   /* takes a new reference to arena */
 value value_builtin(const struct dps_builtin *b);
 value value_object(const dps_objtype *type, void *p);   /* takes ownership of p */
 
@@ -94,8 +102,15 @@ value value_ref(value v);
 void value_unref(value v);
 
 int list_push(value list, value item);    /* takes item's reference; -1 on no memory */
+/* Replace element i (0-based) of a list nobody else holds; takes item. */
+void list_set(value list, size_t i, value item);
 /* 1 when a list holding v would nest deeper than DPS_MAX_LIST_NESTING. */
 int list_too_deep(value v);
+/* 1 when list with item added (in place of element *old, or NULL) would
+ * hold more than DPS_MAX_LIST elements. */
+int list_too_big(value list, value item, const value *old);
+/* The elements an operation on v touches: a list's size, else 0. */
+size_t value_elements(value v);
 
 static inline dps_str *as_str(value v) { return (dps_str *)v.o; }
 static inline dps_list *as_list(value v) { return (dps_list *)v.o; }
@@ -111,7 +126,8 @@ int value_equal(value a, value b);
 /* Numbers as text for people: %.12g, "nan", "inf", "-inf". */
 void format_number(char *buf, size_t n, double x);
 /* Print a value for people (print statement): strings raw, lists [a, b],
- * tables aligned (see table_print). */
-void value_print(FILE *f, value v);
+ * tables aligned (see table_print).  0, or -1 when Ctrl-C
+ * (dps_interrupt_flag) or a failed write (ferror) stopped it part way. */
+int value_print(FILE *f, value v);
 
 #endif

@@ -1,5 +1,6 @@
 /* main.c: the command line of dps (LANGUAGE.md): options, then -e
  * statements, a script file, the script on stdin, or the REPL. */
+#include <errno.h>
 #include <getopt.h>
 #include <locale.h>
 #include <signal.h>
@@ -9,6 +10,7 @@
 #include <unistd.h>
 
 #include "config.h"
+#include "lang/escape.h"
 #include "lang/eval.h"
 #include "lang/names.h"
 #include "lang/readfile.h"
@@ -90,7 +92,7 @@ static int run_file(dps_interp *in, const char *name)
 	if (dps_script_find(NULL, name, path, sizeof path, why, sizeof why)
 	    || dps_read_file(path, &text, &len, why, sizeof why)) {
 		fprintf(stderr, "dps: cannot read '%s': %s\n", name, why);
-		return 1;
+		return dps_interrupt_flag ? 130 : 1;
 	}
 	int rc = run_text(in, path, path, text, len);
 	free(text);
@@ -104,11 +106,76 @@ static int run_stdin(dps_interp *in)
 	char why[256];
 	if (dps_read_file("/dev/stdin", &text, &len, why, sizeof why)) {
 		fprintf(stderr, "dps: cannot read standard input: %s\n", why);
-		return 1;
+		return dps_interrupt_flag ? 130 : 1;
 	}
 	int rc = run_text(in, "<stdin>", NULL, text, len);
 	free(text);
 	return rc;
+}
+
+/* A warning about the environment, told once at the start, as every
+ * warning: silenced by --no-warnings, an error (1) with --strict; the value
+ * quoted is escaped. */
+static int env_warning(const dps_interp *in, const char *var, const char *given, const char *want,
+                       const char *instead)
+{
+	if (in->warnings == DPS_WARN_SILENT)
+		return 0;
+	char shown[200];
+	dps_escape(shown, sizeof shown, given, strlen(given));
+	if (in->warnings == DPS_WARN_ERROR) {
+		fprintf(stderr, "dps: error: %s must be %s, not '%s' (--strict)\n", var, want, shown);
+		return 1;
+	}
+	fprintf(stderr, "dps: warning: %s must be %s, not '%s': using %s\n", var, want, shown, instead);
+	return 0;
+}
+
+/* The environment the core must not read itself, read once here and
+ * passed down through the interpreter into every analysis's dps_control:
+ * DPS_THREADS (a whole number from 1 to DPS_THREADS_MAX) and
+ * DPS_INTEGRATOR (dop853 or cvode).  Unset or empty means the default.
+ * 1 when a bad value is an error (--strict). */
+static int read_environment(dps_interp *in)
+{
+	int bad = 0;
+	const char *e = getenv("DPS_THREADS");
+	if (e && *e) {
+		char *end;
+		errno = 0;
+		long n = strtol(e, &end, 10);
+		if (*end || errno || n < 1 || n > DPS_THREADS_MAX) {
+			char want[64];
+			snprintf(want, sizeof want, "a whole number from 1 to %d", DPS_THREADS_MAX);
+			bad |= env_warning(in, "DPS_THREADS", e, want, "the processors");
+		} else {
+			in->threads = (int)n;
+		}
+	}
+	e = getenv("DPS_INTEGRATOR");
+	if (e && *e) {
+		if (strcmp(e, "dop853") == 0)
+			in->integrator = DPS_INTEGRATOR_DOP853;
+		else if (strcmp(e, "cvode") == 0)
+			in->integrator = DPS_INTEGRATOR_CVODE;
+		else
+			bad |= env_warning(in, "DPS_INTEGRATOR", e, "dop853 or cvode", "dop853");
+	}
+	return bad;
+}
+
+/* What was printed last must be written too (coreutils' close_stdout):
+ * `dps -e linear > /dev/full` fails, it does not report success. */
+static int stdout_close_error(void)
+{
+	errno = 0;
+	if (fflush(stdout) == 0 && !ferror(stdout))
+		return 0;
+	if (errno)
+		fprintf(stderr, "dps: error: cannot write to standard output: %s\n", strerror(errno));
+	else
+		fputs("dps: error: cannot write to standard output\n", stderr);
+	return 1;
 }
 
 int main(int argc, char **argv)
@@ -199,6 +266,11 @@ int main(int argc, char **argv)
 	in->tsv = tsv;
 	in->warnings = warnings;
 	in->plot_mode = plot;
+	if (read_environment(in)) {
+		dps_interp_free(in);
+		free(evals);
+		return 1;
+	}
 	if (tsv)
 		in->text = stderr;   /* stdout carries nothing but the tables */
 	session_begin(in);
@@ -218,7 +290,7 @@ int main(int argc, char **argv)
 		rc = in->exit_code;
 	if (session_hangup)
 		rc = 128 + session_hangup;   /* as if the signal had ended us */
-	if (fflush(stdout) != 0 && rc == 0)
+	if (stdout_close_error() && rc == 0)
 		rc = 1;
 	session_end(in);
 	dps_interp_free(in);

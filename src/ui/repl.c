@@ -17,6 +17,8 @@
 
 #include "config.h"
 #include "lang/command.h"
+#include "lang/escape.h"
+#include "lang/lex.h"
 #include "ui/complete.h"
 #include "ui/repl.h"
 #include "ui/session.h"
@@ -26,6 +28,8 @@
 #define PROMPT2 "...> "
 
 static char histfile[4096];
+/* --no-warnings also silences what is said about the history file */
+static int history_quiet;
 
 /* mkdir -p of the directory part of path */
 static void make_parent_dirs(const char *path)
@@ -60,11 +64,40 @@ static void history_dedupe(void)
 /* The file as it is now (other sessions may have appended to it),
  * deduplicated and capped.  Entries are preceded by a "#TIME" line, so
  * that a statement of several lines reads back as one entry. */
+/* The history file cannot be used (a directory, /dev/full, a path below a
+ * file): said once, and the session's history is kept in memory only. */
+static void history_unusable(int err)
+{
+	char shown[300];
+	dps_escape(shown, sizeof shown, histfile, strlen(histfile));
+	if (!history_quiet)
+		fprintf(stderr, "dps: warning: cannot use the history file '%s': %s (this session's history will "
+		        "not be saved)\n", shown, strerror(err));
+	histfile[0] = '\0';
+}
+
+/* append_history needs the file to exist: made 0600 when it does not (at
+ * the start, or when something removed it since). */
+static void history_create(void)
+{
+	if (!histfile[0])
+		return;
+	int fd = open(histfile, O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0600);
+	if (fd < 0)
+		history_unusable(errno);
+	else
+		close(fd);
+}
+
+/* A device (DPS_HISTFILE=/dev/null) is written to but has nothing to read:
+ * readline refuses to read anything but a regular file. */
 static void history_load(void)
 {
 	clear_history();
-	if (histfile[0])
-		read_history(histfile);
+	struct stat st;
+	int err = histfile[0] && (stat(histfile, &st) != 0 || S_ISREG(st.st_mode)) ? read_history(histfile) : 0;
+	if (err && err != ENOENT)
+		history_unusable(err);
 	history_dedupe();
 }
 
@@ -79,16 +112,22 @@ static void history_open(void)
 		snprintf(histfile, sizeof histfile, "%s/dps/history", state);
 	else if (home && *home)
 		snprintf(histfile, sizeof histfile, "%s/.local/state/dps/history", home);
-	else
+	else {
 		histfile[0] = '\0';
+		if (!history_quiet)
+			fputs("dps: warning: no history file: DPS_HISTFILE, XDG_STATE_HOME and HOME are all unset "
+		      "(this session's history will not be saved)\n", stderr);
+	}
 	using_history();
 	stifle_history(HISTORY_MAX);
 	/* with these, a file that begins with a "#TIME" line reads as
 	 * multi-line entries; an older file of plain lines still reads */
 	history_comment_char = '#';
 	history_write_timestamps = 1;
-	if (histfile[0])
+	if (histfile[0]) {
 		make_parent_dirs(histfile);
+		history_create();
+	}
 	history_load();
 }
 
@@ -118,12 +157,10 @@ static void history_remember(const char *stmt)
 	}
 	add_history(e);
 	free(e);
-	if (histfile[0]) {
-		int fd = open(histfile, O_WRONLY | O_CREAT | O_APPEND, 0600);
-		if (fd >= 0)
-			close(fd);
-		append_history(1, histfile);
-	}
+	history_create();
+	int err = histfile[0] ? append_history(1, histfile) : 0;
+	if (err)
+		history_unusable(err);
 }
 
 /* At the end the file is rewritten: this session's entries and any other
@@ -132,7 +169,9 @@ static void history_close(void)
 {
 	if (histfile[0]) {
 		history_load();
-		write_history(histfile);
+		int err = histfile[0] ? write_history(histfile) : 0;
+		if (err)
+			history_unusable(err);
 	}
 }
 
@@ -280,18 +319,51 @@ static int read_line(const char *prompt, char **out)
 
 /* ------------------------------------------------------------------ */
 
-static int append(char **buf, size_t *len, const char *line)
+/* The lines of the statement being typed, joined by newlines. */
+typedef struct {
+	char *s;
+	size_t len, cap;
+	dps_lex_state lex;   /* the lexer's state at its end */
+} pending;
+
+static int append(pending *p, const char *line)
 {
 	size_t n = strlen(line);
-	char *nb = realloc(*buf, *len + n + 2);
-	if (!nb)
-		return -1;
-	if (*len)
-		nb[(*len)++] = '\n';
-	memcpy(nb + *len, line, n + 1);
-	*len += n;
-	*buf = nb;
+	if (p->len + n + 2 > p->cap) {
+		size_t cap = p->cap ? p->cap : 256;
+		while (cap < p->len + n + 2)
+			cap *= 2;
+		char *ns = realloc(p->s, cap);
+		if (!ns)
+			return -1;
+		p->s = ns;
+		p->cap = cap;
+	}
+	if (p->len)
+		p->s[p->len++] = '\n';
+	memcpy(p->s + p->len, line, n + 1);
+	p->len += n;
 	return 0;
+}
+
+static void pending_clear(pending *p)
+{
+	free(p->s);
+	memset(p, 0, sizeof *p);
+}
+
+/* Whether the statement needs more lines.  Each line is lexed once, with
+ * the state of those before it, and the statement parsed only when the
+ * lexer sees it closed: pasting a long statement a line at a time costs
+ * its length, not its length squared, in time and in memory (no source is
+ * kept before the statement is complete). */
+static int needs_more(pending *p, const char *line)
+{
+	if (dps_lex_line(&p->lex, line, strlen(line)))
+		return 1;
+	dps_source whole = {.name = "<stdin>", .text = p->s, .len = p->len};
+	dps_error e = {0};
+	return dps_check_source(&whole, &e) && e.incomplete;
 }
 
 static int blank(const char *s)
@@ -307,54 +379,49 @@ int repl_run(dps_interp *in, int quiet)
 	if (!isatty(STDOUT_FILENO))
 		rl_outstream = stderr;   /* `dps | tee log`: prompts on the terminal, results in the log */
 	complete_install(in);
+	history_quiet = in->warnings == DPS_WARN_SILENT;
 	history_open();
 	if (!quiet)
 		printf("%s: normal modes of a double pendulum.  Type help for the commands, quit to leave.\n",
 		       PACKAGE_STRING);
-	char *buf = NULL;
-	size_t len = 0;
+	pending stmt = {0};
 	int status = 0;
 	for (;;) {
 		char *line = NULL;
-		int r = read_line(len ? PROMPT2 : PROMPT, &line);
+		int r = read_line(stmt.len ? PROMPT2 : PROMPT, &line);
 		if (r == READ_HANGUP) {
 			status = 128 + session_hangup;
 			break;
 		}
 		if (r == READ_INTERRUPT) {
-			free(buf);
-			buf = NULL;
-			len = 0;
+			pending_clear(&stmt);
 			continue;
 		}
 		if (r == READ_EOF) {
 			fputc('\n', rl_outstream);
 			break;
 		}
-		int bad = append(&buf, &len, line);
-		free(line);
-		if (bad) {
+		if (append(&stmt, line)) {
+			free(line);
 			fputs("dps: out of memory\n", stderr);
 			break;
 		}
-		if (blank(buf)) {
-			free(buf);
-			buf = NULL;
-			len = 0;
+		if (blank(stmt.s)) {
+			free(line);
+			pending_clear(&stmt);
 			continue;
 		}
-		dps_source *src = dps_source_add("<stdin>", NULL, buf, len);
+		int more = needs_more(&stmt, line);
+		free(line);
+		if (more)
+			continue;   /* an open bracket or string: read another line */
+		dps_source *src = dps_source_add("<stdin>", NULL, stmt.s, stmt.len);
 		if (!src) {
 			fputs("dps: out of memory\n", stderr);
 			break;
 		}
-		dps_error e = {0};
-		if (dps_check_source(src, &e) && e.incomplete)
-			continue;   /* an open bracket or string: read another line */
-		history_remember(buf);
-		free(buf);
-		buf = NULL;
-		len = 0;
+		history_remember(stmt.s);
+		pending_clear(&stmt);
 		session_interrupt_reset();
 		if (dps_run_source(in, src)) {
 			session_progress_clear();
@@ -371,7 +438,7 @@ int repl_run(dps_interp *in, int quiet)
 			break;
 		}
 	}
-	free(buf);
+	pending_clear(&stmt);
 	history_close();
 	return status;
 }

@@ -11,6 +11,8 @@ TUI_TESTS = \
 	tests/tui/paste.sh \
 	tests/tui/stop.sh \
 	tests/tui/table.sh \
-	tests/tui/pipe.sh
+	tests/tui/pipe.sh \
+	tests/tui/scale.sh \
+	tests/tui/histfile.sh
 TESTS += $(TUI_TESTS)
 EXTRA_DIST += $(TUI_TESTS) tests/tui/lib.sh

@@ -9,6 +9,7 @@
 #include "core/dps_core.h"
 #include "core/integrate.h"
 #include "check.h"
+#include "integrator.h"
 #include "reference.h"
 
 static double max_energy_drift(const dps_table *t)
@@ -42,7 +43,7 @@ int main(void)
 {
 	const dps_rods eq = {1, 1};
 	const dps_tol tol = {DPS_RTOL_DEFAULT, DPS_ATOL_DEFAULT};
-	dps_control ctl = {0};
+	dps_control ctl = {.integrator = test_integrator()};
 	dps_table *t;
 
 	const double starts[2][4] = {{0.5, 0.7, 0, 0}, {1.0, 1.2, 0, 0}};
@@ -68,7 +69,7 @@ int main(void)
 	 * cannot project: its documented drift, up to 3e-12 per unit time
 	 * (measured 3.0e-8 over 1e4 on a grid of 41 levels), is held to
 	 * instead, with a margin, over tau = 1e3 (CVODE takes 4 times as long). */
-	const int cvode = dps_integrator_of(NULL) == DPS_INTEGRATOR_CVODE;
+	const int cvode = ctl.integrator == DPS_INTEGRATOR_CVODE;
 	const double tau = cvode ? 1e3 : 1e4, bound = cvode ? 5e-12 * tau : 1e-10;
 	dps_levels lv;
 	dps_levels_of(&eq, &lv);
@@ -158,7 +159,7 @@ int main(void)
 	dps_table_free(t);
 
 	volatile sig_atomic_t stop = 1;
-	dps_control ictl = {.interrupt = &stop};
+	dps_control ictl = {.interrupt = &stop, .integrator = test_integrator()};
 	st = dps_simulate(&eq, y0, 1e6, 1.0, 1, &tol, &ictl, &t);
 	check(st == DPS_EINTERRUPTED && ictl.t_reached < 1,
 	      "a raised interrupt flag stops simulate at once (t reached %g)", ictl.t_reached);
