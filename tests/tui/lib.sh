@@ -45,7 +45,14 @@ start() {
 		echo 'echo "[dps exited $?]"'
 		echo 'exec sleep 60'
 	} >"$tmp/run.sh"
-	tm new-session -d -s dps -x 100 -y 30 -c "$tmp/work" "sh '$tmp/run.sh'" || fail "cannot start tmux"
+	# a new tmux server now and then exits at once while others start
+	# beside it (make -j2 check: "server exited unexpectedly"); try again
+	tries=0
+	until tm new-session -d -s dps -x 100 -y 30 -c "$tmp/work" "sh '$tmp/run.sh'"; do
+		tries=$((tries + 1))
+		[ $tries -lt 3 ] || fail "cannot start tmux"
+		sleep 0.5
+	done
 	wait_line 'dps>'
 	dps_pid=$(cat "$tmp/pid")
 }
