@@ -92,12 +92,8 @@ static void heatmap_xy(const dps_heatmap *h, size_t i, size_t j, double *x, doub
 	*y = h->ny > 1 ? h->y0 + (h->y1 - h->y0) * (double)j / (double)(h->ny - 1) : h->y0;
 }
 
-int dps_plot_write_tsv(const dps_plot *p, const char *path)
+int dps_plot_tsv(const dps_plot *p, FILE *f)
 {
-	char *tmp;
-	FILE *f = atomic_open(path, &tmp);
-	if (!f)
-		return -1;
 	const dps_heatmap *h = p->kind == DPS_PLOT_HEATMAP ? p->heatmap : NULL;
 	if (h) {
 		fputs("x\ty\tz\n", f);
@@ -124,7 +120,16 @@ int dps_plot_write_tsv(const dps_plot *p, const char *path)
 			put_number(f, at(s->y, s, i)), fputc('\n', f);
 		}
 	}
-	return atomic_commit(f, tmp, path, 1);
+	return ferror(f) ? -1 : 0;
+}
+
+int dps_plot_write_tsv(const dps_plot *p, const char *path)
+{
+	char *tmp;
+	FILE *f = atomic_open(path, &tmp);
+	if (!f)
+		return -1;
+	return atomic_commit(f, tmp, path, dps_plot_tsv(p, f) == 0);
 }
 
 /* ------------------------------------------------------------------------
@@ -270,12 +275,8 @@ static void gp_levels(FILE *f, const dps_heatmap *h)
 	}
 }
 
-int dps_plot_write_gnuplot(const dps_plot *p, const char *path)
+int dps_plot_gnuplot(const dps_plot *p, FILE *f)
 {
-	char *tmp;
-	FILE *f = atomic_open(path, &tmp);
-	if (!f)
-		return -1;
 	const dps_heatmap *h = p->kind == DPS_PLOT_HEATMAP && p->heatmap && p->heatmap->nx
 	                       && p->heatmap->ny ? p->heatmap : NULL;
 	fputs("# written by dps; run with gnuplot -p FILE, or load it after choosing a terminal\n", f);
@@ -337,5 +338,14 @@ int dps_plot_write_gnuplot(const dps_plot *p, const char *path)
 	if (n == 0)  /* gnuplot refuses a plot command with nothing in it */
 		fputs("NaN notitle", f);
 	fputc('\n', f);
-	return atomic_commit(f, tmp, path, 1);
+	return ferror(f) ? -1 : 0;
+}
+
+int dps_plot_write_gnuplot(const dps_plot *p, const char *path)
+{
+	char *tmp;
+	FILE *f = atomic_open(path, &tmp);
+	if (!f)
+		return -1;
+	return atomic_commit(f, tmp, path, dps_plot_gnuplot(p, f) == 0);
 }

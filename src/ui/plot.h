@@ -161,6 +161,10 @@ int dps_plot_write_tsv(const dps_plot *p, const char *path);
  * unchanged in any terminal: `gnuplot -p path` or `load "path"`. */
 int dps_plot_write_gnuplot(const dps_plot *p, const char *path);
 
+/* The texts of those two files, to f; 0, or -1 on a write error. */
+int dps_plot_tsv(const dps_plot *p, FILE *f);
+int dps_plot_gnuplot(const dps_plot *p, FILE *f);
+
 /* ------------------------------------------------------------------------
  * The pendulum drawn as two rods (mode shapes, Fig. 7; animation).
  * ---------------------------------------------------------------------- */

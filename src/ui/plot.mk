@@ -2,7 +2,8 @@
 # The pure plotting core (no terminal, no globals) and the viewer, in one
 # library the program and the tests link.
 noinst_LIBRARIES += src/ui/libdpsplot.a
-src_ui_libdpsplot_a_SOURCES = \
+# everything but the curses shell (the fuzz harness has its own)
+PLOT_CORE_SOURCES = \
 	src/ui/plot.h \
 	src/ui/grid.c src/ui/grid.h \
 	src/ui/ticks.c src/ui/ticks.h \
@@ -11,5 +12,6 @@ src_ui_libdpsplot_a_SOURCES = \
 	src/ui/layout.c src/ui/layout.h \
 	src/ui/textplot.c \
 	src/ui/export.c \
-	src/ui/viewer.c src/ui/viewer.h
+	src/ui/view.c src/ui/view.h
+src_ui_libdpsplot_a_SOURCES = $(PLOT_CORE_SOURCES) src/ui/viewer.c src/ui/viewer.h
 PLOT_LIBS = src/ui/libdpsplot.a $(NCURSESW_LIBS) -lm

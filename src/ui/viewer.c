@@ -1,6 +1,7 @@
 /* viewer.c: the ncurses viewer: enters curses with newterm() (never
  * initscr, which exits on failure), draws a rendered dps_grid cell by
- * cell, handles keys, and always leaves with endwin(). */
+ * cell, turns curses' keys into the view's (view.c holds what they do),
+ * and always leaves with endwin(). */
 #if !defined _XOPEN_SOURCE || _XOPEN_SOURCE < 700
 #undef _XOPEN_SOURCE
 #define _XOPEN_SOURCE 700
@@ -19,10 +20,9 @@
 #include <curses.h>
 #include <term.h>
 
+#include "ui/view.h"
 #include "ui/viewer.h"
 
-#define KEY_CTRL_C 3
-#define KEY_ESCAPE 27
 #define POLL_MS 100
 
 static SCREEN *screen;
@@ -125,46 +125,6 @@ static double now_seconds(void)
 	return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
-/* ------------------------------------------------------------------------
- * The view: what is shown and how.
- * ---------------------------------------------------------------------- */
-typedef struct {
-	const dps_view_opts *opts;
-	const dps_plot *plot;        /* the plot, or the current frame */
-	dps_plot frame;
-	dps_frame_fn frame_fn;
-	void *frame_ud;
-	size_t k, nframes;
-	double fps, due;
-	int paused;
-	int zoomed;                  /* the ranges below replace the plot's */
-	double x0, x1, y0, y1;
-	int legend, grid, help;
-	char message[1200];
-	int fast_errors;             /* ERR returned long before the timeout */
-} view;
-
-static dps_render_opts view_render_opts(const view *v)
-{
-	dps_render_opts ro;
-	dps_render_opts_init(&ro);
-	ro.width = COLS;
-	ro.height = LINES - 1;      /* the last line is the status line */
-	ro.utf8 = locale_is_utf8();
-	ro.colour = screen_colours;
-	ro.legend = v->legend;
-	ro.grid = v->grid;
-	return ro;
-}
-
-static dps_plot view_plot(const view *v)
-{
-	dps_plot p = *v->plot;
-	if (v->zoomed)
-		p.xmin = v->x0, p.xmax = v->x1, p.ymin = v->y0, p.ymax = v->y1;
-	return p;
-}
-
 static short colour_of(unsigned char c)
 {
 	return c == DPS_COLOUR_DEFAULT ? -1 : (short)(c - 1);
@@ -187,24 +147,7 @@ static void put_cell(int y, int x, const dps_cell *c)
 static void draw_status(const view *v)
 {
 	char line[1600];
-	int n = 0;
-	if (v->nframes)
-		n = snprintf(line, sizeof line, " frame %zu/%zu  %.3g fps%s  ", v->k + 1, v->nframes,
-		             v->fps, v->paused ? "  paused" : "");
-	if (v->message[0]) {
-		snprintf(line + n, sizeof line - (size_t)n, "%s", v->message);
-	} else if (v->help) {
-		snprintf(line + n, sizeof line - (size_t)n, "%s",
-		         v->nframes ? "q back  space pause  . step  > faster  < slower  arrows pan  + - zoom  a auto  l legend  g grid  s save"
-		                    : "q back  arrows pan  + - zoom  a auto  l legend  g grid  s save TSV  h help");
-	} else {
-		dps_render_opts ro = view_render_opts(v);
-		dps_plot p = view_plot(v);
-		double x0, x1, y0, y1;
-		dps_plot_ranges(&p, &ro, &x0, &x1, &y0, &y1);
-		snprintf(line + n, sizeof line - (size_t)n, "x %.4g..%.4g  y %.4g..%.4g  h help  q back",
-		         x0, x1, y0, y1);
-	}
+	view_status(v, line, sizeof line);
 	attron(A_REVERSE);
 	mvhline(LINES - 1, 0, ' ', COLS);
 	mvaddnstr(LINES - 1, 0, line, COLS);
@@ -215,15 +158,14 @@ static void draw_status(const view *v)
 static int view_draw(view *v)
 {
 	erase();
-	if (COLS < 20 || LINES < 8) {
+	view_resize(v, COLS, LINES);
+	if (view_too_small(v)) {
 		mvaddnstr(0, 0, "window too small", COLS);
 		refresh();
 		return 0;
 	}
-	dps_render_opts ro = view_render_opts(v);
-	dps_plot p = view_plot(v);
 	dps_grid g;
-	int rc = dps_plot_render(&p, &ro, &g);
+	int rc = view_render(v, &g);
 	for (int y = 0; rc == 0 && y < g.h && y < LINES - 1; y++)
 		for (int x = 0; x < g.w && x < COLS; x++)
 			put_cell(y, x, &g.cells[y * g.w + x]);
@@ -233,37 +175,10 @@ static int view_draw(view *v)
 	return rc;
 }
 
-/* Fix the ranges to what is shown now, so zoom and pan can move them. */
-static void view_fix_ranges(view *v)
-{
-	if (v->zoomed)
-		return;
-	dps_render_opts ro = view_render_opts(v);
-	dps_plot_ranges(v->plot, &ro, &v->x0, &v->x1, &v->y0, &v->y1);
-	v->zoomed = 1;
-}
-
-static void view_zoom(view *v, double factor)
-{
-	view_fix_ranges(v);
-	double cx = 0.5 * (v->x0 + v->x1), hx = 0.5 * (v->x1 - v->x0) * factor;
-	double cy = 0.5 * (v->y0 + v->y1), hy = 0.5 * (v->y1 - v->y0) * factor;
-	if (hx < 1e-300 * fmax(1, fabs(cx)) || hy < 1e-300 * fmax(1, fabs(cy)) || !isfinite(hx) || !isfinite(hy))
-		return;
-	v->x0 = cx - hx, v->x1 = cx + hx, v->y0 = cy - hy, v->y1 = cy + hy;
-}
-
-static void view_pan(view *v, double fx, double fy)
-{
-	view_fix_ranges(v);
-	double dx = fx * (v->x1 - v->x0), dy = fy * (v->y1 - v->y0);
-	v->x0 += dx, v->x1 += dx, v->y0 += dy, v->y1 += dy;
-}
-
 /* The data as PREFIX-N.tsv, N the first free number. */
-static void view_save(view *v)
+static void view_save(view *v, const dps_view_opts *o)
 {
-	const char *prefix = v->opts && v->opts->save_prefix ? v->opts->save_prefix : "dps-plot";
+	const char *prefix = o && o->save_prefix ? o->save_prefix : "dps-plot";
 	char name[1024];
 	for (int n = 1; n < 10000; n++) {
 		snprintf(name, sizeof name, "%s-%d.tsv", prefix, n);
@@ -276,110 +191,73 @@ static void view_save(view *v)
 		snprintf(v->message, sizeof v->message, "cannot save %s: %s", name, strerror(errno));
 }
 
-static int view_load_frame(view *v)
-{
-	dps_plot_init(&v->frame);
-	if (v->frame_fn(v->frame_ud, v->k, &v->frame) < 0)
-		return -1;
-	v->plot = &v->frame;
-	return 0;
-}
-
-static int view_step(view *v)
-{
-	v->k = (v->k + 1) % v->nframes;
-	return view_load_frame(v);
-}
-
 enum { KEY_TICK = -2, KEY_QUIT = -3 };
+
+/* curses' keys as the view's. */
+static int view_key_of(int ch)
+{
+	switch (ch) {
+	case KEY_LEFT: return VIEW_KEY_LEFT;
+	case KEY_RIGHT: return VIEW_KEY_RIGHT;
+	case KEY_UP: return VIEW_KEY_UP;
+	case KEY_DOWN: return VIEW_KEY_DOWN;
+	case KEY_RESIZE: return VIEW_KEY_RESIZE;
+	default: return ch;
+	}
+}
 
 /* The next key; KEY_TICK when a poll or frame time passed, KEY_QUIT when
  * the input has ended (getch() gives ERR at once, again and again: a
  * closed tty must not spin). */
-static int view_read_key(view *v)
+static int view_read_key(const view *v, const dps_view_opts *o, int *fast_errors)
 {
-	int ms = -1;
-	if (v->nframes && !v->paused) {
-		ms = (int)ceil(1000 * (v->due - now_seconds()));
-		ms = ms < 1 ? 1 : ms > POLL_MS ? POLL_MS : ms;
-	} else if (v->opts && v->opts->interrupt) {
+	int ms = view_wait_ms(v, now_seconds());
+	if (o && o->interrupt && (ms < 0 || ms > POLL_MS))
 		ms = POLL_MS;
-	}
+	if (ms > POLL_MS)
+		ms = POLL_MS;
 	timeout(ms);
 	double t0 = now_seconds();
 	int ch = getch();
 	if (ch != ERR) {
-		v->fast_errors = 0;
-		return ch;
+		*fast_errors = 0;
+		return view_key_of(ch);
 	}
 	if (ms < 0)
 		return KEY_QUIT;
-	if (now_seconds() - t0 < 0.5e-3 * ms && ++v->fast_errors > 20)
+	if (now_seconds() - t0 < 0.5e-3 * ms && ++*fast_errors > 20)
 		return KEY_QUIT;
 	return KEY_TICK;
 }
 
-static dps_view_status view_run(view *v)
+static dps_view_status view_run(view *v, const dps_view_opts *o)
 {
-	dps_view_status st = screen_enter();
-	if (st != DPS_VIEW_OK)
-		return st;
-	v->legend = 1;
-	v->due = now_seconds() + 1 / v->fps;
+	int fast_errors = 0;
+	dps_view_status st = DPS_VIEW_OK;
 	for (;;) {
 		if (view_draw(v) < 0) {
 			st = DPS_VIEW_ENOMEM;
 			break;
 		}
-		int ch = view_read_key(v);
-		if (v->opts && v->opts->interrupt && *v->opts->interrupt) {
+		int ch = view_read_key(v, o, &fast_errors);
+		if (o && o->interrupt && *o->interrupt) {
 			st = DPS_VIEW_INTERRUPTED;
 			break;
 		}
-		if (ch != KEY_TICK && ch != KEY_RESIZE)
-			v->message[0] = 0;
-		if (ch == KEY_QUIT || ch == 'q' || ch == KEY_ESCAPE)
+		if (ch == KEY_QUIT)
 			break;
-		if (ch == KEY_CTRL_C) {
+		view_action act = ch == KEY_TICK ? view_time(v, now_seconds()) : view_key(v, ch, now_seconds());
+		if (act == VIEW_SAVE) {
+			view_save(v, o);
+			act = view_time(v, now_seconds());
+		}
+		if (act == VIEW_QUIT)
+			break;
+		if (act == VIEW_INTERRUPT) {
 			st = DPS_VIEW_INTERRUPTED;
 			break;
 		}
-		int frame_failed = 0;
-		switch (ch) {
-		case KEY_LEFT: view_pan(v, -0.1, 0); break;
-		case KEY_RIGHT: view_pan(v, 0.1, 0); break;
-		case KEY_UP: view_pan(v, 0, 0.1); break;
-		case KEY_DOWN: view_pan(v, 0, -0.1); break;
-		case '+': case '=': view_zoom(v, 0.8); break;
-		case '-': case '_': view_zoom(v, 1.25); break;
-		case 'a': v->zoomed = 0; break;
-		case 'l': v->legend = !v->legend; break;
-		case 'g': v->grid = !v->grid; break;
-		case 'h': v->help = !v->help; break;
-		case 's': view_save(v); break;
-		case ' ':
-			if (v->nframes) {
-				v->paused = !v->paused;
-				v->due = now_seconds() + 1 / v->fps;
-			}
-			break;
-		case '.': case 'n':
-			if (v->nframes) {
-				v->paused = 1;
-				frame_failed = view_step(v) < 0;
-			}
-			break;
-		case '>': if (v->fps < 60) v->fps *= 1.5; break;
-		case '<': if (v->fps > 0.2) v->fps /= 1.5; break;
-		default: break;
-		}
-		if (v->nframes && !v->paused && now_seconds() >= v->due) {
-			v->due += 1 / v->fps;
-			if (v->due < now_seconds())
-				v->due = now_seconds() + 1 / v->fps;
-			frame_failed = view_step(v) < 0;
-		}
-		if (frame_failed) {
+		if (act == VIEW_ENOMEM) {
 			st = DPS_VIEW_ENOMEM;
 			break;
 		}
@@ -390,12 +268,12 @@ static dps_view_status view_run(view *v)
 
 dps_view_status dps_view_plot(const dps_plot *p, const dps_view_opts *o)
 {
+	dps_view_status st = screen_enter();
+	if (st != DPS_VIEW_OK)
+		return st;
 	view v;
-	memset(&v, 0, sizeof v);
-	v.opts = o;
-	v.plot = p;
-	v.fps = 1;
-	return view_run(&v);
+	view_init_plot(&v, p, COLS, LINES, locale_is_utf8(), screen_colours, now_seconds());
+	return view_run(&v, o);
 }
 
 dps_view_status dps_view_animate(dps_frame_fn frame, void *ud, size_t nframes, double fps,
@@ -404,13 +282,12 @@ dps_view_status dps_view_animate(dps_frame_fn frame, void *ud, size_t nframes, d
 	if (nframes == 0)
 		return DPS_VIEW_OK;
 	view v;
-	memset(&v, 0, sizeof v);
-	v.opts = o;
-	v.frame_fn = frame;
-	v.frame_ud = ud;
-	v.nframes = nframes;
-	v.fps = fps > 0 && isfinite(fps) ? fps : 10;
-	if (view_load_frame(&v) < 0)
+	if (view_init_animation(&v, frame, ud, nframes, fps, 80, 24, locale_is_utf8(), 0, now_seconds()) < 0)
 		return DPS_VIEW_ENOMEM;
-	return view_run(&v);
+	dps_view_status st = screen_enter();
+	if (st != DPS_VIEW_OK)
+		return st;
+	v.colour = screen_colours;
+	v.due = now_seconds() + 1 / v.fps;
+	return view_run(&v, o);
 }

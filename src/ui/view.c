@@ -1,0 +1,200 @@
+/* view.c: the viewer's state and keys (view.h): the ranges that zoom and
+ * pan move, the toggles, the frame clock of an animation and the text of
+ * the status line.  No curses and no clock of its own: the shell passes
+ * keys, the time and the screen size in. */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "ui/view.h"
+
+#define KEY_CTRL_C 3
+#define KEY_ESCAPE 27
+
+static void view_base(view *v, int width, int height, int utf8, int colour)
+{
+	memset(v, 0, sizeof *v);
+	v->width = width, v->height = height;
+	v->utf8 = utf8, v->colour = colour;
+	v->legend = 1;
+	v->fps = 1;
+}
+
+void view_init_plot(view *v, const dps_plot *p, int width, int height, int utf8, int colour, double now)
+{
+	view_base(v, width, height, utf8, colour);
+	v->plot = p;
+	v->due = now + 1 / v->fps;
+}
+
+static int view_load_frame(view *v)
+{
+	dps_plot_init(&v->frame);
+	if (v->frame_fn(v->frame_ud, v->k, &v->frame) < 0)
+		return -1;
+	v->plot = &v->frame;
+	return 0;
+}
+
+int view_init_animation(view *v, dps_frame_fn fn, void *ud, size_t nframes, double fps,
+                        int width, int height, int utf8, int colour, double now)
+{
+	view_base(v, width, height, utf8, colour);
+	v->frame_fn = fn;
+	v->frame_ud = ud;
+	v->nframes = nframes;
+	v->fps = fps > 0 && isfinite(fps) ? fps : 10;
+	v->due = now + 1 / v->fps;
+	return view_load_frame(v);
+}
+
+void view_resize(view *v, int width, int height)
+{
+	v->width = width, v->height = height;
+}
+
+static dps_render_opts view_render_opts(const view *v)
+{
+	dps_render_opts ro;
+	dps_render_opts_init(&ro);
+	ro.width = v->width;
+	ro.height = v->height - 1;      /* the last line is the status line */
+	ro.utf8 = v->utf8;
+	ro.colour = v->colour;
+	ro.legend = v->legend;
+	ro.grid = v->grid;
+	return ro;
+}
+
+static dps_plot view_plot(const view *v)
+{
+	dps_plot p = *v->plot;
+	if (v->zoomed)
+		p.xmin = v->x0, p.xmax = v->x1, p.ymin = v->y0, p.ymax = v->y1;
+	return p;
+}
+
+int view_too_small(const view *v)
+{
+	return v->width < 20 || v->height < 8;
+}
+
+int view_render(const view *v, dps_grid *g)
+{
+	dps_render_opts ro = view_render_opts(v);
+	dps_plot p = view_plot(v);
+	return dps_plot_render(&p, &ro, g);
+}
+
+void view_status(const view *v, char *line, size_t size)
+{
+	int n = 0;
+	if (v->nframes)
+		n = snprintf(line, size, " frame %zu/%zu  %.3g fps%s  ", v->k + 1, v->nframes,
+		             v->fps, v->paused ? "  paused" : "");
+	if (n < 0 || (size_t)n >= size)
+		return;
+	if (v->message[0]) {
+		snprintf(line + n, size - (size_t)n, "%s", v->message);
+	} else if (v->help) {
+		snprintf(line + n, size - (size_t)n, "%s",
+		         v->nframes ? "q back  space pause  . step  > faster  < slower  arrows pan  + - zoom  a auto  l legend  g grid  s save"
+		                    : "q back  arrows pan  + - zoom  a auto  l legend  g grid  s save TSV  h help");
+	} else {
+		dps_render_opts ro = view_render_opts(v);
+		dps_plot p = view_plot(v);
+		double x0, x1, y0, y1;
+		dps_plot_ranges(&p, &ro, &x0, &x1, &y0, &y1);
+		snprintf(line + n, size - (size_t)n, "x %.4g..%.4g  y %.4g..%.4g  h help  q back",
+		         x0, x1, y0, y1);
+	}
+}
+
+/* Fix the ranges to what is shown now, so zoom and pan can move them. */
+static void view_fix_ranges(view *v)
+{
+	if (v->zoomed)
+		return;
+	dps_render_opts ro = view_render_opts(v);
+	dps_plot_ranges(v->plot, &ro, &v->x0, &v->x1, &v->y0, &v->y1);
+	v->zoomed = 1;
+}
+
+static void view_zoom(view *v, double factor)
+{
+	view_fix_ranges(v);
+	double cx = 0.5 * (v->x0 + v->x1), hx = 0.5 * (v->x1 - v->x0) * factor;
+	double cy = 0.5 * (v->y0 + v->y1), hy = 0.5 * (v->y1 - v->y0) * factor;
+	if (hx < 1e-300 * fmax(1, fabs(cx)) || hy < 1e-300 * fmax(1, fabs(cy)) || !isfinite(hx) || !isfinite(hy))
+		return;
+	v->x0 = cx - hx, v->x1 = cx + hx, v->y0 = cy - hy, v->y1 = cy + hy;
+}
+
+static void view_pan(view *v, double fx, double fy)
+{
+	view_fix_ranges(v);
+	double dx = fx * (v->x1 - v->x0), dy = fy * (v->y1 - v->y0);
+	v->x0 += dx, v->x1 += dx, v->y0 += dy, v->y1 += dy;
+}
+
+static int view_step(view *v)
+{
+	v->k = (v->k + 1) % v->nframes;
+	return view_load_frame(v);
+}
+
+view_action view_key(view *v, int key, double now)
+{
+	if (key != VIEW_KEY_RESIZE)
+		v->message[0] = 0;
+	switch (key) {
+	case 'q': case KEY_ESCAPE: return VIEW_QUIT;
+	case KEY_CTRL_C: return VIEW_INTERRUPT;
+	case 's': return VIEW_SAVE;
+	case VIEW_KEY_LEFT: view_pan(v, -0.1, 0); break;
+	case VIEW_KEY_RIGHT: view_pan(v, 0.1, 0); break;
+	case VIEW_KEY_UP: view_pan(v, 0, 0.1); break;
+	case VIEW_KEY_DOWN: view_pan(v, 0, -0.1); break;
+	case '+': case '=': view_zoom(v, 0.8); break;
+	case '-': case '_': view_zoom(v, 1.25); break;
+	case 'a': v->zoomed = 0; break;
+	case 'l': v->legend = !v->legend; break;
+	case 'g': v->grid = !v->grid; break;
+	case 'h': v->help = !v->help; break;
+	case ' ':
+		if (v->nframes) {
+			v->paused = !v->paused;
+			v->due = now + 1 / v->fps;
+		}
+		break;
+	case '.': case 'n':
+		if (v->nframes) {
+			v->paused = 1;
+			if (view_step(v) < 0)
+				return VIEW_ENOMEM;
+		}
+		break;
+	case '>': if (v->fps < 60) v->fps *= 1.5; break;
+	case '<': if (v->fps > 0.2) v->fps /= 1.5; break;
+	default: break;
+	}
+	return view_time(v, now);
+}
+
+view_action view_time(view *v, double now)
+{
+	if (!v->nframes || v->paused || now < v->due)
+		return VIEW_REDRAW;
+	v->due += 1 / v->fps;
+	if (v->due < now)
+		v->due = now + 1 / v->fps;
+	return view_step(v) < 0 ? VIEW_ENOMEM : VIEW_REDRAW;
+}
+
+int view_wait_ms(const view *v, double now)
+{
+	if (!v->nframes || v->paused)
+		return -1;
+	double ms = ceil(1000 * (v->due - now));
+	return ms < 1 ? 1 : ms > 1e6 ? 1000000 : (int)ms;
+}
