@@ -1,11 +1,19 @@
-/* fuzz_script.c: the libFuzzer harness of the language.  Each input is a
- * script: lexed, parsed and run in a fresh interpreter under a work cap
- * (dps_interp.work_limit), with file access off and all output discarded. */
+/* fuzz_script.c: the libFuzzer harness of the language and its plots.
+ * Each input is a script: lexed, parsed and run in a fresh interpreter
+ * under a work cap (dps_interp.work_limit), with file access off and all
+ * output discarded.  plot and animate draw as text, or, when the input has
+ * a `#keys` line, in the headless viewer driven by those keys; export= and
+ * save= produce their file's text without writing a file. */
+#include <locale.h>
 #include <stdint.h>
 #include <stdio.h>
+#include <string.h>
 
+#include "fuzz/headless_viewer.h"
 #include "lang/eval.h"
 #include "lang/readfile.h"
+#include "ui/cmd_plot.h"
+#include "ui/plot.h"
 
 /* About 0.1 s of the slowest work per input under the sanitizers. */
 #define FUZZ_WORK_LIMIT 1e5
@@ -15,7 +23,24 @@ extern int dps_show_warnings;
 int LLVMFuzzerInitialize(int *argc, char ***argv);
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 
+/* The plot files, linked with -Wl,--wrap (fuzz.mk): their text is made
+ * and thrown away, no file is touched. */
+int __wrap_dps_plot_write_tsv(const dps_plot *p, const char *path);
+int __wrap_dps_plot_write_gnuplot(const dps_plot *p, const char *path);
+
 static FILE *sink;
+
+int __wrap_dps_plot_write_tsv(const dps_plot *p, const char *path)
+{
+	(void)path;
+	return dps_plot_tsv(p, sink);
+}
+
+int __wrap_dps_plot_write_gnuplot(const dps_plot *p, const char *path)
+{
+	(void)path;
+	return dps_plot_gnuplot(p, sink);
+}
 
 int LLVMFuzzerInitialize(int *argc, char ***argv)
 {
@@ -23,7 +48,27 @@ int LLVMFuzzerInitialize(int *argc, char ***argv)
 	sink = fopen("/dev/null", "w");
 	dps_file_access = 0;      /* inputs may name any path: read or write none */
 	dps_show_warnings = 0;
+	setlocale(LC_CTYPE, "C.UTF-8");   /* text plots in UTF-8 (the viewer does ASCII too) */
+	if (dps_builtins_register(dps_plot_commands) != 0)
+		return -1;
 	return sink ? 0 : -1;
+}
+
+/* The key script: the rest of the first line that starts with "#keys"
+ * (a comment to the language). */
+static const uint8_t *find_keys(const uint8_t *data, size_t size, size_t *n)
+{
+	static const char mark[] = "#keys";
+	const size_t m = sizeof mark - 1;
+	for (size_t i = 0; i + m <= size; i++) {
+		if ((i > 0 && data[i - 1] != '\n') || memcmp(data + i, mark, m) != 0)
+			continue;
+		const uint8_t *k = data + i + m, *end = memchr(k, '\n', size - i - m);
+		*n = (size_t)((end ? end : data + size) - k);
+		return k;
+	}
+	*n = 0;
+	return NULL;
 }
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
@@ -31,8 +76,11 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 	dps_interp *in = dps_interp_new(0, NULL);
 	if (!in)
 		return 0;
+	size_t nkeys;
+	const uint8_t *keys = find_keys(data, size, &nkeys);
+	headless_viewer_start(sink, keys, nkeys);
 	in->out = in->text = sink;
-	in->plot_mode = PLOT_NONE;
+	in->plot_mode = keys ? PLOT_TUI : PLOT_TEXT;
 	in->work_limit = FUZZ_WORK_LIMIT;
 	const dps_source *src = dps_source_add("<fuzz>", NULL, (const char *)data, size);
 	if (src && dps_run_source(in, src))
