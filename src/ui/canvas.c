@@ -90,17 +90,27 @@ static int clip_side(double den, double num, double *t0, double *t1)
 	return 1;
 }
 
+/* A clipped end as a pixel index in [-1, n]: within [-0.5, n - 0.5] in
+ * exact arithmetic, and kept near when rounding disagrees (as it does by
+ * far more than a pixel for a segment between two points 1e300 pixels
+ * away, whose position near the canvas their own precision does not fix). */
+static int clipped_index(double v, int n)
+{
+	return !(v > -1) ? -1 : v >= n ? n : (int)lround(v);
+}
+
 void canvas_line(canvas *c, double x0, double y0, double x1, double y1, canvas_pen *pen)
 {
-	if (!isfinite(x0) || !isfinite(y0) || !isfinite(x1) || !isfinite(y1))
-		return;
 	double dx = x1 - x0, dy = y1 - y0, t0 = 0, t1 = 1;
+	/* not finite, or so far apart (beyond 1e307 pixels) that dx overflows */
+	if (!isfinite(dx) || !isfinite(dy))
+		return;
 	double xmax = c->w * c->sx - 0.5, ymax = c->h * c->sy - 0.5;
 	if (!clip_side(-dx, x0 + 0.5, &t0, &t1) || !clip_side(dx, xmax - x0, &t0, &t1)
 	    || !clip_side(-dy, y0 + 0.5, &t0, &t1) || !clip_side(dy, ymax - y0, &t0, &t1))
 		return;
-	int ax = (int)lround(x0 + t0 * dx), ay = (int)lround(y0 + t0 * dy);
-	int bx = (int)lround(x0 + t1 * dx), by = (int)lround(y0 + t1 * dy);
+	int ax = clipped_index(x0 + t0 * dx, c->w * c->sx), ay = clipped_index(y0 + t0 * dy, c->h * c->sy);
+	int bx = clipped_index(x0 + t1 * dx, c->w * c->sx), by = clipped_index(y0 + t1 * dy, c->h * c->sy);
 	int sx = ax < bx ? 1 : -1, sy = ay < by ? 1 : -1;
 	int ddx = abs(bx - ax), ddy = -abs(by - ay), err = ddx + ddy;
 	for (;;) {

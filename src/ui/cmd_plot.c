@@ -129,6 +129,28 @@ static int opt_num(dps_call *c, const char *name, double *out)
 	return 0;
 }
 
+/* A whole number from lo to hi (hi = INFINITY: no upper end); *out is
+ * left as it is when the option is absent. */
+static int opt_count(dps_call *c, const char *name, double lo, double hi, double *out)
+{
+	size_t at;
+	const value *v = named(c, name, &at);
+	if (!v)
+		return 0;
+	if (v->kind != V_NUM)
+		return bad_extra(c, at, name, "must be a number");
+	double x = v->num;
+	if (x >= lo && x <= hi && x == floor(x)) {
+		*out = x;
+		return 0;
+	}
+	if (isinf(hi))
+		return dps_fail(c->in, c->extra_loc[at], "%s: %s must be a whole number, at least %g (it is %g)",
+		                c->b->name, name, lo, x);
+	return dps_fail(c->in, c->extra_loc[at], "%s: %s must be a whole number from %g to %g (it is %g)",
+	                c->b->name, name, lo, hi, x);
+}
+
 /* A list of numbers as a malloc'd array (a number counts as a list of one). */
 static int numbers(dps_call *c, size_t at, value v, double **out, size_t *n)
 {
@@ -202,6 +224,87 @@ static int column(dps_call *c, size_t at, const dps_table *t, const char *name, 
 	return 0;
 }
 
+/* A row of a table and its value in the column that groups the rows. */
+typedef struct {
+	double key;
+	size_t row;
+} keyed_row;
+
+/* By key (nan after every number, all nans one group), then by row. */
+static int keyed_row_cmp(const void *pa, const void *pb)
+{
+	const keyed_row *a = pa, *b = pb;
+	int na = isnan(a->key), nb = isnan(b->key);
+	if (na != nb)
+		return na - nb;
+	if (!na && a->key != b->key)
+		return a->key < b->key ? -1 : 1;
+	return (a->row > b->row) - (a->row < b->row);
+}
+
+/* A group of rows: sorted[begin..end), in row order from first. */
+typedef struct {
+	size_t begin, end, first;
+} row_group;
+
+/* Groups in the order of their first row. */
+static int row_group_cmp(const void *pa, const void *pb)
+{
+	size_t a = ((const row_group *)pa)->first, b = ((const row_group *)pb)->first;
+	return (a > b) - (a < b);
+}
+
+/* The points (x, y) split by the value of g, one series per value, in the
+ * order of first appearance, labelled "NAME value": a list, or VNONE on
+ * no memory.  Sorting keeps it O(n log n) (a million distinct values are
+ * a million series, made in a second). */
+static value split_by(const double *x, const double *y, const double *g, size_t n, const char *name,
+                      dps_plot_style style)
+{
+	keyed_row *sorted = malloc((n ? n : 1) * sizeof *sorted);
+	row_group *groups = malloc((n ? n : 1) * sizeof *groups);
+	value list = value_list(4);
+	if (!sorted || !groups || !list.o)
+		goto fail;
+	for (size_t i = 0; i < n; i++)
+		sorted[i] = (keyed_row){g[i], i};
+	qsort(sorted, n, sizeof *sorted, keyed_row_cmp);
+	size_t ngroups = 0;
+	for (size_t i = 0; i < n; i++)
+		if (i == 0 || keyed_row_cmp(&(keyed_row){sorted[i - 1].key, 0}, &(keyed_row){sorted[i].key, 0}) != 0)
+			groups[ngroups++] = (row_group){i, n, sorted[i].row};
+	for (size_t k = 0; k + 1 < ngroups; k++)
+		groups[k].end = groups[k + 1].begin;
+	qsort(groups, ngroups, sizeof *groups, row_group_cmp);
+	for (size_t k = 0; k < ngroups; k++) {
+		size_t m = groups[k].end - groups[k].begin;
+		double *gx = malloc(m * sizeof *gx), *gy = malloc(m * sizeof *gy);
+		if (!gx || !gy) {
+			free(gx);
+			free(gy);
+			goto fail;
+		}
+		for (size_t i = 0; i < m; i++) {
+			size_t row = sorted[groups[k].begin + i].row;
+			gx[i] = x[row];
+			gy[i] = y[row];
+		}
+		char lab[128];
+		snprintf(lab, sizeof lab, "%s %g", name, sorted[groups[k].begin].key);
+		value s = make_series(gx, gy, m, lab, style);
+		if (!s.o || list_push(list, s))
+			goto fail;
+	}
+	free(sorted);
+	free(groups);
+	return list;
+fail:
+	free(sorted);
+	free(groups);
+	value_unref(list);
+	return VNONE;
+}
+
 /* series(x, y) or series(t, "xcol", "ycol"), with label=, style=, and by="col"
  * to split a table into one series per value of a column (a list then). */
 static int fn_series(dps_call *c, value *out)
@@ -245,44 +348,13 @@ static int fn_series(dps_call *c, value *out)
 				free(y);
 				return -1;
 			}
-			/* one series per group, in order of first appearance */
-			value list = value_list(4);
-			char *done = calloc(n ? n : 1, 1);
-			int bad = !list.o || !done;
-			for (size_t i = 0; i < n && !bad; i++) {
-				if (done[i])
-					continue;
-				size_t cnt = 0;
-				for (size_t k = i; k < n; k++)
-					cnt += g[k] == g[i];
-				double *gx = malloc(cnt * sizeof *gx), *gy = malloc(cnt * sizeof *gy);
-				if (!gx || !gy) {
-					free(gx);
-					free(gy);
-					bad = 1;
-					break;
-				}
-				size_t m = 0;
-				for (size_t k = i; k < n; k++)
-					if (g[k] == g[i]) {
-						gx[m] = x[k];
-						gy[m++] = y[k];
-						done[k] = 1;
-					}
-				char lab[128];
-				snprintf(lab, sizeof lab, "%s%s%g", label ? label : by, label ? " " : " ", g[i]);
-				value s = make_series(gx, gy, m, lab, style);
-				if (!s.o || list_push(list, s))
-					bad = 1;
-			}
-			free(done);
+			value list = split_by(x, y, g, n, label ? label : by, style);
 			free(g);
 			free(x);
 			free(y);
-			if (bad) {
-				value_unref(list);
+			int bad = !list.o;
+			if (bad)
 				return call_error(c, -1, "out of memory");
-			}
 			*out = list;
 			return 0;
 		}
@@ -322,23 +394,21 @@ static int fn_rods(dps_call *c, value *out)
 	return out->o ? 0 : call_error(c, -1, "out of memory");
 }
 
-/* Sorted distinct values of a column. */
+static int double_cmp(const void *pa, const void *pb)
+{
+	double a = *(const double *)pa, b = *(const double *)pb;
+	return (a > b) - (a < b);
+}
+
+/* Sorted distinct values of a column of finite numbers (O(n log n)). */
 static size_t distinct(const double *v, size_t n, double *out)
 {
+	memcpy(out, v, n * sizeof *v);
+	qsort(out, n, sizeof *out, double_cmp);
 	size_t m = 0;
-	for (size_t i = 0; i < n; i++) {
-		size_t k;
-		for (k = 0; k < m && out[k] != v[i]; k++)
-			;
-		if (k == m)
-			out[m++] = v[i];
-	}
-	for (size_t i = 1; i < m; i++)
-		for (size_t k = i; k > 0 && out[k - 1] > out[k]; k--) {
-			double t = out[k];
-			out[k] = out[k - 1];
-			out[k - 1] = t;
-		}
+	for (size_t i = 0; i < n; i++)
+		if (m == 0 || out[i] != out[m - 1])
+			out[m++] = out[i];
 	return m;
 }
 
@@ -383,6 +453,12 @@ static int fn_heatmap(dps_call *c, value *out)
 	for (size_t i = 0; i < n; i++) {
 		x[i] = dps_table_get(t, i, (size_t)jx);
 		y[i] = dps_table_get(t, i, (size_t)jy);
+		if (!isfinite(x[i]) || !isfinite(y[i])) {
+			int ix = !isfinite(x[i]);
+			call_error(c, 0, "the table is not a grid: row %zu has %s = %g", i + 1,
+			           ix ? cx : cy, ix ? x[i] : y[i]);
+			goto done;
+		}
 	}
 	size_t nx = distinct(x, n, ux), ny = distinct(y, n, uy);
 	if (nx < 2 || ny < 2 || nx * ny != n) {
@@ -390,12 +466,24 @@ static int fn_heatmap(dps_call *c, value *out)
 		goto done;
 	}
 	grid = malloc(n * sizeof *grid);
-	if (!grid) {
+	char *seen = calloc(n, 1);
+	if (!grid || !seen) {
+		free(seen);
 		call_error(c, -1, "out of memory");
 		goto done;
 	}
-	for (size_t i = 0; i < n; i++)
-		grid[index_in(uy, ny, y[i]) * nx + index_in(ux, nx, x[i])] = dps_table_get(t, i, (size_t)jz);
+	for (size_t i = 0; i < n; i++) {
+		size_t cell = index_in(uy, ny, y[i]) * nx + index_in(ux, nx, x[i]);
+		if (seen[cell]) {
+			free(seen);
+			call_error(c, 0, "the table is not a full grid: row %zu repeats %s = %g, %s = %g", i + 1, cx, x[i],
+			           cy, y[i]);
+			goto done;
+		}
+		seen[cell] = 1;
+		grid[cell] = dps_table_get(t, i, (size_t)jz);
+	}
+	free(seen);
 	if (c->given[4]) {
 		value lv = c->arg[4];
 		if (lv.kind == V_NUM) {
@@ -462,11 +550,33 @@ static void text_size(int fd, double w_opt, double h_opt, int *w, int *h)
 		cols = c ? strtol(c, NULL, 10) : 0;
 		rows = l ? strtol(l, NULL, 10) : 0;
 	}
-	if (w_opt >= 10)
+	if (w_opt > 0)   /* set, and checked by read_opts */
 		cols = (long)w_opt;
-	if (h_opt >= 5)
+	if (h_opt > 0)
 		rows = (long)h_opt;
 	dps_text_size(cols, rows, w, h);
+}
+
+/* The most work drawing p at w x h takes, in the units of the fuzz cap
+ * (eval.h): one per 100 cells, and per point or line one plus one per 100
+ * pixels its segment may cross; a heatmap's contours walk its grid once
+ * per level. */
+static double draw_work(const dps_plot *p, int w, int h)
+{
+	double pixels = 2.0 * w + 4.0 * h, points = (double)(p->nhlines + p->nvlines), cells = (double)w * h;
+	for (size_t k = 0; k < p->nseries; k++)
+		points += (double)p->series[k].n;
+	const dps_heatmap *hm = p->kind == DPS_PLOT_HEATMAP ? p->heatmap : NULL;
+	if (hm)
+		cells += (double)hm->nx * (double)hm->ny * (double)(hm->nlevels + 1);
+	return cells / 100 + points * (1 + pixels / 100);
+}
+
+static int interrupted(dps_call *c)
+{
+	call_error(c, -1, "interrupted");
+	c->in->err.interrupted = 1;
+	return -1;
 }
 
 /* Show p as the --plot mode says.  0, or -1 after an error. */
@@ -477,6 +587,11 @@ static int show(dps_call *c, const dps_plot *p, double w_opt, double h_opt)
 	if (mode == PLOT_NONE)
 		return 0;
 	FILE *f = in->tsv ? in->text : in->out;
+	dps_render_opts o;
+	dps_render_opts_init(&o);
+	text_size(fileno(f), w_opt, h_opt, &o.width, &o.height);
+	if (dps_charge(in, c->loc, draw_work(p, o.width, o.height)))
+		return -1;
 	if (mode == PLOT_AUTO)
 		mode = !in->tsv && isatty(STDOUT_FILENO) && isatty(STDIN_FILENO) ? PLOT_TUI : PLOT_TEXT;
 	if (mode == PLOT_TUI) {
@@ -492,12 +607,13 @@ static int show(dps_call *c, const dps_plot *p, double w_opt, double h_opt)
 		if (st == DPS_VIEW_ENOMEM)
 			return call_error(c, -1, "out of memory");
 	}
-	dps_render_opts o;
-	dps_render_opts_init(&o);
-	text_size(fileno(f), w_opt, h_opt, &o.width, &o.height);
 	o.utf8 = utf8_locale();
 	o.colour = dps_colour_default(isatty(fileno(f)), getenv("TERM"), getenv("NO_COLOR"));
-	if (dps_plot_print(p, &o, f))
+	o.interrupt = &dps_interrupt_flag;
+	int rc = dps_plot_print(p, &o, f);
+	if (rc == DPS_PLOT_INTERRUPTED)
+		return interrupted(c);
+	if (rc)
 		return call_error(c, -1, "cannot draw the plot (out of memory or a write error)");
 	fflush(f);
 	return 0;
@@ -523,6 +639,8 @@ static int range_opt(dps_call *c, const char *name, double r[2])
 		return bad_extra(c, at, name, "must be a list [low, high]");
 	r[0] = as_list(*v)->v[0].num;
 	r[1] = as_list(*v)->v[1].num;
+	if (!isfinite(r[0]) || !isfinite(r[1]))
+		return bad_extra(c, at, name, "must have finite ends");
 	if (!(r[0] < r[1]))
 		return bad_extra(c, at, name, "must have low < high");
 	return 0;
@@ -536,7 +654,17 @@ static int lines_opt(dps_call *c, const char *name, double **out, size_t *n)
 	*n = 0;
 	if (!v)
 		return 0;
-	return numbers(c, at, *v, out, n);
+	if (numbers(c, at, *v, out, n))
+		return -1;
+	for (size_t i = 0; i < *n; i++)
+		if (!isfinite((*out)[i])) {
+			dps_fail(c->in, c->extra_loc[at], "%s: %s: element %zu is %g, not a finite number", c->b->name, name,
+			         i + 1, (*out)[i]);
+			free(*out);
+			*out = NULL;
+			return -1;
+		}
+	return 0;
 }
 
 static int read_opts(dps_call *c, plot_opts *o)
@@ -545,11 +673,18 @@ static int read_opts(dps_call *c, plot_opts *o)
 	o->width = o->height = 0;
 	if (opt_str(c, "title", &o->title) || opt_str(c, "xlabel", &o->xlabel) || opt_str(c, "ylabel", &o->ylabel)
 	    || opt_str(c, "export", &o->export_gp) || opt_str(c, "save", &o->save_tsv)
-	    || opt_num(c, "aspect", &o->aspect) || opt_num(c, "width", &o->width)
-	    || opt_num(c, "height", &o->height) || range_opt(c, "xrange", o->xr) || range_opt(c, "yrange", o->yr))
+	    || opt_num(c, "aspect", &o->aspect)
+	    || opt_count(c, "width", DPS_TEXT_MIN_WIDTH, DPS_TEXT_MAX, &o->width)
+	    || opt_count(c, "height", DPS_TEXT_MIN_HEIGHT, DPS_TEXT_MAX, &o->height)
+	    || range_opt(c, "xrange", o->xr) || range_opt(c, "yrange", o->yr))
 		return -1;
-	if (o->aspect < 0)
-		return call_error(c, -1, "aspect must be >= 0 (1 = equal scales)");
+	/* beyond these the other axis would be shown a million times too long */
+	if (!(o->aspect == 0 || (o->aspect >= 1e-6 && o->aspect <= 1e6))) {
+		size_t at = 0;
+		named(c, "aspect", &at);
+		return dps_fail(c->in, c->extra_loc[at], "%s: aspect must be 0 (fill the area) or from 1e-6 to 1e6 "
+		                "(1 = equal scales; it is %g)", c->b->name, o->aspect);
+	}
 	if (lines_opt(c, "hline", &o->hl, &o->nhl))
 		return -1;
 	if (lines_opt(c, "vline", &o->vl, &o->nvl)) {
@@ -764,16 +899,23 @@ static int cmd_animate(dps_call *c, value *out)
 		return -1;
 	a.lambda = r.lambda;
 	size_t nframes;
-	double fps = 0, step = 0, text_frames = 6;
-	if (opt_num(c, "fps", &fps) || opt_num(c, "step", &step) || opt_num(c, "frames", &text_frames))
+	double fps = 0, step = 1, text_frames = 6;
+	if (opt_num(c, "fps", &fps) || opt_count(c, "step", 1, INFINITY, &step)
+	    || opt_count(c, "frames", 1, INFINITY, &text_frames))
 		return -1;
+	if (named(c, "fps", NULL) && !(fps >= 0.1 && fps <= 100)) {
+		size_t fat = 0;
+		named(c, "fps", &fat);
+		return dps_fail(c->in, c->extra_loc[fat], "animate: fps must be from 0.1 to 100 (it is %g)", fps);
+	}
 	if (what.kind == V_TABLE) {
 		a.sim = as_table(what);
 		if (dps_table_col(a.sim, "phi") < 0 || dps_table_col(a.sim, "psi") < 0 || a.sim->nrows == 0)
 			return dps_fail(c->in, c->extra_loc[at], "animate: the table needs rows with columns phi and psi (from simulate)");
-		a.step = step >= 1 ? (size_t)step : 1;
+		/* a step beyond the table is one frame */
+		a.step = step < (double)a.sim->nrows ? (size_t)step : a.sim->nrows;
 		nframes = (a.sim->nrows + a.step - 1) / a.step;
-		if (fps <= 0)
+		if (fps == 0)
 			fps = 25;
 	} else if (what.kind == V_LIST && as_list(what)->n > 0) {
 		a.sections = as_list(what);
@@ -784,7 +926,7 @@ static int cmd_animate(dps_call *c, value *out)
 				return dps_fail(c->in, c->extra_loc[at], "animate: element %zu is not a poincare table", k + 1);
 		}
 		nframes = a.sections->n;
-		if (fps <= 0)
+		if (fps == 0)
 			fps = 2;
 	} else {
 		return dps_fail(c->in, c->extra_loc[at], "animate: needs a simulate table or a list of poincare tables, not %s",
@@ -816,10 +958,12 @@ static int cmd_animate(dps_call *c, value *out)
 			goto done;
 	}
 	/* text: a sequence of frames, at most `frames` of them, evenly spread */
-	size_t shown = text_frames >= 1 ? (size_t)text_frames : 1;
-	if (shown > nframes)
-		shown = nframes;
+	size_t shown = text_frames < (double)nframes ? (size_t)text_frames : nframes;
 	for (size_t i = 0; i < shown && rc == 0; i++) {
+		if (dps_interrupt_flag) {
+			rc = interrupted(c);
+			break;
+		}
 		size_t k = shown == 1 ? 0 : i * (nframes - 1) / (shown - 1);
 		dps_plot p;
 		dps_plot_init(&p);

@@ -4,6 +4,7 @@
 #include <math.h>
 
 #include "ui/contour.h"
+#include "ui/scale.h"
 
 /* Where z = level on the edge from corner a to corner b, as a fraction. */
 static double edge_frac(double za, double zb, double level)
@@ -11,12 +12,25 @@ static double edge_frac(double za, double zb, double level)
 	return za == zb ? 0.5 : (level - za) / (zb - za);
 }
 
+/* x and y at fractional grid indices; the plain formula while it cannot
+ * overflow (extents near +-DBL_MAX), so ordinary maps stay as they were. */
+static double grid_x(const dps_heatmap *h, double fi)
+{
+	double d = (h->x1 - h->x0) / (double)(h->nx - 1);
+	return isfinite(d) ? h->x0 + fi * d : scale_at(h->x0, h->x1, fi / (double)(h->nx - 1));
+}
+
+static double grid_y(const dps_heatmap *h, double fj)
+{
+	double d = (h->y1 - h->y0) / (double)(h->ny - 1);
+	return isfinite(d) ? h->y0 + fj * d : scale_at(h->y0, h->y1, fj / (double)(h->ny - 1));
+}
+
 void contour_level(const dps_heatmap *h, double level,
                    void (*seg)(void *ud, double xa, double ya, double xb, double yb), void *ud)
 {
 	if (h->nx < 2 || h->ny < 2)
 		return;
-	double dx = (h->x1 - h->x0) / (double)(h->nx - 1), dy = (h->y1 - h->y0) / (double)(h->ny - 1);
 	for (size_t j = 0; j + 1 < h->ny; j++) {
 		for (size_t i = 0; i + 1 < h->nx; i++) {
 			/* corners counter-clockwise from (i, j) */
@@ -65,8 +79,8 @@ void contour_level(const dps_heatmap *h, double level,
 			}
 			for (int p = 0; p < npair; p++) {
 				int a = pair[p][0], b = pair[p][1];
-				seg(ud, h->x0 + ((double)i + ex[a]) * dx, h->y0 + ((double)j + ey[a]) * dy,
-				    h->x0 + ((double)i + ex[b]) * dx, h->y0 + ((double)j + ey[b]) * dy);
+				seg(ud, grid_x(h, (double)i + ex[a]), grid_y(h, (double)j + ey[a]),
+				    grid_x(h, (double)i + ex[b]), grid_y(h, (double)j + ey[b]));
 			}
 		}
 	}

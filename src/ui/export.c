@@ -13,7 +13,7 @@
 #include <unistd.h>
 
 #include "ui/layout.h"
-#include "ui/ticks.h"
+#include "ui/scale.h"
 
 /* An open temporary beside path; NULL (errno set) on failure. */
 static FILE *atomic_open(const char *path, char **tmp)
@@ -219,7 +219,7 @@ static void gp_text(FILE *f, const char *what, const char *s)
 static void gp_range(FILE *f, const char *axis, double lo, double hi, double dlo, double dhi)
 {
 	double a = isfinite(lo) ? lo : dlo, b = isfinite(hi) ? hi : dhi, wa = a, wb = b;
-	ticks_widen(&wa, &wb);
+	scale_widen(&wa, &wb);
 	if (wa != a || wb != b)
 		lo = wa, hi = wb;
 	if (!isfinite(lo) && !isfinite(hi))

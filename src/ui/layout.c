@@ -2,12 +2,14 @@
  * labels, the plot area's canvas, the colour bar of a heatmap and a legend
  * in the emptiest corner (or below the plot when every corner has data). */
 #include <math.h>
+#include <signal.h>
 #include <string.h>
 
 #include "ui/canvas.h"
 #include "ui/contour.h"
 #include "ui/grid.h"
 #include "ui/layout.h"
+#include "ui/scale.h"
 #include "ui/ticks.h"
 
 #define HEAT_LEVELS 6
@@ -105,15 +107,16 @@ static void axis_range(double fixlo, double fixhi, double dlo, double dhi, int m
 		*lo = *hi - 1;
 	else if (!isfinite(*hi))
 		*hi = *lo + 1;
-	ticks_widen(lo, hi);
+	scale_widen(lo, hi);
 	if (!nice || (!alo && !ahi))
 		return;
-	/* one tick fewer: rounding out adds up to one */
+	/* one tick fewer: rounding out adds up to one (but not past DBL_MAX) */
 	double s = ticks_step(*lo, *hi, maxn > 3 ? maxn - 1 : 2);
-	if (alo)
-		*lo = floor(*lo / s + 1e-9) * s + 0.0;
-	if (ahi)
-		*hi = ceil(*hi / s - 1e-9) * s + 0.0;
+	double rlo = floor(*lo / s + 1e-9) * s + 0.0, rhi = ceil(*hi / s - 1e-9) * s + 0.0;
+	if (alo && isfinite(rlo))
+		*lo = rlo;
+	if (ahi && isfinite(rhi))
+		*hi = rhi;
 }
 
 static int yticks_max(int ph)
@@ -124,12 +127,12 @@ static int yticks_max(int ph)
 /* The tick column (x) or row (y) of a value in the inner area. */
 static int tick_col(const layout *L, double v)
 {
-	return (int)lround((v - L->xmin) / (L->xmax - L->xmin) * (L->pw - 1));
+	return (int)lround(scale_frac(v, L->xmin, L->xmax) * (L->pw - 1));
 }
 
 static int tick_row(const layout *L, double v)
 {
-	return (int)lround((L->ymax - v) / (L->ymax - L->ymin) * (L->ph - 1));
+	return (int)lround(scale_frac(v, L->ymax, L->ymin) * (L->ph - 1));
 }
 
 /* x labels, centred under their ticks, keep two blanks between them. */
@@ -153,10 +156,13 @@ static int yticks_fit(const layout *L, const ticks *t)
 }
 
 /* The most ticks up to `want` that fit; if those are fewer than two, the
- * fewest beyond `want` that give two and still fit (a narrow range). */
+ * fewest beyond `want` that give two and still fit (a narrow range).
+ * Beyond TICKS_MAX every count gives the same ticks. */
 static void fit_ticks(const layout *L, double lo, double hi, int want, int most,
                       int (*fits)(const layout *, const ticks *), ticks *t)
 {
+	want = want < TICKS_MAX ? want : TICKS_MAX;
+	most = most < TICKS_MAX ? most : TICKS_MAX;
 	ticks best;
 	best.n = 0;
 	for (int maxn = want; maxn >= 2 && best.n == 0; maxn--) {
@@ -183,7 +189,27 @@ static void z_bounds(const dps_heatmap *h, double *lo, double *hi)
 	for (size_t i = 0; h->z && i < h->nx * h->ny; i++)
 		if (isfinite(h->z[i]))
 			*lo = fmin(*lo, h->z[i]), *hi = fmax(*hi, h->z[i]);
-	ticks_widen(lo, hi);
+	scale_widen(lo, hi);
+}
+
+/* One y unit as long as `aspect` x units: the axis that would be drawn
+ * too long is widened about its middle.  Left as it is when the widened
+ * range would not be drawable (beyond DBL_MAX). */
+static void keep_aspect(double aspect, layout *L)
+{
+	if (!(aspect > 0 && isfinite(aspect)))
+		return;
+	/* x and y cells per unit; a cell is about half as wide as it is tall */
+	double hx = scale_half(L->xmin, L->xmax), hy = scale_half(L->ymin, L->ymax);
+	double ux = L->pw / (2 * hx), uy = 2.0 * L->ph / (2 * hy);
+	double *lo, *hi, half;
+	if (uy > aspect * ux)
+		lo = &L->ymin, hi = &L->ymax, half = L->ph / (aspect * ux);
+	else
+		lo = &L->xmin, hi = &L->xmax, half = 0.5 * aspect * L->pw / uy;
+	double c = 0.5 * *lo + 0.5 * *hi;
+	if (scale_drawable(c - half, c + half))
+		*lo = c - half, *hi = c + half;
 }
 
 static void layout_compute(const dps_plot *p, int w, int h,
@@ -224,17 +250,8 @@ static void layout_compute(const dps_plot *p, int w, int h,
 		L->right = L->left + L->pw + 1;
 		if (pass == 0)
 			axis_range(p->xmin, p->xmax, dx0, dx1, L->pw / 8 + 2, !heat, &L->xmin, &L->xmax);
-		if (p->aspect > 0 && pass == 0) {
-			/* a cell is about half as wide as it is tall */
-			double ux = L->pw / (L->xmax - L->xmin), uy = 2.0 * L->ph / (L->ymax - L->ymin);
-			if (uy > p->aspect * ux) {
-				double r = 2.0 * L->ph / (p->aspect * ux), c = 0.5 * (L->ymin + L->ymax);
-				L->ymin = c - 0.5 * r, L->ymax = c + 0.5 * r;
-			} else {
-				double r = p->aspect * L->pw / uy, c = 0.5 * (L->xmin + L->xmax);
-				L->xmin = c - 0.5 * r, L->xmax = c + 0.5 * r;
-			}
-		}
+		if (p->aspect > 0 && pass == 0)
+			keep_aspect(p->aspect, L);
 	}
 	L->cbar_col = heat ? L->right + 2 : -1;
 	fit_ticks(L, L->xmin, L->xmax, L->pw / 3 + 1, L->pw / 3 + 1, xticks_fit, &L->xt);
@@ -255,16 +272,25 @@ typedef struct {
 	const layout *L;
 	canvas *c;
 	canvas_pen pen;
+	const volatile sig_atomic_t *interrupt;   /* may be NULL */
 } painter;
+
+/* Polled every POLL_EVERY points or lines, and per heatmap row. */
+#define POLL_EVERY 256
+
+static int stopped(const painter *P)
+{
+	return P->interrupt && *P->interrupt;
+}
 
 static double pixel_x(const painter *P, double x)
 {
-	return (x - P->L->xmin) / (P->L->xmax - P->L->xmin) * (P->c->w * P->c->sx - 1);
+	return scale_frac(x, P->L->xmin, P->L->xmax) * (P->c->w * P->c->sx - 1);
 }
 
 static double pixel_y(const painter *P, double y)
 {
-	return (P->L->ymax - y) / (P->L->ymax - P->L->ymin) * (P->c->h * P->c->sy - 1);
+	return scale_frac(y, P->L->ymax, P->L->ymin) * (P->c->h * P->c->sy - 1);
 }
 
 static void paint_segment(void *ud, double xa, double ya, double xb, double yb)
@@ -283,7 +309,8 @@ static int point_cell(const painter *P, double x, double y, int *cx, int *cy)
 	return 1;
 }
 
-static void paint_series(painter *P, const dps_series *s, size_t k)
+/* 0, or -1 when interrupted. */
+static int paint_series(painter *P, const dps_series *s, size_t k)
 {
 	unsigned char colour = series_colour(s, k);
 	P->pen.colour = colour;
@@ -292,6 +319,8 @@ static void paint_series(painter *P, const dps_series *s, size_t k)
 	P->pen.phase = 0;
 	P->pen.drawn = 0;
 	for (size_t i = 0; i < s->n; i++) {
+		if (i % POLL_EVERY == POLL_EVERY - 1 && stopped(P))
+			return -1;
 		double x = series_x(s, i), y = series_y(s, i);
 		if (!isfinite(x) || !isfinite(y))
 			continue;
@@ -309,7 +338,7 @@ static void paint_series(painter *P, const dps_series *s, size_t k)
 		case DPS_STYLE_DOTS: {
 			canvas_pen dot = P->pen;
 			dot.pattern = 0xFF;
-			paint_segment(&(painter){P->L, P->c, dot}, x, y, x, y);
+			paint_segment(&(painter){P->L, P->c, dot, NULL}, x, y, x, y);
 			break;
 		}
 		case DPS_STYLE_POINTS:
@@ -322,11 +351,12 @@ static void paint_series(painter *P, const dps_series *s, size_t k)
 			break;
 		}
 	}
+	return 0;
 }
 
 /* Reference lines and the optional grid: dotted, in the default colour,
- * drawn first so data lands on top. */
-static void paint_reflines(painter *P, const dps_plot *p, int grid)
+ * drawn first so data lands on top.  0, or -1 when interrupted. */
+static int paint_reflines(painter *P, const dps_plot *p, int grid)
 {
 	const layout *L = P->L;
 	canvas_pen pen = {.colour = DPS_COLOUR_DEFAULT, .glyph = L'-', .pattern = 0x55};
@@ -339,36 +369,45 @@ static void paint_reflines(painter *P, const dps_plot *p, int grid)
 		pen.pattern = P->c->utf8 ? (is_grid ? 0x11 : 0x55) : (is_grid ? 0x11 : 0xFF);
 		pen.glyph = is_grid ? L'.' : L'-';
 		for (size_t k = 0; k < nh; k++) {
+			if (k % POLL_EVERY == POLL_EVERY - 1 && stopped(P))
+				return -1;
 			double y = is_grid ? L->yt.value[k] : p->hlines[k];
 			pen.phase = 0;
-			paint_segment(&(painter){L, P->c, pen}, L->xmin, y, L->xmax, y);
+			paint_segment(&(painter){L, P->c, pen, NULL}, L->xmin, y, L->xmax, y);
 		}
 		pen.glyph = is_grid ? L'.' : L':';
 		for (size_t k = 0; k < nv; k++) {
+			if (k % POLL_EVERY == POLL_EVERY - 1 && stopped(P))
+				return -1;
 			double x = is_grid ? L->xt.value[k] : p->vlines[k];
 			pen.phase = 0;
-			paint_segment(&(painter){L, P->c, pen}, x, L->ymin, x, L->ymax);
+			paint_segment(&(painter){L, P->c, pen, NULL}, x, L->ymin, x, L->ymax);
 		}
 	}
+	return 0;
 }
 
+/* The colour level of z: values beyond the scale take its end colours. */
 static int heat_level(const layout *L, double z)
 {
-	int k = (int)floor((z - L->zmin) / (L->zmax - L->zmin) * HEAT_LEVELS);
-	return k < 0 ? 0 : k >= HEAT_LEVELS ? HEAT_LEVELS - 1 : k;
+	double k = floor(scale_frac(z, L->zmin, L->zmax) * HEAT_LEVELS);
+	return !(k > 0) ? 0 : k >= HEAT_LEVELS ? HEAT_LEVELS - 1 : (int)k;
 }
 
-/* Nearest-sample heat pixels, then the contour lines over them. */
-static void paint_heatmap(painter *P, const dps_heatmap *hm)
+/* Nearest-sample heat pixels, then the contour lines over them.  0, or
+ * -1 when interrupted. */
+static int paint_heatmap(painter *P, const dps_heatmap *hm)
 {
 	const layout *L = P->L;
 	canvas *c = P->c;
 	for (int hy = 0; hy < 2 * c->h; hy++) {
-		double y = L->ymax - (hy + 0.5) / (2.0 * c->h) * (L->ymax - L->ymin);
-		double fj = (y - hm->y0) / (hm->y1 - hm->y0) * (double)(hm->ny - 1);
+		if (stopped(P))
+			return -1;
+		double y = scale_at(L->ymax, L->ymin, (hy + 0.5) / (2.0 * c->h));
+		double fj = scale_frac(y, hm->y0, hm->y1) * (double)(hm->ny - 1);
 		for (int cx = 0; cx < c->w; cx++) {
-			double x = L->xmin + (cx + 0.5) / c->w * (L->xmax - L->xmin);
-			double fi = (x - hm->x0) / (hm->x1 - hm->x0) * (double)(hm->nx - 1);
+			double x = scale_at(L->xmin, L->xmax, (cx + 0.5) / c->w);
+			double fi = scale_frac(x, hm->x0, hm->x1) * (double)(hm->nx - 1);
 			if (!(fi > -0.5 && fi < hm->nx - 0.5 && fj > -0.5 && fj < hm->ny - 0.5))
 				continue;
 			double z = hm->z[(size_t)lround(fj) * hm->nx + (size_t)lround(fi)];
@@ -379,15 +418,19 @@ static void paint_heatmap(painter *P, const dps_heatmap *hm)
 	canvas_pen pen = {.colour = DPS_COLOUR_DEFAULT, .glyph = L'#', .pattern = 0xFF};
 	P->pen = pen;
 	if (hm->levels) {
-		for (size_t k = 0; k < hm->nlevels; k++)
+		for (size_t k = 0; k < hm->nlevels; k++) {
+			if (stopped(P))
+				return -1;
 			contour_level(hm, hm->levels[k], paint_segment, P);
+		}
 	} else if (hm->nlevels > 0) {
 		ticks t;
-		ticks_nice(L->zmin, L->zmax, (int)hm->nlevels + 2, &t);
+		ticks_nice(L->zmin, L->zmax, hm->nlevels < TICKS_MAX ? (int)hm->nlevels + 2 : TICKS_MAX, &t);
 		for (int k = 0; k < t.n; k++)
 			if (t.value[k] > L->zmin && t.value[k] < L->zmax)
 				contour_level(hm, t.value[k], paint_segment, P);
 	}
+	return 0;
 }
 
 static void draw_box(dps_grid *g, const layout *L, int utf8)
@@ -440,16 +483,14 @@ static void draw_titles(dps_grid *g, const dps_plot *p, const layout *L, int utf
 static void draw_colour_bar(dps_grid *g, const layout *L, int utf8, int colour)
 {
 	for (int r = 0; r < L->ph; r++) {
-		double z = L->zmax - (r + 0.5) / L->ph * (L->zmax - L->zmin);
-		int k = (int)floor((z - L->zmin) / (L->zmax - L->zmin) * HEAT_LEVELS);
-		k = k < 0 ? 0 : k >= HEAT_LEVELS ? HEAT_LEVELS - 1 : k;
+		int k = heat_level(L, scale_at(L->zmax, L->zmin, (r + 0.5) / L->ph));
 		wchar_t ch = colour && utf8 ? L'█' : k == 0 ? L'_' : canvas_shade((double)k / (HEAT_LEVELS - 1), utf8);
 		unsigned char fg = colour ? canvas_heat_colour(k, HEAT_LEVELS) : 0;
 		grid_put(g, L->cbar_col, L->top + 1 + r, ch, fg, 0);
 		grid_put(g, L->cbar_col + 1, L->top + 1 + r, ch, fg, 0);
 	}
 	for (int i = 0; i < L->zt.n; i++) {
-		int r = (int)lround((L->zmax - L->zt.value[i]) / (L->zmax - L->zmin) * (L->ph - 1));
+		int r = (int)lround(scale_frac(L->zt.value[i], L->zmax, L->zmin) * (L->ph - 1));
 		grid_text(g, L->cbar_col + 3, L->top + 1 + r, L->zt.label[i], utf8, 0, 0);
 	}
 }
@@ -598,12 +639,15 @@ static int render_pass(const dps_plot *p, const dps_render_opts *o, int w, int h
 		canvas_free(&c);
 		return -1;
 	}
-	painter P = {.L = &L, .c = &c};
-	paint_reflines(&P, p, o->grid);
-	if (p->kind == DPS_PLOT_HEATMAP && p->heatmap)
-		paint_heatmap(&P, p->heatmap);
-	for (size_t k = 0; k < p->nseries; k++)
-		paint_series(&P, &p->series[k], k);
+	painter P = {.L = &L, .c = &c, .interrupt = o->interrupt};
+	int stop = paint_reflines(&P, p, o->grid) < 0
+	           || (p->kind == DPS_PLOT_HEATMAP && p->heatmap && paint_heatmap(&P, p->heatmap) < 0);
+	for (size_t k = 0; k < p->nseries && !stop; k++)
+		stop = paint_series(&P, &p->series[k], k) < 0 || (k % POLL_EVERY == POLL_EVERY - 1 && stopped(&P));
+	if (stop) {
+		canvas_free(&c);
+		return DPS_PLOT_INTERRUPTED;
+	}
 	canvas_compose(&c, g, L.left + 1, L.top + 1, o->colour, HEAT_LEVELS);
 	canvas_free(&c);
 	draw_box(g, &L, o->utf8);
@@ -626,18 +670,17 @@ int dps_plot_render(const dps_plot *p, const dps_render_opts *o, dps_grid *g)
 	int w, h, done;
 	dps_text_size(o->width, o->height, &w, &h);
 	g->cells = NULL;
-	if (render_pass(p, o, w, h, 0, g, &done) < 0)
-		return -1;
-	if (done)
-		return 0;
+	int rc = render_pass(p, o, w, h, 0, g, &done);
+	if (rc < 0 || done)
+		return rc;
 	dps_grid_free(g);
 	return render_pass(p, o, w, h, legend_rows_below(p, o->utf8, w, h), g, &done);
 }
 
 void dps_text_size(long ncols, long nrows, int *w, int *h)
 {
-	*w = ncols >= 1 && ncols <= 10000 ? (int)ncols : 80;
-	*h = nrows >= 1 && nrows <= 10000 ? (int)nrows : 24;
+	*w = ncols < 1 ? 80 : ncols > DPS_TEXT_MAX ? DPS_TEXT_MAX : (int)ncols;
+	*h = nrows < 1 ? 24 : nrows > DPS_TEXT_MAX ? DPS_TEXT_MAX : (int)nrows;
 }
 
 /* ------------------------------------------------------------------------

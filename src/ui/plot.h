@@ -18,6 +18,7 @@
 #ifndef DPS_PLOT_H
 #define DPS_PLOT_H
 
+#include <signal.h>
 #include <stddef.h>
 #include <stdio.h>
 #include <wchar.h>
@@ -105,14 +106,17 @@ typedef struct {
 } dps_grid;
 
 typedef struct {
-	int width, height;  /* cells; < 1 falls back to 80x24 (see dps_text_size) */
+	int width, height;  /* cells (see dps_text_size) */
 	int utf8;           /* braille/blocks/box glyphs; 0 = ASCII only */
 	int colour;         /* colours will be shown (ANSI for text); 0 = mono: heatmaps use shades */
 	int legend;         /* draw the legend (when some series has a label) */
 	int grid;           /* dotted grid lines at the ticks */
+	/* Polled while drawing (every 256 points and lines, every heatmap
+	 * row): nonzero stops it with DPS_PLOT_INTERRUPTED.  May be NULL. */
+	const volatile sig_atomic_t *interrupt;
 } dps_render_opts;
 
-/* utf8 = 1, colour = 0, legend = 1, grid = 0, 80x24. */
+/* utf8 = 1, colour = 0, legend = 1, grid = 0, interrupt = NULL, 80x24. */
 void dps_render_opts_init(dps_render_opts *o);
 
 /* Resolve the ranges as dps_plot_render would draw them for this size
@@ -120,16 +124,28 @@ void dps_render_opts_init(dps_render_opts *o);
 void dps_plot_ranges(const dps_plot *p, const dps_render_opts *o,
                      double *xmin, double *xmax, double *ymin, double *ymax);
 
+enum { DPS_PLOT_INTERRUPTED = -2 };
+
 /* Render into g (allocated here; free with dps_grid_free even on failure).
- * 0 on success, -1 on no memory. */
+ * 0 on success, -1 on no memory, DPS_PLOT_INTERRUPTED. */
 int dps_plot_render(const dps_plot *p, const dps_render_opts *o, dps_grid *g);
 void dps_grid_free(dps_grid *g);
 
 /* ------------------------------------------------------------------------
  * Text printer.
  * ---------------------------------------------------------------------- */
-/* The size to use from what the caller found (COLUMNS/LINES or a set size);
- * anything < 1 (unknown, a zero from a pipe) falls back to 80x24. */
+/* Text plot sizes in cells.  The largest is wider and taller than any
+ * terminal in use (a 4K screen in a 6-pixel font is 640 columns) and a
+ * million cells at most: a plot of that size takes about 20 MB and a
+ * fraction of a second.  The smallest a user may set still has room for
+ * tick labels and a box. */
+#define DPS_TEXT_MAX 1000
+#define DPS_TEXT_MIN_WIDTH 10
+#define DPS_TEXT_MIN_HEIGHT 5
+
+/* The size to use from what the caller found (COLUMNS/LINES or a set size):
+ * anything < 1 (unknown, a zero from a pipe) falls back to 80x24, anything
+ * beyond DPS_TEXT_MAX is cut to it. */
 void dps_text_size(long ncols, long nrows, int *w, int *h);
 
 /* Whether a text plot should be in colour by default: on a terminal, not
@@ -146,7 +162,8 @@ int dps_colour_default(int is_tty, const char *term, const char *no_color);
 int dps_grid_print(const dps_grid *g, FILE *f, int utf8, int ansi);
 
 /* Render and print in one go, in colour (ANSI) exactly when o->colour;
- * 0, or -1 on no memory / write error. */
+ * 0, -1 on no memory / write error, or DPS_PLOT_INTERRUPTED (nothing
+ * printed). */
 int dps_plot_print(const dps_plot *p, const dps_render_opts *o, FILE *f);
 
 /* ------------------------------------------------------------------------

@@ -2,10 +2,11 @@
 # The pure plotting core (no terminal, no globals) and the viewer, in one
 # library the program and the tests link.
 noinst_LIBRARIES += src/ui/libdpsplot.a
-# everything but the curses shell (the fuzz harness has its own)
+# everything but the terminal (the fuzz harness has its own viewer)
 PLOT_CORE_SOURCES = \
 	src/ui/plot.h \
 	src/ui/grid.c src/ui/grid.h \
+	src/ui/scale.c src/ui/scale.h \
 	src/ui/ticks.c src/ui/ticks.h \
 	src/ui/canvas.c src/ui/canvas.h \
 	src/ui/contour.c src/ui/contour.h \

@@ -6,6 +6,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "ui/scale.h"
 #include "ui/ticks.h"
 
 double ticks_step(double lo, double hi, int maxn)
@@ -13,42 +14,36 @@ double ticks_step(double lo, double hi, int maxn)
 	static const double mant[3] = {1, 2, 5};
 	if (maxn < 2)
 		maxn = 2;
-	int e = (int)floor(log10((hi - lo) / maxn)) - 1;
-	for (;; e++) {
+	scale_widen(&lo, &hi);
+	/* lo and hi are then within 1e9 maxn steps of zero, and the first
+	 * step tried is a tenth of (hi - lo) / maxn: less than the answer,
+	 * which is at least (hi - lo) / (maxn + 1).  The loop is short. */
+	int e = (int)floor(log10(scale_half(lo, hi)) + log10(2.0 / maxn)) - 1;
+	for (; e <= DBL_MAX_10_EXP; e++) {
 		for (int m = 0; m < 3; m++) {
 			double s = mant[m] * pow(10, e);
+			if (!isfinite(s))
+				break;
 			double n = floor(hi / s + 1e-9) - ceil(lo / s - 1e-9) + 1;
 			if (n <= maxn)
 				return s;
 		}
 	}
-}
-
-void ticks_widen(double *lo, double *hi)
-{
-	if (!isfinite(*lo) || !isfinite(*hi)) {
-		*lo = -1, *hi = 1;
-		return;
-	}
-	if (*lo > *hi) {
-		double t = *lo;
-		*lo = *hi, *hi = t;
-	}
-	double mag = fmax(fabs(*lo), fabs(*hi));
-	if (*hi - *lo > 1e-9 * mag && *hi - *lo > 1e3 * DBL_MIN)
-		return;
-	double c = 0.5 * (*lo + *hi);
-	double d = fabs(c) > 1e-300 ? 0.1 * fabs(c) : 1;
-	*lo = c - d, *hi = c + d;
+	/* [-DBL_MAX, DBL_MAX] with maxn 2: three multiples of 1e308 */
+	return 1e308;
 }
 
 /* The exponent-format label of v with p mantissa decimals, trailing zeros
  * and the exponent's '+' and leading zeros dropped: 2.50e+11 -> 2.5e11. */
 static void format_exp(double v, int p, char *buf, int size)
 {
-	char tmp[48];
-	snprintf(tmp, sizeof tmp, "%.*e", p, v);
+	char tmp[64];
+	snprintf(tmp, sizeof tmp, "%.*e", p < 0 ? 0 : p > 17 ? 17 : p, v);
 	char *e = strchr(tmp, 'e');
+	if (!e) {   /* inf, nan: no exponent to tidy */
+		snprintf(buf, (size_t)size, "%s", tmp);
+		return;
+	}
 	char *m_end = e;
 	if (memchr(tmp, '.', (size_t)(e - tmp))) {
 		while (m_end[-1] == '0')
@@ -75,21 +70,9 @@ static int exp_decimals(double maxabs, double step)
 	return p > 0 ? p : 0;
 }
 
-void ticks_format(double v, double step, char *buf, int size)
-{
-	if (v == 0) {
-		snprintf(buf, (size_t)size, "0");
-		return;
-	}
-	char fixed[64], expo[64];
-	snprintf(fixed, sizeof fixed, "%.*f", fixed_decimals(step), v);
-	format_exp(v, exp_decimals(fabs(v), step), expo, sizeof expo);
-	snprintf(buf, (size_t)size, "%s", strlen(expo) < strlen(fixed) ? expo : fixed);
-}
-
 void ticks_nice(double lo, double hi, int maxn, ticks *t)
 {
-	ticks_widen(&lo, &hi);
+	scale_widen(&lo, &hi);
 	if (maxn > TICKS_MAX)
 		maxn = TICKS_MAX;
 	double s = ticks_step(lo, hi, maxn);

@@ -15,18 +15,14 @@ typedef struct {
 } ticks;
 
 /* Smallest 1, 2 or 5 times a power of ten giving at most maxn multiples
- * of it in [lo, hi] (maxn >= 2; lo < hi, both finite). */
+ * of it in [lo, hi] (maxn >= 2), for any lo and hi (made drawable with
+ * scale_widen first); finite, and at most 1e308 (three multiples when
+ * [lo, hi] is nearly [-DBL_MAX, DBL_MAX] and maxn is 2). */
 double ticks_step(double lo, double hi, int maxn);
 
-/* A non-empty, finite range: an empty or degenerate one (hi - lo tiny
- * next to the values) is widened around its value. */
-void ticks_widen(double *lo, double *hi);
-
-/* The ticks k*step inside [lo, hi], at most maxn, labelled with the
- * shortest fixed or exponent format that shows every one exactly. */
+/* The ticks k*step inside [lo, hi] (made drawable with scale_widen), at
+ * most maxn (or three, as above), labelled with the shortest fixed or
+ * exponent format that shows every one exactly. */
 void ticks_nice(double lo, double hi, int maxn, ticks *t);
-
-/* One number formatted like a tick of spacing step (for colour bars). */
-void ticks_format(double v, double step, char *buf, int size);
 
 #endif

@@ -6,6 +6,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "ui/scale.h"
 #include "ui/view.h"
 
 #define KEY_CTRL_C 3
@@ -120,21 +121,31 @@ static void view_fix_ranges(view *v)
 	v->zoomed = 1;
 }
 
+/* The ranges move only to where they can still be drawn: a zoom or pan
+ * past the doubles (about 3200 presses of - from [0, 1]) or below a
+ * billionth of the values stops, and says so. */
+static void view_move(view *v, double x0, double x1, double y0, double y1, const char *limit)
+{
+	if (scale_drawable(x0, x1) && scale_drawable(y0, y1)) {
+		v->x0 = x0, v->x1 = x1, v->y0 = y0, v->y1 = y1;
+		return;
+	}
+	snprintf(v->message, sizeof v->message, "%s", limit);
+}
+
 static void view_zoom(view *v, double factor)
 {
 	view_fix_ranges(v);
-	double cx = 0.5 * (v->x0 + v->x1), hx = 0.5 * (v->x1 - v->x0) * factor;
-	double cy = 0.5 * (v->y0 + v->y1), hy = 0.5 * (v->y1 - v->y0) * factor;
-	if (hx < 1e-300 * fmax(1, fabs(cx)) || hy < 1e-300 * fmax(1, fabs(cy)) || !isfinite(hx) || !isfinite(hy))
-		return;
-	v->x0 = cx - hx, v->x1 = cx + hx, v->y0 = cy - hy, v->y1 = cy + hy;
+	double cx = 0.5 * v->x0 + 0.5 * v->x1, hx = scale_half(v->x0, v->x1) * factor;
+	double cy = 0.5 * v->y0 + 0.5 * v->y1, hy = scale_half(v->y0, v->y1) * factor;
+	view_move(v, cx - hx, cx + hx, cy - hy, cy + hy, factor < 1 ? "cannot zoom in further" : "cannot zoom out further");
 }
 
 static void view_pan(view *v, double fx, double fy)
 {
 	view_fix_ranges(v);
-	double dx = fx * (v->x1 - v->x0), dy = fy * (v->y1 - v->y0);
-	v->x0 += dx, v->x1 += dx, v->y0 += dy, v->y1 += dy;
+	double dx = 2 * fx * scale_half(v->x0, v->x1), dy = 2 * fy * scale_half(v->y0, v->y1);
+	view_move(v, v->x0 + dx, v->x1 + dx, v->y0 + dy, v->y1 + dy, "cannot pan further");
 }
 
 static int view_step(view *v)

@@ -24,7 +24,7 @@ typedef enum {
 	VIEW_REDRAW = 0,        /* draw again and read the next key */
 	VIEW_QUIT,              /* q, Esc */
 	VIEW_INTERRUPT,         /* Ctrl-C */
-	VIEW_SAVE,              /* s: write the data, then view_message */
+	VIEW_SAVE,              /* s: write the data, then set message */
 	VIEW_ENOMEM             /* a frame could not be made */
 } view_action;
 

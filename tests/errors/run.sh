@@ -9,11 +9,15 @@
 #   --- STATUS     the exit status dps must give
 #   the exact stderr expected, up to the next ===, a line "+++" or the end
 #   +++            then, if present, the exact stdout expected
-# Each case runs as  $DPS_WRAPPER $DPS --plot=none ...  <  /dev/null.
+# Each case runs as  $DPS_WRAPPER $DPS --plot=none ...  <  /dev/null,
+# killed after DPS_CASE_TIMEOUT seconds (default 300): a case that hangs
+# fails instead of stopping the table.
 # Prints ok/FAIL per case; exit 0 when all pass (Automake's protocol).
 set -u
 cases=${1:-$(dirname "$0")/cases}
 dps=${DPS:-$(pwd)/src/dps}
+limit=
+command -v timeout >/dev/null 2>&1 && limit="timeout -s KILL ${DPS_CASE_TIMEOUT:-300}"
 work=$(mktemp -d "${TMPDIR:-/tmp}/dps-errors.XXXXXX") || exit 99
 trap 'chmod -R u+w "$work"; rm -rf "$work"' EXIT INT TERM
 # split the table: one directory per case, with files script, directives,
@@ -46,7 +50,7 @@ for d in "$work"/*/; do
 		fi
 		[ -f ../args ] && run=$(cat ../args)
 		eval "set -- $run"
-		LC_ALL=C.UTF-8 NO_COLOR=1 ${DPS_WRAPPER:-} "$dps" --plot=none "$@" > ../got-out 2> ../got-err < /dev/null
+		LC_ALL=C.UTF-8 NO_COLOR=1 $limit ${DPS_WRAPPER:-} "$dps" --plot=none "$@" > ../got-out 2> ../got-err < /dev/null
 		echo $? > ../got-status
 	) || { echo "FAIL: $name: could not set up"; fail=$((fail + 1)); continue; }
 	bad=

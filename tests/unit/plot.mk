@@ -18,6 +18,10 @@ TESTS += tests/unit/export_test
 check_PROGRAMS += tests/unit/textplot_test
 tests_unit_textplot_test_LDADD = $(PLOT_LIBS)
 TESTS += tests/unit/textplot_test
+# The viewer's keys without a terminal.
+check_PROGRAMS += tests/unit/view_test
+tests_unit_view_test_LDADD = $(PLOT_LIBS)
+TESTS += tests/unit/view_test
 # The viewer under tmux (skips without it).
 check_PROGRAMS += tests/unit/viewer_demo
 tests_unit_viewer_demo_LDADD = $(PLOT_TEST_LIBS)

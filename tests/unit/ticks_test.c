@@ -1,16 +1,21 @@
 /* ticks_test.c: tick steps and labels on awkward ranges (tiny, huge,
- * negative, one value, nan), and rendering of degenerate data: labels are
- * exact, distinct, never "-0", and nothing crashes. */
+ * negative, one value, nan, every pair of extreme doubles), and rendering
+ * of degenerate and extreme data: labels are exact, distinct, never "-0",
+ * nothing crashes and nothing loops (an alarm ends a test that hangs). */
 #if !defined _XOPEN_SOURCE || _XOPEN_SOURCE < 700  /* open_memstream, M_PI */
 #undef _XOPEN_SOURCE
 #define _XOPEN_SOURCE 700
 #endif
+#include <float.h>
 #include <math.h>
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "ui/plot.h"
+#include "ui/scale.h"
 #include "ui/ticks.h"
 
 #include "check.h"
@@ -76,19 +81,19 @@ static void test_ranges(void)
 static void test_widen(void)
 {
 	double lo = 2, hi = 2;
-	ticks_widen(&lo, &hi);
+	scale_widen(&lo, &hi);
 	CHECK(lo < 2 && hi > 2, "all-equal values widen: [%g, %g]", lo, hi);
 	lo = 0, hi = 0;
-	ticks_widen(&lo, &hi);
+	scale_widen(&lo, &hi);
 	CHECK(lo == -1 && hi == 1, "zero widens to [-1, 1]: [%g, %g]", lo, hi);
 	lo = NAN, hi = 1;
-	ticks_widen(&lo, &hi);
+	scale_widen(&lo, &hi);
 	CHECK(isfinite(lo) && isfinite(hi) && lo < hi, "nan end: [%g, %g]", lo, hi);
 	lo = 1, hi = 1 + 1e-15;
-	ticks_widen(&lo, &hi);
+	scale_widen(&lo, &hi);
 	CHECK(hi - lo > 1e-3, "degenerate range widens: [%g, %g]", lo, hi);
 	lo = 3, hi = -3;
-	ticks_widen(&lo, &hi);
+	scale_widen(&lo, &hi);
 	CHECK(lo == -3 && hi == 3, "reversed range is put in order");
 	ticks t;
 	ticks_nice(NAN, INFINITY, 6, &t);
@@ -243,8 +248,103 @@ static void test_ylabels(void)
 		check_ylabels(&p, 60, h, "small negative");
 }
 
+/* Doubles at the ends of the scale and beyond it. */
+static const double extremes[] = {
+	-DBL_MAX, -1e308, -8e307, -1e300, -1, -1e-300, -DBL_MIN, -5e-324, 0,
+	5e-324, DBL_MIN, 1e-300, 1e-9, 1, 4.8, 1e300, 8e307, 1e308, DBL_MAX,
+	NAN, INFINITY, -INFINITY,
+};
+#define NEXTREMES (sizeof extremes / sizeof extremes[0])
+
+/* Every pair of them as a range gives a drawable range, a finite step
+ * and at least one tick, each a finite value inside the (widened) range
+ * and read back from its label. */
+static void test_extreme_ranges(void)
+{
+	static const int maxns[] = {2, 3, 6, 32};
+	for (size_t i = 0; i < NEXTREMES; i++)
+		for (size_t j = 0; j < NEXTREMES; j++) {
+			double lo = extremes[i], hi = extremes[j];
+			scale_widen(&lo, &hi);
+			CHECK(scale_drawable(lo, hi), "[%g, %g] widens to [%g, %g], not drawable",
+			      extremes[i], extremes[j], lo, hi);
+			for (size_t m = 0; m < sizeof maxns / sizeof maxns[0]; m++) {
+				double s = ticks_step(extremes[i], extremes[j], maxns[m]);
+				CHECK(isfinite(s) && s > 0, "[%g, %g]: step %g", extremes[i], extremes[j], s);
+				ticks t;
+				ticks_nice(extremes[i], extremes[j], maxns[m], &t);
+				CHECK(t.n >= 1 && t.n <= (maxns[m] > 3 ? maxns[m] : 3), "[%g, %g], at most %d: %d ticks",
+				      extremes[i], extremes[j], maxns[m], t.n);
+				for (int k = 0; k < t.n; k++) {
+					double back = strtod(t.label[k], NULL);
+					/* ends count within 1e-9 steps, as ticks_nice takes them */
+					CHECK(isfinite(t.value[k]) && t.value[k] >= lo - 1e-9 * t.step
+					      && t.value[k] <= hi + 1e-9 * t.step,
+					      "[%g, %g]: tick %g outside [%g, %g]", extremes[i], extremes[j], t.value[k], lo, hi);
+					CHECK(fabs(back - t.value[k]) <= 1e-9 * t.step, "[%g, %g]: label %s for %.17g",
+					      extremes[i], extremes[j], t.label[k], t.value[k]);
+					CHECK(k == 0 || t.value[k] > t.value[k - 1], "[%g, %g]: ticks not increasing",
+					      extremes[i], extremes[j]);
+				}
+			}
+		}
+}
+
+/* Data, fixed ranges, reference lines, aspect and heatmap extents from
+ * those doubles: every plot renders, and its ranges are drawable. */
+static void test_extreme_plots(void)
+{
+	double x[NEXTREMES], y[NEXTREMES];
+	for (size_t i = 0; i < NEXTREMES; i++)
+		x[i] = extremes[i], y[i] = extremes[NEXTREMES - 1 - i];
+	for (size_t i = 0; i < NEXTREMES; i++)
+		for (size_t j = 0; j < NEXTREMES; j++) {
+			char what[128];
+			snprintf(what, sizeof what, "points (%g, %g) and (%g, %g)", x[i], y[j], x[j], y[i]);
+			double px[2] = {x[i], x[j]}, py[2] = {y[j], y[i]};
+			dps_series s[2] = {
+				{px, py, 2, 0, "a", DPS_STYLE_LINES, DPS_COLOUR_DEFAULT},
+				{x, y, NEXTREMES, 0, "all", (dps_plot_style)((i + j) % 4), DPS_COLOUR_DEFAULT},
+			};
+			dps_plot p;
+			dps_plot_init(&p);
+			p.series = s, p.nseries = j % 2 ? 2 : 1;
+			p.aspect = i % 3 == 0 ? 1 : 0;
+			render_ok(&p, 40, 12, (int)(i % 2), what);
+			p.xmin = extremes[i], p.xmax = extremes[j];
+			p.ymin = extremes[j], p.ymax = extremes[i];
+			p.hlines = &extremes[i], p.nhlines = 1;
+			p.vlines = &extremes[j], p.nvlines = 1;
+			snprintf(what, sizeof what, "ranges x [%g, %g], y [%g, %g]", p.xmin, p.xmax, p.ymin, p.ymax);
+			render_ok(&p, 60, 20, 1, what);
+			dps_render_opts o;
+			dps_render_opts_init(&o);
+			double x0, x1, y0, y1;
+			dps_plot_ranges(&p, &o, &x0, &x1, &y0, &y1);
+			CHECK(scale_drawable(x0, x1) && scale_drawable(y0, y1), "%s: shown as [%g, %g] x [%g, %g]",
+			      what, x0, x1, y0, y1);
+
+			static const double z[6] = {-DBL_MAX, 0, DBL_MAX, NAN, 1e308, -1e-300};
+			double lev[2] = {extremes[i], extremes[j]};
+			dps_heatmap hm = {z, 3, 2, extremes[i], extremes[j], extremes[j], extremes[i], lev, 2,
+			                  extremes[i], extremes[j]};
+			if (!isfinite(hm.x0) || !isfinite(hm.x1) || !isfinite(hm.y0) || !isfinite(hm.y1))
+				continue;   /* heatmap() makes its extents from finite grid values */
+			dps_plot_init(&p);
+			p.kind = DPS_PLOT_HEATMAP;
+			p.heatmap = &hm;
+			snprintf(what, sizeof what, "heatmap [%g, %g] x [%g, %g]", hm.x0, hm.x1, hm.y0, hm.y1);
+			render_ok(&p, 50, 16, (int)(j % 2), what);
+			hm.levels = NULL, hm.nlevels = 3;
+			render_ok(&p, 50, 16, 1, what);
+		}
+}
+
 int main(void)
 {
+	alarm(120);   /* a tick search that loops ends the test (SIGALRM) */
+	test_extreme_ranges();
+	test_extreme_plots();
 	test_ylabels();
 	test_ranges();
 	test_widen();

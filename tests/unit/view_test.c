@@ -1,0 +1,153 @@
+/* view_test.c: the viewer's keys without a terminal (view.c).  Zoom and
+ * pan go as far as the doubles allow and then stop with a message (the
+ * viewer once crashed after about 3300 presses of -), every state renders,
+ * and the actions and the frame clock of an animation are as documented. */
+#include <float.h>
+#include <math.h>
+#include <signal.h>
+#include <stdio.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "ui/scale.h"
+#include "ui/view.h"
+
+#include "check.h"
+
+static const double px[3] = {0, 0.5, 1}, py[3] = {0, 1, 0.25};
+
+static void plot_of(dps_plot *p, dps_series *s)
+{
+	*s = (dps_series){px, py, 3, 0, "a", DPS_STYLE_LINES, DPS_COLOUR_DEFAULT};
+	dps_plot_init(p);
+	p->series = s, p->nseries = 1;
+}
+
+/* The view's ranges (once zoom or pan has fixed them) are drawable, it
+ * has a status line and renders. */
+static void check_state(const view *v, const char *what)
+{
+	CHECK(!v->zoomed || (scale_drawable(v->x0, v->x1) && scale_drawable(v->y0, v->y1)),
+	      "%s: ranges [%g, %g] x [%g, %g]", what, v->x0, v->x1, v->y0, v->y1);
+	char line[1600];
+	view_status(v, line, sizeof line);
+	CHECK(line[0] != 0, "%s: empty status line", what);
+	dps_grid g;
+	CHECK(view_render(v, &g) == 0 && g.w == v->width && g.h == v->height - 1, "%s: render", what);
+	dps_grid_free(&g);
+}
+
+/* Presses key n times; the number of presses before message appeared
+ * (n when it never did). */
+static int press(view *v, int key, int n, const char *message)
+{
+	int limit = n;
+	for (int i = 0; i < n; i++) {
+		CHECK(view_key(v, key, 0) == VIEW_REDRAW, "key %d: not a redraw", key);
+		if (limit == n && strcmp(v->message, message) == 0)
+			limit = i;
+		if (i % 500 == 0)
+			check_state(v, "on the way");
+	}
+	return limit;
+}
+
+static void test_zoom_out(void)
+{
+	dps_plot p;
+	dps_series s;
+	plot_of(&p, &s);
+	view v;
+	view_init_plot(&v, &p, 60, 20, 1, 0, 0);
+	/* [0, 1] widens 1.25 times per press: the doubles end after
+	 * log(DBL_MAX) / log(1.25) = 3181 presses, less the first range's */
+	int n = press(&v, '-', 4000, "cannot zoom out further");
+	check(n > 3000 && n < 3200, "zoom out stopped after %d presses", n);
+	check_state(&v, "zoomed out all the way");
+	CHECK(scale_half(v.x0, v.x1) * 1.25 > DBL_MAX / 4, "it stopped early: x [%g, %g]", v.x0, v.x1);
+	int m = press(&v, VIEW_KEY_RIGHT, 2000, "cannot pan further");
+	CHECK(m < 20, "pan right at the widest: stopped after %d", m);
+	check_state(&v, "panned to the edge");
+	press(&v, '+', 4000, "");
+	check_state(&v, "zoomed back in");
+	CHECK(view_key(&v, 'a', 0) == VIEW_REDRAW && !v.zoomed, "a autoscales");
+}
+
+static void test_zoom_in(void)
+{
+	dps_plot p;
+	dps_series s;
+	plot_of(&p, &s);
+	view v;
+	view_init_plot(&v, &p, 60, 20, 0, 1, 0);
+	/* 0.8 per press down to a billionth of the values: about 93 presses */
+	int n = press(&v, '+', 1000, "cannot zoom in further");
+	check(n > 80 && n < 110, "zoom in stopped after %d presses", n);
+	check_state(&v, "zoomed in all the way");
+	press(&v, VIEW_KEY_UP, 1000, "");
+	press(&v, VIEW_KEY_LEFT, 1000, "");
+	check_state(&v, "panned when zoomed in");
+}
+
+/* A counting animation: frame k has one point at (k, k). */
+static double frame_xy[2];
+
+static int count_frame(void *ud, size_t k, dps_plot *p)
+{
+	static dps_series s;
+	(void)ud;
+	frame_xy[0] = frame_xy[1] = (double)k;
+	s = (dps_series){&frame_xy[0], &frame_xy[1], 1, 0, NULL, DPS_STYLE_POINTS, DPS_COLOUR_DEFAULT};
+	p->series = &s, p->nseries = 1;
+	return 0;
+}
+
+static void test_animation(void)
+{
+	view v;
+	CHECK(view_init_animation(&v, count_frame, NULL, 5, 2, 40, 12, 1, 0, 10) == 0, "animation starts");
+	CHECK(v.k == 0 && view_wait_ms(&v, 10) == 500, "2 fps: the next frame in 500 ms, not %d", view_wait_ms(&v, 10));
+	CHECK(view_time(&v, 10.4) == VIEW_REDRAW && v.k == 0, "no frame before it is due");
+	CHECK(view_time(&v, 10.5) == VIEW_REDRAW && v.k == 1, "frame 2 at 0.5 s");
+	CHECK(view_key(&v, ' ', 10.6) == VIEW_REDRAW && v.paused && view_wait_ms(&v, 10.6) < 0, "space pauses");
+	CHECK(view_time(&v, 99) == VIEW_REDRAW && v.k == 1, "paused: no frames");
+	CHECK(view_key(&v, '.', 99) == VIEW_REDRAW && v.k == 2, "'.' steps one frame");
+	for (int i = 0; i < 3; i++)
+		view_key(&v, 'n', 99);
+	CHECK(v.k == 0, "the frames loop: at %zu", v.k);
+	check_state(&v, "a frame");
+	for (int i = 0; i < 100; i++)
+		view_key(&v, '>', 99);
+	CHECK(v.fps > 59 && v.fps < 91, "> goes up to about 60 fps: %g", v.fps);
+	for (int i = 0; i < 100; i++)
+		view_key(&v, '<', 99);
+	CHECK(v.fps > 0.13 && v.fps < 0.21, "< goes down to about 0.2 fps: %g", v.fps);
+}
+
+static void test_actions(void)
+{
+	dps_plot p;
+	dps_series s;
+	plot_of(&p, &s);
+	view v;
+	view_init_plot(&v, &p, 60, 20, 1, 1, 0);
+	CHECK(view_key(&v, 'q', 0) == VIEW_QUIT && view_key(&v, 27, 0) == VIEW_QUIT, "q and Esc leave");
+	CHECK(view_key(&v, 3, 0) == VIEW_INTERRUPT, "Ctrl-C interrupts");
+	CHECK(view_key(&v, 's', 0) == VIEW_SAVE, "s saves");
+	CHECK(view_key(&v, 'l', 0) == VIEW_REDRAW && !v.legend, "l: legend off");
+	CHECK(view_key(&v, 'g', 0) == VIEW_REDRAW && v.grid, "g: grid on");
+	view_resize(&v, 19, 30);
+	CHECK(view_too_small(&v), "19 columns are too few");
+	view_resize(&v, 1000, 1000);
+	check_state(&v, "the largest screen");
+}
+
+int main(void)
+{
+	alarm(120);   /* a loop in the ranges ends the test (SIGALRM) */
+	test_zoom_out();
+	test_zoom_in();
+	test_animation();
+	test_actions();
+	return check_done();
+}
