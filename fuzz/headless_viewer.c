@@ -91,6 +91,8 @@ static dps_view_status run(view *v, double *now)
 			} else {
 				act = view_key(v, key, *now);
 			}
+			if (act == VIEW_SUSPEND)   /* no terminal to give back */
+				act = VIEW_REDRAW;
 			if (act == VIEW_SAVE) {
 				dps_plot_tsv(v->plot, sink);
 				snprintf(v->message, sizeof v->message, "saved");

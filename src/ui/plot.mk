@@ -14,5 +14,7 @@ PLOT_CORE_SOURCES = \
 	src/ui/textplot.c \
 	src/ui/export.c \
 	src/ui/view.c src/ui/view.h
-src_ui_libdpsplot_a_SOURCES = $(PLOT_CORE_SOURCES) src/ui/viewer.c src/ui/viewer.h
+# the curses shell, and stopping for Ctrl-Z (the REPL's prompt uses it too)
+src_ui_libdpsplot_a_SOURCES = $(PLOT_CORE_SOURCES) src/ui/viewer.c src/ui/viewer.h \
+	src/ui/jobctl.c src/ui/jobctl.h
 PLOT_LIBS = src/ui/libdpsplot.a $(NCURSESW_LIBS) -lm

@@ -18,6 +18,7 @@
 #include "config.h"
 #include "lang/command.h"
 #include "ui/complete.h"
+#include "ui/jobctl.h"
 #include "ui/repl.h"
 #include "ui/session.h"
 
@@ -184,20 +185,9 @@ static void on_prompt_signal(int sig)
 /* Give the terminal back, stop; after fg take it again and redraw. */
 static void stop_at_prompt(void)
 {
-	struct sigaction dfl, mine;
-	memset(&dfl, 0, sizeof dfl);
-	dfl.sa_handler = SIG_DFL;
-	sigemptyset(&dfl.sa_mask);
 	if (rl_deprep_term_function)
 		rl_deprep_term_function();
-	sigaction(SIGTSTP, &dfl, &mine);
-	sigset_t tstp;
-	sigemptyset(&tstp);
-	sigaddset(&tstp, SIGTSTP);
-	sigprocmask(SIG_UNBLOCK, &tstp, NULL);
-	raise(SIGTSTP);
-	sigprocmask(SIG_BLOCK, &tstp, NULL);
-	sigaction(SIGTSTP, &mine, NULL);
+	jobctl_stop();
 	if (rl_prep_term_function)
 		rl_prep_term_function(1);
 	rl_on_new_line();

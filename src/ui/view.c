@@ -10,6 +10,7 @@
 #include "ui/view.h"
 
 #define KEY_CTRL_C 3
+#define KEY_CTRL_Z 26
 #define KEY_ESCAPE 27
 
 static void view_base(view *v, int width, int height, int utf8, int colour)
@@ -64,6 +65,7 @@ static dps_render_opts view_render_opts(const view *v)
 	ro.colour = v->colour;
 	ro.legend = v->legend;
 	ro.grid = v->grid;
+	ro.interrupt = v->interrupt;
 	return ro;
 }
 
@@ -161,6 +163,7 @@ view_action view_key(view *v, int key, double now)
 	switch (key) {
 	case 'q': case KEY_ESCAPE: return VIEW_QUIT;
 	case KEY_CTRL_C: return VIEW_INTERRUPT;
+	case KEY_CTRL_Z: return VIEW_SUSPEND;
 	case 's': return VIEW_SAVE;
 	case VIEW_KEY_LEFT: view_pan(v, -0.1, 0); break;
 	case VIEW_KEY_RIGHT: view_pan(v, 0.1, 0); break;

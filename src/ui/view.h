@@ -2,11 +2,12 @@
  * zoom, pan, toggles, frames of an animation, the status line.  The
  * ncurses shell (viewer.c) reads keys, the clock and the screen size,
  * passes them here and carries out the actions that touch the world
- * (leaving, saving); tests and the fuzz harness drive the
+ * (leaving, saving, stopping for Ctrl-Z); tests and the fuzz harness drive the
  * same code with scripted keys and no terminal.  Internal to the ui. */
 #ifndef DPS_VIEW_H
 #define DPS_VIEW_H
 
+#include <signal.h>
 #include <stddef.h>
 
 #include "ui/plot.h"
@@ -25,6 +26,7 @@ typedef enum {
 	VIEW_QUIT,              /* q, Esc */
 	VIEW_INTERRUPT,         /* Ctrl-C */
 	VIEW_SAVE,              /* s: write the data, then set message */
+	VIEW_SUSPEND,           /* Ctrl-Z: give the terminal back and stop */
 	VIEW_ENOMEM             /* a frame could not be made */
 } view_action;
 
@@ -41,6 +43,7 @@ typedef struct {
 	int legend, grid, help;
 	int width, height;           /* the screen in cells, status line included */
 	int utf8, colour;
+	const volatile sig_atomic_t *interrupt;   /* polled while rendering; may be NULL */
 	char message[1200];
 } view;
 

@@ -20,6 +20,7 @@
 #include <curses.h>
 #include <term.h>
 
+#include "ui/jobctl.h"
 #include "ui/view.h"
 #include "ui/viewer.h"
 
@@ -35,23 +36,28 @@ void dps_view_restore(void)
 		endwin();
 }
 
-/* ncurses installs _exit()ing SIGINT/SIGTERM catchers at newterm where
- * the disposition is SIG_DFL; show it SIG_IGN meanwhile so it never does. */
+/* ncurses installs its catchers at newterm where the disposition is
+ * SIG_DFL: _exit()ing ones for SIGINT and SIGTERM, and one for SIGTSTP
+ * that, on fg, puts the terminal back in curses mode and redraws the
+ * screen, even long after the viewer has left (a REPL command stopped
+ * and continued would find the tty raw, Ctrl-C dead, the old plot
+ * drawn over it).  Show it SIG_IGN meanwhile so it installs none (and
+ * leaves SIGTSTP alone from then on); the viewer stops itself (Ctrl-Z). */
 static void newterm_without_catchers(FILE *out, FILE *in)
 {
-	static const int sigs[2] = {SIGINT, SIGTERM};
-	struct sigaction old[2], ign;
+	static const int sigs[3] = {SIGINT, SIGTERM, SIGTSTP};
+	struct sigaction old[3], ign;
 	memset(&ign, 0, sizeof ign);
 	ign.sa_handler = SIG_IGN;
 	sigemptyset(&ign.sa_mask);
-	int hidden[2];
-	for (int i = 0; i < 2; i++) {
+	int hidden[3];
+	for (int i = 0; i < 3; i++) {
 		hidden[i] = sigaction(sigs[i], NULL, &old[i]) == 0 && old[i].sa_handler == SIG_DFL;
 		if (hidden[i])
 			sigaction(sigs[i], &ign, NULL);
 	}
 	screen = newterm(NULL, out, in);
-	for (int i = 0; i < 2; i++)
+	for (int i = 0; i < 3; i++)
 		if (hidden[i])
 			sigaction(sigs[i], &old[i], NULL);
 }
@@ -154,7 +160,21 @@ static void draw_status(const view *v)
 	attroff(A_REVERSE);
 }
 
-/* 0, or -1 on no memory. */
+/* The plot, drawn so that a long render stops on Ctrl-C: with an
+ * interrupt flag to poll, the keys raise signals meanwhile (the caller's
+ * SIGINT handler sets the flag, ours below notes a Ctrl-Z). */
+static int render_stoppable(const view *v, dps_grid *g)
+{
+	if (!v->interrupt)
+		return view_render(v, g);
+	noraw();
+	cbreak();
+	int rc = view_render(v, g);
+	raw();
+	return rc;
+}
+
+/* 0, -1 on no memory, or DPS_PLOT_INTERRUPTED. */
 static int view_draw(view *v)
 {
 	erase();
@@ -165,7 +185,7 @@ static int view_draw(view *v)
 		return 0;
 	}
 	dps_grid g;
-	int rc = view_render(v, &g);
+	int rc = render_stoppable(v, &g);
 	for (int y = 0; rc == 0 && y < g.h && y < LINES - 1; y++)
 		for (int x = 0; x < g.w && x < COLS; x++)
 			put_cell(y, x, &g.cells[y * g.w + x]);
@@ -173,6 +193,26 @@ static int view_draw(view *v)
 	draw_status(v);
 	refresh();
 	return rc;
+}
+
+/* SIGTSTP while the viewer runs (kill -TSTP, or Ctrl-Z during a render):
+ * noted here, acted on in the loop as the Ctrl-Z key is. */
+static volatile sig_atomic_t got_stop;
+
+static void on_stop(int sig)
+{
+	(void)sig;
+	got_stop = 1;
+}
+
+/* Give the terminal back as the shell left it, stop; after fg take it
+ * again and draw everything anew (the shell has drawn over it). */
+static void screen_suspend(void)
+{
+	endwin();
+	jobctl_stop();
+	reset_prog_mode();
+	clearok(curscr, TRUE);
 }
 
 /* The data as PREFIX-N.tsv, N the first free number. */
@@ -206,15 +246,14 @@ static int view_key_of(int ch)
 	}
 }
 
-/* The next key; KEY_TICK when a poll or frame time passed, KEY_QUIT when
- * the input has ended (getch() gives ERR at once, again and again: a
- * closed tty must not spin). */
-static int view_read_key(const view *v, const dps_view_opts *o, int *fast_errors)
+/* The next key; KEY_TICK when a poll or frame time passed (polls are
+ * never longer than POLL_MS, for the flags), KEY_QUIT when the input has
+ * ended (getch() gives ERR at once, again and again: a closed tty must
+ * not spin). */
+static int view_read_key(const view *v, int *fast_errors)
 {
 	int ms = view_wait_ms(v, now_seconds());
-	if (o && o->interrupt && (ms < 0 || ms > POLL_MS))
-		ms = POLL_MS;
-	if (ms > POLL_MS)
+	if (ms < 0 || ms > POLL_MS)
 		ms = POLL_MS;
 	timeout(ms);
 	double t0 = now_seconds();
@@ -223,8 +262,6 @@ static int view_read_key(const view *v, const dps_view_opts *o, int *fast_errors
 		*fast_errors = 0;
 		return view_key_of(ch);
 	}
-	if (ms < 0)
-		return KEY_QUIT;
 	if (now_seconds() - t0 < 0.5e-3 * ms && ++*fast_errors > 20)
 		return KEY_QUIT;
 	return KEY_TICK;
@@ -234,12 +271,29 @@ static dps_view_status view_run(view *v, const dps_view_opts *o)
 {
 	int fast_errors = 0;
 	dps_view_status st = DPS_VIEW_OK;
+	v->interrupt = o ? o->interrupt : NULL;
+	/* Ctrl-Z from outside the keys, while the viewer runs (no job
+	 * control, SIGTSTP ignored: it stays so) */
+	struct sigaction sa, old_stop;
+	memset(&sa, 0, sizeof sa);
+	sigemptyset(&sa.sa_mask);
+	sa.sa_handler = on_stop;
+	sigaction(SIGTSTP, NULL, &old_stop);
+	int catch_stop = old_stop.sa_handler != SIG_IGN;
+	if (catch_stop)
+		sigaction(SIGTSTP, &sa, NULL);
+	got_stop = 0;
 	for (;;) {
-		if (view_draw(v) < 0) {
+		int drawn = view_draw(v);
+		if (drawn == DPS_PLOT_INTERRUPTED) {
+			st = DPS_VIEW_INTERRUPTED;
+			break;
+		}
+		if (drawn < 0) {
 			st = DPS_VIEW_ENOMEM;
 			break;
 		}
-		int ch = view_read_key(v, o, &fast_errors);
+		int ch = got_stop ? KEY_TICK : view_read_key(v, &fast_errors);
 		if (o && o->interrupt && *o->interrupt) {
 			st = DPS_VIEW_INTERRUPTED;
 			break;
@@ -247,6 +301,14 @@ static dps_view_status view_run(view *v, const dps_view_opts *o)
 		if (ch == KEY_QUIT)
 			break;
 		view_action act = ch == KEY_TICK ? view_time(v, now_seconds()) : view_key(v, ch, now_seconds());
+		if (got_stop) {
+			got_stop = 0;
+			act = act == VIEW_REDRAW ? VIEW_SUSPEND : act;
+		}
+		if (act == VIEW_SUSPEND) {
+			screen_suspend();
+			act = view_time(v, now_seconds());
+		}
 		if (act == VIEW_SAVE) {
 			view_save(v, o);
 			act = view_time(v, now_seconds());
@@ -263,6 +325,8 @@ static dps_view_status view_run(view *v, const dps_view_opts *o)
 		}
 	}
 	endwin();
+	if (catch_stop)
+		sigaction(SIGTSTP, &old_stop, NULL);
 	return st;
 }
 

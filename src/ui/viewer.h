@@ -21,25 +21,30 @@ typedef struct {
 	/* Saved data go to PREFIX-N.tsv in the working directory, the first N
 	 * not taken; NULL means "dps-plot". */
 	const char *save_prefix;
-	/* Polled about every 100 ms; nonzero leaves with DPS_VIEW_INTERRUPTED.
-	 * May be NULL. */
+	/* Polled about every 100 ms and while a plot is drawn; nonzero leaves
+	 * with DPS_VIEW_INTERRUPTED.  May be NULL. */
 	const volatile sig_atomic_t *interrupt;
 } dps_view_opts;
 
 /* Show p until q/Esc (DPS_VIEW_OK) or Ctrl-C (DPS_VIEW_INTERRUPTED).
  * Keys: arrows pan, + - zoom, a autoscale, l legend, g grid, h help,
- * s save the data as TSV; a resize redraws.  p and its data must stay
- * valid during the call.  o may be NULL.
+ * s save the data as TSV, Ctrl-Z stop (fg draws it again); a resize
+ * redraws.  p and its data must stay valid during the call.  o may be
+ * NULL.
  *
  * The terminal: the first call enters curses with newterm() on /dev/tty
  * (else stdin/stdout when both are terminals); every call leaves with
  * endwin(), so the REPL owns the terminal between plots.  Call
  * setlocale(LC_CTYPE, "") first (UTF-8 glyphs are used only in a UTF-8
  * locale) and install the program's SIGINT/SIGTERM handlers before the
- * first call: ncurses installs catchers that _exit() only where the
+ * first call: ncurses installs catchers (that _exit() on SIGINT and
+ * SIGTERM, that take the terminal back on SIGCONT) only where the
  * disposition is still SIG_DFL, and the viewer hides SIG_DFL from it while
- * it starts, so none are installed either way.  Ctrl-C in the viewer is a
- * key (raw mode), not a signal. */
+ * it starts, so none are installed either way.  Ctrl-C and Ctrl-Z in the
+ * viewer are keys (raw mode), not signals, except while a plot is drawn
+ * with o->interrupt given: then Ctrl-C raises SIGINT, for the caller's
+ * handler to set the flag that stops the drawing.  While the viewer runs
+ * it catches SIGTSTP (unless ignored) and stops as for Ctrl-Z. */
 dps_view_status dps_view_plot(const dps_plot *p, const dps_view_opts *o);
 
 /* Fill *frame (already dps_plot_init'ed) with frame k of an animation;

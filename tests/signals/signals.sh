@@ -38,6 +38,9 @@ stop INT 130 "<eval>:1:1: error: poincare: interrupted" "poincare E=-1.9 psi0=0.
 stop INT 130 "<eval>:1:1: error: simulate: interrupted" "simulate phi0=1 psi0=1.2 tend=1e6 dt=1"
 stop INT 130 "<eval>:1:8: error: fscan: interrupted" "x = 1; fscan(A1=0.3, A2=-1:0.000001:1)"
 stop INT 130 "<eval>:1:1: error: interrupted" "while 1 { x = 1 }"
+# a text plot of 100000 points zigzagging over 1000 x 1000 cells: 3 s to draw
+stop INT 130 "<eval>:1:29: error: plot: interrupted" \
+	"x = linspace(0, 1, 100000); plot series(x, sin(x * 1e6)), width=1000, height=1000"
 if "$dps" -e 'help hb' > /dev/null 2>&1; then
 	stop INT 130 "<eval>:1:1: error: hb: interrupted" "hb mode=1 A1=0.001:0.00001:0.7 harmonics=12"
 else

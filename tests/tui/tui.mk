@@ -1,5 +1,6 @@
 # tests/tui: the REPL driven through tmux (completion, multi-line input,
-# Ctrl-C, Ctrl-Z, history, signals, locale, paste, tables) and batch stdin.
+# Ctrl-C, Ctrl-Z also in and after the plot viewer, history, signals, locale,
+# paste, tables) and batch stdin.
 # Each skips (77) when tmux is missing.
 TUI_TESTS = \
 	tests/tui/complete.sh \
@@ -10,6 +11,8 @@ TUI_TESTS = \
 	tests/tui/locale.sh \
 	tests/tui/paste.sh \
 	tests/tui/stop.sh \
+	tests/tui/viewer-stop.sh \
+	tests/tui/plot-interrupt.sh \
 	tests/tui/table.sh \
 	tests/tui/pipe.sh
 TESTS += $(TUI_TESTS)

@@ -133,6 +133,7 @@ static void test_actions(void)
 	view_init_plot(&v, &p, 60, 20, 1, 1, 0);
 	CHECK(view_key(&v, 'q', 0) == VIEW_QUIT && view_key(&v, 27, 0) == VIEW_QUIT, "q and Esc leave");
 	CHECK(view_key(&v, 3, 0) == VIEW_INTERRUPT, "Ctrl-C interrupts");
+	CHECK(view_key(&v, 26, 0) == VIEW_SUSPEND, "Ctrl-Z stops");
 	CHECK(view_key(&v, 's', 0) == VIEW_SAVE, "s saves");
 	CHECK(view_key(&v, 'l', 0) == VIEW_REDRAW && !v.legend, "l: legend off");
 	CHECK(view_key(&v, 'g', 0) == VIEW_REDRAW && v.grid, "g: grid on");
