@@ -12,6 +12,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "ui/grid.h"
 #include "ui/layout.h"
 #include "ui/scale.h"
 
@@ -135,19 +136,31 @@ int dps_plot_write_tsv(const dps_plot *p, const char *path)
 /* ------------------------------------------------------------------------
  * gnuplot
  * ---------------------------------------------------------------------- */
-/* A gnuplot double-quoted string. */
+/* A label from a script or a file as a gnuplot string expression that
+ * reads back as exactly that text and runs nothing.  gnuplot expands
+ * `command` and @macro inside double quotes, never inside single quotes,
+ * which have no escapes at all.  So: single quotes; a quote and a newline
+ * (a line break in the label) concatenated as "'" and "\n", the only
+ * double-quoted texts, with nothing in them to expand (gnuplot 5.4 reads
+ * '' as a quote, but not two of them in a row); other control characters
+ * spelled out as in the text plots (grid_escape), as gnuplot would send
+ * them raw to its terminal; malformed UTF-8 as U+FFFD. */
 static void put_gp_string(FILE *f, const char *s)
 {
-	fputc('"', f);
-	for (; s && *s; s++) {
-		if (*s == '"' || *s == '\\')
-			fputc('\\', f);
-		if (*s == '\n')
-			fputs("\\n", f);
+	fputc('\'', f);
+	for (const unsigned char *p = (const unsigned char *)s; p && *p;) {
+		wchar_t ch = grid_utf8_next(&p);
+		char esc[8];
+		if (ch == L'\n')
+			fputs("'.\"\\n\".'", f);
+		else if (grid_escape(ch, esc))
+			fputs(esc, f);
+		else if (ch == L'\'')
+			fputs("'.\"'\".'", f);
 		else
-			fputc(*s, f);
+			grid_utf8_put(f, ch);
 	}
-	fputc('"', f);
+	fputc('\'', f);
 }
 
 static const char *gp_colour(dps_colour c, size_t k)

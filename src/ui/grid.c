@@ -1,6 +1,7 @@
 /* grid.c: the cell grid a plot renders into, and UTF-8 text put on it
  * (decoded here, not with mbstowcs, so the result does not depend on the
  * process locale; spelled out in ASCII plots). */
+#include <stdio.h>
 #include <stdlib.h>
 
 #include "ui/grid.h"
@@ -33,9 +34,9 @@ void grid_put(dps_grid *g, int x, int y, wchar_t ch, unsigned char fg, unsigned 
 	c->ch = ch, c->fg = fg, c->bg = DPS_COLOUR_DEFAULT, c->attr = attr;
 }
 
-/* The next code point of s (advanced); U+FFFD for a malformed sequence. */
-static wchar_t utf8_next(const unsigned char **s)
+wchar_t grid_utf8_next(const unsigned char **s)
 {
+	static const unsigned least[4] = {0, 0x80, 0x800, 0x10000};   /* shorter forms are overlong */
 	const unsigned char *p = *s;
 	unsigned c = *p++;
 	int more = c < 0x80 ? 0 : c >= 0xF0 && c < 0xF8 ? 3 : c >= 0xE0 ? 2 : c >= 0xC0 ? 1 : -1;
@@ -52,7 +53,38 @@ static wchar_t utf8_next(const unsigned char **s)
 		c = c << 6 | (*p & 0x3F);
 	}
 	*s = p;
+	if (c < least[more] || c > 0x10FFFF || (c >= 0xD800 && c < 0xE000))
+		return 0xFFFD;
 	return (wchar_t)c;
+}
+
+int grid_utf8_put(FILE *f, wchar_t wc)
+{
+	unsigned long c = (unsigned long)wc;
+	char b[4];
+	int n;
+	if (c < 0x80)
+		b[0] = (char)c, n = 1;
+	else if (c < 0x800)
+		b[0] = (char)(0xC0 | c >> 6), b[1] = (char)(0x80 | (c & 0x3F)), n = 2;
+	else if (c < 0x10000)
+		b[0] = (char)(0xE0 | c >> 12), b[1] = (char)(0x80 | (c >> 6 & 0x3F)),
+		b[2] = (char)(0x80 | (c & 0x3F)), n = 3;
+	else
+		b[0] = (char)(0xF0 | c >> 18), b[1] = (char)(0x80 | (c >> 12 & 0x3F)),
+		b[2] = (char)(0x80 | (c >> 6 & 0x3F)), b[3] = (char)(0x80 | (c & 0x3F)), n = 4;
+	return fwrite(b, 1, (size_t)n, f) == (size_t)n ? 0 : -1;
+}
+
+int grid_escape(wchar_t ch, char out[8])
+{
+	if (!((ch >= 0 && ch < 0x20) || (ch >= 0x7F && ch < 0xA0)))
+		return 0;
+	if (ch == L'\n' || ch == L'\t' || ch == L'\r')
+		snprintf(out, 8, "\\%c", ch == L'\n' ? 'n' : ch == L'\t' ? 't' : 'r');
+	else
+		snprintf(out, 8, "\\x%02x", (unsigned)ch);
+	return 1;
 }
 
 /* ASCII spellings of the symbols the paper's labels use, so an ASCII
@@ -72,12 +104,21 @@ static const char *ascii_spelling(wchar_t ch)
 }
 
 /* Walks s as it will be drawn: one cell per code point in UTF-8, the
- * ASCII spelling otherwise; g == NULL only measures. */
+ * ASCII spelling otherwise, control characters spelled out (grid_escape:
+ * labels come from scripts and files, and an escape sequence must not
+ * reach the terminal); g == NULL only measures. */
 static int text_walk(dps_grid *g, int x, int y, const char *s, int utf8, unsigned char fg, unsigned char attr)
 {
 	int n = 0;
 	for (const unsigned char *p = (const unsigned char *)s; p && *p;) {
-		wchar_t ch = utf8_next(&p);
+		wchar_t ch = grid_utf8_next(&p);
+		char esc[8];
+		if (grid_escape(ch, esc)) {
+			for (const char *e = esc; *e; e++, n++)
+				if (g)
+					grid_put(g, x + n, y, (wchar_t)*e, fg, attr);
+			continue;
+		}
 		if (utf8 || ch < 0x80) {
 			if (g)
 				grid_put(g, x + n, y, ch, fg, attr);

@@ -3,27 +3,7 @@
  * only where the colour changes. */
 #include <string.h>
 
-#include "ui/plot.h"
-
-/* UTF-8 of one code point, written here so output does not depend on the
- * process locale (LC_CTYPE may be "C" in batch). */
-static int put_utf8(FILE *f, wchar_t wc)
-{
-	unsigned long c = (unsigned long)wc;
-	char b[4];
-	int n;
-	if (c < 0x80)
-		b[0] = (char)c, n = 1;
-	else if (c < 0x800)
-		b[0] = (char)(0xC0 | c >> 6), b[1] = (char)(0x80 | (c & 0x3F)), n = 2;
-	else if (c < 0x10000)
-		b[0] = (char)(0xE0 | c >> 12), b[1] = (char)(0x80 | (c >> 6 & 0x3F)),
-		b[2] = (char)(0x80 | (c & 0x3F)), n = 3;
-	else
-		b[0] = (char)(0xF0 | c >> 18), b[1] = (char)(0x80 | (c >> 12 & 0x3F)),
-		b[2] = (char)(0x80 | (c >> 6 & 0x3F)), b[3] = (char)(0x80 | (c & 0x3F)), n = 4;
-	return fwrite(b, 1, (size_t)n, f) == (size_t)n ? 0 : -1;
-}
+#include "ui/grid.h"
 
 static int same_look(const dps_cell *a, const dps_cell *b)
 {
@@ -73,7 +53,7 @@ int dps_grid_print(const dps_grid *g, FILE *f, int utf8, int ansi)
 			wchar_t ch = c->ch;
 			if (!utf8 && (ch < 0x20 || ch >= 0x7F))
 				ch = L'?';
-			if (put_utf8(f, ch) < 0)
+			if (grid_utf8_put(f, ch) < 0)
 				return -1;
 		}
 		if (ansi && !is_plain(look))

@@ -15,6 +15,9 @@ TESTS += tests/unit/ticks_test
 check_PROGRAMS += tests/unit/export_test
 tests_unit_export_test_LDADD = $(PLOT_TEST_LIBS)
 TESTS += tests/unit/export_test
+# Labels written into a gnuplot script run nothing (gnuplot runs it).
+TESTS += tests/unit/export_inert.sh
+EXTRA_DIST += tests/unit/export_inert.sh
 check_PROGRAMS += tests/unit/textplot_test
 tests_unit_textplot_test_LDADD = $(PLOT_LIBS)
 TESTS += tests/unit/textplot_test

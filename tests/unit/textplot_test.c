@@ -1,6 +1,7 @@
 /* textplot_test.c: the text printer on hand-made grids: SGR only where the
  * look changes and reset at line ends, none without ansi, ASCII
- * replacement, trailing blanks trimmed; the colour-by-default policy. */
+ * replacement, trailing blanks trimmed, control characters of labels
+ * spelled out; the colour-by-default policy and the size limits. */
 #if !defined _XOPEN_SOURCE || _XOPEN_SOURCE < 700  /* open_memstream */
 #undef _XOPEN_SOURCE
 #define _XOPEN_SOURCE 700
@@ -62,5 +63,30 @@ int main(void)
 	CHECK(w == 80 && h == 40, "a bad width alone falls back");
 	dps_text_size(132, 50, &w, &h);
 	CHECK(w == 132 && h == 50, "a given size is kept");
+	dps_text_size(10000, 1000000000L, &w, &h);
+	CHECK(w == DPS_TEXT_MAX && h == DPS_TEXT_MAX, "a size beyond the largest is cut to it: %dx%d", w, h);
+
+	/* Labels come from scripts and files: control characters (an escape
+	 * sequence that would retitle the window, C1 CSI, a newline that
+	 * would break the plot's rows) are spelled out, in UTF-8 and ASCII;
+	 * malformed or overlong UTF-8 (a hidden ESC) becomes U+FFFD or '?'. */
+	static const struct { const char *label; int utf8; const char *shown; } controls[] = {
+		{"a\033]0;x\007b", 1, "a\\x1b]0;x\\x07b\n"},
+		{"c\302\233d\tq\n", 1, "c\\x9bd\\tq\\n\n"},
+		{"e\033[31m\177", 0, "e\\x1b[31m\\x7f\n"},
+		{"f\233\300\233g", 1, "f\xef\xbf\xbd\xef\xbf\xbdg\n"},
+		{"h\340\200\233", 0, "h?\n"},
+	};
+	for (size_t i = 0; i < sizeof controls / sizeof controls[0]; i++) {
+		dps_grid t;
+		if (grid_alloc(&t, 24, 1) != 0)
+			return 1;
+		int n = grid_text(&t, 0, 0, controls[i].label, controls[i].utf8, 0, 0);
+		CHECK(n == grid_text_width(controls[i].label, controls[i].utf8), "label %zu: width %d", i, n);
+		s = print(&t, controls[i].utf8, 1);
+		CHECK(strcmp(s, controls[i].shown) == 0 && !strchr(s, '\033'), "label %zu shown as %s", i, s);
+		free(s);
+		dps_grid_free(&t);
+	}
 	return check_done();
 }
