@@ -179,8 +179,10 @@ static int argument(parser *P, nodevec *v)
 {
 	const char *name = NULL;
 	dps_loc nloc = peek(P)->loc;
-	if (at(P, T_NAME) && peek_at(P, 1)->kind == T_ASSIGN) {
-		name = keep_str(P, next(P));
+	/* `save` is a statement's keyword, and also the name of plot's save= */
+	if ((at(P, T_NAME) || at(P, T_SAVE)) && peek_at(P, 1)->kind == T_ASSIGN) {
+		name = at(P, T_SAVE) ? dps_arena_strdup(P->arena, "save", 4) : keep_str(P, peek(P));
+		next(P);
 		next(P);
 	}
 	dps_node *a = expr(P);
