@@ -498,11 +498,28 @@ static int fn_heatmap(dps_call *c, value *out)
 			cc.extra_loc = &c->arg_loc[4];
 			if (numbers(&cc, 0, lv, &levels, &nlev))
 				goto done;
+			for (size_t k = 0; k < nlev; k++)
+				if (!isfinite(levels[k])) {
+					call_error(c, 4, "levels: element %zu is %g, not a finite number", k + 1, levels[k]);
+					goto done;
+				}
 		} else {
 			call_error(c, 4, "levels must be a count or a list of values, not %s", value_kind_article(lv));
 			goto done;
 		}
 	}
+	/* a colour scale fixed by zmin < zmax (e.g. Fig. 2c's -2 < E < -1), else from the data */
+	double zmin = call_num(c, 5), zmax = call_num(c, 6);
+	if (c->given[5] != c->given[6]) {
+		call_error(c, c->given[5] ? 5 : 6, "zmin and zmax fix the colour scale together: give both");
+		goto done;
+	}
+	if (c->given[5] && !(isfinite(zmin) && isfinite(zmax) && zmin < zmax)) {
+		call_error(c, 5, "zmin and zmax must be finite, zmin < zmax (they are %g, %g)", zmin, zmax);
+		goto done;
+	}
+	if (!c->given[5])
+		zmin = zmax = 0;
 	heatmap_obj *m = calloc(1, sizeof *m);
 	if (!m) {
 		call_error(c, -1, "out of memory");
@@ -510,10 +527,6 @@ static int fn_heatmap(dps_call *c, value *out)
 	}
 	m->z = grid;
 	m->levels = levels;
-	/* a colour scale fixed by zmin < zmax (e.g. Fig. 2c's -2 < E < -1), else from the data */
-	double zmin = call_num(c, 5), zmax = call_num(c, 6);
-	if (!(zmin < zmax))
-		zmin = zmax = 0;
 	m->h = (dps_heatmap){grid, nx, ny, ux[0], ux[nx - 1], uy[0], uy[ny - 1], levels, nlev, zmin, zmax};
 	grid = levels = NULL;
 	*out = value_object(&heatmap_type, m);
@@ -1002,11 +1015,12 @@ const dps_builtin dps_plot_commands[] = {
 	 "[aspect=1] [hline=0] [vline=x] [width=W height=H] [export=\"fig.gp\"] [save=\"fig.tsv\"].  "
 	 "Each S is series(x, y, label=, style=), series(t, \"x\", \"y\", by=\"col\"), rods(phi, psi) or "
 	 "heatmap(t, ...).  --plot=auto opens the viewer on a terminal (q back, arrows pan, + - zoom, "
-	 "a autoscale, l legend, g grid, h help, s save), else prints text at COLUMNS x LINES.",
+	 "a autoscale, l legend, g grid, h help, s save, Ctrl-Z stop), else prints text at COLUMNS x LINES "
+	 "(width 10 to 1000, height 5 to 1000).",
 	 "plot series([0, 1, 2], [0, 1, 4], label=\"y = x^2\"), width=40, height=12"},
 	{"animate", 1, NULL, 0, 1, cmd_animate, "animate the pendulum or Poincare sections as E rises",
 	 NULL, "Animations 1-2",
-	 "animate T: the pendulum moving, from a simulate table (step=rows per frame, fps=25).  "
+	 "animate T: the pendulum moving, from a simulate table (step=rows per frame, fps=25, from 0.1 to 100).  "
 	 "animate L: a list of poincare tables, one frame each (fps=2).  In the viewer: space pause, "
 	 ". step, > faster, < slower, q back.  In text mode, `frames` frames (default 6) are printed.",
 	 "animate simulate(phi0=0.5, psi0=0.7, tend=1, dt=0.5), frames=1, width=30, height=12"},
