@@ -9,14 +9,15 @@
 #include "fuzz/headless_viewer.h"
 #include "ui/view.h"
 
-/* Renders per input: a key script of repeated resizes must stay fast. */
-#define MAX_RENDERS 64
+/* States shown (status line and render) per input, besides the last of
+ * each viewer: 8 KB of one-key tokens must stay fast. */
+#define MAX_SHOWS 8
 /* Key presses per input, repeats included. */
 #define MAX_PRESSES 50000
 
 static FILE *sink;
 static const unsigned char *keys, *keys_end;
-static int sessions, renders;
+static int sessions, shows;
 static long presses;
 
 void headless_viewer_start(FILE *out, const unsigned char *k, size_t n)
@@ -25,7 +26,7 @@ void headless_viewer_start(FILE *out, const unsigned char *k, size_t n)
 	keys = keys_end = k;
 	if (k)
 		keys_end = k + n;
-	sessions = renders = 0;
+	sessions = shows = 0;
 	presses = 0;
 }
 
@@ -34,9 +35,8 @@ static void show(const view *v)
 	char line[1600];
 	view_status(v, line, sizeof line);
 	fputs(line, sink);
-	if (view_too_small(v) || renders >= MAX_RENDERS)
+	if (view_too_small(v))
 		return;
-	renders++;
 	dps_grid g;
 	if (view_render(v, &g) == 0)
 		dps_grid_print(&g, sink, v->utf8, v->colour);
@@ -81,8 +81,8 @@ static dps_view_status run(view *v, double *now)
 	show(v);
 	int key;
 	long count;
-	while (next_token(v, &key, &count)) {
-		view_action act = VIEW_REDRAW;
+	view_action act = VIEW_REDRAW;
+	while (act == VIEW_REDRAW && next_token(v, &key, &count)) {
 		for (long i = 0; i < count && presses < MAX_PRESSES && act == VIEW_REDRAW; i++, presses++) {
 			if (key < 0) {
 				if (v->due > *now)
@@ -99,15 +99,14 @@ static dps_view_status run(view *v, double *now)
 				act = VIEW_REDRAW;
 			}
 		}
-		if (act == VIEW_QUIT)
-			return DPS_VIEW_OK;
-		if (act == VIEW_INTERRUPT)
-			return DPS_VIEW_INTERRUPTED;
-		if (act == VIEW_ENOMEM)
-			return DPS_VIEW_ENOMEM;
-		show(v);
+		if (act == VIEW_REDRAW && shows < MAX_SHOWS) {
+			shows++;
+			show(v);
+		}
 	}
-	return DPS_VIEW_OK;   /* the keys ran out: as when the input ends */
+	if (act != VIEW_ENOMEM)
+		show(v);   /* the state the keys left */
+	return act == VIEW_INTERRUPT ? DPS_VIEW_INTERRUPTED : act == VIEW_ENOMEM ? DPS_VIEW_ENOMEM : DPS_VIEW_OK;
 }
 
 /* Sessions alternate ASCII and UTF-8, mono and colour. */
