@@ -305,8 +305,9 @@ static dps_view_status view_run(view *v, const dps_view_opts *o)
 			got_stop = 0;
 			act = act == VIEW_REDRAW ? VIEW_SUSPEND : act;
 		}
-		if (act == VIEW_SUSPEND) {
-			screen_suspend();
+		if (act == VIEW_SUSPEND) {   /* Ctrl-Z does nothing where SIGTSTP is ignored */
+			if (catch_stop)
+				screen_suspend();
 			act = view_time(v, now_seconds());
 		}
 		if (act == VIEW_SAVE) {

@@ -1,7 +1,9 @@
 #!/bin/sh
 # viewer_tmux.sh: the viewer in a real terminal (tmux): open a plot, zoom,
 # pan, resize, save, q back with the terminal restored; Ctrl-C leaves
-# cleanly too; an animation pauses and steps; TERM=dumb is refused.
+# cleanly too; Ctrl-Z is ignored where SIGTSTP is (tests/tui/viewer-stop.sh
+# stops and continues it); an animation pauses and steps; TERM=dumb is
+# refused.
 # Skips (77) without tmux.  Polls the screen instead of sleeping.
 command -v tmux >/dev/null 2>&1 || { echo "tmux not installed"; exit 77; }
 # make check runs tests from the top build directory (not srcdir)
@@ -84,6 +86,19 @@ wait_for "15 fps"
 keys Escape
 wait_for "viewer: ok"
 wait_for "tty: sane"
+
+# Ctrl-Z where SIGTSTP is ignored (no job control): the viewer goes on.
+[ -n "$T" ] && $T kill-server 2>/dev/null
+n=$((n + 1))
+T="tmux -L dpsplot-$$-$n -f /dev/null"
+$T new-session -d -s S -x 80 -y 24 -c "$work" \
+	"env TERM=tmux-256color LANG=C.UTF-8 LC_ALL= NO_COLOR= sh -c 'trap \"\" TSTP; exec \"\$0\" plot' $demo" || exit 1
+wait_for "x 0..30"
+keys C-z
+keys +
+wait_for "x 3..27"
+keys q
+wait_for "viewer: ok"
 
 # A heatmap shows its colour bar labels.
 start heatmap
