@@ -134,12 +134,11 @@ static int opt_num(dps_call *c, const char *name, double *out)
 static int opt_count(dps_call *c, const char *name, double lo, double hi, double *out)
 {
 	size_t at;
-	const value *v = named(c, name, &at);
-	if (!v)
+	double x = 0;
+	if (!named(c, name, &at))
 		return 0;
-	if (v->kind != V_NUM)
-		return bad_extra(c, at, name, "must be a number");
-	double x = v->num;
+	if (opt_num(c, name, &x))
+		return -1;
 	if (x >= lo && x <= hi && x == floor(x)) {
 		*out = x;
 		return 0;

@@ -124,13 +124,19 @@ int dps_plot_tsv(const dps_plot *p, FILE *f)
 	return ferror(f) ? -1 : 0;
 }
 
-int dps_plot_write_tsv(const dps_plot *p, const char *path)
+/* The text that make_text gives p, written to path atomically. */
+static int write_text(const dps_plot *p, const char *path, int (*make_text)(const dps_plot *, FILE *))
 {
 	char *tmp;
 	FILE *f = atomic_open(path, &tmp);
 	if (!f)
 		return -1;
-	return atomic_commit(f, tmp, path, dps_plot_tsv(p, f) == 0);
+	return atomic_commit(f, tmp, path, make_text(p, f) == 0);
+}
+
+int dps_plot_write_tsv(const dps_plot *p, const char *path)
+{
+	return write_text(p, path, dps_plot_tsv);
 }
 
 /* ------------------------------------------------------------------------
@@ -356,9 +362,5 @@ int dps_plot_gnuplot(const dps_plot *p, FILE *f)
 
 int dps_plot_write_gnuplot(const dps_plot *p, const char *path)
 {
-	char *tmp;
-	FILE *f = atomic_open(path, &tmp);
-	if (!f)
-		return -1;
-	return atomic_commit(f, tmp, path, dps_plot_gnuplot(p, f) == 0);
+	return write_text(p, path, dps_plot_gnuplot);
 }

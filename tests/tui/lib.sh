@@ -50,6 +50,19 @@ start() {
 	dps_pid=$(cat "$tmp/pid")
 }
 
+# start_shell [DPS ARGS]: an interactive bash in the pane (job control, for
+# Ctrl-Z and fg) that runs dps -q ARGS; skips (77) without bash.
+start_shell() {
+	command -v bash >/dev/null 2>&1 || { echo "SKIP: no bash for job control"; exit 77; }
+	tm new-session -d -s dps -x 100 -y 30 -c "$tmp/work" \
+		"env -u LC_ALL TERM=tmux-256color LANG=C.UTF-8 HOME='$tmp/home' DPS_HISTFILE='$hist' PS1='sh$ ' bash --norc --noprofile -i" ||
+		fail "cannot start tmux"
+	wait_line 'sh$'
+	type_text "'$dps' -q $*"
+	keys Enter
+	wait_line 'dps>'
+}
+
 # the screen, wrapped lines joined, trailing blanks dropped
 screen() { tm capture-pane -p -J -t dps 2>/dev/null | sed 's/ *$//'; }
 

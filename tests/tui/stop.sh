@@ -3,17 +3,7 @@
 # after fg the prompt and the half-typed line come back and editing goes
 # on.  Needs a shell with job control in the pane: bash (skipped without).
 . "${DPS_SRCDIR:-$(dirname "$0")/../..}/tests/tui/lib.sh"
-if ! command -v bash >/dev/null 2>&1; then
-	echo "SKIP: no bash for job control"
-	exit 77
-fi
-tm new-session -d -s dps -x 100 -y 30 -c "$tmp/work" \
-	"env -u LC_ALL TERM=tmux-256color LANG=C.UTF-8 HOME='$tmp/home' DPS_HISTFILE='$hist' PS1='sh$ ' bash --norc --noprofile -i" ||
-	fail "cannot start tmux"
-wait_line 'sh$'
-type_text "'$dps' -q"
-keys Enter
-wait_line 'dps>'
+start_shell
 type_text 'print 3'
 keys C-z
 wait_for 'Stopped'

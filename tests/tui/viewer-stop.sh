@@ -6,17 +6,7 @@
 # had it: no old plot drawn over the command, and Ctrl-C still stops it.
 # Needs a shell with job control in the pane: bash (skipped without).
 . "${DPS_SRCDIR:-$(dirname "$0")/../..}/tests/tui/lib.sh"
-if ! command -v bash >/dev/null 2>&1; then
-	echo "SKIP: no bash for job control"
-	exit 77
-fi
-tm new-session -d -s dps -x 100 -y 30 -c "$tmp/work" \
-	"env -u LC_ALL TERM=tmux-256color LANG=C.UTF-8 HOME='$tmp/home' DPS_HISTFILE='$hist' PS1='sh$ ' bash --norc --noprofile -i" ||
-	fail "cannot start tmux"
-wait_line 'sh$'
-type_text "'$dps' -q --plot=tui"
-keys Enter
-wait_line 'dps>'
+start_shell --plot=tui
 viewer='h help  q back'
 
 # Ctrl-Z in the viewer: stopped, the shell's screen back; fg: the viewer
