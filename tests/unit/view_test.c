@@ -59,8 +59,8 @@ static void test_zoom_out(void)
 	plot_of(&p, &s);
 	view v;
 	view_init_plot(&v, &p, 60, 20, 1, 0, 0);
-	/* [0, 1] widens 1.25 times per press: the doubles end after
-	 * log(DBL_MAX) / log(1.25) = 3181 presses, less the first range's */
+	/* [0, 1] widens 1.25 times per press: its half width 0.5 passes
+	 * DBL_MAX after log(2 DBL_MAX) / log(1.25) = 3184 presses */
 	int n = press(&v, '-', 4000, "cannot zoom out further");
 	check(n > 3000 && n < 3200, "zoom out stopped after %d presses", n);
 	check_state(&v, "zoomed out all the way");
@@ -80,7 +80,8 @@ static void test_zoom_in(void)
 	plot_of(&p, &s);
 	view v;
 	view_init_plot(&v, &p, 60, 20, 0, 1, 0);
-	/* 0.8 per press down to a billionth of the values: about 93 presses */
+	/* 0.8 per press, down to a half width of 1e-9 of the values, about
+	 * 0.5 (its middle): log(5e-10) / log(0.8) = 96 presses */
 	int n = press(&v, '+', 1000, "cannot zoom in further");
 	check(n > 80 && n < 110, "zoom in stopped after %d presses", n);
 	check_state(&v, "zoomed in all the way");
