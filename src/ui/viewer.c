@@ -272,8 +272,9 @@ static dps_view_status view_run(view *v, const dps_view_opts *o)
 	int fast_errors = 0;
 	dps_view_status st = DPS_VIEW_OK;
 	v->interrupt = o ? o->interrupt : NULL;
-	/* Ctrl-Z from outside the keys, while the viewer runs (no job
-	 * control, SIGTSTP ignored: it stays so) */
+	/* SIGTSTP (kill -TSTP, Ctrl-Z while a plot is drawn) is caught while
+	 * the viewer runs, unless it is ignored (no job control): then it
+	 * stays ignored and Ctrl-Z does nothing */
 	struct sigaction sa, old_stop;
 	memset(&sa, 0, sizeof sa);
 	sigemptyset(&sa.sa_mask);
