@@ -6,25 +6,9 @@
 #include <string.h>
 
 #include "lang/outfile.h"
+#include "ui/grid.h"
 #include "ui/layout.h"
-#include "ui/ticks.h"
-
-/* The plot files go through lang's one writer (outfile.h: regular files
- * replaced atomically keeping their mode, devices and FIFOs written in
- * place, links kept).  NULL, errno set, on failure. */
-static FILE *atomic_open(const char *path, dps_outfile **out)
-{
-	char why[256];
-	*out = dps_outfile_open(path, why, sizeof why);
-	return *out ? dps_outfile_stream(*out) : NULL;
-}
-
-/* Put the file in place (ok) or drop it; -1 with errno set on failure. */
-static int atomic_commit(dps_outfile *out, int ok)
-{
-	char why[256];
-	return dps_outfile_close(out, ok, why, sizeof why);
-}
+#include "ui/scale.h"
 
 static double at(const double *v, const dps_series *s, size_t i)
 {
@@ -55,12 +39,8 @@ static void heatmap_xy(const dps_heatmap *h, size_t i, size_t j, double *x, doub
 	*y = h->ny > 1 ? h->y0 + (h->y1 - h->y0) * (double)j / (double)(h->ny - 1) : h->y0;
 }
 
-int dps_plot_write_tsv(const dps_plot *p, const char *path)
+int dps_plot_tsv(const dps_plot *p, FILE *f)
 {
-	dps_outfile *out;
-	FILE *f = atomic_open(path, &out);
-	if (!f)
-		return -1;
 	const dps_heatmap *h = p->kind == DPS_PLOT_HEATMAP ? p->heatmap : NULL;
 	if (h) {
 		fputs("x\ty\tz\n", f);
@@ -87,25 +67,56 @@ int dps_plot_write_tsv(const dps_plot *p, const char *path)
 			put_number(f, at(s->y, s, i)), fputc('\n', f);
 		}
 	}
-	return atomic_commit(out, 1);
+	return ferror(f) ? -1 : 0;
+}
+
+/* The text that make_text gives p, written to path through lang's one
+ * writer (outfile.h: a regular file replaced atomically keeping its mode,
+ * devices and FIFOs written in place, links kept); -1, errno set, on
+ * failure. */
+static int write_text(const dps_plot *p, const char *path, int (*make_text)(const dps_plot *, FILE *))
+{
+	char why[256];
+	dps_outfile *out = dps_outfile_open(path, why, sizeof why);
+	if (!out)
+		return -1;
+	const int made = make_text(p, dps_outfile_stream(out)) == 0;
+	return dps_outfile_close(out, made, why, sizeof why);
+}
+
+int dps_plot_write_tsv(const dps_plot *p, const char *path)
+{
+	return write_text(p, path, dps_plot_tsv);
 }
 
 /* ------------------------------------------------------------------------
  * gnuplot
  * ---------------------------------------------------------------------- */
-/* A gnuplot double-quoted string. */
+/* A label from a script or a file as a gnuplot string expression that
+ * reads back as exactly that text and runs nothing.  gnuplot expands
+ * `command` and @macro inside double quotes, never inside single quotes,
+ * which have no escapes at all.  So: single quotes; a quote and a newline
+ * (a line break in the label) concatenated as "'" and "\n", the only
+ * double-quoted texts, with nothing in them to expand (gnuplot 5.4 reads
+ * '' as a quote, but not two of them in a row); other control characters
+ * spelled out as in the text plots (grid_escape), as gnuplot would send
+ * them raw to its terminal; malformed UTF-8 as U+FFFD. */
 static void put_gp_string(FILE *f, const char *s)
 {
-	fputc('"', f);
-	for (; s && *s; s++) {
-		if (*s == '"' || *s == '\\')
-			fputc('\\', f);
-		if (*s == '\n')
-			fputs("\\n", f);
+	fputc('\'', f);
+	for (const unsigned char *p = (const unsigned char *)s; p && *p;) {
+		wchar_t ch = grid_utf8_next(&p);
+		char esc[8];
+		if (ch == L'\n')
+			fputs("'.\"\\n\".'", f);
+		else if (grid_escape(ch, esc))
+			fputs(esc, f);
+		else if (ch == L'\'')
+			fputs("'.\"'\".'", f);
 		else
-			fputc(*s, f);
+			grid_utf8_put(f, ch);
 	}
-	fputc('"', f);
+	fputc('\'', f);
 }
 
 static const char *gp_colour(dps_colour c, size_t k)
@@ -177,7 +188,7 @@ static void gp_text(FILE *f, const char *what, const char *s)
 static void gp_range(FILE *f, const char *axis, double lo, double hi, double dlo, double dhi)
 {
 	double a = isfinite(lo) ? lo : dlo, b = isfinite(hi) ? hi : dhi, wa = a, wb = b;
-	ticks_widen(&wa, &wb);
+	scale_widen(&wa, &wb);
 	if (wa != a || wb != b)
 		lo = wa, hi = wb;
 	if (!isfinite(lo) && !isfinite(hi))
@@ -233,12 +244,8 @@ static void gp_levels(FILE *f, const dps_heatmap *h)
 	}
 }
 
-int dps_plot_write_gnuplot(const dps_plot *p, const char *path)
+int dps_plot_gnuplot(const dps_plot *p, FILE *f)
 {
-	dps_outfile *out;
-	FILE *f = atomic_open(path, &out);
-	if (!f)
-		return -1;
 	const dps_heatmap *h = p->kind == DPS_PLOT_HEATMAP && p->heatmap && p->heatmap->nx
 	                       && p->heatmap->ny ? p->heatmap : NULL;
 	fputs("# written by dps; run with gnuplot -p FILE, or load it after choosing a terminal\n", f);
@@ -300,5 +307,10 @@ int dps_plot_write_gnuplot(const dps_plot *p, const char *path)
 	if (n == 0)  /* gnuplot refuses a plot command with nothing in it */
 		fputs("NaN notitle", f);
 	fputc('\n', f);
-	return atomic_commit(out, 1);
+	return ferror(f) ? -1 : 0;
+}
+
+int dps_plot_write_gnuplot(const dps_plot *p, const char *path)
+{
+	return write_text(p, path, dps_plot_gnuplot);
 }

@@ -2,14 +2,19 @@
 # The pure plotting core (no terminal, no globals) and the viewer, in one
 # library the program and the tests link.
 noinst_LIBRARIES += src/ui/libdpsplot.a
-src_ui_libdpsplot_a_SOURCES = \
+# everything but the terminal (the fuzz harness has its own viewer)
+PLOT_CORE_SOURCES = \
 	src/ui/plot.h \
 	src/ui/grid.c src/ui/grid.h \
+	src/ui/scale.c src/ui/scale.h \
 	src/ui/ticks.c src/ui/ticks.h \
 	src/ui/canvas.c src/ui/canvas.h \
 	src/ui/contour.c src/ui/contour.h \
 	src/ui/layout.c src/ui/layout.h \
 	src/ui/textplot.c \
 	src/ui/export.c \
-	src/ui/viewer.c src/ui/viewer.h
+	src/ui/view.c src/ui/view.h
+# the curses shell, and stopping for Ctrl-Z (the REPL's prompt uses it too)
+src_ui_libdpsplot_a_SOURCES = $(PLOT_CORE_SOURCES) src/ui/viewer.c src/ui/viewer.h \
+	src/ui/jobctl.c src/ui/jobctl.h
 PLOT_LIBS = src/ui/libdpsplot.a src/lang/libdpslang.a $(NCURSESW_LIBS) -lm
