@@ -4,7 +4,7 @@
 #include <stdint.h>
 #include <stdio.h>
 
-#include "lang/eval.h"
+#include "lang/interp.h"
 #include "lang/readfile.h"
 
 /* About 0.1 s of the slowest work per input under the sanitizers. */
@@ -32,11 +32,12 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 	in->plot_mode = PLOT_NONE;
 	in->warnings = DPS_WARN_SILENT;   /* stderr stays quiet */
 	in->work_limit = FUZZ_WORK_LIMIT;
-	const dps_source *src = dps_source_add("<fuzz>", NULL, (const char *)data, size);
+	dps_source *src = dps_source_new("<fuzz>", NULL, (const char *)data, size);
 	if (src && dps_run_source(in, src))
 		dps_error_print(sink, &in->err);   /* the caret code is under test too */
+	dps_source_unref(src);
 	dps_interp_free(in);
-	dps_sources_free();
+	dps_sources_collect();
 	dps_interrupt_flag = 0;
 	return 0;
 }

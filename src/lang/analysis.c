@@ -1,12 +1,11 @@
 /* analysis.c: the glue every analysis command uses between the language
  * and the core: parameters from variables, Ctrl-C, progress, statuses. */
 #include <math.h>
-#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 
 #include "lang/analysis.h"
-#include "lang/eval.h"
+#include "lang/interp.h"
 
 static int positive_var(dps_call *c, const char *name, double *x)
 {
@@ -72,17 +71,6 @@ int analysis_status_error(dps_call *c, int i, dps_status st, const dps_control *
 	return call_error(c, i, "%s", dps_status_string(st));
 }
 
-int analysis_warn(dps_call *c, int i, const char *fmt, ...)
-{
-	char msg[400];
-	va_list ap;
-	va_start(ap, fmt);
-	vsnprintf(msg, sizeof msg, fmt, ap);
-	va_end(ap);
-	return dps_warn(c->in->warnings, &c->in->err, i >= 0 ? c->arg_loc[i] : c->loc, "%s: %s",
-	                c->b->name, msg);
-}
-
 int analysis_work(dps_call *c, double tau, double cells)
 {
 	return dps_charge(c->in, c->loc, tau * DPS_WORK_PER_TAU + cells);
@@ -105,13 +93,13 @@ int analysis_finish(dps_call *c, dps_status st, const dps_control *ctl, dps_tabl
 	const char *why = ctl->note[0] ? ctl->note : "the work ended early";
 	int bad = 0;
 	if (t->nrows == 0)
-		bad = analysis_warn(c, -1, "no rows: %s", why);
+		bad = call_warn(c, -1, "no rows: %s", why);
 	else if (t->nrows < asked)
-		bad = analysis_warn(c, -1, "%zu of %zu rows: %s", t->nrows, asked, why);
+		bad = call_warn(c, -1, "%zu of %zu rows: %s", t->nrows, asked, why);
 	else if (ended || ctl->note[0])
-		bad = analysis_warn(c, -1, "%s", why);
+		bad = call_warn(c, -1, "%s", why);
 	if (!bad && ctl->row_err > DPS_ROW_ERR_WARN)
-		bad = analysis_warn(c, -1, "the rows near A1 = %.8g are good to ~%.0e (relative) only", ctl->row_err_A1,
+		bad = call_warn(c, -1, "the rows near A1 = %.8g are good to ~%.0e (relative) only", ctl->row_err_A1,
 		                    ctl->row_err);
 	if (bad) {
 		dps_table_free(t);

@@ -16,9 +16,6 @@ int analysis_tol(dps_call *c, dps_tol *tol);
 void analysis_control(dps_call *c, dps_control *ctl);
 /* A located error for a core status (argument i, or the call when i < 0). */
 int analysis_status_error(dps_call *c, int i, dps_status st, const dps_control *ctl);
-/* A warning "NAME: MESSAGE" located at argument i (the call when i < 0),
- * through dps_warn: 0, or -1 when --strict made it the call's error. */
-int analysis_warn(dps_call *c, int i, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
 /* Charge the work a command is about to do (see dps_interp.work_limit):
  * tau units of time integrated and cells of the table it builds. */
 int analysis_work(dps_call *c, double tau, double cells);

@@ -13,13 +13,16 @@ typedef struct chunk {
 struct dps_arena {
 	chunk *head;
 	int refs;
+	const dps_source *src;
 };
 
-dps_arena *dps_arena_new(void)
+dps_arena *dps_arena_new(const dps_source *src)
 {
 	dps_arena *a = calloc(1, sizeof(dps_arena));
-	if (a)
+	if (a) {
 		a->refs = 1;
+		a->src = dps_source_ref(src);
+	}
 	return a;
 }
 
@@ -71,6 +74,7 @@ void dps_arena_unref(dps_arena *a)
 		free(a->head);
 		a->head = n;
 	}
+	dps_source_unref(a->src);
 	free(a);
 }
 

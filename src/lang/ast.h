@@ -36,8 +36,9 @@ typedef struct dps_node {
 
 typedef struct dps_arena dps_arena;
 
-/* A new arena with one reference. */
-dps_arena *dps_arena_new(void);
+/* A new arena with one reference, for a tree parsed from src (which it
+ * holds: its nodes' locations point into it). */
+dps_arena *dps_arena_new(const dps_source *src);
 void *dps_arena_alloc(dps_arena *a, size_t size);   /* zeroed; NULL on no memory */
 char *dps_arena_strdup(dps_arena *a, const char *s, size_t len);
 dps_arena *dps_arena_ref(dps_arena *a);

@@ -6,7 +6,6 @@
 
 #include "core/approx.h"
 #include "lang/analysis.h"
-#include "lang/eval.h"
 
 #define AMPLITUDE_LIMIT M_PI
 
@@ -172,15 +171,15 @@ static int cmd_compare(dps_call *c, value *out)
 	int bad = 0;
 	dps_status st = branch(&r, mode, A1, n, harmonics, &ctl, &ta);
 	if (st == DPS_EBRANCH && ta && ta->nrows > 0) {
-		bad = analysis_warn(c, -1, "%s: %zu of %zu rows: %s", method, ta->nrows, n, ctl.note);
+		bad = call_warn(c, -1, "%s: %zu of %zu rows: %s", method, ta->nrows, n, ctl.note);
 		st = DPS_OK;
 	}
 	if (st == DPS_OK && !bad) {
 		st = dps_nnm(&r, mode, A1, n, &tol, &ctl, &ts);
 		if (st == DPS_OK && ctl.note[0])
-			bad = analysis_warn(c, -1, "shooting: %s", ctl.note);
+			bad = call_warn(c, -1, "shooting: %s", ctl.note);
 		if (st == DPS_EBRANCH && ts && ts->nrows > 0) {
-			bad = analysis_warn(c, -1, "shooting: %zu of %zu rows: %s", ts->nrows, n, ctl.note);
+			bad = call_warn(c, -1, "shooting: %zu of %zu rows: %s", ts->nrows, n, ctl.note);
 			st = DPS_OK;
 		}
 	}

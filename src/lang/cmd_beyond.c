@@ -145,10 +145,10 @@ static int cmd_nnmcont(dps_call *c, value *out)
 		if (miss == SIZE_MAX)
 			bad = call_error(c, -1, "out of memory");
 		else if (miss)
-			bad = analysis_warn(c, -1, "%zu of %zu values of at have no row (the first: %s = %g): %s", miss,
+			bad = call_warn(c, -1, "%zu of %zu values of at have no row (the first: %s = %g): %s", miss,
 			                    o.nat, by, first, ctl.note);
 		else if (!at && !(Elast >= Eend - 1e-9 * fmax(1, fabs(Eend))))
-			bad = analysis_warn(c, -1, "the family ends at E = %.8g, before Eend = %g: %s", Elast, Eend,
+			bad = call_warn(c, -1, "the family ends at E = %.8g, before Eend = %g: %s", Elast, Eend,
 			                    ctl.note);
 	}
 	free(at);
@@ -178,7 +178,7 @@ static int cmd_nnmfolds(dps_call *c, value *out)
 	/* the events known to fewer digits than printed (the end itself is in the table) */
 	for (size_t i = 0; st == DPS_OK && i < ev->nrows; i++)
 		if (dps_table_get(ev, i, 5) > DPS_CONT_EVENT_ERR
-		    && analysis_warn(c, -1, "the event of kind %g at E = %.6g is located to ~%.0e only (err)",
+		    && call_warn(c, -1, "the event of kind %g at E = %.6g is located to ~%.0e only (err)",
 		                     dps_table_get(ev, i, 0), dps_table_get(ev, i, 3), dps_table_get(ev, i, 5))) {
 			dps_table_free(ev);
 			return -1;
@@ -243,11 +243,11 @@ static int cmd_fep(dps_call *c, value *out)
 		const double b = lm.ratio[mode - 1], a = DPS_CONT_START / sqrt(1 + b * b);
 		const double Estart = dps_energy(&r, (const double[4]){a, b * a, 0, 0});
 		if (first < Estart)
-			bad = analysis_warn(c, 0, "NNM%d has no row at %zu of %zu energies: E = %.10g is below its "
+			bad = call_warn(c, 0, "NNM%d has no row at %zu of %zu energies: E = %.10g is below its "
 			                    "first point, E = %.10g at amplitude %g", mode, miss, n, first, Estart,
 			                    DPS_CONT_START);
 		else
-			bad = analysis_warn(c, 0, "NNM%d has no row at %zu of %zu energies (the first: E = %g): %s",
+			bad = call_warn(c, 0, "NNM%d has no row at %zu of %zu energies (the first: E = %g): %s",
 			                    mode, miss, n, first, ctl.note);
 	}
 	free(E);
@@ -292,7 +292,7 @@ static int cmd_lyapunov(dps_call *c, value *out)
 	free(psi0);
 	/* a nan row is visible and documented; a table of nothing but is not a result */
 	if (st == DPS_OK && analysis_nans(t, 3) == t->nrows
-	    && analysis_warn(c, -1, "lambda_max is nan at every (E, psi0): no phi0 gives any of those E at rest "
+	    && call_warn(c, -1, "lambda_max is nan at every (E, psi0): no phi0 gives any of those E at rest "
 	                     "(Eq. 8)")) {
 		dps_table_free(t);
 		return -1;

@@ -1,7 +1,7 @@
 /* command.h: the one table of built-in functions and analysis commands.
  * Each entry names its parameters (type, default, help), its columns and
- * its help text; the table drives argument checking, `help`, completion
- * and the man page test. */
+ * its help text; the table drives argument checking (call.c), `help`,
+ * completion, dps --list-params and so the man page test. */
 #ifndef DPS_COMMAND_H
 #define DPS_COMMAND_H
 
@@ -20,14 +20,32 @@ typedef enum {
 	P_LIST,      /* a list */
 	P_STR,       /* a string */
 	P_TABLE,     /* a table */
+	P_RANGE,     /* a list [low, high] of two numbers, low < high (no default) */
 } dps_ptype;
 
 typedef struct {
 	const char *name;
 	dps_ptype type;
-	const char *def;     /* default as text ("0", "200"); NULL = required */
+	const char *def;     /* default as text ("0", "200"); NULL = required
+	                      * (an option of a DPS_OPTIONS built-in: not set) */
 	const char *help;    /* meaning and units, one line */
 } dps_param;
+
+/* How a built-in takes its arguments. */
+typedef enum {
+	/* its parameters, each by position (in order) or by name */
+	DPS_FIXED = 0,
+	/* any arguments, positional or named, all in extra[] as given: the
+	 * built-in checks them itself (min(...), table(A1=..., ...)) */
+	DPS_VARIADIC,
+	/* any positional arguments, in extra[]; its parameters are key=value
+	 * options, given only by name, each checked as its type says and never
+	 * required (plot S1, S2, title="...", xrange=[0, 1]) */
+	DPS_OPTIONS,
+} dps_arity;
+
+/* Parameters a built-in may have. */
+#define DPS_MAX_PARAMS 32
 
 /* One call, with its arguments bound to the parameters. */
 typedef struct dps_call {
@@ -37,7 +55,7 @@ typedef struct dps_call {
 	value *arg;               /* one per parameter; V_NONE when absent without default */
 	dps_loc *arg_loc;         /* where each was given (loc when defaulted) */
 	int *given;               /* 1 when the caller gave it */
-	/* variadic builtins: the raw arguments */
+	/* DPS_VARIADIC: every argument; DPS_OPTIONS: the positional ones */
 	size_t nextra;
 	value *extra;
 	const char **extra_name;  /* NULL for positional */
@@ -49,7 +67,7 @@ typedef struct dps_builtin {
 	int is_command;           /* an analysis command: as a statement it prints its table */
 	const dps_param *params;
 	int nparams;
-	int variadic;             /* takes any arguments: extra[] instead of arg[] */
+	dps_arity arity;
 	/* returns 0 and sets *out, or -1 after call_error() */
 	int (*fn)(dps_call *c, value *out);
 	const char *summary;      /* one line */
@@ -58,6 +76,9 @@ typedef struct dps_builtin {
 	const char *help;         /* a paragraph, or NULL */
 	const char *example;      /* a statement that runs, or NULL */
 } dps_builtin;
+
+/* In a table entry: .params and .nparams from one array. */
+#define DPS_PARAMS(p) .params = (p), .nparams = (int)(sizeof(p) / sizeof((p)[0]))
 
 /* The groups of built-ins, in help order, NULL-terminated; each group ends
  * with an entry whose name is NULL.  The language's own groups are there
@@ -69,15 +90,21 @@ int dps_builtins_register(const dps_builtin *group);
 const dps_builtin *dps_command_find(const char *name);   /* analysis commands only */
 const dps_builtin *dps_builtin_find(const char *name);   /* any built-in */
 
-/* Raise a located error for argument i (or the call itself when i < 0). */
+/* Raise a located error "NAME: MESSAGE" at argument i (the call itself
+ * when i < 0); returns -1. */
 int call_error(dps_call *c, int i, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
+/* The same as a warning, through dps_warn: 0, or -1 when --strict made it
+ * the call's error. */
+int call_warn(dps_call *c, int i, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
 
 /* Argument i as a number / list / string, already type-checked. */
 double call_num(const dps_call *c, int i);
 dps_list *call_list(const dps_call *c, int i);
 const char *call_str(const dps_call *c, int i);
+/* P_RANGE argument i: low and high. */
+void call_range(const dps_call *c, int i, double r[2]);
 
-/* Modules' tables, joined in builtins.c. */
+/* Modules' tables, joined in command.c. */
 extern const dps_builtin dps_math_builtins[];
 extern const dps_builtin dps_analysis_commands[];
 extern const dps_builtin dps_approx_commands[];

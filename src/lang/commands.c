@@ -4,7 +4,6 @@
 #include <stdlib.h>
 
 #include "lang/analysis.h"
-#include "lang/eval.h"
 
 /* Amplitudes must stay inside (-pi, pi): the region the paper studies (Sect. 2.2). */
 #define AMPLITUDE_LIMIT M_PI
@@ -162,7 +161,7 @@ static int cmd_fscan(dps_call *c, value *out)
 	free(A2);
 	/* a nan row is visible and documented; a table of nothing but is not a result */
 	if (st == DPS_OK && analysis_nans(t, 1) == n
-	    && analysis_warn(c, 1, "f is nan at every A2: no phi = psi crossing within tau = %.6g, %g linear "
+	    && call_warn(c, 1, "f is nan at every A2: no phi = psi crossing within tau = %.6g, %g linear "
 	                     "periods of mode 1 (Eq. 15)", dps_tau_max(&r), DPS_TAU_MAX_PERIODS)) {
 		dps_table_free(t);
 		return -1;

@@ -1,4 +1,4 @@
-/* diag.c: keeps the sources and prints located diagnostics (one format for
+/* diag.c: counts the sources and prints located diagnostics (one format for
  * every error: lexer, parser, evaluator and commands alike, and one for
  * every warning), and decides what becomes of a warning. */
 #include <stdlib.h>
@@ -7,7 +7,8 @@
 #include "lang/diag.h"
 #include "lang/escape.h"
 
-static dps_source *sources;
+/* Those nobody holds, until dps_sources_collect(). */
+static dps_source *unheld;
 
 static char *dup_bytes(const char *s, size_t n)
 {
@@ -19,7 +20,15 @@ static char *dup_bytes(const char *s, size_t n)
 	return p;
 }
 
-dps_source *dps_source_add(const char *name, const char *path, const char *text, size_t len)
+static void source_free(dps_source *s)
+{
+	free(s->name);
+	free(s->path);
+	free(s->text);
+	free(s);
+}
+
+dps_source *dps_source_new(const char *name, const char *path, const char *text, size_t len)
 {
 	dps_source *s = calloc(1, sizeof *s);
 	if (!s)
@@ -28,27 +37,35 @@ dps_source *dps_source_add(const char *name, const char *path, const char *text,
 	s->path = path ? dup_bytes(path, strlen(path)) : NULL;
 	s->text = dup_bytes(text, len);
 	s->len = len;
+	s->refs = 1;
 	if (!s->name || !s->text || (path && !s->path)) {
-		free(s->name);
-		free(s->path);
-		free(s->text);
-		free(s);
+		source_free(s);
 		return NULL;
 	}
-	s->next = sources;
-	sources = s;
 	return s;
 }
 
-void dps_sources_free(void)
+const dps_source *dps_source_ref(const dps_source *s)
 {
-	while (sources) {
-		dps_source *n = sources->next;
-		free(sources->name);
-		free(sources->path);
-		free(sources->text);
-		free(sources);
-		sources = n;
+	((dps_source *)s)->refs++;
+	return s;
+}
+
+void dps_source_unref(const dps_source *cs)
+{
+	dps_source *s = (dps_source *)cs;
+	if (s && --s->refs == 0) {
+		s->next = unheld;
+		unheld = s;
+	}
+}
+
+void dps_sources_collect(void)
+{
+	while (unheld) {
+		dps_source *n = unheld->next;
+		source_free(unheld);
+		unheld = n;
 	}
 }
 

@@ -8,13 +8,18 @@
 #include <stdarg.h>
 #include <stdio.h>
 
-/* A source text kept alive until exit, so that any diagnostic can quote it. */
+/* A source text, counted: whoever runs it holds a reference, and so does
+ * every arena of a tree parsed from it (a function defined in it), so that
+ * any diagnostic can quote it.  One that nobody holds any more is freed by
+ * dps_sources_collect(), not at once: an error raised inside a function
+ * that the end of its own call frees still quotes its line. */
 typedef struct dps_source {
 	char *name;      /* as shown in diagnostics: path, "<eval>", "<stdin>" */
 	char *path;      /* for includes: the file's path, or NULL */
 	char *text;      /* NUL-terminated copy */
 	size_t len;      /* bytes, excluding the terminating NUL */
-	struct dps_source *next;
+	int refs;        /* a count, changed through const pointers too */
+	struct dps_source *next;   /* among those nobody holds */
 } dps_source;
 
 typedef struct {
@@ -32,9 +37,12 @@ typedef struct {
 	int interrupted; /* stopped by Ctrl-C */
 } dps_error;
 
-/* Register a source (text copied, len bytes); NULL on no memory. */
-dps_source *dps_source_add(const char *name, const char *path, const char *text, size_t len);
-void dps_sources_free(void);
+/* A source (text copied, len bytes) with one reference; NULL on no memory. */
+dps_source *dps_source_new(const char *name, const char *path, const char *text, size_t len);
+const dps_source *dps_source_ref(const dps_source *s);
+void dps_source_unref(const dps_source *s);   /* NULL is ignored */
+/* Free the sources nobody holds any more: between statements, at the end. */
+void dps_sources_collect(void);
 
 void dps_error_set(dps_error *e, dps_loc loc, const char *fmt, ...)
 	__attribute__((format(printf, 3, 4)));

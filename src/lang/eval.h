@@ -1,87 +1,19 @@
-/* eval.h: the interpreter: scopes, statements, expressions, includes. */
+/* eval.h: the tree-walking evaluator: expressions and statements.  The
+ * interpreter it runs in is interp.h. */
 #ifndef DPS_EVAL_H
 #define DPS_EVAL_H
 
-#include <signal.h>
-#include <stdio.h>
-
-#include "core/dps_core.h"
 #include "lang/ast.h"
-#include "lang/diag.h"
-#include "lang/value.h"
+#include "lang/interp.h"
 
-/* Raised by the SIGINT handler, polled by the evaluator and the core. */
-extern volatile sig_atomic_t dps_interrupt_flag;
-
-typedef struct dps_scope dps_scope;
-
-typedef enum { PLOT_AUTO, PLOT_TUI, PLOT_TEXT, PLOT_NONE } dps_plot_mode;
-
-typedef struct dps_interp {
-	dps_scope *globals;
-	dps_scope *scope;         /* innermost: the globals or a function's locals */
-	int tsv;                  /* --tsv: tables to stdout as TSV, other text to stderr */
-	int threads;              /* for the analyses' dps_control (0: the processors) */
-	int integrator;           /* a dps_integrator (0: the default, DOP853) */
-	int interactive;          /* the REPL: long tables elided */
-	dps_plot_mode plot_mode;
-	FILE *out;                /* tables */
-	FILE *text;               /* print and printf */
-	dps_error err;
-	dps_warn_mode warnings;   /* what a warning becomes (main: --no-warnings, --strict) */
-	int depth;                /* function calls in progress */
-	int eval_depth;           /* expressions being evaluated, nested */
-	int block_depth;          /* 0 at top level: expression statements print */
-	struct dps_arena *arena;  /* the tree being run: a def made now holds it */
-	const dps_source *includes[64];
-	int ninclude;
-	struct dps_included *included;   /* every file included so far, once */
-	size_t nincluded;
-	int quit, exit_code;      /* quit / exit seen */
-	int tables_written;       /* --tsv: a blank line goes between tables */
-	/* progress of long commands (the ui sets it; may be NULL) */
-	void (*progress)(void *ud, size_t done, size_t total);
-	void *progress_ud;
-	/* A cap on the work of the whole run, 0 for none.  dps runs uncapped;
-	 * the fuzz harness sets a cap so that every input ends fast.  Work is
-	 * counted in units: one per statement or loop pass, one per list
-	 * element or string byte built, and DPS_WORK_PER_TAU per unit of time
-	 * an analysis command is about to integrate (its own estimate). */
-	double work_limit, work_used;
-} dps_interp;
-
-#define DPS_WORK_PER_TAU 1000.0
-
-#define DPS_MAX_CALL_DEPTH 200
-#define DPS_MAX_EVAL_DEPTH 1000
-
-/* A new interpreter with mu = lambda = 1, rtol, atol, pi, e, nan, inf and
- * args (the script arguments, each a number when it reads as one). */
-dps_interp *dps_interp_new(int argc, char **argv);
-void dps_interp_free(dps_interp *in);
-
-/* Parse and run a source.  0 ok; 1 error (in->err set: syntax or runtime);
- * the caller prints the error.  With in->quit set, stop reading input. */
-int dps_run_source(dps_interp *in, const dps_source *src);
-/* Parse only: 0 ok, 1 error with e set (e->incomplete: more input needed). */
-int dps_check_source(const dps_source *src, dps_error *e);
-
-/* Variables, for commands and the REPL. */
-int dps_get_var(dps_interp *in, const char *name, value *out);   /* borrowed; 0 when found */
-int dps_set_var(dps_interp *in, const char *name, value v);     /* takes v's reference */
-/* Call visit for every variable name visible at top level (completion). */
-void dps_each_var(dps_interp *in, void (*visit)(const char *name, void *ud), void *ud);
-
-/* Count units of work (see work_limit): 0, or -1 with an error at loc
- * when the cap is passed. */
-int dps_charge(dps_interp *in, dps_loc loc, double units);
-
-/* Raise a runtime error at loc; returns -1. */
-int dps_fail(dps_interp *in, dps_loc loc, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
-
-/* Write help for a topic (NULL: the list) to f; -1 when there is none. */
-int dps_help(FILE *f, const char *topic);
-/* Help topic names beyond the built-ins, for completion; NULL past the end. */
-const char *dps_help_topic(size_t i);
+/* Evaluate expression n: 0 and a new reference in *out, or -1 with
+ * in->err set. */
+int eval_expr(dps_interp *in, const dps_node *n, value *out);
+/* Run a function's body in the scope set up for it: 0 and what it returns
+ * (VNONE when it ends without a return), or -1 with in->err set. */
+int eval_body(dps_interp *in, const dps_node *body, value *out);
+/* Run a top-level statement of the tree in arena a: 0, or -1 with in->err
+ * set (a break, continue or return outside what it belongs to included). */
+int eval_statement(dps_interp *in, const dps_node *stmt, struct dps_arena *a);
 
 #endif

@@ -2,7 +2,7 @@
 #ifndef DPS_FORMAT_H
 #define DPS_FORMAT_H
 
-#include "lang/eval.h"
+#include "lang/interp.h"
 
 /* Format args[0] (the format string) with args[1..n).  0 and a malloc'd
  * *out of *len bytes; -1 with a located error in in->err. */

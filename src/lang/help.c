@@ -3,7 +3,7 @@
 #include <string.h>
 
 #include "lang/command.h"
-#include "lang/eval.h"
+#include "lang/help.h"
 #include "lang/scriptpath.h"
 
 static const struct {
@@ -78,7 +78,7 @@ static void builtin_help(FILE *f, const dps_builtin *b)
 		fprintf(f, "%s(", b->name);
 		for (int i = 0; i < b->nparams; i++)
 			fprintf(f, "%s%s", i ? ", " : "", b->params[i].name);
-		fputs(b->variadic ? "...)\n" : ")\n", f);
+		fputs(b->arity != DPS_FIXED ? "...)\n" : ")\n", f);
 	}
 	fprintf(f, "%s%s%s\n", b->summary, b->equations ? " - " : "", b->equations ? b->equations : "");
 	if (b->nparams) {

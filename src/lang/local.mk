@@ -8,14 +8,19 @@ src_lang_libdpslang_a_SOURCES = \
 	src/lang/parse.c src/lang/parse.h \
 	src/lang/value.c src/lang/value.h \
 	src/lang/scope.c src/lang/scope.h \
+	src/lang/interp.c src/lang/interp.h \
 	src/lang/eval.c src/lang/eval.h \
+	src/lang/call.c src/lang/call.h \
+	src/lang/ops.c src/lang/ops.h \
 	src/lang/format.c src/lang/format.h \
 	src/lang/print.c src/lang/print.h \
 	src/lang/readfile.c src/lang/readfile.h \
+	src/lang/tsv.c src/lang/tsv.h \
 	src/lang/scriptpath.c src/lang/scriptpath.h \
 	src/lang/outfile.c src/lang/outfile.h \
-	src/lang/builtins.c src/lang/command.h \
-	src/lang/help.c \
+	src/lang/command.c src/lang/command.h \
+	src/lang/builtins.c \
+	src/lang/help.c src/lang/help.h \
 	src/lang/names.c src/lang/names.h \
 	src/lang/analysis.c src/lang/analysis.h \
 	src/lang/commands.c \

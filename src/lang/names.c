@@ -6,6 +6,7 @@
 
 #include "lang/command.h"
 #include "lang/lex.h"
+#include "lang/help.h"
 #include "lang/names.h"
 
 typedef struct {

@@ -4,7 +4,7 @@
 
 #include <stdio.h>
 
-#include "lang/eval.h"
+#include "lang/interp.h"
 
 /* One line "KIND NAME" per name, KIND being keyword, command, function,
  * variable (those a session starts with) or topic (of help), in that order

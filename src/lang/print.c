@@ -4,7 +4,7 @@
 #include <string.h>
 
 #include "lang/escape.h"
-#include "lang/eval.h"
+#include "lang/interp.h"
 #include "lang/print.h"
 #include "lang/value.h"
 

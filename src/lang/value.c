@@ -5,7 +5,7 @@
 #include <string.h>
 
 #include "lang/ast.h"
-#include "lang/eval.h"
+#include "lang/interp.h"
 #include "lang/print.h"
 #include "lang/value.h"
 

@@ -8,6 +8,7 @@
 #include <readline/readline.h>
 
 #include "lang/command.h"
+#include "lang/help.h"
 #include "ui/complete.h"
 
 static dps_interp *interp;

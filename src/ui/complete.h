@@ -2,7 +2,7 @@
 #ifndef DPS_COMPLETE_H
 #define DPS_COMPLETE_H
 
-#include "lang/eval.h"
+#include "lang/interp.h"
 
 void complete_install(dps_interp *in);
 

@@ -10,8 +10,9 @@
 #include <unistd.h>
 
 #include "config.h"
+#include "core/dps_core.h"
 #include "lang/escape.h"
-#include "lang/eval.h"
+#include "lang/interp.h"
 #include "lang/names.h"
 #include "lang/readfile.h"
 #include "lang/scriptpath.h"
@@ -69,17 +70,19 @@ static int run_text(dps_interp *in, const char *name, const char *path, const ch
 {
 	char real[4096];
 	const char *rp = path && dps_realpath(path, real, sizeof real) ? real : NULL;
-	const dps_source *src = dps_source_add(name, rp, text, len);
+	dps_source *src = dps_source_new(name, rp, text, len);
 	if (!src) {
 		fputs("dps: out of memory\n", stderr);
 		return 1;
 	}
+	int rc = 0;
 	if (dps_run_source(in, src)) {
 		fflush(stdout);
 		dps_error_print(stderr, &in->err);
-		return in->err.interrupted ? 130 : 1;
+		rc = in->err.interrupted ? 130 : 1;
 	}
-	return 0;
+	dps_source_unref(src);
+	return rc;
 }
 
 static int run_file(dps_interp *in, const char *name)
@@ -294,6 +297,7 @@ int main(int argc, char **argv)
 		rc = 1;
 	session_end(in);
 	dps_interp_free(in);
+	dps_sources_collect();
 	free(evals);
 	return rc;
 }

@@ -352,18 +352,26 @@ static void pending_clear(pending *p)
 	memset(p, 0, sizeof *p);
 }
 
-/* Whether the statement needs more lines.  Each line is lexed once, with
- * the state of those before it, and the statement parsed only when the
- * lexer sees it closed: pasting a long statement a line at a time costs
- * its length, not its length squared, in time and in memory (no source is
- * kept before the statement is complete). */
-static int needs_more(pending *p, const char *line)
+/* The statement typed so far, parsed once its lines may be complete: each
+ * line is lexed once, with the state of those before it, and the whole
+ * parsed only when the lexer sees it closed, so that pasting a long
+ * statement a line at a time costs its length, not its length squared.
+ * The parse is the one that runs: 1 when more lines could complete the
+ * statement (nothing kept); 0 with *src and either *prog or, after a
+ * syntax error, *prog NULL and e set; -1 when out of memory. */
+static int parse_typed(pending *p, const char *line, dps_source **src, dps_program **prog, dps_error *e)
 {
 	if (dps_lex_line(&p->lex, line, strlen(line)))
 		return 1;
-	dps_source whole = {.name = "<stdin>", .text = p->s, .len = p->len};
-	dps_error e = {0};
-	return dps_check_source(&whole, &e) && e.incomplete;
+	*prog = NULL;
+	if (!(*src = dps_source_new("<stdin>", NULL, p->s, p->len)))
+		return -1;
+	if (dps_program_parse(*src, e, prog) && e->incomplete) {
+		dps_source_unref(*src);
+		dps_sources_collect();
+		return 1;
+	}
+	return 0;
 }
 
 static int blank(const char *s)
@@ -411,23 +419,31 @@ int repl_run(dps_interp *in, int quiet)
 			pending_clear(&stmt);
 			continue;
 		}
-		int more = needs_more(&stmt, line);
+		dps_source *src = NULL;
+		dps_program *prog;
+		dps_error syntax = {0};
+		int more = parse_typed(&stmt, line, &src, &prog, &syntax);
 		free(line);
-		if (more)
-			continue;   /* an open bracket or string: read another line */
-		dps_source *src = dps_source_add("<stdin>", NULL, stmt.s, stmt.len);
-		if (!src) {
+		if (more < 0) {
 			fputs("dps: out of memory\n", stderr);
 			break;
 		}
+		if (more)
+			continue;   /* an open bracket or string, an unfinished if: read another line */
 		history_remember(stmt.s);
 		pending_clear(&stmt);
 		session_interrupt_reset();
-		if (dps_run_source(in, src)) {
+		if (!prog)
+			in->err = syntax;
+		if (!prog || dps_program_run(in, prog)) {
 			session_progress_clear();
 			fflush(stdout);
 			dps_error_print(stderr, &in->err);
 		}
+		/* what the statement did not keep (a def keeps its tree and text) */
+		dps_program_free(prog);
+		dps_source_unref(src);
+		dps_sources_collect();
 		fflush(stdout);
 		if (in->quit) {
 			status = in->exit_code;

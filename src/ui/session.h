@@ -6,7 +6,7 @@
 
 #include <signal.h>
 
-#include "lang/eval.h"
+#include "lang/interp.h"
 
 /* The signal number, set by SIGHUP or SIGTERM: stop the statement, save,
  * and leave with status 128 + the number. */

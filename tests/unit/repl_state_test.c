@@ -7,22 +7,32 @@
 #include <string.h>
 
 #include "check.h"
-#include "lang/eval.h"
+#include "lang/interp.h"
 #include "lang/lex.h"
 
 static dps_interp *in;
 
-/* Run one REPL line as repl.c does: a "<stdin>" source, the error printed. */
+/* Run one REPL line as repl.c does: a "<stdin>" source parsed whole, then
+ * run, the error printed, what the line did not keep freed. */
 static int line(const char *text, char *msg, size_t n)
 {
-	const dps_source *src = dps_source_add("<stdin>", NULL, text, strlen(text));
-	int rc = dps_run_source(in, src);
+	dps_source *src = dps_source_new("<stdin>", NULL, text, strlen(text));
+	dps_program *prog = NULL;
+	dps_error syntax = {0};
+	int rc = 1;
+	if (dps_program_parse(src, &syntax, &prog))
+		in->err = syntax;
+	else
+		rc = dps_program_run(in, prog);
 	if (msg) {
 		FILE *f = fmemopen(msg, n, "w");
 		if (rc)
 			dps_error_print(f, &in->err);
 		fclose(f);
 	}
+	dps_program_free(prog);
+	dps_source_unref(src);
+	dps_sources_collect();
 	return rc;
 }
 
@@ -35,8 +45,12 @@ static double num(const char *name)
 static int incomplete(const char *text)
 {
 	dps_error e = {0};
-	const dps_source *src = dps_source_add("<stdin>", NULL, text, strlen(text));
-	return dps_check_source(src, &e) && e.incomplete;
+	dps_source *src = dps_source_new("<stdin>", NULL, text, strlen(text));
+	dps_program *prog = NULL;
+	int more = dps_program_parse(src, &e, &prog) && e.incomplete;
+	dps_program_free(prog);
+	dps_source_unref(src);
+	return more;
 }
 
 int main(void)
@@ -68,6 +82,17 @@ int main(void)
 	rc = line("w = z", NULL, 0);
 	check(rc == 0 && num("w") == 42, "after Ctrl-C the session goes on (w = %g)", num("w"));
 
+	/* a line's text is freed once nothing holds it: a function holds the
+	 * text it was defined in, for as long as an error inside it may quote it */
+	check(line("def g() { l[1] = 0; return nosuch }", NULL, 0) == 0
+	      && line("l = [g]; def g() { return 1 }", NULL, 0) == 0, "the first g is held by l only");
+	rc = line("l[1]()", msg, sizeof msg);
+	check(rc == 1 && strcmp(msg, "<stdin>:1:28: error: unknown name 'nosuch'\n"
+	                             "def g() { l[1] = 0; return nosuch }\n"
+	                             "                           ^\n") == 0,
+	      "an error in a function that the end of its own call frees quotes the line that defined it: %s",
+	      msg);
+
 	check(incomplete("if 1 {"), "an open brace asks for more");
 	check(incomplete("x = (1 +"), "an open parenthesis asks for more");
 	check(incomplete("print \"abc"), "an open string at the end asks for more");
@@ -97,6 +122,6 @@ int main(void)
 
 	fclose(in->out);
 	dps_interp_free(in);
-	dps_sources_free();
+	dps_sources_collect();
 	return check_done();
 }

@@ -1,0 +1,14 @@
+/* help.h: `help` and `help NAME`, from the built-in table (command.h) and
+ * a few topics about the language itself. */
+#ifndef DPS_HELP_H
+#define DPS_HELP_H
+
+#include <stddef.h>
+#include <stdio.h>
+
+/* Write help for a topic (NULL: the list) to f; -1 when there is none. */
+int dps_help(FILE *f, const char *topic);
+/* Help topic names beyond the built-ins, for completion; NULL past the end. */
+const char *dps_help_topic(size_t i);
+
+#endif
