@@ -296,17 +296,24 @@ static int bi_load(dps_call *c, value *out)
 	return out->o ? 0 : call_error(c, -1, "out of memory");
 }
 
-static const dps_param p_x[] = {{"x", P_ANY, NULL, "a number or a list of numbers"}};
-static const dps_param p_yx[] = {{"y", P_NUM, NULL, NULL}, {"x", P_NUM, NULL, NULL}};
-static const dps_param p_any[] = {{"x", P_ANY, NULL, NULL}};
-static const dps_param p_append[] = {{"list", P_LIST, NULL, NULL}, {"x", P_ANY, NULL, "the new last element"}};
-static const dps_param p_linspace[] = {{"a", P_NUM, NULL, "first value"}, {"b", P_NUM, NULL, "last value"},
-                                       {"n", P_INT, NULL, "how many values"}};
-static const dps_param p_table[] = {{"t", P_TABLE, NULL, NULL}};
-static const dps_param p_path[] = {{"file", P_STR, NULL, "a TSV file as `save` writes it"}};
+static const dps_param p_x[] = {{.name = "x", .type = P_ANY, .help = "a number or a list of numbers"}};
+static const dps_param p_yx[] = {{.name = "y", .type = P_NUM}, {.name = "x", .type = P_NUM}};
+static const dps_param p_any[] = {{.name = "x", .type = P_ANY}};
+static const dps_param p_append[] = {
+	{.name = "list", .type = P_LIST},
+	{.name = "x", .type = P_ANY, .help = "the new last element"},
+};
+static const dps_param p_linspace[] = {
+	{.name = "a", .type = P_NUM, .help = "first value"},
+	{.name = "b", .type = P_NUM, .help = "last value"},
+	{.name = "n", .type = P_INT, .help = "how many values"},
+};
+static const dps_param p_table[] = {{.name = "t", .type = P_TABLE}};
+static const dps_param p_path[] = {{.name = "file", .type = P_STR, .help = "a TSV file as `save` writes it"}};
 
-#define M1(name, what) {#name, 0, p_x, 1, 0, bi_##name, what, NULL, NULL, NULL, NULL}
-#define AGG(name, what) {#name, 0, NULL, 0, 1, bi_##name, what, NULL, NULL, NULL, NULL}
+/* element-wise on a number or a list; of numbers or lists, however given */
+#define M1(f, what) {.name = #f, DPS_PARAMS(p_x), .fn = bi_##f, .summary = what}
+#define AGG(f, what) {.name = #f, .arity = DPS_VARIADIC, .fn = bi_##f, .summary = what}
 
 const dps_builtin dps_math_builtins[] = {
 	M1(sin, "sine (element-wise on lists)"),
@@ -315,7 +322,7 @@ const dps_builtin dps_math_builtins[] = {
 	M1(asin, "arc sine (element-wise on lists)"),
 	M1(acos, "arc cosine (element-wise on lists)"),
 	M1(atan, "arc tangent (element-wise on lists)"),
-	{"atan2", 0, p_yx, 2, 0, bi_atan2, "atan2(y, x): the angle of (x, y)", NULL, NULL, NULL, NULL},
+	{.name = "atan2", DPS_PARAMS(p_yx), .fn = bi_atan2, .summary = "atan2(y, x): the angle of (x, y)"},
 	M1(sqrt, "square root (element-wise on lists)"),
 	M1(exp, "exponential (element-wise on lists)"),
 	M1(log, "natural logarithm (element-wise on lists)"),
@@ -330,14 +337,19 @@ const dps_builtin dps_math_builtins[] = {
 	AGG(mean, "the mean of numbers or of a list"),
 	AGG(all, "1 when every number is nonzero (use on comparisons of lists)"),
 	AGG(any, "1 when some number is nonzero"),
-	{"len", 0, p_any, 1, 0, bi_len, "elements of a list, rows of a table, bytes of a string", NULL, NULL, NULL, NULL},
-	{"append", 0, p_append, 2, 0, bi_append, "append(list, x): a new list with x at the end", NULL, NULL, NULL, NULL},
-	{"linspace", 0, p_linspace, 3, 0, bi_linspace, "linspace(a, b, n): n evenly spaced values from a to b", NULL, NULL, NULL, NULL},
-	{"format", 0, NULL, 0, 1, bi_format, "format(fmt, ...): a string, as printf would print it", NULL, NULL, NULL, NULL},
-	{"str", 0, p_any, 1, 0, bi_str, "str(x): x as text, as print shows it", NULL, NULL, NULL, NULL},
-	{"table", 0, NULL, 0, 1, bi_table, "table(A1=list, A2=list, ...): a table from named columns", NULL, NULL, NULL,
-	 "t = table(A1=[0.1, 0.2], A2=[0.14, 0.29])"},
-	{"columns", 0, p_table, 1, 0, bi_columns, "columns(t): the column names of a table", NULL, NULL, NULL, NULL},
-	{"load", 0, p_path, 1, 0, bi_load, "load(file): read a table from a TSV file", NULL, NULL, NULL, NULL},
-	{NULL, 0, NULL, 0, 0, NULL, NULL, NULL, NULL, NULL, NULL},
+	{.name = "len", DPS_PARAMS(p_any), .fn = bi_len,
+	 .summary = "elements of a list, rows of a table, bytes of a string"},
+	{.name = "append", DPS_PARAMS(p_append), .fn = bi_append,
+	 .summary = "append(list, x): a new list with x at the end"},
+	{.name = "linspace", DPS_PARAMS(p_linspace), .fn = bi_linspace,
+	 .summary = "linspace(a, b, n): n evenly spaced values from a to b"},
+	{.name = "format", .arity = DPS_VARIADIC, .fn = bi_format,
+	 .summary = "format(fmt, ...): a string, as printf would print it"},
+	{.name = "str", DPS_PARAMS(p_any), .fn = bi_str, .summary = "str(x): x as text, as print shows it"},
+	{.name = "table", .arity = DPS_VARIADIC, .fn = bi_table,
+	 .summary = "table(A1=list, A2=list, ...): a table from named columns",
+	 .example = "t = table(A1=[0.1, 0.2], A2=[0.14, 0.29])"},
+	{.name = "columns", DPS_PARAMS(p_table), .fn = bi_columns, .summary = "columns(t): the column names of a table"},
+	{.name = "load", DPS_PARAMS(p_path), .fn = bi_load, .summary = "load(file): read a table from a TSV file"},
+	{0},
 };

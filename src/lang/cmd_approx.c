@@ -219,61 +219,67 @@ static int cmd_compare(dps_call *c, value *out)
 }
 
 static const dps_param p_lp[] = {
-	{"mode", P_INT, NULL, "1: NNM1, 2: NNM2"},
-	{"A1", P_NUMLIST, NULL, "phi(0) amplitudes, rad"},
+	{.name = "mode", .type = P_INT, .help = "1: NNM1, 2: NNM2"},
+	{.name = "A1", .type = P_NUMLIST, .help = "phi(0) amplitudes, rad"},
 };
 static const dps_param p_hb[] = {
-	{"mode", P_INT, NULL, "1: NNM1, 2: NNM2"},
-	{"A1", P_NUMLIST, NULL, "phi(0) amplitudes, rad"},
-	{"harmonics", P_INT, "0", "0: the paper's Eqs. (46)-(50); H: odd harmonics 1..2H-1 on Eqs. (6)-(7)"},
+	{.name = "mode", .type = P_INT, .help = "1: NNM1, 2: NNM2"},
+	{.name = "A1", .type = P_NUMLIST, .help = "phi(0) amplitudes, rad"},
+	{.name = "harmonics", .type = P_INT, .def = "0",
+	 .help = "0: the paper's Eqs. (46)-(50); H: odd harmonics 1..2H-1 on Eqs. (6)-(7)"},
 };
 static const dps_param p_lphistory[] = {
-	{"A1", P_NUM, NULL, "phi(0), rad"},
-	{"A2", P_NUM, NULL, "psi(0), rad"},
-	{"tend", P_NUM, NULL, "last time"},
-	{"dt", P_NUM, "0.01", "time between rows"},
+	{.name = "A1", .type = P_NUM, .help = "phi(0), rad"},
+	{.name = "A2", .type = P_NUM, .help = "psi(0), rad"},
+	{.name = "tend", .type = P_NUM, .help = "last time"},
+	{.name = "dt", .type = P_NUM, .def = "0.01", .help = "time between rows"},
 };
 static const dps_param p_hbhistory[] = {
-	{"mode", P_INT, NULL, "1: NNM1, 2: NNM2"},
-	{"A1", P_NUM, NULL, "phi(0), rad"},
-	{"harmonics", P_INT, "0", "as for hb"},
-	{"tend", P_NUM, NULL, "last time"},
-	{"dt", P_NUM, "0.01", "time between rows"},
+	{.name = "mode", .type = P_INT, .help = "1: NNM1, 2: NNM2"},
+	{.name = "A1", .type = P_NUM, .help = "phi(0), rad"},
+	{.name = "harmonics", .type = P_INT, .def = "0", .help = "as for hb"},
+	{.name = "tend", .type = P_NUM, .help = "last time"},
+	{.name = "dt", .type = P_NUM, .def = "0.01", .help = "time between rows"},
 };
 static const dps_param p_compare[] = {
-	{"method", P_STR, NULL, "\"lp\" or \"hb\""},
-	{"mode", P_INT, NULL, "1: NNM1, 2: NNM2"},
-	{"A1", P_NUMLIST, NULL, "phi(0) amplitudes, rad"},
-	{"harmonics", P_INT, "0", "for hb, as for hb"},
-	{"limit", P_NUM, "0.01", "relative deviation that counts as too far (0.01 = 1 %)"},
+	{.name = "method", .type = P_STR, .help = "\"lp\" or \"hb\""},
+	{.name = "mode", .type = P_INT, .help = "1: NNM1, 2: NNM2"},
+	{.name = "A1", .type = P_NUMLIST, .help = "phi(0) amplitudes, rad"},
+	{.name = "harmonics", .type = P_INT, .def = "0", .help = "for hb, as for hb"},
+	{.name = "limit", .type = P_NUM, .def = "0.01",
+	 .help = "relative deviation that counts as too far (0.01 = 1 %)"},
 };
 
 const dps_builtin dps_approx_commands[] = {
-	{"lp", 1, p_lp, 2, 0, cmd_lp, "NNM by the Lindstedt-Poincare method",
-	 "A1 A2 omega A B Omega1 Omega2", "Eqs. (21)-(42), Fig. 9",
-	 "The cubic truncation (21)-(22) in normal coordinates phi = X + Y, psi = b1 X + b2 Y (Eq. 23); "
-	 "Omega1 = Omega10 + Omega11, Omega2 = Omega20 + Omega21 (Eqs. 29, 40-41, derived for any mu, "
-	 "lambda); for each A1 = A + B the NNM is where Omega1 = Omega2, as the paper does it.",
-	 "lambda = 4/3; lp mode=1 A1=0.3"},
-	{"hb", 1, p_hb, 3, 0, cmd_hb, "NNM by harmonic balance",
-	 "A1 A2 omega Abar1 Bbar1 Abar2 Bbar2 (harmonics=0) | A1 A2 omega a1 a3 ... c1 c3 ...",
-	 "Eqs. (43)-(50), Figs. 10-12",
-	 "harmonics=0: the paper's five unknowns Abar1, Bbar1, Abar2, Bbar2, omega of Eqs. (45)-(50), "
-	 "solved with KINSOL; harmonics=H: phi = sum a_k cos((2k-1) omega tau), psi likewise, balanced "
-	 "on the exact equations by alternating frequency-time.  Followed along A1 from the linear mode.",
-	 "lambda = 4/3; hb mode=1 A1=0.3"},
-	{"lphistory", 1, p_lphistory, 4, 0, cmd_lphistory, "time history of the Lindstedt-Poincare solution",
-	 "t phi psi X Y", "Eq. (42), Fig. 8",
-	 "X = A cos(Omega1 tau), Y = B cos(Omega2 tau) from rest at (A1, A2), mapped back by Eq. (23).",
-	 "lambda = 4/3; lphistory A1=0.3 A2=0.45 tend=1 dt=0.5"},
-	{"hbhistory", 1, p_hbhistory, 5, 0, cmd_hbhistory, "time history of the harmonic-balance NNM",
-	 "t phi psi", "Eq. (45), Fig. 10",
-	 "Solves hb at A1, then evaluates its Fourier series at t = 0, dt, ..., tend.",
-	 "lambda = 4/3; hbhistory mode=1 A1=0.3 tend=1 dt=0.5"},
-	{"compare", 1, p_compare, 5, 0, cmd_compare, "an approximation's deviation from shooting",
-	 "A1 dA2 domega A2 omega A2_shoot omega_shoot limit", "Figs. 9, 11, 12",
-	 "Relative deviations |x - shooting|/|shooting| of A2 and omega at the same A1; limit is the "
-	 "first A1 where either exceeds the limit (nan when none).",
-	 "lambda = 4/3; compare method=\"hb\" mode=1 A1=0.1:0.1:0.3"},
-	{NULL, 0, NULL, 0, 0, NULL, NULL, NULL, NULL, NULL, NULL},
+	{.name = "lp", .is_command = 1, DPS_PARAMS(p_lp), .fn = cmd_lp,
+	 .summary = "NNM by the Lindstedt-Poincare method", .columns = "A1 A2 omega A B Omega1 Omega2",
+	 .equations = "Eqs. (21)-(42), Fig. 9",
+	 .help = "The cubic truncation (21)-(22) in normal coordinates phi = X + Y, psi = b1 X + b2 Y (Eq. 23); "
+	         "Omega1 = Omega10 + Omega11, Omega2 = Omega20 + Omega21 (Eqs. 29, 40-41, derived for any mu, "
+	         "lambda); for each A1 = A + B the NNM is where Omega1 = Omega2, as the paper does it.",
+	 .example = "lambda = 4/3; lp mode=1 A1=0.3"},
+	{.name = "hb", .is_command = 1, DPS_PARAMS(p_hb), .fn = cmd_hb, .summary = "NNM by harmonic balance",
+	 .columns = "A1 A2 omega Abar1 Bbar1 Abar2 Bbar2 (harmonics=0) | A1 A2 omega a1 a3 ... c1 c3 ...",
+	 .equations = "Eqs. (43)-(50), Figs. 10-12",
+	 .help = "harmonics=0: the paper's five unknowns Abar1, Bbar1, Abar2, Bbar2, omega of Eqs. (45)-(50), "
+	         "solved with KINSOL; harmonics=H: phi = sum a_k cos((2k-1) omega tau), psi likewise, balanced "
+	         "on the exact equations by alternating frequency-time.  Followed along A1 from the linear mode.",
+	 .example = "lambda = 4/3; hb mode=1 A1=0.3"},
+	{.name = "lphistory", .is_command = 1, DPS_PARAMS(p_lphistory), .fn = cmd_lphistory,
+	 .summary = "time history of the Lindstedt-Poincare solution", .columns = "t phi psi X Y",
+	 .equations = "Eq. (42), Fig. 8",
+	 .help = "X = A cos(Omega1 tau), Y = B cos(Omega2 tau) from rest at (A1, A2), mapped back by Eq. (23).",
+	 .example = "lambda = 4/3; lphistory A1=0.3 A2=0.45 tend=1 dt=0.5"},
+	{.name = "hbhistory", .is_command = 1, DPS_PARAMS(p_hbhistory), .fn = cmd_hbhistory,
+	 .summary = "time history of the harmonic-balance NNM", .columns = "t phi psi",
+	 .equations = "Eq. (45), Fig. 10",
+	 .help = "Solves hb at A1, then evaluates its Fourier series at t = 0, dt, ..., tend.",
+	 .example = "lambda = 4/3; hbhistory mode=1 A1=0.3 tend=1 dt=0.5"},
+	{.name = "compare", .is_command = 1, DPS_PARAMS(p_compare), .fn = cmd_compare,
+	 .summary = "an approximation's deviation from shooting",
+	 .columns = "A1 dA2 domega A2 omega A2_shoot omega_shoot limit", .equations = "Figs. 9, 11, 12",
+	 .help = "Relative deviations |x - shooting|/|shooting| of A2 and omega at the same A1; limit is the "
+	         "first A1 where either exceeds the limit (nan when none).",
+	 .example = "lambda = 4/3; compare method=\"hb\" mode=1 A1=0.1:0.1:0.3"},
+	{0},
 };

@@ -301,94 +301,107 @@ static int cmd_lyapunov(dps_call *c, value *out)
 }
 
 static const dps_param p_floquet[] = {
-	{"mode", P_INT, NULL, "1: in-phase NNM1, 2: out-of-phase NNM2"},
-	{"A1", P_NUMLIST, NULL, "phi(0) amplitudes, rad, as for nnm"},
+	{.name = "mode", .type = P_INT, .help = "1: in-phase NNM1, 2: out-of-phase NNM2"},
+	{.name = "A1", .type = P_NUMLIST, .help = "phi(0) amplitudes, rad, as for nnm"},
 };
 static const dps_param p_nnmcont[] = {
-	{"mode", P_INT, NULL, "1: in-phase family, 2: out-of-phase family"},
-	{"by", P_STR, "steps", "\"steps\": every continuation point; \"A1\", \"A2\", \"E\": land on the values `at`"},
-	{"at", P_NUMLIST, "none", "values of A1 (rad), A2 (rad) or E to land on, each wherever the family crosses it"},
-	{"Eend", P_NUM, "min(Esep,Es)", "stop at this energy (by default the lower separatrix, Eqs. 11-12)"},
-	{"ds", P_NUM, "0.02", "first arclength step in (A1, A2, T/T_lin), at most 0.1"},
-	{"maxsteps", P_INT, "2000", "bound on the continuation steps"},
+	{.name = "mode", .type = P_INT, .help = "1: in-phase family, 2: out-of-phase family"},
+	{.name = "by", .type = P_STR, .def = "steps",
+	 .help = "\"steps\": every continuation point; \"A1\", \"A2\", \"E\": land on the values `at`"},
+	{.name = "at", .type = P_NUMLIST, .def = "none",
+	 .help = "values of A1 (rad), A2 (rad) or E to land on, each wherever the family crosses it"},
+	{.name = "Eend", .type = P_NUM, .def = "min(Esep,Es)",
+	 .help = "stop at this energy (by default the lower separatrix, Eqs. 11-12)"},
+	{.name = "ds", .type = P_NUM, .def = "0.02",
+	 .help = "first arclength step in (A1, A2, T/T_lin), at most 0.1"},
+	{.name = "maxsteps", .type = P_INT, .def = "2000", .help = "bound on the continuation steps"},
 };
 static const dps_param p_nnmfolds[] = {
-	{"mode", P_INT, NULL, "1: in-phase family, 2: out-of-phase family"},
-	{"Eend", P_NUM, "min(Esep,Es)", "stop at this energy (by default the lower separatrix, Eqs. 11-12)"},
-	{"ds", P_NUM, "0.02", "first arclength step, at most 0.1"},
-	{"maxsteps", P_INT, "2000", "bound on the continuation steps"},
+	{.name = "mode", .type = P_INT, .help = "1: in-phase family, 2: out-of-phase family"},
+	{.name = "Eend", .type = P_NUM, .def = "min(Esep,Es)",
+	 .help = "stop at this energy (by default the lower separatrix, Eqs. 11-12)"},
+	{.name = "ds", .type = P_NUM, .def = "0.02", .help = "first arclength step, at most 0.1"},
+	{.name = "maxsteps", .type = P_INT, .def = "2000", .help = "bound on the continuation steps"},
 };
 static const dps_param p_fep[] = {
-	{"E", P_NUMLIST, NULL, "energies in (Emin, min(Esep, Es)] (Eqs. 9, 11-12)"},
+	{.name = "E", .type = P_NUMLIST, .help = "energies in (Emin, min(Esep, Es)] (Eqs. 9, 11-12)"},
 };
 static const dps_param p_lyapunov[] = {
-	{"E", P_NUMLIST, NULL, "energies (Eq. 8)"},
-	{"psi0", P_NUMLIST, NULL, "psi(0) of each orbit, rad, |psi0| <= 1000; phi0 from Eq. (8), at rest"},
-	{"tend", P_NUM, "200", "time of each orbit, non-dimensional"},
+	{.name = "E", .type = P_NUMLIST, .help = "energies (Eq. 8)"},
+	{.name = "psi0", .type = P_NUMLIST,
+	 .help = "psi(0) of each orbit, rad, |psi0| <= 1000; phi0 from Eq. (8), at rest"},
+	{.name = "tend", .type = P_NUM, .def = "200", .help = "time of each orbit, non-dimensional"},
 };
 
 const dps_builtin dps_beyond_commands[] = {
-	{"floquet", 1, p_floquet, 2, 0, cmd_floquet, "Floquet multipliers of the NNM orbits",
-	 "A1 A2 omega period re1 im1 re2 im2 stable z trivial_err det_err", "Sect. 3.2.1 (orbits)",
-	 "The orbits of `nnm` (same arguments, same end and warnings) and their monodromy matrix M, "
-	 "integrated with the variational equations of Eqs. (6)-(7) over one period.  M is symplectic, so with "
-	 "a = tr M, b = (a^2 - tr M^2)/2 the multipliers l solve z^2 - a z + b - 2 = 0, z = l + 1/l: "
-	 "the root nearer 2 is the trivial pair (l = 1), the other z the non-trivial pair "
-	 "(re1, im1), (re2, im2).  stable = 1 when that pair lies on the unit circle within 1e-4 "
-	 "(|z| <= 2); it leaves through +1 at z = 2, through -1 at z = -2.  The multipliers are good to "
-	 "about the error of M, 1e-10 to 1e-9 at the default tolerances; trivial_err = |z_trivial - 2| and "
-	 "det_err = |det M - 1| measure it for each orbit, and a warning names orbits where either is "
-	 "over 1e-9.",
-	 "floquet mode=2 A1=0.2:0.2:0.6"},
-	{"nnmcont", 1, p_nnmcont, 6, 0, cmd_nnmcont, "NNM families by pseudo-arclength continuation",
-	 "A1 A2 omega period E s fold stable re1 im1 re2 im2 z return_err dE", "Eqs. (6)-(8), (11), (16)",
-	 "The family of linear mode `mode` (Eq. 16) continued as the orbits from rest at (A1, A2) "
-	 "through phi = psi = 0 at T/4 (as for nnm; at rest again at -(A1, A2) at T/2), in the unknowns "
-	 "(A1, A2, T/T_lin).  Newton uses the quarter-period sensitivities of the variational equations; "
-	 "tangent predictor bent by the last point's curvature, arclength corrector, step halved on "
-	 "failure and grown after easy steps, so folds are passed.  omega = 2 pi/period, E from Eq. (8), "
-	 "s the arclength, fold the number of folds of the output parameter (A1 for by = \"steps\") passed "
-	 "before the row, stable and the non-trivial multipliers as in `floquet`, return_err = "
-	 "max |y(T) - y(0)|, dE = |E(T) - E(0)|.  A2 and omega are good to about 1e-11 relative, as for "
-	 "nnm.  The family ends at Eend (default the lower separatrix energy, min(Esep, Es)), where phi or psi has most of its power above the "
-	 "fundamental (no longer a normal mode: an internal resonance), at a period over 20 linear periods "
-	 "(a separatrix), at an amplitude near pi, or when the step gets below 1e-7; a warning names "
-	 "the end, with the folds and stability changes met (see nnmfolds for all the events), when the "
-	 "family ends before Eend or a value of `at` has no row, and rows good to fewer than 10 digits.",
-	 "nnmcont mode=2 by=\"A1\" at=0.1:0.1:0.3"},
-	{"nnmfolds", 1, p_nnmfolds, 4, 0, cmd_nnmfolds, "folds, bifurcations and the end of an NNM family",
-	 "kind A1 A2 E omega err", "Eqs. (8), (11)",
-	 "The events met by `nnmcont` along family `mode`: kind 1, 2, 3 a fold in A1, A2, E (its "
-	 "derivative along the family changes sign; located by regula falsi on it), "
-	 "kind 4, 5 the non-trivial Floquet pair leaving the unit circle through +1, -1 (stability "
-	 "lost), kind 6, 7 returning through +1, -1, kind 0 the last point of the family.  err is how "
-	 "far along the family (arclength in A1, A2, T/T_lin) the event may be from its row: the noise "
-	 "of what changes sign there over its slope, 1e-11 or less for a sharp fold, 0 for an end that "
-	 "is not located (the last point reached, or the landing on Eend); A1 .. omega are good to about "
-	 "err times their rates along the family, and a warning names an event with err over 1e-9.",
-	 "nnmfolds mode=2 ds=0.05"},
-	{"fep", 1, p_fep, 1, 0, cmd_fep, "frequency-energy data of both NNM families",
-	 "mode E omega stable rho p q A1 A2 period", "Eqs. (8), (15)",
-	 "Both families continued (as in nnmcont, with its accuracy and ends) and landed on each E: one "
-	 "row per crossing, mode 1 rows first.  rho is the other family's frequency at the same energy "
-	 "over this orbit's frequency: omega_NNM2(E)/omega for mode 1, omega_NNM1(E)/omega for mode 2 "
-	 "(the other family's first orbit at E; nan where it ended below E).  p, q (coprime, at most 5) "
-	 "is the lowest-order ratio p/q that rho passes since the previous row of the same mode (the "
-	 "first row from the linear ratio of Eq. 15), else 0, 0: an internal resonance p:q, where the "
-	 "two families at one energy have commensurate frequencies; it is labelled on both families, "
-	 "p:q on one and q:p on the other, between the same two energies.  An energy that a family does not reach "
-	 "(below its first point, the linear mode at amplitude 1e-3, or past its end) has no row of that "
-	 "family, with a warning; a warning also names rows good to fewer than 10 digits.",
-	 "fep E=-1.9:0.3:-1.3"},
-	{"lyapunov", 1, p_lyapunov, 3, 0, cmd_lyapunov, "largest Lyapunov exponent over a grid of (E, psi0)",
-	 "E psi0 phi0 lambda_max dE", "Eqs. (6)-(8)",
-	 "For each E (outer) and psi0, the orbit from rest with phi0 in [0, pi] from Eq. (8), and one "
-	 "deviation vector integrated with it (variational equations); every 1 time unit the deviation "
-	 "is projected onto the tangent space of the energy surface (its component along grad E "
-	 "removed) and renormalised; lambda_max = the mean log growth per time.  nan where no phi0 "
-	 "exists (a warning when that is every row); dE = |E(tend) - E(0)|.  Regular orbits give a "
-	 "value decaying like log(tend)/tend, chaotic ones a positive limit.  The grid times tend is "
-	 "limited to 1e6.",
-	 "lyapunov E=[-1.9, -0.8] psi0=0 tend=50"},
-	{NULL, 0, NULL, 0, 0, NULL, NULL, NULL, NULL, NULL, NULL},
+	{.name = "floquet", .is_command = 1, DPS_PARAMS(p_floquet), .fn = cmd_floquet,
+	 .summary = "Floquet multipliers of the NNM orbits",
+	 .columns = "A1 A2 omega period re1 im1 re2 im2 stable z trivial_err det_err",
+	 .equations = "Sect. 3.2.1 (orbits)",
+	 .help = "The orbits of `nnm` (same arguments, same end and warnings) and their monodromy matrix M, "
+	         "integrated with the variational equations of Eqs. (6)-(7) over one period.  M is symplectic, so with "
+	         "a = tr M, b = (a^2 - tr M^2)/2 the multipliers l solve z^2 - a z + b - 2 = 0, z = l + 1/l: "
+	         "the root nearer 2 is the trivial pair (l = 1), the other z the non-trivial pair "
+	         "(re1, im1), (re2, im2).  stable = 1 when that pair lies on the unit circle within 1e-4 "
+	         "(|z| <= 2); it leaves through +1 at z = 2, through -1 at z = -2.  The multipliers are good to "
+	         "about the error of M, 1e-10 to 1e-9 at the default tolerances; trivial_err = |z_trivial - 2| and "
+	         "det_err = |det M - 1| measure it for each orbit, and a warning names orbits where either is "
+	         "over 1e-9.",
+	 .example = "floquet mode=2 A1=0.2:0.2:0.6"},
+	{.name = "nnmcont", .is_command = 1, DPS_PARAMS(p_nnmcont), .fn = cmd_nnmcont,
+	 .summary = "NNM families by pseudo-arclength continuation",
+	 .columns = "A1 A2 omega period E s fold stable re1 im1 re2 im2 z return_err dE",
+	 .equations = "Eqs. (6)-(8), (11), (16)",
+	 .help = "The family of linear mode `mode` (Eq. 16) continued as the orbits from rest at (A1, A2) "
+	         "through phi = psi = 0 at T/4 (as for nnm; at rest again at -(A1, A2) at T/2), in the unknowns "
+	         "(A1, A2, T/T_lin).  Newton uses the quarter-period sensitivities of the variational equations; "
+	         "tangent predictor bent by the last point's curvature, arclength corrector, step halved on "
+	         "failure and grown after easy steps, so folds are passed.  omega = 2 pi/period, E from Eq. (8), "
+	         "s the arclength, fold the number of folds of the output parameter (A1 for by = \"steps\") passed "
+	         "before the row, stable and the non-trivial multipliers as in `floquet`, return_err = "
+	         "max |y(T) - y(0)|, dE = |E(T) - E(0)|.  A2 and omega are good to about 1e-11 relative, as for "
+	         "nnm.  The family ends at Eend (default the lower separatrix energy, min(Esep, Es)), where phi or psi has most of its power above the "
+	         "fundamental (no longer a normal mode: an internal resonance), at a period over 20 linear periods "
+	         "(a separatrix), at an amplitude near pi, or when the step gets below 1e-7; a warning names "
+	         "the end, with the folds and stability changes met (see nnmfolds for all the events), when the "
+	         "family ends before Eend or a value of `at` has no row, and rows good to fewer than 10 digits.",
+	 .example = "nnmcont mode=2 by=\"A1\" at=0.1:0.1:0.3"},
+	{.name = "nnmfolds", .is_command = 1, DPS_PARAMS(p_nnmfolds), .fn = cmd_nnmfolds,
+	 .summary = "folds, bifurcations and the end of an NNM family", .columns = "kind A1 A2 E omega err",
+	 .equations = "Eqs. (8), (11)",
+	 .help = "The events met by `nnmcont` along family `mode`: kind 1, 2, 3 a fold in A1, A2, E (its "
+	         "derivative along the family changes sign; located by regula falsi on it), "
+	         "kind 4, 5 the non-trivial Floquet pair leaving the unit circle through +1, -1 (stability "
+	         "lost), kind 6, 7 returning through +1, -1, kind 0 the last point of the family.  err is how "
+	         "far along the family (arclength in A1, A2, T/T_lin) the event may be from its row: the noise "
+	         "of what changes sign there over its slope, 1e-11 or less for a sharp fold, 0 for an end that "
+	         "is not located (the last point reached, or the landing on Eend); A1 .. omega are good to about "
+	         "err times their rates along the family, and a warning names an event with err over 1e-9.",
+	 .example = "nnmfolds mode=2 ds=0.05"},
+	{.name = "fep", .is_command = 1, DPS_PARAMS(p_fep), .fn = cmd_fep,
+	 .summary = "frequency-energy data of both NNM families",
+	 .columns = "mode E omega stable rho p q A1 A2 period", .equations = "Eqs. (8), (15)",
+	 .help = "Both families continued (as in nnmcont, with its accuracy and ends) and landed on each E: one "
+	         "row per crossing, mode 1 rows first.  rho is the other family's frequency at the same energy "
+	         "over this orbit's frequency: omega_NNM2(E)/omega for mode 1, omega_NNM1(E)/omega for mode 2 "
+	         "(the other family's first orbit at E; nan where it ended below E).  p, q (coprime, at most 5) "
+	         "is the lowest-order ratio p/q that rho passes since the previous row of the same mode (the "
+	         "first row from the linear ratio of Eq. 15), else 0, 0: an internal resonance p:q, where the "
+	         "two families at one energy have commensurate frequencies; it is labelled on both families, "
+	         "p:q on one and q:p on the other, between the same two energies.  An energy that a family does not reach "
+	         "(below its first point, the linear mode at amplitude 1e-3, or past its end) has no row of that "
+	         "family, with a warning; a warning also names rows good to fewer than 10 digits.",
+	 .example = "fep E=-1.9:0.3:-1.3"},
+	{.name = "lyapunov", .is_command = 1, DPS_PARAMS(p_lyapunov), .fn = cmd_lyapunov,
+	 .summary = "largest Lyapunov exponent over a grid of (E, psi0)", .columns = "E psi0 phi0 lambda_max dE",
+	 .equations = "Eqs. (6)-(8)",
+	 .help = "For each E (outer) and psi0, the orbit from rest with phi0 in [0, pi] from Eq. (8), and one "
+	         "deviation vector integrated with it (variational equations); every 1 time unit the deviation "
+	         "is projected onto the tangent space of the energy surface (its component along grad E "
+	         "removed) and renormalised; lambda_max = the mean log growth per time.  nan where no phi0 "
+	         "exists (a warning when that is every row); dE = |E(tend) - E(0)|.  Regular orbits give a "
+	         "value decaying like log(tend)/tend, chaotic ones a positive limit.  The grid times tend is "
+	         "limited to 1e6.",
+	 .example = "lyapunov E=[-1.9, -0.8] psi0=0 tend=50"},
+	{0},
 };

@@ -253,94 +253,105 @@ static int cmd_poincare(dps_call *c, value *out)
 }
 
 static const dps_param p_energy[] = {
-	{"phi0", P_NUMLIST, NULL, "angle of the upper rod, rad, |phi0| <= 1000"},
-	{"psi0", P_NUMLIST, NULL, "angle of the lower rod, rad, |psi0| <= 1000"},
-	{"dphi0", P_NUMLIST, "0", "d phi/d tau, |dphi0| <= 1000"},
-	{"dpsi0", P_NUMLIST, "0", "d psi/d tau, |dpsi0| <= 1000"},
+	{.name = "phi0", .type = P_NUMLIST, .help = "angle of the upper rod, rad, |phi0| <= 1000"},
+	{.name = "psi0", .type = P_NUMLIST, .help = "angle of the lower rod, rad, |psi0| <= 1000"},
+	{.name = "dphi0", .type = P_NUMLIST, .def = "0", .help = "d phi/d tau, |dphi0| <= 1000"},
+	{.name = "dpsi0", .type = P_NUMLIST, .def = "0", .help = "d psi/d tau, |dpsi0| <= 1000"},
 };
 static const dps_param p_emap[] = {
-	{"phi0", P_NUMLIST, NULL, "angles of the upper rod, rad (a range), |phi0| <= 1000"},
-	{"psi0", P_NUMLIST, NULL, "angles of the lower rod, rad (a range), |psi0| <= 1000"},
+	{.name = "phi0", .type = P_NUMLIST, .help = "angles of the upper rod, rad (a range), |phi0| <= 1000"},
+	{.name = "psi0", .type = P_NUMLIST, .help = "angles of the lower rod, rad (a range), |psi0| <= 1000"},
 };
 static const dps_param p_simulate[] = {
-	{"phi0", P_NUM, NULL, "angle of the upper rod at tau = 0, rad, |phi0| <= 1000"},
-	{"psi0", P_NUM, NULL, "angle of the lower rod at tau = 0, rad, |psi0| <= 1000"},
-	{"dphi0", P_NUM, "0", "d phi/d tau at tau = 0, |dphi0| <= 1000"},
-	{"dpsi0", P_NUM, "0", "d psi/d tau at tau = 0, |dpsi0| <= 1000"},
-	{"tend", P_NUM, NULL, "last time, non-dimensional (tau = t sqrt(g/l1))"},
-	{"dt", P_NUM, "0.01", "time between rows"},
-	{"project", P_INT, "1", "1: each step projected back onto the energy E(0); 0: E left free, a check of the integration"},
+	{.name = "phi0", .type = P_NUM, .help = "angle of the upper rod at tau = 0, rad, |phi0| <= 1000"},
+	{.name = "psi0", .type = P_NUM, .help = "angle of the lower rod at tau = 0, rad, |psi0| <= 1000"},
+	{.name = "dphi0", .type = P_NUM, .def = "0", .help = "d phi/d tau at tau = 0, |dphi0| <= 1000"},
+	{.name = "dpsi0", .type = P_NUM, .def = "0", .help = "d psi/d tau at tau = 0, |dpsi0| <= 1000"},
+	{.name = "tend", .type = P_NUM, .help = "last time, non-dimensional (tau = t sqrt(g/l1))"},
+	{.name = "dt", .type = P_NUM, .def = "0.01", .help = "time between rows"},
+	{.name = "project", .type = P_INT, .def = "1",
+	 .help = "1: each step projected back onto the energy E(0); 0: E left free, a check of the integration"},
 };
 static const dps_param p_fscan[] = {
-	{"A1", P_NUM, NULL, "phi(0), rad"},
-	{"A2", P_NUMLIST, NULL, "psi(0) values, rad"},
+	{.name = "A1", .type = P_NUM, .help = "phi(0), rad"},
+	{.name = "A2", .type = P_NUMLIST, .help = "psi(0) values, rad"},
 };
 static const dps_param p_nnm[] = {
-	{"mode", P_INT, NULL, "1: in-phase NNM1, 2: out-of-phase NNM2"},
-	{"A1", P_NUMLIST, NULL, "phi(0) amplitudes, rad, any order (-A1: the mirror image of A1)"},
-	{"Eend", P_NUM, "min(Esep,Es)", "end the family at this energy (by default the lower separatrix, Eqs. 11-12)"},
+	{.name = "mode", .type = P_INT, .help = "1: in-phase NNM1, 2: out-of-phase NNM2"},
+	{.name = "A1", .type = P_NUMLIST,
+	 .help = "phi(0) amplitudes, rad, any order (-A1: the mirror image of A1)"},
+	{.name = "Eend", .type = P_NUM, .def = "min(Esep,Es)",
+	 .help = "end the family at this energy (by default the lower separatrix, Eqs. 11-12)"},
 };
 static const dps_param p_poincare[] = {
-	{"E", P_NUM, NULL, "energy, in [Emin, Emax]"},
-	{"psi0", P_NUMLIST, NULL, "psi(0) of each orbit, rad, |psi0| <= 1000; phi0 from Eq. (8)"},
-	{"crossings", P_INT, "200", "points per orbit"},
-	{"wrap", P_INT, "1", "1: psi and phi in (-pi, pi]; 0: as integrated, continuous in t"},
+	{.name = "E", .type = P_NUM, .help = "energy, in [Emin, Emax]"},
+	{.name = "psi0", .type = P_NUMLIST,
+	 .help = "psi(0) of each orbit, rad, |psi0| <= 1000; phi0 from Eq. (8)"},
+	{.name = "crossings", .type = P_INT, .def = "200", .help = "points per orbit"},
+	{.name = "wrap", .type = P_INT, .def = "1",
+	 .help = "1: psi and phi in (-pi, pi]; 0: as integrated, continuous in t"},
 };
 
 const dps_builtin dps_analysis_commands[] = {
-	{"linear", 1, NULL, 0, 0, cmd_linear, "linear normal modes: frequencies and mode ratios",
-	 "mode omega ratio", "Eqs. (13)-(16)",
-	 "The small-oscillation modes of Eqs. (13)-(14): omega1 < omega2 and ratio = A2/A1 "
-	 "(b1 > 0 in-phase, b2 < 0 out-of-phase), for the current mu and lambda.",
-	 "linear"},
-	{"levels", 1, NULL, 0, 0, cmd_levels, "energy levels of the vertical configurations",
-	 "Emin Esep Es Emax", "Eqs. (9)-(12)",
-	 "Emin (both rods down), Esep (upper down, lower up), Es (upper up, lower down), Emax (both up).",
-	 "levels"},
-	{"energy", 1, p_energy, 4, 0, cmd_energy, "non-dimensional energy of a state",
-	 "E phi0 psi0 dphi0 dpsi0", "Eqs. (1)-(2), (8)",
-	 "E = (T + V)/(m1 g l1).  Lists give one row per element (a number broadcasts).",
-	 "energy phi0=0.5 psi0=0.7"},
-	{"emap", 1, p_emap, 2, 0, cmd_emap, "energy at rest over a grid of (phi0, psi0)",
-	 "phi0 psi0 E", "Eq. (8), Fig. 2",
-	 "One row per grid point, phi0 outer, psi0 inner: the surface of Fig. 2a.",
-	 "emap phi0=-3:1:3 psi0=-3:1:3"},
-	{"simulate", 1, p_simulate, 7, 0, cmd_simulate, "integrate the exact equations of motion",
-	 "t phi psi dphi dpsi E", "Eqs. (6)-(7)",
-	 "Rows at t = 0, dt, 2dt, ..., tend; E is the energy of each row.  The exact flow keeps E "
-	 "constant; with project=1 (DOP853, the default integrator) every step is projected back onto "
-	 "E(0), so |E - E(0)| stays below 1e-10 over tau = 1e4 at every energy (measured: at most 1.1e-11) "
-	 "and the orbit is as accurate as without; with project=0, and always with DPS_INTEGRATOR=cvode "
-	 "(CVODE cannot project), E drifts by about 1e-13 (CVODE up to 3e-12) per unit time and shows the "
-	 "integration error.  A warning when phi or psi passes 1000 rad, where angles lose digits.",
-	 "simulate phi0=0.5 psi0=0.7 tend=2 dt=0.5"},
-	{"fscan", 1, p_fscan, 2, 0, cmd_fscan, "the shooting function f(A2) for fixed A1",
-	 "A2 f tau", "Fig. 4",
-	 "Start at (A1, A2) at rest; tau is the first time > 0 with phi = psi and f = phi there; "
-	 "nan when no such time comes within two linear periods of mode 1 (a warning when that is so "
-	 "for every A2).",
-	 "fscan A1=0.3 A2=-0.6:0.3:0.6"},
-	{"nnm", 1, p_nnm, 3, 0, cmd_nnm, "nonlinear normal modes by shooting",
-	 "A1 A2 omega period", "Sect. 3.2.1, Figs. 5-6",
-	 "For each A1, the orbit from rest at (A1, A2) through phi = psi = 0 at its quarter period "
-	 "tau (f(A2) = 0 at the quarter period, A2 and tau solved together), on the family of linear "
-	 "mode `mode` (Eq. 16) followed continuously from it as nnmcont follows it; omega = 2 pi/period, "
-	 "period = 4 tau.  Then E, return_err = max |y(period) - y(0)| and dE = |E(period) - E(0)|.  "
-	 "A2 and omega are good to about 1e-11 relative at the default tolerances, for any A1 from "
-	 "1e-8 up.  The family ends (a warning says where and why; the rows before the first A1 past "
-	 "the end are kept) at its first fold in A1, at Eend (by default the lower separatrix energy, "
-	 "min(Esep, Es) of Eqs. 11-12), where phi or psi has most of its "
-	 "power above the fundamental (an internal resonance), at a period over 20 linear periods, or "
-	 "where it cannot be followed; a warning also names rows good to fewer than 10 digits.",
-	 "nnm mode=1 A1=0.1:0.1:0.3"},
-	{"poincare", 1, p_poincare, 4, 0, cmd_poincare, "Poincare section at fixed energy",
-	 "orbit psi dpsi", "Sect. 2.2, Fig. 3",
-	 "For each psi0, phi0 = acos(...) from Eq. (8) at rest; a point (psi, dpsi) at every "
-	 "crossing of dphi = 0 from + to -, t > 0; then the columns t, phi, E and dphi there (E and "
-	 "dphi check the integration) and psi0, the orbit's seed.  psi and phi are in (-pi, pi] "
-	 "unless wrap=0.  A psi0 that Eq. (8) cannot start at E is skipped with a warning (with none, "
-	 "an error); a warning also flags orbits that make fewer crossings within 20 linear periods "
-	 "each, and orbits that wind past 1000 rad.",
-	 "poincare E=-1.9 psi0=0.2 crossings=5"},
-	{NULL, 0, NULL, 0, 0, NULL, NULL, NULL, NULL, NULL, NULL},
+	{.name = "linear", .is_command = 1, .fn = cmd_linear,
+	 .summary = "linear normal modes: frequencies and mode ratios", .columns = "mode omega ratio",
+	 .equations = "Eqs. (13)-(16)",
+	 .help = "The small-oscillation modes of Eqs. (13)-(14): omega1 < omega2 and ratio = A2/A1 "
+	         "(b1 > 0 in-phase, b2 < 0 out-of-phase), for the current mu and lambda.",
+	 .example = "linear"},
+	{.name = "levels", .is_command = 1, .fn = cmd_levels,
+	 .summary = "energy levels of the vertical configurations", .columns = "Emin Esep Es Emax",
+	 .equations = "Eqs. (9)-(12)",
+	 .help = "Emin (both rods down), Esep (upper down, lower up), Es (upper up, lower down), Emax (both up).",
+	 .example = "levels"},
+	{.name = "energy", .is_command = 1, DPS_PARAMS(p_energy), .fn = cmd_energy,
+	 .summary = "non-dimensional energy of a state", .columns = "E phi0 psi0 dphi0 dpsi0",
+	 .equations = "Eqs. (1)-(2), (8)",
+	 .help = "E = (T + V)/(m1 g l1).  Lists give one row per element (a number broadcasts).",
+	 .example = "energy phi0=0.5 psi0=0.7"},
+	{.name = "emap", .is_command = 1, DPS_PARAMS(p_emap), .fn = cmd_emap,
+	 .summary = "energy at rest over a grid of (phi0, psi0)", .columns = "phi0 psi0 E",
+	 .equations = "Eq. (8), Fig. 2",
+	 .help = "One row per grid point, phi0 outer, psi0 inner: the surface of Fig. 2a.",
+	 .example = "emap phi0=-3:1:3 psi0=-3:1:3"},
+	{.name = "simulate", .is_command = 1, DPS_PARAMS(p_simulate), .fn = cmd_simulate,
+	 .summary = "integrate the exact equations of motion", .columns = "t phi psi dphi dpsi E",
+	 .equations = "Eqs. (6)-(7)",
+	 .help = "Rows at t = 0, dt, 2dt, ..., tend; E is the energy of each row.  The exact flow keeps E "
+	         "constant; with project=1 (DOP853, the default integrator) every step is projected back onto "
+	         "E(0), so |E - E(0)| stays below 1e-10 over tau = 1e4 at every energy (measured: at most 1.1e-11) "
+	         "and the orbit is as accurate as without; with project=0, and always with DPS_INTEGRATOR=cvode "
+	         "(CVODE cannot project), E drifts by about 1e-13 (CVODE up to 3e-12) per unit time and shows the "
+	         "integration error.  A warning when phi or psi passes 1000 rad, where angles lose digits.",
+	 .example = "simulate phi0=0.5 psi0=0.7 tend=2 dt=0.5"},
+	{.name = "fscan", .is_command = 1, DPS_PARAMS(p_fscan), .fn = cmd_fscan,
+	 .summary = "the shooting function f(A2) for fixed A1", .columns = "A2 f tau", .equations = "Fig. 4",
+	 .help = "Start at (A1, A2) at rest; tau is the first time > 0 with phi = psi and f = phi there; "
+	         "nan when no such time comes within two linear periods of mode 1 (a warning when that is so "
+	         "for every A2).",
+	 .example = "fscan A1=0.3 A2=-0.6:0.3:0.6"},
+	{.name = "nnm", .is_command = 1, DPS_PARAMS(p_nnm), .fn = cmd_nnm,
+	 .summary = "nonlinear normal modes by shooting", .columns = "A1 A2 omega period",
+	 .equations = "Sect. 3.2.1, Figs. 5-6",
+	 .help = "For each A1, the orbit from rest at (A1, A2) through phi = psi = 0 at its quarter period "
+	         "tau (f(A2) = 0 at the quarter period, A2 and tau solved together), on the family of linear "
+	         "mode `mode` (Eq. 16) followed continuously from it as nnmcont follows it; omega = 2 pi/period, "
+	         "period = 4 tau.  Then E, return_err = max |y(period) - y(0)| and dE = |E(period) - E(0)|.  "
+	         "A2 and omega are good to about 1e-11 relative at the default tolerances, for any A1 from "
+	         "1e-8 up.  The family ends (a warning says where and why; the rows before the first A1 past "
+	         "the end are kept) at its first fold in A1, at Eend (by default the lower separatrix energy, "
+	         "min(Esep, Es) of Eqs. 11-12), where phi or psi has most of its "
+	         "power above the fundamental (an internal resonance), at a period over 20 linear periods, or "
+	         "where it cannot be followed; a warning also names rows good to fewer than 10 digits.",
+	 .example = "nnm mode=1 A1=0.1:0.1:0.3"},
+	{.name = "poincare", .is_command = 1, DPS_PARAMS(p_poincare), .fn = cmd_poincare,
+	 .summary = "Poincare section at fixed energy", .columns = "orbit psi dpsi", .equations = "Sect. 2.2, Fig. 3",
+	 .help = "For each psi0, phi0 = acos(...) from Eq. (8) at rest; a point (psi, dpsi) at every "
+	         "crossing of dphi = 0 from + to -, t > 0; then the columns t, phi, E and dphi there (E and "
+	         "dphi check the integration) and psi0, the orbit's seed.  psi and phi are in (-pi, pi] "
+	         "unless wrap=0.  A psi0 that Eq. (8) cannot start at E is skipped with a warning (with none, "
+	         "an error); a warning also flags orbits that make fewer crossings within 20 linear periods "
+	         "each, and orbits that wind past 1000 rad.",
+	 .example = "poincare E=-1.9 psi0=0.2 crossings=5"},
+	{0},
 };

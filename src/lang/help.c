@@ -4,14 +4,15 @@
 
 #include "lang/command.h"
 #include "lang/help.h"
+#include "lang/lex.h"
 #include "lang/scriptpath.h"
 
 static const struct {
 	const char *name;
 	const char *text;
 } topics[] = {
-	{"language",
-	 "Statements end at a newline or ';'.  # starts a comment.\n"
+	{.name = "language",
+	 .text = "Statements end at a newline or ';'.  # starts a comment.\n"
 	 "  x = expr                      assignment (mu, lambda, rtol, atol are read by commands)\n"
 	 "  print a, b      printf \"%.3f\\n\", x\n"
 	 "  if c { } else if c { } else { }     for x in list-or-table { }     while c { }\n"
@@ -21,25 +22,25 @@ static const struct {
 	 "Values: numbers, strings, lists [1, 2], ranges a:h:b (b included), tables, functions.\n"
 	 "Operators, loosest first: : or and not == != < <= > >= + - * / % unary- ^ call index .col\n"
 	 "Lists compute element-wise; t.col is a column, t[i] a row, len(t) the row count.\n"},
-	{"variables",
-	 "mu      m2/m1, the mass ratio (default 1)          Eq. (5), from 1e-3 to 1e3\n"
+	{.name = "variables",
+	 .text = "mu      m2/m1, the mass ratio (default 1)          Eq. (5), from 1e-3 to 1e3\n"
 	 "lambda  l2/l1, the length ratio (default 1)        Eq. (5), from 1e-3 to 1e3\n"
 	 "rtol    relative tolerance of the integrator (default 1e-13)\n"
 	 "atol    absolute tolerance of the integrator (default 1e-13)\n"
 	 "args    the script's arguments (numbers where they read as numbers)\n"
 	 "pi e nan inf\n"
 	 "mu and lambda may also be written with the Greek letters.\n"},
-	{"ranges",
-	 "a:h:b is the list a, a+h, ..., up to b inclusive (b counts when within 1e-9 |h|);\n"
+	{.name = "ranges",
+	 .text = "a:h:b is the list a, a+h, ..., up to b inclusive (b counts when within 1e-9 |h|);\n"
 	 "a:b steps by 1.  A zero step, or a step pointing away from b, is an error.\n"
 	 "0.1:0.1:0.7 has 7 elements.  At most 10000000 elements.\n"},
-	{"tables",
-	 "Commands return tables.  t.col is a column (a list), t[i] the i-th row (1-based),\n"
+	{.name = "tables",
+	 .text = "Commands return tables.  t.col is a column (a list), t[i] the i-th row (1-based),\n"
 	 "t[2:5] rows 2 to 5, len(t) the number of rows, columns(t) the names.\n"
 	 "table(A1=list, A2=list) builds one; save t \"f.tsv\" writes it; load(\"f.tsv\") reads it.\n"
 	 "With --tsv every printed table goes to stdout as TSV.\n"},
-	{"limits",
-	 "Each is a located error, checked before the memory is taken:\n"
+	{.name = "limits",
+	 .text = "Each is a located error, checked before the memory is taken:\n"
 	 "  a script or included file: 64 MiB      names: 255 characters\n"
 	 "  brackets ( [ { open at once: 256       nested blocks and expressions: 200\n"
 	 "  evaluation depth: 1000 (a chain 1+1+...+1 is as deep as it is long)\n"
@@ -53,7 +54,7 @@ static const struct {
 	 "  starting angles: |phi0|, |psi0| <= 1000 rad   starting velocities: <= 1000\n"
 	 "Division by zero follows IEEE: 1/0 = inf, -1/0 = -inf, 0/0 = nan, x % 0 = nan.\n"},
 	/* read from the disk when asked: DPS_PATH and the installed scripts */
-	{"scripts", NULL},
+	{.name = "scripts"},
 };
 
 static void param_usage(FILE *f, const dps_builtin *b)
@@ -129,11 +130,8 @@ int dps_help(FILE *f, const char *topic)
 				dps_script_list(f);
 			return 0;
 		}
-	static const char *const keywords[] = {"if", "else", "for", "in", "while", "break", "continue", "def",
-	                                       "return", "print", "printf", "assert", "include", "save", "quit",
-	                                       "exit", "and", "or", "not", "true", "false", "none", "help"};
-	for (size_t i = 0; i < sizeof keywords / sizeof keywords[0]; i++)
-		if (strcmp(keywords[i], topic) == 0) {
+	for (size_t i = 0; dps_keyword(i); i++)
+		if (strcmp(dps_keyword(i), topic) == 0) {
 			fputs(topics[0].text, f);
 			return 0;
 		}

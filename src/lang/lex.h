@@ -79,7 +79,8 @@ int dps_lex_line(dps_lex_state *st, const char *text, size_t len);
 /* "'+'", "a number", "end of input": for messages. */
 const char *dps_tok_describe(dps_tok_kind k);
 /* The i-th keyword ("if", "for", ...), NULL past the last: the one list,
- * for dps --list-names and so for the editor and shell support files. */
+ * for `help if`, tab completion and dps --list-names (and so for the
+ * editor and shell support files). */
 const char *dps_keyword(size_t i);
 
 #endif

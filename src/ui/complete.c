@@ -9,6 +9,7 @@
 
 #include "lang/command.h"
 #include "lang/help.h"
+#include "lang/lex.h"
 #include "ui/complete.h"
 
 static dps_interp *interp;
@@ -52,10 +53,6 @@ static void cand_add(const char *s, const char *suffix)
 	memcpy(p + a, suffix, b + 1);
 	cand.v[cand.n++] = p;
 }
-
-static const char *const keywords[] = {"if", "else", "for", "in", "while", "break", "continue", "def",
-                                       "return", "print", "printf", "assert", "include", "help", "quit",
-                                       "exit", "save", "and", "or", "not", "true", "false", "none", NULL};
 
 static void add_var(const char *name, void *ud)
 {
@@ -118,8 +115,8 @@ static char **complete(const char *text, int start, int end)
 		add_builtins(0);
 		for (size_t i = 0; dps_help_topic(i); i++)
 			cand_add(dps_help_topic(i), "");
-		for (size_t i = 0; keywords[i]; i++)
-			cand_add(keywords[i], "");
+		for (size_t i = 0; dps_keyword(i); i++)
+			cand_add(dps_keyword(i), "");
 	} else if (head[0] && dps_command_find(head)) {
 		const dps_builtin *b = dps_command_find(head);
 		for (int i = 0; i < b->nparams; i++)
@@ -128,8 +125,8 @@ static char **complete(const char *text, int start, int end)
 		dps_each_var(interp, add_var, NULL);
 	} else {
 		if (!head[0]) {
-			for (size_t i = 0; keywords[i]; i++)
-				cand_add(keywords[i], "");
+			for (size_t i = 0; dps_keyword(i); i++)
+				cand_add(dps_keyword(i), "");
 		}
 		add_builtins(0);
 		dps_each_var(interp, add_var, NULL);
