@@ -21,41 +21,51 @@ int dps_utf8_len(const unsigned char *p, const unsigned char *end)
 
 /* The escape of the character at s (len bytes of it; 0: a byte that is not
  * UTF-8), or NULL to keep it. */
-static const char *escape_of(const unsigned char *s, int len, char buf[5])
+static const char *escape_of(const unsigned char *s, int len, dps_esc_style style, char buf[5])
 {
-	if (len == 0)
-		goto hex;
 	if (len == 1 && s[0] >= 0x20 && s[0] != 0x7f)
 		return NULL;
+	if (len > 1 && !(len == 2 && s[0] == 0xC2 && s[1] < 0xA0))   /* U+0080-U+009F: C1 controls */
+		return NULL;
+	if (style == DPS_ESC_MARK)
+		return "?";
 	if (len == 1 && s[0] == '\n')
 		return "\\n";
 	if (len == 1 && s[0] == '\t')
 		return "\\t";
 	if (len == 1 && s[0] == '\r')
 		return "\\r";
-	if (len > 1 && !(len == 2 && s[0] == 0xC2 && s[1] < 0xA0))   /* U+0080-U+009F: C1 controls */
-		return NULL;
-hex:
 	snprintf(buf, 5, "\\x%02x", s[0]);
 	return buf;
 }
 
+size_t dps_escape_char(const char *p, const char *end, dps_esc_style style, char buf[5], const char **shown,
+                       size_t *k)
+{
+	int l = dps_utf8_len((const unsigned char *)p, (const unsigned char *)end);
+	const char *e = escape_of((const unsigned char *)p, l, style, buf);
+	*shown = e ? e : p;
+	*k = e ? strlen(e) : (size_t)l;
+	/* a byte that is not UTF-8 stands for itself only; a C1 control is one
+	 * '?', or the \xNN of each of its bytes */
+	return e && (style == DPS_ESC_HEX || l == 0) ? 1 : (size_t)l;
+}
+
 size_t dps_escape(char *out, size_t n, const char *s, size_t len)
 {
-	const unsigned char *p = (const unsigned char *)s, *end = p + len;
+	const char *p = s, *end = s + len;
 	size_t need = 0;
 	while (p < end) {
-		int l = dps_utf8_len(p, end);
 		char buf[5];
-		const char *e = escape_of(p, l, buf);
-		/* a byte that is not UTF-8, or a control: escaped one byte at a time */
-		size_t k = e ? strlen(e) : (size_t)l;
+		const char *shown;
+		size_t k;
+		size_t used = dps_escape_char(p, end, DPS_ESC_HEX, buf, &shown, &k);
 		if (need + k < n)
-			memcpy(out + need, e ? e : (const char *)p, k);
+			memcpy(out + need, shown, k);
 		else if (need < n)
 			n = need + 1;   /* cut before the character, not inside it */
 		need += k;
-		p += e ? 1 : (size_t)l;
+		p += used;
 	}
 	if (n)
 		out[need < n ? need : n - 1] = '\0';
@@ -64,13 +74,15 @@ size_t dps_escape(char *out, size_t n, const char *s, size_t len)
 
 int dps_needs_escape(const char *s, size_t len)
 {
-	const unsigned char *p = (const unsigned char *)s, *end = p + len;
+	const char *p = s, *end = s + len;
 	while (p < end) {
-		int l = dps_utf8_len(p, end);
 		char buf[5];
-		if (escape_of(p, l, buf))
+		const char *shown;
+		size_t k;
+		size_t used = dps_escape_char(p, end, DPS_ESC_HEX, buf, &shown, &k);
+		if (shown != p)
 			return 1;
-		p += l;
+		p += used;
 	}
 	return 0;
 }

@@ -1,8 +1,9 @@
-/* escape.h: UTF-8 and the escaping of untrusted text (a TSV header, a file
- * name, a string in an error message) before it goes onto a terminal: a
- * control character, a C1 control or a byte that is not UTF-8 could move
- * the cursor, recolour or retitle the terminal.  Those become \n, \t, \r or
- * \xNN; everything else, backslashes too, is kept as it is. */
+/* escape.h: UTF-8 and the one escaper of untrusted text (a TSV header, a
+ * file name, a string in an error message, a line of a script listed)
+ * before it goes onto a terminal: a control character, a C1 control or a
+ * byte that is not UTF-8 could move the cursor, recolour or retitle the
+ * terminal.  Those become \n, \t, \r or \xNN (or each a '?');
+ * everything else, backslashes too, is kept as it is. */
 #ifndef DPS_ESCAPE_H
 #define DPS_ESCAPE_H
 
@@ -12,7 +13,19 @@
  * UTF-8 (overlong two-byte forms included). */
 int dps_utf8_len(const unsigned char *p, const unsigned char *end);
 
-/* Write the escaped form of s[0..len) into out (n bytes, NUL-terminated,
+/* How a character that must not reach the terminal is shown. */
+typedef enum {
+	DPS_ESC_HEX,    /* \n \t \r \xNN: what it was can be read back */
+	DPS_ESC_MARK,   /* one '?' a byte: names and lines in a listing */
+} dps_esc_style;
+
+/* The character at p (before end) as it may be shown: *shown and *k are
+ * what to write (p itself, or its escape in buf); returns the bytes of p
+ * that it stands for. */
+size_t dps_escape_char(const char *p, const char *end, dps_esc_style style, char buf[5], const char **shown,
+                       size_t *k);
+
+/* Write the escaped form (DPS_ESC_HEX) of s[0..len) into out (n bytes, NUL-terminated,
  * cut to fit); returns the length the whole of it needs. */
 size_t dps_escape(char *out, size_t n, const char *s, size_t len);
 

@@ -1,7 +1,8 @@
 /* scriptpath.c: the script search path and the listing of the installed
  * scripts (scriptpath.h).  DPS_PATH and the files under it are untrusted:
  * names and first lines reach the terminal with their control characters
- * replaced by '?', and every walk, list and message is bounded. */
+ * (and bytes that are not UTF-8) replaced by '?', and every walk, list and
+ * message is bounded. */
 #include <dirent.h>
 #include <errno.h>
 #include <limits.h>
@@ -9,6 +10,7 @@
 #include <string.h>
 #include <sys/stat.h>
 
+#include "lang/escape.h"
 #include "lang/readfile.h"
 #include "lang/scriptpath.h"
 
@@ -36,30 +38,26 @@ static void text_init(text *t, char *buf, size_t n)
 		buf[0] = '\0';
 }
 
-/* Append k bytes of s, a control character (C0, DEL, or C1 written in
- * UTF-8) as '?'; a cut falls between characters. */
+/* Append k bytes of s, each character that could act on a terminal as
+ * '?' (escape.h); a cut falls between characters. */
 static void text_addn(text *t, const char *s, size_t k)
 {
-	for (size_t i = 0; i < k && !t->full; i++) {
-		unsigned char c = (unsigned char)s[i];
-		size_t w = 1;
-		if (c >= 0xC0)
-			while (i + w < k && ((unsigned char)s[i + w] & 0xC0) == 0x80)
-				w++;
+	const char *p = s, *end = s + k;
+	while (p < end && !t->full) {
+		char buf[5];
+		const char *shown;
+		size_t w;
+		size_t used = dps_escape_char(p, end, DPS_ESC_MARK, buf, &shown, &w);
 		if (t->len + w + 4 > t->n) {
 			memcpy(t->s + t->len, "...", 4);
 			t->len += 3;
 			t->full = 1;
 			return;
 		}
-		if (c < 0x20 || c == 0x7F || (c == 0xC2 && w == 2 && (unsigned char)s[i + 1] < 0xA0)) {
-			t->s[t->len++] = '?';
-		} else {
-			memcpy(t->s + t->len, s + i, w);
-			t->len += w;
-		}
-		i += w - 1;
+		memcpy(t->s + t->len, shown, w);
+		t->len += w;
 		t->s[t->len] = '\0';
+		p += used;
 	}
 }
 

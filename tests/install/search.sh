@@ -80,6 +80,8 @@ check "a place that cannot be checked ends the search" 1 \
 	"dps: cannot read 'self.dps': Too many levels of symbolic links (tried self.dps, $t/one/self.dps)" self.dps
 DPS_PATH="$t/o$(printf '\033')ne" check "control characters of DPS_PATH are not sent to the terminal" 1 \
 	"dps: cannot read 'nope.dps': No such file or directory (tried nope.dps, $t/o?ne/nope.dps, $pkg/nope.dps)" nope.dps
+DPS_PATH="$t/o$(printf '\377\302\233')ne" check "a byte that is not UTF-8, and a C1 control, are not sent either" 1 \
+	"dps: cannot read 'nope.dps': No such file or directory (tried nope.dps, $t/o??ne/nope.dps, $pkg/nope.dps)" nope.dps
 check "include: the search path after the working directory, then beside the including file" 0 \
 	"one/inc b" -e 'include "inc/a.dps"'
 check "include from a script found on the search path" 0 "one/inc b" top.dps
