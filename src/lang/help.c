@@ -57,37 +57,54 @@ static const struct {
 	{.name = "scripts"},
 };
 
-static void param_usage(FILE *f, const dps_builtin *b)
+/* "nnm mode=... A1=... [Eend=min(Esep,Es)]"; "plot ... [title=...]" */
+static void command_usage(FILE *f, const dps_builtin *b)
 {
-	fprintf(f, "%s", b->name);
+	const int options = b->arity == DPS_OPTIONS;
+	fprintf(f, "%s%s", b->name, options ? " ..." : "");
 	for (int i = 0; i < b->nparams; i++) {
 		const dps_param *p = &b->params[i];
 		if (p->def)
 			fprintf(f, " [%s=%s]", p->name, p->def);
+		else if (options)
+			fprintf(f, " [%s=...]", p->name);
 		else
 			fprintf(f, " %s=...", p->name);
 	}
 	fputc('\n', f);
 }
 
+/* "linspace(a, b, n)"; "min(...)"; "series(..., label=, style=)" */
+static void function_usage(FILE *f, const dps_builtin *b)
+{
+	const int options = b->arity == DPS_OPTIONS;
+	fprintf(f, "%s(%s", b->name, options ? "..." : "");
+	for (int i = 0; i < b->nparams; i++) {
+		if (options)
+			fprintf(f, ", %s=", b->params[i].name);
+		else
+			fprintf(f, "%s%s", i ? ", " : "", b->params[i].name);
+	}
+	fputs(b->arity == DPS_VARIADIC ? "...)\n" : ")\n", f);
+}
+
 static void builtin_help(FILE *f, const dps_builtin *b)
 {
 	fputs("usage: ", f);
-	if (b->is_command) {
-		param_usage(f, b);
-	} else {
-		fprintf(f, "%s(", b->name);
-		for (int i = 0; i < b->nparams; i++)
-			fprintf(f, "%s%s", i ? ", " : "", b->params[i].name);
-		fputs(b->arity != DPS_FIXED ? "...)\n" : ")\n", f);
-	}
+	if (b->is_command)
+		command_usage(f, b);
+	else
+		function_usage(f, b);
 	fprintf(f, "%s%s%s\n", b->summary, b->equations ? " - " : "", b->equations ? b->equations : "");
 	if (b->nparams) {
 		fputs("arguments:\n", f);
 		for (int i = 0; i < b->nparams; i++) {
 			const dps_param *p = &b->params[i];
 			char def[48];
-			snprintf(def, sizeof def, p->def ? "(default %s)" : "(required)", p->def);
+			if (p->def)
+				snprintf(def, sizeof def, "(default %s)", p->def);
+			else
+				snprintf(def, sizeof def, "%s", b->arity == DPS_OPTIONS ? "(optional)" : "(required)");
 			fprintf(f, "  %-10s %-16s %s\n", p->name, def, p->help ? p->help : "");
 		}
 	}

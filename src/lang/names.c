@@ -1,6 +1,7 @@
 /* names.c: the names of the language from their own tables (the lexer's
  * keywords, the command table, a new session's variables, help's topics),
- * for the editor and shell support, whose tests compare against them. */
+ * for the editor and shell support, whose tests compare against them; and
+ * the command table's parameters and columns, for the man page's test. */
 #include <stdlib.h>
 #include <string.h>
 
@@ -65,4 +66,33 @@ int dps_names_print(FILE *f, dps_interp *in)
 	print_sorted(f, "topic", &s);
 	free(s.v);
 	return s.nomem ? -1 : 0;
+}
+
+static const char *ptype_name(dps_ptype t)
+{
+	static const char *const names[] = {
+		[P_ANY] = "any", [P_NUM] = "number", [P_INT] = "integer", [P_NUMLIST] = "numbers",
+		[P_LIST] = "list", [P_STR] = "string", [P_TABLE] = "table", [P_RANGE] = "range",
+	};
+	return names[t];
+}
+
+int dps_params_print(FILE *f)
+{
+	for (size_t g = 0; dps_builtin_groups[g]; g++)
+		for (const dps_builtin *b = dps_builtin_groups[g]; b->name; b++) {
+			const char *kind = b->is_command ? "command" : "function";
+			const char *role = b->arity == DPS_OPTIONS ? "option" : "param";
+			for (int i = 0; i < b->nparams; i++) {
+				const dps_param *p = &b->params[i];
+				fprintf(f, "%s\t%s\t%s\t%s\t%s", kind, b->name, role, p->name, ptype_name(p->type));
+				if (p->def)
+					fprintf(f, "\tdefault\t%s\n", p->def);
+				else
+					fputs(b->arity == DPS_OPTIONS ? "\tunset\n" : "\trequired\n", f);
+			}
+			if (b->columns)
+				fprintf(f, "%s\t%s\tcolumns\t%s\n", kind, b->name, b->columns);
+		}
+	return ferror(f) ? -1 : 0;
 }

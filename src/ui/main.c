@@ -20,6 +20,16 @@
 #include "ui/repl.h"
 #include "ui/session.h"
 
+/* The exit statuses (--help, the man page's EXIT STATUS): main alone
+ * decides which one a run ends with. */
+enum {
+	EXIT_OK = 0,
+	EXIT_ERROR = 1,         /* an error in the script (--strict: a warning), no memory */
+	EXIT_USAGE = 2,         /* a bad option */
+	EXIT_SIGNAL = 128,      /* plus the signal that ended the session (SIGHUP, SIGTERM) */
+	EXIT_INTERRUPTED = 130, /* Ctrl-C, as a shell reports SIGINT */
+};
+
 static void usage(FILE *f)
 {
 	fputs("Usage: dps [OPTIONS] [FILE.dps [ARG...]]\n"
@@ -73,13 +83,13 @@ static int run_text(dps_interp *in, const char *name, const char *path, const ch
 	dps_source *src = dps_source_new(name, rp, text, len);
 	if (!src) {
 		fputs("dps: out of memory\n", stderr);
-		return 1;
+		return EXIT_ERROR;
 	}
-	int rc = 0;
+	int rc = EXIT_OK;
 	if (dps_run_source(in, src)) {
 		fflush(stdout);
 		dps_error_print(stderr, &in->err);
-		rc = in->err.interrupted ? 130 : 1;
+		rc = in->err.interrupted ? EXIT_INTERRUPTED : EXIT_ERROR;
 	}
 	dps_source_unref(src);
 	return rc;
@@ -95,7 +105,7 @@ static int run_file(dps_interp *in, const char *name)
 	if (dps_script_find(NULL, name, path, sizeof path, why, sizeof why)
 	    || dps_read_file(path, &text, &len, why, sizeof why)) {
 		fprintf(stderr, "dps: cannot read '%s': %s\n", name, why);
-		return dps_interrupt_flag ? 130 : 1;
+		return dps_interrupt_flag ? EXIT_INTERRUPTED : EXIT_ERROR;
 	}
 	int rc = run_text(in, path, path, text, len);
 	free(text);
@@ -109,7 +119,7 @@ static int run_stdin(dps_interp *in)
 	char why[256];
 	if (dps_read_file("/dev/stdin", &text, &len, why, sizeof why)) {
 		fprintf(stderr, "dps: cannot read standard input: %s\n", why);
-		return dps_interrupt_flag ? 130 : 1;
+		return dps_interrupt_flag ? EXIT_INTERRUPTED : EXIT_ERROR;
 	}
 	int rc = run_text(in, "<stdin>", NULL, text, len);
 	free(text);
@@ -196,17 +206,18 @@ int main(int argc, char **argv)
 		{"strict", no_argument, NULL, 'S'},
 		{"quiet", no_argument, NULL, 'q'},
 		{"list-scripts", no_argument, NULL, 'L'},
-		{"list-names", no_argument, NULL, 'N'},   /* for tools: not in --help */
+		{"list-names", no_argument, NULL, 'N'},    /* for tools: not in --help */
+		{"list-params", no_argument, NULL, 'P'},   /* for the man page test: not in --help */
 		{"help", no_argument, NULL, 'h'},
 		{"version", no_argument, NULL, 'V'},
 		{NULL, 0, NULL, 0},
 	};
 	const char **evals = calloc((size_t)argc, sizeof *evals);
-	int nevals = 0, tsv = 0, quiet = 0, list_names = 0;
+	int nevals = 0, tsv = 0, quiet = 0, list_names = 0, list_params = 0;
 	dps_warn_mode warnings = DPS_WARN_SHOW;   /* the last of --no-warnings, --strict */
 	dps_plot_mode plot = PLOT_AUTO;
 	if (!evals)
-		return 1;
+		return EXIT_ERROR;
 	int c;
 	opterr = 0;   /* our messages name the program "dps", whatever argv[0] is */
 	/* '+': stop at the first non-option, the script; its arguments are its own;
@@ -220,10 +231,11 @@ int main(int argc, char **argv)
 		case 'S': warnings = DPS_WARN_ERROR; break;
 		case 'q': quiet = 1; break;
 		case 'N': list_names = 1; break;
+		case 'P': list_params = 1; break;
 		case 'L':
 			dps_script_list(stdout);
 			free(evals);
-			return fflush(stdout) == 0 ? 0 : 1;
+			return fflush(stdout) == 0 ? EXIT_OK : EXIT_ERROR;
 		case 'p':
 			if (strcmp(optarg, "auto") == 0) plot = PLOT_AUTO;
 			else if (strcmp(optarg, "tui") == 0) plot = PLOT_TUI;
@@ -232,22 +244,22 @@ int main(int argc, char **argv)
 			else {
 				fprintf(stderr, "dps: --plot must be auto, tui, text or none, not '%s'\n", optarg);
 				free(evals);
-				return 2;
+				return EXIT_USAGE;
 			}
 			break;
 		case 'h':
 			usage(stdout);
 			free(evals);
-			return 0;
+			return EXIT_OK;
 		case 'V':
 			printf("%s\n", PACKAGE_STRING);
 			free(evals);
-			return 0;
+			return EXIT_OK;
 		default:
 			usage_error(argv[optind - 1], c == ':', longopts);
 			fputs("Try 'dps --help' for more information.\n", stderr);
 			free(evals);
-			return 2;
+			return EXIT_USAGE;
 		}
 	}
 	dps_builtins_register(dps_plot_commands);
@@ -257,14 +269,14 @@ int main(int argc, char **argv)
 	if (!in) {
 		fputs("dps: out of memory\n", stderr);
 		free(evals);
-		return 1;
+		return EXIT_ERROR;
 	}
-	if (list_names) {
-		int bad = dps_names_print(stdout, in) != 0;
+	if (list_names || list_params) {
+		int bad = (list_names ? dps_names_print(stdout, in) : dps_params_print(stdout)) != 0;
 		bad |= fflush(stdout) != 0;
 		dps_interp_free(in);
 		free(evals);
-		return bad;
+		return bad ? EXIT_ERROR : EXIT_OK;
 	}
 	in->tsv = tsv;
 	in->warnings = warnings;
@@ -272,29 +284,29 @@ int main(int argc, char **argv)
 	if (read_environment(in)) {
 		dps_interp_free(in);
 		free(evals);
-		return 1;
+		return EXIT_ERROR;
 	}
 	if (tsv)
 		in->text = stderr;   /* stdout carries nothing but the tables */
-	session_begin(in);
+	session_begin(in, EXIT_INTERRUPTED);
 
-	int rc = 0;
-	for (int i = 0; i < nevals && rc == 0 && !in->quit; i++)
+	int rc = EXIT_OK;
+	for (int i = 0; i < nevals && rc == EXIT_OK && !in->quit; i++)
 		rc = run_text(in, "<eval>", NULL, evals[i], strlen(evals[i]));
-	if (rc == 0 && !in->quit) {
+	if (rc == EXIT_OK && !in->quit) {
 		if (file)
 			rc = run_file(in, file);
 		else if (nevals == 0 && isatty(STDIN_FILENO))
-			rc = repl_run(in, quiet);
+			repl_run(in, quiet);
 		else if (nevals == 0)
 			rc = run_stdin(in);
 	}
-	if (rc == 0 && in->quit)
-		rc = in->exit_code;
+	if (rc == EXIT_OK && in->quit)
+		rc = in->exit_code;   /* quit N */
 	if (session_hangup)
-		rc = 128 + session_hangup;   /* as if the signal had ended us */
-	if (stdout_close_error() && rc == 0)
-		rc = 1;
+		rc = EXIT_SIGNAL + session_hangup;   /* as if the signal had ended us */
+	if (stdout_close_error() && rc == EXIT_OK)
+		rc = EXIT_ERROR;
 	session_end(in);
 	dps_interp_free(in);
 	dps_sources_collect();

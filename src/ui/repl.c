@@ -379,7 +379,7 @@ static int blank(const char *s)
 	return s[strspn(s, " \t\r\n")] == '\0';
 }
 
-int repl_run(dps_interp *in, int quiet)
+void repl_run(dps_interp *in, int quiet)
 {
 	in->interactive = 1;
 	rl_readline_name = "dps";
@@ -393,14 +393,11 @@ int repl_run(dps_interp *in, int quiet)
 		printf("%s: normal modes of a double pendulum.  Type help for the commands, quit to leave.\n",
 		       PACKAGE_STRING);
 	pending stmt = {0};
-	int status = 0;
 	for (;;) {
 		char *line = NULL;
 		int r = read_line(stmt.len ? PROMPT2 : PROMPT, &line);
-		if (r == READ_HANGUP) {
-			status = 128 + session_hangup;
+		if (r == READ_HANGUP)
 			break;
-		}
 		if (r == READ_INTERRUPT) {
 			pending_clear(&stmt);
 			continue;
@@ -445,16 +442,9 @@ int repl_run(dps_interp *in, int quiet)
 		dps_source_unref(src);
 		dps_sources_collect();
 		fflush(stdout);
-		if (in->quit) {
-			status = in->exit_code;
+		if (in->quit || session_hangup)
 			break;
-		}
-		if (session_hangup) {
-			status = 128 + session_hangup;
-			break;
-		}
 	}
 	pending_clear(&stmt);
 	history_close();
-	return status;
 }

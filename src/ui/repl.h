@@ -4,7 +4,8 @@
 
 #include "lang/interp.h"
 
-/* Run until quit, Ctrl-D or a hangup; returns the exit status. */
-int repl_run(dps_interp *in, int quiet);
+/* Run until quit (in->quit, in->exit_code), Ctrl-D, no memory or a
+ * hangup (session_hangup): what it was, main tells by these. */
+void repl_run(dps_interp *in, int quiet);
 
 #endif

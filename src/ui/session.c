@@ -12,13 +12,14 @@
 volatile sig_atomic_t session_hangup;
 
 static volatile sig_atomic_t pending_interrupts;
+static volatile sig_atomic_t escape_exit;   /* main's status for the escape hatch */
 
 /* A third Ctrl-C while the first is still unanswered is an escape hatch. */
 static void on_interrupt(int sig)
 {
 	(void)sig;
 	if (dps_interrupt_flag && ++pending_interrupts >= 2)
-		_exit(130);
+		_exit(escape_exit);
 	dps_interrupt_flag = 1;
 }
 
@@ -79,8 +80,9 @@ void session_progress_clear(void)
 	}
 }
 
-void session_begin(dps_interp *in)
+void session_begin(dps_interp *in, int escape_status)
 {
+	escape_exit = escape_status;
 	struct sigaction sa;
 	memset(&sa, 0, sizeof sa);
 	sigemptyset(&sa.sa_mask);

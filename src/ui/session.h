@@ -12,7 +12,9 @@
  * and leave with status 128 + the number. */
 extern volatile sig_atomic_t session_hangup;
 
-void session_begin(dps_interp *in);
+/* Install the handlers and the progress bar; a third Ctrl-C while the
+ * first is still unanswered exits at once with escape_status. */
+void session_begin(dps_interp *in, int escape_status);
 void session_end(dps_interp *in);
 /* Clear the Ctrl-C flag before the next statement. */
 void session_interrupt_reset(void);

@@ -20,3 +20,9 @@ LANG_TESTS = \
 	tests/lang/err_include_cycle.dps
 TESTS += $(LANG_TESTS)
 EXTRA_DIST += tests/lang
+
+# The one binder of arguments and the table's key=value options, tested on
+# the interpreter with a command of its own.
+check_PROGRAMS += tests/unit/bind_test
+tests_unit_bind_test_LDADD = src/lang/libdpslang.a $(CORE_LIBS)
+TESTS += tests/unit/bind_test

@@ -1,12 +1,13 @@
 #!/bin/sh
-# help-man.sh: `help` inside dps and man/dps.1 agree.  For every command that
-# `dps -e help` lists (and the plot pieces series, rods, heatmap) the man
-# page has a subsection ".SS NAME" that gives
-#   - each argument of `help NAME` with its default: "NAME (default X)" or
+# help-man.sh: the command table and man/dps.1 agree.  For every command
+# (dps --list-names) and the plot pieces series, rods, heatmap, the man page
+# has a subsection ".SS NAME" that gives, as the table says them
+# (dps --list-params):
+#   - each parameter with its default: "NAME (default X)" or
 #     "NAME (required)" (an empty default is written "");
-#   - the columns of `help NAME` as a line "Columns: ...";
-#   - for a command that takes free-form options (plot, animate), every
-#     "key=" its help text names.
+#   - each key=value option of a command that takes any arguments (plot,
+#     animate) as "NAME=";
+#   - the columns, as a line "Columns: ...".
 # The man source is compared after its font macros and escapes are removed.
 set -u
 dps=${DPS:-$(pwd)/src/dps}
@@ -21,57 +22,50 @@ sed -e 's/^\.\(B\|I\|BR\|RB\|BI\|IB\|IR\|RI\) //' \
     -e 's/\\(en/-/g' -e 's/\\-/-/g' -e 's/\\~/ /g' -e 's/\\&//g' -e "s/\\\\('e/e/g" -e 's/  */ /g' \
     "$man" >"$tmp/man.txt"
 
-"$dps" -e help >"$tmp/help" || { echo "FAIL: dps -e help: exit status $?"; exit 1; }
-names=$(awk '/^Analysis commands/ { on = 1; next } /^Functions:/ { on = 0 } on && /^  [a-z]/ { print $1 }' "$tmp/help")
-[ -n "$names" ] || { echo "FAIL: dps -e help lists no commands"; exit 1; }
+"$dps" --list-names >"$tmp/names" || { echo "FAIL: dps --list-names: exit status $?"; exit 1; }
+"$dps" --list-params >"$tmp/params" || { echo "FAIL: dps --list-params: exit status $?"; exit 1; }
+names=$(awk '$1 == "command" { print $2 }' "$tmp/names")
+[ -n "$names" ] || { echo "FAIL: dps --list-names lists no commands"; exit 1; }
 for f in series rods heatmap; do
-	grep -q "^  $f " "$tmp/help" && names="$names $f"
+	grep -qx "function $f" "$tmp/names" && names="$names $f"
 done
 
 fail=0
 checked=0
 for name in $names; do
-	# the subsection: from ".SS name" to the next .SS or .SH
-	awk -v n="$name" '
-		/^\.S[SH] / { on = ($0 == ".SS " n); next }
-		on' "$tmp/man.txt" >"$tmp/sec"
 	if ! grep -q "^\.SS $name\$" "$tmp/man.txt"; then
 		echo "FAIL: $name: no '.SS $name' in man/dps.1"
 		fail=1
 		continue
 	fi
-	"$dps" -e "help $name" >"$tmp/h" || { echo "FAIL: help $name: exit status $?"; fail=1; continue; }
-	# arguments: "  NAME  (default X)  text" or "  NAME  (required)  text";
-	# X may hold one level of parentheses, as min(Esep,Es)
-	awk '/^arguments:/ { on = 1; next } /^[^ ]/ { on = 0 }
-	     on && match($0, /\((default ([^()]|\([^()]*\))*|required)\)/) {
-	         split($0, w, " "); d = substr($0, RSTART, RLENGTH)
-	         if (d == "(default )") d = "(default \"\")"
-	         print w[1] " " d }' "$tmp/h" >"$tmp/args"
+	# the subsection: from ".SS name" to the next .SS or .SH
+	awk -v n="$name" '
+		/^\.S[SH] / { on = ($0 == ".SS " n); next }
+		on' "$tmp/man.txt" >"$tmp/sec"
+	# what the man page must say, one line each: the exact line, or (for
+	# an option) "=KEY=", a text the section must hold
+	awk -F '\t' -v n="$name" '
+		$2 != n { next }
+		$3 == "param" && $6 == "required" { print $4 " (required)" }
+		$3 == "param" && $6 == "default" { print $4 " (default " ($7 == "" ? "\"\"" : $7) ")" }
+		$3 == "option" { print "=" $4 "=" }
+		$3 == "columns" { print "Columns: " $4 }' "$tmp/params" >"$tmp/want"
 	while IFS= read -r want; do
 		checked=$((checked + 1))
-		if ! grep -qF -x -- "$want" "$tmp/sec"; then
-			echo "FAIL: $name: the man page does not give '$want'"
-			fail=1
-		fi
-	done <"$tmp/args"
-	cols=$(sed -n 's/^columns: //p' "$tmp/h")
-	if [ -n "$cols" ]; then
-		checked=$((checked + 1))
-		if ! grep -qF -x -- "Columns: $cols" "$tmp/sec"; then
-			echo "FAIL: $name: the man page does not give 'Columns: $cols'"
-			fail=1
-		fi
-	fi
-	if [ ! -s "$tmp/args" ]; then
-		for key in $(sed 1d "$tmp/h" | grep -o '[a-z][a-z]*=' | sort -u); do
-			checked=$((checked + 1))
+		case $want in
+		=*=)
+			key=${want#=}
 			if ! grep -qF -- "$key" "$tmp/sec"; then
-				echo "FAIL: $name: help names '$key' but the man page's $name section does not"
+				echo "FAIL: $name: the table has the option '$key' but the man page's $name section does not"
 				fail=1
-			fi
-		done
-	fi
+			fi ;;
+		*)
+			if ! grep -qF -x -- "$want" "$tmp/sec"; then
+				echo "FAIL: $name: the man page does not give '$want'"
+				fail=1
+			fi ;;
+		esac
+	done <"$tmp/want"
 done
-[ $fail = 0 ] && echo "PASS: help and man/dps.1 agree on $(echo $names | wc -w) commands ($checked checks)"
+[ $fail = 0 ] && echo "PASS: the command table and man/dps.1 agree on $(echo $names | wc -w) commands ($checked checks)"
 exit $fail
