@@ -1,6 +1,6 @@
 /* analysis.h: what the analysis commands share: reading the rods and the
  * tolerances from the script's variables, and turning core statuses into
- * located errors.  Used by commands.c and the other command files. */
+ * located errors.  Used by the command files (cmd_*.c). */
 #ifndef DPS_ANALYSIS_H
 #define DPS_ANALYSIS_H
 

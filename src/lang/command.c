@@ -5,7 +5,7 @@
 #include "lang/command.h"
 
 const dps_builtin *dps_builtin_groups[DPS_MAX_GROUPS + 1] = {
-	dps_analysis_commands,
+	dps_paper_commands,
 	dps_approx_commands,
 	dps_beyond_commands,
 	dps_math_builtins,

@@ -106,7 +106,7 @@ void call_range(const dps_call *c, int i, double r[2]);
 
 /* Modules' tables, joined in command.c. */
 extern const dps_builtin dps_math_builtins[];
-extern const dps_builtin dps_analysis_commands[];
+extern const dps_builtin dps_paper_commands[];
 extern const dps_builtin dps_approx_commands[];
 extern const dps_builtin dps_beyond_commands[];
 

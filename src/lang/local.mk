@@ -23,6 +23,6 @@ src_lang_libdpslang_a_SOURCES = \
 	src/lang/help.c src/lang/help.h \
 	src/lang/names.c src/lang/names.h \
 	src/lang/analysis.c src/lang/analysis.h \
-	src/lang/commands.c \
+	src/lang/cmd_paper.c \
 	src/lang/cmd_approx.c \
 	src/lang/cmd_beyond.c

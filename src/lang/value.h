@@ -88,7 +88,7 @@ typedef struct {
 #define DPS_MAX_STRING (64u << 20)
 
 value value_num(double x);
-/* These return VNONE with kind V_NONE on no memory; callers check with value_is_oom. */
+/* These return VNONE (o NULL) on no memory: callers check o. */
 value value_str(const char *s, size_t len);
 value value_strz(const char *s);
 value value_list(size_t cap);

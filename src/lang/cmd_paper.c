@@ -1,5 +1,7 @@
-/* commands.c: the analysis commands of LANGUAGE.md (linear, levels, energy,
- * emap, simulate, fscan, nnm, poincare): argument checks, then the core. */
+/* cmd_paper.c: the paper's own analyses of the model (Sects. 2-3.2.1):
+ * linear, levels, energy, emap, simulate, fscan, nnm, poincare: argument
+ * checks, then the core.  Its approximations are cmd_approx.c, what goes
+ * beyond it cmd_beyond.c. */
 #include <math.h>
 #include <stdlib.h>
 
@@ -292,7 +294,7 @@ static const dps_param p_poincare[] = {
 	 .help = "1: psi and phi in (-pi, pi]; 0: as integrated, continuous in t"},
 };
 
-const dps_builtin dps_analysis_commands[] = {
+const dps_builtin dps_paper_commands[] = {
 	{.name = "linear", .is_command = 1, .fn = cmd_linear,
 	 .summary = "linear normal modes: frequencies and mode ratios", .columns = "mode omega ratio",
 	 .equations = "Eqs. (13)-(16)",
