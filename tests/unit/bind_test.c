@@ -84,11 +84,6 @@ static int run(const char *text)
 	return rc;
 }
 
-static int fails_with(const char *text, const char *want)
-{
-	return run(text) == 1 && strcmp(msg, want) == 0;
-}
-
 int main(void)
 {
 	check(dps_builtins_register(group) == 0, "the test command is registered");
@@ -107,33 +102,37 @@ int main(void)
 	check(run("assert opts(7, 8, 9, width=80) == 3") == 0 && seen.width == 80,
 	      "called as a function too: %s", msg);
 
-	/* every error from the table, located at the argument */
-	check(fails_with("opts 1, titel=\"T\"",
-	                 "t.dps:1:9: error: opts: unknown argument 'titel' (it takes title, xrange, width, hline)"),
-	      "an unknown option names those there are: %s", msg);
-	check(fails_with("opts title=1", "t.dps:1:6: error: opts: title must be a string, not a number"),
-	      "an option's type is checked: %s", msg);
-	check(fails_with("opts xrange=[1, 0]", "t.dps:1:6: error: opts: xrange must have low < high"),
-	      "a range must be increasing: %s", msg);
-	check(fails_with("opts xrange=[1, \"a\"]", "t.dps:1:6: error: opts: xrange must be a list [low, high]"),
-	      "a range is two numbers: %s", msg);
-	check(fails_with("opts width=inf", "t.dps:1:6: error: opts: width must be finite (it is inf)"),
-	      "a command's number is finite: %s", msg);
-	check(fails_with("opts title=\"a\", title=\"b\"", "t.dps:1:17: error: opts: argument 'title' is given twice"),
-	      "an option given twice: %s", msg);
-
-	/* the same binder for a fixed built-in and for a user function */
-	check(fails_with("linspace(1, 2, 3, 4)", "t.dps:1:19: error: linspace: too many arguments (it takes 3)"),
-	      "a built-in's arguments by position: %s", msg);
-	check(fails_with("linspace(1, 2, a=3)", "t.dps:1:16: error: linspace: argument 'a' is given twice"),
-	      "by position and by name: %s", msg);
 	check(run("def f(a, b=a + 1) { return 10 * a + b }\nassert f(b=5, a=2) == 25\nassert f(3) == 34") == 0,
 	      "a user function's arguments by name, by position, and a default from an earlier one: %s", msg);
-	check(fails_with("f(1, 2, 3)", "t.dps:1:9: error: f() takes 2 arguments, got more"),
-	      "too many for a user function: %s", msg);
-	check(fails_with("f(c=1)", "t.dps:1:3: error: f() has no parameter 'c'"), "an unknown name: %s", msg);
-	check(fails_with("f(1, a=2)", "t.dps:1:6: error: f(): 'a' is given twice"), "given twice: %s", msg);
-	check(fails_with("f(b=2)", "t.dps:1:1: error: f(): missing argument 'a'"), "missing: %s", msg);
+
+	/* every error, located at the argument at fault: from the table for
+	 * the options, and the same binder's for a fixed built-in and a user
+	 * function */
+	static const struct {
+		const char *script, *error, *what;
+	} bad[] = {
+		{"opts 1, titel=\"T\"",
+		 "t.dps:1:9: error: opts: unknown argument 'titel' (it takes title, xrange, width, hline)",
+		 "an unknown option names those there are"},
+		{"opts title=1", "t.dps:1:6: error: opts: title must be a string, not a number", "an option's type"},
+		{"opts xrange=[1, 0]", "t.dps:1:6: error: opts: xrange must have low < high", "a range increases"},
+		{"opts xrange=[1, \"a\"]", "t.dps:1:6: error: opts: xrange must be a list [low, high]",
+		 "a range is two numbers"},
+		{"opts width=inf", "t.dps:1:6: error: opts: width must be finite (it is inf)",
+		 "a command's number is finite"},
+		{"opts title=\"a\", title=\"b\"", "t.dps:1:17: error: opts: argument 'title' is given twice",
+		 "an option given twice"},
+		{"linspace(1, 2, 3, 4)", "t.dps:1:19: error: linspace: too many arguments (it takes 3)",
+		 "a built-in's arguments by position"},
+		{"linspace(1, 2, a=3)", "t.dps:1:16: error: linspace: argument 'a' is given twice",
+		 "by position and by name"},
+		{"f(1, 2, 3)", "t.dps:1:9: error: f() takes 2 arguments, got more", "too many for a user function"},
+		{"f(c=1)", "t.dps:1:3: error: f() has no parameter 'c'", "a name a user function does not have"},
+		{"f(1, a=2)", "t.dps:1:6: error: f(): 'a' is given twice", "given twice to a user function"},
+		{"f(b=2)", "t.dps:1:1: error: f(): missing argument 'a'", "missing for a user function"},
+	};
+	for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++)
+		check(run(bad[i].script) == 1 && strcmp(msg, bad[i].error) == 0, "%s: %s", bad[i].what, msg);
 
 	/* help and the listing from the same table */
 	static char text[1 << 15];
