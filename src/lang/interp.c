@@ -48,20 +48,14 @@ int dps_fail_too_deep(dps_interp *in, dps_loc loc)
 	return dps_fail(in, loc, "lists nested too deeply (at most %d levels)", DPS_MAX_LIST_NESTING);
 }
 
-int dps_fail_if_interrupted(dps_interp *in, dps_loc loc)
+int dps_fail_interrupted(dps_interp *in, dps_loc loc)
 {
-	if (!dps_interrupt_flag)
-		return 0;
-	dps_fail(in, loc, "interrupted");
-	return 1;
+	return dps_fail(in, loc, "interrupted");
 }
 
-int dps_charge(dps_interp *in, dps_loc loc, double units)
+int dps_fail_work_limit(dps_interp *in, dps_loc loc)
 {
-	in->work_used += units;
-	if (in->work_limit > 0 && in->work_used > in->work_limit)
-		return dps_fail(in, loc, "work limit reached (%g units)", in->work_limit);
-	return 0;
+	return dps_fail(in, loc, "work limit reached (%g units)", in->work_limit);
 }
 
 /* ------------------------------------------------------------------ */

@@ -89,17 +89,30 @@ value *dps_var_slot(dps_interp *in, const char *name);
 /* Call visit for every variable name visible at top level (completion). */
 void dps_each_var(dps_interp *in, void (*visit)(const char *name, void *ud), void *ud);
 
-/* Count units of work (see work_limit): 0, or -1 with an error at loc
- * when the cap is passed. */
-int dps_charge(dps_interp *in, dps_loc loc, double units);
-
 /* Raise a runtime error at loc; returns -1. */
 int dps_fail(dps_interp *in, dps_loc loc, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
 /* The errors every part of the evaluator raises alike; each returns -1. */
 int dps_fail_oom(dps_interp *in, dps_loc loc);
 int dps_fail_too_big(dps_interp *in, dps_loc loc);    /* a list past DPS_MAX_LIST */
 int dps_fail_too_deep(dps_interp *in, dps_loc loc);   /* lists past DPS_MAX_LIST_NESTING */
+int dps_fail_interrupted(dps_interp *in, dps_loc loc);
+int dps_fail_work_limit(dps_interp *in, dps_loc loc);
 /* 1 after raising "interrupted" at loc when Ctrl-C is pending, else 0. */
-int dps_fail_if_interrupted(dps_interp *in, dps_loc loc);
+static inline int dps_fail_if_interrupted(dps_interp *in, dps_loc loc)
+{
+	if (!dps_interrupt_flag)
+		return 0;
+	dps_fail_interrupted(in, loc);
+	return 1;
+}
+
+/* Count units of work (see work_limit): 0, or -1 with an error at loc
+ * when the cap is passed.  Both inline: the evaluator does them on every
+ * statement and loop pass. */
+static inline int dps_charge(dps_interp *in, dps_loc loc, double units)
+{
+	in->work_used += units;
+	return in->work_limit > 0 && in->work_used > in->work_limit ? dps_fail_work_limit(in, loc) : 0;
+}
 
 #endif
