@@ -10,7 +10,7 @@
 #include <string.h>
 
 #include "fuzz/headless_viewer.h"
-#include "lang/eval.h"
+#include "lang/interp.h"
 #include "lang/readfile.h"
 #include "ui/cmd_plot.h"
 #include "ui/plot.h"
@@ -80,11 +80,12 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 	in->plot_mode = keys ? PLOT_TUI : PLOT_TEXT;
 	in->warnings = DPS_WARN_SILENT;   /* stderr stays quiet */
 	in->work_limit = FUZZ_WORK_LIMIT;
-	const dps_source *src = dps_source_add("<fuzz>", NULL, (const char *)data, size);
+	dps_source *src = dps_source_new("<fuzz>", NULL, (const char *)data, size);
 	if (src && dps_run_source(in, src))
 		dps_error_print(sink, &in->err);   /* the caret code is under test too */
+	dps_source_unref(src);
 	dps_interp_free(in);
-	dps_sources_free();
+	dps_sources_collect();
 	dps_interrupt_flag = 0;
 	return 0;
 }
