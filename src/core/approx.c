@@ -1,32 +1,9 @@
 /* approx.c: what Lindstedt-Poincare and harmonic balance share: the checks of
- * their histories and branch notes, and their validity against shooting
+ * their histories, and their validity against shooting
  * (the 1 % limits the paper quotes for Figs. 9 and 11). */
 #include <math.h>
-#include <stdarg.h>
-#include <stdio.h>
 
 #include "core/approx_priv.h"
-
-int approx_interrupted(const dps_control *ctl)
-{
-	return ctl && ctl->interrupt && *ctl->interrupt;
-}
-
-void approx_note(dps_control *ctl, const char *fmt, ...)
-{
-	if (!ctl)
-		return;
-	va_list ap;
-	va_start(ap, fmt);
-	vsnprintf(ctl->note, sizeof ctl->note, fmt, ap);
-	va_end(ap);
-}
-
-void approx_note_clear(dps_control *ctl)
-{
-	if (ctl)
-		ctl->note[0] = '\0';
-}
 
 dps_status approx_grid(double tend, double dt, size_t ncols, size_t *nrows)
 {

@@ -4,9 +4,7 @@
  * reported, and output landed exactly on requested A1, A2 or E; and
  * dps_nnm_continue on it. */
 #include <math.h>
-#include <stdarg.h>
 #include <stdio.h>
-#include <string.h>
 
 #include "core/family.h"
 #include "core/quarter.h"
@@ -296,21 +294,6 @@ static double param_slope(const dps_rods *r, dps_cont_by by, const double x[3], 
 	return g[0] * t[0] + g[1] * t[1];
 }
 
-/* Append to ctl->note while it has room (what does not fit is in the
- * events table). */
-__attribute__((format(printf, 2, 3))) static void note_add(dps_control *ctl, const char *fmt, ...)
-{
-	if (!ctl)
-		return;
-	size_t len = strlen(ctl->note);
-	if (len + 1 >= sizeof ctl->note)
-		return;
-	va_list ap;
-	va_start(ap, fmt);
-	vsnprintf(ctl->note + len, sizeof ctl->note - len, fmt, ap);
-	va_end(ap);
-}
-
 static const char *const event_cols[] = {"kind", "A1", "A2", "E", "omega", "err"};
 
 /* An event row; one located to worse than DPS_CONT_EVENT_ERR is named in
@@ -318,7 +301,7 @@ static const char *const event_cols[] = {"kind", "A1", "A2", "E", "omega", "err"
 static int event_add(cont *c, dps_table *ev, int kind, const double x[3], double err)
 {
 	if (err > DPS_CONT_EVENT_ERR)
-		note_add(c->ctl, "; the event at E = %.6g is located to ~%.0e only", rest_energy(c->r, x), err);
+		dps_note_add(c->ctl, "the event at E = %.6g is located to ~%.0e only", rest_energy(c->r, x), err);
 	if (!ev)
 		return 0;
 	double row[6] = {kind, x[0], x[1], rest_energy(c->r, x), 2.0 * DPS_PI / (c->Tlin * x[2]), err};
@@ -367,7 +350,7 @@ static int cont_land(cont *c, const dps_cont_opts *o, const cont_point *a, const
 		if (cont_newton(c, &p, &k) < 0) {
 			if (c->st != DPS_OK)
 				return -1;
-			note_add(c->ctl, "; Newton failed landing on %g", l[i].v);
+			dps_note_add(c->ctl, "Newton failed landing on %g", l[i].v);
 			continue;
 		}
 		/* shooting lands only before the fold in A1 that ends it: A1 = v
@@ -625,9 +608,9 @@ dps_status dps_family_follow(const dps_rods *r, const dps_cont_opts *o, int shoo
 	const constraint k0 = on_coord(0, A1_0);
 	if (cont_newton(&c, &p, &k0) < 0 || cont_floquet(&c, &p)) {
 		st = c.st != DPS_OK ? c.st : DPS_ESOLVER;
-		if (st == DPS_ESOLVER && ctl)
-			snprintf(ctl->note, sizeof ctl->note,
-			         "mode %d: Newton found no orbit at the linear mode's A1 = %.3g (Eq. 16)", o->mode, A1_0);
+		if (st == DPS_ESOLVER)
+			dps_note_add(ctl, "mode %d: Newton found no orbit at the linear mode's A1 = %.3g (Eq. 16)", o->mode,
+			             A1_0);
 		goto done;
 	}
 	if (p.t[0] + b * p.t[1] < 0)
@@ -762,10 +745,10 @@ dps_status dps_family_follow(const dps_rods *r, const dps_cont_opts *o, int shoo
 				goto done;
 			}
 			if (kp == EV_SLOPE_E)
-				note_add(ctl, "; fold in E at E = %.6g, A1 = %.6g", rest_energy(r, f.x), f.x[0]);
+				dps_note_add(ctl, "fold in E at E = %.6g, A1 = %.6g", rest_energy(r, f.x), f.x[0]);
 			else
-				note_add(ctl, "; fold in A%d at A%d = %.6g, E = %.6g", kp + 1, kp + 1, f.x[kp],
-				         rest_energy(r, f.x));
+				dps_note_add(ctl, "fold in A%d at A%d = %.6g, E = %.6g", kp + 1, kp + 1, f.x[kp],
+				             rest_energy(r, f.x));
 			/* EV_SLOPE_A1, A2, E are DPS_CONT_A1, A2, E less one */
 			if ((dps_cont_by)(kp + 1) == foldby) {
 				fold_here = 1;
@@ -785,8 +768,8 @@ dps_status dps_family_follow(const dps_rods *r, const dps_cont_opts *o, int shoo
 				st = DPS_ENOMEM;
 				goto done;
 			}
-			note_add(ctl, q.f.stable ? "; stable again at E = %.6g (%+g)" : "; unstable from E = %.6g (through %+g)",
-			         rest_energy(r, f.x), plus ? 1.0 : -1.0);
+			dps_note_add(ctl, q.f.stable ? "stable again at E = %.6g (%+g)" : "unstable from E = %.6g (through %+g)",
+			             rest_energy(r, f.x), plus ? 1.0 : -1.0);
 		}
 		const double Elast = have_end && why == DPS_FAM_ENERGY ? Eend : NAN;
 		int fail = 0;
@@ -852,9 +835,11 @@ dps_status dps_family_follow(const dps_rods *r, const dps_cont_opts *o, int shoo
 		ctl->row_err_A1 = e.worst_A1;
 		char rest[sizeof ctl->note], why[100];
 		snprintf(rest, sizeof rest, "%s", ctl->note);
-		snprintf(ctl->note, sizeof ctl->note, "mode %d ends at E = %.6g: %s after %zu steps",
-		         o->mode, e.E, dps_fam_end_string(&e, why, sizeof why), step);
-		note_add(ctl, "%s", rest);
+		dps_note_clear(ctl);
+		dps_note_add(ctl, "mode %d ends at E = %.6g: %s after %zu steps", o->mode, e.E,
+		             dps_fam_end_string(&e, why, sizeof why), step);
+		if (rest[0])
+			dps_note_add(ctl, "%s", rest);
 	}
 done:
 	dps_quarter_free(&c.q);

@@ -2,10 +2,9 @@
  * matrix (the symplectic characteristic polynomial of beyond.h), and the
  * multipliers of the NNM orbits that dps_nnm finds by shooting. */
 #include <math.h>
-#include <stdio.h>
-#include <string.h>
 
 #include "core/beyond.h"
+#include "core/control.h"
 
 /* l + 1/l = z: l = (z +- sqrt(z^2 - 4))/2, on the unit circle when |z| <= 2. */
 static void floquet_pair(double z, double re[2], double im[2])
@@ -120,12 +119,9 @@ dps_status dps_floquet_nnm(const dps_rods *r, int mode, const double *A1, size_t
 			st = DPS_ENOMEM;
 			break;
 		}
-		if (fmax(row[10], row[11]) > DPS_FLOQUET_ERR && ctl) {
-			const size_t len = strlen(ctl->note);
-			snprintf(ctl->note + len, sizeof ctl->note - len,
-			         "%sthe multipliers at A1 = %.8g are good to ~%.0e only (trivial_err, det_err)",
-			         len ? "; " : "", y0[0], fmax(row[10], row[11]));
-		}
+		if (fmax(row[10], row[11]) > DPS_FLOQUET_ERR)
+			dps_note_add(ctl, "the multipliers at A1 = %.8g are good to ~%.0e only (trivial_err, det_err)",
+			             y0[0], fmax(row[10], row[11]));
 		st = branch;
 	}
 	dps_table_free(orbits);

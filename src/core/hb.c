@@ -298,15 +298,15 @@ static dps_status hb_follow(hb_solver *s, hb_problem *p, int mode, const double 
 			if (!why)
 				why = hb_branch_check(p, cur, b, 0.0);
 			if (why) {
-				approx_note(ctl, "NNM%d not found from the linear mode at A1 = %.6g: %s", mode,
-				            a_cur, why);
+				dps_note_add(ctl, "NNM%d not found from the linear mode at A1 = %.6g: %s", mode,
+				             a_cur, why);
 				return DPS_EBRANCH;
 			}
 			have_cur = 1;
 		}
 		double h = HB_STEP_MAX;
 		while (a_cur != target) {
-			if (approx_interrupted(ctl))
+			if (dps_interrupted(ctl))
 				return DPS_EINTERRUPTED;
 			const int last = fabs(target - a_cur) <= h;
 			const double step = last ? target - a_cur : copysign(h, target - a_cur);
@@ -324,7 +324,7 @@ static dps_status hb_follow(hb_solver *s, hb_problem *p, int mode, const double 
 			if (why) {
 				h *= 0.5;
 				if (h < HB_STEP_MIN) {
-					approx_note(ctl, "NNM%d ended near A1 = %.6g: %s", mode, a_cur, why);
+					dps_note_add(ctl, "NNM%d ended near A1 = %.6g: %s", mode, a_cur, why);
 					return DPS_EBRANCH;
 				}
 				continue;
@@ -358,7 +358,7 @@ dps_status dps_hb(const dps_rods *r, int mode, const double *A1, size_t n, int h
                   dps_control *ctl, dps_table **out)
 {
 	*out = NULL;
-	approx_note_clear(ctl);
+	dps_note_clear(ctl);
 	dps_status st = dps_rods_check(r);
 	if (st != DPS_OK)
 		return st;
@@ -382,7 +382,7 @@ dps_status dps_hb(const dps_rods *r, int mode, const double *A1, size_t n, int h
 	}
 	for (size_t j = 0; j < p.N; j++)
 		for (size_t k = 0; k < p.H; k++) {
-			const double th = 2.0 * APPROX_PI * (double)j / (double)p.N * (double)(2 * k + 1);
+			const double th = 2.0 * DPS_PI * (double)j / (double)p.N * (double)(2 * k + 1);
 			p.cosk[j * p.H + k] = cos(th);
 			p.sink[j * p.H + k] = sin(th);
 		}

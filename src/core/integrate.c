@@ -56,20 +56,6 @@ dps_status dps_tol_check(const dps_tol *tol)
 	return DPS_OK;
 }
 
-int dps_interrupted(const dps_control *ctl)
-{
-	return ctl && ctl->interrupt && *ctl->interrupt;
-}
-
-void dps_control_begin(dps_control *ctl)
-{
-	if (!ctl)
-		return;
-	ctl->t_reached = 0;
-	ctl->note[0] = '\0';
-	ctl->row_err = ctl->row_err_A1 = 0;
-}
-
 dps_integrator dps_integrator_of(const dps_control *ctl)
 {
 	if (ctl && ctl->integrator == DPS_INTEGRATOR_CVODE)

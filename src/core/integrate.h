@@ -6,7 +6,7 @@
 #ifndef DPS_INTEGRATE_H
 #define DPS_INTEGRATE_H
 
-#include "core/dps_core.h"
+#include "core/control.h"
 
 /* The events the analyses look for.  At most one is armed at a time. */
 typedef enum {
@@ -64,10 +64,5 @@ dps_status dps_integ_advance(dps_integ *in, double tout, double tend, double *y,
  * and (t, y) at the event, or *found = 0 and (tmax, y(tmax)). */
 dps_status dps_integ_until_event(dps_integ *in, double tmax, double *t, double *y,
                                  int *found, dps_control *ctl);
-
-/* 1 when the caller's interrupt flag is raised (ctl and its flag may be NULL). */
-int dps_interrupted(const dps_control *ctl);
-/* Reset the fields an analysis fills on return (ctl may be NULL). */
-void dps_control_begin(dps_control *ctl);
 
 #endif

@@ -3,6 +3,7 @@ noinst_LIBRARIES += src/core/libdpscore.a
 src_core_libdpscore_a_SOURCES = \
 	src/core/dps_core.h \
 	src/core/status.c \
+	src/core/control.c src/core/control.h \
 	src/core/table.c src/core/table.h \
 	src/core/model.c src/core/model.h \
 	src/core/linear.c src/core/linear.h \

@@ -31,7 +31,7 @@ static void lp_secular_projection(const dps_rods *r, const double G[2][2], const
 {
 	c[0] = c[1] = 0.0;
 	for (int j = 0; j < LP_QUAD_POINTS; j++) {
-		const double s = 2.0 * APPROX_PI * j / LP_QUAD_POINTS;
+		const double s = 2.0 * DPS_PI * j / LP_QUAD_POINTS;
 		const double z[2] = {A * cos(s), B * cos(s)};
 		const double dz[2] = {-w0[0] * A * sin(s), -w0[1] * B * sin(s)};
 		const double ddz[2] = {-w0[0] * w0[0] * z[0], -w0[1] * w0[1] * z[1]};
@@ -146,7 +146,7 @@ dps_status dps_lp(const dps_rods *r, int mode, const double *A1, size_t n, dps_c
                   dps_table **out)
 {
 	*out = NULL;
-	approx_note_clear(ctl);
+	dps_note_clear(ctl);
 	dps_lp_coef c;
 	dps_status st = dps_lp_coefficients(r, &c);
 	if (st != DPS_OK)
@@ -164,7 +164,7 @@ dps_status dps_lp(const dps_rods *r, int mode, const double *A1, size_t n, dps_c
 	/* Near the linear limit s grows like A1^3: the predictor of the continuation. */
 	double s = 0.0, A1_prev = 0.0;
 	for (size_t i = 0; i < n; i++) {
-		if (approx_interrupted(ctl)) {
+		if (dps_interrupted(ctl)) {
 			st = DPS_EINTERRUPTED;
 			break;
 		}
@@ -173,8 +173,8 @@ dps_status dps_lp(const dps_rods *r, int mode, const double *A1, size_t n, dps_c
 			s *= ratio * ratio * ratio;
 		}
 		if (lp_nnm_solve(&c, mode, A1[i], &s) != 0) {
-			approx_note(ctl, "NNM%d lost at A1 = %.6g: Newton on Omega1 = Omega2 did not converge",
-			            mode, A1[i]);
+			dps_note_add(ctl, "NNM%d lost at A1 = %.6g: Newton on Omega1 = Omega2 did not converge",
+			             mode, A1[i]);
 			st = DPS_EBRANCH;
 			break;
 		}
@@ -183,8 +183,8 @@ dps_status dps_lp(const dps_rods *r, int mode, const double *A1, size_t n, dps_c
 		/* the branch of mode k: the other coordinate stays the smaller and
 		 * A2/A1 keeps the sign of b_k */
 		if (!(fabs(s) < 0.5 * fabs(A1[i])) || A2 * A1[i] * c.b[k] <= 0) {
-			approx_note(ctl, "NNM%d lost at A1 = %.6g: the root has A = %.6g, B = %.6g, off the mode's branch",
-			            mode, A1[i], A, B);
+			dps_note_add(ctl, "NNM%d lost at A1 = %.6g: the root has A = %.6g, B = %.6g, off the mode's branch",
+			             mode, A1[i], A, B);
 			st = DPS_EBRANCH;
 			break;
 		}

@@ -45,10 +45,10 @@ static void nnm_note(dps_control *ctl, int mode, const dps_fam_result *e, double
                      const dps_levels *lv, double Eend)
 {
 	char why[80];
+	dps_note_clear(ctl);
 	if (fabs(missing) < e->x[0]) {
-		snprintf(ctl->note, sizeof ctl->note,
-		         "mode %d: no orbit found at A1 = %.8g (the family goes on to A1 = %.8g)", mode,
-		         missing, e->x[0]);
+		dps_note_add(ctl, "mode %d: no orbit found at A1 = %.8g (the family goes on to A1 = %.8g)", mode,
+		             missing, e->x[0]);
 		return;
 	}
 	if (e->why == DPS_FAM_ENERGY && isnan(Eend))
@@ -59,8 +59,8 @@ static void nnm_note(dps_control *ctl, int mode, const dps_fam_result *e, double
 		snprintf(why, sizeof why, "Eend = %.6g", Eend);
 	else
 		dps_fam_end_string(e, why, sizeof why);
-	snprintf(ctl->note, sizeof ctl->note, "mode %d ends at A1 = %.8g, E = %.6g (%.55s): no orbit at A1 = %.8g",
-	         mode, e->x[0], e->E, why, missing);
+	dps_note_add(ctl, "mode %d ends at A1 = %.8g, E = %.6g (%.55s): no orbit at A1 = %.8g", mode, e->x[0],
+	             e->E, why, missing);
 }
 
 dps_status dps_nnm(const dps_rods *r, int mode, const double *A1, size_t n,
@@ -140,8 +140,8 @@ dps_status dps_nnm_to(const dps_rods *r, int mode, const double *A1, size_t n, d
 			dps_levels_of(r, &lv);
 			nnm_note(ctl, mode, &e, A1[i], &lv, Eend);
 		}
-	} else if (st == DPS_OK && ctl)
-		ctl->note[0] = '\0';
+	} else if (st == DPS_OK)
+		dps_note_clear(ctl);
 	free(row);
 	free(at);
 	dps_table_free(f);

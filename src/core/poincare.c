@@ -2,10 +2,7 @@
  * orbits from rest with phi0 from Eq. (8), a point at each dphi = 0
  * crossing from + to -, located by the integrator's root finder. */
 #include <math.h>
-#include <stdarg.h>
-#include <stdio.h>
 #include <stdlib.h>
-#include <string.h>
 
 #include "core/integrate.h"
 #include "core/parallel.h"
@@ -79,20 +76,6 @@ static dps_status poincare_orbit(void *ud, int w, size_t i, dps_control *wctl)
 	return st;
 }
 
-/* Append "; " and a clause to the note while it has room. */
-__attribute__((format(printf, 2, 3))) static void note_add(dps_control *ctl, const char *fmt, ...)
-{
-	size_t len = strlen(ctl->note);
-	if (len + 3 >= sizeof ctl->note)
-		return;
-	if (len)
-		len += (size_t)snprintf(ctl->note + len, sizeof ctl->note - len, "; ");
-	va_list ap;
-	va_start(ap, fmt);
-	vsnprintf(ctl->note + len, sizeof ctl->note - len, fmt, ap);
-	va_end(ap);
-}
-
 /* Whether y (at rest) is an equilibrium of Eqs. (6)-(7): nothing moves. */
 static int at_equilibrium(const dps_rods *r, const double y[4])
 {
@@ -116,18 +99,18 @@ static void poincare_note(const poincare_job *j, size_t n, size_t fail, dps_cont
 			first_wound = i;
 	}
 	if (skipped)
-		note_add(ctl, "%zu of %zu psi0 skipped, no phi0 gives E = %.8g at rest (Eq. 8) (first: orbit %zu, "
-		         "psi0 = %.8g)", skipped, n, j->E, first_skipped + 1, j->psi0[first_skipped]);
+		dps_note_add(ctl, "%zu of %zu psi0 skipped, no phi0 gives E = %.8g at rest (Eq. 8) (first: orbit %zu, "
+		             "psi0 = %.8g)", skipped, n, j->E, first_skipped + 1, j->psi0[first_skipped]);
 	if (shorts) {
 		const double y0[4] = {j->phi0[first_short], j->psi0[first_short], 0, 0};
-		note_add(ctl, "%zu of %zu orbits stopped at t = %.6g before %zu crossings (first: orbit %zu%s)",
-		         shorts, n - skipped, j->tmax, j->crossings, first_short + 1,
-		         at_equilibrium(j->r, y0) ? ", at rest at an equilibrium" : "");
+		dps_note_add(ctl, "%zu of %zu orbits stopped at t = %.6g before %zu crossings (first: orbit %zu%s)",
+		             shorts, n - skipped, j->tmax, j->crossings, first_short + 1,
+		             at_equilibrium(j->r, y0) ? ", at rest at an equilibrium" : "");
 	}
 	if (wound)
-		note_add(ctl, "orbits that wind past %g rad: %zu (first: orbit %zu at t = %.6g), where the angles "
-		         "carry errors of about rtol x |angle|", DPS_ANGLE_MAX, wound, first_wound + 1,
-		         j->wound[first_wound]);
+		dps_note_add(ctl, "orbits that wind past %g rad: %zu (first: orbit %zu at t = %.6g), where the angles "
+		             "carry errors of about rtol x |angle|", DPS_ANGLE_MAX, wound, first_wound + 1,
+		             j->wound[first_wound]);
 }
 
 dps_status dps_poincare(const dps_rods *r, double E, const double *psi0, size_t n,
@@ -154,18 +137,14 @@ dps_status dps_poincare(const dps_rods *r, double E, const double *psi0, size_t 
 		if (st == DPS_ENOPHI0)
 			phi0[i] = NAN;
 		else if (st != DPS_OK) {
-			if (ctl)
-				snprintf(ctl->note, sizeof ctl->note, "orbit %zu: psi0 = %.8g: %s", i + 1, psi0[i],
-				         dps_status_string(st));
+			dps_note_add(ctl, "orbit %zu: psi0 = %.8g: %s", i + 1, psi0[i], dps_status_string(st));
 			free(phi0);
 			return st;
 		} else
 			started++;
 	}
 	if (started == 0) {
-		if (ctl)
-			snprintf(ctl->note, sizeof ctl->note, "no phi0 gives E = %.8g at rest with any of the %zu psi0 (Eq. 8)",
-			         E, n);
+		dps_note_add(ctl, "no phi0 gives E = %.8g at rest with any of the %zu psi0 (Eq. 8)", E, n);
 		free(phi0);
 		return DPS_ENOPHI0;
 	}

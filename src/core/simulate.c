@@ -2,7 +2,6 @@
  * with the energy (1)-(2) alongside: held to its start by projection, or,
  * without it, a check of the integration. */
 #include <math.h>
-#include <stdio.h>
 
 #include "core/integrate.h"
 
@@ -51,9 +50,9 @@ dps_status dps_simulate(const dps_rods *r, const double y0[4], double tend, doub
 		for (int a = DPS_PHI; a <= DPS_PSI && !wound; a++)
 			if (fabs(row[1 + a]) > DPS_ANGLE_MAX && ctl) {
 				wound = 1;
-				snprintf(ctl->note, sizeof ctl->note, "%s passes %g rad at t = %.6g (the rods spin): from "
-				         "there the angles carry errors of about rtol x |angle|", a == DPS_PHI ? "phi" : "psi",
-				         DPS_ANGLE_MAX, tk);
+				dps_note_add(ctl, "%s passes %g rad at t = %.6g (the rods spin): from there the angles "
+				             "carry errors of about rtol x |angle|", a == DPS_PHI ? "phi" : "psi",
+				             DPS_ANGLE_MAX, tk);
 			}
 		if (dps_table_add_row(t, row) != 0)
 			st = DPS_ENOMEM;

@@ -8,7 +8,7 @@
 #include "lang/analysis.h"
 #include "lang/eval.h"
 
-#define AMPLITUDE_LIMIT M_PI
+#define AMPLITUDE_LIMIT DPS_PI
 
 /* The A1 list of argument i as doubles (checked: nonzero, |A1| < pi). */
 static double *amplitudes(dps_call *c, int i, size_t *n)

@@ -7,7 +7,7 @@
 #include "lang/eval.h"
 
 /* Amplitudes must stay inside (-pi, pi): the region the paper studies (Sect. 2.2). */
-#define AMPLITUDE_LIMIT M_PI
+#define AMPLITUDE_LIMIT DPS_PI
 #define MAX_ROWS 10000000.0
 
 static int cmd_linear(dps_call *c, value *out)

@@ -126,7 +126,7 @@ dps_interp *dps_interp_new(int argc, char **argv)
 		list_push(args, script_arg(argv[i]));
 	static const struct { const char *name; double v; } init[] = {
 		{"mu", 1}, {"lambda", 1}, {"rtol", DPS_RTOL_DEFAULT}, {"atol", DPS_ATOL_DEFAULT},
-		{"pi", M_PI}, {"e", M_E}, {"nan", NAN}, {"inf", INFINITY},
+		{"pi", DPS_PI}, {"e", M_E}, {"nan", NAN}, {"inf", INFINITY},
 	};
 	int bad = !args.o;
 	for (size_t i = 0; i < sizeof init / sizeof init[0]; i++)
