@@ -7,7 +7,9 @@
 #include <stdio.h>
 
 #include "core/family.h"
+#include "core/gauss.h"
 #include "core/quarter.h"
+#include "core/roots.h"
 #include "core/variational.h"
 
 /* Newton stops when the correction that the orbit's own check would still
@@ -92,40 +94,6 @@ static int in_range(const double x[3])
 	       && dps_quarter_scale(x) > 0;
 }
 
-/* A x = b for 3 x 3 A (row-major, overwritten) by Gaussian elimination with
- * partial pivoting; -1 when singular. */
-static int solve3(double A[9], double b[3])
-{
-	for (int k = 0; k < 3; k++) {
-		int p = k;
-		for (int i = k + 1; i < 3; i++)
-			if (fabs(A[3 * i + k]) > fabs(A[3 * p + k]))
-				p = i;
-		if (A[3 * p + k] == 0)
-			return -1;
-		for (int j = 0; j < 3; j++) {
-			double t = A[3 * k + j];
-			A[3 * k + j] = A[3 * p + j];
-			A[3 * p + j] = t;
-		}
-		double t = b[k];
-		b[k] = b[p];
-		b[p] = t;
-		for (int i = k + 1; i < 3; i++) {
-			double m = A[3 * i + k] / A[3 * k + k];
-			for (int j = k; j < 3; j++)
-				A[3 * i + j] -= m * A[3 * k + j];
-			b[i] -= m * b[k];
-		}
-	}
-	for (int k = 2; k >= 0; k--) {
-		for (int j = k + 1; j < 3; j++)
-			b[k] -= A[3 * k + j] * b[j];
-		b[k] /= A[3 * k + k];
-	}
-	return 0;
-}
-
 static void cross_tangent(const double DG[6], double t[3])
 {
 	t[0] = DG[1] * DG[5] - DG[2] * DG[4];
@@ -155,7 +123,7 @@ static int newton_correction(const cont *c, const double x[3], const double G[2]
 		A[6] = g[0], A[7] = g[1], A[8] = 0;
 		b[2] = k->v - rest_energy(c->r, x);
 	}
-	return solve3(A, b);
+	return dps_gauss(3, A, b, NULL);
 }
 
 /* |b| with A1, A2 relative to the amplitude of x. */
@@ -389,7 +357,7 @@ static int changes_sign(double d0, double d1)
 }
 
 /* The point of the family between a and b (arclength ds apart, b found from
- * a along a's tangent) where event e changes sign: regula falsi (Illinois)
+ * a along a's tangent) where event e changes sign: regula falsi (roots.h)
  * on the arclength from a, each trial corrected onto the family, to
  * CONT_XTOL in arclength or CONT_LOCATE_ITER trials.  On a failed
  * correction the last bracket's secant estimate stays (off the family by
@@ -409,12 +377,12 @@ static int cont_locate(cont *c, cont_event e, const cont_point *a0, const cont_p
 	cont_point a = *a0, b = *b0;
 	if (slope && (exact_tangent(c, &a) || exact_tangent(c, &b)))
 		return -1;
-	double s0 = 0, f0 = event_value(c, e, &a), s1 = ds, f1 = event_value(c, e, &b);
-	int side = 0;
+	dps_illinois br;
+	dps_illinois_init(&br, 0, event_value(c, e, &a), ds, event_value(c, e, &b));
 	*at = b;
 	*err = ds;
 	for (int it = 0; it < CONT_LOCATE_ITER; it++) {
-		const double sg = f0 != f1 ? s0 - f0 * (s1 - s0) / (f1 - f0) : 0.5 * (s0 + s1);
+		const double sg = dps_illinois_next(&br);
 		cont_point q = a;
 		constraint k = {.kind = CON_LINEAR, .n = {a.t[0], a.t[1], a.t[2]}, .coord = -1};
 		for (int j = 0; j < 3; j++)
@@ -432,12 +400,13 @@ static int cont_locate(cont *c, cont_event e, const cont_point *a0, const cont_p
 		q.s = a.s + sg;
 		*at = q;
 		const double fg = event_value(c, e, &q);
-		if (fg == 0 || fabs(s1 - s0) < CONT_XTOL || it + 1 == CONT_LOCATE_ITER) {
+		const double width = dps_illinois_width(&br);
+		if (fg == 0 || width < CONT_XTOL || it + 1 == CONT_LOCATE_ITER) {
 			cont_point r = q;
 			for (int j = 0; j < 3; j++)
 				r.x[j] = q.x[j] * (1 + 1e-7 * (j + 1));
-			const double slp = fabs(f1 - f0) / fabs(s1 - s0);
-			*err = fabs(s1 - s0);
+			const double slp = fabs(br.fb - br.fa) / width;
+			*err = width;
 			if (cont_newton(c, &r, &k) > 0) {
 				orient(r.t, a.t);
 				if ((slope && exact_tangent(c, &r)) || (e == EV_CIRCLE && cont_floquet(c, &r)))
@@ -447,17 +416,7 @@ static int cont_locate(cont *c, cont_event e, const cont_point *a0, const cont_p
 				return -1;
 			break;
 		}
-		if ((fg > 0) == (f0 > 0)) {
-			s0 = sg, f0 = fg;
-			if (side == -1)
-				f1 *= 0.5;
-			side = -1;
-		} else {
-			s1 = sg, f1 = fg;
-			if (side == 1)
-				f0 *= 0.5;
-			side = 1;
-		}
+		dps_illinois_update(&br, sg, fg);
 	}
 	return 0;
 }

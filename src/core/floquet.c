@@ -5,6 +5,7 @@
 
 #include "core/beyond.h"
 #include "core/control.h"
+#include "core/gauss.h"
 
 /* l + 1/l = z: l = (z +- sqrt(z^2 - 4))/2, on the unit circle when |z| <= 2. */
 static void floquet_pair(double z, double re[2], double im[2])
@@ -53,33 +54,15 @@ void dps_floquet_of(const double M[16], dps_floquet *f)
 	f->stable = fabs(mod - 1.0) <= DPS_FLOQUET_TOL;
 }
 
-static double det4(const double M[16])
+/* det M, eliminated on a copy: 1 for the monodromy matrix of a periodic
+ * orbit (volume is kept in canonical coordinates, and ours differ from them
+ * by a change of variables that is the same at both ends). */
+static double det_of(const double M[16])
 {
-	double a[16], d = 1.0;
+	double a[16], d;
 	for (int i = 0; i < 16; i++)
 		a[i] = M[i];
-	for (int k = 0; k < 4; k++) {
-		int p = k;
-		for (int i = k + 1; i < 4; i++)
-			if (fabs(a[4 * i + k]) > fabs(a[4 * p + k]))
-				p = i;
-		if (a[4 * p + k] == 0)
-			return 0.0;
-		if (p != k) {
-			for (int j = 0; j < 4; j++) {
-				double t = a[4 * k + j];
-				a[4 * k + j] = a[4 * p + j];
-				a[4 * p + j] = t;
-			}
-			d = -d;
-		}
-		d *= a[4 * k + k];
-		for (int i = k + 1; i < 4; i++) {
-			double m = a[4 * i + k] / a[4 * k + k];
-			for (int j = k; j < 4; j++)
-				a[4 * i + j] -= m * a[4 * k + j];
-		}
-	}
+	dps_gauss(4, a, NULL, &d);
 	return d;
 }
 
@@ -114,7 +97,7 @@ dps_status dps_floquet_nnm(const dps_rods *r, int mode, const double *A1, size_t
 		dps_floquet_of(M, &f);
 		double row[FLOQUET_NCOLS] = {y0[0], y0[1], dps_table_get(orbits, i, 2), T,
 		                             f.re[2], f.im[2], f.re[3], f.im[3], f.stable, f.z,
-		                             fabs(f.z_trivial - 2.0), fabs(det4(M) - 1.0)};
+		                             fabs(f.z_trivial - 2.0), fabs(det_of(M) - 1.0)};
 		if (dps_table_add_row(t, row) != 0) {
 			st = DPS_ENOMEM;
 			break;

@@ -3,6 +3,7 @@
  * on its dense output, or CVODE (Adams, Newton with a dense
  * difference-quotient Jacobian) with its root finder; chunked so that the
  * interrupt flag is polled, and reused across many short runs. */
+#include <float.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -17,6 +18,7 @@
 
 #include "core/dop853.h"
 #include "core/integrate.h"
+#include "core/roots.h"
 
 /* Longest stretch of time integrated between two polls of the interrupt
  * flag: about 100 steps, 0.2 ms at the default tolerances (measured). */
@@ -325,38 +327,27 @@ static double event_dense(dps_integ *in, double th)
 }
 
 /* The event inside the last step between theta = a and b, g(a) = ga and
- * g(b) = gb of opposite signs: the Illinois variant of regula falsi on
- * the dense output (order 7, so the root is as accurate as the step), to
- * a bracket of a few rounding units of t.  Returns theta at the root. */
+ * g(b) = gb of opposite signs: regula falsi (roots.h) on the dense output
+ * (order 7, so the root is as accurate as the step), to a bracket of a few
+ * rounding units of t.  Returns theta at the root, or the end of the
+ * bracket on the far side of it. */
+#define EVENT_LOCATE_ITER 100
 static double event_locate(dps_integ *in, double a, double ga, double b, double gb)
 {
 	const dop853 *d = &in->dop;
 	if (gb == 0)
 		return b;
-	const double ttol = 4.0 * 2.2e-16 * (fabs(d->told) + d->hold) / d->hold;
-	int side = 0;
-	for (int it = 0; it < 100 && b - a > ttol; it++) {
-		double c = b - gb * (b - a) / (gb - ga);
-		if (!(c > a && c < b))
-			c = 0.5 * (a + b);
-		double gc = event_dense(in, c);
+	const double ttol = 4.0 * DBL_EPSILON * (fabs(d->told) + d->hold) / d->hold;
+	dps_illinois s;
+	dps_illinois_init(&s, a, ga, b, gb);
+	for (int it = 0; it < EVENT_LOCATE_ITER && dps_illinois_width(&s) > ttol; it++) {
+		const double c = dps_illinois_next(&s);
+		const double gc = event_dense(in, c);
 		if (gc == 0)
 			return c;
-		if ((gc > 0) == (gb > 0)) {
-			b = c;
-			gb = gc;
-			if (side == -1)
-				ga *= 0.5;
-			side = -1;
-		} else {
-			a = c;
-			ga = gc;
-			if (side == 1)
-				gb *= 0.5;
-			side = 1;
-		}
+		dps_illinois_update(&s, c, gc);
 	}
-	return b;
+	return s.b;
 }
 
 /* dg/dt of the event value at a state y with y' = f. */

@@ -7,6 +7,8 @@ src_core_libdpscore_a_SOURCES = \
 	src/core/table.c src/core/table.h \
 	src/core/model.c src/core/model.h \
 	src/core/linear.c src/core/linear.h \
+	src/core/roots.c src/core/roots.h \
+	src/core/gauss.c src/core/gauss.h \
 	src/core/integrate.c src/core/integrate.h \
 	src/core/dop853.c src/core/dop853.h \
 	src/core/simulate.c \
