@@ -6,14 +6,8 @@
 #include <stdio.h>
 #include <stdlib.h>
 
-#include <kinsol/kinsol.h>
-#include <nvector/nvector_serial.h>
-#include <sundials/sundials_config.h>
-#include <sundials/sundials_context.h>
-#include <sunlinsol/sunlinsol_dense.h>
-#include <sunmatrix/sunmatrix_dense.h>
-
 #include "core/approx_priv.h"
+#include "core/sun.h"
 
 /* Continuation in A1: the first solve from the linear mode at HB_A1_START
  * (or the first A1 if smaller), then steps of at most HB_STEP_MAX, halved on
@@ -26,6 +20,13 @@
  * as KIN_STEP_LT_STPTOL may be stagnation). */
 #define HB_FNORM_TOL 1e-13
 #define HB_ACCEPT_TOL 1e-10
+/* KINSOL also stops on a scaled step below HB_STEP_TOL (rounding), after
+ * at most HB_MAX_ITERS iterations, with the Jacobian of every iteration
+ * (HB_SETUP_CALLS): the systems are small, and an old Jacobian costs more
+ * iterations than it saves. */
+#define HB_STEP_TOL 1e-15
+#define HB_MAX_ITERS 100
+#define HB_SETUP_CALLS 1
 /* Largest relative change of omega over one continuation step: a larger
  * jump means Newton went to another branch. */
 #define HB_OMEGA_JUMP 0.05
@@ -123,94 +124,38 @@ static void hb_residual(const hb_problem *p, const double *u, double *F)
 		hb_residual_aft(p, u, F);
 }
 
-static int hb_kinsol_residual(N_Vector u, N_Vector f, void *ud)
+/* dps_kinsol_fn: 1 where F is not finite (the line search backs off). */
+static int hb_kinsol_residual(const double *u, double *F, void *ud)
 {
 	const hb_problem *p = ud;
-	const double *x = N_VGetArrayPointer(u);
-	double *F = N_VGetArrayPointer(f);
-	hb_residual(p, x, F);
+	hb_residual(p, u, F);
 	for (size_t i = 0; i <= 2 * p->H; i++)
 		if (!isfinite(F[i]))
-			return 1;   /* recoverable: the line search backs off */
+			return 1;
 	return 0;
 }
 
-/* The core prints nothing: KINSOL's messages are dropped, its flags are kept. */
-static void hb_kinsol_silent(int error_code, const char *module, const char *function, char *msg,
-                             void *user_data)
-{
-}
-
-/* One KINSOL instance for the whole branch. */
-typedef struct {
-	SUNContext sctx;
-	N_Vector u, uscale, fscale, constraints;
-	SUNMatrix J;
-	SUNLinearSolver LS;
-	void *kin;
-} hb_solver;
-
-static void hb_solver_free(hb_solver *s)
-{
-	if (s->kin)
-		KINFree(&s->kin);
-	if (s->LS)
-		SUNLinSolFree(s->LS);
-	if (s->J)
-		SUNMatDestroy(s->J);
-	N_Vector *v[4] = {&s->u, &s->uscale, &s->fscale, &s->constraints};
-	for (int i = 0; i < 4; i++)
-		if (*v[i])
-			N_VDestroy(*v[i]);
-	if (s->sctx)
-		SUNContext_Free(&s->sctx);
-}
-
-static dps_status hb_solver_init(hb_solver *s, hb_problem *p)
-{
-	const sunindextype n = (sunindextype)(2 * p->H + 1);
-#if SUNDIALS_VERSION_MAJOR >= 7
-	if (SUNContext_Create(SUN_COMM_NULL, &s->sctx) != 0)
-#else
-	if (SUNContext_Create(NULL, &s->sctx) != 0)
-#endif
-		return DPS_ENOMEM;
-	s->u = N_VNew_Serial(n, s->sctx);
-	s->uscale = N_VNew_Serial(n, s->sctx);
-	s->fscale = N_VNew_Serial(n, s->sctx);
-	s->constraints = N_VNew_Serial(n, s->sctx);
-	if (!s->u || !s->uscale || !s->fscale || !s->constraints)
-		return DPS_ENOMEM;
-	s->J = SUNDenseMatrix(n, n, s->sctx);
-	if (!s->J)
-		return DPS_ENOMEM;
-	s->LS = SUNLinSol_Dense(s->u, s->J, s->sctx);
-	s->kin = KINCreate(s->sctx);
-	if (!s->LS || !s->kin)
-		return DPS_ENOMEM;
-	/* omega > 0: the spurious low-frequency branches of the notes (Sect. 8) */
-	N_VConst(0.0, s->constraints);
-	N_VGetArrayPointer(s->constraints)[n - 1] = 2.0;
-	if (KINInit(s->kin, hb_kinsol_residual, s->u) != KIN_SUCCESS
-	    || KINSetErrHandlerFn(s->kin, hb_kinsol_silent, NULL) != KIN_SUCCESS
-	    || KINSetUserData(s->kin, p) != KIN_SUCCESS
-	    || KINSetLinearSolver(s->kin, s->LS, s->J) != KINLS_SUCCESS
-	    || KINSetFuncNormTol(s->kin, HB_FNORM_TOL) != KIN_SUCCESS
-	    || KINSetScaledStepTol(s->kin, 1e-15) != KIN_SUCCESS
-	    || KINSetMaxSetupCalls(s->kin, 1) != KIN_SUCCESS
-	    || KINSetNumMaxIters(s->kin, 100) != KIN_SUCCESS
-	    || KINSetConstraints(s->kin, s->constraints) != KIN_SUCCESS)
-		return DPS_ESOLVER;
-	return DPS_OK;
-}
-
-/* Solve at p->A1 from the guess u (overwritten by the solution).  0 when
- * the residual is small; otherwise a phrase for the note. */
-static const char *hb_solve(hb_solver *s, hb_problem *p, double *u, double *work)
+/* One KINSOL instance for the whole branch, omega > 0 (the spurious
+ * low-frequency branches of the notes, Sect. 8). */
+static dps_kinsol *hb_solver_new(hb_problem *p, double *constraints)
 {
 	const size_t n = 2 * p->H + 1;
-	double *x = N_VGetArrayPointer(s->u), *us = N_VGetArrayPointer(s->uscale),
-	       *fs = N_VGetArrayPointer(s->fscale);
+	for (size_t i = 0; i < n; i++)
+		constraints[i] = i + 1 < n ? 0.0 : 2.0;
+	const dps_kinsol_opts o = {.fnorm_tol = HB_FNORM_TOL, .step_tol = HB_STEP_TOL,
+	                           .max_setup_calls = HB_SETUP_CALLS, .max_iters = HB_MAX_ITERS,
+	                           .constraints = constraints};
+	return dps_kinsol_new(n, hb_kinsol_residual, p, &o);
+}
+
+/* Solve at p->A1 from the guess u (overwritten by the solution), with
+ * work of 4 (2 H + 1) values.  NULL when the residual is small; otherwise
+ * a phrase for the note (in buf, n bytes, when it names KINSOL's flag). */
+static const char *hb_solve(dps_kinsol *k, hb_problem *p, double *u, double *work, char *buf,
+                            size_t nbuf)
+{
+	const size_t n = 2 * p->H + 1;
+	double *x = work, *us = work + n, *fs = work + 2 * n, *F = work + 3 * n;
 	/* amplitudes and residuals scale with A1, omega does not */
 	const double amp = fabs(p->A1);
 	for (size_t i = 0; i < n; i++) {
@@ -218,15 +163,18 @@ static const char *hb_solve(hb_solver *s, hb_problem *p, double *u, double *work
 		us[i] = i + 1 < n ? 1.0 / amp : 1.0;
 		fs[i] = 1.0 / amp;
 	}
-	const int flag = KINSol(s->kin, s->u, KIN_LINESEARCH, s->uscale, s->fscale);
-	/* KIN_LINESEARCH_NONCONV also comes when the guess is already within
-	 * rounding of the root: the residual below decides. */
-	if (flag < 0 && flag != KIN_LINESEARCH_NONCONV)
-		return "KINSOL failed";
-	hb_residual(p, x, work);
+	const int flag = dps_kinsol_solve(k, x, us, fs);
+	/* the line search also stalls when the guess is already within
+	 * rounding of the root: the residual below decides */
+	if (flag < 0 && !dps_kinsol_linesearch_stalled(flag)) {
+		char name[32];
+		snprintf(buf, nbuf, "KINSOL failed (%s)", dps_sun_flag_name(DPS_SUN_KINSOL, flag, name, sizeof name));
+		return buf;
+	}
+	hb_residual(p, x, F);
 	double worst = 0;
 	for (size_t i = 0; i < n; i++)
-		worst = fmax(worst, fabs(work[i]) / amp);
+		worst = fmax(worst, fabs(F[i]) / amp);
 	if (!(worst <= HB_ACCEPT_TOL))
 		return "KINSOL stalled with a large residual";
 	for (size_t i = 0; i < n; i++)
@@ -270,12 +218,13 @@ static dps_table *hb_table_new(const hb_problem *p)
 
 /* Follow the branch of mode k along A1[0..n): every point continued from
  * the previous one, predicted by the secant of the last two. */
-static dps_status hb_follow(hb_solver *s, hb_problem *p, int mode, const double *A1, size_t n,
+static dps_status hb_follow(dps_kinsol *s, hb_problem *p, int mode, const double *A1, size_t n,
                             dps_control *ctl, dps_table *t, double *mem)
 {
 	const size_t H = p->H, nu = 2 * H + 1;
-	double *cur = mem, *prev = mem + nu, *trial = mem + 2 * nu, *work = mem + 3 * nu,
-	       *row = mem + 4 * nu;
+	double *cur = mem, *prev = mem + nu, *trial = mem + 2 * nu, *row = mem + 3 * nu,
+	       *work = mem + 4 * nu + 2;
+	char buf[64];
 	dps_linear lm;
 	dps_linear_modes(p->r, &lm);
 	const double b = lm.ratio[mode - 1];
@@ -294,7 +243,7 @@ static dps_status hb_follow(hb_solver *s, hb_problem *p, int mode, const double 
 			cur[H] = b * a_cur;
 			cur[2 * H] = lm.omega[mode - 1];
 			p->A1 = a_cur;
-			const char *why = hb_solve(s, p, cur, work);
+			const char *why = hb_solve(s, p, cur, work, buf, sizeof buf);
 			if (!why)
 				why = hb_branch_check(p, cur, b, 0.0);
 			if (why) {
@@ -318,7 +267,7 @@ static dps_status hb_follow(hb_solver *s, hb_problem *p, int mode, const double 
 					trial[k] = k + 1 < nu ? cur[k] * a_new / a_cur : cur[k];
 			}
 			p->A1 = a_new;
-			const char *why = hb_solve(s, p, trial, work);
+			const char *why = hb_solve(s, p, trial, work, buf, sizeof buf);
 			if (!why)
 				why = hb_branch_check(p, trial, b, cur[2 * H]);
 			if (why) {
@@ -373,9 +322,10 @@ dps_status dps_hb(const dps_rods *r, int mode, const double *A1, size_t n, int h
 	const size_t nu = 2 * p.H + 1;
 	p.cosk = malloc(p.N * p.H * sizeof *p.cosk);
 	p.sink = malloc(p.N * p.H * sizeof *p.sink);
-	double *mem = malloc((5 * nu + 2) * sizeof *mem);
+	/* cur, prev, trial, a row (nu + 2), hb_solve's work (4 nu), the constraints */
+	double *mem = malloc((9 * nu + 2) * sizeof *mem);
 	dps_table *t = hb_table_new(&p);
-	hb_solver s = {0};
+	dps_kinsol *s = NULL;
 	if (!p.cosk || !p.sink || !mem || !t) {
 		st = DPS_ENOMEM;
 		goto done;
@@ -386,11 +336,10 @@ dps_status dps_hb(const dps_rods *r, int mode, const double *A1, size_t n, int h
 			p.cosk[j * p.H + k] = cos(th);
 			p.sink[j * p.H + k] = sin(th);
 		}
-	st = hb_solver_init(&s, &p);
-	if (st == DPS_OK)
-		st = hb_follow(&s, &p, mode, A1, n, ctl, t, mem);
+	s = hb_solver_new(&p, mem + 8 * nu + 2);
+	st = s ? hb_follow(s, &p, mode, A1, n, ctl, t, mem) : DPS_ENOMEM;
 done:
-	hb_solver_free(&s);
+	dps_kinsol_free(s);
 	free(p.cosk);
 	free(p.sink);
 	free(mem);

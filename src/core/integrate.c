@@ -8,28 +8,23 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include <cvode/cvode.h>
-#include <cvode/cvode_ls.h>
-#include <nvector/nvector_serial.h>
-#include <sundials/sundials_config.h>
-#include <sundials/sundials_context.h>
-#include <sunlinsol/sunlinsol_dense.h>
-#include <sunmatrix/sunmatrix_dense.h>
-
 #include "core/dop853.h"
 #include "core/integrate.h"
 #include "core/roots.h"
+#include "core/sun.h"
 
 /* Longest stretch of time integrated between two polls of the interrupt
  * flag: about 100 steps, 0.2 ms at the default tolerances (measured). */
 #define CHUNK_TIME 2.0
 /* DOP853 steps between two polls of the interrupt flag (~0.1 ms). */
 #define CHUNK_STEPS 64
-/* As CVODE's mxstep (1e5 steps a chunk): DOP853 may take at most this many
- * steps for each CHUNK_TIME of tau.  More means a motion (a huge velocity)
- * that the tolerance cannot follow: the run fails at the time it reached
- * instead of running for hours. */
-#define DOP_MAX_STEPS 100000L
+/* The step budget of either integrator: CVODE's mxstep (the steps of one
+ * call, at most CHUNK_TIME of tau), and DOP853's steps for each CHUNK_TIME
+ * of tau.  CVODE's default of 500 is too few; 1e5 is ~0.15 s of work, so a
+ * collapsing step still reaches an interrupt poll soon.  More means a
+ * motion (a huge velocity) that the tolerance cannot follow: the run fails
+ * at the time it reached instead of running for hours. */
+#define INTEG_MAX_STEPS 100000L
 
 struct dps_integ {
 	dps_rods rods;
@@ -38,11 +33,7 @@ struct dps_integ {
 	double rtol, atol; /* as asked; the absolute one scaled by dps_integ_scale_atol */
 	dps_integ_rhs rhs;
 	dop853 dop;        /* DPS_INTEGRATOR_DOP853 */
-	SUNContext ctx;    /* DPS_INTEGRATOR_CVODE: the rest */
-	void *cv;
-	N_Vector y;
-	SUNMatrix A;
-	SUNLinearSolver LS;
+	dps_cvode *cv;     /* DPS_INTEGRATOR_CVODE */
 	dps_event event;
 	double t;          /* current time */
 	long evals_done;   /* RHS evaluations of the runs before the current one */
@@ -84,89 +75,28 @@ static void integ_motion(const dps_rods *r, size_t dim, const double *y, double 
 	dps_rhs(r, y, dy);
 }
 
-static int integ_rhs(sunrealtype t, N_Vector y, N_Vector dy, void *ud)
+/* dps_cvode_rhs: the system, 1 (a smaller step) where it is not finite. */
+static int integ_rhs(const double *y, double *dy, void *ud)
 {
 	const dps_integ *in = ud;
-	const double *Y = N_VGetArrayPointer(y);
-	double *D = N_VGetArrayPointer(dy);
-	(void)t;
-	in->rhs(&in->rods, in->dim, Y, D);
+	in->rhs(&in->rods, in->dim, y, dy);
 	for (size_t i = 0; i < in->dim; i++)
-		if (!isfinite(D[i]))
-			return 1;  /* recoverable: CVODE retries with a smaller step */
+		if (!isfinite(dy[i]))
+			return 1;
 	return 0;
 }
 
-static int integ_root(sunrealtype t, N_Vector y, sunrealtype *g, void *ud)
+static double integ_root(const double *y, void *ud)
 {
 	const dps_integ *in = ud;
-	(void)t;
-	g[0] = event_value(in->event, N_VGetArrayPointer(y));
-	return 0;
+	return event_value(in->event, y);
 }
-
-#if SUNDIALS_VERSION_MAJOR < 7
-/* The core prints nothing: CVODE's messages would go to stderr.  Its
- * return flags carry the failure, reported as DPS_EINTEGRATOR. */
-static void integ_quiet(int code, const char *module, const char *function, char *msg,
-                        void *ud)
-{
-	(void)code, (void)module, (void)function, (void)msg, (void)ud;
-}
-#endif
 
 static long integ_evals_now(const dps_integ *in)
 {
 	if (in->kind == DPS_INTEGRATOR_DOP853)
 		return in->dop.nfev;
-	long nfe = 0, nfels = 0;
-	if (!in->cv)
-		return 0;
-	CVodeGetNumRhsEvals(in->cv, &nfe);
-	CVodeGetNumLinRhsEvals(in->cv, &nfels);
-	return nfe + nfels;
-}
-
-static dps_status integ_new_cvode(dps_integ *in, const dps_tol *tol)
-{
-#if SUNDIALS_VERSION_MAJOR >= 7
-	if (SUNContext_Create(SUN_COMM_NULL, &in->ctx) != 0)
-		return DPS_ENOMEM;
-	SUNContext_ClearErrHandlers(in->ctx);  /* nothing printed (see integ_quiet) */
-#else
-	if (SUNContext_Create(NULL, &in->ctx) != 0)
-		return DPS_ENOMEM;
-#endif
-	in->y = N_VNew_Serial((sunindextype)in->dim, in->ctx);
-	if (!in->y)
-		return DPS_ENOMEM;
-	N_VConst(0.0, in->y);
-	/* Adams: the problem is not stiff and BDF needs 2-3x the steps; Newton
-	 * with a dense Jacobian takes 40 % fewer RHS calls than fixed point
-	 * (design/SUNDIALS-6.4-NOTES.md, section 4.2). */
-	in->cv = CVodeCreate(CV_ADAMS, in->ctx);
-	if (!in->cv || CVodeInit(in->cv, integ_rhs, 0.0, in->y) != CV_SUCCESS
-	    || CVodeSStolerances(in->cv, tol->rtol, tol->atol) != CV_SUCCESS
-	    || CVodeSetUserData(in->cv, in) != CV_SUCCESS
-	    /* the default 500 steps per call is too few; 1e5 is ~0.15 s of work,
-	     * so a collapsing step still reaches an interrupt poll soon */
-	    || CVodeSetMaxNumSteps(in->cv, 100000L) != CV_SUCCESS
-#if SUNDIALS_VERSION_MAJOR < 7
-	    || CVodeSetErrHandlerFn(in->cv, integ_quiet, NULL) != CV_SUCCESS
-#endif
-	   )
-		return DPS_ENOMEM;
-	in->A = SUNDenseMatrix((sunindextype)in->dim, (sunindextype)in->dim, in->ctx);
-	if (!in->A)
-		return DPS_ENOMEM;
-	in->LS = SUNLinSol_Dense(in->y, in->A, in->ctx);
-	if (!in->LS || CVodeSetLinearSolver(in->cv, in->LS, in->A) != CV_SUCCESS)
-		return DPS_ENOMEM;
-	if (CVodeRootInit(in->cv, 1, integ_root) != CV_SUCCESS)
-		return DPS_ENOMEM;
-	/* dphi(0) = 0 exactly at rest: not an event, and not worth a warning */
-	CVodeSetNoInactiveRootWarn(in->cv);
-	return DPS_OK;
+	return in->cv ? dps_cvode_rhs_evals(in->cv) : 0;
 }
 
 /* A solver of kind `kind` (CVODE or DOP853) for a system of dim states;
@@ -189,7 +119,8 @@ static dps_status integ_create(const dps_rods *r, const dps_tol *tol, dps_integr
 	in->kind = kind == DPS_INTEGRATOR_CVODE ? DPS_INTEGRATOR_CVODE : DPS_INTEGRATOR_DOP853;
 	if (in->kind == DPS_INTEGRATOR_DOP853)
 		dop853_init(&in->dop, r, tol->rtol, tol->atol, dim, dim == DPS_NSTATE ? NULL : rhs);
-	else if (integ_new_cvode(in, tol) != DPS_OK) {
+	else if (!(in->cv = dps_cvode_new(dim, tol->rtol, tol->atol, INTEG_MAX_STEPS, integ_rhs, integ_root,
+	                                  in))) {
 		dps_integ_free(in, NULL);
 		return DPS_ENOMEM;
 	}
@@ -223,7 +154,7 @@ dps_status dps_integ_scale_atol(dps_integ *in, double scale)
 		in->dop.atol = atol;
 		return DPS_OK;
 	}
-	return CVodeSStolerances(in->cv, in->rtol, atol) == CV_SUCCESS ? DPS_OK : DPS_EINTEGRATOR;
+	return dps_cvode_tolerances(in->cv, in->rtol, atol) == 0 ? DPS_OK : DPS_EINTEGRATOR;
 }
 
 void dps_integ_free(dps_integ *in, dps_control *ctl)
@@ -232,16 +163,7 @@ void dps_integ_free(dps_integ *in, dps_control *ctl)
 		return;
 	if (ctl)
 		ctl->rhs_evals += in->evals_done + integ_evals_now(in);
-	if (in->cv)
-		CVodeFree(&in->cv);
-	if (in->LS)
-		SUNLinSolFree(in->LS);
-	if (in->A)
-		SUNMatDestroy(in->A);
-	if (in->y)
-		N_VDestroy(in->y);
-	if (in->ctx)
-		SUNContext_Free(&in->ctx);
+	dps_cvode_free(in->cv);
 	free(in);
 }
 
@@ -261,40 +183,28 @@ dps_status dps_integ_start(dps_integ *in, const double *y0, dps_event ev)
 	in->budget_n = 0;
 	if (in->kind == DPS_INTEGRATOR_DOP853)
 		return dop853_start(&in->dop, y0) == 0 ? DPS_OK : DPS_EINTEGRATOR;
-	double *Y = N_VGetArrayPointer(in->y);
-	for (size_t i = 0; i < in->dim; i++)
-		Y[i] = y0[i];
-	in->evals_done += integ_evals_now(in);  /* ReInit zeroes the counters */
-	if (CVodeReInit(in->cv, 0.0, in->y) != CV_SUCCESS)
-		return DPS_EINTEGRATOR;
-	/* the direction must be set after CVodeRootInit (CV_ILL_INPUT before) */
-	int dir = ev == DPS_EVENT_DPHI_DOWN ? -1 : 0;
-	if (CVodeSetRootDirection(in->cv, &dir) != CV_SUCCESS)
-		return DPS_EINTEGRATOR;
-	return DPS_OK;
+	in->evals_done += integ_evals_now(in);  /* a restart zeroes the counters */
+	return dps_cvode_restart(in->cv, y0, ev == DPS_EVENT_DPHI_DOWN ? -1 : 0) == 0 ? DPS_OK
+	                                                                              : DPS_EINTEGRATOR;
 }
 
-/* One CVode call toward tout with the stop time tend re-armed first: in
- * 6.4.1 a stop time reached exactly stays armed and blocks the next call. */
+/* One CVODE call toward tout, no step past tend; a failure is named in
+ * ctl->note (CVODE's flag). */
 static dps_status integ_step_to(dps_integ *in, double tout, double tend, double *y,
                                 int *root, dps_control *ctl)
 {
-	sunrealtype t = in->t;
-	*root = 0;
-	if (CVodeSetStopTime(in->cv, tend) != CV_SUCCESS)
-		return DPS_EINTEGRATOR;
-	int flag = CVode(in->cv, tout, in->y, &t, CV_NORMAL);
+	double t = in->t;
+	const int flag = dps_cvode_step(in->cv, tout, tend, &t, y);
 	in->t = t;
-	const double *Y = N_VGetArrayPointer(in->y);
-	for (size_t i = 0; i < in->dim; i++)
-		y[i] = Y[i];
-	if (flag < 0) {
-		if (ctl)
-			ctl->t_reached = t;
-		return DPS_EINTEGRATOR;
+	*root = flag == 1;
+	if (flag >= 0)
+		return DPS_OK;
+	if (ctl) {
+		char name[32];
+		ctl->t_reached = t;
+		dps_note_add(ctl, "CVODE returned %s", dps_sun_flag_name(DPS_SUN_CVODE, flag, name, sizeof name));
 	}
-	*root = flag == CV_ROOT_RETURN;
-	return DPS_OK;
+	return DPS_EINTEGRATOR;
 }
 
 static dps_status integ_stopped(dps_status st, double t, dps_control *ctl)
@@ -401,7 +311,7 @@ static int dop_step(dps_integ *in, double tend)
 		in->budget_t = d->t;
 		in->budget_n = 0;
 	}
-	if (++in->budget_n > DOP_MAX_STEPS)
+	if (++in->budget_n > INTEG_MAX_STEPS)
 		return -1;
 	return dop853_step(d, tend);
 }
@@ -497,8 +407,6 @@ dps_status dps_integ_advance(dps_integ *in, double tout, double tend, double *y,
 		if (st != DPS_OK)
 			return st;
 	}
-	const double *Y = N_VGetArrayPointer(in->y);
-	for (size_t i = 0; i < in->dim; i++)
-		y[i] = Y[i];
+	dps_cvode_state(in->cv, y);
 	return DPS_OK;
 }

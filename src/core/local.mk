@@ -11,6 +11,7 @@ src_core_libdpscore_a_SOURCES = \
 	src/core/gauss.c src/core/gauss.h \
 	src/core/integrate.c src/core/integrate.h \
 	src/core/dop853.c src/core/dop853.h \
+	src/core/sun.c src/core/sun.h \
 	src/core/simulate.c \
 	src/core/fscan.c \
 	src/core/nnm.c \
