@@ -135,10 +135,10 @@ typedef struct dps_control {
 	double row_err, row_err_A1;
 	/* Set by the caller (last, so that older initializers keep their
 	 * meaning); 0 means the default.  integrator: a dps_integrator.
-	 * threads: how many threads poincare and fscan spread their orbits or
-	 * points over; 0 takes the number of online processors (at most
+	 * threads: how many threads poincare, fscan and lyapunov spread their
+	 * orbits, points or cells over; 0 takes the number of online processors (at most
 	 * DPS_THREADS_MAX; dps's main reads DPS_THREADS and passes it down).  The
-	 * results do not depend on it: each orbit or point is computed alone,
+	 * results do not depend on it: each orbit, point or cell is computed alone,
 	 * from a fresh start, and the rows are put back in order.  progress is
 	 * called from the calling thread only. */
 	int integrator;

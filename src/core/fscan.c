@@ -2,8 +2,6 @@
  * (A1, A2) at rest, the value of phi at the first phi = psi crossing. */
 #include <math.h>
 
-#include <stdlib.h>
-
 #include "core/integrate.h"
 #include "core/parallel.h"
 
@@ -56,29 +54,38 @@ dps_status dps_fscan_point(const dps_rods *r, double A1, double A2, const dps_to
 
 static const char *const fscan_cols[] = {"A2", "f", "tau"};
 
-/* The points of one fscan, shared by the workers: point i fills row i of
- * rows; worker w owns in[w]. */
+/* The points of one fscan, the same for every worker. */
 typedef struct {
 	const dps_rods *r;
 	const dps_tol *tol;
 	dps_integrator kind;
 	double A1, tmax;
 	const double *A2;
-	double *rows;
-	dps_integ *in[DPS_THREADS_MAX];
 } fscan_job;
 
-static dps_status fscan_one(void *ud, int w, size_t i, dps_control *wctl)
+/* A worker's integrator, reused from point to point (each starts afresh). */
+static dps_status fscan_worker(const void *ud, void **state)
 {
-	fscan_job *j = ud;
-	if (!j->in[w]) {
-		dps_status st = dps_integ_new_kind(j->r, j->tol, j->kind, &j->in[w]);
-		if (st != DPS_OK)
-			return st;
-	}
-	double *row = j->rows + 3 * i;
-	row[0] = j->A2[i];
-	return shoot(j->in[w], j->A1, j->A2[i], j->tmax, wctl, &row[1], &row[2]);
+	const fscan_job *j = ud;
+	return dps_integ_new_kind(j->r, j->tol, j->kind, (dps_integ **)state);
+}
+
+static void fscan_worker_free(void *state, dps_control *wctl)
+{
+	dps_integ_free(state, wctl);
+}
+
+/* Point i: the row A2 f tau. */
+static dps_status fscan_point(const void *ud, void *state, size_t i, dps_table *rows, double *info,
+                              dps_control *wctl)
+{
+	const fscan_job *j = ud;
+	double row[3] = {j->A2[i]};
+	(void)info;
+	dps_status st = shoot(state, j->A1, j->A2[i], j->tmax, wctl, &row[1], &row[2]);
+	if (st == DPS_OK && dps_table_add_row(rows, row) != 0)
+		st = DPS_ENOMEM;
+	return st;
 }
 
 dps_status dps_fscan(const dps_rods *r, double A1, const double *A2, size_t n,
@@ -95,20 +102,13 @@ dps_status dps_fscan(const dps_rods *r, double A1, const double *A2, size_t n,
 		return DPS_EPARAM;
 	if ((double)n * 3 > (double)DPS_TABLE_MAX_CELLS)
 		return DPS_ENOMEM;
-	fscan_job j = {.r = r, .tol = tol, .kind = dps_integrator_of(ctl), .A1 = A1,
-	               .tmax = dps_tau_max(r), .A2 = A2};
-	j.rows = malloc(n * 3 * sizeof *j.rows);
-	dps_table *t = dps_table_new(3, fscan_cols);
-	dps_status st = DPS_ENOMEM;
+	const fscan_job j = {.r = r, .tol = tol, .kind = dps_integrator_of(ctl), .A1 = A1,
+	                     .tmax = dps_tau_max(r), .A2 = A2};
+	const dps_rows_job job = {.n = n, .ncols = 3, .names = fscan_cols, .worker_new = fscan_worker,
+	                          .worker_free = fscan_worker_free, .item = fscan_point};
+	dps_table *t;
 	size_t fail;
-	if (j.rows && t)
-		st = dps_parallel_for(n, dps_threads_of(ctl), fscan_one, &j, ctl, &fail);
-	for (int w = 0; w < DPS_THREADS_MAX; w++)
-		dps_integ_free(j.in[w], ctl);
-	for (size_t i = 0; i < n && st == DPS_OK; i++)
-		if (dps_table_add_row(t, j.rows + 3 * i) != 0)
-			st = DPS_ENOMEM;
-	free(j.rows);
+	dps_status st = dps_parallel_rows(&job, &j, ctl, &t, NULL, &fail);
 	if (st != DPS_OK) {
 		dps_table_free(t);
 		return st;

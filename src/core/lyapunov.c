@@ -4,6 +4,7 @@
 #include <math.h>
 
 #include "core/beyond.h"
+#include "core/parallel.h"
 #include "core/variational.h"
 
 /* The orbit and one deviation vector. */
@@ -55,40 +56,69 @@ static dps_status lyap_orbit(dps_integ *in, const dps_rods *r, const double y0[4
 
 static const char *const lyap_cols[] = {"E", "psi0", "phi0", "lambda_max", "dE"};
 
+/* The grid of one map, the same for every worker: cell i is (E[i / npsi],
+ * psi0[i % npsi]). */
+typedef struct {
+	const dps_rods *r;
+	const dps_tol *tol;
+	const double *E, *psi0;
+	size_t npsi;
+	double tend;
+} lyap_job;
+
+/* A worker's integrator of the orbit and its deviation, reused from cell
+ * to cell (each starts afresh). */
+static dps_status lyap_worker(const void *ud, void **state)
+{
+	const lyap_job *j = ud;
+	return dps_integ_new_system(j->r, j->tol, DPS_INTEGRATOR_CVODE, LYAP_DIM, dps_tangent_rhs,
+	                            (dps_integ **)state);
+}
+
+static void lyap_worker_free(void *state, dps_control *wctl)
+{
+	dps_integ_free(state, wctl);
+}
+
+/* Cell i: the row E psi0 phi0 lambda_max dE, nan past phi0 where Eq. (8)
+ * has no phi0 at rest. */
+static dps_status lyap_cell(const void *ud, void *state, size_t i, dps_table *rows, double *info,
+                            dps_control *wctl)
+{
+	const lyap_job *j = ud;
+	const double E = j->E[i / j->npsi], psi0 = j->psi0[i % j->npsi];
+	double row[5] = {E, psi0, NAN, NAN, NAN};
+	dps_status st = DPS_OK;
+	(void)info;
+	if (dps_phi0_from_energy(j->r, E, psi0, &row[2]) == DPS_OK) {
+		const double y0[4] = {row[2], psi0, 0, 0};
+		st = lyap_orbit(state, j->r, y0, j->tend, wctl, &row[3], &row[4]);
+	} else
+		row[2] = NAN;
+	if (st == DPS_OK && dps_table_add_row(rows, row) != 0)
+		st = DPS_ENOMEM;
+	return st;
+}
+
 dps_status dps_lyapunov(const dps_rods *r, const double *E, size_t nE, const double *psi0,
                         size_t npsi, double tend, const dps_tol *tol, dps_control *ctl,
                         dps_table **out)
 {
 	*out = NULL;
 	dps_control_begin(ctl);
-	if (dps_rods_check(r) != DPS_OK || nE == 0 || npsi == 0 || !(tend > 0) || !isfinite(tend))
+	if (dps_rods_check(r) != DPS_OK || dps_tol_check(tol) != DPS_OK || nE == 0 || npsi == 0
+	    || !(tend > 0) || !isfinite(tend))
 		return DPS_EPARAM;
 	if ((double)nE * (double)npsi * 5 > (double)DPS_TABLE_MAX_CELLS)
 		return DPS_ENOMEM;
-	dps_integ *in;
-	dps_status st = dps_integ_new_system(r, tol, DPS_INTEGRATOR_CVODE, LYAP_DIM, dps_tangent_rhs, &in);
-	if (st != DPS_OK)
-		return st;
-	dps_table *t = dps_table_new(5, lyap_cols);
-	if (!t) {
-		dps_integ_free(in, ctl);
-		return DPS_ENOMEM;
-	}
-	for (size_t i = 0; i < nE && st == DPS_OK; i++)
-		for (size_t j = 0; j < npsi && st == DPS_OK; j++) {
-			double row[5] = {E[i], psi0[j], NAN, NAN, NAN};
-			/* Eq. (8): phi0 for this energy at rest */
-			if (dps_phi0_from_energy(r, E[i], psi0[j], &row[2]) == DPS_OK) {
-				const double y0[4] = {row[2], psi0[j], 0, 0};
-				st = lyap_orbit(in, r, y0, tend, ctl, &row[3], &row[4]);
-			} else
-				row[2] = NAN;
-			if (st == DPS_OK && dps_table_add_row(t, row) != 0)
-				st = DPS_ENOMEM;
-			if (ctl && ctl->progress)
-				ctl->progress(ctl->ud, i * npsi + j + 1, nE * npsi);
-		}
-	dps_integ_free(in, ctl);
+	const lyap_job j = {.r = r, .tol = tol, .E = E, .psi0 = psi0, .npsi = npsi, .tend = tend};
+	const dps_rows_job job = {.n = nE * npsi, .ncols = 5, .names = lyap_cols,
+	                          .worker_new = lyap_worker, .worker_free = lyap_worker_free,
+	                          .item = lyap_cell};
+	/* on interruption, the cells before the first one stopped */
+	dps_table *t;
+	size_t fail;
+	dps_status st = dps_parallel_rows(&job, &j, ctl, &t, NULL, &fail);
 	if (st != DPS_OK && st != DPS_EINTERRUPTED) {
 		dps_table_free(t);
 		return st;

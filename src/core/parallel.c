@@ -1,9 +1,18 @@
-/* parallel.c: a tiny work queue over pthreads for the core's independent
- * items.  The queue is a counter under a mutex: items are taken in order,
- * so the first failure stops the handing out with every earlier item done. */
+/* parallel.c: the parallel map (parallel.h) over pthreads.  The queue is a
+ * counter under a mutex, so items are taken in order and the first
+ * failure stops the handing out with every earlier item done.  Each worker
+ * appends its items' rows to a table of its own; as a worker takes its
+ * items in increasing order, item i's block is the next unread one of the
+ * worker that ran it, and the gathering needs only that worker and the
+ * block's length per item. */
+#include <math.h>
 #include <pthread.h>
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
 #include <unistd.h>
 
+#include "core/control.h"
 #include "core/parallel.h"
 
 int dps_threads_of(const dps_control *ctl)
@@ -14,35 +23,64 @@ int dps_threads_of(const dps_control *ctl)
 
 typedef struct {
 	pthread_mutex_t mu;
-	size_t n, next, done;
+	const dps_rows_job *job;
+	const void *ud;
+	dps_control *ctl;
+	size_t next, done;
 	size_t fail;            /* the smallest failing item so far, n when none */
 	dps_status fail_st;
-	double fail_t;          /* its t_reached */
+	dps_control fail_ctl;   /* its control: t_reached and note */
 	int stop;               /* an item failed: hand out no more */
 	size_t reported;        /* the last done count given to ctl->progress */
-	dps_item_fn fn;
-	void *ud;
-	dps_control *ctl;
+	unsigned char *worker;  /* per item: the worker that ran it ... */
+	uint32_t *count;        /* ... and the rows it appended */
+	double *info;           /* per item: ninfo numbers */
 } queue;
 
 typedef struct {
 	queue *q;
 	int w;
+	dps_table *rows;        /* the rows of this worker's items, in the order run */
+	void *state;
+	int have_state;
+	dps_control acc;        /* what the worker's state spent, freed into it */
 	long evals;
 } worker;
+
+/* Item i on worker wk; its status. */
+static dps_status run_item(worker *wk, size_t i, dps_control *wctl)
+{
+	const dps_rows_job *job = wk->q->job;
+	if (!wk->have_state) {
+		dps_status st = job->worker_new ? job->worker_new(wk->q->ud, &wk->state) : DPS_OK;
+		if (st != DPS_OK)
+			return st;
+		wk->have_state = 1;
+	}
+	double *info = wk->q->info ? wk->q->info + i * job->ninfo : NULL;
+	for (size_t k = 0; info && k < job->ninfo; k++)
+		info[k] = NAN;
+	const size_t before = wk->rows->nrows;
+	dps_status st = job->item(wk->q->ud, wk->state, i, wk->rows, info, wctl);
+	wk->q->worker[i] = (unsigned char)wk->w;
+	wk->q->count[i] = (uint32_t)(wk->rows->nrows - before);
+	return st;
+}
 
 static void *queue_work(void *arg)
 {
 	worker *wk = arg;
 	queue *q = wk->q;
+	const size_t n = q->job->n;
 	for (;;) {
 		pthread_mutex_lock(&q->mu);
-		size_t i = q->stop ? q->n : q->next++;
+		size_t i = q->stop ? n : q->next++;
 		pthread_mutex_unlock(&q->mu);
-		if (i >= q->n)
+		if (i >= n)
 			break;
-		dps_control wctl = {.interrupt = q->ctl ? q->ctl->interrupt : NULL};
-		dps_status st = q->fn(q->ud, wk->w, i, &wctl);
+		dps_control wctl = {.interrupt = q->ctl ? q->ctl->interrupt : NULL,
+		                    .integrator = q->ctl ? q->ctl->integrator : 0, .threads = 1};
+		dps_status st = run_item(wk, i, &wctl);
 		wk->evals += wctl.rhs_evals;
 		pthread_mutex_lock(&q->mu);
 		size_t done = ++q->done;
@@ -51,46 +89,96 @@ static void *queue_work(void *arg)
 			if (i < q->fail) {
 				q->fail = i;
 				q->fail_st = st;
-				q->fail_t = wctl.t_reached;
+				q->fail_ctl = wctl;
 			}
 		}
 		pthread_mutex_unlock(&q->mu);
 		if (wk->w == 0 && st == DPS_OK && q->ctl && q->ctl->progress) {
 			q->reported = done;
-			q->ctl->progress(q->ctl->ud, done, q->n);
+			q->ctl->progress(q->ctl->ud, done, n);
 		}
 	}
+	if (wk->have_state && q->job->worker_free)
+		q->job->worker_free(wk->state, &wk->acc);
 	return NULL;
 }
 
-dps_status dps_parallel_for(size_t n, int threads, dps_item_fn fn, void *ud, dps_control *ctl,
-                            size_t *first_fail)
+/* The blocks of items 0 .. items - 1 in item order, each from its
+ * worker's next unread rows. */
+static dps_table *gather(const queue *q, const worker *wk, size_t items)
 {
-	queue q = {.n = n, .fail = n, .fail_st = DPS_OK, .fn = fn, .ud = ud, .ctl = ctl};
-	pthread_mutex_init(&q.mu, NULL);
-	if (threads > DPS_THREADS_MAX)
-		threads = DPS_THREADS_MAX;
+	const dps_rows_job *job = q->job;
+	dps_table *t = dps_table_new(job->ncols, job->names);
+	size_t cursor[DPS_THREADS_MAX] = {0};
+	for (size_t i = 0; t && i < items; i++) {
+		const int w = q->worker[i];
+		for (uint32_t r = 0; r < q->count[i]; r++)
+			if (dps_table_add_row(t, wk[w].rows->data + (cursor[w] + r) * job->ncols) != 0) {
+				dps_table_free(t);
+				return NULL;
+			}
+		cursor[w] += q->count[i];
+	}
+	return t;
+}
+
+dps_status dps_parallel_rows(const dps_rows_job *job, const void *ud, dps_control *ctl,
+                             dps_table **out, double **info, size_t *first_fail)
+{
+	const size_t n = job->n;
+	*out = NULL;
+	if (info)
+		*info = NULL;
+	*first_fail = n;
+	queue q = {.job = job, .ud = ud, .ctl = ctl, .fail = n, .fail_st = DPS_OK};
+	q.worker = malloc(n ? n : 1);
+	q.count = malloc((n ? n : 1) * sizeof *q.count);
+	q.info = job->ninfo ? malloc((n ? n : 1) * job->ninfo * sizeof *q.info) : NULL;
+	int threads = dps_threads_of(ctl);
 	if ((size_t)threads > n)
-		threads = (int)n;
+		threads = n ? (int)n : 1;
 	worker wk[DPS_THREADS_MAX];
-	pthread_t th[DPS_THREADS_MAX];
-	int started = 1;
+	int ok = q.worker && q.count && (!job->ninfo || q.info);
+	for (int w = 0; w < threads; w++) {
+		wk[w] = (worker){.q = &q, .w = w, .rows = dps_table_new(job->ncols, job->names)};
+		ok = ok && wk[w].rows;
+	}
+	dps_status st = DPS_ENOMEM;
+	if (ok) {
+		pthread_mutex_init(&q.mu, NULL);
+		pthread_t th[DPS_THREADS_MAX];
+		int started = 1;
+		for (int w = 1; w < threads; w++, started++)
+			if (pthread_create(&th[w], NULL, queue_work, &wk[w]) != 0)
+				break;
+		queue_work(&wk[0]);
+		for (int w = 1; w < started; w++)
+			pthread_join(th[w], NULL);
+		pthread_mutex_destroy(&q.mu);
+		for (int w = 0; w < started; w++)
+			if (ctl)
+				ctl->rhs_evals += wk[w].evals + wk[w].acc.rhs_evals;
+		st = q.fail_st;
+		if (ctl && q.fail < n) {
+			ctl->t_reached = q.fail_ctl.t_reached;
+			if (q.fail_ctl.note[0])
+				dps_note_add(ctl, "%s", q.fail_ctl.note);
+		}
+		if (ctl && ctl->progress && q.fail == n && n > 0 && q.reported != n)
+			ctl->progress(ctl->ud, n, n);
+		*first_fail = q.fail;
+		*out = gather(&q, wk, q.fail < n ? q.fail + 1 : n);
+		if (!*out) {
+			st = DPS_ENOMEM;
+		} else if (info) {
+			*info = q.info;
+			q.info = NULL;
+		}
+	}
 	for (int w = 0; w < threads; w++)
-		wk[w] = (worker){.q = &q, .w = w};
-	for (int w = 1; w < threads; w++, started++)
-		if (pthread_create(&th[w], NULL, queue_work, &wk[w]) != 0)
-			break;
-	queue_work(&wk[0]);
-	for (int w = 1; w < started; w++)
-		pthread_join(th[w], NULL);
-	pthread_mutex_destroy(&q.mu);
-	for (int w = 0; w < started; w++)
-		if (ctl)
-			ctl->rhs_evals += wk[w].evals;
-	if (ctl && q.fail < n)
-		ctl->t_reached = q.fail_t;
-	if (ctl && ctl->progress && q.fail == n && n > 0 && q.reported != n)
-		ctl->progress(ctl->ud, n, n);
-	*first_fail = q.fail;
-	return q.fail_st;
+		dps_table_free(wk[w].rows);
+	free(q.worker);
+	free(q.count);
+	free(q.info);
+	return st;
 }

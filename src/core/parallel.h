@@ -1,7 +1,13 @@
-/* parallel.h: the independent items of an analysis (the orbits of a
- * Poincare section, the points of an fscan) spread over threads (internal).
- * Each item is computed alone from a fresh start, so the results do not
- * depend on the number of threads or on which thread took which item. */
+/* parallel.h: the one parallel map of the core (internal): n independent
+ * items (the orbits of a Poincare section, the points of an fscan, the
+ * cells of a Lyapunov map), each mapped to a block of table rows, the
+ * blocks gathered in item order.  Each item is computed alone from a fresh
+ * start, so the table is bit for bit the same whatever ran it: any number
+ * of threads here, or (issue 17) processes of an MPI backend behind the
+ * same call, which is why an item may touch nothing but what it is given:
+ * it reads ud (the same in every process of an SPMD run) and its index,
+ * keeps its worker's state (an integrator), and writes only its rows, its
+ * info numbers and its control. */
 #ifndef DPS_PARALLEL_H
 #define DPS_PARALLEL_H
 
@@ -11,20 +17,38 @@
  * online processors; always in [1, DPS_THREADS_MAX]. */
 int dps_threads_of(const dps_control *ctl);
 
-/* Item i on worker w (0 <= w < the threads used), with the worker's own
- * control wctl (the caller's interrupt flag; its own t_reached and
- * rhs_evals; no progress).  Returns the item's status. */
-typedef dps_status (*dps_item_fn)(void *ud, int w, size_t i, dps_control *wctl);
+typedef struct {
+	size_t n;                    /* items 0 .. n-1 */
+	size_t ncols;                /* the columns of every row block ... */
+	const char *const *names;    /* ... and their names */
+	size_t ninfo;                /* numbers an item gives besides its rows (0: none) */
+	/* A worker's own state, made before its first item and freed (its RHS
+	 * evaluations added to wctl) after its last; both may be NULL (the
+	 * state is then NULL). */
+	dps_status (*worker_new)(const void *ud, void **state);
+	void (*worker_free)(void *state, dps_control *wctl);
+	/* Item i: its rows appended to rows (a table of the job's columns that
+	 * may hold rows of earlier items: append only), its ninfo numbers into
+	 * info (NAN on entry), with wctl a control of its own (the caller's
+	 * interrupt flag and integrator; t_reached and note for its failure;
+	 * no progress).  The rows an item appended before it failed are kept. */
+	dps_status (*item)(const void *ud, void *state, size_t i, dps_table *rows, double *info,
+	                   dps_control *wctl);
+} dps_rows_job;
 
-/* fn on items 0 .. n-1, handed out in increasing order to `threads` workers
- * (the calling thread is worker 0).  After an item fails no further items
- * are handed out, so every item before the first failing one is done.
- * Returns the status of the first failing item (DPS_OK when none) with its
- * index in *first_fail (n when none) and its t_reached in ctl; adds every
+/* Run the job's items on the threads ctl asks for (dps_threads_of), handed
+ * out in increasing order, the calling thread one of the workers; after
+ * an item fails no further items are handed out, so every item before the
+ * first failing one is done.  *out (NULL on DPS_ENOMEM) receives the row
+ * blocks of the items up to and including the first failing one (all n
+ * when none fails), in item order, and *info (when ninfo > 0; NULL on
+ * DPS_ENOMEM) their numbers, ninfo per item, as many items.  *first_fail
+ * is the first failing item (n when none).  Returns that item's status,
+ * its t_reached and note in ctl (DPS_OK when none fails); adds every
  * worker's RHS evaluations to ctl->rhs_evals; calls ctl->progress from the
- * calling thread only.  A thread that cannot be started leaves its share
- * to the others. */
-dps_status dps_parallel_for(size_t n, int threads, dps_item_fn fn, void *ud, dps_control *ctl,
-                            size_t *first_fail);
+ * calling thread only, with the count of items done.  A thread that cannot
+ * be started leaves its share to the others. */
+dps_status dps_parallel_rows(const dps_rows_job *job, const void *ud, dps_control *ctl,
+                             dps_table **out, double **info, size_t *first_fail);
 
 #endif

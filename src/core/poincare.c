@@ -12,10 +12,8 @@
  * so; an orbit that spins or lingers stops at crossings times this. */
 #define POINCARE_PERIODS_PER_POINT 20.0
 
-/* The orbits of one section, shared by the workers: each orbit i fills
- * its own table rows[i], count k[i] and, when it winds past
- * DPS_ANGLE_MAX, the time wound[i] (else NAN); worker w owns in[w].
- * phi0[i] is NAN for a psi0 that Eq. (8) cannot start at energy E. */
+/* The orbits of one section, the same for every worker.  phi0[i] is NAN
+ * for a psi0 that Eq. (8) cannot start at energy E. */
 typedef struct {
 	const dps_rods *r;
 	double E, tmax;
@@ -24,41 +22,46 @@ typedef struct {
 	int wrap;
 	const dps_tol *tol;
 	dps_integrator kind;
-	dps_integ *in[DPS_THREADS_MAX];
-	dps_table **rows;
-	size_t *k;
-	double *wound;
 } poincare_job;
 
 static const char *const poincare_cols[] = {"orbit", "psi", "dpsi", "t", "phi", "E", "dphi", "psi0"};
 #define POINCARE_NCOLS 8
+/* What an orbit tells besides its points: how many it found, and the time
+ * it wound past DPS_ANGLE_MAX (NAN when it did not). */
+enum { POINCARE_INFO_POINTS, POINCARE_INFO_WOUND, POINCARE_NINFO };
+
+/* A worker's integrator, reused from orbit to orbit (each starts afresh). */
+static dps_status poincare_worker(const void *ud, void **state)
+{
+	const poincare_job *j = ud;
+	return dps_integ_new_kind(j->r, j->tol, j->kind, (dps_integ **)state);
+}
+
+static void poincare_worker_free(void *state, dps_control *wctl)
+{
+	dps_integ_free(state, wctl);
+}
 
 /* Orbit i from rest: its points until `crossings` of them or tmax. */
-static dps_status poincare_orbit(void *ud, int w, size_t i, dps_control *wctl)
+static dps_status poincare_orbit(const void *ud, void *state, size_t i, dps_table *rows, double *info,
+                                 dps_control *wctl)
 {
-	poincare_job *j = ud;
-	j->wound[i] = NAN;
+	const poincare_job *j = ud;
+	dps_integ *in = state;
+	info[POINCARE_INFO_POINTS] = 0;
 	if (isnan(j->phi0[i]))
 		return DPS_OK;   /* skipped: no start at this energy */
-	if (!j->in[w]) {
-		dps_status st = dps_integ_new_kind(j->r, j->tol, j->kind, &j->in[w]);
-		if (st != DPS_OK)
-			return st;
-	}
-	dps_table *t = j->rows[i] = dps_table_new(POINCARE_NCOLS, poincare_cols);
-	if (!t)
-		return DPS_ENOMEM;
 	double y[4] = {j->phi0[i], j->psi0[i], 0, 0}, tc;
-	dps_status st = dps_integ_start(j->in[w], y, DPS_EVENT_DPHI_DOWN);
+	dps_status st = dps_integ_start(in, y, DPS_EVENT_DPHI_DOWN);
 	size_t k = 0;
 	while (st == DPS_OK && k < j->crossings) {
 		int found;
-		st = dps_integ_until_event(j->in[w], j->tmax, &tc, y, &found, wctl);
+		st = dps_integ_until_event(in, j->tmax, &tc, y, &found, wctl);
 		if (st != DPS_OK || !found)
 			break;
-		if (isnan(j->wound[i])
+		if (isnan(info[POINCARE_INFO_WOUND])
 		    && (fabs(y[DPS_PHI]) > DPS_ANGLE_MAX || fabs(y[DPS_PSI]) > DPS_ANGLE_MAX))
-			j->wound[i] = tc;
+			info[POINCARE_INFO_WOUND] = tc;
 		const double row[POINCARE_NCOLS] = {
 			(double)(i + 1),
 			j->wrap ? dps_angle_wrap(y[DPS_PSI]) : y[DPS_PSI],
@@ -68,11 +71,11 @@ static dps_status poincare_orbit(void *ud, int w, size_t i, dps_control *wctl)
 			dps_energy(j->r, y),
 			y[DPS_DPHI],
 			j->psi0[i]};
-		if (dps_table_add_row(t, row) != 0)
+		if (dps_table_add_row(rows, row) != 0)
 			st = DPS_ENOMEM;
 		k++;
 	}
-	j->k[i] = k;
+	info[POINCARE_INFO_POINTS] = (double)k;
 	return st;
 }
 
@@ -84,18 +87,20 @@ static int at_equilibrium(const dps_rods *r, const double y[4])
 	return d[DPS_DPHI] == 0 && d[DPS_DPSI] == 0;
 }
 
-/* What the caller should know of a finished section: psi0 skipped, orbits
- * that stopped short, orbits that wound past DPS_ANGLE_MAX. */
-static void poincare_note(const poincare_job *j, size_t n, size_t fail, dps_control *ctl)
+/* What the caller should know of a finished section of n orbits, info
+ * their numbers: psi0 skipped, orbits that stopped short, orbits that
+ * wound past DPS_ANGLE_MAX. */
+static void poincare_note(const poincare_job *j, size_t n, const double *info, dps_control *ctl)
 {
 	size_t skipped = 0, first_skipped = 0, shorts = 0, first_short = 0, wound = 0, first_wound = 0;
-	for (size_t i = 0; i < n && i < fail; i++) {
+	for (size_t i = 0; i < n; i++) {
+		const double *in = info + i * POINCARE_NINFO;
 		if (isnan(j->phi0[i])) {
 			if (skipped++ == 0)
 				first_skipped = i;
-		} else if (j->k[i] < j->crossings && shorts++ == 0)
+		} else if (in[POINCARE_INFO_POINTS] < (double)j->crossings && shorts++ == 0)
 			first_short = i;
-		if (!isnan(j->wound[i]) && wound++ == 0)
+		if (!isnan(in[POINCARE_INFO_WOUND]) && wound++ == 0)
 			first_wound = i;
 	}
 	if (skipped)
@@ -110,7 +115,7 @@ static void poincare_note(const poincare_job *j, size_t n, size_t fail, dps_cont
 	if (wound)
 		dps_note_add(ctl, "orbits that wind past %g rad: %zu (first: orbit %zu at t = %.6g), where the angles "
 		             "carry errors of about rtol x |angle|", DPS_ANGLE_MAX, wound, first_wound + 1,
-		             j->wound[first_wound]);
+		             info[first_wound * POINCARE_NINFO + POINCARE_INFO_WOUND]);
 }
 
 dps_status dps_poincare(const dps_rods *r, double E, const double *psi0, size_t n,
@@ -153,29 +158,17 @@ dps_status dps_poincare(const dps_rods *r, double E, const double *psi0, size_t 
 	poincare_job j = {.r = r, .E = E, .psi0 = psi0, .phi0 = phi0, .crossings = crossings,
 	                  .wrap = wrap, .tol = tol, .kind = dps_integrator_of(ctl)};
 	j.tmax = (double)crossings * POINCARE_PERIODS_PER_POINT * 2.0 * DPS_PI / lm.omega[0];
-	j.rows = calloc(n, sizeof *j.rows);
-	j.k = calloc(n, sizeof *j.k);
-	j.wound = calloc(n, sizeof *j.wound);
-	dps_table *t = dps_table_new(POINCARE_NCOLS, poincare_cols);
-	dps_status st = DPS_ENOMEM;
-	size_t fail = 0;
-	if (j.rows && j.k && j.wound && t)
-		st = dps_parallel_for(n, dps_threads_of(ctl), poincare_orbit, &j, ctl, &fail);
-	for (int w = 0; w < DPS_THREADS_MAX; w++)
-		dps_integ_free(j.in[w], ctl);
+	const dps_rows_job job = {.n = n, .ncols = POINCARE_NCOLS, .names = poincare_cols,
+	                          .ninfo = POINCARE_NINFO, .worker_new = poincare_worker,
+	                          .worker_free = poincare_worker_free, .item = poincare_orbit};
 	/* the orbits up to the first that failed (its points kept), in order */
-	for (size_t i = 0; j.rows && i < n; i++) {
-		if (j.rows[i] && i <= fail && t)
-			for (size_t q = 0; q < j.rows[i]->nrows; q++)
-				if (dps_table_add_row(t, j.rows[i]->data + q * POINCARE_NCOLS) != 0)
-					st = DPS_ENOMEM;
-		dps_table_free(j.rows[i]);
-	}
-	if (st == DPS_OK && ctl)
-		poincare_note(&j, n, fail, ctl);
-	free(j.rows);
-	free(j.k);
-	free(j.wound);
+	dps_table *t;
+	double *info;
+	size_t fail;
+	dps_status st = dps_parallel_rows(&job, &j, ctl, &t, &info, &fail);
+	if (st == DPS_OK)
+		poincare_note(&j, n, info, ctl);
+	free(info);
 	free(phi0);
 	if (st != DPS_OK && st != DPS_EINTERRUPTED && st != DPS_EINTEGRATOR) {
 		dps_table_free(t);

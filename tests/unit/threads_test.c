@@ -1,9 +1,11 @@
-/* threads_test.c: poincare and fscan spread their orbits and points over
- * threads (dps_control.threads) with results bit for bit those of one
- * thread, with either integrator; progress still ends at n of n. */
+/* threads_test.c: poincare, fscan and lyapunov spread their orbits,
+ * points and cells over threads (dps_control.threads, the one parallel map
+ * of core/parallel.h) with results bit for bit those of one thread, with
+ * either integrator; progress still ends at n of n. */
+#include <math.h>
 #include <string.h>
 
-#include "core/dps_core.h"
+#include "core/beyond.h"
 #include "check.h"
 
 static int same(const dps_table *a, const dps_table *b)
@@ -47,10 +49,36 @@ int main(void)
 
 		s1 = dps_fscan(&eq, 0.3, A2, 9, &tol, &c1, &t1);
 		s2 = dps_fscan(&eq, 0.3, A2, 9, &tol, &c2, &t2);
-		check(s1 == DPS_OK && s2 == DPS_OK && same(t1, t2),
-		      "%s: fscan of 9 points on 1 and 2 threads: the same table bit for bit", name[k]);
+		s3 = dps_fscan(&eq, 0.3, A2, 9, &tol, &c3, &t3);
+		check(s1 == DPS_OK && s2 == DPS_OK && s3 == DPS_OK && same(t1, t2) && same(t1, t3),
+		      "%s: fscan of 9 points on 1, 2 and 3 threads: the same table bit for bit", name[k]);
 		dps_table_free(t1);
 		dps_table_free(t2);
+		dps_table_free(t3);
+	}
+
+	/* lyapunov (CVODE always): a grid of 2 x 4 cells, one without phi0
+	 * (psi0 = 2.5 at E = -1.5), regular and chaotic ones */
+	const double E[] = {-1.5, -0.9}, lpsi[] = {-0.5, 0.2, 0.6, 2.5};
+	{
+		dps_table *t1, *t2, *t3;
+		size_t last[2] = {0, 0};
+		dps_control c1 = {.threads = 1};
+		dps_control c2 = {.threads = 2, .progress = count_progress, .ud = last};
+		dps_control c3 = {.threads = 3};
+		dps_status s1 = dps_lyapunov(&eq, E, 2, lpsi, 4, 30, &tol, &c1, &t1);
+		dps_status s2 = dps_lyapunov(&eq, E, 2, lpsi, 4, 30, &tol, &c2, &t2);
+		dps_status s3 = dps_lyapunov(&eq, E, 2, lpsi, 4, 30, &tol, &c3, &t3);
+		check(s1 == DPS_OK && s2 == DPS_OK && s3 == DPS_OK && same(t1, t2) && same(t1, t3)
+		          && t1->nrows == 8 && isnan(dps_table_get(t1, 3, 3)) && !isnan(dps_table_get(t1, 4, 3))
+		          && c1.rhs_evals == c2.rhs_evals && c1.rhs_evals == c3.rhs_evals && last[0] == 8
+		          && last[1] == 8,
+		      "lyapunov of 2 x 4 cells on 1, 2 and 3 threads: the same table bit for bit (the cell "
+		      "without phi0 nan in its place), the same %ld RHS evaluations, progress at 8 of 8",
+		      c1.rhs_evals);
+		dps_table_free(t1);
+		dps_table_free(t2);
+		dps_table_free(t3);
 	}
 
 	/* a psi0 without phi0 is skipped: the same rows on 1 and 2 threads */
