@@ -54,26 +54,13 @@ dps_status dps_fscan_point(const dps_rods *r, double A1, double A2, const dps_to
 
 static const char *const fscan_cols[] = {"A2", "f", "tau"};
 
-/* The points of one fscan, the same for every worker. */
+/* The points of one fscan, the same for every worker, whose state is an
+ * integrator (spec). */
 typedef struct {
-	const dps_rods *r;
-	const dps_tol *tol;
-	dps_integrator kind;
+	dps_integ_spec spec;
 	double A1, tmax;
 	const double *A2;
 } fscan_job;
-
-/* A worker's integrator, reused from point to point (each starts afresh). */
-static dps_status fscan_worker(const void *ud, void **state)
-{
-	const fscan_job *j = ud;
-	return dps_integ_new_kind(j->r, j->tol, j->kind, (dps_integ **)state);
-}
-
-static void fscan_worker_free(void *state, dps_control *wctl)
-{
-	dps_integ_free(state, wctl);
-}
 
 /* Point i: the row A2 f tau. */
 static dps_status fscan_point(const void *ud, void *state, size_t i, dps_table *rows, double *info,
@@ -102,10 +89,11 @@ dps_status dps_fscan(const dps_rods *r, double A1, const double *A2, size_t n,
 		return DPS_EPARAM;
 	if ((double)n * 3 > (double)DPS_TABLE_MAX_CELLS)
 		return DPS_ENOMEM;
-	const fscan_job j = {.r = r, .tol = tol, .kind = dps_integrator_of(ctl), .A1 = A1,
+	const fscan_job j = {.spec = {.r = r, .tol = tol, .kind = dps_integrator_of(ctl)}, .A1 = A1,
 	                     .tmax = dps_tau_max(r), .A2 = A2};
-	const dps_rows_job job = {.n = n, .ncols = 3, .names = fscan_cols, .worker_new = fscan_worker,
-	                          .worker_free = fscan_worker_free, .item = fscan_point};
+	const dps_rows_job job = {.n = n, .ncols = 3, .names = fscan_cols,
+	                          .worker_new = dps_integ_worker_new,
+	                          .worker_free = dps_integ_worker_free, .item = fscan_point};
 	dps_table *t;
 	size_t fail;
 	dps_status st = dps_parallel_rows(&job, &j, ctl, &t, NULL, &fail);

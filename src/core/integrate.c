@@ -167,6 +167,19 @@ void dps_integ_free(dps_integ *in, dps_control *ctl)
 	free(in);
 }
 
+dps_status dps_integ_worker_new(const void *spec, void **state)
+{
+	const dps_integ_spec *s = spec;
+	dps_integ **in = (dps_integ **)state;
+	return s->dim ? dps_integ_new_system(s->r, s->tol, s->kind, s->dim, s->rhs, in)
+	              : dps_integ_new_kind(s->r, s->tol, s->kind, in);
+}
+
+void dps_integ_worker_free(void *state, dps_control *wctl)
+{
+	dps_integ_free(state, wctl);
+}
+
 void dps_integ_conserve_energy(dps_integ *in, int on)
 {
 	in->dop.conserve = on;

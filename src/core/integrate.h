@@ -47,6 +47,21 @@ dps_status dps_integ_scale_atol(dps_integ *in, double scale);
 /* Adds the RHS evaluations spent to ctl->rhs_evals (ctl may be NULL). */
 void dps_integ_free(dps_integ *in, dps_control *ctl);
 
+/* What a solver is made of, for the workers of a parallel map
+ * (parallel.h) whose state is a solver reused from item to item (each
+ * item starts afresh): the job's ud starts with one of these.  dim 0 is
+ * the motion alone (dps_integ_new_kind), else dps_integ_new_system. */
+typedef struct {
+	const dps_rods *r;
+	const dps_tol *tol;
+	dps_integrator kind;
+	size_t dim;
+	dps_integ_rhs rhs;
+} dps_integ_spec;
+/* The worker_new and worker_free of such a job (parallel.h). */
+dps_status dps_integ_worker_new(const void *spec, void **state);
+void dps_integ_worker_free(void *state, dps_control *wctl);
+
 /* Hold the energy (1)-(2) of each run's start: every DOP853 step is
  * projected back onto it (dop853.h).  CVODE Adams has no projection
  * (SUNDIALS offers one only with BDF): there this does nothing. */

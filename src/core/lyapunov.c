@@ -56,29 +56,15 @@ static dps_status lyap_orbit(dps_integ *in, const dps_rods *r, const double y0[4
 
 static const char *const lyap_cols[] = {"E", "psi0", "phi0", "lambda_max", "dE"};
 
-/* The grid of one map, the same for every worker: cell i is (E[i / npsi],
- * psi0[i % npsi]). */
+/* The grid of one map, the same for every worker, whose state is an
+ * integrator of the orbit and its deviation (spec): cell i is
+ * (E[i / npsi], psi0[i % npsi]). */
 typedef struct {
-	const dps_rods *r;
-	const dps_tol *tol;
+	dps_integ_spec spec;
 	const double *E, *psi0;
 	size_t npsi;
 	double tend;
 } lyap_job;
-
-/* A worker's integrator of the orbit and its deviation, reused from cell
- * to cell (each starts afresh). */
-static dps_status lyap_worker(const void *ud, void **state)
-{
-	const lyap_job *j = ud;
-	return dps_integ_new_system(j->r, j->tol, DPS_INTEGRATOR_CVODE, LYAP_DIM, dps_tangent_rhs,
-	                            (dps_integ **)state);
-}
-
-static void lyap_worker_free(void *state, dps_control *wctl)
-{
-	dps_integ_free(state, wctl);
-}
 
 /* Cell i: the row E psi0 phi0 lambda_max dE, nan past phi0 where Eq. (8)
  * has no phi0 at rest. */
@@ -90,9 +76,9 @@ static dps_status lyap_cell(const void *ud, void *state, size_t i, dps_table *ro
 	double row[5] = {E, psi0, NAN, NAN, NAN};
 	dps_status st = DPS_OK;
 	(void)info;
-	if (dps_phi0_from_energy(j->r, E, psi0, &row[2]) == DPS_OK) {
+	if (dps_phi0_from_energy(j->spec.r, E, psi0, &row[2]) == DPS_OK) {
 		const double y0[4] = {row[2], psi0, 0, 0};
-		st = lyap_orbit(state, j->r, y0, j->tend, wctl, &row[3], &row[4]);
+		st = lyap_orbit(state, j->spec.r, y0, j->tend, wctl, &row[3], &row[4]);
 	} else
 		row[2] = NAN;
 	if (st == DPS_OK && dps_table_add_row(rows, row) != 0)
@@ -111,10 +97,12 @@ dps_status dps_lyapunov(const dps_rods *r, const double *E, size_t nE, const dou
 		return DPS_EPARAM;
 	if ((double)nE * (double)npsi * 5 > (double)DPS_TABLE_MAX_CELLS)
 		return DPS_ENOMEM;
-	const lyap_job j = {.r = r, .tol = tol, .E = E, .psi0 = psi0, .npsi = npsi, .tend = tend};
+	const lyap_job j = {.spec = {.r = r, .tol = tol, .kind = DPS_INTEGRATOR_CVODE, .dim = LYAP_DIM,
+	                             .rhs = dps_tangent_rhs},
+	                    .E = E, .psi0 = psi0, .npsi = npsi, .tend = tend};
 	const dps_rows_job job = {.n = nE * npsi, .ncols = 5, .names = lyap_cols,
-	                          .worker_new = lyap_worker, .worker_free = lyap_worker_free,
-	                          .item = lyap_cell};
+	                          .worker_new = dps_integ_worker_new,
+	                          .worker_free = dps_integ_worker_free, .item = lyap_cell};
 	/* on interruption, the cells before the first one stopped */
 	dps_table *t;
 	size_t fail;

@@ -12,16 +12,15 @@
  * so; an orbit that spins or lingers stops at crossings times this. */
 #define POINCARE_PERIODS_PER_POINT 20.0
 
-/* The orbits of one section, the same for every worker.  phi0[i] is NAN
- * for a psi0 that Eq. (8) cannot start at energy E. */
+/* The orbits of one section, the same for every worker, whose state is an
+ * integrator (spec).  phi0[i] is NAN for a psi0 that Eq. (8) cannot start
+ * at energy E. */
 typedef struct {
-	const dps_rods *r;
+	dps_integ_spec spec;
 	double E, tmax;
 	const double *psi0, *phi0;
 	size_t crossings;
 	int wrap;
-	const dps_tol *tol;
-	dps_integrator kind;
 } poincare_job;
 
 static const char *const poincare_cols[] = {"orbit", "psi", "dpsi", "t", "phi", "E", "dphi", "psi0"};
@@ -29,18 +28,6 @@ static const char *const poincare_cols[] = {"orbit", "psi", "dpsi", "t", "phi", 
 /* What an orbit tells besides its points: how many it found, and the time
  * it wound past DPS_ANGLE_MAX (NAN when it did not). */
 enum { POINCARE_INFO_POINTS, POINCARE_INFO_WOUND, POINCARE_NINFO };
-
-/* A worker's integrator, reused from orbit to orbit (each starts afresh). */
-static dps_status poincare_worker(const void *ud, void **state)
-{
-	const poincare_job *j = ud;
-	return dps_integ_new_kind(j->r, j->tol, j->kind, (dps_integ **)state);
-}
-
-static void poincare_worker_free(void *state, dps_control *wctl)
-{
-	dps_integ_free(state, wctl);
-}
 
 /* Orbit i from rest: its points until `crossings` of them or tmax. */
 static dps_status poincare_orbit(const void *ud, void *state, size_t i, dps_table *rows, double *info,
@@ -68,7 +55,7 @@ static dps_status poincare_orbit(const void *ud, void *state, size_t i, dps_tabl
 			y[DPS_DPSI],
 			tc,
 			j->wrap ? dps_angle_wrap(y[DPS_PHI]) : y[DPS_PHI],
-			dps_energy(j->r, y),
+			dps_energy(j->spec.r, y),
 			y[DPS_DPHI],
 			j->psi0[i]};
 		if (dps_table_add_row(rows, row) != 0)
@@ -110,7 +97,7 @@ static void poincare_note(const poincare_job *j, size_t n, const double *info, d
 		const double y0[4] = {j->phi0[first_short], j->psi0[first_short], 0, 0};
 		dps_note_add(ctl, "%zu of %zu orbits stopped at t = %.6g before %zu crossings (first: orbit %zu%s)",
 		             shorts, n - skipped, j->tmax, j->crossings, first_short + 1,
-		             at_equilibrium(j->r, y0) ? ", at rest at an equilibrium" : "");
+		             at_equilibrium(j->spec.r, y0) ? ", at rest at an equilibrium" : "");
 	}
 	if (wound)
 		dps_note_add(ctl, "orbits that wind past %g rad: %zu (first: orbit %zu at t = %.6g), where the angles "
@@ -155,12 +142,12 @@ dps_status dps_poincare(const dps_rods *r, double E, const double *psi0, size_t 
 	}
 	dps_linear lm;
 	dps_linear_modes(r, &lm);
-	poincare_job j = {.r = r, .E = E, .psi0 = psi0, .phi0 = phi0, .crossings = crossings,
-	                  .wrap = wrap, .tol = tol, .kind = dps_integrator_of(ctl)};
+	poincare_job j = {.spec = {.r = r, .tol = tol, .kind = dps_integrator_of(ctl)}, .E = E,
+	                  .psi0 = psi0, .phi0 = phi0, .crossings = crossings, .wrap = wrap};
 	j.tmax = (double)crossings * POINCARE_PERIODS_PER_POINT * 2.0 * DPS_PI / lm.omega[0];
 	const dps_rows_job job = {.n = n, .ncols = POINCARE_NCOLS, .names = poincare_cols,
-	                          .ninfo = POINCARE_NINFO, .worker_new = poincare_worker,
-	                          .worker_free = poincare_worker_free, .item = poincare_orbit};
+	                          .ninfo = POINCARE_NINFO, .worker_new = dps_integ_worker_new,
+	                          .worker_free = dps_integ_worker_free, .item = poincare_orbit};
 	/* the orbits up to the first that failed (its points kept), in order */
 	dps_table *t;
 	double *info;
