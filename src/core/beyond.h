@@ -72,7 +72,7 @@ typedef struct {
 	const double *at;    /* values of A1, A2 or E to land on (by != DPS_CONT_STEPS) */
 	size_t nat;
 	double Eend;         /* stop at this energy (NAN: dps_levels_saddle, Eqs. 11-12) */
-	double ds;           /* first arclength step (> 0) */
+	double ds;           /* first arclength step (> 0; the commands' at most DPS_CONT_DS_MAX) */
 	size_t maxsteps;     /* bound on the continuation steps */
 } dps_cont_opts;
 
@@ -80,6 +80,23 @@ typedef struct {
 /* The family counts as ending at a separatrix when T exceeds this many
  * linear periods (the period grows like log at a saddle connection). */
 #define DPS_CONT_PERIOD_MAX 20.0
+/* The largest arclength step: a step grows after easy corrections up to
+ * this, and the commands take no first step ds above it. */
+#define DPS_CONT_DS_MAX 0.1
+
+/* The kinds of the events table (its column kind). */
+typedef enum {
+	DPS_CONT_EV_END = 0,            /* the last point of the family */
+	DPS_CONT_EV_FOLD_A1 = 1,        /* a fold in A1, A2, E: its derivative along the family */
+	DPS_CONT_EV_FOLD_A2 = 2,        /* changes sign */
+	DPS_CONT_EV_FOLD_E = 3,
+	DPS_CONT_EV_UNSTABLE_PLUS = 4,  /* the non-trivial Floquet pair leaves the unit circle */
+	DPS_CONT_EV_UNSTABLE_MINUS = 5, /* through +1, -1 */
+	DPS_CONT_EV_STABLE_PLUS = 6,    /* it returns through +1, -1 */
+	DPS_CONT_EV_STABLE_MINUS = 7
+} dps_cont_event_kind;
+/* The columns of the events table. */
+enum { DPS_CONT_EV_KIND, DPS_CONT_EV_A1, DPS_CONT_EV_A2, DPS_CONT_EV_E, DPS_CONT_EV_OMEGA, DPS_CONT_EV_ERR };
 
 /* Columns A1 A2 omega period E s fold stable re1 im1 re2 im2 z return_err
  * dE: s the arclength, fold the number of folds of the output parameter
@@ -99,7 +116,7 @@ typedef struct {
  * along the family, located by regula falsi on it, each tangent from the
  * Jacobian at its own point), kind 4 and 5 where the non-trivial pair
  * leaves the unit circle through +1 or -1, kind 6 and 7 where it returns
- * (through +1, -1), and kind 0 the end; err is how far along the family
+ * (through +1, -1), and kind 0 the end (dps_cont_event_kind); err is how far along the family
  * (arclength in x) the event may be from its row: the noise of its
  * function (from a second correction started 1e-7 away) over its slope,
  * or the last bracket; 0 for an end that is not located (the last point,

@@ -5,6 +5,6 @@ src_core_libdpscore_a_SOURCES += \
 	src/core/variational.c src/core/variational.h \
 	src/core/floquet.c \
 	src/core/quarter.c src/core/quarter.h \
-	src/core/family.h src/core/continuation.c \
+	src/core/family.h src/core/follow.c src/core/family.c \
 	src/core/fep.c \
 	src/core/lyapunov.c

@@ -1,8 +1,13 @@
 /* family.h: the one follower of the NNM families (internal to the core).
- * Pseudo-arclength continuation of the quarter-period condition
- * (quarter.h) from the linear mode (Eq. 16); dps_nnm_continue (nnmcont,
- * nnmfolds, fep) and dps_nnm (nnm, floquet, compare) are both built on it,
- * so they follow the same family and agree on where it ends. */
+ * Pseudo-arclength continuation of a condition G(x) = 0 on x = (A1, A2,
+ * T/T_lin) -- an orbit from rest at (A1, A2) of period T -- given as a hook
+ * (dps_fam_residual), from a seed point and direction (follow.c); and the
+ * NNM families themselves, the quarter-period condition of quarter.h
+ * followed from the linear mode (Eq. 16) (family.c).  dps_nnm_continue
+ * (nnmcont, nnmfolds, fep) and dps_nnm (nnm, floquet, compare) are both
+ * built on dps_family_follow, so they follow the same family and agree on
+ * where it ends; a branch of another kind (issue 18: period 2T, or
+ * switched onto at a bifurcation) brings its own residual and seed. */
 #ifndef DPS_FAMILY_H
 #define DPS_FAMILY_H
 
@@ -34,17 +39,81 @@ typedef struct {
 	double worst_A1;    /* and its A1 */
 } dps_fam_result;
 
-
 /* The phrase for an end ("energy reached", ...): into buf, which it returns. */
 const char *dps_fam_end_string(const dps_fam_result *e, char *buf, size_t n);
 
+/* The amplitude the tolerances and the tests of x are relative to:
+ * max(|A1|, |A2|), at most 1 (larger orbits keep the tolerances asked). */
+double dps_fam_scale(const double x[3]);
+
+/* Samples of the first quarter period for the harmonic content: 4 x this
+ * many per period resolve the harmonics up to 2 x this (an internal
+ * resonance k:1 with k up to ~60). */
+#define DPS_FAM_SAMPLES 32
+
+/* The orbit of a point checked alone, over one period. */
+typedef struct {
+	double G[2];          /* the residual again, from the run that gives the row */
+	double p1[2];         /* of phi and psi: the fraction of the mean square in the fundamental */
+	double q[2][DPS_FAM_SAMPLES + 1];  /* phi, psi at t_j = j T / (4 N), j = 0 .. N */
+	double return_err;    /* max |y(T) - y(0)| of the four states */
+	double dE;            /* |E(T) - E(0)| */
+} dps_fam_orbit;
+
+/* The condition a family is followed on.  Each function returns 0, or -1
+ * when its integration failed or was interrupted, with the status in *st
+ * (left alone on success). */
+typedef struct {
+	void *ud;
+	/* G(x) (2 values) and its Jacobian DG (2 x 3, row-major, by A1, A2
+	 * and x[2]): the family is G = 0, its tangent the null vector of DG */
+	int (*residual)(void *ud, const double x[3], double G[2], double DG[6], dps_status *st);
+	/* x's orbit checked alone: o->G from the run that gives the row (its
+	 * correction is Newton's last), the fundamental's share p1 of phi and
+	 * psi, the samples q, return_err and dE */
+	int (*check)(void *ud, const double x[3], dps_fam_orbit *o, dps_status *st);
+	/* the harmonic above the fundamental that carries most of coordinate
+	 * c's mean square in o (for the note of a DPS_FAM_HARMONIC end) */
+	int (*overtone)(void *ud, const dps_fam_orbit *o, int c);
+} dps_fam_residual;
+
+/* Where a follower starts: the point x near the family is corrected onto
+ * it with x[hold] fixed (hold 0, 1, 2), or on the hyperplane through x
+ * normal to t (hold < 0), and the family followed in the direction of t
+ * (any length). */
+typedef struct {
+	double x[3], t[3];
+	int hold;
+} dps_fam_seed;
+
+/* The start of a follower: *out and *events (events may be NULL) set to
+ * NULL, ctl reset (dps_control_begin), and the options checked: DPS_OK
+ * when they suit a follower (mode 1 or 2, ds > 0 finite, maxsteps > 0, the
+ * values at[] finite; shooting: by DPS_CONT_A1, at[] increasing and > 0),
+ * *Eend then the energy it ends at (o->Eend or, when NAN,
+ * dps_levels_saddle), in (Emin, Emax]; else DPS_EPARAM. */
+dps_status dps_cont_begin(const dps_rods *r, const dps_cont_opts *o, int shooting, dps_control *ctl,
+                          dps_table **out, dps_table **events, double *Eend);
+
+/* Follow the family of res from seed as dps_nnm_continue documents (same
+ * columns, events table and ctl->note; o->mode only names it), the period
+ * of a point being x[2] Tlin, with *end filled (end may be NULL) and the
+ * rules of dps_family_follow when shooting.  DPS_ESOLVER (and no note)
+ * when the seed cannot be corrected onto the family; nothing else returns
+ * it. */
+dps_status dps_cont_follow(const dps_rods *r, const dps_cont_opts *o, int shooting, double Tlin,
+                           const dps_fam_seed *seed, const dps_fam_residual *res, const dps_tol *tol,
+                           dps_control *ctl, dps_table **out, dps_table **events, dps_fam_result *end);
+
 /* Follow family o->mode as dps_nnm_continue documents (same columns, same
- * events table, same ctl->note), with *end filled (end may be NULL).  With
- * shooting = 1 the rules of dps_nnm: o->by is DPS_CONT_A1 with o->at
- * sorted, increasing and > 0; the first point is at A1 = min(at[0], the
- * start amplitude) and is a row when it is at[0]; each step that can
- * reach the next at[] lands on it; the family ends at its first fold in
- * A1; no multipliers (stable, re1 .. z are nan). */
+ * events table, same ctl->note), with *end filled (end may be NULL): the
+ * quarter-period condition (quarter.h) from the linear mode of Eq. (16)
+ * at amplitude DPS_CONT_START, A1 held.  With shooting = 1 the rules of
+ * dps_nnm: o->by is DPS_CONT_A1 with o->at sorted, increasing and > 0;
+ * the first point is at A1 = min(at[0], the start amplitude) and is a row
+ * when it is at[0]; each step that can reach the next at[] lands on it;
+ * the family ends at its first fold in A1; no multipliers (stable, re1 ..
+ * z are nan). */
 dps_status dps_family_follow(const dps_rods *r, const dps_cont_opts *o, int shooting,
                              const dps_tol *tol, dps_control *ctl, dps_table **out,
                              dps_table **events, dps_fam_result *end);

@@ -12,8 +12,8 @@ dps_status dps_quarter_new(dps_quarter *q, const dps_rods *r, double Tlin, const
                            dps_integrator kind, dps_control *ctl)
 {
 	*q = (dps_quarter){.r = r, .Tlin = Tlin, .ctl = ctl, .st = DPS_OK};
-	for (int m = 0; m < 4 * DPS_QUARTER_SAMPLES; m++)
-		q->cosq[m] = cos(0.5 * DPS_PI * m / DPS_QUARTER_SAMPLES);
+	for (int m = 0; m < 4 * DPS_FAM_SAMPLES; m++)
+		q->cosq[m] = cos(0.5 * DPS_PI * m / DPS_FAM_SAMPLES);
 	dps_status st = dps_integ_new_system(r, tol, kind, QUARTER_DIM, dps_tangent_rhs, &q->sys);
 	if (st == DPS_OK)
 		st = dps_integ_new_kind(r, tol, kind, &q->orb);
@@ -30,16 +30,11 @@ void dps_quarter_free(dps_quarter *q)
 	q->sys = q->orb = q->chk = NULL;
 }
 
-double dps_quarter_scale(const double x[3])
-{
-	return fmin(1.0, fmax(fabs(x[0]), fabs(x[1])));
-}
-
 /* Start in at rest at (A1, A2) with the absolute tolerance relative to the
  * amplitude; y0 holds the start of a system (dim values). */
 static int quarter_start(dps_quarter *q, dps_integ *in, const double x[3], const double *y0)
 {
-	const double s = dps_quarter_scale(x);
+	const double s = dps_fam_scale(x);
 	q->st = s > 0 ? dps_integ_scale_atol(in, s) : DPS_EPARAM;
 	if (q->st == DPS_OK)
 		q->st = dps_integ_start(in, y0, DPS_EVENT_NONE);
@@ -68,18 +63,18 @@ int dps_quarter_residual(dps_quarter *q, const double x[3], double G[2], double 
 /* a_k = (8/T) int_0^T/4 q cos(k w t) dt of coordinate c by the trapezoid
  * rule on the samples t_j = j T/(4N) (ends halved): (2/N) sum' q_j
  * cos(k pi j/(2N)), the cosine from the table (k j mod 4N). */
-static double harmonic(const dps_quarter *q, const dps_quarter_orbit *o, int c, int k)
+static double harmonic(const dps_quarter *q, const dps_fam_orbit *o, int c, int k)
 {
-	enum { N = DPS_QUARTER_SAMPLES };
+	enum { N = DPS_FAM_SAMPLES };
 	double a = 0.5 * (o->q[c][0] + o->q[c][N] * q->cosq[(k * N) % (4 * N)]);
 	for (int j = 1; j < N; j++)
 		a += o->q[c][j] * q->cosq[(k * j) % (4 * N)];
 	return 2.0 * a / N;
 }
 
-int dps_quarter_orbit_of(dps_quarter *q, const double x[3], dps_quarter_orbit *o)
+int dps_quarter_orbit_of(dps_quarter *q, const double x[3], dps_fam_orbit *o)
 {
-	enum { N = DPS_QUARTER_SAMPLES };
+	enum { N = DPS_FAM_SAMPLES };
 	const double y0[QUARTER_DIM] = {x[0], x[1], 0, 0, 1, 0, 0, 0, 0, 1, 0, 0};
 	const double T = q->Tlin * x[2], tq = 0.25 * T;
 	double y[QUARTER_DIM];
@@ -116,11 +111,11 @@ int dps_quarter_orbit_of(dps_quarter *q, const double x[3], dps_quarter_orbit *o
 	return 0;
 }
 
-int dps_quarter_dominant(const dps_quarter *q, const dps_quarter_orbit *o, int c)
+int dps_quarter_dominant(const dps_quarter *q, const dps_fam_orbit *o, int c)
 {
 	int best = 3;
 	double big = -1;
-	for (int k = 3; k < 2 * DPS_QUARTER_SAMPLES; k += 2) {
+	for (int k = 3; k < 2 * DPS_FAM_SAMPLES; k += 2) {
 		const double a = fabs(harmonic(q, o, c, k));
 		if (a > big) {
 			big = a;
@@ -128,4 +123,33 @@ int dps_quarter_dominant(const dps_quarter *q, const dps_quarter_orbit *o, int c
 		}
 	}
 	return best;
+}
+
+static int hook_residual(void *ud, const double x[3], double G[2], double DG[6], dps_status *st)
+{
+	dps_quarter *q = ud;
+	if (dps_quarter_residual(q, x, G, DG) == 0)
+		return 0;
+	*st = q->st;
+	return -1;
+}
+
+static int hook_check(void *ud, const double x[3], dps_fam_orbit *o, dps_status *st)
+{
+	dps_quarter *q = ud;
+	if (dps_quarter_orbit_of(q, x, o) == 0)
+		return 0;
+	*st = q->st;
+	return -1;
+}
+
+static int hook_overtone(void *ud, const dps_fam_orbit *o, int c)
+{
+	return dps_quarter_dominant(ud, o, c);
+}
+
+dps_fam_residual dps_quarter_hook(dps_quarter *q)
+{
+	return (dps_fam_residual){.ud = q, .residual = hook_residual, .check = hook_check,
+	                          .overtone = hook_overtone};
 }

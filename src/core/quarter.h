@@ -11,12 +11,8 @@
 #ifndef DPS_QUARTER_H
 #define DPS_QUARTER_H
 
+#include "core/family.h"
 #include "core/integrate.h"
-
-/* Samples of the first quarter for the harmonic content: 4 x this many per
- * period resolve the harmonics up to 2 x this (an internal resonance k:1
- * with k up to ~60). */
-#define DPS_QUARTER_SAMPLES 32
 
 typedef struct {
 	const dps_rods *r;
@@ -27,7 +23,7 @@ typedef struct {
 	                       * depend on all states), so that both see the same orbit */
 	dps_control *ctl;
 	dps_status st;        /* the integrator's failure or interruption, else DPS_OK */
-	double cosq[4 * DPS_QUARTER_SAMPLES];  /* cos(pi m / (2 N)), m = 0 .. 4N - 1 */
+	double cosq[4 * DPS_FAM_SAMPLES];  /* cos(pi m / (2 N)), m = 0 .. 4N - 1 */
 } dps_quarter;
 
 /* Both integrators of kind `kind` (DOP853 or CVODE) for the rods of the
@@ -36,34 +32,26 @@ dps_status dps_quarter_new(dps_quarter *q, const dps_rods *r, double Tlin, const
                            dps_integrator kind, dps_control *ctl);
 void dps_quarter_free(dps_quarter *q);
 
-/* The amplitude the tolerances and the tests of x are relative to:
- * max(|A1|, |A2|), at most 1 (larger orbits keep the tolerances asked). */
-double dps_quarter_scale(const double x[3]);
-
 /* G = (phi, psi)(T/4) from rest at (A1, A2), T = x[2] Tlin, and its 2 x 3
  * Jacobian DG (row-major): d/dA1, d/dA2 from the deviations integrated with
  * the orbit, d/dx[2] = Tlin/4 (dphi, dpsi)(T/4).  -1 when the integration
  * failed (q->st says why). */
 int dps_quarter_residual(dps_quarter *q, const double x[3], double G[2], double DG[6]);
 
-/* The orbit from rest at (A1, A2) over one period T = x[2] Tlin. */
-typedef struct {
-	double G[2];          /* (phi, psi)(T/4), in the same steps as dps_quarter_residual */
-	double p1[2];         /* of phi and psi: the fraction of the mean square in the fundamental */
-	double q[2][DPS_QUARTER_SAMPLES + 1];  /* phi, psi at t_j = j T / (4 N), j = 0 .. N */
-	double return_err;    /* max |y(T) - y(0)| of the four states */
-	double dE;            /* |E(T) - E(0)| */
-} dps_quarter_orbit;
-
-/* The orbit's check.  The orbit of an NNM is symmetric about T/4 (see
- * above), so its Fourier series has only the odd cosines a_k cos(k w t) and
- * the first quarter gives them (trapezoid rule on DPS_QUARTER_SAMPLES + 1
+/* The check of the orbit from rest at (A1, A2) over one period T = x[2]
+ * Tlin, o->G being (phi, psi)(T/4) in the same steps as
+ * dps_quarter_residual.  The orbit of an NNM is symmetric about T/4 (see
+ * above), so its Fourier series has only the odd cosines a_k cos(k w t)
+ * and the first quarter gives them (trapezoid rule on DPS_FAM_SAMPLES + 1
  * points: exact for a periodic orbit up to the resolved harmonics).  -1
  * when the integration failed. */
-int dps_quarter_orbit_of(dps_quarter *q, const double x[3], dps_quarter_orbit *o);
+int dps_quarter_orbit_of(dps_quarter *q, const double x[3], dps_fam_orbit *o);
 
-/* The odd harmonic k >= 3 (up to 2 DPS_QUARTER_SAMPLES - 1) that carries
- * most of coordinate c's mean square. */
-int dps_quarter_dominant(const dps_quarter *q, const dps_quarter_orbit *o, int c);
+/* The odd harmonic k >= 3 (up to 2 DPS_FAM_SAMPLES - 1) that carries most
+ * of coordinate c's mean square. */
+int dps_quarter_dominant(const dps_quarter *q, const dps_fam_orbit *o, int c);
+
+/* The quarter-period condition as the follower's hook (family.h), on q. */
+dps_fam_residual dps_quarter_hook(dps_quarter *q);
 
 #endif

@@ -50,8 +50,8 @@ static int cont_options(dps_call *c, const dps_rods *r, int e, dps_cont_opts *o)
 	                     .ds = call_num(c, e + 1), .maxsteps = (size_t)call_num(c, e + 2)};
 	if (analysis_energy_end(c, e, r, &o->Eend))
 		return -1;
-	if (!(o->ds > 0 && o->ds <= 0.1))
-		return call_error(c, e + 1, "ds must be in (0, 0.1] (it is %g)", o->ds);
+	if (!(o->ds > 0 && o->ds <= DPS_CONT_DS_MAX))
+		return call_error(c, e + 1, "ds must be in (0, %g] (it is %g)", DPS_CONT_DS_MAX, o->ds);
 	double m = call_num(c, e + 2);
 	if (m < 1 || m > CONT_STEPS_MAX)
 		return call_error(c, e + 2, "maxsteps must be from 1 to %d (it is %g)", CONT_STEPS_MAX, m);
@@ -177,9 +177,10 @@ static int cmd_nnmfolds(dps_call *c, value *out)
 	dps_table_free(t);
 	/* the events known to fewer digits than printed (the end itself is in the table) */
 	for (size_t i = 0; st == DPS_OK && i < ev->nrows; i++)
-		if (dps_table_get(ev, i, 5) > DPS_CONT_EVENT_ERR
+		if (dps_table_get(ev, i, DPS_CONT_EV_ERR) > DPS_CONT_EVENT_ERR
 		    && analysis_warn(c, -1, "the event of kind %g at E = %.6g is located to ~%.0e only (err)",
-		                     dps_table_get(ev, i, 0), dps_table_get(ev, i, 3), dps_table_get(ev, i, 5))) {
+		                     dps_table_get(ev, i, DPS_CONT_EV_KIND), dps_table_get(ev, i, DPS_CONT_EV_E),
+		                     dps_table_get(ev, i, DPS_CONT_EV_ERR))) {
 			dps_table_free(ev);
 			return -1;
 		}

@@ -11,3 +11,6 @@ TESTS += tests/unit/lyapunov_test
 check_PROGRAMS += tests/unit/family_test
 tests_unit_family_test_LDADD = $(CORE_LIBS)
 TESTS += tests/unit/family_test
+check_PROGRAMS += tests/unit/follow_test
+tests_unit_follow_test_LDADD = $(CORE_LIBS)
+TESTS += tests/unit/follow_test

@@ -1,20 +1,21 @@
-/* continuation.c: the follower of the NNM families (family.h):
- * pseudo-arclength continuation of the quarter-period condition from the
- * linear mode, with folds, stability changes and the end of a family
- * reported, and output landed exactly on requested A1, A2 or E; and
- * dps_nnm_continue on it. */
+/* follow.c: the follower of the NNM families (family.h): pseudo-arclength
+ * continuation of a residual given as a hook, from a seed, in steps of a
+ * predictor and a corrector; each step checked for the ends of the family
+ * and for its events (folds, stability changes), the output landed exactly
+ * on requested A1, A2 or E. */
 #include <math.h>
 #include <stdio.h>
+#include <string.h>
 
+#include "core/control.h"
 #include "core/family.h"
 #include "core/gauss.h"
-#include "core/quarter.h"
 #include "core/roots.h"
 #include "core/variational.h"
 
 /* Newton stops when the correction that the orbit's own check would still
  * make is below CONT_XTOL, in A1 and A2 relative to the amplitude
- * (dps_quarter_scale) and in T/T_lin: the integration at the default
+ * (dps_fam_scale) and in T/T_lin: the integration at the default
  * tolerances is good to ~1e-12 relative.  The check (one run of the orbit
  * alone, the run that gives its row) is tried once the last correction is
  * below CONT_NEAR, where the next one is ~its square.  Where the residual's
@@ -28,10 +29,9 @@
 #define CONT_XTOL_NOISE 1e-9
 #define CONT_MAXITER 10
 /* A correction taking more than CONT_EASY iterations keeps the step; one
- * taking at most that grows it by CONT_GROW, up to CONT_DS_MAX. */
+ * taking at most that grows it by CONT_GROW, up to DPS_CONT_DS_MAX. */
 #define CONT_EASY 3
 #define CONT_GROW 1.5
-#define CONT_DS_MAX 0.1
 #define CONT_DS_MIN 1e-7
 /* A step whose tangent turns by more than acos(CONT_COS_MIN), or whose
  * corrector moves farther than the step, may have jumped to another
@@ -64,12 +64,12 @@ static constraint on_coord(int j, double v)
 
 typedef struct {
 	const dps_rods *r;
-	dps_quarter q;      /* the residual and the orbit's check */
+	const dps_fam_residual *res;  /* the condition followed and the orbit's check */
 	dps_integ *mono;    /* DPS_TANGENT_DIM, for the multipliers; NULL when shooting */
 	dps_control *ctl;
-	double Tlin;        /* 2 pi/omega of the linear mode (Eq. 15) */
+	double Tlin;        /* x[2] = T / Tlin */
 	int shooting;       /* dps_nnm's rules (family.h) */
-	dps_status st;      /* an integrator failure or interruption */
+	dps_status st;      /* an integrator failure or interruption, else DPS_OK */
 	double worst;       /* the largest error estimate of a row, and its A1 */
 	double worst_A1;
 } cont;
@@ -77,7 +77,7 @@ typedef struct {
 typedef struct {
 	double x[3], t[3], s;
 	double err;             /* the error Newton leaves, in the norm of CONT_XTOL */
-	dps_quarter_orbit o;
+	dps_fam_orbit o;
 	dps_floquet f;
 } cont_point;
 
@@ -87,11 +87,27 @@ static double rest_energy(const dps_rods *r, const double x[3])
 	return dps_energy(r, y);  /* Eq. (8) */
 }
 
+double dps_fam_scale(const double x[3])
+{
+	return fmin(1.0, fmax(fabs(x[0]), fabs(x[1])));
+}
+
 static int in_range(const double x[3])
 {
 	return isfinite(x[0]) && isfinite(x[1]) && isfinite(x[2]) && fabs(x[0]) < DPS_PI
 	       && fabs(x[1]) < DPS_PI && x[2] > 0 && x[2] < 2.0 * DPS_CONT_PERIOD_MAX
-	       && dps_quarter_scale(x) > 0;
+	       && dps_fam_scale(x) > 0;
+}
+
+/* The hook's residual and check, c->st set when they fail. */
+static int cont_residual(cont *c, const double x[3], double G[2], double DG[6])
+{
+	return c->res->residual(c->res->ud, x, G, DG, &c->st);
+}
+
+static int cont_check(cont *c, const double x[3], dps_fam_orbit *o)
+{
+	return c->res->check(c->res->ud, x, o, &c->st);
 }
 
 static void cross_tangent(const double DG[6], double t[3])
@@ -129,7 +145,7 @@ static int newton_correction(const cont *c, const double x[3], const double G[2]
 /* |b| with A1, A2 relative to the amplitude of x. */
 static double scaled_norm(const double x[3], const double b[3])
 {
-	const double a = dps_quarter_scale(x);
+	const double a = dps_fam_scale(x);
 	return fmax(fmax(fabs(b[0]), fabs(b[1])) / a, fabs(b[2]));
 }
 
@@ -146,10 +162,8 @@ static int cont_newton(cont *c, cont_point *p, const constraint *k)
 	for (int it = 1; it <= CONT_MAXITER; it++) {
 		if (!in_range(x))
 			return -1;
-		if (dps_quarter_residual(&c->q, x, G, DG)) {
-			c->st = c->q.st;
+		if (cont_residual(c, x, G, DG))
 			return -1;
-		}
 		if (newton_correction(c, x, G, DG, k, b))
 			return -1;
 		/* the convergence test relative to the amplitude, the guard
@@ -164,10 +178,8 @@ static int cont_newton(cont *c, cont_point *p, const constraint *k)
 		if (!(wild < 0.5) || !in_range(x))
 			return -1;
 		if (step < CONT_NEAR) {
-			if (dps_quarter_orbit_of(&c->q, x, &p->o)) {
-				c->st = c->q.st;
+			if (cont_check(c, x, &p->o))
 				return -1;
-			}
 			/* the simplified Newton correction the check's residual asks for */
 			if (newton_correction(c, x, p->o.G, DG, k, b))
 				return -1;
@@ -189,10 +201,8 @@ static int cont_newton(cont *c, cont_point *p, const constraint *k)
 static int exact_tangent(cont *c, cont_point *p)
 {
 	double G[2], DG[6], t[3];
-	if (dps_quarter_residual(&c->q, p->x, G, DG)) {
-		c->st = c->q.st;
+	if (cont_residual(c, p->x, G, DG))
 		return -1;
-	}
 	cross_tangent(DG, t);
 	if (t[0] * p->t[0] + t[1] * p->t[1] + t[2] * p->t[2] < 0)
 		for (int j = 0; j < 3; j++)
@@ -298,7 +308,7 @@ static int cont_land(cont *c, const dps_cont_opts *o, const cont_point *a, const
 		if (!((pa < v && v <= pb) || (pb <= v && v < pa)) || pb == pa)
 			continue;
 		/* beyond 64 crossings in one step the rest wait for smaller steps:
-		 * the step is at most CONT_DS_MAX, so that needs a denser list */
+		 * the step is at most DPS_CONT_DS_MAX, so that needs a denser list */
 		if (nl == sizeof l / sizeof l[0])
 			break;
 		size_t j = nl++;
@@ -521,9 +531,250 @@ static int end_candidate(int *have, cont_point *end, dps_fam_end *why, const con
 	return 1;
 }
 
-dps_status dps_family_follow(const dps_rods *r, const dps_cont_opts *o, int shooting,
-                             const dps_tol *tol, dps_control *ctl, dps_table **out,
-                             dps_table **fold_out, dps_fam_result *res)
+/* The step from p (prev the point before it, or NULL) into q: onto the
+ * next requested A1 (shooting, *landed = 1) when the prediction reaches it
+ * within ds, else ds along the family; *sg is its arclength.  Returns
+ * Newton's iterations when the step is taken, 0 when it is to be retried
+ * at half the step (Newton failed, or the tangent turned or the corrector
+ * moved too far: another family may be near), -1 when the integrator
+ * failed (c->st). */
+static int cont_step(cont *c, const dps_cont_opts *o, size_t nrows, const cont_point *p,
+                     const cont_point *prev, double ds, cont_point *q, double *sg, int *landed)
+{
+	predictor pr;
+	predictor_of(p, prev, &pr);
+	*q = *p;
+	double sg_land = 0;
+	if (c->shooting && nrows < o->nat) {
+		const double a = o->at[nrows];
+		if (prev && predict_hermite(p, prev, a, q->x)) {
+			sg_land = sqrt((q->x[0] - p->x[0]) * (q->x[0] - p->x[0]) + (q->x[1] - p->x[1]) * (q->x[1] - p->x[1])
+			               + (q->x[2] - p->x[2]) * (q->x[2] - p->x[2]));
+			if (!(sg_land <= ds))
+				sg_land = 0;
+		} else if ((sg_land = predict_landing(&pr, a, ds)) > 0)
+			predict(&pr, sg_land, q->x);
+	}
+	*landed = sg_land > 0;
+	*sg = *landed ? sg_land : ds;
+	if (!*landed)
+		predict(&pr, *sg, q->x);
+	constraint k = *landed ? on_coord(0, o->at[nrows])
+	                       : (constraint){.kind = CON_LINEAR, .n = {p->t[0], p->t[1], p->t[2]}, .coord = -1};
+	if (!*landed)
+		k.v = p->t[0] * q->x[0] + p->t[1] * q->x[1] + p->t[2] * q->x[2];
+	const double xp[3] = {q->x[0], q->x[1], q->x[2]};
+	const int it = cont_newton(c, q, &k);
+	if (it < 0 && c->st != DPS_OK)
+		return -1;
+	double cosang = 0, moved = 0;
+	if (it > 0) {
+		orient(q->t, p->t);
+		for (int j = 0; j < 3; j++) {
+			cosang += q->t[j] * p->t[j];
+			moved += (q->x[j] - xp[j]) * (q->x[j] - xp[j]);
+		}
+	}
+	if (it < 0 || cosang < CONT_COS_MIN || sqrt(moved) > *sg)
+		return 0;
+	q->s = p->s + *sg;
+	return cont_floquet(c, q) ? -1 : it;
+}
+
+/* The ends inside the step from p to q (arclength sg): the first fold in
+ * A1 (shooting), the loss of the fundamental, Eend; the earliest along the
+ * family replaces q, with its reason in *why and how well it is located
+ * in *err.  1 when the family ends there, 0 when it goes on, -1 when the
+ * integrator failed (c->st). */
+static int cont_ends(cont *c, const cont_point *p, cont_point *q, double sg, double Eend,
+                     dps_fam_end *why, double *err)
+{
+	int have_end = 0;
+	cont_point end;
+	const cont_event ends[2] = {EV_SLOPE_A1, EV_HARMONIC};
+	for (int i = !c->shooting; i < 2; i++)
+		if (changes_sign(event_value(c, ends[i], p), event_value(c, ends[i], q))) {
+			cont_point f;
+			double ferr;
+			if (cont_locate(c, ends[i], p, q, sg, &f, &ferr))
+				return -1;
+			if (end_candidate(&have_end, &end, why, &f, i ? DPS_FAM_HARMONIC : DPS_FAM_FOLD_A1))
+				*err = ferr;
+		}
+	if (rest_energy(c->r, q->x) >= Eend) {
+		/* the point exactly at Eend */
+		const constraint ke = {.kind = CON_ENERGY, .coord = -1, .v = Eend};
+		const double ea = rest_energy(c->r, p->x), eb = rest_energy(c->r, q->x);
+		const double th = (Eend - ea) / (eb - ea);
+		cont_point en = *q;
+		for (int j = 0; j < 3; j++)
+			en.x[j] = p->x[j] + th * (q->x[j] - p->x[j]);
+		if (cont_newton(c, &en, &ke) > 0 && cont_floquet(c, &en) == 0) {
+			orient(en.t, p->t);
+			en.s = p->s + th * sg;
+		} else if (c->st != DPS_OK)
+			return -1;
+		else
+			en = *q;
+		if (end_candidate(&have_end, &end, why, &en, DPS_FAM_ENERGY))
+			*err = 0;
+	}
+	if (have_end)
+		*q = end;
+	return have_end;
+}
+
+/* The events from p to q into ev (may be NULL) and the note: folds in
+ * A1, A2, E (not when shooting) and where the non-trivial Floquet pair
+ * leaves or rejoins the unit circle.  1 when the output parameter of
+ * foldby folds, at *fold_at; 0 when not; -1 when the integrator failed or
+ * the table is out of memory (c->st). */
+static int cont_events(cont *c, dps_cont_by foldby, const cont_point *p, const cont_point *q,
+                       dps_table *ev, cont_point *fold_at)
+{
+	int fold_here = 0;
+	*fold_at = *q;
+	for (int kp = EV_SLOPE_A1; kp <= EV_SLOPE_E && !c->shooting; kp++) {
+		if (!changes_sign(event_value(c, kp, p), event_value(c, kp, q)))
+			continue;
+		cont_point f;
+		double err;
+		if (cont_locate(c, kp, p, q, q->s - p->s, &f, &err))
+			return -1;
+		/* EV_SLOPE_A1, A2, E are DPS_CONT_A1, A2, E less one, and
+		 * DPS_CONT_EV_FOLD_A1, A2, E in that order */
+		if (event_add(c, ev, DPS_CONT_EV_FOLD_A1 + kp, f.x, err)) {
+			c->st = DPS_ENOMEM;
+			return -1;
+		}
+		if (kp == EV_SLOPE_E)
+			dps_note_add(c->ctl, "fold in E at E = %.6g, A1 = %.6g", rest_energy(c->r, f.x), f.x[0]);
+		else
+			dps_note_add(c->ctl, "fold in A%d at A%d = %.6g, E = %.6g", kp + 1, kp + 1, f.x[kp],
+			             rest_energy(c->r, f.x));
+		if ((dps_cont_by)(kp + 1) == foldby) {
+			fold_here = 1;
+			*fold_at = f;
+		}
+	}
+	if (c->mono && p->f.stable != q->f.stable) {
+		cont_point f;
+		double err;
+		if (cont_locate(c, EV_CIRCLE, p, q, q->s - p->s, &f, &err))
+			return -1;
+		const int plus = (q->f.stable ? p->f.z : q->f.z) > 0;
+		const int kind = q->f.stable ? (plus ? DPS_CONT_EV_STABLE_PLUS : DPS_CONT_EV_STABLE_MINUS)
+		                             : (plus ? DPS_CONT_EV_UNSTABLE_PLUS : DPS_CONT_EV_UNSTABLE_MINUS);
+		if (event_add(c, ev, kind, f.x, err)) {
+			c->st = DPS_ENOMEM;
+			return -1;
+		}
+		dps_note_add(c->ctl, q->f.stable ? "stable again at E = %.6g (%+g)" : "unstable from E = %.6g (through %+g)",
+		             rest_energy(c->r, f.x), plus ? 1.0 : -1.0);
+	}
+	return fold_here;
+}
+
+/* The rows of the step from p to q: every point (DPS_CONT_STEPS), the
+ * landing of shooting, or the requested values passed, on each side of a
+ * fold of the output parameter at fold_at.  Elast: Eend when q is the
+ * point landed on it.  -1 when the integrator failed (c->st) or the table
+ * is out of memory. */
+static int cont_output(cont *c, const dps_cont_opts *o, const cont_point *p, const cont_point *q,
+                       int landed, int ended, const cont_point *fold_at, int fold_here, double Elast,
+                       double *folds, dps_table *t)
+{
+	if (o->by == DPS_CONT_STEPS) {
+		*folds += fold_here;
+		return cont_emit(c, t, q, *folds);
+	}
+	if (c->shooting && landed && !ended)
+		return cont_emit(c, t, q, 0);
+	if (fold_here) {
+		/* the parameter turns inside the step: land on each side */
+		const int fail = cont_land(c, o, p, fold_at->x, *folds, NAN, t)
+		                 || cont_land(c, o, fold_at, q->x, *folds + 1, Elast, t);
+		++*folds;
+		return fail ? -1 : 0;
+	}
+	return cont_land(c, o, p, q->x, *folds, Elast, t);
+}
+
+/* Follow from p (on the family, its tangent oriented) until an end:
+ * *e filled but for its x, E, steps and worst.  Returns DPS_OK, or why
+ * the follower stopped short (interrupted, integrator, memory). */
+static dps_status cont_loop(cont *c, const dps_cont_opts *o, double Eend, cont_point *p, dps_table *t,
+                            dps_table *ev, dps_fam_result *e)
+{
+	const dps_cont_by foldby = o->by == DPS_CONT_STEPS ? DPS_CONT_A1 : o->by;
+	double folds = 0, ds = o->ds;
+	cont_point prev;
+	int have_prev = 0;
+	size_t reported = 0;   /* shooting: the rows progress was told of */
+	e->why = DPS_FAM_LIMIT;
+	for (e->steps = 0; e->steps < o->maxsteps; e->steps++) {
+		if (dps_interrupted(c->ctl))
+			return DPS_EINTERRUPTED;
+		if (c->shooting && t->nrows == o->nat) {
+			report_rows(c->ctl, t, o->nat, &reported);
+			e->why = DPS_FAM_DONE;
+			break;
+		}
+		cont_point q;
+		double sg;
+		int landed;
+		const int it = cont_step(c, o, t->nrows, p, have_prev ? &prev : NULL, ds, &q, &sg, &landed);
+		if (it < 0)
+			return c->st;
+		if (it == 0) {
+			ds = fmin(ds, sg) * 0.5;
+			if (ds < CONT_DS_MIN) {
+				e->why = DPS_FAM_STEP;
+				break;
+			}
+			continue;
+		}
+		dps_fam_end why = DPS_FAM_ENERGY;
+		double end_err = 0;
+		const int ended = cont_ends(c, p, &q, sg, Eend, &why, &end_err);
+		if (ended < 0)
+			return c->st;
+		cont_point fold_at;
+		const int fold_here = cont_events(c, foldby, p, &q, ev, &fold_at);
+		if (fold_here < 0)
+			return c->st;
+		const double Elast = ended && why == DPS_FAM_ENERGY ? Eend : NAN;
+		if (cont_output(c, o, p, &q, landed, ended, &fold_at, fold_here, Elast, &folds, t))
+			return c->st != DPS_OK ? c->st : DPS_ENOMEM;
+		prev = *p;
+		have_prev = 1;
+		*p = q;
+		/* shooting: once per requested point found */
+		if (c->ctl && c->ctl->progress && !c->shooting)
+			c->ctl->progress(c->ctl->ud, e->steps + 1, o->maxsteps);
+		if (c->shooting)
+			report_rows(c->ctl, t, o->nat, &reported);
+		if (ended) {
+			e->why = why;
+			e->err = end_err;
+			break;
+		}
+		if (p->x[2] > DPS_CONT_PERIOD_MAX) {
+			e->why = DPS_FAM_PERIOD;
+			break;
+		}
+		if (fabs(p->x[0]) > CONT_AMPLITUDE_MAX || fabs(p->x[1]) > CONT_AMPLITUDE_MAX) {
+			e->why = DPS_FAM_AMPLITUDE;
+			break;
+		}
+		if (it <= CONT_EASY)
+			ds = fmin(ds * CONT_GROW, DPS_CONT_DS_MAX);
+	}
+	return DPS_OK;
+}
+
+dps_status dps_cont_begin(const dps_rods *r, const dps_cont_opts *o, int shooting, dps_control *ctl,
+                          dps_table **out, dps_table **fold_out, double *Eend)
 {
 	*out = NULL;
 	if (fold_out)
@@ -535,20 +786,39 @@ dps_status dps_family_follow(const dps_rods *r, const dps_cont_opts *o, int shoo
 		return DPS_EPARAM;
 	dps_levels lv;
 	dps_levels_of(r, &lv);
-	const double Eend = isnan(o->Eend) ? dps_levels_saddle(&lv) : o->Eend;
-	if (!(Eend > lv.Emin && Eend <= lv.Emax))
+	*Eend = isnan(o->Eend) ? dps_levels_saddle(&lv) : o->Eend;
+	if (!(*Eend > lv.Emin && *Eend <= lv.Emax))
 		return DPS_EPARAM;
 	for (size_t i = 0; o->by != DPS_CONT_STEPS && i < o->nat; i++)
 		if (!isfinite(o->at[i]) || (shooting && (!(o->at[i] > 0) || (i > 0 && !(o->at[i] > o->at[i - 1])))))
 			return DPS_EPARAM;
-	dps_linear lm;
-	dps_linear_modes(r, &lm);
-	const double b = lm.ratio[o->mode - 1];
-	cont c = {.r = r, .ctl = ctl, .Tlin = 2.0 * DPS_PI / lm.omega[o->mode - 1], .shooting = shooting,
-	          .st = DPS_OK};
-	dps_status st = dps_quarter_new(&c.q, r, c.Tlin, tol, dps_integrator_of(ctl), ctl);
+	return DPS_OK;
+}
+
+/* The seed corrected onto the family into p, its tangent along seed->t;
+ * -1 when Newton fails there (c->st says if the integrator failed). */
+static int cont_seed(cont *c, const dps_fam_seed *seed, cont_point *p)
+{
+	*p = (cont_point){.x = {seed->x[0], seed->x[1], seed->x[2]}};
+	constraint k = {.kind = CON_LINEAR, .n = {seed->t[0], seed->t[1], seed->t[2]}, .coord = -1,
+	                .v = seed->t[0] * seed->x[0] + seed->t[1] * seed->x[1] + seed->t[2] * seed->x[2]};
+	if (seed->hold >= 0)
+		k = on_coord(seed->hold, seed->x[seed->hold]);
+	if (cont_newton(c, p, &k) < 0 || cont_floquet(c, p))
+		return -1;
+	orient(p->t, seed->t);
+	return 0;
+}
+
+dps_status dps_cont_follow(const dps_rods *r, const dps_cont_opts *o, int shooting, double Tlin,
+                           const dps_fam_seed *seed, const dps_fam_residual *res, const dps_tol *tol,
+                           dps_control *ctl, dps_table **out, dps_table **fold_out, dps_fam_result *end)
+{
+	double Eend;
+	dps_status st = dps_cont_begin(r, o, shooting, ctl, out, fold_out, &Eend);
 	if (st != DPS_OK)
 		return st;
+	cont c = {.r = r, .res = res, .ctl = ctl, .Tlin = Tlin, .shooting = shooting, .st = DPS_OK};
 	if (!shooting)
 		st = dps_integ_new_system(r, tol, DPS_INTEGRATOR_CVODE, DPS_TANGENT_DIM, dps_tangent_rhs,
 		                          &c.mono);
@@ -556,252 +826,45 @@ dps_status dps_family_follow(const dps_rods *r, const dps_cont_opts *o, int shoo
 	dps_table *ev = fold_out && t ? dps_table_new(6, event_cols) : NULL;
 	if (st == DPS_OK && (!t || (fold_out && !ev)))
 		st = DPS_ENOMEM;
-	if (st != DPS_OK)
-		goto done;
-	/* the linear mode (Eq. 16) at amplitude DPS_CONT_START, A1 held fixed;
-	 * shooting starts at the first requested A1 when it is smaller */
-	double A1_0 = DPS_CONT_START / sqrt(1 + b * b);
-	if (shooting)
-		A1_0 = fmin(A1_0, o->at[0]);
-	cont_point p = {.x = {A1_0, b * A1_0, 1.0}};
-	const constraint k0 = on_coord(0, A1_0);
-	if (cont_newton(&c, &p, &k0) < 0 || cont_floquet(&c, &p)) {
+	cont_point p;
+	if (st == DPS_OK && cont_seed(&c, seed, &p))
 		st = c.st != DPS_OK ? c.st : DPS_ESOLVER;
-		if (st == DPS_ESOLVER)
-			dps_note_add(ctl, "mode %d: Newton found no orbit at the linear mode's A1 = %.3g (Eq. 16)", o->mode,
-			             A1_0);
-		goto done;
-	}
-	if (p.t[0] + b * p.t[1] < 0)
-		for (int j = 0; j < 3; j++)
-			p.t[j] = -p.t[j];
-	if ((o->by == DPS_CONT_STEPS || (shooting && A1_0 == o->at[0])) && cont_emit(&c, t, &p, 0)) {
+	/* shooting's first point is a row only when it is the first asked */
+	if (st == DPS_OK && (o->by == DPS_CONT_STEPS || (shooting && p.x[0] == o->at[0]))
+	    && cont_emit(&c, t, &p, 0))
 		st = DPS_ENOMEM;
-		goto done;
-	}
-	const dps_cont_by foldby = o->by == DPS_CONT_STEPS ? DPS_CONT_A1 : o->by;
-	double folds = 0;
-	double ds = o->ds;
 	dps_fam_result e = {.why = DPS_FAM_LIMIT};
-	cont_point prev;
-	int have_prev = 0;
-	size_t reported = 0;   /* shooting: the rows progress was told of */
-	size_t step;
-	for (step = 0; step < o->maxsteps; step++) {
-		if (dps_interrupted(ctl)) {
-			st = DPS_EINTERRUPTED;
-			goto done;
+	if (st == DPS_OK)
+		st = cont_loop(&c, o, Eend, &p, t, ev, &e);
+	if (st == DPS_OK) {
+		for (int j = 0; j < 3; j++)
+			e.x[j] = p.x[j];
+		e.E = rest_energy(r, p.x);
+		e.worst = c.worst;
+		e.worst_A1 = c.worst_A1;
+		if (e.why == DPS_FAM_HARMONIC) {
+			e.coord = p.o.p1[1] < p.o.p1[0];
+			e.harmonic = res->overtone(res->ud, &p.o, e.coord);
 		}
-		if (shooting && t->nrows == o->nat) {
-			report_rows(ctl, t, o->nat, &reported);
-			e.why = DPS_FAM_DONE;
-			break;
-		}
-		/* the step: onto the next requested A1 (shooting) when the
-		 * prediction reaches it within ds, else ds along the family */
-		predictor pr;
-		predictor_of(&p, have_prev ? &prev : NULL, &pr);
-		cont_point q = p;
-		double sg_land = 0;
-		if (shooting && t->nrows < o->nat) {
-			const double a = o->at[t->nrows];
-			if (have_prev && predict_hermite(&p, &prev, a, q.x)) {
-				sg_land = sqrt((q.x[0] - p.x[0]) * (q.x[0] - p.x[0]) + (q.x[1] - p.x[1]) * (q.x[1] - p.x[1])
-				               + (q.x[2] - p.x[2]) * (q.x[2] - p.x[2]));
-				if (!(sg_land <= ds))
-					sg_land = 0;
-			} else if ((sg_land = predict_landing(&pr, a, ds)) > 0)
-				predict(&pr, sg_land, q.x);
-		}
-		const double sg = sg_land > 0 ? sg_land : ds;
-		if (!(sg_land > 0))
-			predict(&pr, sg, q.x);
-		constraint k = sg_land > 0 ? on_coord(0, o->at[t->nrows])
-		                           : (constraint){.kind = CON_LINEAR, .n = {p.t[0], p.t[1], p.t[2]}, .coord = -1};
-		if (!(sg_land > 0))
-			k.v = p.t[0] * q.x[0] + p.t[1] * q.x[1] + p.t[2] * q.x[2];
-		const double xp[3] = {q.x[0], q.x[1], q.x[2]};
-		int it = cont_newton(&c, &q, &k);
-		if (it < 0 && c.st != DPS_OK) {
-			st = c.st;
-			goto done;
-		}
-		double cosang = 0, moved = 0;
-		if (it > 0) {
-			orient(q.t, p.t);
-			for (int j = 0; j < 3; j++) {
-				cosang += q.t[j] * p.t[j];
-				moved += (q.x[j] - xp[j]) * (q.x[j] - xp[j]);
-			}
-		}
-		if (it < 0 || cosang < CONT_COS_MIN || sqrt(moved) > sg) {
-			ds = fmin(ds, sg) * 0.5;
-			if (ds < CONT_DS_MIN) {
-				e.why = DPS_FAM_STEP;
-				break;
-			}
-			continue;
-		}
-		q.s = p.s + sg;
-		if (cont_floquet(&c, &q)) {
-			st = c.st;
-			goto done;
-		}
-		/* the ends inside the step: the first fold in A1 (shooting), the
-		 * loss of the fundamental, Eend; the earliest along the family
-		 * becomes the step's end */
-		int have_end = 0;
-		cont_point end;
-		double end_err = 0;
-		dps_fam_end why = DPS_FAM_ENERGY;
-		const cont_event ends[2] = {EV_SLOPE_A1, EV_HARMONIC};
-		for (int i = !shooting; i < 2; i++)
-			if (changes_sign(event_value(&c, ends[i], &p), event_value(&c, ends[i], &q))) {
-				cont_point f;
-				double err;
-				if (cont_locate(&c, ends[i], &p, &q, sg, &f, &err)) {
-					st = c.st;
-					goto done;
-				}
-				if (end_candidate(&have_end, &end, &why, &f, i ? DPS_FAM_HARMONIC : DPS_FAM_FOLD_A1))
-					end_err = err;
-			}
-		if (rest_energy(r, q.x) >= Eend) {
-			/* the point exactly at Eend */
-			const constraint ke = {.kind = CON_ENERGY, .coord = -1, .v = Eend};
-			const double ea = rest_energy(r, p.x), eb = rest_energy(r, q.x);
-			const double th = (Eend - ea) / (eb - ea);
-			cont_point en = q;
-			for (int j = 0; j < 3; j++)
-				en.x[j] = p.x[j] + th * (q.x[j] - p.x[j]);
-			if (cont_newton(&c, &en, &ke) > 0 && cont_floquet(&c, &en) == 0) {
-				orient(en.t, p.t);
-				en.s = p.s + th * sg;
-			} else if (c.st != DPS_OK) {
-				st = c.st;
-				goto done;
-			} else
-				en = q;
-			if (end_candidate(&have_end, &end, &why, &en, DPS_FAM_ENERGY))
-				end_err = 0;
-		}
-		if (have_end)
-			q = end;
-		/* folds: a sign change of dA1/ds, dA2/ds, dE/ds along the family */
-		int fold_here = 0;
-		cont_point fold_at = q;
-		for (int kp = EV_SLOPE_A1; kp <= EV_SLOPE_E && !shooting; kp++) {
-			if (!changes_sign(event_value(&c, kp, &p), event_value(&c, kp, &q)))
-				continue;
-			cont_point f;
-			double err;
-			if (cont_locate(&c, kp, &p, &q, q.s - p.s, &f, &err)) {
-				st = c.st;
-				goto done;
-			}
-			if (event_add(&c, ev, kp + 1, f.x, err)) {
-				st = DPS_ENOMEM;
-				goto done;
-			}
-			if (kp == EV_SLOPE_E)
-				dps_note_add(ctl, "fold in E at E = %.6g, A1 = %.6g", rest_energy(r, f.x), f.x[0]);
-			else
-				dps_note_add(ctl, "fold in A%d at A%d = %.6g, E = %.6g", kp + 1, kp + 1, f.x[kp],
-				             rest_energy(r, f.x));
-			/* EV_SLOPE_A1, A2, E are DPS_CONT_A1, A2, E less one */
-			if ((dps_cont_by)(kp + 1) == foldby) {
-				fold_here = 1;
-				fold_at = f;
-			}
-		}
-		/* where the non-trivial pair leaves or rejoins the unit circle */
-		if (c.mono && p.f.stable != q.f.stable) {
-			cont_point f;
-			double err;
-			if (cont_locate(&c, EV_CIRCLE, &p, &q, q.s - p.s, &f, &err)) {
-				st = c.st;
-				goto done;
-			}
-			const int plus = (q.f.stable ? p.f.z : q.f.z) > 0;
-			if (event_add(&c, ev, (q.f.stable ? 6 : 4) + !plus, f.x, err)) {
-				st = DPS_ENOMEM;
-				goto done;
-			}
-			dps_note_add(ctl, q.f.stable ? "stable again at E = %.6g (%+g)" : "unstable from E = %.6g (through %+g)",
-			             rest_energy(r, f.x), plus ? 1.0 : -1.0);
-		}
-		const double Elast = have_end && why == DPS_FAM_ENERGY ? Eend : NAN;
-		int fail = 0;
-		if (o->by == DPS_CONT_STEPS) {
-			folds += fold_here;
-			fail = cont_emit(&c, t, &q, folds);
-		} else if (shooting && sg_land > 0 && !have_end)
-			fail = cont_emit(&c, t, &q, 0);
-		else if (fold_here) {
-			/* the parameter turns inside the step: land on each side */
-			fail = cont_land(&c, o, &p, fold_at.x, folds, NAN, t)
-			       || cont_land(&c, o, &fold_at, q.x, folds + 1, Elast, t);
-			folds++;
-		} else
-			fail = cont_land(&c, o, &p, q.x, folds, Elast, t);
-		if (fail) {
-			st = c.st != DPS_OK ? c.st : DPS_ENOMEM;
-			goto done;
-		}
-		prev = p;
-		have_prev = 1;
-		p = q;
-		/* shooting: once per requested point found */
-		if (ctl && ctl->progress && !shooting)
-			ctl->progress(ctl->ud, step + 1, o->maxsteps);
-		if (shooting)
-			report_rows(ctl, t, o->nat, &reported);
-		if (have_end) {
-			e.why = why;
-			e.err = end_err;
-			break;
-		}
-		if (p.x[2] > DPS_CONT_PERIOD_MAX) {
-			e.why = DPS_FAM_PERIOD;
-			break;
-		}
-		if (fabs(p.x[0]) > CONT_AMPLITUDE_MAX || fabs(p.x[1]) > CONT_AMPLITUDE_MAX) {
-			e.why = DPS_FAM_AMPLITUDE;
-			break;
-		}
-		if (it <= CONT_EASY)
-			ds = fmin(ds * CONT_GROW, CONT_DS_MAX);
+		if (event_add(&c, ev, DPS_CONT_EV_END, p.x, e.err))
+			st = DPS_ENOMEM;
 	}
-	for (int j = 0; j < 3; j++)
-		e.x[j] = p.x[j];
-	e.E = rest_energy(r, p.x);
-	e.steps = step;
-	e.worst = c.worst;
-	e.worst_A1 = c.worst_A1;
-	if (e.why == DPS_FAM_HARMONIC) {
-		e.coord = p.o.p1[1] < p.o.p1[0];
-		e.harmonic = dps_quarter_dominant(&c.q, &p.o, e.coord);
+	if (st == DPS_OK) {
+		if (end)
+			*end = e;
+		/* the end goes first so that a long list of folds cannot crowd it out */
+		if (ctl) {
+			ctl->row_err = e.worst;
+			ctl->row_err_A1 = e.worst_A1;
+			char rest[sizeof ctl->note], why[100];
+			snprintf(rest, sizeof rest, "%s", ctl->note);
+			dps_note_clear(ctl);
+			dps_note_add(ctl, "mode %d ends at E = %.6g: %s after %zu steps", o->mode, e.E,
+			             dps_fam_end_string(&e, why, sizeof why), e.steps);
+			if (rest[0])
+				dps_note_add(ctl, "%s", rest);
+		}
 	}
-	if (event_add(&c, ev, 0, p.x, e.err)) {
-		st = DPS_ENOMEM;
-		goto done;
-	}
-	if (res)
-		*res = e;
-	/* the end goes first so that a long list of folds cannot crowd it out */
-	if (ctl) {
-		ctl->row_err = e.worst;
-		ctl->row_err_A1 = e.worst_A1;
-		char rest[sizeof ctl->note], why[100];
-		snprintf(rest, sizeof rest, "%s", ctl->note);
-		dps_note_clear(ctl);
-		dps_note_add(ctl, "mode %d ends at E = %.6g: %s after %zu steps", o->mode, e.E,
-		             dps_fam_end_string(&e, why, sizeof why), step);
-		if (rest[0])
-			dps_note_add(ctl, "%s", rest);
-	}
-done:
-	dps_quarter_free(&c.q);
 	dps_integ_free(c.mono, ctl);
 	if (st != DPS_OK && st != DPS_EINTERRUPTED) {
 		dps_table_free(t);
@@ -814,10 +877,4 @@ done:
 	else
 		dps_table_free(ev);
 	return st;
-}
-
-dps_status dps_nnm_continue(const dps_rods *r, const dps_cont_opts *o, const dps_tol *tol,
-                            dps_control *ctl, dps_table **out, dps_table **fold_out)
-{
-	return dps_family_follow(r, o, 0, tol, ctl, out, fold_out, NULL);
 }
