@@ -1,7 +1,11 @@
-/* dps_core.h: the whole public API of the numerical core.
- * The core knows nothing of text, terminals or the language: every function
- * returns a dps_status and fills caller-owned results.  Equation numbers are
- * those of "Normal modes of a double pendulum at low energy levels". */
+/* dps_core.h: the public API of the numerical core for the model and the
+ * paper's analyses; the others have headers of their own beside it:
+ * approx.h (Lindstedt-Poincare, harmonic balance), floquet.h (Jacobian,
+ * monodromy, Floquet multipliers), continuation.h (the NNM families
+ * continued), frequency_energy.h, lyapunov.h.  The core knows nothing of
+ * text, terminals or the language: every function returns a dps_status and
+ * fills caller-owned results.  Equation numbers are those of "Normal modes
+ * of a double pendulum at low energy levels". */
 #ifndef DPS_CORE_H
 #define DPS_CORE_H
 
@@ -190,7 +194,7 @@ dps_status dps_fscan(const dps_rods *r, double A1, const double *A2, size_t n,
  * that passes phi = psi = 0 at its quarter period tau (f(A2) = 0 of Sec.
  * 3.2.1, at the quarter period, as an equation in A2 and tau together),
  * the orbit of the family followed continuously from the linear mode
- * (Eq. 16) by the continuation of beyond.h, landed on each |A1| in
+ * (Eq. 16) by the continuation of continuation.h, landed on each |A1| in
  * increasing order with whatever steps it takes between them.  Columns A1
  * A2 omega period (= 4 tau), then E (energy of the orbit), return_err
  * (largest |y(period) - y(0)| of the four states) and dE (|E(period) -

@@ -11,7 +11,7 @@
 #ifndef DPS_FAMILY_H
 #define DPS_FAMILY_H
 
-#include "core/beyond.h"
+#include "core/continuation.h"
 
 /* Why a family ended. */
 typedef enum {

@@ -1,9 +1,9 @@
 /* floquet.c: Floquet multipliers of periodic orbits from the monodromy
- * matrix (the symplectic characteristic polynomial of beyond.h), and the
+ * matrix (the symplectic characteristic polynomial of floquet.h), and the
  * multipliers of the NNM orbits that dps_nnm finds by shooting. */
 #include <math.h>
 
-#include "core/beyond.h"
+#include "core/floquet.h"
 #include "core/control.h"
 #include "core/gauss.h"
 

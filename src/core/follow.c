@@ -9,6 +9,7 @@
 
 #include "core/control.h"
 #include "core/family.h"
+#include "core/floquet.h"
 #include "core/gauss.h"
 #include "core/roots.h"
 #include "core/variational.h"

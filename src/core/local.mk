@@ -6,7 +6,7 @@ src_core_libdpscore_a_SOURCES = \
 	src/core/control.c src/core/control.h \
 	src/core/table.c src/core/table.h \
 	src/core/model.c src/core/model.h \
-	src/core/linear.c src/core/linear.h \
+	src/core/linear.c \
 	src/core/roots.c src/core/roots.h \
 	src/core/gauss.c src/core/gauss.h \
 	src/core/integrate.c src/core/integrate.h \

@@ -1,9 +1,10 @@
 /* lyapunov.c: the largest Lyapunov exponent of orbits from rest over a grid
  * of (E, psi0), from one deviation vector integrated with the orbit and
- * renormalised on the energy surface (beyond.h). */
+ * renormalised on the energy surface (lyapunov.h), the cells spread over
+ * threads by the parallel map (parallel.h). */
 #include <math.h>
 
-#include "core/beyond.h"
+#include "core/lyapunov.h"
 #include "core/parallel.h"
 #include "core/variational.h"
 

@@ -3,7 +3,7 @@
  * built from it. */
 #include <math.h>
 
-#include "core/beyond.h"
+#include "core/floquet.h"
 #include "core/model.h"
 #include "core/integrate.h"
 #include "core/variational.h"

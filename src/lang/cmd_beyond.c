@@ -1,4 +1,5 @@
-/* cmd_beyond.c: the commands beyond the paper (core/beyond.h): floquet,
+/* cmd_beyond.c: the commands beyond the paper (core/floquet.h,
+ * continuation.h, frequency_energy.h, lyapunov.h): floquet,
  * nnmcont, nnmfolds, fep, lyapunov: argument checks, then the core. */
 #include <math.h>
 #include <stdint.h>
@@ -6,7 +7,10 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "core/beyond.h"
+#include "core/continuation.h"
+#include "core/floquet.h"
+#include "core/frequency_energy.h"
+#include "core/lyapunov.h"
 #include "lang/analysis.h"
 
 /* Amplitudes inside (-pi, pi), as for nnm (Sect. 2.2). */

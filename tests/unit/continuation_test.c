@@ -1,11 +1,12 @@
 /* continuation_test.c: pseudo-arclength continuation of the NNM families
- * (beyond.h) against dps_nnm's shooting, through folds where shooting in A1
+ * (continuation.h) against dps_nnm's shooting, through folds where shooting in A1
  * stops, the end at Esep (Eq. 11), and interruption. */
 #include <math.h>
 #include <signal.h>
 #include <string.h>
 
-#include "core/beyond.h"
+#include "core/continuation.h"
+#include "core/frequency_energy.h"
 #include "check.h"
 #include "reference.h"
 

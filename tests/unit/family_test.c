@@ -11,7 +11,6 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "core/beyond.h"
 #include "core/family.h"
 #include "check.h"
 #include "reference.h"

@@ -1,9 +1,9 @@
 /* floquet_test.c: the variational equations and the Floquet multipliers of
- * beyond.h: the Jacobian against differences of Eqs. (6)-(7), the linear
+ * floquet.h: the Jacobian against differences of Eqs. (6)-(7), the linear
  * limit of the multipliers, the trivial pair and symplecticity of M. */
 #include <math.h>
 
-#include "core/beyond.h"
+#include "core/floquet.h"
 #include "check.h"
 #include "reference.h"
 

@@ -1,9 +1,10 @@
-/* lyapunov_test.c: the largest Lyapunov exponent (beyond.h) of a regular
+/* lyapunov_test.c: the largest Lyapunov exponent (lyapunov.h) of a regular
  * and a chaotic orbit of mu = lambda = 1 (the maps of Fig. 3 at E = -1.9
  * and E = -0.8), and the frequency-energy rows of dps_fep. */
 #include <math.h>
 
-#include "core/beyond.h"
+#include "core/frequency_energy.h"
+#include "core/lyapunov.h"
 #include "check.h"
 
 static const dps_tol tol = {DPS_RTOL_DEFAULT, DPS_ATOL_DEFAULT};

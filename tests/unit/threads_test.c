@@ -5,7 +5,7 @@
 #include <math.h>
 #include <string.h>
 
-#include "core/beyond.h"
+#include "core/lyapunov.h"
 #include "check.h"
 
 static int same(const dps_table *a, const dps_table *b)

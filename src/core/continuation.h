@@ -1,52 +1,10 @@
-/* beyond.h: the analyses past the paper's Sect. 3.2.1: the variational
- * equations of Eqs. (6)-(7), monodromy matrices and Floquet multipliers,
- * pseudo-arclength continuation of the NNM families, frequency-energy data
- * and a largest-Lyapunov-exponent map.  Same conventions as dps_core.h. */
-#ifndef DPS_BEYOND_H
-#define DPS_BEYOND_H
+/* continuation.h: pseudo-arclength continuation of the NNM families, with
+ * their folds, stability changes and ends (follow.c, family.c).  Same
+ * conventions as dps_core.h. */
+#ifndef DPS_CONTINUATION_H
+#define DPS_CONTINUATION_H
 
 #include "core/dps_core.h"
-
-/* J = d(dps_rhs)/dy at y, 4 x 4 row-major: the linearisation of Eqs. (6)-(7). */
-void dps_rhs_jacobian(const dps_rods *r, const double y[4], double J[16]);
-
-/* Monodromy matrix M = dy(T)/dy(0) (4 x 4 row-major) of the orbit from y0
- * over [0, T], from the variational equations integrated with the orbit
- * (a 20-dimensional system).  yT (may be NULL) receives y(T). */
-dps_status dps_monodromy(const dps_rods *r, const double y0[4], double T, const dps_tol *tol,
-                         dps_control *ctl, double M[16], double yT[4]);
-
-/* Floquet multipliers of a periodic orbit of this 2-DOF Hamiltonian system
- * from its monodromy matrix.  M is symplectic (in canonical coordinates,
- * and similar to it in ours), so its characteristic polynomial is
- * l^4 - a l^3 + b l^2 - a l + 1 with a = tr M, b = (a^2 - tr M^2)/2; with
- * z = l + 1/l it is l^2 (z^2 - a z + b - 2).  One root z is the trivial
- * pair (z = 2, l = 1 twice, the flow direction and the energy), the other
- * z_n = 2 cos(theta) the non-trivial pair. */
-typedef struct {
-	double z_trivial;      /* the root nearer to 2 (a check: it should be 2) */
-	double z;              /* the non-trivial root a - 2: |z| <= 2 on the unit circle */
-	double re[4], im[4];   /* multipliers: [0], [1] the trivial pair, [2], [3] the other */
-	int stable;            /* the non-trivial pair on the unit circle within DPS_FLOQUET_TOL */
-} dps_floquet;
-
-/* |l| - 1 of the non-trivial pair up to which the orbit counts as stable.
- * The pair is a double root at z = +-2, so an error e in M moves it off
- * the unit circle by sqrt(e): 1e-4 covers e ~ 1e-9 of the integration. */
-#define DPS_FLOQUET_TOL 1e-4
-
-void dps_floquet_of(const double M[16], dps_floquet *f);
-
-/* Columns of dps_floquet_nnm: A1 A2 omega period re1 im1 re2 im2 stable
- * z trivial_err (|z_trivial - 2|) det_err (|det M - 1|).  Orbits are those
- * of dps_nnm (same arguments, same DPS_EBRANCH end, same ctl->note, and
- * see DPS_FLOQUET_ERR); the multipliers (re1, im1), (re2, im2) are the
- * non-trivial pair. */
-dps_status dps_floquet_nnm(const dps_rods *r, int mode, const double *A1, size_t n,
-                           const dps_tol *tol, dps_control *ctl, dps_table **out);
-/* An orbit whose trivial_err or det_err is over this has its multipliers
- * named in ctl->note as good to that only. */
-#define DPS_FLOQUET_ERR 1e-9
 
 /* Pseudo-arclength continuation of NNM family `mode` (1 or 2): orbits
  * from rest at (A1, A2) through phi = psi = 0 at T/4 (the quarter-period
@@ -127,30 +85,5 @@ dps_status dps_nnm_continue(const dps_rods *r, const dps_cont_opts *o, const dps
  * ctl->note: its A1 .. omega are off by about err times their rates along
  * the family. */
 #define DPS_CONT_EVENT_ERR 1e-9
-
-/* Frequency-energy data: both families landed on each E[i] (Emin < E <
- * Esep), columns mode E omega stable rho p q A1 A2 period.  rho is the
- * other family's frequency at the same energy over this orbit's frequency
- * (omega_NNM2(E)/omega for mode 1, omega_NNM1(E)/omega for mode 2; the
- * other family's first orbit at E, before any fold in E; nan where that
- * family has ended below E): internal resonance is where they are
- * commensurate at one energy.  p, q (gcd 1, both <= 5) is set on the row
- * where rho passes p/q from the previous row of the same mode (the first
- * row from the linear ratio of Eq. 15), else 0, 0.  A family folding in E
- * gives several rows per E.  ctl->note names rows good to less than 1e-10
- * (else it is empty). */
-dps_status dps_fep(const dps_rods *r, const double *E, size_t n, const dps_tol *tol,
-                   dps_control *ctl, dps_table **out);
-
-/* Largest Lyapunov exponent from the variational equations, with the
- * deviation renormalised every DPS_LYAP_RENORM time units and projected at
- * each renormalisation onto the tangent space of the energy surface
- * (its component along grad E removed).  Orbits from rest, phi0 from Eq. (8)
- * (dps_phi0_from_energy) for each (E[i], psi0[j]), E outer.  Columns
- * E psi0 phi0 lambda_max dE; phi0 = lambda_max = nan where no phi0 exists. */
-#define DPS_LYAP_RENORM 1.0
-dps_status dps_lyapunov(const dps_rods *r, const double *E, size_t nE, const double *psi0,
-                        size_t npsi, double tend, const dps_tol *tol, dps_control *ctl,
-                        dps_table **out);
 
 #endif

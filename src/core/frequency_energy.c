@@ -1,12 +1,14 @@
-/* fep.c: frequency-energy data of both NNM families (beyond.h): each
- * family continued and landed on the requested energies, with its
- * stability and the internal resonances p:q it passes, where its frequency
- * and the other family's at the same energy are in the ratio q:p. */
+/* frequency_energy.c: frequency-energy data of both NNM families
+ * (frequency_energy.h): each family continued and landed on the requested
+ * energies, with its stability and the internal resonances p:q it passes,
+ * where its frequency and the other family's at the same energy are in the
+ * ratio q:p. */
 #include <math.h>
 #include <stdio.h>
 
 #include "core/control.h"
 #include "core/family.h"
+#include "core/frequency_energy.h"
 
 static int gcd(int a, int b)
 {

@@ -1,0 +1,23 @@
+/* frequency_energy.h: frequency-energy data of both NNM families, built on
+ * their continuation (frequency_energy.c).  Same conventions as
+ * dps_core.h. */
+#ifndef DPS_FREQUENCY_ENERGY_H
+#define DPS_FREQUENCY_ENERGY_H
+
+#include "core/dps_core.h"
+
+/* Frequency-energy data: both families landed on each E[i] (Emin < E <
+ * Esep), columns mode E omega stable rho p q A1 A2 period.  rho is the
+ * other family's frequency at the same energy over this orbit's frequency
+ * (omega_NNM2(E)/omega for mode 1, omega_NNM1(E)/omega for mode 2; the
+ * other family's first orbit at E, before any fold in E; nan where that
+ * family has ended below E): internal resonance is where they are
+ * commensurate at one energy.  p, q (gcd 1, both <= 5) is set on the row
+ * where rho passes p/q from the previous row of the same mode (the first
+ * row from the linear ratio of Eq. 15), else 0, 0.  A family folding in E
+ * gives several rows per E.  ctl->note names rows good to less than 1e-10
+ * (else it is empty). */
+dps_status dps_fep(const dps_rods *r, const double *E, size_t n, const dps_tol *tol,
+                   dps_control *ctl, dps_table **out);
+
+#endif
