@@ -17,6 +17,13 @@
 /* pi, since M_PI is not ISO C (-std=c11 hides it without _DEFAULT_SOURCE). */
 #define DPS_PI 3.14159265358979323846
 
+/* The limits the core holds its callers to are these constants, for a
+ * caller to check against and to quote (help's "limits"): DPS_TABLE_MAX_CELLS
+ * (table.h), DPS_RODS_MIN and DPS_RODS_MAX, DPS_ANGLE_MAX and
+ * DPS_VELOCITY_MAX, DPS_THREADS_MAX (below), DPS_CONT_DS_MAX
+ * (continuation.h), DPS_HB_MAX_HARMONICS (approx.h); amplitudes stay
+ * below DPS_PI. */
+
 /* Status codes; dps_status_string() gives each a lower-case phrase. */
 typedef enum {
 	DPS_OK = 0,
