@@ -51,18 +51,19 @@ typedef struct {
 static dps_status run_item(worker *wk, size_t i, dps_control *wctl)
 {
 	const dps_rows_job *job = wk->q->job;
+	double *info = wk->q->info ? wk->q->info + i * job->ninfo : NULL;
+	wk->q->worker[i] = (unsigned char)wk->w;
+	wk->q->count[i] = 0;
+	for (size_t k = 0; info && k < job->ninfo; k++)
+		info[k] = NAN;
 	if (!wk->have_state) {
 		dps_status st = job->worker_new ? job->worker_new(wk->q->ud, &wk->state) : DPS_OK;
 		if (st != DPS_OK)
 			return st;
 		wk->have_state = 1;
 	}
-	double *info = wk->q->info ? wk->q->info + i * job->ninfo : NULL;
-	for (size_t k = 0; info && k < job->ninfo; k++)
-		info[k] = NAN;
 	const size_t before = wk->rows->nrows;
 	dps_status st = job->item(wk->q->ud, wk->state, i, wk->rows, info, wctl);
-	wk->q->worker[i] = (unsigned char)wk->w;
 	wk->q->count[i] = (uint32_t)(wk->rows->nrows - before);
 	return st;
 }

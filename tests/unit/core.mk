@@ -28,3 +28,6 @@ TESTS += tests/unit/threads_test
 TESTS += tests/unit/cvode_tests.sh
 EXTRA_DIST += tests/unit/cvode_tests.sh
 CLEANFILES += tests/unit/cvode-*.out
+check_PROGRAMS += tests/unit/parallel_test
+tests_unit_parallel_test_LDADD = $(CORE_LIBS)
+TESTS += tests/unit/parallel_test
