@@ -1,12 +1,11 @@
 /* integrate.c: the integrators over Eqs. (6)-(7), or a larger system that
  * contains them (the state first): DOP853 (dop853.c) with events located
- * on its dense output, or CVODE (Adams, Newton with a dense
- * difference-quotient Jacobian) with its root finder; chunked so that the
- * interrupt flag is polled, and reused across many short runs. */
+ * on its dense output (roots.h), or CVODE (sun.h: Adams, Newton with a
+ * dense difference-quotient Jacobian) with its root finder; chunked so
+ * that the interrupt flag is polled, and reused across many short runs. */
 #include <float.h>
 #include <math.h>
 #include <stdlib.h>
-#include <string.h>
 
 #include "core/dop853.h"
 #include "core/integrate.h"
