@@ -1,7 +1,11 @@
-/* dps_core.h: the whole public API of the numerical core.
- * The core knows nothing of text, terminals or the language: every function
- * returns a dps_status and fills caller-owned results.  Equation numbers are
- * those of "Normal modes of a double pendulum at low energy levels". */
+/* dps_core.h: the public API of the numerical core for the model and the
+ * paper's analyses; the others have headers of their own beside it:
+ * approx.h (Lindstedt-Poincare, harmonic balance), floquet.h (Jacobian,
+ * monodromy, Floquet multipliers), continuation.h (the NNM families
+ * continued), frequency_energy.h, lyapunov.h.  The core knows nothing of
+ * text, terminals or the language: every function returns a dps_status and
+ * fills caller-owned results.  Equation numbers are those of "Normal modes
+ * of a double pendulum at low energy levels". */
 #ifndef DPS_CORE_H
 #define DPS_CORE_H
 
@@ -12,6 +16,13 @@
 
 /* pi, since M_PI is not ISO C (-std=c11 hides it without _DEFAULT_SOURCE). */
 #define DPS_PI 3.14159265358979323846
+
+/* The limits the core holds its callers to are these constants, for a
+ * caller to check against and to quote (help's "limits"): DPS_TABLE_MAX_CELLS
+ * (table.h), DPS_RODS_MIN and DPS_RODS_MAX, DPS_ANGLE_MAX and
+ * DPS_VELOCITY_MAX, DPS_THREADS_MAX (below), DPS_CONT_DS_MAX
+ * (continuation.h), DPS_HB_MAX_HARMONICS (approx.h); amplitudes stay
+ * below DPS_PI. */
 
 /* Status codes; dps_status_string() gives each a lower-case phrase. */
 typedef enum {
@@ -135,10 +146,10 @@ typedef struct dps_control {
 	double row_err, row_err_A1;
 	/* Set by the caller (last, so that older initializers keep their
 	 * meaning); 0 means the default.  integrator: a dps_integrator.
-	 * threads: how many threads poincare and fscan spread their orbits or
-	 * points over; 0 takes the number of online processors (at most
+	 * threads: how many threads poincare, fscan and lyapunov spread their
+	 * orbits, points or cells over; 0 takes the number of online processors (at most
 	 * DPS_THREADS_MAX; dps's main reads DPS_THREADS and passes it down).  The
-	 * results do not depend on it: each orbit or point is computed alone,
+	 * results do not depend on it: each orbit, point or cell is computed alone,
 	 * from a fresh start, and the rows are put back in order.  progress is
 	 * called from the calling thread only. */
 	int integrator;
@@ -190,7 +201,7 @@ dps_status dps_fscan(const dps_rods *r, double A1, const double *A2, size_t n,
  * that passes phi = psi = 0 at its quarter period tau (f(A2) = 0 of Sec.
  * 3.2.1, at the quarter period, as an equation in A2 and tau together),
  * the orbit of the family followed continuously from the linear mode
- * (Eq. 16) by the continuation of beyond.h, landed on each |A1| in
+ * (Eq. 16) by the continuation of continuation.h, landed on each |A1| in
  * increasing order with whatever steps it takes between them.  Columns A1
  * A2 omega period (= 4 tau), then E (energy of the orbit), return_err
  * (largest |y(period) - y(0)| of the four states) and dE (|E(period) -

@@ -3,11 +3,15 @@ noinst_LIBRARIES += src/core/libdpscore.a
 src_core_libdpscore_a_SOURCES = \
 	src/core/dps_core.h \
 	src/core/status.c \
+	src/core/control.c src/core/control.h \
 	src/core/table.c src/core/table.h \
 	src/core/model.c src/core/model.h \
-	src/core/linear.c src/core/linear.h \
+	src/core/linear.c \
+	src/core/roots.c src/core/roots.h \
+	src/core/gauss.c src/core/gauss.h \
 	src/core/integrate.c src/core/integrate.h \
 	src/core/dop853.c src/core/dop853.h \
+	src/core/sun.c src/core/sun.h \
 	src/core/simulate.c \
 	src/core/fscan.c \
 	src/core/nnm.c \

@@ -1,4 +1,5 @@
-# tests/unit/beyond.mk: the analyses beyond the paper (src/core/beyond.h)
+# tests/unit/beyond.mk: the analyses beyond the paper (src/core/floquet.h,
+# continuation.h, frequency_energy.h, lyapunov.h) and the follower (family.h)
 check_PROGRAMS += tests/unit/floquet_test
 tests_unit_floquet_test_LDADD = $(CORE_LIBS)
 TESTS += tests/unit/floquet_test
@@ -11,3 +12,6 @@ TESTS += tests/unit/lyapunov_test
 check_PROGRAMS += tests/unit/family_test
 tests_unit_family_test_LDADD = $(CORE_LIBS)
 TESTS += tests/unit/family_test
+check_PROGRAMS += tests/unit/follow_test
+tests_unit_follow_test_LDADD = $(CORE_LIBS)
+TESTS += tests/unit/follow_test

@@ -11,7 +11,6 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "core/beyond.h"
 #include "core/family.h"
 #include "check.h"
 #include "reference.h"
@@ -232,22 +231,22 @@ static void check_case(const fcase *fc)
 int main(void)
 {
 	const fcase cases[] = {
-		{1, 1, 1, 0.9, NULL},             /* Fig. 5 */
-		{1, 1, 2, 0.9, NULL},
-		{1, 4.0 / 3.0, 1, 0.9, NULL},     /* Fig. 6 */
-		{1, 4.0 / 3.0, 2, 0.9, NULL},
-		{0.5, 2, 1, 1.2, ENERGY},
-		{2, 0.75, 1, 0.9, ENERGY},
-		{3, 0.5, 2, 0.3, FOLD},
-		{1, 0.5, 1, 0.7, FOLD},
-		{1e-3, 1, 1, 0.015, FOLD},
-		{1e3, 1, 2, 1.0, ENERGY},
-		{1, 1e-3, 2, 4.2e-4, FOLD},
-		{1, 1e3, 1, 0.06, ENERGY},        /* at Es (Eq. 12): lambda mu > 2 mu + 1 */
+		{1, 1, 1, 0.9, NULL, 0},             /* Fig. 5 */
+		{1, 1, 2, 0.9, NULL, 0},
+		{1, 4.0 / 3.0, 1, 0.9, NULL, 0},     /* Fig. 6 */
+		{1, 4.0 / 3.0, 2, 0.9, NULL, 0},
+		{0.5, 2, 1, 1.2, ENERGY, 0},
+		{2, 0.75, 1, 0.9, ENERGY, 0},
+		{3, 0.5, 2, 0.3, FOLD, 0},
+		{1, 0.5, 1, 0.7, FOLD, 0},
+		{1e-3, 1, 1, 0.015, FOLD, 0},
+		{1e3, 1, 2, 1.0, ENERGY, 0},
+		{1, 1e-3, 2, 4.2e-4, FOLD, 0},
+		{1, 1e3, 1, 0.06, ENERGY, 0},        /* at Es (Eq. 12): lambda mu > 2 mu + 1 */
 		{1, 1e3, 1, 0.36, FOLD, 1},       /* on past Es to its fold */
-		{1e-3, 1e3, 2, 3.0, OVERTONES},
-		{1e3, 1e-3, 1, 0.06, ENERGY},
-		{1e3, 1e3, 2, 0.05, NULL},
+		{1e-3, 1e3, 2, 3.0, OVERTONES, 0},
+		{1e3, 1e-3, 1, 0.06, ENERGY, 0},
+		{1e3, 1e3, 2, 0.05, NULL, 0},
 	};
 	for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++)
 		check_case(&cases[i]);
