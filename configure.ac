@@ -1,6 +1,6 @@
 dnl dps: normal modes of a double compound pendulum, in a terminal.
 AC_PREREQ([2.69])
-AC_INIT([dps], [0.1.0], [], [dps])
+AC_INIT([dps], [0.2.0], [], [dps])
 AC_CONFIG_SRCDIR([src/core/model.c])
 AC_CONFIG_AUX_DIR([build-aux])
 AC_CONFIG_MACRO_DIR([m4])
