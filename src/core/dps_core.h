@@ -241,4 +241,48 @@ dps_status dps_poincare(const dps_rods *r, double E, const double *psi0, size_t 
                         size_t crossings, int wrap, const dps_tol *tol, dps_control *ctl,
                         dps_table **out);
 
+/* A Poincare section (XPPAUT's POIVAR and POISGN): the state component var
+ * (DPS_PHI, DPS_PSI, DPS_DPHI or DPS_DPSI) = 0, crossed with sign dir: -1
+ * from + to -, 1 from - to +, 0 either way.  The paper's (Fig. 3) is
+ * {DPS_DPHI, -1}. */
+typedef struct {
+	int var, dir;
+} dps_section;
+/* DPS_OK for a var and dir as above, else DPS_EPARAM. */
+dps_status dps_section_check(dps_section sec);
+
+/* The state y on dphi = 0 at (psi0, dpsi0) with energy E: with dphi = 0
+ * the kinetic energy (Eqs. 1-2) is mu lambda^2 dpsi^2/6 whatever phi, so
+ * cos(phi) follows from E as in Eq. (8).  Of the two roots +-phi, the one
+ * whose d^2phi/dtau^2 has the sign dir (so that the orbit crosses
+ * dphi = 0 there in that direction; dir 0: either), +phi first.
+ * DPS_EENERGY for E outside [Emin, Emax], DPS_ENOPHI0 when no phi gives E,
+ * DPS_ENOROOT when neither root crosses in direction dir, DPS_EPARAM for
+ * values that are not finite or past DPS_ANGLE_MAX, DPS_VELOCITY_MAX. */
+dps_status dps_section_seed(const dps_rods *r, double E, double psi0, double dpsi0, int dir,
+                            double y[4]);
+
+/* Where the orbits of a section start: at rest with phi0 from Eq. (8)
+ * (dps_poincare's), on dphi = 0 at (psi0, dpsi0) (dps_section_seed, dir
+ * the section's when it is dphi's, else 0), or at any states. */
+typedef enum { DPS_SEED_REST, DPS_SEED_SECTION, DPS_SEED_STATE } dps_seed_kind;
+typedef struct {
+	dps_seed_kind kind;
+	size_t n;            /* orbits */
+	double E;            /* REST, SECTION: their energy */
+	const double *psi0;  /* REST, SECTION: n values */
+	const double *dpsi0; /* SECTION: n values */
+	const double *y0;    /* STATE: n states (phi, psi, dphi, dpsi), 4 n values */
+} dps_seeds;
+
+/* dps_poincare from these seeds, at the crossings of sec (t > 0: a seed
+ * on the section is not a point).  The same columns, psi0 the psi of each
+ * seed, and the same notes, ends and statuses; a seed that cannot start
+ * (no phi at E, or none crossing in the section's direction) is skipped
+ * with a note; a state that is not finite or past DPS_ANGLE_MAX,
+ * DPS_VELOCITY_MAX fails the call (DPS_EPARAM). */
+dps_status dps_poincare_seeded(const dps_rods *r, const dps_seeds *s, dps_section sec,
+                               size_t crossings, int wrap, const dps_tol *tol, dps_control *ctl,
+                               dps_table **out);
+
 #endif

@@ -33,7 +33,8 @@ struct dps_integ {
 	dps_integ_rhs rhs;
 	dop853 dop;        /* DPS_INTEGRATOR_DOP853 */
 	dps_cvode *cv;     /* DPS_INTEGRATOR_CVODE */
-	dps_event event;
+	dps_event event;   /* DPS_EVENT_DPHI_DOWN is kept as the section it is */
+	dps_section sec;   /* DPS_EVENT_SECTION */
 	double t;          /* current time */
 	long evals_done;   /* RHS evaluations of the runs before the current one */
 	double budget_t;   /* DOP853: start of the current CHUNK_TIME window ... */
@@ -57,12 +58,12 @@ dps_integrator dps_integrator_of(const dps_control *ctl)
 
 /* The value whose zero is the event, O(1) in the angles and never NaN: a
  * NaN makes the 6.4.1 root iteration loop forever (LLNL/sundials #258). */
-static double event_value(dps_event ev, const double Y[4])
+static double event_value(const dps_integ *in, const double Y[4])
 {
 	double v;
-	switch (ev) {
+	switch (in->event) {
 	case DPS_EVENT_PHI_EQ_PSI: v = Y[DPS_PHI] - Y[DPS_PSI]; break;
-	case DPS_EVENT_DPHI_DOWN: v = Y[DPS_DPHI]; break;
+	case DPS_EVENT_SECTION: v = Y[in->sec.var]; break;
 	default: v = 1.0; break;
 	}
 	return isfinite(v) ? v : 1.0;
@@ -88,7 +89,7 @@ static int integ_rhs(const double *y, double *dy, void *ud)
 static double integ_root(const double *y, void *ud)
 {
 	const dps_integ *in = ud;
-	return event_value(in->event, y);
+	return event_value(in, y);
 }
 
 static long integ_evals_now(const dps_integ *in)
@@ -184,21 +185,40 @@ void dps_integ_conserve_energy(dps_integ *in, int on)
 	in->dop.conserve = on;
 }
 
-dps_status dps_integ_start(dps_integ *in, const double *y0, dps_event ev)
+static dps_status integ_start(dps_integ *in, const double *y0, dps_event ev, dps_section sec)
 {
 	for (size_t i = 0; i < in->dim; i++)
 		if (!isfinite(y0[i]))
 			return DPS_EPARAM;
 	in->event = ev;
+	in->sec = sec;
 	in->t = 0.0;
 	in->budget_t = 0.0;
 	in->budget_n = 0;
 	if (in->kind == DPS_INTEGRATOR_DOP853)
 		return dop853_start(&in->dop, y0) == 0 ? DPS_OK : DPS_EINTEGRATOR;
 	in->evals_done += integ_evals_now(in);  /* a restart zeroes the counters */
-	return dps_cvode_restart(in->cv, y0, ev == DPS_EVENT_DPHI_DOWN ? -1 : 0) == 0 ? DPS_OK
-	                                                                              : DPS_EINTEGRATOR;
+	/* CVODE's root direction is the section's: 1 rising, -1 falling, 0 both */
+	return dps_cvode_restart(in->cv, y0, ev == DPS_EVENT_SECTION ? sec.dir : 0) == 0 ? DPS_OK
+	                                                                               : DPS_EINTEGRATOR;
 }
+
+dps_status dps_integ_start(dps_integ *in, const double *y0, dps_event ev)
+{
+	if (ev == DPS_EVENT_DPHI_DOWN)
+		return dps_integ_start_section(in, y0, (dps_section){DPS_DPHI, -1});
+	if (ev == DPS_EVENT_SECTION)
+		return DPS_EPARAM;  /* which section: dps_integ_start_section */
+	return integ_start(in, y0, ev, (dps_section){DPS_DPHI, -1});
+}
+
+dps_status dps_integ_start_section(dps_integ *in, const double *y0, dps_section sec)
+{
+	if (dps_section_check(sec) != DPS_OK)
+		return DPS_EPARAM;
+	return integ_start(in, y0, DPS_EVENT_SECTION, sec);
+}
+
 
 /* One CVODE call toward tout, no step past tend; a failure is named in
  * ctl->note (CVODE's flag). */
@@ -228,14 +248,17 @@ static dps_status integ_stopped(dps_status st, double t, dps_control *ctl)
 
 /* Whether the armed event happens in a step from g0 to g1, as CVODE sees
  * it: a sign change (or a landing on zero) from a nonzero start, and for
- * dphi = 0 only from + to -.  A start exactly on zero (dphi at rest) is
- * not an event. */
-static int event_crossed(dps_event ev, double g0, double g1)
+ * a section only in its direction.  A start exactly on zero (dphi at
+ * rest, a seed on the section) is not an event. */
+static int event_crossed(const dps_integ *in, double g0, double g1)
 {
-	if (ev == DPS_EVENT_NONE || g0 == 0)
+	if (in->event == DPS_EVENT_NONE || g0 == 0)
 		return 0;
-	if (ev == DPS_EVENT_DPHI_DOWN)
+	const int dir = in->event == DPS_EVENT_SECTION ? in->sec.dir : 0;
+	if (dir < 0)
 		return g0 > 0 && g1 <= 0;
+	if (dir > 0)
+		return g0 < 0 && g1 >= 0;
 	return (g0 > 0) != (g1 > 0) || g1 == 0;
 }
 
@@ -245,7 +268,7 @@ static double event_dense(dps_integ *in, double th)
 	dop853 *d = &in->dop;
 	if (in->event == DPS_EVENT_PHI_EQ_PSI)
 		return dop853_dense_at(d, DPS_PHI, th) - dop853_dense_at(d, DPS_PSI, th);
-	return dop853_dense_at(d, DPS_DPHI, th);
+	return dop853_dense_at(d, in->sec.var, th);
 }
 
 /* The event inside the last step between theta = a and b, g(a) = ga and
@@ -273,11 +296,11 @@ static double event_locate(dps_integ *in, double a, double ga, double b, double 
 }
 
 /* dg/dt of the event value at a state y with y' = f. */
-static double event_slope(dps_event ev, const double y[4], const double f[4])
+static double event_slope(const dps_integ *in, const double y[4], const double f[4])
 {
-	switch (ev) {
+	switch (in->event) {
 	case DPS_EVENT_PHI_EQ_PSI: return y[DPS_DPHI] - y[DPS_DPSI];
-	case DPS_EVENT_DPHI_DOWN: return f[DPS_DPHI];
+	case DPS_EVENT_SECTION: return f[in->sec.var];
 	default: return 0;
 	}
 }
@@ -341,19 +364,19 @@ static dps_status dop_until_event(dps_integ *in, double tmax, double *t, double 
 	for (long n = 0; d->t < tmax; n++) {
 		if (n % CHUNK_STEPS == 0 && dps_interrupted(ctl))
 			return integ_stopped(DPS_EINTERRUPTED, d->t, ctl);
-		double g0 = event_value(in->event, d->y), s0 = event_slope(in->event, d->y, d->f);
+		double g0 = event_value(in, d->y), s0 = event_slope(in, d->y, d->f);
 		if (dop_step(in, tmax) != 0)
 			return integ_stopped(DPS_EINTEGRATOR, d->t, ctl);
-		double g1 = event_value(in->event, d->y), s1 = event_slope(in->event, d->y, d->f);
+		double g1 = event_value(in, d->y), s1 = event_slope(in, d->y, d->f);
 		double th = -1, tm;
-		if (event_crossed(in->event, g0, g1))
+		if (event_crossed(in, g0, g1))
 			th = event_locate(in, 0, g0, 1, g1);
 		else if (in->event != DPS_EVENT_NONE && event_turn(in, g0, s0, g1, s1, &tm)) {
 			/* two roots: the first unless it is the - to + of dphi */
 			double gm = event_dense(in, tm);
-			if (event_crossed(in->event, g0, gm))
+			if (event_crossed(in, g0, gm))
 				th = event_locate(in, 0, g0, tm, gm);
-			else if (event_crossed(in->event, gm, g1))
+			else if (event_crossed(in, gm, g1))
 				th = event_locate(in, tm, gm, 1, g1);
 		}
 		if (th >= 0) {

@@ -12,7 +12,8 @@
 typedef enum {
 	DPS_EVENT_NONE,
 	DPS_EVENT_PHI_EQ_PSI,  /* phi - psi = 0, either direction (f(A2), Fig. 4) */
-	DPS_EVENT_DPHI_DOWN    /* dphi = 0 from + to - (Poincare section) */
+	DPS_EVENT_DPHI_DOWN,   /* dphi = 0 from + to - (the paper's Poincare section) */
+	DPS_EVENT_SECTION      /* a dps_section (dps_core.h), by dps_integ_start_section */
 } dps_event;
 
 typedef struct dps_integ dps_integ;
@@ -69,6 +70,9 @@ void dps_integ_conserve_energy(dps_integ *in, int on);
 
 /* Restart at t = 0 from y0 with event ev armed.  Reuses the solver's memory. */
 dps_status dps_integ_start(dps_integ *in, const double *y0, dps_event ev);
+/* The same with a section armed (DPS_EPARAM unless it is one that
+ * dps_section_check accepts).  DPS_EVENT_DPHI_DOWN is {DPS_DPHI, -1}. */
+dps_status dps_integ_start_section(dps_integ *in, const double *y0, dps_section sec);
 
 /* Advance to tout (>= the current time), y = state there.  tend is the end of
  * the whole run, used as the stop time so no step goes past it. */

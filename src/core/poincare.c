@@ -1,6 +1,8 @@
-/* poincare.c: Poincare sections at a fixed energy E (Sec. 3.2, Fig. 2c):
- * orbits from rest with phi0 from Eq. (8), a point at each dphi = 0
- * crossing from + to -, located by the integrator's root finder. */
+/* poincare.c: Poincare sections (Sec. 3.2, Fig. 3): orbits from rest at
+ * energy E with phi0 from Eq. (8) as in the paper, from points on the
+ * section dphi = 0, or from any states; a point at each crossing of the
+ * section (the paper's: dphi = 0 from + to -), located by the integrator's
+ * root finder. */
 #include <math.h>
 #include <stdlib.h>
 
@@ -12,34 +14,42 @@
  * so; an orbit that spins or lingers stops at crossings times this. */
 #define POINCARE_PERIODS_PER_POINT 20.0
 
+/* Why a seed does not start (seed_skip[i]). */
+enum { SEED_STARTS, SEED_NO_PHI, SEED_WRONG_WAY };
+
 /* The orbits of one section, the same for every worker, whose state is an
- * integrator (spec).  phi0[i] is NAN for a psi0 that Eq. (8) cannot start
- * at energy E. */
+ * integrator (spec).  y0 holds 4 values per orbit, skip why one does not
+ * start, psi0 the psi of each seed (its column). */
 typedef struct {
 	dps_integ_spec spec;
-	double E, tmax;
-	const double *psi0, *phi0;
+	const dps_seeds *seeds;
+	dps_section sec;
+	double tmax;
+	const double *y0;
+	const unsigned char *skip;
 	size_t crossings;
 	int wrap;
 } poincare_job;
-
 static const char *const poincare_cols[] = {"orbit", "psi", "dpsi", "t", "phi", "E", "dphi", "psi0"};
 #define POINCARE_NCOLS 8
 /* What an orbit tells besides its points: how many it found, and the time
  * it wound past DPS_ANGLE_MAX (NAN when it did not). */
 enum { POINCARE_INFO_POINTS, POINCARE_INFO_WOUND, POINCARE_NINFO };
 
-/* Orbit i from rest: its points until `crossings` of them or tmax. */
+/* Orbit i: its points until `crossings` of them or tmax. */
 static dps_status poincare_orbit(const void *ud, void *state, size_t i, dps_table *rows, double *info,
                                  dps_control *wctl)
 {
 	const poincare_job *j = ud;
 	dps_integ *in = state;
 	info[POINCARE_INFO_POINTS] = 0;
-	if (isnan(j->phi0[i]))
-		return DPS_OK;   /* skipped: no start at this energy */
-	double y[4] = {j->phi0[i], j->psi0[i], 0, 0}, tc;
-	dps_status st = dps_integ_start(in, y, DPS_EVENT_DPHI_DOWN);
+	if (j->skip[i] != SEED_STARTS)
+		return DPS_OK;
+	double y[4], tc;
+	for (int k = 0; k < 4; k++)
+		y[k] = j->y0[4 * i + (size_t)k];
+	const double seed_psi = y[DPS_PSI];
+	dps_status st = dps_integ_start_section(in, y, j->sec);
 	size_t k = 0;
 	while (st == DPS_OK && k < j->crossings) {
 		int found;
@@ -57,7 +67,7 @@ static dps_status poincare_orbit(const void *ud, void *state, size_t i, dps_tabl
 			j->wrap ? dps_angle_wrap(y[DPS_PHI]) : y[DPS_PHI],
 			dps_energy(j->spec.r, y),
 			y[DPS_DPHI],
-			j->psi0[i]};
+			seed_psi};
 		if (dps_table_add_row(rows, row) != 0)
 			st = DPS_ENOMEM;
 		k++;
@@ -66,84 +76,198 @@ static dps_status poincare_orbit(const void *ud, void *state, size_t i, dps_tabl
 	return st;
 }
 
-/* Whether y (at rest) is an equilibrium of Eqs. (6)-(7): nothing moves. */
+/* Whether y is an equilibrium of Eqs. (6)-(7): nothing moves. */
 static int at_equilibrium(const dps_rods *r, const double y[4])
 {
 	double d[4];
 	dps_rhs(r, y, d);
-	return d[DPS_DPHI] == 0 && d[DPS_DPSI] == 0;
+	return d[DPS_PHI] == 0 && d[DPS_PSI] == 0 && d[DPS_DPHI] == 0 && d[DPS_DPSI] == 0;
 }
 
-/* What the caller should know of a finished section of n orbits, info
- * their numbers: psi0 skipped, orbits that stopped short, orbits that
- * wound past DPS_ANGLE_MAX. */
-static void poincare_note(const poincare_job *j, size_t n, const double *info, dps_control *ctl)
+/* The first seed skipped for reason why, and how many are. */
+static size_t skipped(const poincare_job *j, int why, size_t *first)
 {
-	size_t skipped = 0, first_skipped = 0, shorts = 0, first_short = 0, wound = 0, first_wound = 0;
+	size_t k = 0;
+	for (size_t i = j->seeds->n; i-- > 0;)
+		if (j->skip[i] == why) {
+			*first = i;
+			k++;
+		}
+	return k;
+}
+
+/* What the caller should know of a finished section, info the orbits'
+ * numbers: seeds skipped, orbits that stopped short, orbits that wound
+ * past DPS_ANGLE_MAX. */
+static void poincare_note(const poincare_job *j, const double *info, dps_control *ctl)
+{
+	const dps_seeds *s = j->seeds;
+	const size_t n = s->n;
+	size_t shorts = 0, first_short = 0, wound = 0, first_wound = 0, fn = 0, fw = 0;
 	for (size_t i = 0; i < n; i++) {
 		const double *in = info + i * POINCARE_NINFO;
-		if (isnan(j->phi0[i])) {
-			if (skipped++ == 0)
-				first_skipped = i;
-		} else if (in[POINCARE_INFO_POINTS] < (double)j->crossings && shorts++ == 0)
+		if (j->skip[i] == SEED_STARTS && in[POINCARE_INFO_POINTS] < (double)j->crossings && shorts++ == 0)
 			first_short = i;
 		if (!isnan(in[POINCARE_INFO_WOUND]) && wound++ == 0)
 			first_wound = i;
 	}
-	if (skipped)
+	const size_t no_phi = skipped(j, SEED_NO_PHI, &fn), wrong = skipped(j, SEED_WRONG_WAY, &fw);
+	if (no_phi && s->kind == DPS_SEED_REST)
 		dps_note_add(ctl, "%zu of %zu psi0 skipped, no phi0 gives E = %.8g at rest (Eq. 8) (first: orbit %zu, "
-		             "psi0 = %.8g)", skipped, n, j->E, first_skipped + 1, j->psi0[first_skipped]);
-	if (shorts) {
-		const double y0[4] = {j->phi0[first_short], j->psi0[first_short], 0, 0};
+		             "psi0 = %.8g)", no_phi, n, s->E, fn + 1, s->psi0[fn]);
+	else if (no_phi)
+		dps_note_add(ctl, "%zu of %zu seeds skipped, no phi gives E = %.8g with dphi = 0 (first: orbit %zu, "
+		             "psi0 = %.8g, dpsi0 = %.8g)", no_phi, n, s->E, fn + 1, s->psi0[fn], s->dpsi0[fn]);
+	if (wrong)
+		dps_note_add(ctl, "%zu of %zu seeds skipped, neither phi at E = %.8g crosses dphi = 0 in the "
+		             "section's direction (first: orbit %zu, psi0 = %.8g, dpsi0 = %.8g)", wrong, n, s->E,
+		             fw + 1, s->psi0[fw], s->dpsi0[fw]);
+	if (shorts)
 		dps_note_add(ctl, "%zu of %zu orbits stopped at t = %.6g before %zu crossings (first: orbit %zu%s)",
-		             shorts, n - skipped, j->tmax, j->crossings, first_short + 1,
-		             at_equilibrium(j->spec.r, y0) ? ", at rest at an equilibrium" : "");
-	}
+		             shorts, n - no_phi - wrong, j->tmax, j->crossings, first_short + 1,
+		             at_equilibrium(j->spec.r, j->y0 + 4 * first_short) ? ", at rest at an equilibrium"
+		                                                                  : "");
 	if (wound)
 		dps_note_add(ctl, "orbits that wind past %g rad: %zu (first: orbit %zu at t = %.6g), where the angles "
 		             "carry errors of about rtol x |angle|", DPS_ANGLE_MAX, wound, first_wound + 1,
 		             info[first_wound * POINCARE_NINFO + POINCARE_INFO_WOUND]);
 }
 
-dps_status dps_poincare(const dps_rods *r, double E, const double *psi0, size_t n,
-                        size_t crossings, int wrap, const dps_tol *tol, dps_control *ctl,
-                        dps_table **out)
+dps_status dps_section_check(dps_section sec)
+{
+	if (sec.var < DPS_PHI || sec.var > DPS_DPSI || sec.dir < -1 || sec.dir > 1)
+		return DPS_EPARAM;
+	return DPS_OK;
+}
+
+dps_status dps_section_seed(const dps_rods *r, double E, double psi0, double dpsi0, int dir,
+                            double y[4])
+{
+	if (dps_rods_check(r) != DPS_OK || !isfinite(E) || !isfinite(psi0) || !isfinite(dpsi0)
+	    || fabs(psi0) > DPS_ANGLE_MAX || fabs(dpsi0) > DPS_VELOCITY_MAX || dir < -1 || dir > 1)
+		return DPS_EPARAM;
+	dps_levels lv;
+	dps_levels_of(r, &lv);
+	if (E < lv.Emin || E > lv.Emax)
+		return DPS_EENERGY;
+	/* E - T with dphi = 0 (Eqs. 1-2) is the potential, Eq. (8) */
+	const double V = E - r->mu * r->lambda * r->lambda / 6.0 * dpsi0 * dpsi0;
+	double c = (-2.0 * V - r->lambda * r->mu * cos(psi0)) / (2.0 * r->mu + 1.0);
+	if (c > 1.0 || c < -1.0) {
+		/* rounding at the very edge, as dps_phi0_from_energy allows */
+		if (fabs(c) > 1.0 + 1e-14)
+			return DPS_ENOPHI0;
+		c = c > 0 ? 1.0 : -1.0;
+	}
+	const double phi = acos(c);
+	for (int sign = 1; sign >= -1; sign -= 2) {
+		double s[4] = {sign * phi, psi0, 0, dpsi0}, d[4];
+		dps_rhs(r, s, d);
+		/* the orbit crosses dphi = 0 at s in the sign of d^2phi/dtau^2 */
+		if (dir == 0 || (dir < 0 && d[DPS_DPHI] < 0) || (dir > 0 && d[DPS_DPHI] > 0)) {
+			for (int k = 0; k < 4; k++)
+				y[k] = s[k];
+			return DPS_OK;
+		}
+	}
+	return DPS_ENOROOT;
+}
+
+/* The starting state of seed i in y (4 values), *why SEED_STARTS or why
+ * not; another status fails the call. */
+static dps_status seed_state(const dps_rods *r, const dps_seeds *s, dps_section sec, size_t i, double *y,
+                             unsigned char *why)
+{
+	dps_status st = DPS_OK;
+	*why = SEED_STARTS;
+	switch (s->kind) {
+	case DPS_SEED_REST:
+		st = dps_phi0_from_energy(r, s->E, s->psi0[i], &y[DPS_PHI]);
+		if (st == DPS_OK && fabs(s->psi0[i]) > DPS_ANGLE_MAX)
+			st = DPS_EPARAM;
+		y[DPS_PSI] = s->psi0[i];
+		y[DPS_DPHI] = y[DPS_DPSI] = 0;
+		break;
+	case DPS_SEED_SECTION:
+		st = dps_section_seed(r, s->E, s->psi0[i], s->dpsi0[i], sec.var == DPS_DPHI ? sec.dir : 0, y);
+		break;
+	case DPS_SEED_STATE:
+		for (int k = 0; k < 4; k++) {
+			y[k] = s->y0[4 * i + (size_t)k];
+			if (!isfinite(y[k]) || fabs(y[k]) > (k < DPS_DPHI ? DPS_ANGLE_MAX : DPS_VELOCITY_MAX))
+				st = DPS_EPARAM;
+		}
+		break;
+	default:
+		return DPS_EPARAM;
+	}
+	if (st == DPS_ENOPHI0 || st == DPS_ENOROOT) {
+		*why = st == DPS_ENOPHI0 ? SEED_NO_PHI : SEED_WRONG_WAY;
+		y[0] = y[1] = y[2] = y[3] = 0;
+		return DPS_OK;
+	}
+	return st;
+}
+
+/* The note of a seed that fails the call. */
+static void seed_failed(const dps_seeds *s, size_t i, dps_status st, dps_control *ctl)
+{
+	if (s->kind == DPS_SEED_STATE)
+		dps_note_add(ctl, "orbit %zu: (phi0, psi0, dphi0, dpsi0) = (%.8g, %.8g, %.8g, %.8g): %s", i + 1,
+		             s->y0[4 * i], s->y0[4 * i + 1], s->y0[4 * i + 2], s->y0[4 * i + 3], dps_status_string(st));
+	else
+		dps_note_add(ctl, "orbit %zu: psi0 = %.8g: %s", i + 1, s->psi0[i], dps_status_string(st));
+}
+
+dps_status dps_poincare_seeded(const dps_rods *r, const dps_seeds *s, dps_section sec,
+                               size_t crossings, int wrap, const dps_tol *tol, dps_control *ctl,
+                               dps_table **out)
 {
 	*out = NULL;
 	dps_control_begin(ctl);
-	if (dps_rods_check(r) != DPS_OK || dps_tol_check(tol) != DPS_OK || n == 0
-	    || crossings == 0 || !isfinite(E))
+	const size_t n = s->n;
+	if (dps_rods_check(r) != DPS_OK || dps_tol_check(tol) != DPS_OK || dps_section_check(sec) != DPS_OK
+	    || n == 0 || crossings == 0 || (s->kind != DPS_SEED_STATE && !isfinite(s->E)))
 		return DPS_EPARAM;
 	if ((double)n * (double)crossings * POINCARE_NCOLS > (double)DPS_TABLE_MAX_CELLS)
 		return DPS_ENOMEM;
-	double *phi0 = calloc(n, sizeof *phi0);
-	if (!phi0)
+	double *y0 = malloc(n * 4 * sizeof *y0);
+	unsigned char *skip = malloc(n);
+	if (!y0 || !skip) {
+		free(y0);
+		free(skip);
 		return DPS_ENOMEM;
-	/* every phi0 first: one that Eq. (8) cannot give is skipped, all of
-	 * them or a bad E fail before any work */
+	}
+	/* every seed first: one that cannot start is skipped, all of them or
+	 * a bad value fail before any work */
 	size_t started = 0;
 	for (size_t i = 0; i < n; i++) {
-		dps_status st = dps_phi0_from_energy(r, E, psi0[i], &phi0[i]);
-		if (st == DPS_OK && fabs(psi0[i]) > DPS_ANGLE_MAX)
-			st = DPS_EPARAM;
-		if (st == DPS_ENOPHI0)
-			phi0[i] = NAN;
-		else if (st != DPS_OK) {
-			dps_note_add(ctl, "orbit %zu: psi0 = %.8g: %s", i + 1, psi0[i], dps_status_string(st));
-			free(phi0);
+		dps_status st = seed_state(r, s, sec, i, y0 + 4 * i, &skip[i]);
+		if (st != DPS_OK) {
+			seed_failed(s, i, st, ctl);
+			free(y0);
+			free(skip);
 			return st;
-		} else
-			started++;
+		}
+		started += skip[i] == SEED_STARTS;
 	}
 	if (started == 0) {
-		dps_note_add(ctl, "no phi0 gives E = %.8g at rest with any of the %zu psi0 (Eq. 8)", E, n);
-		free(phi0);
-		return DPS_ENOPHI0;
+		if (s->kind == DPS_SEED_REST)
+			dps_note_add(ctl, "no phi0 gives E = %.8g at rest with any of the %zu psi0 (Eq. 8)", s->E, n);
+		size_t first;
+		const int wrong = skipped(&(poincare_job){.seeds = s, .skip = skip}, SEED_WRONG_WAY, &first) > 0;
+		if (s->kind != DPS_SEED_REST)
+			dps_note_add(ctl, "none of the %zu seeds starts at E = %.8g: %s", n, s->E,
+			             wrong ? "no phi there crosses dphi = 0 in the section's direction, or none gives E"
+			                   : "no phi gives E with dphi = 0");
+		free(y0);
+		free(skip);
+		return wrong ? DPS_ENOROOT : DPS_ENOPHI0;
 	}
 	dps_linear lm;
 	dps_linear_modes(r, &lm);
-	poincare_job j = {.spec = {.r = r, .tol = tol, .kind = dps_integrator_of(ctl)}, .E = E,
-	                  .psi0 = psi0, .phi0 = phi0, .crossings = crossings, .wrap = wrap};
+	poincare_job j = {.spec = {.r = r, .tol = tol, .kind = dps_integrator_of(ctl)}, .seeds = s, .sec = sec,
+	                  .y0 = y0, .skip = skip, .crossings = crossings, .wrap = wrap};
 	j.tmax = (double)crossings * POINCARE_PERIODS_PER_POINT * 2.0 * DPS_PI / lm.omega[0];
 	const dps_rows_job job = {.n = n, .ncols = POINCARE_NCOLS, .names = poincare_cols,
 	                          .ninfo = POINCARE_NINFO, .worker_new = dps_integ_worker_new,
@@ -154,13 +278,22 @@ dps_status dps_poincare(const dps_rods *r, double E, const double *psi0, size_t 
 	size_t fail;
 	dps_status st = dps_parallel_rows(&job, &j, ctl, &t, &info, &fail);
 	if (st == DPS_OK)
-		poincare_note(&j, n, info, ctl);
+		poincare_note(&j, info, ctl);
 	free(info);
-	free(phi0);
+	free(y0);
+	free(skip);
 	if (st != DPS_OK && st != DPS_EINTERRUPTED && st != DPS_EINTEGRATOR) {
 		dps_table_free(t);
 		return st;
 	}
 	*out = t;
 	return st;
+}
+
+dps_status dps_poincare(const dps_rods *r, double E, const double *psi0, size_t n,
+                        size_t crossings, int wrap, const dps_tol *tol, dps_control *ctl,
+                        dps_table **out)
+{
+	const dps_seeds s = {.kind = DPS_SEED_REST, .n = n, .E = E, .psi0 = psi0};
+	return dps_poincare_seeded(r, &s, (dps_section){DPS_DPHI, -1}, crossings, wrap, tol, ctl, out);
 }

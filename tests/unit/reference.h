@@ -38,17 +38,40 @@ static inline void ref_step(ld mu, ld la, const ld y[4], ld h, ld out[4])
 	for (int i = 0; i < 4; i++) out[i] = y[i] + h / 6 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
 }
 
-/* event index: 0 phi - psi (any direction), 1 phi (any), 2 dphi (+ to -) */
+/* event index: 0 phi - psi (any direction), 1 phi (any), 2 dphi (+ to -),
+ * or REF_SECTION(var, dir): state component var (0-3) crossing zero with
+ * sign dir (-1 from + to -, 1 from - to +, 0 either way). */
+#define REF_SECTION(var, dir) (10 + 3 * (var) + (dir) + 1)
+static inline int ref_var(int ev)
+{
+	return ev >= 10 ? (ev - 10) / 3 : ev == 1 ? 0 : 2;
+}
+
+static inline int ref_dir(int ev)
+{
+	return ev >= 10 ? (ev - 10) % 3 - 1 : ev == 2 ? -1 : 0;
+}
+
 static inline ld ref_g(int ev, const ld y[4])
 {
-	return ev == 0 ? y[0] - y[1] : ev == 1 ? y[0] : y[2];
+	return ev == 0 ? y[0] - y[1] : y[ref_var(ev)];
 }
 
 static inline ld ref_gdot(ld mu, ld la, int ev, const ld y[4])
 {
 	ld d[4];
 	ref_rhs(mu, la, y, d);
-	return ev == 0 ? d[0] - d[1] : ev == 1 ? d[0] : d[2];
+	return ev == 0 ? d[0] - d[1] : d[ref_var(ev)];
+}
+
+static inline int ref_crossed(int ev, ld g0, ld g1)
+{
+	const int dir = ev == 0 ? 0 : ref_dir(ev);
+	if (dir < 0)
+		return g0 > 0 && g1 <= 0;
+	if (dir > 0)
+		return g0 < 0 && g1 >= 0;
+	return g0 != 0 && (g0 > 0) != (g1 > 0);
 }
 
 /* From y (at time *t), integrate until the next event ev (t > *t) or tmax.
@@ -63,8 +86,7 @@ static inline int ref_until_event(ld mu, ld la, ld y[4], ld *t, int ev, ld h, ld
 		ld yn[4];
 		ref_step(mu, la, y, h, yn);
 		ld g1 = ref_g(ev, yn);
-		int crossed = ev == 2 ? (g0 > 0 && g1 <= 0) : (g0 != 0 && (g0 > 0) != (g1 > 0));
-		if (crossed) {
+		if (ref_crossed(ev, g0, g1)) {
 			/* Newton on theta in (0, h]: g(RK4 step of theta from y) = 0 */
 			ld th = h * g0 / (g0 - g1), ys[4];
 			for (int it = 0; it < 30; it++) {
