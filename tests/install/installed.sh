@@ -6,7 +6,8 @@
 #   - the scripts under $(pkgdatadir) are exactly the tree's .dps files
 #     under scripts/, byte for byte;
 #   - from an empty directory, every installed script runs by name
-#     (`dps paper/fig04-fscan.dps`): exit 0, nothing on stderr;
+#     (`dps paper/fig04-fscan.dps`): exit 0, nothing on stderr but the
+#     warnings the tree's test expects of it (tests/paper/warnings/);
 #   - `dps --list-scripts` lists each with its first comment line, read
 #     here from the tree's file;
 #   - the man page renders without a warning (where man is there).
@@ -92,8 +93,13 @@ for s in $(cat "$tmp/tree"); do
 	LC_ALL=C.UTF-8 COLUMNS=80 LINES=24 NO_COLOR=1 "$dps" --plot=text "$s" >"$tmp/out" 2>"$tmp/err" </dev/null
 	rc=$?
 	secs=$(($(date +%s) - start))
-	if [ $rc != 0 ] || [ -s "$tmp/err" ]; then
-		echo "FAIL: dps $s from $tmp/empty: exit status $rc (${secs} s)"
+	# the warnings a script means to show are those the tree's test expects
+	# (tests/paper/warnings/PATH.err), the installed file named as there
+	want=$srcdir/tests/paper/warnings/${s%.dps}.err
+	[ -f "$want" ] || want=/dev/null
+	sed "s|^$pkg/|scripts/|" "$tmp/err" >"$tmp/err.tree"
+	if [ $rc != 0 ] || ! cmp -s "$want" "$tmp/err.tree"; then
+		echo "FAIL: dps $s from $tmp/empty: exit status $rc (${secs} s), stderr not as $want"
 		sed 's/^/  /' "$tmp/err"
 		fail=1
 	else
