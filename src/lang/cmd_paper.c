@@ -4,6 +4,7 @@
  * beyond it cmd_beyond.c. */
 #include <math.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "lang/analysis.h"
 
@@ -201,57 +202,172 @@ static int cmd_nnm(dps_call *c, value *out)
 	return analysis_finish(c, st, &ctl, t, n, out);
 }
 
+/* poincare's parameters, by position. */
+enum { PC_E, PC_PSI0, PC_CROSSINGS, PC_WRAP, PC_DPSI0, PC_PHI0, PC_DPHI0, PC_SECTION, PC_DIRECTION };
+
+/* Seed parameter i as n values (one given: the same for every orbit). */
+static double *seed_values(dps_call *c, int i, size_t n)
+{
+	const dps_list *l = call_list(c, i);
+	if (l->n != 1 && l->n != n) {
+		call_error(c, i, "%s has %zu values; give one, or one per orbit (%zu)", c->b->params[i].name, l->n, n);
+		return NULL;
+	}
+	double *x = malloc(n * sizeof *x);
+	if (!x) {
+		call_error(c, -1, "out of memory");
+		return NULL;
+	}
+	for (size_t k = 0; k < n; k++)
+		x[k] = l->v[l->n == 1 ? 0 : k].num;
+	return x;
+}
+
+/* The section of `section` and `direction`. */
+static int poincare_section(dps_call *c, dps_section *sec)
+{
+	static const struct { const char *name; int var; } vars[] = {
+		{"dphi", DPS_DPHI}, {"dpsi", DPS_DPSI}, {"phi", DPS_PHI}, {"psi", DPS_PSI},
+	};
+	const char *name = call_str(c, PC_SECTION);
+	sec->var = -1;
+	for (size_t k = 0; k < sizeof vars / sizeof vars[0]; k++)
+		if (strcmp(name, vars[k].name) == 0)
+			sec->var = vars[k].var;
+	if (sec->var < 0)
+		return call_error(c, PC_SECTION, "section must be \"dphi\", \"dpsi\", \"phi\" or \"psi\" (it is \"%s\")",
+		                  name);
+	const double dir = call_num(c, PC_DIRECTION);
+	if (dir != -1 && dir != 0 && dir != 1)
+		return call_error(c, PC_DIRECTION, "direction must be -1 (from + to -), 1 (from - to +) or 0 (both) "
+		                  "(it is %g)", dir);
+	sec->dir = (int)dir;
+	return 0;
+}
+
+/* From rest (psi0 alone), on dphi = 0 (dpsi0 given) or from states (phi0
+ * or dphi0 given): the seeds s of n orbits, with the arrays they point to
+ * in v (free them).  E is needed but for states, whose energies it must
+ * then match. */
+static int poincare_seeds(dps_call *c, const dps_rods *r, const dps_section *sec, dps_seeds *s, double *v[4])
+{
+	const int states = c->given[PC_PHI0] || c->given[PC_DPHI0];
+	const int given[] = {PC_PSI0, PC_DPSI0, PC_PHI0, PC_DPHI0};
+	size_t n = 1;
+	for (size_t k = 0; k < 4; k++)
+		if (c->given[given[k]] && call_list(c, given[k])->n > n)
+			n = call_list(c, given[k])->n;
+	*s = (dps_seeds){.kind = states ? DPS_SEED_STATE : c->given[PC_DPSI0] ? DPS_SEED_SECTION : DPS_SEED_REST,
+	                 .n = n, .E = NAN};
+	if (s->kind == DPS_SEED_STATE && !c->given[PC_PHI0])
+		return call_error(c, PC_DPHI0, "orbits from states need phi0 too (and psi0; dphi0 and dpsi0 "
+		                  "default to 0)");
+	if (s->kind != DPS_SEED_STATE && !c->given[PC_E])
+		return call_error(c, -1, "E is needed (or phi0= and psi0=: orbits from states, each with its own E)");
+	dps_levels lv;
+	dps_levels_of(r, &lv);
+	if (c->given[PC_E]) {
+		s->E = call_num(c, PC_E);
+		if (s->E < lv.Emin || s->E > lv.Emax)
+			return call_error(c, PC_E, "E = %g is outside [Emin, Emax] = [%g, %g] (Eqs. 9-10)", s->E, lv.Emin,
+			                  lv.Emax);
+	}
+	const int cols[] = {PC_PHI0, PC_PSI0, PC_DPHI0, PC_DPSI0};
+	for (size_t k = 0; k < 4; k++)
+		if (!(v[k] = seed_values(c, cols[k], n)))
+			return -1;
+	if (s->kind == DPS_SEED_STATE) {
+		double *y0 = malloc(4 * n * sizeof *y0);
+		if (!y0)
+			return call_error(c, -1, "out of memory");
+		for (size_t i = 0; i < n; i++)
+			for (size_t k = 0; k < 4; k++)
+				y0[4 * i + k] = v[k][i];
+		free(v[0]);
+		v[0] = y0;   /* freed with the others */
+		s->y0 = y0;
+		for (size_t i = 0; c->given[PC_E] && i < n; i++) {
+			const double Ei = dps_energy(r, y0 + 4 * i);
+			if (!(fabs(Ei - s->E) <= 1e-12 * fmax(1, fabs(s->E))))
+				return call_error(c, PC_E, "E = %.12g, but orbit %zu starts at E = %.12g (Eqs. 1-2); leave E "
+				                  "out to take each state's own", s->E, i + 1, Ei);
+		}
+		return 0;
+	}
+	s->psi0 = v[1];
+	s->dpsi0 = v[3];
+	if (s->kind == DPS_SEED_SECTION) {
+		/* a seed that does not start is skipped (the core says so), but not all */
+		dps_status st = DPS_ENOPHI0;
+		double y[4];
+		const int dir = sec->var == DPS_DPHI ? sec->dir : 0;
+		for (size_t k = 0; k < n && st != DPS_OK; k++) {
+			const dps_status sk = dps_section_seed(r, s->E, s->psi0[k], s->dpsi0[k], dir, y);
+			if (sk == DPS_OK || sk == DPS_ENOROOT)
+				st = sk;
+		}
+		if (st == DPS_ENOPHI0)
+			return call_error(c, PC_DPSI0, "no phi gives E = %g with dphi = 0 at %s (psi0, dpsi0) (Eqs. 1-2: "
+			                  "no phi has the potential energy E - mu lambda^2 dpsi0^2/6 at that psi0)", s->E,
+			                  n == 1 ? "this" : "any");
+		if (st == DPS_ENOROOT)
+			return call_error(c, PC_DIRECTION, "no seed at E = %g on dphi = 0 crosses it in direction %d: "
+			                  "try direction=%d or 0", s->E, sec->dir, -sec->dir);
+	}
+	if (s->kind == DPS_SEED_REST) {
+		/* a psi0 without phi0 is skipped (the core says so), but not all */
+		size_t k = 0;
+		double phi0;
+		while (k < n && dps_phi0_from_energy(r, s->E, s->psi0[k], &phi0) != DPS_OK)
+			k++;
+		if (k == n) {
+			if (n == 1)
+				return call_error(c, PC_PSI0, "no phi0 gives E = %g at rest with psi0 = %g (Eq. 8)", s->E,
+				                  s->psi0[0]);
+			return call_error(c, PC_PSI0, "no phi0 gives E = %g at rest with any of the %zu psi0 (Eq. 8)", s->E,
+			                  n);
+		}
+	}
+	return 0;
+}
+
 static int cmd_poincare(dps_call *c, value *out)
 {
 	dps_rods r;
 	dps_tol tol;
-	if (analysis_rods(c, &r) || analysis_tol(c, &tol) || analysis_angles(c, 1))
+	dps_section sec;
+	if (analysis_rods(c, &r) || analysis_tol(c, &tol) || analysis_angles(c, PC_PSI0) || analysis_angles(c, PC_PHI0)
+	    || analysis_velocities(c, PC_DPSI0) || analysis_velocities(c, PC_DPHI0) || poincare_section(c, &sec))
 		return -1;
-	double E = call_num(c, 0);
-	dps_levels lv;
-	dps_levels_of(&r, &lv);
-	if (E < lv.Emin || E > lv.Emax)
-		return call_error(c, 0, "E = %g is outside [Emin, Emax] = [%g, %g] (Eqs. 9-10)", E, lv.Emin, lv.Emax);
-	size_t n;
-	double *psi0 = analysis_doubles(c, 1, &n);
-	if (!psi0)
-		return -1;
-	/* a psi0 without phi0 is skipped (the core says so), but not all */
-	size_t k = 0;
-	double phi0;
-	while (k < n && dps_phi0_from_energy(&r, E, psi0[k], &phi0) != DPS_OK)
-		k++;
-	if (k == n) {
-		free(psi0);
-		if (n == 1)
-			return call_error(c, 1, "no phi0 gives E = %g at rest with psi0 = %g (Eq. 8)", E, call_list(c, 1)->v[0].num);
-		return call_error(c, 1, "no phi0 gives E = %g at rest with any of the %zu psi0 (Eq. 8)", E, n);
-	}
-	double crossings = call_num(c, 2), wrap = call_num(c, 3);
-	if (crossings < 1 || crossings > 1000000) {
-		free(psi0);
-		return call_error(c, 2, "crossings must be from 1 to 1000000 (it is %g)", crossings);
-	}
+	double crossings = call_num(c, PC_CROSSINGS), wrap = call_num(c, PC_WRAP);
+	if (crossings < 1 || crossings > 1000000)
+		return call_error(c, PC_CROSSINGS, "crossings must be from 1 to 1000000 (it is %g)", crossings);
+	if (wrap != 0 && wrap != 1)
+		return call_error(c, PC_WRAP, "wrap must be 1 (angles in (-pi, pi]) or 0 (as integrated) (it is %g)",
+		                  wrap);
+	dps_seeds s;
+	double *v[4] = {NULL, NULL, NULL, NULL};
+	int rc = -1;
+	if (poincare_seeds(c, &r, &sec, &s, v))
+		goto done;
+	const size_t n = s.n;
 	if ((double)n * crossings > MAX_ROWS) {
-		free(psi0);
-		return call_error(c, 2, "%zu orbits x %g crossings is more than the limit %.0f points", n, crossings, MAX_ROWS);
-	}
-	if (wrap != 0 && wrap != 1) {
-		free(psi0);
-		return call_error(c, 3, "wrap must be 1 (angles in (-pi, pi]) or 0 (as integrated) (it is %g)", wrap);
+		call_error(c, PC_CROSSINGS, "%zu orbits x %g crossings is more than the limit %.0f points", n, crossings,
+		           MAX_ROWS);
+		goto done;
 	}
 	/* about one linear period of mode 1 per crossing */
-	if (analysis_work(c, (double)n * crossings * dps_tau_max(&r) / DPS_TAU_MAX_PERIODS,
-	                  8.0 * (double)n * crossings)) {
-		free(psi0);
-		return -1;
-	}
+	if (analysis_work(c, (double)n * crossings * dps_tau_max(&r) / DPS_TAU_MAX_PERIODS, 8.0 * (double)n * crossings))
+		goto done;
 	dps_control ctl;
 	analysis_control(c, &ctl);
 	dps_table *t = NULL;
-	dps_status st = dps_poincare(&r, E, psi0, n, (size_t)crossings, (int)wrap, &tol, &ctl, &t);
-	free(psi0);
-	return analysis_finish(c, st, &ctl, t, n * (size_t)crossings, out);
+	dps_status st = dps_poincare_seeded(&r, &s, sec, (size_t)crossings, (int)wrap, &tol, &ctl, &t);
+	rc = analysis_finish(c, st, &ctl, t, n * (size_t)crossings, out);
+done:
+	for (size_t k = 0; k < 4; k++)
+		free(v[k]);
+	return rc;
 }
 
 static const dps_param p_energy[] = {
@@ -286,12 +402,22 @@ static const dps_param p_nnm[] = {
 	 .help = "end the family at this energy (by default the lower separatrix, Eqs. 11-12)"},
 };
 static const dps_param p_poincare[] = {
-	{.name = "E", .type = P_NUM, .help = "energy, in [Emin, Emax]"},
+	{.name = "E", .type = P_NUM, .def = "each state's",
+	 .help = "energy, in [Emin, Emax]; needed but for orbits from states"},
 	{.name = "psi0", .type = P_NUMLIST,
-	 .help = "psi(0) of each orbit, rad, |psi0| <= 1000; phi0 from Eq. (8)"},
+	 .help = "psi(0) of each orbit, rad, |psi0| <= 1000; alone: at rest, phi0 from Eq. (8)"},
 	{.name = "crossings", .type = P_INT, .def = "200", .help = "points per orbit"},
 	{.name = "wrap", .type = P_INT, .def = "1",
 	 .help = "1: psi and phi in (-pi, pi]; 0: as integrated, continuous in t"},
+	{.name = "dpsi0", .type = P_NUMLIST, .def = "0",
+	 .help = "dpsi(0), |dpsi0| <= 1000; with psi0 and E: seeds on dphi = 0, phi from the energy"},
+	{.name = "phi0", .type = P_NUMLIST, .def = "from E",
+	 .help = "phi(0), rad, |phi0| <= 1000: orbits from states (phi0, psi0, dphi0, dpsi0)"},
+	{.name = "dphi0", .type = P_NUMLIST, .def = "0", .help = "dphi(0), |dphi0| <= 1000, with phi0"},
+	{.name = "section", .type = P_STR, .def = "dphi",
+	 .help = "the section: \"dphi\" (the paper's), \"dpsi\", \"phi\" or \"psi\" = 0"},
+	{.name = "direction", .type = P_INT, .def = "-1",
+	 .help = "-1: crossings from + to - (the paper's), 1: from - to +, 0: both"},
 };
 
 const dps_builtin dps_paper_commands[] = {
@@ -350,10 +476,13 @@ const dps_builtin dps_paper_commands[] = {
 	 .summary = "Poincare section at fixed energy", .columns = "orbit psi dpsi", .equations = "Sect. 2.2, Fig. 3",
 	 .help = "For each psi0, phi0 = acos(...) from Eq. (8) at rest; a point (psi, dpsi) at every "
 	         "crossing of dphi = 0 from + to -, t > 0; then the columns t, phi, E and dphi there (E and "
-	         "dphi check the integration) and psi0, the orbit's seed.  psi and phi are in (-pi, pi] "
-	         "unless wrap=0.  A psi0 that Eq. (8) cannot start at E is skipped with a warning (with none, "
-	         "an error); a warning also flags orbits that make fewer crossings within 20 linear periods "
-	         "each, and orbits that wind past 1000 rad.",
+	         "dphi check the integration) and psi0, the psi of the orbit's seed.  With dpsi0 the orbits "
+	         "start on dphi = 0 at (psi0, dpsi0) and energy E (phi from E, the root that crosses in the "
+	         "section's direction); with phi0 (and dphi0, dpsi0) from those states, each with its own E.  "
+	         "section=\"phi\", \"psi\", \"dpsi\" and direction=1 or 0 choose other sections, as XPPAUT's "
+	         "POIVAR and POISGN.  psi and phi are in (-pi, pi] unless wrap=0.  A seed that cannot start "
+	         "is skipped with a warning (with none, an error); a warning also flags orbits that make fewer "
+	         "crossings within 20 linear periods each, and orbits that wind past 1000 rad.",
 	 .example = "poincare E=-1.9 psi0=0.2 crossings=5"},
 	{0},
 };
