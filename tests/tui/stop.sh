@@ -5,6 +5,9 @@
 . "${DPS_SRCDIR:-$(dirname "$0")/../..}/tests/tui/lib.sh"
 start_shell
 type_text 'print 3'
+# the line must be on the screen first: the tty driver turns C-z into
+# SIGTSTP at once, before a slow dps (a loaded machine) has read the text
+wait_for 'dps> print 3'
 keys C-z
 wait_for 'Stopped'
 wait_line 'sh$'
@@ -14,7 +17,7 @@ keys Enter
 i=0
 until [ "$(count 'dps> print 3')" = 2 ]; do
 	i=$((i + 1))
-	[ "$i" -gt 100 ] && fail "after fg the line was not drawn again"
+	[ "$i" -gt 200 ] && fail "after fg the line was not drawn again"
 	sleep 0.05
 done
 type_text '4'
