@@ -7,7 +7,7 @@
 
 #include "lang/outfile.h"
 #include "ui/grid.h"
-#include "ui/layout.h"
+#include "ui/geometry.h"
 #include "ui/scale.h"
 
 static double at(const double *v, const dps_series *s, size_t i)

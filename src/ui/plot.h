@@ -131,6 +131,22 @@ enum { DPS_PLOT_INTERRUPTED = -2 };
 int dps_plot_render(const dps_plot *p, const dps_render_opts *o, dps_grid *g);
 void dps_grid_free(dps_grid *g);
 
+/* Where the data went on a rendered grid: the inner plot area (inside the
+ * box) and the ranges it shows.  Grid cells, (0, 0) top left. */
+typedef struct {
+	int left, top, w, h;    /* the area: columns left .. left+w-1, rows top .. top+h-1 */
+	int sx, sy;             /* pixels per cell (braille 2 x 4, ASCII 1 x 1) */
+	double xmin, xmax, ymin, ymax;
+} dps_plot_map;
+
+/* dps_plot_render, and the map of what it drew in m (may be NULL). */
+int dps_plot_render_map(const dps_plot *p, const dps_render_opts *o, dps_grid *g, dps_plot_map *m);
+/* The cell in which the point (x, y) is drawn: 1, or 0 when it is outside
+ * the area (or not finite). */
+int dps_map_cell(const dps_plot_map *m, double x, double y, int *col, int *row);
+/* The data coordinates a cell stands for (its middle). */
+void dps_map_data(const dps_plot_map *m, int col, int row, double *x, double *y);
+
 /* ------------------------------------------------------------------------
  * Text printer.
  * ---------------------------------------------------------------------- */

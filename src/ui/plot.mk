@@ -10,7 +10,12 @@ PLOT_CORE_SOURCES = \
 	src/ui/ticks.c src/ui/ticks.h \
 	src/ui/canvas.c src/ui/canvas.h \
 	src/ui/contour.c src/ui/contour.h \
-	src/ui/layout.c src/ui/layout.h \
+	src/ui/style.c src/ui/style.h \
+	src/ui/geometry.c src/ui/geometry.h \
+	src/ui/paint.c src/ui/paint.h \
+	src/ui/legend.c src/ui/legend.h \
+	src/ui/render.c \
+	src/ui/rods.c \
 	src/ui/textplot.c \
 	src/ui/export.c \
 	src/ui/view.c src/ui/view.h

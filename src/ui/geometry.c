@@ -1,0 +1,243 @@
+/* geometry.c: where the parts of a plot go on a grid of one size (the
+ * title, the box, the ticks and their labels, the colour bar), the axes'
+ * ranges, and the map between the plot area's cells and the data. */
+#include <math.h>
+#include <string.h>
+
+#include "ui/geometry.h"
+#include "ui/scale.h"
+
+void plot_data_bounds(const dps_plot *p, double *x0, double *x1, double *y0, double *y1)
+{
+	*x0 = *y0 = INFINITY, *x1 = *y1 = -INFINITY;
+	if (p->kind == DPS_PLOT_HEATMAP && p->heatmap) {
+		*x0 = fmin(p->heatmap->x0, p->heatmap->x1), *x1 = fmax(p->heatmap->x0, p->heatmap->x1);
+		*y0 = fmin(p->heatmap->y0, p->heatmap->y1), *y1 = fmax(p->heatmap->y0, p->heatmap->y1);
+		return;
+	}
+	for (size_t k = 0; k < p->nseries; k++) {
+		const dps_series *s = &p->series[k];
+		for (size_t i = 0; i < s->n; i++) {
+			double x = series_x(s, i), y = series_y(s, i);
+			if (!isfinite(x) || !isfinite(y))
+				continue;
+			*x0 = fmin(*x0, x), *x1 = fmax(*x1, x);
+			*y0 = fmin(*y0, y), *y1 = fmax(*y1, y);
+		}
+	}
+}
+
+/* One axis: fixed ends as given, automatic ends from the data and rounded
+ * out to a tick multiple (heatmaps keep their extents). */
+static void axis_range(double fixlo, double fixhi, double dlo, double dhi, int maxn, int nice,
+                       double *lo, double *hi)
+{
+	int alo = !isfinite(fixlo), ahi = !isfinite(fixhi);
+	*lo = alo ? dlo : fixlo;
+	*hi = ahi ? dhi : fixhi;
+	if (!isfinite(*lo) && !isfinite(*hi))
+		*lo = -1, *hi = 1;
+	else if (!isfinite(*lo))
+		*lo = *hi - 1;
+	else if (!isfinite(*hi))
+		*hi = *lo + 1;
+	scale_widen(lo, hi);
+	if (!nice || (!alo && !ahi))
+		return;
+	/* one tick fewer: rounding out adds up to one (but not past DBL_MAX) */
+	double s = ticks_step(*lo, *hi, maxn > 3 ? maxn - 1 : 2);
+	double rlo = floor(*lo / s + 1e-9) * s + 0.0, rhi = ceil(*hi / s - 1e-9) * s + 0.0;
+	if (alo && isfinite(rlo))
+		*lo = rlo;
+	if (ahi && isfinite(rhi))
+		*hi = rhi;
+}
+
+static int yticks_max(int ph)
+{
+	return ph / 3 + 1 < 2 ? 2 : ph / 3 + 1;
+}
+
+double geometry_col(const geometry *G, double x)
+{
+	return scale_frac(x, G->xmin, G->xmax) * (G->pw - 1);
+}
+
+double geometry_row(const geometry *G, double y)
+{
+	return scale_frac(y, G->ymax, G->ymin) * (G->ph - 1);
+}
+
+/* The tick column (x) or row (y) of a value in the inner area. */
+static int tick_col(const geometry *G, double v)
+{
+	return (int)lround(geometry_col(G, v));
+}
+
+static int tick_row(const geometry *G, double v)
+{
+	return (int)lround(geometry_row(G, v));
+}
+
+/* x labels, centred under their ticks, keep two blanks between them. */
+static int xticks_fit(const geometry *G, const ticks *t)
+{
+	for (int i = 1; i < t->n; i++) {
+		int gap = tick_col(G, t->value[i]) - tick_col(G, t->value[i - 1]);
+		if (gap < ((int)strlen(t->label[i]) + (int)strlen(t->label[i - 1]) + 1) / 2 + 2)
+			return 0;
+	}
+	return 1;
+}
+
+/* y labels on distinct rows with a blank row between them. */
+static int yticks_fit(const geometry *G, const ticks *t)
+{
+	for (int i = 1; i < t->n; i++)
+		if (tick_row(G, t->value[i - 1]) - tick_row(G, t->value[i]) < 2)
+			return 0;
+	return 1;
+}
+
+/* The most ticks up to `want` that fit; if those are fewer than two, the
+ * fewest beyond `want` that give two and still fit (a narrow range).
+ * Beyond TICKS_MAX every count gives the same ticks. */
+static void fit_ticks(const geometry *G, double lo, double hi, int want, int most,
+                      int (*fits)(const geometry *, const ticks *), ticks *t)
+{
+	want = want < TICKS_MAX ? want : TICKS_MAX;
+	most = most < TICKS_MAX ? most : TICKS_MAX;
+	ticks best;
+	best.n = 0;
+	for (int maxn = want; maxn >= 2 && best.n == 0; maxn--) {
+		ticks_nice(lo, hi, maxn, t);
+		if (fits(G, t))
+			best = *t;
+	}
+	for (int maxn = want + 1; maxn <= most && best.n < 2; maxn++) {
+		ticks_nice(lo, hi, maxn, t);
+		if (t->n >= 2 && fits(G, t))
+			best = *t;
+	}
+	if (best.n > 0)
+		*t = best;
+}
+
+static void z_bounds(const dps_heatmap *h, double *lo, double *hi)
+{
+	if (h->zmin < h->zmax && isfinite(h->zmin) && isfinite(h->zmax)) {
+		*lo = h->zmin, *hi = h->zmax;
+		return;
+	}
+	*lo = INFINITY, *hi = -INFINITY;
+	for (size_t i = 0; h->z && i < h->nx * h->ny; i++)
+		if (isfinite(h->z[i]))
+			*lo = fmin(*lo, h->z[i]), *hi = fmax(*hi, h->z[i]);
+	scale_widen(lo, hi);
+}
+
+/* One y unit as long as `aspect` x units: the axis that would be drawn
+ * too long is widened about its middle.  Left as it is when the widened
+ * range would not be drawable (beyond DBL_MAX). */
+static void keep_aspect(double aspect, geometry *G)
+{
+	if (!(aspect > 0 && isfinite(aspect)))
+		return;
+	/* x and y cells per unit; a cell is about half as wide as it is tall */
+	double hx = scale_half(G->xmin, G->xmax), hy = scale_half(G->ymin, G->ymax);
+	double ux = G->pw / (2 * hx), uy = 2.0 * G->ph / (2 * hy);
+	double *lo, *hi, half;
+	if (uy > aspect * ux)
+		lo = &G->ymin, hi = &G->ymax, half = G->ph / (aspect * ux);
+	else
+		lo = &G->xmin, hi = &G->xmax, half = 0.5 * aspect * G->pw / uy;
+	double c = 0.5 * *lo + 0.5 * *hi;
+	if (scale_drawable(c - half, c + half))
+		*lo = c - half, *hi = c + half;
+}
+
+void geometry_compute(const dps_plot *p, int w, int h, int legend_rows, geometry *G)
+{
+	int row = 0;
+	G->title_row = p->title && *p->title ? row++ : -1;
+	G->ylabel_row = p->ylabel && *p->ylabel ? row++ : -1;
+	G->top = row;
+	int below = 1 + (p->xlabel && *p->xlabel) + legend_rows;
+	G->bottom = h - 1 - below;
+	G->ph = G->bottom - G->top - 1;
+	if (G->ph < 1)
+		G->ph = 1, G->bottom = G->top + 2;
+	G->xtick_row = G->bottom + 1;
+	G->xlabel_row = p->xlabel && *p->xlabel ? G->bottom + 2 : -1;
+	G->legend_row = legend_rows ? G->bottom + 2 + (G->xlabel_row >= 0) : -1;
+
+	double dx0, dx1, dy0, dy1;
+	plot_data_bounds(p, &dx0, &dx1, &dy0, &dy1);
+	int heat = p->kind == DPS_PLOT_HEATMAP && p->heatmap;
+	int cbar_w = 0;
+	if (heat) {
+		z_bounds(p->heatmap, &G->zmin, &G->zmax);
+		ticks_nice(G->zmin, G->zmax, yticks_max(G->ph), &G->zt);
+		cbar_w = 4 + G->zt.width;
+	}
+	axis_range(p->ymin, p->ymax, dy0, dy1, yticks_max(G->ph), !heat, &G->ymin, &G->ymax);
+	/* Twice: the y labels' width sets the area, the area the aspect, and
+	 * the aspect may change the y range and so its labels. */
+	for (int pass = 0; pass < 2; pass++) {
+		fit_ticks(G, G->ymin, G->ymax, yticks_max(G->ph), G->ph, yticks_fit, &G->yt);
+		G->left = G->yt.width + 1;
+		int right_margin = 3 + cbar_w;
+		G->pw = w - G->left - 2 - right_margin;
+		if (G->pw < 1)
+			G->pw = 1;
+		G->right = G->left + G->pw + 1;
+		if (pass == 0)
+			axis_range(p->xmin, p->xmax, dx0, dx1, G->pw / 8 + 2, !heat, &G->xmin, &G->xmax);
+		if (p->aspect > 0 && pass == 0)
+			keep_aspect(p->aspect, G);
+	}
+	G->cbar_col = heat ? G->right + 2 : -1;
+	fit_ticks(G, G->xmin, G->xmax, G->pw / 3 + 1, G->pw / 3 + 1, xticks_fit, &G->xt);
+}
+
+void dps_plot_ranges(const dps_plot *p, const dps_render_opts *o,
+                     double *xmin, double *xmax, double *ymin, double *ymax)
+{
+	int w, h;
+	dps_text_size(o->width, o->height, &w, &h);
+	geometry G;
+	geometry_compute(p, w, h, 0, &G);
+	*xmin = G.xmin, *xmax = G.xmax, *ymin = G.ymin, *ymax = G.ymax;
+}
+
+
+/* ------------------------------------------------------------------------
+ * The map between cells and data.  A point is drawn on the pixel
+ * frac * (pixels - 1) (paint.c), in the cell holding that pixel; a cell
+ * shows the data at its middle pixel.
+ * ---------------------------------------------------------------------- */
+void geometry_map(const geometry *G, int utf8, dps_plot_map *m)
+{
+	m->left = G->left + 1, m->top = G->top + 1;
+	m->w = G->pw, m->h = G->ph;
+	m->sx = utf8 ? 2 : 1, m->sy = utf8 ? 4 : 1;
+	m->xmin = G->xmin, m->xmax = G->xmax, m->ymin = G->ymin, m->ymax = G->ymax;
+}
+
+int dps_map_cell(const dps_plot_map *m, double x, double y, int *col, int *row)
+{
+	double px = round(scale_frac(x, m->xmin, m->xmax) * (m->w * m->sx - 1));
+	double py = round(scale_frac(y, m->ymax, m->ymin) * (m->h * m->sy - 1));
+	if (!(px >= 0 && px < m->w * m->sx && py >= 0 && py < m->h * m->sy))
+		return 0;
+	*col = m->left + (int)px / m->sx, *row = m->top + (int)py / m->sy;
+	return 1;
+}
+
+void dps_map_data(const dps_plot_map *m, int col, int row, double *x, double *y)
+{
+	int nx = m->w * m->sx - 1, ny = m->h * m->sy - 1;
+	double px = (col - m->left) * m->sx + 0.5 * (m->sx - 1), py = (row - m->top) * m->sy + 0.5 * (m->sy - 1);
+	*x = scale_at(m->xmin, m->xmax, nx > 0 ? px / nx : 0.5);
+	*y = scale_at(m->ymax, m->ymin, ny > 0 ? py / ny : 0.5);
+}

@@ -1,0 +1,145 @@
+/* legend.c: the legend: one entry per labelled series, a sample of its
+ * look then its label, inside the plot area in the emptiest corner when
+ * that covers no data, else below the plot, entries side by side. */
+#include "ui/canvas.h"
+#include "ui/grid.h"
+#include "ui/legend.h"
+#include "ui/style.h"
+
+#define LEGEND_SAMPLE 3
+
+static int has_label(const dps_series *s)
+{
+	return s->label && *s->label;
+}
+
+static int legend_entries(const dps_plot *p, int utf8, int *width)
+{
+	int n = 0;
+	*width = 0;
+	for (size_t k = 0; k < p->nseries; k++) {
+		if (!has_label(&p->series[k]))
+			continue;
+		int w = LEGEND_SAMPLE + 1 + grid_text_width(p->series[k].label, utf8);
+		if (w > *width)
+			*width = w;
+		n++;
+	}
+	return n;
+}
+
+/* The sample of series k: its dash pattern, marker or shades. */
+static void legend_sample(dps_grid *g, int x, int y, const dps_series *s, size_t k, int utf8, int colour)
+{
+	unsigned char fg = colour ? style_colour(s, k) : 0;
+	for (int i = 0; i < LEGEND_SAMPLE; i++) {
+		wchar_t ch = L' ';
+		switch (s->style) {
+		case DPS_STYLE_LINES:
+			if (!utf8) {
+				ch = style_line_glyph(k);
+			} else {
+				unsigned pat = style_pattern(k, 1), bits = 0;
+				bits |= (pat >> (2 * i) & 1) ? 0x02 : 0;
+				bits |= (pat >> (2 * i + 1) & 1) ? 0x10 : 0;
+				ch = bits ? (wchar_t)(0x2800 + bits) : L' ';
+			}
+			break;
+		case DPS_STYLE_DOTS:
+			if (i == 1)
+				ch = utf8 ? L'⠶' : style_line_glyph(k);
+			break;
+		case DPS_STYLE_POINTS:
+			if (i == 1)
+				ch = style_marker(k, utf8);
+			break;
+		case DPS_STYLE_DENSITY:
+			ch = canvas_shade((i + 1) / 4.0, utf8);
+			break;
+		}
+		grid_put(g, x + i, y, ch, fg, 0);
+	}
+}
+
+static void legend_entry(dps_grid *g, int x, int y, const dps_plot *p, size_t k, int utf8, int colour)
+{
+	legend_sample(g, x, y, &p->series[k], k, utf8, colour);
+	grid_put(g, x + LEGEND_SAMPLE, y, L' ', 0, 0);
+	grid_text(g, x + LEGEND_SAMPLE + 1, y, p->series[k].label, utf8, 0, 0);
+}
+
+/* Non-blank cells of the inner area in a rectangle. */
+static int cells_used(const dps_grid *g, int x0, int y0, int w, int h)
+{
+	int n = 0;
+	for (int y = y0; y < y0 + h; y++)
+		for (int x = x0; x < x0 + w; x++)
+			n += g->cells[y * g->w + x].ch != L' ';
+	return n;
+}
+
+/* The legend inside, in the emptiest corner; 0 when it would cover data
+ * (or does not fit), so the caller puts it below the plot. */
+static int legend_inside(dps_grid *g, const dps_plot *p, const geometry *G, int utf8, int colour)
+{
+	int lw, n = legend_entries(p, utf8, &lw);
+	int bw = lw + 2, bh = n;   /* one blank column either side */
+	if (bw > G->pw || bh > G->ph)
+		return 0;
+	int xs[2] = {G->left + 1, G->right - bw}, ys[2] = {G->top + 1, G->bottom - bh};
+	int best = -1, best_used = 0;
+	static const int order[4][2] = {{1, 0}, {0, 0}, {1, 1}, {0, 1}};  /* TR TL BR BL */
+	for (int k = 0; k < 4; k++) {
+		int used = cells_used(g, xs[order[k][0]], ys[order[k][1]], bw, bh);
+		if (best < 0 || used < best_used)
+			best = k, best_used = used;
+	}
+	if (best_used > 0)
+		return 0;
+	int x = xs[order[best][0]], y = ys[order[best][1]];
+	for (size_t k = 0; k < p->nseries; k++) {
+		if (!has_label(&p->series[k]))
+			continue;
+		legend_entry(g, x + 1, y++, p, k, utf8, colour);
+	}
+	return 1;
+}
+
+int legend_rows_below(const dps_plot *p, int utf8, int w, int h)
+{
+	int lw, n = legend_entries(p, utf8, &lw);
+	int per_row = (w + 3) / (lw + 3);
+	if (per_row < 1)
+		per_row = 1;
+	int rows = (n + per_row - 1) / per_row, most = h / 4 > 1 ? h / 4 : 1;
+	return rows < most ? rows : most;
+}
+
+static void legend_below(dps_grid *g, const dps_plot *p, const geometry *G, int utf8, int colour)
+{
+	int lw;
+	legend_entries(p, utf8, &lw);
+	int x = 0, y = G->legend_row;
+	for (size_t k = 0; k < p->nseries && y < g->h; k++) {
+		if (!has_label(&p->series[k]))
+			continue;
+		if (x > 0 && x + lw > g->w)
+			x = 0, y++;
+		if (y >= g->h)
+			break;
+		legend_entry(g, x, y, p, k, utf8, colour);
+		x += lw + 3;
+	}
+}
+
+int legend_draw(dps_grid *g, const dps_plot *p, const geometry *G, int utf8, int colour, int below)
+{
+	int lw;
+	if (legend_entries(p, utf8, &lw) == 0)
+		return 1;
+	if (below) {
+		legend_below(g, p, G, utf8, colour);
+		return 1;
+	}
+	return legend_inside(g, p, G, utf8, colour);
+}

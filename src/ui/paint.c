@@ -1,0 +1,261 @@
+/* paint.c: a plot's data onto the canvas of its area (series, reference
+ * lines and the grid, a heatmap and its contours) and its frame onto the
+ * grid (the box with its ticks and labels, the titles, the colour bar). */
+#include <math.h>
+#include <signal.h>
+#include <string.h>
+
+#include "ui/contour.h"
+#include "ui/grid.h"
+#include "ui/paint.h"
+#include "ui/scale.h"
+#include "ui/style.h"
+
+/* Data to canvas pixels. */
+typedef struct {
+	const geometry *G;
+	canvas *c;
+	canvas_pen pen;
+	const volatile sig_atomic_t *interrupt;   /* may be NULL */
+} painter;
+
+/* Polled every POLL_EVERY points or lines, and per heatmap row. */
+#define POLL_EVERY 256
+
+static int stopped(const painter *P)
+{
+	return P->interrupt && *P->interrupt;
+}
+
+static double pixel_x(const painter *P, double x)
+{
+	return scale_frac(x, P->G->xmin, P->G->xmax) * (P->c->w * P->c->sx - 1);
+}
+
+static double pixel_y(const painter *P, double y)
+{
+	return scale_frac(y, P->G->ymax, P->G->ymin) * (P->c->h * P->c->sy - 1);
+}
+
+static void paint_segment(void *ud, double xa, double ya, double xb, double yb)
+{
+	painter *P = ud;
+	canvas_line(P->c, pixel_x(P, xa), pixel_y(P, ya), pixel_x(P, xb), pixel_y(P, yb), &P->pen);
+}
+
+/* The cell of a data point, or 0 when it is outside the area. */
+static int point_cell(const painter *P, double x, double y, int *cx, int *cy)
+{
+	double px = round(pixel_x(P, x)), py = round(pixel_y(P, y));
+	if (!(px >= 0 && px < P->c->w * P->c->sx && py >= 0 && py < P->c->h * P->c->sy))
+		return 0;
+	*cx = (int)px / P->c->sx, *cy = (int)py / P->c->sy;
+	return 1;
+}
+
+/* 0, or -1 when interrupted. */
+static int paint_series(painter *P, const dps_series *s, size_t k)
+{
+	unsigned char colour = style_colour(s, k);
+	P->pen.colour = colour;
+	P->pen.glyph = style_line_glyph(k);
+	P->pen.pattern = style_pattern(k, P->c->utf8);
+	P->pen.phase = 0;
+	P->pen.drawn = 0;
+	for (size_t i = 0; i < s->n; i++) {
+		if (i % POLL_EVERY == POLL_EVERY - 1 && stopped(P))
+			return -1;
+		double x = series_x(s, i), y = series_y(s, i);
+		if (!isfinite(x) || !isfinite(y))
+			continue;
+		int cx, cy;
+		switch (s->style) {
+		case DPS_STYLE_LINES: {
+			int prev = i > 0 && isfinite(series_x(s, i - 1)) && isfinite(series_y(s, i - 1));
+			int next = i + 1 < s->n && isfinite(series_x(s, i + 1)) && isfinite(series_y(s, i + 1));
+			if (next)
+				paint_segment(P, x, y, series_x(s, i + 1), series_y(s, i + 1));
+			else if (!prev)  /* a lone point still shows */
+				paint_segment(P, x, y, x, y);
+			break;
+		}
+		case DPS_STYLE_DOTS: {
+			canvas_pen dot = P->pen;
+			dot.pattern = 0xFF;
+			paint_segment(&(painter){P->G, P->c, dot, NULL}, x, y, x, y);
+			break;
+		}
+		case DPS_STYLE_POINTS:
+			if (point_cell(P, x, y, &cx, &cy))
+				canvas_mark(P->c, cx, cy, style_marker(k, P->c->utf8), colour);
+			break;
+		case DPS_STYLE_DENSITY:
+			if (point_cell(P, x, y, &cx, &cy))
+				canvas_hit(P->c, cx, cy, colour);
+			break;
+		}
+	}
+	return 0;
+}
+
+/* Reference lines and the optional grid: dotted, in the default colour,
+ * drawn first so data lands on top.  0, or -1 when interrupted. */
+static int paint_reflines(painter *P, const dps_plot *p, int grid)
+{
+	const geometry *G = P->G;
+	canvas_pen pen = {.colour = DPS_COLOUR_DEFAULT, .glyph = L'-', .pattern = 0x55};
+	for (int pass = 0; pass < 2; pass++) {
+		int is_grid = pass == 0;
+		if (is_grid && !grid)
+			continue;
+		size_t nh = is_grid ? (size_t)G->yt.n : p->nhlines;
+		size_t nv = is_grid ? (size_t)G->xt.n : p->nvlines;
+		pen.pattern = P->c->utf8 ? (is_grid ? 0x11 : 0x55) : (is_grid ? 0x11 : 0xFF);
+		pen.glyph = is_grid ? L'.' : L'-';
+		for (size_t k = 0; k < nh; k++) {
+			if (k % POLL_EVERY == POLL_EVERY - 1 && stopped(P))
+				return -1;
+			double y = is_grid ? G->yt.value[k] : p->hlines[k];
+			pen.phase = 0;
+			paint_segment(&(painter){G, P->c, pen, NULL}, G->xmin, y, G->xmax, y);
+		}
+		pen.glyph = is_grid ? L'.' : L':';
+		for (size_t k = 0; k < nv; k++) {
+			if (k % POLL_EVERY == POLL_EVERY - 1 && stopped(P))
+				return -1;
+			double x = is_grid ? G->xt.value[k] : p->vlines[k];
+			pen.phase = 0;
+			paint_segment(&(painter){G, P->c, pen, NULL}, x, G->ymin, x, G->ymax);
+		}
+	}
+	return 0;
+}
+
+/* The colour level of z: values beyond the scale take its end colours. */
+static int heat_level(const geometry *G, double z)
+{
+	double k = floor(scale_frac(z, G->zmin, G->zmax) * HEAT_LEVELS);
+	return !(k > 0) ? 0 : k >= HEAT_LEVELS ? HEAT_LEVELS - 1 : (int)k;
+}
+
+/* Nearest-sample heat pixels, then the contour lines over them.  0, or
+ * -1 when interrupted. */
+static int paint_heatmap(painter *P, const dps_heatmap *hm)
+{
+	const geometry *G = P->G;
+	canvas *c = P->c;
+	for (int hy = 0; hy < 2 * c->h; hy++) {
+		if (stopped(P))
+			return -1;
+		double y = scale_at(G->ymax, G->ymin, (hy + 0.5) / (2.0 * c->h));
+		double fj = scale_frac(y, hm->y0, hm->y1) * (double)(hm->ny - 1);
+		for (int cx = 0; cx < c->w; cx++) {
+			double x = scale_at(G->xmin, G->xmax, (cx + 0.5) / c->w);
+			double fi = scale_frac(x, hm->x0, hm->x1) * (double)(hm->nx - 1);
+			if (!(fi > -0.5 && fi < hm->nx - 0.5 && fj > -0.5 && fj < hm->ny - 0.5))
+				continue;
+			double z = hm->z[(size_t)lround(fj) * hm->nx + (size_t)lround(fi)];
+			if (isfinite(z))
+				canvas_heat(c, cx, hy, heat_level(G, z));
+		}
+	}
+	canvas_pen pen = {.colour = DPS_COLOUR_DEFAULT, .glyph = L'#', .pattern = 0xFF};
+	P->pen = pen;
+	if (hm->levels) {
+		for (size_t k = 0; k < hm->nlevels; k++) {
+			if (stopped(P))
+				return -1;
+			contour_level(hm, hm->levels[k], paint_segment, P);
+		}
+	} else if (hm->nlevels > 0) {
+		ticks t;
+		ticks_nice(G->zmin, G->zmax, hm->nlevels < TICKS_MAX ? (int)hm->nlevels + 2 : TICKS_MAX, &t);
+		for (int k = 0; k < t.n; k++)
+			if (t.value[k] > G->zmin && t.value[k] < G->zmax)
+				contour_level(hm, t.value[k], paint_segment, P);
+	}
+	return 0;
+}
+
+static void draw_box(dps_grid *g, const geometry *G, int utf8)
+{
+	wchar_t hl = utf8 ? L'─' : L'-', vl = utf8 ? L'│' : L'|';
+	for (int x = G->left + 1; x < G->right; x++) {
+		grid_put(g, x, G->top, hl, 0, 0);
+		grid_put(g, x, G->bottom, hl, 0, 0);
+	}
+	for (int y = G->top + 1; y < G->bottom; y++) {
+		grid_put(g, G->left, y, vl, 0, 0);
+		grid_put(g, G->right, y, vl, 0, 0);
+	}
+	grid_put(g, G->left, G->top, utf8 ? L'┌' : L'+', 0, 0);
+	grid_put(g, G->right, G->top, utf8 ? L'┐' : L'+', 0, 0);
+	grid_put(g, G->left, G->bottom, utf8 ? L'└' : L'+', 0, 0);
+	grid_put(g, G->right, G->bottom, utf8 ? L'┘' : L'+', 0, 0);
+	for (int i = 0; i < G->yt.n; i++) {
+		int r = G->top + 1 + (int)lround(geometry_row(G, G->yt.value[i]));
+		grid_put(g, G->left, r, utf8 ? L'┤' : L'+', 0, 0);
+		const char *s = G->yt.label[i];
+		grid_text(g, G->left - 1 - (int)strlen(s), r, s, utf8, 0, 0);
+	}
+	for (int i = 0; i < G->xt.n; i++) {
+		int c = G->left + 1 + (int)lround(geometry_col(G, G->xt.value[i]));
+		grid_put(g, c, G->bottom, utf8 ? L'┬' : L'+', 0, 0);
+		const char *s = G->xt.label[i];
+		int x = c - ((int)strlen(s) - 1) / 2;
+		if (x + (int)strlen(s) > g->w)  /* the last label may not fit centred */
+			x = g->w - (int)strlen(s);
+		grid_text(g, x < 0 ? 0 : x, G->xtick_row, s, utf8, 0, 0);
+	}
+}
+
+static void draw_titles(dps_grid *g, const dps_plot *p, const geometry *G, int utf8)
+{
+	int mid = G->left + 1 + G->pw / 2;
+	if (G->title_row >= 0) {
+		int x = mid - grid_text_width(p->title, utf8) / 2;
+		grid_text(g, x < 0 ? 0 : x, G->title_row, p->title, utf8, 0, DPS_ATTR_BOLD);
+	}
+	if (G->ylabel_row >= 0)
+		grid_text(g, 0, G->ylabel_row, p->ylabel, utf8, 0, 0);
+	if (G->xlabel_row >= 0) {
+		int x = mid - grid_text_width(p->xlabel, utf8) / 2;
+		grid_text(g, x < 0 ? 0 : x, G->xlabel_row, p->xlabel, utf8, 0, 0);
+	}
+}
+
+static void draw_colour_bar(dps_grid *g, const geometry *G, int utf8, int colour)
+{
+	for (int r = 0; r < G->ph; r++) {
+		int k = heat_level(G, scale_at(G->zmax, G->zmin, (r + 0.5) / G->ph));
+		wchar_t ch = colour && utf8 ? L'█' : k == 0 ? L'_' : canvas_shade((double)k / (HEAT_LEVELS - 1), utf8);
+		unsigned char fg = colour ? canvas_heat_colour(k, HEAT_LEVELS) : 0;
+		grid_put(g, G->cbar_col, G->top + 1 + r, ch, fg, 0);
+		grid_put(g, G->cbar_col + 1, G->top + 1 + r, ch, fg, 0);
+	}
+	for (int i = 0; i < G->zt.n; i++) {
+		int r = (int)lround(scale_frac(G->zt.value[i], G->zmax, G->zmin) * (G->ph - 1));
+		grid_text(g, G->cbar_col + 3, G->top + 1 + r, G->zt.label[i], utf8, 0, 0);
+	}
+}
+
+
+int paint_data(const dps_plot *p, const geometry *G, canvas *c, int grid, const volatile sig_atomic_t *interrupt)
+{
+	painter P = {.G = G, .c = c, .interrupt = interrupt};
+	if (paint_reflines(&P, p, grid) < 0
+	    || (p->kind == DPS_PLOT_HEATMAP && p->heatmap && paint_heatmap(&P, p->heatmap) < 0))
+		return -1;
+	for (size_t k = 0; k < p->nseries; k++)
+		if (paint_series(&P, &p->series[k], k) < 0 || (k % POLL_EVERY == POLL_EVERY - 1 && stopped(&P)))
+			return -1;
+	return 0;
+}
+
+void paint_frame(dps_grid *g, const dps_plot *p, const geometry *G, int utf8, int colour)
+{
+	draw_box(g, G, utf8);
+	draw_titles(g, p, G, utf8);
+	if (G->cbar_col >= 0)
+		draw_colour_bar(g, G, utf8, colour);
+}
