@@ -1,6 +1,6 @@
 # fuzz/fuzz.mk: `make fuzz` builds the libFuzzer harness of the language and
 # its plots (fuzz/fuzz_script.c over the lang, core and plotting sources and
-# cmd_plot.c, with clang, ASan and UBSan; the headless viewer stands in for
+# the plot commands, with clang, ASan and UBSan; the headless viewer stands in for
 # the ncurses one) and runs it for FUZZ_TIME seconds on seeds from scripts/
 # and tests/.
 FUZZ_CC = clang
@@ -9,7 +9,7 @@ FUZZ_TIME = 60
 # the plot files are wrapped: their text is made, no file written
 FUZZ_WRAP = -Wl,--wrap=dps_plot_write_tsv -Wl,--wrap=dps_plot_write_gnuplot
 FUZZ_HARNESS = fuzz/fuzz_script.c fuzz/headless_viewer.c fuzz/headless_viewer.h
-FUZZ_INPUTS = $(FUZZ_HARNESS) src/ui/cmd_plot.c \
+FUZZ_INPUTS = $(FUZZ_HARNESS) $(PLOT_COMMAND_SOURCES) \
 	$(PLOT_CORE_SOURCES) \
 	$(src_lang_libdpslang_a_SOURCES) $(src_core_libdpscore_a_SOURCES)
 EXTRA_DIST += fuzz/README $(FUZZ_HARNESS) fuzz/fuzz.mk fuzz/run.sh fuzz/run-ci.sh fuzz/dps.dict fuzz/seeds

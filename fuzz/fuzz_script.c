@@ -12,7 +12,7 @@
 #include "fuzz/headless_viewer.h"
 #include "lang/interp.h"
 #include "lang/readfile.h"
-#include "ui/cmd_plot.h"
+#include "ui/plot_table.h"
 #include "ui/plot.h"
 
 /* About 0.1 s of the slowest work per input under the sanitizers. */

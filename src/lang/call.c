@@ -294,7 +294,7 @@ static int coerce(dps_call *c, int i)
 {
 	const dps_param *p = &c->b->params[i];
 	value v = c->arg[i];
-	int finite_only = c->b->is_command;
+	int finite_only = c->b->is_command && !p->own_check;
 	switch (p->type) {
 	case P_ANY:
 		return 0;
@@ -304,7 +304,7 @@ static int coerce(dps_call *c, int i)
 			return call_error(c, i, "%s must be %s, not %s", p->name, ptype_article(p->type), value_kind_article(v));
 		if (finite_only && !isfinite(v.num))
 			return call_error(c, i, "%s must be finite (it is %s)", p->name, isnan(v.num) ? "nan" : "inf");
-		if (p->type == P_INT && (v.num != floor(v.num) || fabs(v.num) > 1e15))
+		if (p->type == P_INT && !p->own_check && (v.num != floor(v.num) || fabs(v.num) > 1e15))
 			return call_error(c, i, "%s must be a whole number (it is %g)", p->name, v.num);
 		return 0;
 	case P_NUMLIST:
@@ -327,7 +327,7 @@ static int coerce(dps_call *c, int i)
 				return call_error(c, i, "%s must be finite, but element %zu is %s", p->name, k + 1,
 				                  isnan(e.num) ? "nan" : "inf");
 		}
-		if (as_list(v)->n == 0)
+		if (as_list(v)->n == 0 && !p->own_check)
 			return call_error(c, i, "%s is an empty list", p->name);
 		return 0;
 	case P_LIST:
@@ -340,6 +340,8 @@ static int coerce(dps_call *c, int i)
 		if (v.kind != V_LIST || as_list(v)->n != 2 || as_list(v)->v[0].kind != V_NUM
 		    || as_list(v)->v[1].kind != V_NUM)
 			return call_error(c, i, "%s must be a list [low, high]", p->name);
+		if (!isfinite(as_list(v)->v[0].num) || !isfinite(as_list(v)->v[1].num))
+			return call_error(c, i, "%s must have finite ends", p->name);
 		if (!(as_list(v)->v[0].num < as_list(v)->v[1].num))
 			return call_error(c, i, "%s must have low < high", p->name);
 		return 0;

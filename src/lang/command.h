@@ -20,7 +20,7 @@ typedef enum {
 	P_LIST,      /* a list */
 	P_STR,       /* a string */
 	P_TABLE,     /* a table */
-	P_RANGE,     /* a list [low, high] of two numbers, low < high (no default) */
+	P_RANGE,     /* a list [low, high] of two finite numbers, low < high (no default) */
 } dps_ptype;
 
 typedef struct {
@@ -29,6 +29,11 @@ typedef struct {
 	const char *def;     /* default as text ("0", "200"); NULL = required
 	                      * (an option of a DPS_OPTIONS built-in: not set) */
 	const char *help;    /* meaning and units, one line */
+	/* P_NUM, P_INT, P_NUMLIST: the built-in checks the values itself, with
+	 * its own message for its own limits, so non-finite or fractional
+	 * numbers and empty lists reach it; the binder checks only that they
+	 * are numbers */
+	int own_check;
 } dps_param;
 
 /* How a built-in takes its arguments. */

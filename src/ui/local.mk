@@ -6,7 +6,18 @@ src_dps_SOURCES = \
 	src/ui/repl.c src/ui/repl.h \
 	src/ui/complete.c src/ui/complete.h \
 	src/ui/session.c src/ui/session.h \
-	src/ui/cmd_plot.c src/ui/cmd_plot.h
+	$(PLOT_COMMAND_SOURCES)
+# the plot commands and the plot pieces as language values (the fuzz
+# harness builds them too)
+PLOT_COMMAND_SOURCES = \
+	src/ui/plot_table.c src/ui/plot_table.h \
+	src/ui/pieces.c src/ui/pieces.h \
+	src/ui/series.c \
+	src/ui/heatmap.c \
+	src/ui/plot_opts.c src/ui/plot_opts.h \
+	src/ui/show.c src/ui/show.h \
+	src/ui/cmd_plot.c \
+	src/ui/cmd_animate.c
 src_dps_LDADD = src/ui/libdpsplot.a src/lang/libdpslang.a $(CORE_LIBS) $(READLINE_LIBS) $(NCURSESW_LIBS)
 # The plotting core and the viewer list themselves here.
 include $(srcdir)/src/ui/plot.mk

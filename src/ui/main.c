@@ -16,7 +16,7 @@
 #include "lang/names.h"
 #include "lang/readfile.h"
 #include "lang/scriptpath.h"
-#include "ui/cmd_plot.h"
+#include "ui/plot_table.h"
 #include "ui/repl.h"
 #include "ui/session.h"
 

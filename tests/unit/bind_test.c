@@ -58,9 +58,34 @@ static int cmd_opts(dps_call *c, value *out)
 	return 0;
 }
 
+/* Options whose values the command checks itself (own_check), as plot's
+ * width= and hline= are: the binder checks only that they are numbers. */
+static const dps_param own_opts[] = {
+	{.name = "size", .type = P_INT, .own_check = 1, .help = "any number"},
+	{.name = "marks", .type = P_NUMLIST, .own_check = 1, .help = "any numbers"},
+	{.name = "span", .type = P_RANGE, .help = "[low, high]"},
+};
+
+static struct {
+	double size;
+	size_t nmarks;
+	double mark;   /* the first */
+} own_seen;
+
+static int cmd_own(dps_call *c, value *out)
+{
+	own_seen.size = c->given[0] ? call_num(c, 0) : -1;
+	own_seen.nmarks = c->given[1] ? call_list(c, 1)->n : 99;
+	own_seen.mark = own_seen.nmarks && c->given[1] ? call_list(c, 1)->v[0].num : -1;
+	*out = VNONE;
+	return 0;
+}
+
 static const dps_builtin group[] = {
 	{.name = "opts", .is_command = 1, DPS_PARAMS(opts), .arity = DPS_OPTIONS, .fn = cmd_opts,
 	 .summary = "a test of key=value options"},
+	{.name = "own", .is_command = 1, DPS_PARAMS(own_opts), .arity = DPS_OPTIONS, .fn = cmd_own,
+	 .summary = "a test of options a command checks itself"},
 	{0},
 };
 
@@ -102,6 +127,12 @@ int main(void)
 	check(run("assert opts(7, 8, 9, width=80) == 3") == 0 && seen.width == 80,
 	      "called as a function too: %s", msg);
 
+	check(run("own size=nan, marks=[]") == 0 && isnan(own_seen.size) && own_seen.nmarks == 0,
+	      "own_check: a non-finite number and an empty list reach the command: %s", msg);
+	check(run("own size=2.5, marks=-inf") == 0 && own_seen.size == 2.5 && own_seen.nmarks == 1
+	      && isinf(own_seen.mark) && own_seen.mark < 0,
+	      "own_check: a fraction for an integer, and a non-finite number as a list of one: %s", msg);
+
 	check(run("def f(a, b=a + 1) { return 10 * a + b }\nassert f(b=5, a=2) == 25\nassert f(3) == 34") == 0,
 	      "a user function's arguments by name, by position, and a default from an earlier one: %s", msg);
 
@@ -120,6 +151,11 @@ int main(void)
 		 "a range is two numbers"},
 		{"opts width=inf", "t.dps:1:6: error: opts: width must be finite (it is inf)",
 		 "a command's number is finite"},
+		{"own size=\"a\"", "t.dps:1:5: error: own: size must be a whole number, not a string",
+		 "own_check still checks the type"},
+		{"own marks=[1, \"a\"]", "t.dps:1:5: error: own: marks must be a list of numbers, but element 2 is a string",
+		 "own_check still checks the elements' type"},
+		{"own span=[0, inf]", "t.dps:1:5: error: own: span must have finite ends", "a range's ends are finite"},
 		{"opts title=\"a\", title=\"b\"", "t.dps:1:17: error: opts: argument 'title' is given twice",
 		 "an option given twice"},
 		{"linspace(1, 2, 3, 4)", "t.dps:1:19: error: linspace: too many arguments (it takes 3)",

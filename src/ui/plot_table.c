@@ -1,0 +1,99 @@
+/* plot_table.c: the plot commands' table (plot_table.h): plot and
+ * animate take any positional arguments (what to draw) and key=value
+ * options (DPS_OPTIONS), series() its values and options, rods() and
+ * heatmap() fixed parameters.  The binder (lang/call.c) checks each
+ * option's type from here; the commands check their limits. */
+#include "ui/plot_table.h"
+
+/* The options plot and animate share, the same in both tables. */
+#define OPT_TITLE {.name = "title", .type = P_STR, .help = "text above the plot"}
+#define OPT_XLABEL {.name = "xlabel", .type = P_STR, .help = "text along the x axis"}
+#define OPT_YLABEL {.name = "ylabel", .type = P_STR, .help = "text along the y axis"}
+#define OPT_XRANGE {.name = "xrange", .type = P_RANGE, .help = "[low, high] instead of the automatic x range"}
+#define OPT_YRANGE {.name = "yrange", .type = P_RANGE, .help = "[low, high] instead of the automatic y range"}
+#define OPT_ASPECT {.name = "aspect", .type = P_NUM, .def = "0", .own_check = 1, \
+	.help = "0 fills the area, else 1e-6 to 1e6 (1 = equal scales)"}
+#define OPT_WIDTH {.name = "width", .type = P_INT, .own_check = 1, \
+	.help = "text plot columns, 10 to 1000 (else the terminal's)"}
+#define OPT_HEIGHT {.name = "height", .type = P_INT, .own_check = 1, \
+	.help = "text plot lines, 5 to 1000 (else the terminal's)"}
+
+static const dps_param p_plot[] = {
+	[PLOT_TITLE] = OPT_TITLE,
+	[PLOT_XLABEL] = OPT_XLABEL,
+	[PLOT_YLABEL] = OPT_YLABEL,
+	[PLOT_XRANGE] = OPT_XRANGE,
+	[PLOT_YRANGE] = OPT_YRANGE,
+	[PLOT_ASPECT] = OPT_ASPECT,
+	[PLOT_HLINE] = {.name = "hline", .type = P_NUMLIST, .own_check = 1,
+	                .help = "horizontal lines at these y (finite)"},
+	[PLOT_VLINE] = {.name = "vline", .type = P_NUMLIST, .own_check = 1,
+	                .help = "vertical lines at these x (finite)"},
+	[PLOT_WIDTH] = OPT_WIDTH,
+	[PLOT_HEIGHT] = OPT_HEIGHT,
+	[PLOT_EXPORT] = {.name = "export", .type = P_STR, .help = "also write a gnuplot script (data inline)"},
+	[PLOT_SAVE] = {.name = "save", .type = P_STR, .help = "also write the data as TSV"},
+};
+
+static const dps_param p_animate[] = {
+	[ANIM_TITLE] = OPT_TITLE,
+	[ANIM_XLABEL] = OPT_XLABEL,
+	[ANIM_YLABEL] = OPT_YLABEL,
+	[ANIM_XRANGE] = OPT_XRANGE,
+	[ANIM_YRANGE] = OPT_YRANGE,
+	[ANIM_ASPECT] = OPT_ASPECT,
+	[ANIM_WIDTH] = OPT_WIDTH,
+	[ANIM_HEIGHT] = OPT_HEIGHT,
+	[ANIM_FPS] = {.name = "fps", .type = P_NUM, .own_check = 1,
+	              .help = "frames a second, 0.1 to 100 (else 25 for T, 2 for L)"},
+	[ANIM_STEP] = {.name = "step", .type = P_INT, .def = "1", .own_check = 1,
+	               .help = "rows of T a frame, a whole number from 1"},
+	[ANIM_FRAMES] = {.name = "frames", .type = P_INT, .def = "6", .own_check = 1,
+	                 .help = "frames printed in text mode, evenly spread"},
+};
+
+static const dps_param p_series[] = {
+	[SERIES_LABEL] = {.name = "label", .type = P_STR, .help = "legend text (with by=, before each value)"},
+	[SERIES_STYLE] = {.name = "style", .type = P_STR, .def = "lines", .help = "lines, points, dots or density"},
+	[SERIES_BY] = {.name = "by", .type = P_STR, .help = "a column: one series per value of it (a list)"},
+};
+
+static const dps_param p_rods[] = {
+	{.name = "phi", .type = P_NUM, .help = "angle of the upper rod, rad"},
+	{.name = "psi", .type = P_NUM, .help = "angle of the lower rod, rad"},
+	{.name = "label", .type = P_STR, .def = "", .help = "legend text"},
+};
+
+static const dps_param p_heatmap[] = {
+	{.name = "t", .type = P_TABLE, .help = "a grid table, e.g. from emap"},
+	{.name = "x", .type = P_STR, .def = "phi0", .help = "column along x"},
+	{.name = "y", .type = P_STR, .def = "psi0", .help = "column along y"},
+	{.name = "z", .type = P_STR, .def = "E", .help = "column shaded"},
+	{.name = "levels", .type = P_ANY, .def = "0", .help = "contour levels: a list of values, or a count of nice levels"},
+	{.name = "zmin", .type = P_NUM, .def = "nan", .help = "low end of a fixed colour scale (with zmax)"},
+	{.name = "zmax", .type = P_NUM, .def = "nan", .help = "high end of a fixed colour scale (with zmin)"},
+};
+
+const dps_builtin dps_plot_commands[] = {
+	{.name = "plot", .is_command = 1, DPS_PARAMS(p_plot), .arity = DPS_OPTIONS, .fn = cmd_plot,
+	 .summary = "draw series, rods and heatmaps", .equations = "Figs. 2-12",
+	 .help = "plot S1, S2, ...: each S is series(x, y, label=, style=), series(t, \"x\", \"y\", by=\"col\") "
+	 "(a list of series), rods(phi, psi) or one heatmap(t, ...).  --plot=auto opens the viewer on a "
+	 "terminal (q back, arrows pan, + - zoom, a autoscale, l legend, g grid, h help, s save, Ctrl-Z "
+	 "stop), else prints text, width x height characters (as set, else the terminal's size, else "
+	 "COLUMNS x LINES).",
+	 .example = "plot series([0, 1, 2], [0, 1, 4], label=\"y = x^2\"), width=40, height=12"},
+	{.name = "animate", .is_command = 1, DPS_PARAMS(p_animate), .arity = DPS_OPTIONS, .fn = cmd_animate,
+	 .summary = "animate the pendulum or Poincare sections as E rises", .equations = "Animations 1-2",
+	 .help = "animate T: the pendulum moving, from a simulate table.  animate L: a list of poincare "
+	 "tables, one frame each.  In the viewer: space pause, . step, > faster, < slower, q back.  In "
+	 "text mode, `frames` frames are printed.",
+	 .example = "animate simulate(phi0=0.5, psi0=0.7, tend=1, dt=0.5), frames=1, width=30, height=12"},
+	{.name = "series", DPS_PARAMS(p_series), .arity = DPS_OPTIONS, .fn = fn_series,
+	 .summary = "series(x, y) or series(t, \"x\", \"y\", by=\"col\"): a plot series"},
+	{.name = "rods", DPS_PARAMS(p_rods), .fn = fn_rods,
+	 .summary = "rods(phi, psi): the pendulum as two rods, for plot (Fig. 7)", .equations = "Fig. 7"},
+	{.name = "heatmap", DPS_PARAMS(p_heatmap), .fn = fn_heatmap,
+	 .summary = "heatmap(t, x, y, z, levels): a shaded grid for plot (Fig. 2)", .equations = "Fig. 2"},
+	{0},
+};
