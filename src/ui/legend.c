@@ -28,42 +28,41 @@ static int legend_entries(const dps_plot *p, int utf8, int *width)
 	return n;
 }
 
-/* The sample of series k: its dash pattern, marker or shades. */
-static void legend_sample(dps_grid *g, int x, int y, const dps_series *s, size_t k, int utf8, int colour)
+/* The sample of series k: its dash pattern, marker or shades, and its
+ * marker in the middle column when it has marks. */
+static void legend_sample(dps_grid *g, int x, int y, const dps_plot *p, const style_census *sc, size_t k,
+                          int utf8, int colour)
 {
-	unsigned char fg = colour ? style_colour(s, k) : 0;
+	const dps_series *s = &p->series[k];
+	series_look look;
+	style_look(p, sc, k, utf8, colour, &look);
+	unsigned char fg = colour ? look.colour : 0;
 	for (int i = 0; i < LEGEND_SAMPLE; i++) {
 		wchar_t ch = L' ';
-		switch (s->style) {
-		case DPS_STYLE_LINES:
+		if (i == 1 && look.marks != MARKS_NONE) {
+			ch = look.marker;
+		} else if (s->style == DPS_STYLE_LINES) {
 			if (!utf8) {
-				ch = style_line_glyph(k);
+				ch = look.line_glyph;
 			} else {
-				unsigned pat = style_pattern(k, 1), bits = 0;
+				unsigned pat = look.pattern, bits = 0;
 				bits |= (pat >> (2 * i) & 1) ? 0x02 : 0;
 				bits |= (pat >> (2 * i + 1) & 1) ? 0x10 : 0;
 				ch = bits ? (wchar_t)(0x2800 + bits) : L' ';
 			}
-			break;
-		case DPS_STYLE_DOTS:
-			if (i == 1)
-				ch = utf8 ? L'⠶' : style_line_glyph(k);
-			break;
-		case DPS_STYLE_POINTS:
-			if (i == 1)
-				ch = style_marker(k, utf8);
-			break;
-		case DPS_STYLE_DENSITY:
+		} else if (s->style == DPS_STYLE_DOTS && i == 1) {
+			ch = utf8 ? L'⠶' : look.line_glyph;
+		} else if (s->style == DPS_STYLE_DENSITY && look.marks == MARKS_NONE) {
 			ch = canvas_shade((i + 1) / 4.0, utf8);
-			break;
 		}
 		grid_put(g, x + i, y, ch, fg, 0);
 	}
 }
 
-static void legend_entry(dps_grid *g, int x, int y, const dps_plot *p, size_t k, int utf8, int colour)
+static void legend_entry(dps_grid *g, int x, int y, const dps_plot *p, const style_census *sc, size_t k,
+                         int utf8, int colour)
 {
-	legend_sample(g, x, y, &p->series[k], k, utf8, colour);
+	legend_sample(g, x, y, p, sc, k, utf8, colour);
 	grid_put(g, x + LEGEND_SAMPLE, y, L' ', 0, 0);
 	grid_text(g, x + LEGEND_SAMPLE + 1, y, p->series[k].label, utf8, 0, 0);
 }
@@ -80,7 +79,8 @@ static int cells_used(const dps_grid *g, int x0, int y0, int w, int h)
 
 /* The legend inside, in the emptiest corner; 0 when it would cover data
  * (or does not fit), so the caller puts it below the plot. */
-static int legend_inside(dps_grid *g, const dps_plot *p, const geometry *G, int utf8, int colour)
+static int legend_inside(dps_grid *g, const dps_plot *p, const style_census *sc, const geometry *G, int utf8,
+                         int colour)
 {
 	int lw, n = legend_entries(p, utf8, &lw);
 	int bw = lw + 2, bh = n;   /* one blank column either side */
@@ -100,7 +100,7 @@ static int legend_inside(dps_grid *g, const dps_plot *p, const geometry *G, int 
 	for (size_t k = 0; k < p->nseries; k++) {
 		if (!has_label(&p->series[k]))
 			continue;
-		legend_entry(g, x + 1, y++, p, k, utf8, colour);
+		legend_entry(g, x + 1, y++, p, sc, k, utf8, colour);
 	}
 	return 1;
 }
@@ -115,7 +115,8 @@ int legend_rows_below(const dps_plot *p, int utf8, int w, int h)
 	return rows < most ? rows : most;
 }
 
-static void legend_below(dps_grid *g, const dps_plot *p, const geometry *G, int utf8, int colour)
+static void legend_below(dps_grid *g, const dps_plot *p, const style_census *sc, const geometry *G, int utf8,
+                         int colour)
 {
 	int lw;
 	legend_entries(p, utf8, &lw);
@@ -127,7 +128,7 @@ static void legend_below(dps_grid *g, const dps_plot *p, const geometry *G, int 
 			x = 0, y++;
 		if (y >= g->h)
 			break;
-		legend_entry(g, x, y, p, k, utf8, colour);
+		legend_entry(g, x, y, p, sc, k, utf8, colour);
 		x += lw + 3;
 	}
 }
@@ -137,9 +138,11 @@ int legend_draw(dps_grid *g, const dps_plot *p, const geometry *G, int utf8, int
 	int lw;
 	if (legend_entries(p, utf8, &lw) == 0)
 		return 1;
+	style_census sc;
+	style_census_take(p, &sc);
 	if (below) {
-		legend_below(g, p, G, utf8, colour);
+		legend_below(g, p, &sc, G, utf8, colour);
 		return 1;
 	}
-	return legend_inside(g, p, G, utf8, colour);
+	return legend_inside(g, p, &sc, G, utf8, colour);
 }

@@ -43,55 +43,95 @@ static void paint_segment(void *ud, double xa, double ya, double xb, double yb)
 	canvas_line(P->c, pixel_x(P, xa), pixel_y(P, ya), pixel_x(P, xb), pixel_y(P, yb), &P->pen);
 }
 
-/* The cell of a data point, or 0 when it is outside the area. */
-static int point_cell(const painter *P, double x, double y, int *cx, int *cy)
+/* The cell of a pixel, or 0 when it is outside the area. */
+static int pixel_cell(const painter *P, double px, double py, int *cx, int *cy)
 {
-	double px = round(pixel_x(P, x)), py = round(pixel_y(P, y));
+	px = round(px), py = round(py);
 	if (!(px >= 0 && px < P->c->w * P->c->sx && py >= 0 && py < P->c->h * P->c->sy))
 		return 0;
 	*cx = (int)px / P->c->sx, *cy = (int)py / P->c->sy;
 	return 1;
 }
 
-/* 0, or -1 when interrupted. */
-static int paint_series(painter *P, const dps_series *s, size_t k)
+/* Point i of s: 1, or 0 when there is none or it is not finite. */
+static int point_at(const dps_series *s, size_t i, double *x, double *y)
 {
-	unsigned char colour = style_colour(s, k);
-	P->pen.colour = colour;
-	P->pen.glyph = style_line_glyph(k);
-	P->pen.pattern = style_pattern(k, P->c->utf8);
+	if (i >= s->n)
+		return 0;
+	*x = series_x(s, i), *y = series_y(s, i);
+	return isfinite(*x) && isfinite(*y);
+}
+
+/* Spaced markers along a line: one every MARK_GAP cells of its length
+ * (a row counts as two columns, cells being about twice as tall as wide),
+ * the first a little further in for each series so that those of lines
+ * that cross do not sit together. */
+#define MARK_GAP 10.0
+
+static void mark_along(painter *P, double *to_next, double xa, double ya, double xb, double yb,
+                       const series_look *look)
+{
+	double ax = pixel_x(P, xa), ay = pixel_y(P, ya), bx = pixel_x(P, xb), by = pixel_y(P, yb);
+	double dx = (bx - ax) / P->c->sx, dy = 2 * (by - ay) / P->c->sy, len = hypot(dx, dy);
+	if (!isfinite(len))
+		return;
+	/* a segment far longer than the area is marked at most this far along */
+	double limit = 2 * (P->c->w + 2.0 * P->c->h);
+	for (double at = *to_next; at <= len && at <= limit; at += MARK_GAP) {
+		int cx, cy;
+		double f = len > 0 ? at / len : 0;
+		if (pixel_cell(P, ax + f * (bx - ax), ay + f * (by - ay), &cx, &cy))
+			canvas_mark(P->c, cx, cy, look->marker, look->colour);
+	}
+	double left = len - *to_next;
+	*to_next = left < 0 ? -left : MARK_GAP - fmod(left, MARK_GAP);
+}
+
+/* Series k of p.  0, or -1 when interrupted. */
+static int paint_series(painter *P, const dps_plot *p, const style_census *census, size_t k, int colour)
+{
+	const dps_series *s = &p->series[k];
+	series_look look;
+	style_look(p, census, k, P->c->utf8, colour, &look);
+	P->pen.colour = look.colour;
+	P->pen.glyph = look.line_glyph;
+	P->pen.pattern = look.pattern;
 	P->pen.phase = 0;
 	P->pen.drawn = 0;
+	double to_next = 2 + (double)(k * 3 % (size_t)MARK_GAP);
 	for (size_t i = 0; i < s->n; i++) {
 		if (i % POLL_EVERY == POLL_EVERY - 1 && stopped(P))
 			return -1;
-		double x = series_x(s, i), y = series_y(s, i);
-		if (!isfinite(x) || !isfinite(y))
+		double x, y, nx, ny;
+		if (!point_at(s, i, &x, &y))
 			continue;
-		int cx, cy;
-		switch (s->style) {
-		case DPS_STYLE_LINES: {
-			int prev = i > 0 && isfinite(series_x(s, i - 1)) && isfinite(series_y(s, i - 1));
-			int next = i + 1 < s->n && isfinite(series_x(s, i + 1)) && isfinite(series_y(s, i + 1));
-			if (next)
-				paint_segment(P, x, y, series_x(s, i + 1), series_y(s, i + 1));
-			else if (!prev)  /* a lone point still shows */
-				paint_segment(P, x, y, x, y);
-			break;
+		int cx, cy, in = pixel_cell(P, pixel_x(P, x), pixel_y(P, y), &cx, &cy);
+		if (look.marks == MARKS_EVERY) {
+			if (in)
+				canvas_mark(P->c, cx, cy, look.marker, look.colour);
+			continue;
 		}
+		switch (s->style) {
+		case DPS_STYLE_LINES:
+			if (point_at(s, i + 1, &nx, &ny)) {
+				paint_segment(P, x, y, nx, ny);
+				if (look.marks == MARKS_SPACED)
+					mark_along(P, &to_next, x, y, nx, ny, &look);
+			} else if (!point_at(s, i - 1, &nx, &ny)) {   /* i - 1 wraps to none at 0 */
+				paint_segment(P, x, y, x, y);   /* a lone point still shows */
+			}
+			break;
 		case DPS_STYLE_DOTS: {
 			canvas_pen dot = P->pen;
 			dot.pattern = 0xFF;
 			paint_segment(&(painter){P->G, P->c, dot, NULL}, x, y, x, y);
 			break;
 		}
-		case DPS_STYLE_POINTS:
-			if (point_cell(P, x, y, &cx, &cy))
-				canvas_mark(P->c, cx, cy, style_marker(k, P->c->utf8), colour);
+		case DPS_STYLE_POINTS:   /* MARKS_EVERY */
 			break;
 		case DPS_STYLE_DENSITY:
-			if (point_cell(P, x, y, &cx, &cy))
-				canvas_hit(P->c, cx, cy, colour);
+			if (in)
+				canvas_hit(P->c, cx, cy, look.colour);
 			break;
 		}
 	}
@@ -240,14 +280,17 @@ static void draw_colour_bar(dps_grid *g, const geometry *G, int utf8, int colour
 }
 
 
-int paint_data(const dps_plot *p, const geometry *G, canvas *c, int grid, const volatile sig_atomic_t *interrupt)
+int paint_data(const dps_plot *p, const geometry *G, canvas *c, int grid, int colour,
+               const volatile sig_atomic_t *interrupt)
 {
 	painter P = {.G = G, .c = c, .interrupt = interrupt};
 	if (paint_reflines(&P, p, grid) < 0
 	    || (p->kind == DPS_PLOT_HEATMAP && p->heatmap && paint_heatmap(&P, p->heatmap) < 0))
 		return -1;
+	style_census census;
+	style_census_take(p, &census);
 	for (size_t k = 0; k < p->nseries; k++)
-		if (paint_series(&P, &p->series[k], k) < 0 || (k % POLL_EVERY == POLL_EVERY - 1 && stopped(&P)))
+		if (paint_series(&P, p, &census, k, colour) < 0 || (k % POLL_EVERY == POLL_EVERY - 1 && stopped(&P)))
 			return -1;
 	return 0;
 }

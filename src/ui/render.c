@@ -46,7 +46,7 @@ static int render_pass(const dps_plot *p, const dps_render_opts *o, int w, int h
 		canvas_free(&c);
 		return -1;
 	}
-	if (paint_data(p, &G, &c, o->grid, o->interrupt) < 0) {
+	if (paint_data(p, &G, &c, o->grid, o->colour, o->interrupt) < 0) {
 		canvas_free(&c);
 		return DPS_PLOT_INTERRUPTED;
 	}

@@ -1,7 +1,7 @@
-/* style.h: how series k looks: its colour, its ASCII line glyph, its
- * marker and its dash pattern, picked from the series' index so that a
- * plot still reads in monochrome and in ASCII.  Internal to the plotting
- * core. */
+/* style.h: how series k of a plot looks: its colour, the glyph of its
+ * ASCII lines, its dash pattern and its marker, picked from its index so
+ * that a plot reads in colour, in monochrome (on paper) and in ASCII.
+ * Internal to the plotting core. */
 #ifndef DPS_STYLE_H
 #define DPS_STYLE_H
 
@@ -10,12 +10,35 @@
 
 #include "ui/plot.h"
 
-unsigned char style_colour(const dps_series *s, size_t k);
-/* The glyph an ASCII line of series k is drawn with. */
-wchar_t style_line_glyph(size_t k);
-/* The marker of series k's points. */
-wchar_t style_marker(size_t k, int utf8);
-/* The on/off pattern of 8 pixels series k's lines are drawn with. */
-unsigned char style_pattern(size_t k, int utf8);
+typedef enum {
+	MARKS_NONE = 0,   /* no markers on the line or the dots */
+	MARKS_SPACED,     /* on a line, one every few cells along it */
+	MARKS_EVERY       /* at every point: style points, or dots and density
+	                   * drawn as shapes */
+} style_marks;
+
+typedef struct {
+	unsigned char colour;   /* dps_colour, for colour output */
+	wchar_t line_glyph;     /* an ASCII line's glyph (and an ASCII dot's) */
+	unsigned char pattern;  /* on/off pattern of 8 pixels of a braille line */
+	wchar_t marker;         /* the marker glyph */
+	style_marks marks;
+} series_look;
+
+/* How many series of a plot have points, of each kind (lines; points;
+ * dots and density): taken once per plot, so that each look is O(1). */
+typedef struct {
+	size_t of_kind[3];
+} style_census;
+
+void style_census_take(const dps_plot *p, style_census *census);
+
+/* The look of series k of p in UTF-8 or ASCII, in colour or not.  Without
+ * colour, when another series of the same kind (lines; dots and density)
+ * would look the same, braille lines get spaced markers and braille dots
+ * or density get the series' marker at every point (ASCII lines and dots
+ * have a glyph of their own already). */
+void style_look(const dps_plot *p, const style_census *census, size_t k, int utf8, int colour,
+                series_look *look);
 
 #endif

@@ -74,7 +74,7 @@ int main(void)
 	}
 	int gnuplot = have_gnuplot();
 	static const char *names[FIX_COUNT] = {
-		"time_history", "section", "section_dots", "energy_map", "energy_map_low", "rods", "fscan",
+		"time_history", "section", "section_dots", "section_nine", "energy_map", "energy_map_low", "rods", "fscan",
 		"single_point", "all_equal"
 	};
 	for (int id = 0; id < FIX_COUNT; id++) {

@@ -31,13 +31,15 @@ static void time_history(void)
 }
 
 /* Thousands of points on nested invariant curves, one orbit per series. */
-static void section(dps_plot_style style)
+/* orbits (at most 9) rings of points */
+static void section(dps_plot_style style, int orbits)
 {
-	enum { ORBITS = 4, PER = 2000 };
-	static double x[ORBITS][PER], y[ORBITS][PER];
-	static dps_series s[ORBITS];
-	static const char *names[ORBITS] = {"ψ0=0.1", "ψ0=0.2", "ψ0=0.3", "ψ0=0.4"};
-	for (int k = 0; k < ORBITS; k++) {
+	enum { MAX_ORBITS = 9, PER = 2000 };
+	static double x[MAX_ORBITS][PER], y[MAX_ORBITS][PER];
+	static dps_series s[MAX_ORBITS];
+	static const char *names[MAX_ORBITS] = {"ψ0=0.1", "ψ0=0.2", "ψ0=0.3", "ψ0=0.4", "ψ0=0.5",
+	                                        "ψ0=0.6", "ψ0=0.7", "ψ0=0.8", "ψ0=0.9"};
+	for (int k = 0; k < orbits; k++) {
 		double r = 0.1 * (k + 1);
 		for (int i = 0; i < PER; i++) {
 			double a = i * 2.399963 * (1 + 0.1 * k);  /* golden-angle steps */
@@ -50,7 +52,7 @@ static void section(dps_plot_style style)
 	plot.title = "Poincaré section E = -1.8";
 	plot.xlabel = "ψ";
 	plot.ylabel = "dψ/dτ";
-	plot.series = s, plot.nseries = ORBITS;
+	plot.series = s, plot.nseries = (size_t)orbits;
 }
 
 /* Eq. (8) at rest for mu = lambda = 1, with the levels -1.5, Esep, Es;
@@ -138,8 +140,9 @@ const dps_plot *plot_fixture(plot_fixture_id id)
 	dps_plot_init(&plot);
 	switch (id) {
 	case FIX_TIME_HISTORY: time_history(); break;
-	case FIX_SECTION: section(DPS_STYLE_DENSITY); break;
-	case FIX_SECTION_DOTS: section(DPS_STYLE_DOTS); break;
+	case FIX_SECTION: section(DPS_STYLE_DENSITY, 4); break;
+	case FIX_SECTION_DOTS: section(DPS_STYLE_DOTS, 4); break;
+	case FIX_SECTION_NINE: section(DPS_STYLE_DOTS, 9); break;
 	case FIX_ENERGY_MAP: energy_map(0); break;
 	case FIX_ENERGY_MAP_LOW: energy_map(1); break;
 	case FIX_RODS: rods(); break;

@@ -9,6 +9,7 @@ typedef enum {
 	FIX_TIME_HISTORY,   /* phi(tau), psi(tau) as in Figs. 8, 10 */
 	FIX_SECTION,        /* a Poincare section, density style (Fig. 3) */
 	FIX_SECTION_DOTS,   /* the same as coloured braille dots, one per orbit */
+	FIX_SECTION_NINE,   /* nine orbits as dots, as the tour's Poincare section */
 	FIX_ENERGY_MAP,     /* Eq. (8) over (phi0, psi0) with level lines (Fig. 2b) */
 	FIX_ENERGY_MAP_LOW, /* its part -2 < E < -1, colour scale fixed (Fig. 2c) */
 	FIX_RODS,           /* mode shapes as two rods (Fig. 7) */

@@ -9,6 +9,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <wchar.h>
 
 #include "plot_fixtures.h"
 
@@ -65,6 +66,40 @@ static void golden(const char *name, const dps_plot *p, int w, int h, int utf8, 
 	free(got);
 }
 
+/* Without colour, each labelled series of p has its own mark in the
+ * legend (the middle of the sample before each label, which starts with
+ * prefix), and no mark is blank: so a printed plot tells them apart. */
+static void distinct_marks(const char *name, const dps_plot *p, int utf8, const char *prefix)
+{
+	size_t len;
+	char *got = render(p, 64, 22, utf8, 0, &len);
+	wchar_t text[8192], want[64], marks[64];
+	size_t n = 0, wl = mbstowcs(want, prefix, 64);
+	if (!got || mbstowcs(text, got, 8192) >= 8192 || wl >= 64) {
+		fprintf(stderr, "FAIL %s: cannot render or read\n", name);
+		failures++;
+		free(got);
+		return;
+	}
+	for (const wchar_t *at = text; (at = wcsstr(at, want)) && n < 64; at += wl)
+		marks[n++] = at - text >= 3 ? at[-3] : L' ';
+	size_t labelled = 0;
+	for (size_t k = 0; k < p->nseries; k++)
+		labelled += p->series[k].label && *p->series[k].label;
+	int ok = n == labelled && n > 1;
+	for (size_t i = 0; i < n; i++) {
+		ok &= marks[i] != L' ';
+		for (size_t j = 0; j < i; j++)
+			ok &= marks[i] != marks[j];
+	}
+	if (!ok) {
+		fprintf(stderr, "FAIL %s: %zu legend entries for %zu labelled series, marks \"%.*ls\" (want all distinct)\n",
+		        name, n, labelled, (int)n, marks);
+		failures++;
+	}
+	free(got);
+}
+
 int main(void)
 {
 	static const struct {
@@ -78,6 +113,8 @@ int main(void)
 		{"density_utf8", FIX_SECTION, 64, 22, 1, 0},
 		{"density_ascii", FIX_SECTION, 64, 22, 0, 0},
 		{"dots_utf8_ansi", FIX_SECTION_DOTS, 64, 22, 1, 1},
+		{"section9_utf8", FIX_SECTION_NINE, 64, 22, 1, 0},
+		{"section9_ascii", FIX_SECTION_NINE, 64, 22, 0, 0},
 		{"heatmap_utf8_ansi", FIX_ENERGY_MAP, 72, 24, 1, 1},
 		{"heatmap_utf8", FIX_ENERGY_MAP, 72, 24, 1, 0},
 		{"heatmap_ascii", FIX_ENERGY_MAP, 72, 24, 0, 0},
@@ -95,5 +132,9 @@ int main(void)
 	for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++)
 		golden(cases[i].name, plot_fixture(cases[i].id), cases[i].w, cases[i].h,
 		       cases[i].utf8, cases[i].colour);
+	distinct_marks("section9_utf8 marks", plot_fixture(FIX_SECTION_NINE), 1, "ψ0=");
+	distinct_marks("section9_ascii marks", plot_fixture(FIX_SECTION_NINE), 0, "psi0=");
+	distinct_marks("density_utf8 marks", plot_fixture(FIX_SECTION), 1, "ψ0=");
+	distinct_marks("rods_utf8 marks", plot_fixture(FIX_RODS), 1, "A1 = ");
 	return failures ? 1 : 0;
 }
