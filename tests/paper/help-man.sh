@@ -5,8 +5,8 @@
 # (dps --list-params):
 #   - each parameter with its default: "NAME (default X)" or
 #     "NAME (required)" (an empty default is written "");
-#   - each key=value option of a command that takes any arguments (plot,
-#     animate) as "NAME=";
+#   - each key=value option of a built-in that takes any arguments (plot,
+#     animate, series) as "NAME=";
 #   - the columns, as a line "Columns: ...".
 # The man source is compared after its font macros and escapes are removed.
 set -u
