@@ -235,8 +235,9 @@ dps_status dps_nnm_to(const dps_rods *r, int mode, const double *A1, size_t n, d
  * DPS_ANGLE_MAX (DPS_EPARAM).  Each orbit is integrated at most to
  * t = crossings * 20 * 2 pi/omega1; one that gets there with fewer points
  * keeps them, and ctl->note says so, as it says which orbits wind past
- * DPS_ANGLE_MAX.  DPS_EINTERRUPTED and DPS_EINTEGRATOR also keep the
- * points found. */
+ * DPS_ANGLE_MAX.  DPS_EINTEGRATOR also keeps the points found;
+ * DPS_EINTERRUPTED keeps the orbits finished before the one it stopped
+ * (that one's points dropped), and ctl->note says how many. */
 dps_status dps_poincare(const dps_rods *r, double E, const double *psi0, size_t n,
                         size_t crossings, int wrap, const dps_tol *tol, dps_control *ctl,
                         dps_table **out);

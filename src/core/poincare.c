@@ -155,6 +155,15 @@ dps_status dps_poincare(const dps_rods *r, double E, const double *psi0, size_t 
 	dps_status st = dps_parallel_rows(&job, &j, ctl, &t, &info, &fail);
 	if (st == DPS_OK)
 		poincare_note(&j, n, info, ctl);
+	if (st == DPS_EINTERRUPTED && t && fail < n) {
+		/* the orbits before the stopped one are whole: they are kept, and
+		 * the stopped one's points dropped, so that every orbit in the
+		 * table has all its crossings */
+		while (t->nrows > 0 && t->data[(t->nrows - 1) * t->ncols] == (double)(fail + 1))
+			t->nrows--;
+		ctl->note[0] = '\0';
+		dps_note_add(ctl, "orbits 1 to %zu of %zu finished", fail, n);
+	}
 	free(info);
 	free(phi0);
 	if (st != DPS_OK && st != DPS_EINTERRUPTED && st != DPS_EINTEGRATOR) {

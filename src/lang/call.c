@@ -405,7 +405,7 @@ int call_builtin(dps_interp *in, const dps_builtin *b, dps_loc loc, call_args *a
 	}
 	*out = VNONE;
 	rc = b->fn(&c, out);
-	if (rc == 0 && dps_fail_if_interrupted(in, loc)) {
+	if (rc == 0 && !c.partial && dps_fail_if_interrupted(in, loc)) {
 		value_unref(*out);
 		*out = VNONE;
 		rc = -1;

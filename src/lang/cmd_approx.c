@@ -147,9 +147,11 @@ static int cmd_compare(dps_call *c, value *out)
 		return -1;
 	const char *method = call_str(c, 0);
 	int harmonics;
-	if (strcmp(method, "lp") == 0)
+	if (strcmp(method, "lp") == 0) {
+		if (c->given[3])
+			return call_error(c, 3, "harmonics does not apply to method \"lp\" (only to \"hb\")");
 		harmonics = -1;
-	else if (strcmp(method, "hb") == 0)
+	} else if (strcmp(method, "hb") == 0)
 		harmonics = (int)call_num(c, 3);
 	else
 		return call_error(c, 0, "method must be \"lp\" or \"hb\" (it is \"%s\")", method);

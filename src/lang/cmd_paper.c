@@ -251,6 +251,16 @@ static int cmd_poincare(dps_call *c, value *out)
 	dps_table *t = NULL;
 	dps_status st = dps_poincare(&r, E, psi0, n, (size_t)crossings, (int)wrap, &tol, &ctl, &t);
 	free(psi0);
+	if (st == DPS_EINTERRUPTED && t && t->nrows > 0) {
+		/* the whole orbits are worth keeping: p = poincare(...) stopped
+		 * by Ctrl-C still gives p */
+		if (call_warn(c, -1, "interrupted: %s, their %zu points kept", ctl.note, t->nrows)) {
+			dps_table_free(t);
+			return -1;
+		}
+		c->partial = 1;
+		return analysis_result(c, t, out);
+	}
 	return analysis_finish(c, st, &ctl, t, n * (size_t)crossings, out);
 }
 

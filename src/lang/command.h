@@ -60,6 +60,10 @@ typedef struct dps_call {
 	value *extra;
 	const char **extra_name;  /* NULL for positional */
 	dps_loc *extra_loc;
+	/* set by a command that returns what it finished before Ctrl-C (with
+	 * a warning that says so): the result is kept, and the statement then
+	 * fails as interrupted */
+	int partial;
 } dps_call;
 
 typedef struct dps_builtin {

@@ -15,7 +15,9 @@
 #include "lang/lex.h"
 #include "lang/ops.h"
 #include "lang/print.h"
+#include "lang/scope.h"
 #include "lang/tsv.h"
+#include "lang/vars.h"
 
 typedef enum { EX_OK, EX_ERR, EX_BREAK, EX_CONTINUE, EX_RETURN, EX_QUIT } exec_status;
 
@@ -285,6 +287,20 @@ static int emit_value(dps_interp *in, dps_loc loc, value v)
 /* ------------------------------------------------------------------ */
 /* Statements                                                           */
 
+/* A new variable one slip from a setting the commands read (lamda,
+ * Lambda) leaves the setting as it was: the physics would be wrong without
+ * a word.  Said once a name.  0, or -1 when --strict made it an error. */
+static int warn_near_setting(dps_interp *in, const dps_node *target)
+{
+	const char *near = dps_setting_near(target->str);
+	if (!near || scope_get(in->warned, target->str))
+		return 0;
+	if (scope_set(in->warned, target->str, VNONE))
+		return dps_fail_oom(in, target->loc);
+	return dps_warn(in->warnings, &in->err, target->loc,
+	                "'%s' is a new variable; the commands read '%s' (a typo?)", target->str, near);
+}
+
 static int assign(dps_interp *in, const dps_node *n)
 {
 	value v;
@@ -295,6 +311,10 @@ static int assign(dps_interp *in, const dps_node *n)
 		if (dps_builtin_find(target->str) && dps_builtin_find(target->str)->is_command) {
 			value_unref(v);
 			return dps_fail(in, target->loc, "'%s' is a command and cannot be assigned to", target->str);
+		}
+		if (!dps_var_slot(in, target->str) && warn_near_setting(in, target)) {
+			value_unref(v);
+			return -1;
 		}
 		if (dps_set_var(in, target->str, v))
 			return dps_fail_oom(in, n->loc);
@@ -531,6 +551,10 @@ static exec_status exec(dps_interp *in, const dps_node *n, flow *fl)
 	if (dps_charge(in, n->loc, 1))
 		return EX_ERR;
 	exec_status st = exec_node(in, n, fl);
+	/* a command kept what it finished before Ctrl-C (call.h): the
+	 * statement is done with it, and the run stops here */
+	if (st == EX_OK && dps_fail_if_interrupted(in, n->kind == N_ASSIGN ? n->a->loc : n->loc))
+		return EX_ERR;
 	switch (n->kind) {
 	case N_EXPR: case N_COMMAND: case N_PRINT: case N_PRINTF: case N_HELP:
 		if (st != EX_ERR && output_check(in, n->loc))

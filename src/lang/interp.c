@@ -13,6 +13,7 @@
 #include "lang/readfile.h"
 #include "lang/scope.h"
 #include "lang/scriptpath.h"
+#include "lang/vars.h"
 
 volatile sig_atomic_t dps_interrupt_flag;
 
@@ -124,13 +125,9 @@ dps_interp *dps_interp_new(int argc, char **argv)
 	value args = value_list((size_t)argc);
 	for (int i = 0; i < argc && args.o; i++)
 		list_push(args, script_arg(argv[i]));
-	static const struct { const char *name; double v; } init[] = {
-		{"mu", 1}, {"lambda", 1}, {"rtol", DPS_RTOL_DEFAULT}, {"atol", DPS_ATOL_DEFAULT},
-		{"pi", DPS_PI}, {"e", M_E}, {"nan", NAN}, {"inf", INFINITY},
-	};
-	int bad = !args.o;
-	for (size_t i = 0; i < sizeof init / sizeof init[0]; i++)
-		bad |= scope_set(in->globals, init[i].name, value_num(init[i].v));
+	int bad = !args.o || !(in->warned = scope_new());
+	for (size_t i = 0; dps_start_var_at(i); i++)
+		bad |= scope_set(in->globals, dps_start_var_at(i)->name, value_num(dps_start_var_at(i)->value));
 	bad |= scope_set(in->globals, "args", args);
 	if (bad) {
 		dps_interp_free(in);
@@ -144,6 +141,7 @@ void dps_interp_free(dps_interp *in)
 	if (!in)
 		return;
 	scope_free(in->globals);
+	scope_free(in->warned);
 	for (size_t i = 0; i < in->nincluded; i++)
 		dps_source_unref(in->included[i].src);
 	free(in->included);

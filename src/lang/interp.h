@@ -20,6 +20,7 @@ typedef enum { PLOT_AUTO, PLOT_TUI, PLOT_TEXT, PLOT_NONE } dps_plot_mode;
 typedef struct dps_interp {
 	dps_scope *globals;
 	dps_scope *scope;         /* innermost: the globals or a function's locals */
+	dps_scope *warned;        /* names already warned of as near a setting */
 	int tsv;                  /* --tsv: tables to stdout as TSV, other text to stderr */
 	int threads;              /* for the analyses' dps_control (0: the processors) */
 	int integrator;           /* a dps_integrator (0: the default, DOP853) */
@@ -55,7 +56,7 @@ typedef struct dps_interp {
 #define DPS_MAX_CALL_DEPTH 200
 #define DPS_MAX_EVAL_DEPTH 1000
 
-/* A new interpreter with mu = lambda = 1, rtol, atol, pi, e, nan, inf and
+/* A new interpreter with the variables of vars.h (mu = lambda = 1 ...) and
  * args (the script arguments, each a number when it reads as one). */
 dps_interp *dps_interp_new(int argc, char **argv);
 void dps_interp_free(dps_interp *in);

@@ -8,6 +8,7 @@ src_lang_libdpslang_a_SOURCES = \
 	src/lang/parse.c src/lang/parse.h \
 	src/lang/value.c src/lang/value.h \
 	src/lang/scope.c src/lang/scope.h \
+	src/lang/vars.c src/lang/vars.h \
 	src/lang/interp.c src/lang/interp.h \
 	src/lang/eval.c src/lang/eval.h \
 	src/lang/call.c src/lang/call.h \

@@ -10,6 +10,7 @@
 #include "lang/command.h"
 #include "lang/lex.h"
 #include "lang/parse.h"
+#include "lang/vars.h"
 
 #define MAX_NESTING 200
 /* Tokens looked at ahead of the current one: NAME '=', and 'else' after
@@ -204,6 +205,13 @@ static const char *keyword_text(parser *P, dps_tok_kind k)
 static int is_keyword(dps_tok_kind k)
 {
 	return k >= T_IF && k <= T_NONE;
+}
+
+/* pi, e, nan and inf keep their values: no assignment, loop variable,
+ * function or parameter may take their names.  NULL after the error. */
+static void *constant_bound(parser *P, dps_loc loc, const char *name)
+{
+	return fail_at(P, loc, 0, "'%s' is a constant and cannot be assigned to", name);
 }
 
 static dps_node *expr(parser *P);
@@ -584,6 +592,8 @@ static dps_node *def_statement(parser *P)
 	dps_node *n = node_new(P, N_DEF, loc);
 	if (!n || !(n->str = keep_str(P, name)))
 		return NULL;
+	if (dps_is_constant(n->str))
+		return constant_bound(P, name->loc, n->str);
 	next(P);
 	if (!expect(P, T_LPAREN))
 		return NULL;
@@ -600,9 +610,9 @@ static dps_node *def_statement(parser *P)
 			const char *pname = keep_str(P, p);
 			next(P);
 			dps_node *def = NULL;
-			if (!pname) {
+			if (!pname || dps_is_constant(pname)) {
 				vec_drop(&v);
-				return NULL;
+				return pname ? constant_bound(P, ploc, pname) : NULL;
 			}
 			if (accept(P, T_ASSIGN)) {
 				if (!(def = expr(P))) {
@@ -695,6 +705,8 @@ static dps_node *statement(parser *P)
 			return unexpected(P, "a loop variable after 'for'");
 		if (!(n = node_new(P, N_FOR, loc)) || !(n->str = keep_str(P, name)))
 			return NULL;
+		if (dps_is_constant(n->str))
+			return constant_bound(P, name->loc, n->str);
 		next(P);
 		if (!expect(P, T_IN) || !(n->a = expr(P)) || !(n->b = block(P)))
 			return NULL;
@@ -786,6 +798,8 @@ static dps_node *statement(parser *P)
 			dps_loc eq = peek(P)->loc;
 			if (x->kind != N_NAME && x->kind != N_INDEX)
 				return fail(P, peek(P), "%s", "only a name or an element x[i] can be assigned to");
+			if (x->kind == N_NAME && dps_is_constant(x->str))
+				return constant_bound(P, x->loc, x->str);
 			next(P);
 			if (!(n = node_new(P, N_ASSIGN, eq)) || !(n->b = expr(P)))
 				return NULL;
