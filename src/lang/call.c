@@ -15,6 +15,7 @@
 #include "lang/call.h"
 #include "lang/eval.h"
 #include "lang/scope.h"
+#include "lang/vars.h"
 
 /* ------------------------------------------------------------------ */
 /* Arguments                                                            */
@@ -83,6 +84,15 @@ static const char *param_name(const signature *s, size_t k)
 
 static int unknown_name(dps_interp *in, const signature *s, dps_loc at, const char *name)
 {
+	dps_near near;
+	dps_near_init(&near, name);
+	for (size_t k = 0; k < s->n; k++)
+		dps_near_offer(&near, param_name(s, k));
+	char hint[300] = "";
+	if (near.best)
+		snprintf(hint, sizeof hint, "did you mean '%s'? ", near.best);
+	if (s->user && near.best)
+		return dps_fail(in, at, "%s() has no parameter '%s' (did you mean '%s'?)", s->name, name, near.best);
 	if (s->user)
 		return dps_fail(in, at, "%s() has no parameter '%s'", s->name, name);
 	if (s->n == 0)
@@ -91,7 +101,7 @@ static int unknown_name(dps_interp *in, const signature *s, dps_loc at, const ch
 	size_t used = 0;
 	for (size_t k = 0; k < s->n && used + 2 < sizeof names; k++)
 		used += (size_t)snprintf(names + used, sizeof names - used, "%s%s", k ? ", " : "", s->params[k].name);
-	return dps_fail(in, at, "%s: unknown argument '%s' (it takes %s)", s->name, name, names);
+	return dps_fail(in, at, "%s: unknown argument '%s' (%sit takes %s)", s->name, name, hint, names);
 }
 
 static int too_many(dps_interp *in, const signature *s, dps_loc at)
@@ -405,6 +415,7 @@ int call_builtin(dps_interp *in, const dps_builtin *b, dps_loc loc, call_args *a
 	}
 	*out = VNONE;
 	rc = b->fn(&c, out);
+	in->kept_partial |= rc == 0 && c.partial;
 	if (rc == 0 && !c.partial && dps_fail_if_interrupted(in, loc)) {
 		value_unref(*out);
 		*out = VNONE;

@@ -44,7 +44,8 @@ static int lookup(dps_interp *in, const dps_node *n, value *out)
 		*out = value_builtin(b);
 		return out->o ? 0 : dps_fail_oom(in, n->loc);
 	}
-	return dps_fail(in, n->loc, "unknown name '%s'", n->str);
+	char hint[300];
+	return dps_fail(in, n->loc, "unknown name '%s'%s", n->str, dps_suggest(in, n->str, 0, hint, sizeof hint));
 }
 
 /* a:h:b, each part checked as soon as it is made */
@@ -329,7 +330,9 @@ static int assign(dps_interp *in, const dps_node *n)
 	value *slot = dps_var_slot(in, target->a->str);
 	if (!slot) {
 		value_unref(v);
-		return dps_fail(in, target->a->loc, "unknown name '%s'", target->a->str);
+		char hint[300];
+		return dps_fail(in, target->a->loc, "unknown name '%s'%s", target->a->str,
+		                dps_suggest(in, target->a->str, 0, hint, sizeof hint));
 	}
 	if (slot->kind != V_LIST) {
 		value_unref(v);
@@ -553,8 +556,11 @@ static exec_status exec(dps_interp *in, const dps_node *n, flow *fl)
 	exec_status st = exec_node(in, n, fl);
 	/* a command kept what it finished before Ctrl-C (call.h): the
 	 * statement is done with it, and the run stops here */
-	if (st == EX_OK && dps_fail_if_interrupted(in, n->kind == N_ASSIGN ? n->a->loc : n->loc))
+	if (in->kept_partial && st != EX_ERR) {
+		in->kept_partial = 0;
+		dps_fail_interrupted(in, n->kind == N_ASSIGN ? n->a->loc : n->loc);
 		return EX_ERR;
+	}
 	switch (n->kind) {
 	case N_EXPR: case N_COMMAND: case N_PRINT: case N_PRINTF: case N_HELP:
 		if (st != EX_ERR && output_check(in, n->loc))
@@ -632,7 +638,9 @@ static exec_status exec_node(dps_interp *in, const dps_node *n, flow *fl)
 		return exec_include(in, n) ? EX_ERR : (in->quit ? EX_QUIT : EX_OK);
 	case N_HELP:
 		if (dps_help(in->text, n->str)) {
-			dps_fail(in, n->loc, "no help for '%s' (type help for the list)", n->str);
+			char hint[300];
+			dps_fail(in, n->loc, "no help for '%s' (%stype help for the list)", n->str,
+			         dps_help_suggest(n->str, hint, sizeof hint));
 			return EX_ERR;
 		}
 		return EX_OK;
@@ -695,6 +703,7 @@ int eval_body(dps_interp *in, const dps_node *body, value *out)
 int eval_statement(dps_interp *in, const dps_node *stmt, dps_arena *a)
 {
 	flow fl = {VNONE, {0}};
+	in->kept_partial = 0;
 	if (dps_fail_if_interrupted(in, stmt->loc))
 		return -1;
 	dps_arena *saved = in->arena;

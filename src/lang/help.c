@@ -1,11 +1,13 @@
 /* help.c: `help` and `help NAME`, generated from the built-in table and a
  * few topics about the language itself. */
+#include <stdio.h>
 #include <string.h>
 
 #include "lang/command.h"
 #include "lang/help.h"
 #include "lang/lex.h"
 #include "lang/scriptpath.h"
+#include "lang/vars.h"
 
 static const struct {
 	const char *name;
@@ -152,7 +154,38 @@ int dps_help(FILE *f, const char *topic)
 			fputs(topics[0].text, f);
 			return 0;
 		}
+	for (size_t i = 0; dps_start_var_at(i); i++) {
+		const dps_start_var *v = dps_start_var_at(i);
+		if (strcmp(v->name, topic) == 0) {
+			if (v->help)
+				fprintf(f, "%s is a variable the commands read: %s.\n", v->name, v->help);
+			else
+				fprintf(f, "%s is a constant.\n", v->name);
+			fputs("help variables tells of them all; show prints their values.\n", f);
+			return 0;
+		}
+	}
 	return -1;
+}
+
+const char *dps_help_suggest(const char *topic, char *buf, size_t n)
+{
+	dps_near near;
+	dps_near_init(&near, topic);
+	for (size_t g = 0; dps_builtin_groups[g]; g++)
+		for (const dps_builtin *b = dps_builtin_groups[g]; b->name; b++)
+			dps_near_offer(&near, b->name);
+	for (size_t i = 0; i < sizeof topics / sizeof topics[0]; i++)
+		dps_near_offer(&near, topics[i].name);
+	for (size_t i = 0; dps_keyword(i); i++)
+		dps_near_offer(&near, dps_keyword(i));
+	for (size_t i = 0; dps_start_var_at(i); i++)
+		dps_near_offer(&near, dps_start_var_at(i)->name);
+	if (near.best)
+		snprintf(buf, n, "did you mean 'help %s'? ", near.best);
+	else if (n)
+		buf[0] = '\0';
+	return buf;
 }
 
 /* For completion: every help topic name in turn (NULL at the end). */

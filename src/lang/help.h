@@ -10,5 +10,8 @@
 int dps_help(FILE *f, const char *topic);
 /* Help topic names beyond the built-ins, for completion; NULL past the end. */
 const char *dps_help_topic(size_t i);
+/* For a topic there is no help for: "did you mean 'help NAME'? " (the
+ * nearest command, function, topic, keyword or variable) in buf, else "". */
+const char *dps_help_suggest(const char *topic, char *buf, size_t n);
 
 #endif

@@ -4,10 +4,12 @@
 #include <errno.h>
 #include <math.h>
 #include <stdarg.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "core/dps_core.h"
+#include "lang/command.h"
 #include "lang/eval.h"
 #include "lang/parse.h"
 #include "lang/readfile.h"
@@ -89,6 +91,33 @@ void dps_each_var(dps_interp *in, void (*visit)(const char *name, void *ud), voi
 	for (size_t i = 0; i < in->globals->cap; i++)
 		if (in->globals->keys[i])
 			visit(in->globals->keys[i], ud);
+}
+
+static void offer_scope(dps_near *near, const dps_scope *s)
+{
+	for (size_t i = 0; i < s->cap; i++)
+		if (s->keys[i])
+			dps_near_offer(near, s->keys[i]);
+}
+
+const char *dps_suggest(dps_interp *in, const char *name, int commands, char *buf, size_t n)
+{
+	dps_near near;
+	dps_near_init(&near, name);
+	if (!commands) {
+		offer_scope(&near, in->scope);
+		if (in->scope != in->globals)
+			offer_scope(&near, in->globals);
+	}
+	for (size_t g = 0; dps_builtin_groups[g]; g++)
+		for (const dps_builtin *b = dps_builtin_groups[g]; b->name; b++)
+			if (!commands || b->is_command)
+				dps_near_offer(&near, b->name);
+	if (near.best)
+		snprintf(buf, n, " (did you mean '%s'?)", near.best);
+	else if (n)
+		buf[0] = '\0';
+	return buf;
 }
 
 /* ------------------------------------------------------------------ */

@@ -39,6 +39,7 @@ typedef struct dps_interp {
 	struct dps_included *included;   /* every file included so far, once */
 	size_t nincluded;
 	int quit, exit_code;      /* quit / exit seen */
+	int kept_partial;         /* a command kept what it finished before Ctrl-C */
 	int tables_written;       /* --tsv: a blank line goes between tables */
 	/* progress of long commands (the ui sets it; may be NULL) */
 	void (*progress)(void *ud, size_t done, size_t total);
@@ -89,6 +90,11 @@ int dps_set_var(dps_interp *in, const char *name, value v);     /* takes v's ref
 value *dps_var_slot(dps_interp *in, const char *name);
 /* Call visit for every variable name visible at top level (completion). */
 void dps_each_var(dps_interp *in, void (*visit)(const char *name, void *ud), void *ud);
+
+/* Did-you-mean for an unknown name: the nearest visible variable or
+ * built-in (only commands when commands is set), as " (did you mean
+ * 'NAME'?)" in buf, else "". */
+const char *dps_suggest(dps_interp *in, const char *name, int commands, char *buf, size_t n);
 
 /* Raise a runtime error at loc; returns -1. */
 int dps_fail(dps_interp *in, dps_loc loc, const char *fmt, ...) __attribute__((format(printf, 3, 4)));

@@ -34,7 +34,8 @@ static const char *const tok_names[T_NTOKENS] = {
 	[T_DOT] = "'.'", [T_COLON] = "':'", [T_ASSIGN] = "'='", [T_EQ] = "'=='",
 	[T_NE] = "'!='", [T_LT] = "'<'", [T_LE] = "'<='", [T_GT] = "'>'", [T_GE] = "'>='",
 	[T_PLUS] = "'+'", [T_MINUS] = "'-'", [T_STAR] = "'*'", [T_SLASH] = "'/'",
-	[T_PERCENT] = "'%'", [T_CARET] = "'^'",
+	[T_PERCENT] = "'%'", [T_CARET] = "'^'", [T_PLUS_ASSIGN] = "'+='", [T_MINUS_ASSIGN] = "'-='",
+	[T_STAR_ASSIGN] = "'*='", [T_SLASH_ASSIGN] = "'/='",
 };
 
 const char *dps_tok_describe(dps_tok_kind k)
@@ -124,6 +125,7 @@ static int continues_line(dps_tok_kind k)
 	case T_COMMA: case T_ASSIGN: case T_COLON: case T_EQ: case T_NE: case T_LT:
 	case T_LE: case T_GT: case T_GE: case T_PLUS: case T_MINUS: case T_STAR:
 	case T_SLASH: case T_PERCENT: case T_CARET: case T_AND: case T_OR: case T_NOT:
+	case T_PLUS_ASSIGN: case T_MINUS_ASSIGN: case T_STAR_ASSIGN: case T_SLASH_ASSIGN:
 		return 1;
 	default:
 		return 0;
@@ -395,10 +397,13 @@ int dps_lex_next(dps_lexer *L, dps_token *t)
 		case ';': k = T_SEMI; break;
 		case '.': k = T_DOT; break;
 		case ':': k = T_COLON; break;
-		case '+': k = T_PLUS; break;
-		case '-': k = T_MINUS; break;
-		case '*': k = T_STAR; break;
-		case '/': k = T_SLASH; break;
+		/* x += 1 and friends; ** is ^, as in Python and gnuplot */
+		case '+': k = c1 == '=' ? (len = 2, T_PLUS_ASSIGN) : T_PLUS; break;
+		case '-': k = c1 == '=' ? (len = 2, T_MINUS_ASSIGN) : T_MINUS; break;
+		case '*':
+			k = c1 == '=' ? (len = 2, T_STAR_ASSIGN) : c1 == '*' ? (len = 2, T_CARET) : T_STAR;
+			break;
+		case '/': k = c1 == '=' ? (len = 2, T_SLASH_ASSIGN) : T_SLASH; break;
 		case '%': k = T_PERCENT; break;
 		case '^': k = T_CARET; break;
 		case '=': k = c1 == '=' ? (len = 2, T_EQ) : T_ASSIGN; break;

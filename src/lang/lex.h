@@ -19,6 +19,7 @@ typedef enum {
 	T_COMMA, T_SEMI, T_DOT, T_COLON, T_ASSIGN,
 	T_EQ, T_NE, T_LT, T_LE, T_GT, T_GE,
 	T_PLUS, T_MINUS, T_STAR, T_SLASH, T_PERCENT, T_CARET,
+	T_PLUS_ASSIGN, T_MINUS_ASSIGN, T_STAR_ASSIGN, T_SLASH_ASSIGN,   /* x += 1 ... */
 	T_NTOKENS
 } dps_tok_kind;
 

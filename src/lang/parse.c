@@ -299,6 +299,9 @@ static dps_node *primary(parser *P)
 	case T_LPAREN:
 		next(P);
 		n = expr(P);
+		if (n && at(P, T_COMMA))   /* print(1, 2), as Python 3 writes it */
+			return fail(P, peek(P), "%s", "',' inside ( ): print and printf take no parentheses "
+			            "(print a, b); a list is written [a, b]");
 		if (!n || !expect(P, T_RPAREN))
 			return NULL;
 		return n;
@@ -385,7 +388,7 @@ static dps_node *binop(parser *P, int op, dps_loc loc, dps_node *l, dps_node *r)
 
 static dps_node *unary(parser *P);
 
-/* power -> postfix [ '^' unary ]      (right-associative; -2^2 is -4) */
+/* power -> postfix [ '^' unary ]      (right-associative; -2^2 is -4; '**' is '^') */
 static dps_node *power(parser *P)
 {
 	dps_node *l = postfix(P);
@@ -684,10 +687,44 @@ static dps_node *simple(parser *P, dps_node_kind kind)
 	return node_new(P, kind, next(P)->loc);
 }
 
+/* A name followed by arguments, as a command is: `nmm mode=1 A1=0.1`.
+ * Told as an unknown command when it is near one or looks like one
+ * (key=value follows), else as the syntax error it is. */
+static void *unknown_command(parser *P, const dps_node *x)
+{
+	dps_near near;
+	dps_near_init(&near, x->str);
+	for (size_t g = 0; dps_builtin_groups[g]; g++)
+		for (const dps_builtin *b = dps_builtin_groups[g]; b->name; b++)
+			if (b->is_command)
+				dps_near_offer(&near, b->name);
+	char msg[400];
+	if (near.best)
+		snprintf(msg, sizeof msg, "unknown command '%s' (did you mean '%s'?)", x->str, near.best);
+	else if (at(P, T_NAME) && peek_at(P, 1)->kind == T_ASSIGN)
+		snprintf(msg, sizeof msg, "unknown command '%s' (help lists them)", x->str);
+	else
+		return unexpected(P, "the end of the statement");
+	return fail_at(P, x->loc, 0, "%s", msg);
+}
+
+/* The operator of x += y, x -= y, x *= y, x /= y; T_EOF for another token. */
+static dps_tok_kind compound_op(dps_tok_kind k)
+{
+	switch (k) {
+	case T_PLUS_ASSIGN: return T_PLUS;
+	case T_MINUS_ASSIGN: return T_MINUS;
+	case T_STAR_ASSIGN: return T_STAR;
+	case T_SLASH_ASSIGN: return T_SLASH;
+	default: return T_EOF;
+	}
+}
+
 /* statement -> if | for | while | def | 'break' | 'continue' | 'return' [expr]
  *   | 'print' exprlist | 'printf' exprlist | 'assert' expr [',' expr]
  *   | 'include' expr | 'help' [NAME] | ('quit' | 'exit') [expr]
- *   | 'save' expr [','] expr | command | target '=' expr | expr */
+ *   | 'save' expr [','] expr | command | target ('=' | '+=' | '-=' | '*=' | '/=') expr
+ *   | expr */
 static dps_node *statement(parser *P)
 {
 	const dps_token *t = peek(P);
@@ -771,6 +808,9 @@ static dps_node *statement(parser *P)
 	case T_EXIT:
 		if (!(n = simple(P, N_QUIT)))
 			return NULL;
+		if (at(P, T_LPAREN) && peek_at(P, 1)->kind == T_RPAREN)
+			return fail(P, peek(P), "%s", kind == T_QUIT ? "quit takes no parentheses: write quit, or quit 1"
+			                                             : "exit takes no parentheses: write exit, or exit 1");
 		if (!at_statement_end(P) && !(n->a = expr(P)))
 			return NULL;
 		break;
@@ -794,7 +834,8 @@ static dps_node *statement(parser *P)
 		dps_node *x = expr(P);
 		if (!x)
 			return NULL;
-		if (at(P, T_ASSIGN)) {
+		dps_tok_kind op = compound_op(peek(P)->kind);
+		if (at(P, T_ASSIGN) || op != T_EOF) {
 			dps_loc eq = peek(P)->loc;
 			if (x->kind != N_NAME && x->kind != N_INDEX)
 				return fail(P, peek(P), "%s", "only a name or an element x[i] can be assigned to");
@@ -803,8 +844,13 @@ static dps_node *statement(parser *P)
 			next(P);
 			if (!(n = node_new(P, N_ASSIGN, eq)) || !(n->b = expr(P)))
 				return NULL;
+			/* x += y is x = x + y: the target read as it is written */
+			if (op != T_EOF && !(n->b = binop(P, op, eq, x, n->b)))
+				return NULL;
 			n->a = x;
 		} else {
+			if (x->kind == N_NAME && !at_statement_end(P))
+				return unknown_command(P, x);
 			if (!(n = node_new(P, N_EXPR, x->loc)))
 				return NULL;
 			n->a = x;

@@ -83,8 +83,29 @@ const char *dps_setting_near(const char *name)
 	for (const dps_start_var *v = start_vars; v < start_vars + sizeof start_vars / sizeof start_vars[0]; v++) {
 		if (v->kind != DPS_VAR_SETTING || strcmp(v->name, name) == 0)
 			continue;
-		if (same_but_case(v->name, name) || (strlen(v->name) >= 4 && dps_edit_distance(v->name, name) == 1))
+		/* lambda1, lambda_2, mylambda name something of their own */
+		size_t lv = strlen(v->name), ln = strlen(name);
+		if (ln > lv && (strncmp(name, v->name, lv) == 0 || strcmp(name + ln - lv, v->name) == 0))
+			continue;
+		if (same_but_case(v->name, name) || (lv >= 4 && dps_edit_distance(v->name, name) == 1))
 			return v->name;
 	}
 	return NULL;
+}
+
+void dps_near_init(dps_near *n, const char *name)
+{
+	size_t len = strlen(name);
+	*n = (dps_near){.name = name, .dist = len <= 2 ? 0 : len <= 4 ? 1 : 2};
+}
+
+void dps_near_offer(dps_near *n, const char *candidate)
+{
+	if (n->dist == 0 || strcmp(candidate, n->name) == 0)
+		return;
+	int d = dps_edit_distance(n->name, candidate);
+	if (d <= n->dist && (!n->best || d < n->dist)) {
+		n->best = candidate;
+		n->dist = d;
+	}
 }

@@ -8,6 +8,7 @@ LANG_TESTS = \
 	tests/lang/printf.dps \
 	tests/lang/tables.dps \
 	tests/lang/approx.dps \
+	tests/lang/conveniences.dps \
 	tests/lang/err_unknown_name.dps \
 	tests/lang/err_syntax.dps \
 	tests/lang/err_command_arg.dps \
