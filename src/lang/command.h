@@ -113,5 +113,6 @@ extern const dps_builtin dps_math_builtins[];
 extern const dps_builtin dps_paper_commands[];
 extern const dps_builtin dps_approx_commands[];
 extern const dps_builtin dps_beyond_commands[];
+extern const dps_builtin dps_session_commands[];
 
 #endif

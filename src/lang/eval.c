@@ -15,6 +15,7 @@
 #include "lang/lex.h"
 #include "lang/ops.h"
 #include "lang/print.h"
+#include "lang/readfile.h"
 #include "lang/scope.h"
 #include "lang/tsv.h"
 #include "lang/vars.h"
@@ -256,6 +257,24 @@ static int output_stopped(dps_interp *in, dps_loc loc)
 	return output_check(in, loc) ? -1 : dps_fail(in, loc, "cannot write the output");
 }
 
+/* The setting digits (vars.h): significant digits of a table for people. */
+static int table_digits(dps_interp *in, dps_loc loc, int *digits)
+{
+	value v;
+	*digits = TABLE_DIGITS;
+	if (dps_get_var(in, "digits", &v))
+		return 0;
+	if (v.kind != V_NUM || v.num != floor(v.num) || v.num < 1 || v.num > 17) {
+		char buf[64] = "";
+		if (v.kind == V_NUM)
+			format_number(buf, sizeof buf, v.num);
+		return dps_fail(in, loc, "digits must be a whole number from 1 to 17 (it is %s)",
+		                v.kind == V_NUM ? buf : value_kind_article(v));
+	}
+	*digits = (int)v.num;
+	return 0;
+}
+
 static int emit_table(dps_interp *in, dps_loc loc, const dps_table *t, size_t from, size_t to)
 {
 	int stopped;
@@ -265,9 +284,12 @@ static int emit_table(dps_interp *in, dps_loc loc, const dps_table *t, size_t fr
 		dps_table rows = *t;
 		rows.data = t->data + from * t->ncols;
 		rows.nrows = to - from;
-		stopped = table_print_tsv(in->out, &rows);
+		stopped = table_print_tsv(in->out, &rows, 0);
 	} else {
-		stopped = table_print(in->out, t, from, to, in->interactive ? TABLE_ELIDE : TABLE_ALL);
+		int digits;
+		if (table_digits(in, loc, &digits))
+			return -1;
+		stopped = table_print(in->out, t, from, to, in->interactive ? TABLE_ELIDE : TABLE_ALL, digits);
 	}
 	return stopped ? output_stopped(in, loc) : 0;
 }
@@ -536,9 +558,10 @@ static int exec_save(dps_interp *in, const dps_node *n)
 	else if (p.kind != V_STR)
 		rc = dps_fail(in, n->b->loc, "save needs a file name (a string), not %s", value_kind_article(p));
 	else {
-		char why[300];
-		if (dps_save_tsv(as_table(t), as_str(p)->s, why, sizeof why))
-			rc = dps_fail(in, n->b->loc, "cannot save '%s': %s", as_str(p)->s, why);
+		char why[300], path[4096];
+		dps_resolve_path(NULL, as_str(p)->s, path, sizeof path);
+		if (dps_save_tsv(as_table(t), path, why, sizeof why))
+			rc = dps_fail(in, n->b->loc, "cannot save '%s': %s", path, why);
 	}
 	value_unref(t);
 	value_unref(p);
@@ -546,6 +569,15 @@ static int exec_save(dps_interp *in, const dps_node *n)
 }
 
 static exec_status exec_node(dps_interp *in, const dps_node *n, flow *fl);
+
+/* What a statement printed at top level is _ afterwards, as in Python's
+ * REPL: `nnm mode=1 A1=0.1:0.1:0.5` then `plot _.A1, _.A2`. */
+static int keep_last(dps_interp *in, dps_loc loc, value v)
+{
+	if (v.kind == V_NONE)
+		return 0;
+	return scope_set(in->globals, "_", value_ref(v)) ? dps_fail_oom(in, loc) : 0;
+}
 
 /* A statement; those that print are done only once their output is
  * written. */
@@ -583,6 +615,8 @@ static exec_status exec_node(dps_interp *in, const dps_node *n, flow *fl)
 		if (eval(in, n->a, &v))
 			return EX_ERR;
 		t = in->block_depth == 0 && v.kind != V_NONE ? emit_value(in, n->loc, v) : 0;
+		if (t == 0 && in->block_depth == 0)
+			t = keep_last(in, n->loc, v);
 		value_unref(v);
 		return t ? EX_ERR : EX_OK;
 	case N_COMMAND: {
@@ -595,6 +629,8 @@ static exec_status exec_node(dps_interp *in, const dps_node *n, flow *fl)
 		if (t)
 			return EX_ERR;
 		t = v.kind != V_NONE ? emit_value(in, n->loc, v) : 0;
+		if (t == 0 && in->block_depth == 0)
+			t = keep_last(in, n->loc, v);
 		value_unref(v);
 		return t ? EX_ERR : EX_OK;
 	}

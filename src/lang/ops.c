@@ -179,9 +179,44 @@ int ops_index_of(dps_interp *in, value iv, size_t n, dps_loc loc, size_t *at)
 	double i = iv.num;
 	if (i != floor(i) || !isfinite(i))
 		return dps_fail(in, loc, "the index %g is not a whole number", i);
-	if (i < 1 || i > (double)n)
-		return dps_fail(in, loc, "index %g is out of range 1..%zu", i, n);
+	/* -1 is the last, as in Python; 0 is neither end */
+	if (i < 0 && -i <= (double)n)
+		i += (double)n + 1;
+	if (i < 1 || i > (double)n) {
+		if (n == 0)
+			return dps_fail(in, loc, "index %g is out of range: there is no element", iv.num);
+		return dps_fail(in, loc, "index %g is out of range 1..%zu (or -%zu..-1 from the end)", iv.num, n, n);
+	}
 	*at = (size_t)i - 1;
+	return 0;
+}
+
+/* A list of 0s and 1s as long as what it indexes picks the elements where
+ * it is 1: x[x > 0], t[t.A1 > 0.3] (a comparison of lists gives one).  As
+ * indices it could only repeat the first element, or name 0, no element. */
+static int is_mask(const dps_list *il, size_t n)
+{
+	if (il->n != n || n == 0)
+		return 0;
+	for (size_t k = 0; k < n; k++)
+		if (il->v[k].kind != V_NUM || (il->v[k].num != 0 && il->v[k].num != 1))
+			return 0;
+	return 1;
+}
+
+/* The positions (1-based) where mask il is 1, as a new list in *out. */
+static int mask_positions(dps_interp *in, const dps_list *il, dps_loc loc, value *out)
+{
+	size_t count = 0;
+	for (size_t k = 0; k < il->n; k++)
+		count += il->v[k].num == 1;
+	value r = value_list(count);
+	if (!r.o)
+		return dps_fail_oom(in, loc);
+	for (size_t k = 0; k < il->n; k++)
+		if (il->v[k].num == 1)
+			list_push(r, value_num((double)(k + 1)));
+	*out = r;
 	return 0;
 }
 
@@ -235,6 +270,14 @@ int ops_index(dps_interp *in, value x, value iv, dps_loc loc, value *out)
 	if (x.kind != V_LIST && x.kind != V_TABLE && x.kind != V_STR)
 		return dps_fail(in, loc, "%s cannot be indexed", value_kind_article(x));
 	size_t n = x.kind == V_LIST ? as_list(x)->n : x.kind == V_TABLE ? as_table(x)->nrows : as_str(x)->len;
+	if (iv.kind == V_LIST && is_mask(as_list(iv), n)) {
+		value pos;
+		if (mask_positions(in, as_list(iv), loc, &pos))
+			return -1;
+		int rc = gather(in, x, as_list(pos), n, loc, out);
+		value_unref(pos);
+		return rc;
+	}
 	if (iv.kind == V_LIST)
 		return gather(in, x, as_list(iv), n, loc, out);
 	size_t i;

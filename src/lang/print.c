@@ -13,12 +13,12 @@
 /* table() and load make at most 256 columns; wider tables print their first 256 */
 #define TABLE_MAX_COLS 256
 
-static void cell_text(char *buf, size_t n, double x)
+static void cell_text(char *buf, size_t n, double x, int digits)
 {
 	if (isnan(x) || isinf(x))
 		format_number(buf, n, x);
 	else
-		snprintf(buf, n, "%.10g", x == 0 ? 0.0 : x);
+		snprintf(buf, n, "%.*g", digits, x == 0 ? 0.0 : x);
 }
 
 /* A column name as people see it: a name from a file may hold control
@@ -35,7 +35,7 @@ static char *escaped_name(const char *name)
 	return s;
 }
 
-int table_print(FILE *f, const dps_table *t, size_t from, size_t to, int mode)
+int table_print(FILE *f, const dps_table *t, size_t from, size_t to, int mode, int digits)
 {
 	size_t nc = t->ncols;
 	size_t width[TABLE_MAX_COLS];
@@ -57,7 +57,7 @@ int table_print(FILE *f, const dps_table *t, size_t from, size_t to, int mode)
 				goto done;
 			if (elide && i == from + ELIDE_HEAD)
 				i = to - ELIDE_TAIL;
-			cell_text(buf, sizeof buf, dps_table_get(t, i, j));
+			cell_text(buf, sizeof buf, dps_table_get(t, i, j), digits);
 			size_t w = strlen(buf);
 			if (w > width[j])
 				width[j] = w;
@@ -74,7 +74,7 @@ int table_print(FILE *f, const dps_table *t, size_t from, size_t to, int mode)
 			i = to - ELIDE_TAIL;
 		}
 		for (size_t j = 0; j < nc; j++) {
-			cell_text(buf, sizeof buf, dps_table_get(t, i, j));
+			cell_text(buf, sizeof buf, dps_table_get(t, i, j), digits);
 			fprintf(f, "%s%*s", j ? "  " : "", (int)width[j], buf);
 		}
 		fputc('\n', f);
@@ -88,7 +88,17 @@ done:
 	return rc;
 }
 
-int table_print_tsv(FILE *f, const dps_table *t)
+/* The shortest of %.15g, %.16g, %.17g that reads back as x. */
+static void exact_text(char *buf, size_t n, double x)
+{
+	for (int digits = 15; digits <= 17; digits++) {
+		snprintf(buf, n, "%.*g", digits, x);
+		if (strtod(buf, NULL) == x)
+			return;
+	}
+}
+
+int table_print_tsv(FILE *f, const dps_table *t, int exact)
 {
 	char buf[64];
 	for (size_t j = 0; j < t->ncols; j++)
@@ -101,6 +111,8 @@ int table_print_tsv(FILE *f, const dps_table *t)
 			double x = dps_table_get(t, i, j);
 			if (isnan(x) || isinf(x))
 				format_number(buf, sizeof buf, x);
+			else if (exact)
+				exact_text(buf, sizeof buf, x == 0 ? 0.0 : x);
 			else
 				snprintf(buf, sizeof buf, "%.15g", x == 0 ? 0.0 : x);
 			fprintf(f, "%s%s", j ? "\t" : "", buf);

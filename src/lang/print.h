@@ -11,11 +11,15 @@ enum {
 	TABLE_ELIDE = 1,   /* long tables: first and last rows, a count between */
 };
 
-/* Rows [from, to) of t, right-aligned under a header.  0, or -1 when Ctrl-C
+#define TABLE_DIGITS 10   /* significant digits by default (the setting digits) */
+
+/* Rows [from, to) of t, right-aligned under a header, each number with
+ * digits significant digits (1 to 17).  0, or -1 when Ctrl-C
  * (dps_interrupt_flag) or a failed write (ferror) stopped it part way. */
-int table_print(FILE *f, const dps_table *t, size_t from, size_t to, int mode);
-/* Header of names separated by tabs, then rows, every number with %.15g;
- * 0, or -1 as table_print. */
-int table_print_tsv(FILE *f, const dps_table *t);
+int table_print(FILE *f, const dps_table *t, size_t from, size_t to, int mode, int digits);
+/* Header of names separated by tabs, then rows, every number with %.15g,
+ * or (exact set, for save) with as many digits as give the same double
+ * back, up to 17; 0, or -1 as table_print. */
+int table_print_tsv(FILE *f, const dps_table *t, int exact);
 
 #endif

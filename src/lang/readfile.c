@@ -86,6 +86,12 @@ int dps_read_file(const char *path, char **text, size_t *len, char *why, size_t 
 
 void dps_resolve_path(const char *from, const char *name, char *out, size_t n)
 {
+	/* ~/ is the home directory, as the shell would have it */
+	const char *home = getenv("HOME");
+	if (name[0] == '~' && (name[1] == '/' || name[1] == '\0') && home && home[0]) {
+		snprintf(out, n, "%s%s", home, name + 1);
+		return;
+	}
 	const char *slash = from ? strrchr(from, '/') : NULL;
 	if (name[0] == '/' || !slash)
 		snprintf(out, n, "%s", name);

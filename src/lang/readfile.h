@@ -16,7 +16,8 @@ extern int dps_file_access;
 
 /* Read a whole file: 0 and a malloc'd NUL-terminated text; -1 and why. */
 int dps_read_file(const char *path, char **text, size_t *len, char *why, size_t nwhy);
-/* name relative to the directory of `from` (a path or NULL: the cwd). */
+/* name relative to the directory of `from` (a path or NULL: the cwd);
+ * ~ and ~/... are in $HOME. */
 void dps_resolve_path(const char *from, const char *name, char *out, size_t n);
 char *dps_realpath(const char *path, char *out, size_t n);
 

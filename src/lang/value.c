@@ -307,9 +307,9 @@ int value_print(FILE *f, value v)
 	case V_LIST:
 		return print_list(f, v);
 	case V_TABLE:
-		return table_print(f, as_table(v), 0, as_table(v)->nrows, TABLE_ALL);
+		return table_print(f, as_table(v), 0, as_table(v)->nrows, TABLE_ALL, TABLE_DIGITS);
 	case V_ROW:
-		return table_print(f, as_table(as_row(v)->table), as_row(v)->i, as_row(v)->i + 1, TABLE_ALL);
+		return table_print(f, as_table(as_row(v)->table), as_row(v)->i, as_row(v)->i + 1, TABLE_ALL, TABLE_DIGITS);
 	case V_FUNC:
 		fprintf(f, "<function %s>", ((dps_func *)v.o)->def->str);
 		break;

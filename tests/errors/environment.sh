@@ -38,5 +38,10 @@ for v in garbage 0 65 -3 '2 '; do
 	[ "$(cat "$tmp_err")" = "dps: warning: DPS_THREADS must be a whole number from 1 to 64, not '$v': using the processors" ] ||
 		bad "DPS_THREADS='$v': stderr '$(cat "$tmp_err")'"
 done
-[ $fail = 0 ] && echo "ok: DPS_INTEGRATOR and DPS_THREADS reach the core; bad values are said once"
+# ~/ in a file name is $HOME: save and load there
+home=$(mktemp -d "${TMPDIR:-/tmp}/dps-home.XXXXXX") || exit 99
+got=$(HOME=$home "$dps" -e 't = table(x=[0.1, 1/3]); save t "~/t.tsv"; print all(load("~/t.tsv").x == t.x)' 2>&1)
+[ "$got" = 1 ] && [ -f "$home/t.tsv" ] || bad "save and load of ~/t.tsv with HOME=$home: '$got'"
+rm -rf "$home"
+[ $fail = 0 ] && echo "ok: DPS_INTEGRATOR and DPS_THREADS reach the core; bad values are said once; ~/ is HOME"
 exit $fail
