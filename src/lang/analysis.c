@@ -3,24 +3,45 @@
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "lang/analysis.h"
 #include "lang/interp.h"
 
+/* A setting: as given to this call (mu=2), else the variable; an error
+ * is located at the argument, else at the call. */
 static int positive_var(dps_call *c, const char *name, double *x)
 {
 	value v;
-	if (dps_get_var(c->in, name, &v))
+	dps_loc at = c->loc;
+	size_t k = 0;
+	while (k < c->nset && strcmp(c->set_name[k], name) != 0)
+		k++;
+	if (k < c->nset) {
+		v = c->set_val[k];
+		at = c->set_loc[k];
+		c->set_used[k] = 1;
+	} else if (dps_get_var(c->in, name, &v)) {
 		return call_error(c, -1, "the variable '%s' is not set", name);
+	}
 	if (v.kind != V_NUM)
-		return call_error(c, -1, "%s must be a number, not %s", name, value_kind_article(v));
+		return dps_fail(c->in, at, "%s: %s must be a number, not %s", c->b->name, name, value_kind_article(v));
 	if (!isfinite(v.num) || v.num <= 0) {
 		char buf[64];
 		format_number(buf, sizeof buf, v.num);
-		return call_error(c, -1, "%s must be a finite number > 0 (it is %s)", name, buf);
+		return dps_fail(c->in, at, "%s: %s must be a finite number > 0 (it is %s)", c->b->name, name, buf);
 	}
 	*x = v.num;
 	return 0;
+}
+
+/* Where setting name came from, for a range error: its argument or the call. */
+static dps_loc setting_loc(const dps_call *c, const char *name)
+{
+	for (size_t k = 0; k < c->nset; k++)
+		if (strcmp(c->set_name[k], name) == 0)
+			return c->set_loc[k];
+	return c->loc;
 }
 
 int analysis_rods(dps_call *c, dps_rods *r)
@@ -30,8 +51,9 @@ int analysis_rods(dps_call *c, dps_rods *r)
 	const struct { const char *name; double v; } rod[] = {{"mu", r->mu}, {"lambda", r->lambda}};
 	for (int k = 0; k < 2; k++)
 		if (rod[k].v < DPS_RODS_MIN || rod[k].v > DPS_RODS_MAX)
-			return call_error(c, -1, "%s = %g is outside the supported range [%g, %g], where the model is "
-			                  "verified", rod[k].name, rod[k].v, DPS_RODS_MIN, DPS_RODS_MAX);
+			return dps_fail(c->in, setting_loc(c, rod[k].name), "%s: %s = %g is outside the supported range "
+			                "[%g, %g], where the model is verified", c->b->name, rod[k].name, rod[k].v,
+			                DPS_RODS_MIN, DPS_RODS_MAX);
 	return 0;
 }
 
@@ -40,9 +62,11 @@ int analysis_tol(dps_call *c, dps_tol *tol)
 	if (positive_var(c, "rtol", &tol->rtol) || positive_var(c, "atol", &tol->atol))
 		return -1;
 	if (tol->rtol < 1e-15 || tol->rtol > 1e-2)
-		return call_error(c, -1, "rtol must be from 1e-15 to 1e-2 (it is %g)", tol->rtol);
+		return dps_fail(c->in, setting_loc(c, "rtol"), "%s: rtol must be from 1e-15 to 1e-2 (it is %g)", c->b->name,
+		                tol->rtol);
 	if (tol->atol > 1e-2)
-		return call_error(c, -1, "atol must be at most 1e-2 (it is %g)", tol->atol);
+		return dps_fail(c->in, setting_loc(c, "atol"), "%s: atol must be at most 1e-2 (it is %g)", c->b->name,
+		                tol->atol);
 	return 0;
 }
 

@@ -364,6 +364,46 @@ static value default_value(const dps_param *p)
 	return value_num(strtod(p->def, NULL));
 }
 
+/* mu, lambda, rtol and atol given by name to a built-in that takes its
+ * own parameters are for this call only: they move out of a into c, for
+ * analysis.h to read before the variables (given twice, the last stands,
+ * as for a variable assigned twice).  One the built-in does not read is an
+ * error once it has run (see settings_unread). */
+static void take_settings(const dps_builtin *b, call_args *a, dps_call *c)
+{
+	static const char *const settings[] = {"mu", "lambda", "rtol", "atol"};
+	if (b->arity != DPS_FIXED)
+		return;
+	size_t rest = 0;
+	for (size_t i = 0; i < a->n; i++) {
+		int taken = 0;
+		for (size_t k = 0; a->name[i] && k < sizeof settings / sizeof settings[0] && !taken; k++)
+			if (strcmp(a->name[i], settings[k]) == 0 && c->nset < sizeof c->set_name / sizeof c->set_name[0]) {
+				c->set_name[c->nset] = settings[k];
+				c->set_val[c->nset] = a->v[i];
+				c->set_loc[c->nset++] = a->loc[i];
+				taken = 1;
+			}
+		if (!taken) {
+			a->v[rest] = a->v[i];
+			a->name[rest] = a->name[i];
+			a->loc[rest++] = a->loc[i];
+		}
+	}
+	a->n = rest;
+}
+
+/* A setting given to a built-in that never read it would look as if it
+ * mattered: `levels rtol=1e-6` (levels integrates nothing). */
+static int settings_unread(dps_call *c)
+{
+	for (size_t k = 0; k < c->nset; k++)
+		if (!c->set_used[k])
+			return dps_fail(c->in, c->set_loc[k], "%s: %s does not apply (%s does not read it)", c->b->name,
+			                c->set_name[k], c->b->name);
+	return 0;
+}
+
 int call_builtin(dps_interp *in, const dps_builtin *b, dps_loc loc, call_args *a, value *out)
 {
 	/* named as when the command itself sees it, whether Ctrl-C came while
@@ -388,6 +428,7 @@ int call_builtin(dps_interp *in, const dps_builtin *b, dps_loc loc, call_args *a
 	if (dps_charge(in, loc, size))
 		return -1;
 	int rc = -1;
+	take_settings(b, a, &c);
 	if (b->arity != DPS_VARIADIC) {
 		const signature s = {.name = b->name, .n = (size_t)np, .params = b->params,
 		                     .positional = b->arity == DPS_FIXED};
@@ -415,6 +456,11 @@ int call_builtin(dps_interp *in, const dps_builtin *b, dps_loc loc, call_args *a
 	}
 	*out = VNONE;
 	rc = b->fn(&c, out);
+	if (rc == 0 && settings_unread(&c)) {
+		value_unref(*out);
+		*out = VNONE;
+		rc = -1;
+	}
 	in->kept_partial |= rc == 0 && c.partial;
 	if (rc == 0 && !c.partial && dps_fail_if_interrupted(in, loc)) {
 		value_unref(*out);
@@ -424,6 +470,8 @@ int call_builtin(dps_interp *in, const dps_builtin *b, dps_loc loc, call_args *a
 done:
 	for (int k = 0; k < np; k++)
 		value_unref(argv[k]);
+	for (size_t k = 0; k < c.nset; k++)
+		value_unref(c.set_val[k]);
 	return rc;
 }
 

@@ -64,6 +64,14 @@ typedef struct dps_call {
 	 * a warning that says so): the result is kept, and the statement then
 	 * fails as interrupted */
 	int partial;
+	/* settings given to this call only (nnm mode=1 A1=0.3 mu=2): they
+	 * stand for the variables of the same names (analysis.h), and one the
+	 * built-in did not read (set_used) is an error after it */
+	size_t nset;
+	const char *set_name[4];
+	value set_val[4];
+	dps_loc set_loc[4];
+	int set_used[4];
 } dps_call;
 
 typedef struct dps_builtin {
