@@ -99,13 +99,58 @@ static size_t col_offset(const char *line, size_t n, int col)
 	return i;
 }
 
-/* "FILE:LINE:COL: KIND: MSG" (or "dps: KIND: MSG" without a source). */
+/* Bytes s[0..n) as a terminal may show them (escape.h), tabs kept: the
+ * caret line below keeps them too, so that both line up. */
+static void put_shown(FILE *f, const char *s, size_t n)
+{
+	const char *p = s, *end = s + n;
+	while (p < end) {
+		char buf[5];
+		const char *shown;
+		size_t k;
+		if (*p == '\t') {
+			fputc('\t', f);
+			p++;
+			continue;
+		}
+		p += dps_escape_char(p, end, DPS_ESC_HEX, buf, &shown, &k);
+		fwrite(shown, 1, k, f);
+	}
+}
+
+/* Under s[0..n) as put_shown writes it: a tab for a tab, a space for every
+ * other column. */
+static void put_blank(FILE *f, const char *s, size_t n)
+{
+	const char *p = s, *end = s + n;
+	while (p < end) {
+		char buf[5];
+		const char *shown;
+		size_t k;
+		if (*p == '\t') {
+			fputc('\t', f);
+			p++;
+			continue;
+		}
+		const char *at = p;
+		p += dps_escape_char(p, end, DPS_ESC_HEX, buf, &shown, &k);
+		/* a character kept is one column, whatever its bytes; an escape
+		 * as many as it has */
+		for (size_t i = 0; i < (shown == at ? 1 : k); i++)
+			fputc(' ', f);
+	}
+}
+
+/* "FILE:LINE:COL: KIND: MSG" (or "dps: KIND: MSG" without a source); the
+ * file's name is shown escaped, as anything else from outside. */
 static void print_head(FILE *f, const dps_loc *loc, const char *kind, const char *msg)
 {
-	if (loc->src)
-		fprintf(f, "%s:%d:%d: %s: %s\n", loc->src->name, loc->line, loc->col, kind, msg);
-	else
+	if (loc->src) {
+		put_shown(f, loc->src->name, strlen(loc->src->name));
+		fprintf(f, ":%d:%d: %s: %s\n", loc->line, loc->col, kind, msg);
+	} else {
 		fprintf(f, "dps: %s: %s\n", kind, msg);
+	}
 }
 
 void dps_warning_print(FILE *f, dps_loc loc, const char *msg)
@@ -150,17 +195,15 @@ void dps_error_print(FILE *f, const dps_error *e)
 	if (n > QUOTE_MAX) {
 		from = at > QUOTE_MAX / 2 ? col_offset(line, n, e->loc.col - QUOTE_MAX / 2) : 0;
 		size_t to = col_offset(line + from, n - from, QUOTE_MAX) + from;
-		fprintf(f, "%s%.*s%s\n", from ? "..." : "", (int)(to - from), line + from, to < n ? "..." : "");
+		fputs(from ? "..." : "", f);
+		put_shown(f, line + from, to - from);
+		fputs(to < n ? "...\n" : "\n", f);
 		if (from)
 			fputs("   ", f);
 	} else {
-		fprintf(f, "%.*s\n", (int)n, line);
+		put_shown(f, line, n);
+		fputc('\n', f);
 	}
-	for (size_t i = from; i < at; i++) {
-		unsigned char c = (unsigned char)line[i];
-		if ((c & 0xC0) == 0x80)
-			continue;  /* UTF-8 continuation byte */
-		fputc(c == '\t' ? '\t' : ' ', f);
-	}
+	put_blank(f, line + from, at - from);
 	fputs("^\n", f);
 }

@@ -104,7 +104,10 @@ static int run_file(dps_interp *in, const char *name)
 		return run_file(in, "/dev/stdin");
 	if (dps_script_find(NULL, name, path, sizeof path, why, sizeof why)
 	    || dps_read_file(path, &text, &len, why, sizeof why)) {
-		fprintf(stderr, "dps: cannot read '%s': %s\n", name, why);
+		char shown[1024], why_shown[1600];   /* a name from the command line is shown escaped */
+		dps_escape(shown, sizeof shown, name, strlen(name));
+		dps_escape(why_shown, sizeof why_shown, why, strlen(why));
+		fprintf(stderr, "dps: cannot read '%s': %s\n", shown, why_shown);
 		return dps_interrupt_flag ? EXIT_INTERRUPTED : EXIT_ERROR;
 	}
 	int rc = run_text(in, path, path, text, len);
