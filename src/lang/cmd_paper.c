@@ -125,8 +125,11 @@ static int cmd_simulate(dps_call *c, value *out)
 		return call_error(c, 4, "tend = %g is beyond the limit 1e7", tend);
 	if (dt <= 0)
 		return call_error(c, 5, "dt must be > 0 (it is %g)", dt);
-	if (tend / dt + 1 > MAX_ROWS)
-		return call_error(c, 5, "tend/dt gives %.0f rows, more than the limit %.0f", floor(tend / dt) + 1, MAX_ROWS);
+	if (tend / dt + 1 > MAX_ROWS) {
+		char rows[64];
+		format_count(rows, sizeof rows, floor(tend / dt) + 1);
+		return call_error(c, 5, "tend/dt gives %s rows, more than the limit %.0f", rows, MAX_ROWS);
+	}
 	if (project != 0 && project != 1)
 		return call_error(c, 6, "project must be 1 (E held to E(0)) or 0 (E left free) (it is %g)", project);
 	if (analysis_work(c, tend, 6 * (tend / dt + 1)))

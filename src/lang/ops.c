@@ -149,8 +149,11 @@ int ops_range(dps_interp *in, double a, double h, double b, dps_loc loc, dps_loc
 		return dps_fail(in, hloc, "the range step %g points away from the end %g", h, b);
 	/* b counts when within 1e-9 |h| (LANGUAGE.md) */
 	double count = floor((b - a) / h + 1e-9) + 1;
-	if (count > DPS_MAX_LIST)
-		return dps_fail(in, loc, "the range has %.0f elements, more than the limit %d", count, DPS_MAX_LIST);
+	if (count > DPS_MAX_LIST) {
+		char shown[64];
+		format_count(shown, sizeof shown, count);
+		return dps_fail(in, loc, "the range has %s elements, more than the limit %d", shown, DPS_MAX_LIST);
+	}
 	if (dps_charge(in, loc, count))
 		return -1;
 	size_t cnt = (size_t)count;

@@ -269,6 +269,14 @@ void format_number(char *buf, size_t n, double x)
 		snprintf(buf, n, "%.12g", x == 0 ? 0.0 : x);   /* never "-0" */
 }
 
+void format_count(char *buf, size_t n, double x)
+{
+	if (x < 1e15)
+		snprintf(buf, n, "%.0f", x);
+	else
+		snprintf(buf, n, "about %.2g", x);
+}
+
 static int print_list(FILE *f, value v)
 {
 	dps_list *l = as_list(v);

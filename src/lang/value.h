@@ -125,6 +125,9 @@ int value_equal(value a, value b);
 
 /* Numbers as text for people: %.12g, "nan", "inf", "-inf". */
 void format_number(char *buf, size_t n, double x);
+/* A count for a message, whole up to 1e15, else "about 1e+300" (a range
+ * 1:1e-300:2 has that many elements, 301 digits of them). */
+void format_count(char *buf, size_t n, double x);
 /* Print a value for people (print statement): strings raw, lists [a, b],
  * tables aligned (see table_print).  0, or -1 when Ctrl-C
  * (dps_interrupt_flag) or a failed write (ferror) stopped it part way. */
