@@ -15,22 +15,29 @@ static const struct {
 } topics[] = {
 	{.name = "language",
 	 .text = "Statements end at a newline or ';'.  # starts a comment.\n"
-	 "  x = expr                      assignment (mu, lambda, rtol, atol are read by commands)\n"
+	 "  x = expr    x += 1 (also -= *= /=)     help variables: what commands read\n"
 	 "  print a, b      printf \"%.3f\\n\", x\n"
 	 "  if c { } else if c { } else { }     for x in list-or-table { }     while c { }\n"
 	 "  def f(a, b=2) { return a + b }      break   continue   return\n"
 	 "  assert cond, \"message\"        include \"file.dps\"    save t \"file.tsv\"\n"
-	 "  help [name]    quit [status]\n"
+	 "  help [name]    show    quit [status]\n"
 	 "Values: numbers, strings, lists [1, 2], ranges a:h:b (b included), tables, functions.\n"
-	 "Operators, loosest first: : or and not == != < <= > >= + - * / % unary- ^ call index .col\n"
-	 "Lists compute element-wise; t.col is a column, t[i] a row, len(t) the row count.\n"},
+	 "Operators, loosest first: : or and not == != < <= > >= + - * / % -x ^ (or **)\n"
+	 "call index .col.  Lists compute element-wise; x[1] is the first, x[-1] the last,\n"
+	 "x[x > 0] the elements where a comparison holds; t.col is a column, t[i] a row,\n"
+	 "t[t.A1 > 0.3] the rows where it holds.  _ is the last result printed.\n"},
 	{.name = "variables",
 	 .text = "mu      m2/m1, the mass ratio (default 1)          Eq. (5), from 1e-3 to 1e3\n"
 	 "lambda  l2/l1, the length ratio (default 1)        Eq. (5), from 1e-3 to 1e3\n"
 	 "rtol    relative tolerance of the integrator (default 1e-13)\n"
 	 "atol    absolute tolerance of the integrator (default 1e-13)\n"
+	 "digits  significant digits of a printed table (default 10, 1 to 17)\n"
 	 "args    the script's arguments (numbers where they read as numbers)\n"
-	 "pi e nan inf\n"
+	 "_       the last result printed\n"
+	 "pi e nan inf   constants: they cannot be assigned to\n"
+	 "A command takes mu, lambda (rtol, atol if it integrates) for one call only:\n"
+	 "linear lambda=4/3, t = nnm(mode=1, A1=0.3, mu=2) leave the variables alone.\n"
+	 "A new variable one slip away (lamda, Lambda) is warned of; show lists them all.\n"
 	 "mu and lambda may also be written with the Greek letters.\n"},
 	{.name = "ranges",
 	 .text = "a:h:b is the list a, a+h, ..., up to b inclusive (b counts when within 1e-9 |h|);\n"
@@ -39,7 +46,10 @@ static const struct {
 	{.name = "tables",
 	 .text = "Commands return tables.  t.col is a column (a list), t[i] the i-th row (1-based),\n"
 	 "t[2:5] rows 2 to 5, len(t) the number of rows, columns(t) the names.\n"
-	 "table(A1=list, A2=list) builds one; save t \"f.tsv\" writes it; load(\"f.tsv\") reads it.\n"
+	 "t[t.A1 > 0.3] the rows where a condition holds.\n"
+	 "table(A1=list, A2=list) builds one; save t \"f.tsv\" writes it, every digit;\n"
+	 "load(\"f.tsv\") reads it back, or a CSV file; # lines are comments, ~/ is $HOME.\n"
+	 "digits = 6 prints 6 significant digits.\n"
 	 "With --tsv every printed table goes to stdout as TSV.\n"},
 	{.name = "limits",
 	 .text = "Each is a located error, checked before the memory is taken:\n"
