@@ -366,31 +366,40 @@ static value default_value(const dps_param *p)
 
 /* mu, lambda, rtol and atol given by name to a built-in that takes its
  * own parameters are for this call only: they move out of a into c, for
- * analysis.h to read before the variables (given twice, the last stands,
- * as for a variable assigned twice).  One the built-in does not read is an
- * error once it has run (see settings_unread). */
-static void take_settings(const dps_builtin *b, call_args *a, dps_call *c)
+ * analysis.h to read before the variables.  One the built-in does not read
+ * is an error once it has run (see settings_unread).  0, or -1 after an
+ * error (one given twice). */
+static int take_settings(const dps_builtin *b, call_args *a, dps_call *c)
 {
 	static const char *const settings[] = {"mu", "lambda", "rtol", "atol"};
+	const size_t ns = sizeof settings / sizeof settings[0];
 	if (b->arity != DPS_FIXED)
-		return;
+		return 0;
 	size_t rest = 0;
+	int rc = 0;
 	for (size_t i = 0; i < a->n; i++) {
-		int taken = 0;
-		for (size_t k = 0; a->name[i] && k < sizeof settings / sizeof settings[0] && !taken; k++)
-			if (strcmp(a->name[i], settings[k]) == 0 && c->nset < sizeof c->set_name / sizeof c->set_name[0]) {
-				c->set_name[c->nset] = settings[k];
-				c->set_val[c->nset] = a->v[i];
-				c->set_loc[c->nset++] = a->loc[i];
-				taken = 1;
+		size_t k = ns;
+		if (a->name[i] && rc == 0)
+			for (k = 0; k < ns && strcmp(a->name[i], settings[k]) != 0; k++)
+				;
+		for (size_t j = 0; k < ns && j < c->nset; j++)
+			if (c->set_name[j] == settings[k]) {
+				rc = dps_fail(c->in, a->loc[i], "%s: argument '%s' is given twice", b->name, settings[k]);
+				k = ns;
 			}
-		if (!taken) {
+		if (k == ns) {   /* not a setting (or after an error): it stays in a */
 			a->v[rest] = a->v[i];
 			a->name[rest] = a->name[i];
 			a->loc[rest++] = a->loc[i];
+			continue;
 		}
+		/* four names, each once: there is room */
+		c->set_name[c->nset] = settings[k];
+		c->set_val[c->nset] = a->v[i];
+		c->set_loc[c->nset++] = a->loc[i];
 	}
 	a->n = rest;
+	return rc;
 }
 
 /* A setting given to a built-in that never read it would look as if it
@@ -428,7 +437,8 @@ int call_builtin(dps_interp *in, const dps_builtin *b, dps_loc loc, call_args *a
 	if (dps_charge(in, loc, size))
 		return -1;
 	int rc = -1;
-	take_settings(b, a, &c);
+	if (take_settings(b, a, &c))
+		goto done;
 	if (b->arity != DPS_VARIADIC) {
 		const signature s = {.name = b->name, .n = (size_t)np, .params = b->params,
 		                     .positional = b->arity == DPS_FIXED};

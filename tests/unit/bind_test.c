@@ -112,7 +112,7 @@ int main(void)
 		const char *script, *error, *what;
 	} bad[] = {
 		{"opts 1, titel=\"T\"",
-		 "t.dps:1:9: error: opts: unknown argument 'titel' (it takes title, xrange, width, hline)",
+		 "t.dps:1:9: error: opts: unknown argument 'titel' (did you mean 'title'? it takes title, xrange, width, hline)",
 		 "an unknown option names those there are"},
 		{"opts title=1", "t.dps:1:6: error: opts: title must be a string, not a number", "an option's type"},
 		{"opts xrange=[1, 0]", "t.dps:1:6: error: opts: xrange must have low < high", "a range increases"},

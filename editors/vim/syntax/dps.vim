@@ -21,7 +21,7 @@ syn keyword dpsConstant     true false none
 " analysis commands (a statement prints the table, a call returns it)
 syn keyword dpsCommand      animate compare emap energy fep floquet fscan hb
 syn keyword dpsCommand      hbhistory levels linear lp lphistory lyapunov nnm
-syn keyword dpsCommand      nnmcont nnmfolds plot poincare simulate
+syn keyword dpsCommand      nnmcont nnmfolds plot poincare show simulate
 
 " built-in functions
 syn keyword dpsFunction     abs acos all any append asin atan atan2 ceil columns
