@@ -3,6 +3,7 @@
 #include <string.h>
 
 #include "lang/command.h"
+#include "lang/vars.h"
 
 const dps_builtin *dps_builtin_groups[DPS_MAX_GROUPS + 1] = {
 	dps_paper_commands,
@@ -42,4 +43,12 @@ const dps_builtin *dps_command_find(const char *name)
 const dps_builtin *dps_builtin_find(const char *name)
 {
 	return find_in(name, 0);
+}
+
+void dps_builtins_offer(struct dps_near *near, int commands)
+{
+	for (size_t g = 0; dps_builtin_groups[g]; g++)
+		for (const dps_builtin *b = dps_builtin_groups[g]; b->name; b++)
+			if (!commands || b->is_command)
+				dps_near_offer(near, b->name);
 }

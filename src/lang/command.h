@@ -99,6 +99,11 @@ typedef struct dps_builtin {
 extern const dps_builtin *dps_builtin_groups[DPS_MAX_GROUPS + 1];
 int dps_builtins_register(const dps_builtin *group);
 
+struct dps_near;
+/* Offer every built-in's name (only the commands' when commands is set)
+ * to a did-you-mean (vars.h). */
+void dps_builtins_offer(struct dps_near *near, int commands);
+
 const dps_builtin *dps_command_find(const char *name);   /* analysis commands only */
 const dps_builtin *dps_builtin_find(const char *name);   /* any built-in */
 

@@ -33,6 +33,13 @@ static exec_status exec_block(dps_interp *in, const dps_node *b, flow *fl);
 /* ------------------------------------------------------------------ */
 /* Expressions                                                          */
 
+/* With the nearest name there is, when one is near. */
+static int unknown_name(dps_interp *in, dps_loc loc, const char *name)
+{
+	char hint[300];
+	return dps_fail(in, loc, "unknown name '%s'%s", name, dps_suggest(in, name, hint, sizeof hint));
+}
+
 static int lookup(dps_interp *in, const dps_node *n, value *out)
 {
 	value v;
@@ -45,8 +52,7 @@ static int lookup(dps_interp *in, const dps_node *n, value *out)
 		*out = value_builtin(b);
 		return out->o ? 0 : dps_fail_oom(in, n->loc);
 	}
-	char hint[300];
-	return dps_fail(in, n->loc, "unknown name '%s'%s", n->str, dps_suggest(in, n->str, 0, hint, sizeof hint));
+	return unknown_name(in, n->loc, n->str);
 }
 
 /* a:h:b, each part checked as soon as it is made */
@@ -352,9 +358,7 @@ static int assign(dps_interp *in, const dps_node *n)
 	value *slot = dps_var_slot(in, target->a->str);
 	if (!slot) {
 		value_unref(v);
-		char hint[300];
-		return dps_fail(in, target->a->loc, "unknown name '%s'%s", target->a->str,
-		                dps_suggest(in, target->a->str, 0, hint, sizeof hint));
+		return unknown_name(in, target->a->loc, target->a->str);
 	}
 	if (slot->kind != V_LIST) {
 		value_unref(v);

@@ -182,9 +182,7 @@ const char *dps_help_suggest(const char *topic, char *buf, size_t n)
 {
 	dps_near near;
 	dps_near_init(&near, topic);
-	for (size_t g = 0; dps_builtin_groups[g]; g++)
-		for (const dps_builtin *b = dps_builtin_groups[g]; b->name; b++)
-			dps_near_offer(&near, b->name);
+	dps_builtins_offer(&near, 0);
 	for (size_t i = 0; i < sizeof topics / sizeof topics[0]; i++)
 		dps_near_offer(&near, topics[i].name);
 	for (size_t i = 0; dps_keyword(i); i++)

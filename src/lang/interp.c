@@ -100,19 +100,14 @@ static void offer_scope(dps_near *near, const dps_scope *s)
 			dps_near_offer(near, s->keys[i]);
 }
 
-const char *dps_suggest(dps_interp *in, const char *name, int commands, char *buf, size_t n)
+const char *dps_suggest(dps_interp *in, const char *name, char *buf, size_t n)
 {
 	dps_near near;
 	dps_near_init(&near, name);
-	if (!commands) {
-		offer_scope(&near, in->scope);
-		if (in->scope != in->globals)
-			offer_scope(&near, in->globals);
-	}
-	for (size_t g = 0; dps_builtin_groups[g]; g++)
-		for (const dps_builtin *b = dps_builtin_groups[g]; b->name; b++)
-			if (!commands || b->is_command)
-				dps_near_offer(&near, b->name);
+	offer_scope(&near, in->scope);
+	if (in->scope != in->globals)
+		offer_scope(&near, in->globals);
+	dps_builtins_offer(&near, 0);
 	if (near.best)
 		snprintf(buf, n, " (did you mean '%s'?)", near.best);
 	else if (n)

@@ -92,9 +92,8 @@ value *dps_var_slot(dps_interp *in, const char *name);
 void dps_each_var(dps_interp *in, void (*visit)(const char *name, void *ud), void *ud);
 
 /* Did-you-mean for an unknown name: the nearest visible variable or
- * built-in (only commands when commands is set), as " (did you mean
- * 'NAME'?)" in buf, else "". */
-const char *dps_suggest(dps_interp *in, const char *name, int commands, char *buf, size_t n);
+ * built-in, as " (did you mean 'NAME'?)" in buf, else "". */
+const char *dps_suggest(dps_interp *in, const char *name, char *buf, size_t n);
 
 /* Raise a runtime error at loc; returns -1. */
 int dps_fail(dps_interp *in, dps_loc loc, const char *fmt, ...) __attribute__((format(printf, 3, 4)));

@@ -694,10 +694,7 @@ static void *unknown_command(parser *P, const dps_node *x)
 {
 	dps_near near;
 	dps_near_init(&near, x->str);
-	for (size_t g = 0; dps_builtin_groups[g]; g++)
-		for (const dps_builtin *b = dps_builtin_groups[g]; b->name; b++)
-			if (b->is_command)
-				dps_near_offer(&near, b->name);
+	dps_builtins_offer(&near, 1);
 	char msg[400];
 	if (near.best)
 		snprintf(msg, sizeof msg, "unknown command '%s' (did you mean '%s'?)", x->str, near.best);

@@ -33,7 +33,7 @@ int dps_edit_distance(const char *a, const char *b);
  * stays (the first of equals).  A name of one or two characters is near
  * none (x and y are one edit apart, and neither was meant), one of three or
  * four is near what is one edit away, a longer one two. */
-typedef struct {
+typedef struct dps_near {
 	const char *name;     /* as written */
 	const char *best;     /* NULL while none is near */
 	int dist;
