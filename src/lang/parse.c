@@ -688,13 +688,15 @@ static dps_node *simple(parser *P, dps_node_kind kind)
 }
 
 /* A name followed by arguments, as a command is: `nmm mode=1 A1=0.1`.
- * Told as an unknown command when it is near one or looks like one
- * (key=value follows), else as the syntax error it is. */
+ * Told as an unknown command when it is near one, or a keyword (`pirnt 1`),
+ * or looks like one (key=value follows), else as the syntax error it is. */
 static void *unknown_command(parser *P, const dps_node *x)
 {
 	dps_near near;
 	dps_near_init(&near, x->str);
 	dps_builtins_offer(&near, 1);
+	for (size_t i = 0; dps_keyword(i); i++)   /* pirnt 1 */
+		dps_near_offer(&near, dps_keyword(i));
 	char msg[400];
 	if (near.best)
 		snprintf(msg, sizeof msg, "unknown command '%s' (did you mean '%s'?)", x->str, near.best);
