@@ -15,6 +15,7 @@
 #include "lang/call.h"
 #include "lang/eval.h"
 #include "lang/scope.h"
+#include "lang/vars.h"
 
 /* ------------------------------------------------------------------ */
 /* Arguments                                                            */
@@ -83,6 +84,15 @@ static const char *param_name(const signature *s, size_t k)
 
 static int unknown_name(dps_interp *in, const signature *s, dps_loc at, const char *name)
 {
+	dps_near near;
+	dps_near_init(&near, name);
+	for (size_t k = 0; k < s->n; k++)
+		dps_near_offer(&near, param_name(s, k));
+	char hint[300] = "";
+	if (near.best)
+		snprintf(hint, sizeof hint, "did you mean '%s'? ", near.best);
+	if (s->user && near.best)
+		return dps_fail(in, at, "%s() has no parameter '%s' (did you mean '%s'?)", s->name, name, near.best);
 	if (s->user)
 		return dps_fail(in, at, "%s() has no parameter '%s'", s->name, name);
 	if (s->n == 0)
@@ -91,7 +101,7 @@ static int unknown_name(dps_interp *in, const signature *s, dps_loc at, const ch
 	size_t used = 0;
 	for (size_t k = 0; k < s->n && used + 2 < sizeof names; k++)
 		used += (size_t)snprintf(names + used, sizeof names - used, "%s%s", k ? ", " : "", s->params[k].name);
-	return dps_fail(in, at, "%s: unknown argument '%s' (it takes %s)", s->name, name, names);
+	return dps_fail(in, at, "%s: unknown argument '%s' (%sit takes %s)", s->name, name, hint, names);
 }
 
 static int too_many(dps_interp *in, const signature *s, dps_loc at)
@@ -356,6 +366,55 @@ static value default_value(const dps_param *p)
 	return value_num(strtod(p->def, NULL));
 }
 
+/* mu, lambda, rtol and atol given by name to a built-in that takes its
+ * own parameters are for this call only: they move out of a into c, for
+ * analysis.h to read before the variables.  One the built-in does not read
+ * is an error once it has run (see settings_unread).  0, or -1 after an
+ * error (one given twice). */
+static int take_settings(const dps_builtin *b, call_args *a, dps_call *c)
+{
+	static const char *const settings[] = {"mu", "lambda", "rtol", "atol"};
+	const size_t ns = sizeof settings / sizeof settings[0];
+	if (b->arity != DPS_FIXED)
+		return 0;
+	size_t rest = 0;
+	int rc = 0;
+	for (size_t i = 0; i < a->n; i++) {
+		size_t k = ns;
+		if (a->name[i] && rc == 0)
+			for (k = 0; k < ns && strcmp(a->name[i], settings[k]) != 0; k++)
+				;
+		for (size_t j = 0; k < ns && j < c->nset; j++)
+			if (c->set_name[j] == settings[k]) {
+				rc = dps_fail(c->in, a->loc[i], "%s: argument '%s' is given twice", b->name, settings[k]);
+				k = ns;
+			}
+		if (k == ns) {   /* not a setting (or after an error): it stays in a */
+			a->v[rest] = a->v[i];
+			a->name[rest] = a->name[i];
+			a->loc[rest++] = a->loc[i];
+			continue;
+		}
+		/* four names, each once: there is room */
+		c->set_name[c->nset] = settings[k];
+		c->set_val[c->nset] = a->v[i];
+		c->set_loc[c->nset++] = a->loc[i];
+	}
+	a->n = rest;
+	return rc;
+}
+
+/* A setting given to a built-in that never read it would look as if it
+ * mattered: `levels rtol=1e-6` (levels integrates nothing). */
+static int settings_unread(dps_call *c)
+{
+	for (size_t k = 0; k < c->nset; k++)
+		if (!c->set_used[k])
+			return dps_fail(c->in, c->set_loc[k], "%s: %s does not apply (%s does not read it)", c->b->name,
+			                c->set_name[k], c->b->name);
+	return 0;
+}
+
 int call_builtin(dps_interp *in, const dps_builtin *b, dps_loc loc, call_args *a, value *out)
 {
 	/* named as when the command itself sees it, whether Ctrl-C came while
@@ -380,6 +439,8 @@ int call_builtin(dps_interp *in, const dps_builtin *b, dps_loc loc, call_args *a
 	if (dps_charge(in, loc, size))
 		return -1;
 	int rc = -1;
+	if (take_settings(b, a, &c))
+		goto done;
 	if (b->arity != DPS_VARIADIC) {
 		const signature s = {.name = b->name, .n = (size_t)np, .params = b->params,
 		                     .positional = b->arity == DPS_FIXED};
@@ -407,7 +468,13 @@ int call_builtin(dps_interp *in, const dps_builtin *b, dps_loc loc, call_args *a
 	}
 	*out = VNONE;
 	rc = b->fn(&c, out);
-	if (rc == 0 && dps_fail_if_interrupted(in, loc)) {
+	if (rc == 0 && settings_unread(&c)) {
+		value_unref(*out);
+		*out = VNONE;
+		rc = -1;
+	}
+	in->kept_partial |= rc == 0 && c.partial;
+	if (rc == 0 && !c.partial && dps_fail_if_interrupted(in, loc)) {
 		value_unref(*out);
 		*out = VNONE;
 		rc = -1;
@@ -415,6 +482,8 @@ int call_builtin(dps_interp *in, const dps_builtin *b, dps_loc loc, call_args *a
 done:
 	for (int k = 0; k < np; k++)
 		value_unref(argv[k]);
+	for (size_t k = 0; k < c.nset; k++)
+		value_unref(c.set_val[k]);
 	return rc;
 }
 

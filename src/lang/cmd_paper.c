@@ -126,8 +126,11 @@ static int cmd_simulate(dps_call *c, value *out)
 		return call_error(c, 4, "tend = %g is beyond the limit 1e7", tend);
 	if (dt <= 0)
 		return call_error(c, 5, "dt must be > 0 (it is %g)", dt);
-	if (tend / dt + 1 > MAX_ROWS)
-		return call_error(c, 5, "tend/dt gives %.0f rows, more than the limit %.0f", floor(tend / dt) + 1, MAX_ROWS);
+	if (tend / dt + 1 > MAX_ROWS) {
+		char rows[64];
+		format_count(rows, sizeof rows, floor(tend / dt) + 1);
+		return call_error(c, 5, "tend/dt gives %s rows, more than the limit %.0f", rows, MAX_ROWS);
+	}
 	if (project != 0 && project != 1)
 		return call_error(c, 6, "project must be 1 (E held to E(0)) or 0 (E left free) (it is %g)", project);
 	if (analysis_work(c, tend, 6 * (tend / dt + 1)))
@@ -363,6 +366,17 @@ static int cmd_poincare(dps_call *c, value *out)
 	analysis_control(c, &ctl);
 	dps_table *t = NULL;
 	dps_status st = dps_poincare_seeded(&r, &s, sec, (size_t)crossings, (int)wrap, &tol, &ctl, &t);
+	if (st == DPS_EINTERRUPTED && t && t->nrows > 0) {
+		/* the whole orbits are worth keeping: p = poincare(...) stopped
+		 * by Ctrl-C still gives p */
+		if (call_warn(c, -1, "interrupted: %s, their %zu points kept", ctl.note, t->nrows)) {
+			dps_table_free(t);
+			goto done;
+		}
+		c->partial = 1;
+		rc = analysis_result(c, t, out);
+		goto done;
+	}
 	rc = analysis_finish(c, st, &ctl, t, n * (size_t)crossings, out);
 done:
 	for (size_t k = 0; k < 4; k++)

@@ -65,6 +65,18 @@ typedef struct dps_call {
 	value *extra;
 	const char **extra_name;  /* NULL for positional */
 	dps_loc *extra_loc;
+	/* set by a command that returns what it finished before Ctrl-C (with
+	 * a warning that says so): the result is kept, and the statement then
+	 * fails as interrupted */
+	int partial;
+	/* settings given to this call only (nnm mode=1 A1=0.3 mu=2): they
+	 * stand for the variables of the same names (analysis.h), and one the
+	 * built-in did not read (set_used) is an error after it */
+	size_t nset;
+	const char *set_name[4];
+	value set_val[4];
+	dps_loc set_loc[4];
+	int set_used[4];
 } dps_call;
 
 typedef struct dps_builtin {
@@ -92,6 +104,11 @@ typedef struct dps_builtin {
 extern const dps_builtin *dps_builtin_groups[DPS_MAX_GROUPS + 1];
 int dps_builtins_register(const dps_builtin *group);
 
+struct dps_near;
+/* Offer every built-in's name (only the commands' when commands is set)
+ * to a did-you-mean (vars.h). */
+void dps_builtins_offer(struct dps_near *near, int commands);
+
 const dps_builtin *dps_command_find(const char *name);   /* analysis commands only */
 const dps_builtin *dps_builtin_find(const char *name);   /* any built-in */
 
@@ -114,5 +131,6 @@ extern const dps_builtin dps_math_builtins[];
 extern const dps_builtin dps_paper_commands[];
 extern const dps_builtin dps_approx_commands[];
 extern const dps_builtin dps_beyond_commands[];
+extern const dps_builtin dps_session_commands[];
 
 #endif

@@ -15,7 +15,10 @@
 #include "lang/lex.h"
 #include "lang/ops.h"
 #include "lang/print.h"
+#include "lang/readfile.h"
+#include "lang/scope.h"
 #include "lang/tsv.h"
+#include "lang/vars.h"
 
 typedef enum { EX_OK, EX_ERR, EX_BREAK, EX_CONTINUE, EX_RETURN, EX_QUIT } exec_status;
 
@@ -30,6 +33,13 @@ static exec_status exec_block(dps_interp *in, const dps_node *b, flow *fl);
 /* ------------------------------------------------------------------ */
 /* Expressions                                                          */
 
+/* With the nearest name there is, when one is near. */
+static int unknown_name(dps_interp *in, dps_loc loc, const char *name)
+{
+	char hint[300];
+	return dps_fail(in, loc, "unknown name '%s'%s", name, dps_suggest(in, name, hint, sizeof hint));
+}
+
 static int lookup(dps_interp *in, const dps_node *n, value *out)
 {
 	value v;
@@ -42,7 +52,7 @@ static int lookup(dps_interp *in, const dps_node *n, value *out)
 		*out = value_builtin(b);
 		return out->o ? 0 : dps_fail_oom(in, n->loc);
 	}
-	return dps_fail(in, n->loc, "unknown name '%s'", n->str);
+	return unknown_name(in, n->loc, n->str);
 }
 
 /* a:h:b, each part checked as soon as it is made */
@@ -253,6 +263,24 @@ static int output_stopped(dps_interp *in, dps_loc loc)
 	return output_check(in, loc) ? -1 : dps_fail(in, loc, "cannot write the output");
 }
 
+/* The setting digits (vars.h): significant digits of a table for people. */
+static int table_digits(dps_interp *in, dps_loc loc, int *digits)
+{
+	value v;
+	*digits = TABLE_DIGITS;
+	if (dps_get_var(in, "digits", &v))
+		return 0;
+	if (v.kind != V_NUM || v.num != floor(v.num) || v.num < 1 || v.num > 17) {
+		char buf[64] = "";
+		if (v.kind == V_NUM)
+			format_number(buf, sizeof buf, v.num);
+		return dps_fail(in, loc, "digits must be a whole number from 1 to 17 (it is %s)",
+		                v.kind == V_NUM ? buf : value_kind_article(v));
+	}
+	*digits = (int)v.num;
+	return 0;
+}
+
 static int emit_table(dps_interp *in, dps_loc loc, const dps_table *t, size_t from, size_t to)
 {
 	int stopped;
@@ -262,9 +290,12 @@ static int emit_table(dps_interp *in, dps_loc loc, const dps_table *t, size_t fr
 		dps_table rows = *t;
 		rows.data = t->data + from * t->ncols;
 		rows.nrows = to - from;
-		stopped = table_print_tsv(in->out, &rows);
+		stopped = table_print_tsv(in->out, &rows, 0);
 	} else {
-		stopped = table_print(in->out, t, from, to, in->interactive ? TABLE_ELIDE : TABLE_ALL);
+		int digits;
+		if (table_digits(in, loc, &digits))
+			return -1;
+		stopped = table_print(in->out, t, from, to, in->interactive ? TABLE_ELIDE : TABLE_ALL, digits);
 	}
 	return stopped ? output_stopped(in, loc) : 0;
 }
@@ -285,6 +316,20 @@ static int emit_value(dps_interp *in, dps_loc loc, value v)
 /* ------------------------------------------------------------------ */
 /* Statements                                                           */
 
+/* A new variable one slip from a setting the commands read (lamda,
+ * Lambda) leaves the setting as it was: the physics would be wrong without
+ * a word.  Said once a name.  0, or -1 when --strict made it an error. */
+static int warn_near_setting(dps_interp *in, const dps_node *target)
+{
+	const char *near = dps_setting_near(target->str);
+	if (!near || scope_get(in->warned, target->str))
+		return 0;
+	if (scope_set(in->warned, target->str, VNONE))
+		return dps_fail_oom(in, target->loc);
+	return dps_warn(in->warnings, &in->err, target->loc,
+	                "'%s' is a new variable; the commands read '%s' (a typo?)", target->str, near);
+}
+
 static int assign(dps_interp *in, const dps_node *n)
 {
 	value v;
@@ -295,6 +340,10 @@ static int assign(dps_interp *in, const dps_node *n)
 		if (dps_builtin_find(target->str) && dps_builtin_find(target->str)->is_command) {
 			value_unref(v);
 			return dps_fail(in, target->loc, "'%s' is a command and cannot be assigned to", target->str);
+		}
+		if (!dps_var_slot(in, target->str) && warn_near_setting(in, target)) {
+			value_unref(v);
+			return -1;
 		}
 		if (dps_set_var(in, target->str, v))
 			return dps_fail_oom(in, n->loc);
@@ -309,7 +358,7 @@ static int assign(dps_interp *in, const dps_node *n)
 	value *slot = dps_var_slot(in, target->a->str);
 	if (!slot) {
 		value_unref(v);
-		return dps_fail(in, target->a->loc, "unknown name '%s'", target->a->str);
+		return unknown_name(in, target->a->loc, target->a->str);
 	}
 	if (slot->kind != V_LIST) {
 		value_unref(v);
@@ -513,9 +562,10 @@ static int exec_save(dps_interp *in, const dps_node *n)
 	else if (p.kind != V_STR)
 		rc = dps_fail(in, n->b->loc, "save needs a file name (a string), not %s", value_kind_article(p));
 	else {
-		char why[300];
-		if (dps_save_tsv(as_table(t), as_str(p)->s, why, sizeof why))
-			rc = dps_fail(in, n->b->loc, "cannot save '%s': %s", as_str(p)->s, why);
+		char why[300], path[4096];
+		dps_resolve_path(NULL, as_str(p)->s, path, sizeof path);
+		if (dps_save_tsv(as_table(t), path, why, sizeof why))
+			rc = dps_fail(in, n->b->loc, "cannot save '%s': %s", path, why);
 	}
 	value_unref(t);
 	value_unref(p);
@@ -524,6 +574,15 @@ static int exec_save(dps_interp *in, const dps_node *n)
 
 static exec_status exec_node(dps_interp *in, const dps_node *n, flow *fl);
 
+/* What a statement printed at top level is _ afterwards, as in Python's
+ * REPL: `nnm mode=1 A1=0.1:0.1:0.5` then `plot _.A1, _.A2`. */
+static int keep_last(dps_interp *in, dps_loc loc, value v)
+{
+	if (v.kind == V_NONE)
+		return 0;
+	return scope_set(in->globals, "_", value_ref(v)) ? dps_fail_oom(in, loc) : 0;
+}
+
 /* A statement; those that print are done only once their output is
  * written. */
 static exec_status exec(dps_interp *in, const dps_node *n, flow *fl)
@@ -531,6 +590,13 @@ static exec_status exec(dps_interp *in, const dps_node *n, flow *fl)
 	if (dps_charge(in, n->loc, 1))
 		return EX_ERR;
 	exec_status st = exec_node(in, n, fl);
+	/* a command kept what it finished before Ctrl-C (call.h): the
+	 * statement is done with it, and the run stops here */
+	if (in->kept_partial && st != EX_ERR) {
+		in->kept_partial = 0;
+		dps_fail_interrupted(in, n->kind == N_ASSIGN ? n->a->loc : n->loc);
+		return EX_ERR;
+	}
 	switch (n->kind) {
 	case N_EXPR: case N_COMMAND: case N_PRINT: case N_PRINTF: case N_HELP:
 		if (st != EX_ERR && output_check(in, n->loc))
@@ -553,6 +619,8 @@ static exec_status exec_node(dps_interp *in, const dps_node *n, flow *fl)
 		if (eval(in, n->a, &v))
 			return EX_ERR;
 		t = in->block_depth == 0 && v.kind != V_NONE ? emit_value(in, n->loc, v) : 0;
+		if (t == 0 && in->block_depth == 0)
+			t = keep_last(in, n->loc, v);
 		value_unref(v);
 		return t ? EX_ERR : EX_OK;
 	case N_COMMAND: {
@@ -565,6 +633,8 @@ static exec_status exec_node(dps_interp *in, const dps_node *n, flow *fl)
 		if (t)
 			return EX_ERR;
 		t = v.kind != V_NONE ? emit_value(in, n->loc, v) : 0;
+		if (t == 0 && in->block_depth == 0)
+			t = keep_last(in, n->loc, v);
 		value_unref(v);
 		return t ? EX_ERR : EX_OK;
 	}
@@ -608,7 +678,9 @@ static exec_status exec_node(dps_interp *in, const dps_node *n, flow *fl)
 		return exec_include(in, n) ? EX_ERR : (in->quit ? EX_QUIT : EX_OK);
 	case N_HELP:
 		if (dps_help(in->text, n->str)) {
-			dps_fail(in, n->loc, "no help for '%s' (type help for the list)", n->str);
+			char hint[300];
+			dps_fail(in, n->loc, "no help for '%s' (%stype help for the list)", n->str,
+			         dps_help_suggest(n->str, hint, sizeof hint));
 			return EX_ERR;
 		}
 		return EX_OK;
@@ -671,6 +743,7 @@ int eval_body(dps_interp *in, const dps_node *body, value *out)
 int eval_statement(dps_interp *in, const dps_node *stmt, dps_arena *a)
 {
 	flow fl = {VNONE, {0}};
+	in->kept_partial = 0;
 	if (dps_fail_if_interrupted(in, stmt->loc))
 		return -1;
 	dps_arena *saved = in->arena;

@@ -1,11 +1,13 @@
 /* help.c: `help` and `help NAME`, generated from the built-in table and a
  * few topics about the language itself. */
+#include <stdio.h>
 #include <string.h>
 
 #include "lang/command.h"
 #include "lang/help.h"
 #include "lang/lex.h"
 #include "lang/scriptpath.h"
+#include "lang/vars.h"
 
 static const struct {
 	const char *name;
@@ -13,22 +15,29 @@ static const struct {
 } topics[] = {
 	{.name = "language",
 	 .text = "Statements end at a newline or ';'.  # starts a comment.\n"
-	 "  x = expr                      assignment (mu, lambda, rtol, atol are read by commands)\n"
+	 "  x = expr    x += 1 (also -= *= /=)     help variables: what commands read\n"
 	 "  print a, b      printf \"%.3f\\n\", x\n"
 	 "  if c { } else if c { } else { }     for x in list-or-table { }     while c { }\n"
 	 "  def f(a, b=2) { return a + b }      break   continue   return\n"
 	 "  assert cond, \"message\"        include \"file.dps\"    save t \"file.tsv\"\n"
-	 "  help [name]    quit [status]\n"
+	 "  help [name]    show    quit [status]\n"
 	 "Values: numbers, strings, lists [1, 2], ranges a:h:b (b included), tables, functions.\n"
-	 "Operators, loosest first: : or and not == != < <= > >= + - * / % unary- ^ call index .col\n"
-	 "Lists compute element-wise; t.col is a column, t[i] a row, len(t) the row count.\n"},
+	 "Operators, loosest first: : or and not == != < <= > >= + - * / % -x ^ (or **)\n"
+	 "call index .col.  Lists compute element-wise; x[1] is the first, x[-1] the last,\n"
+	 "x[x > 0] the elements where a comparison holds; t.col is a column, t[i] a row,\n"
+	 "t[t.A1 > 0.3] the rows where it holds.  _ is the last result printed.\n"},
 	{.name = "variables",
 	 .text = "mu      m2/m1, the mass ratio (default 1)          Eq. (5), from 1e-3 to 1e3\n"
 	 "lambda  l2/l1, the length ratio (default 1)        Eq. (5), from 1e-3 to 1e3\n"
 	 "rtol    relative tolerance of the integrator (default 1e-13)\n"
 	 "atol    absolute tolerance of the integrator (default 1e-13)\n"
+	 "digits  significant digits of a printed table (default 10, 1 to 17)\n"
 	 "args    the script's arguments (numbers where they read as numbers)\n"
-	 "pi e nan inf\n"
+	 "_       the last result printed\n"
+	 "pi e nan inf   constants: they cannot be assigned to\n"
+	 "A command takes mu, lambda (rtol, atol if it integrates) for one call only:\n"
+	 "linear lambda=4/3, t = nnm(mode=1, A1=0.3, mu=2) leave the variables alone.\n"
+	 "A new variable one slip away (lamda, Lambda) is warned of; show lists them all.\n"
 	 "mu and lambda may also be written with the Greek letters.\n"},
 	{.name = "ranges",
 	 .text = "a:h:b is the list a, a+h, ..., up to b inclusive (b counts when within 1e-9 |h|);\n"
@@ -37,7 +46,10 @@ static const struct {
 	{.name = "tables",
 	 .text = "Commands return tables.  t.col is a column (a list), t[i] the i-th row (1-based),\n"
 	 "t[2:5] rows 2 to 5, len(t) the number of rows, columns(t) the names.\n"
-	 "table(A1=list, A2=list) builds one; save t \"f.tsv\" writes it; load(\"f.tsv\") reads it.\n"
+	 "t[t.A1 > 0.3] the rows where a condition holds.\n"
+	 "table(A1=list, A2=list) builds one; save t \"f.tsv\" writes it, every digit;\n"
+	 "load(\"f.tsv\") reads it back, or a CSV file; # lines are comments, ~/ is $HOME.\n"
+	 "digits = 6 prints 6 significant digits.\n"
 	 "With --tsv every printed table goes to stdout as TSV.\n"},
 	{.name = "limits",
 	 .text = "Each is a located error, checked before the memory is taken:\n"
@@ -152,7 +164,36 @@ int dps_help(FILE *f, const char *topic)
 			fputs(topics[0].text, f);
 			return 0;
 		}
+	for (size_t i = 0; dps_start_var_at(i); i++) {
+		const dps_start_var *v = dps_start_var_at(i);
+		if (strcmp(v->name, topic) == 0) {
+			if (v->help)
+				fprintf(f, "%s is a variable the commands read: %s.\n", v->name, v->help);
+			else
+				fprintf(f, "%s is a constant.\n", v->name);
+			fputs("help variables tells of them all; show prints their values.\n", f);
+			return 0;
+		}
+	}
 	return -1;
+}
+
+const char *dps_help_suggest(const char *topic, char *buf, size_t n)
+{
+	dps_near near;
+	dps_near_init(&near, topic);
+	dps_builtins_offer(&near, 0);
+	for (size_t i = 0; i < sizeof topics / sizeof topics[0]; i++)
+		dps_near_offer(&near, topics[i].name);
+	for (size_t i = 0; dps_keyword(i); i++)
+		dps_near_offer(&near, dps_keyword(i));
+	for (size_t i = 0; dps_start_var_at(i); i++)
+		dps_near_offer(&near, dps_start_var_at(i)->name);
+	if (near.best)
+		snprintf(buf, n, "did you mean 'help %s'? ", near.best);
+	else if (n)
+		buf[0] = '\0';
+	return buf;
 }
 
 /* For completion: every help topic name in turn (NULL at the end). */

@@ -4,15 +4,18 @@
 #include <errno.h>
 #include <math.h>
 #include <stdarg.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "core/dps_core.h"
+#include "lang/command.h"
 #include "lang/eval.h"
 #include "lang/parse.h"
 #include "lang/readfile.h"
 #include "lang/scope.h"
 #include "lang/scriptpath.h"
+#include "lang/vars.h"
 
 volatile sig_atomic_t dps_interrupt_flag;
 
@@ -90,6 +93,28 @@ void dps_each_var(dps_interp *in, void (*visit)(const char *name, void *ud), voi
 			visit(in->globals->keys[i], ud);
 }
 
+static void offer_scope(dps_near *near, const dps_scope *s)
+{
+	for (size_t i = 0; i < s->cap; i++)
+		if (s->keys[i])
+			dps_near_offer(near, s->keys[i]);
+}
+
+const char *dps_suggest(dps_interp *in, const char *name, char *buf, size_t n)
+{
+	dps_near near;
+	dps_near_init(&near, name);
+	offer_scope(&near, in->scope);
+	if (in->scope != in->globals)
+		offer_scope(&near, in->globals);
+	dps_builtins_offer(&near, 0);
+	if (near.best)
+		snprintf(buf, n, " (did you mean '%s'?)", near.best);
+	else if (n)
+		buf[0] = '\0';
+	return buf;
+}
+
 /* ------------------------------------------------------------------ */
 /* Making and freeing                                                   */
 
@@ -124,13 +149,9 @@ dps_interp *dps_interp_new(int argc, char **argv)
 	value args = value_list((size_t)argc);
 	for (int i = 0; i < argc && args.o; i++)
 		list_push(args, script_arg(argv[i]));
-	static const struct { const char *name; double v; } init[] = {
-		{"mu", 1}, {"lambda", 1}, {"rtol", DPS_RTOL_DEFAULT}, {"atol", DPS_ATOL_DEFAULT},
-		{"pi", DPS_PI}, {"e", M_E}, {"nan", NAN}, {"inf", INFINITY},
-	};
-	int bad = !args.o;
-	for (size_t i = 0; i < sizeof init / sizeof init[0]; i++)
-		bad |= scope_set(in->globals, init[i].name, value_num(init[i].v));
+	int bad = !args.o || !(in->warned = scope_new());
+	for (size_t i = 0; dps_start_var_at(i); i++)
+		bad |= scope_set(in->globals, dps_start_var_at(i)->name, value_num(dps_start_var_at(i)->value));
 	bad |= scope_set(in->globals, "args", args);
 	if (bad) {
 		dps_interp_free(in);
@@ -144,6 +165,7 @@ void dps_interp_free(dps_interp *in)
 	if (!in)
 		return;
 	scope_free(in->globals);
+	scope_free(in->warned);
 	for (size_t i = 0; i < in->nincluded; i++)
 		dps_source_unref(in->included[i].src);
 	free(in->included);

@@ -20,6 +20,7 @@ typedef enum { PLOT_AUTO, PLOT_TUI, PLOT_TEXT, PLOT_NONE } dps_plot_mode;
 typedef struct dps_interp {
 	dps_scope *globals;
 	dps_scope *scope;         /* innermost: the globals or a function's locals */
+	dps_scope *warned;        /* names already warned of as near a setting */
 	int tsv;                  /* --tsv: tables to stdout as TSV, other text to stderr */
 	int threads;              /* for the analyses' dps_control (0: the processors) */
 	int integrator;           /* a dps_integrator (0: the default, DOP853) */
@@ -38,6 +39,7 @@ typedef struct dps_interp {
 	struct dps_included *included;   /* every file included so far, once */
 	size_t nincluded;
 	int quit, exit_code;      /* quit / exit seen */
+	int kept_partial;         /* a command kept what it finished before Ctrl-C */
 	int tables_written;       /* --tsv: a blank line goes between tables */
 	/* progress of long commands (the ui sets it; may be NULL) */
 	void (*progress)(void *ud, size_t done, size_t total);
@@ -55,7 +57,7 @@ typedef struct dps_interp {
 #define DPS_MAX_CALL_DEPTH 200
 #define DPS_MAX_EVAL_DEPTH 1000
 
-/* A new interpreter with mu = lambda = 1, rtol, atol, pi, e, nan, inf and
+/* A new interpreter with the variables of vars.h (mu = lambda = 1 ...) and
  * args (the script arguments, each a number when it reads as one). */
 dps_interp *dps_interp_new(int argc, char **argv);
 void dps_interp_free(dps_interp *in);
@@ -88,6 +90,10 @@ int dps_set_var(dps_interp *in, const char *name, value v);     /* takes v's ref
 value *dps_var_slot(dps_interp *in, const char *name);
 /* Call visit for every variable name visible at top level (completion). */
 void dps_each_var(dps_interp *in, void (*visit)(const char *name, void *ud), void *ud);
+
+/* Did-you-mean for an unknown name: the nearest visible variable or
+ * built-in, as " (did you mean 'NAME'?)" in buf, else "". */
+const char *dps_suggest(dps_interp *in, const char *name, char *buf, size_t n);
 
 /* Raise a runtime error at loc; returns -1. */
 int dps_fail(dps_interp *in, dps_loc loc, const char *fmt, ...) __attribute__((format(printf, 3, 4)));

@@ -269,6 +269,14 @@ void format_number(char *buf, size_t n, double x)
 		snprintf(buf, n, "%.12g", x == 0 ? 0.0 : x);   /* never "-0" */
 }
 
+void format_count(char *buf, size_t n, double x)
+{
+	if (x < 1e15)
+		snprintf(buf, n, "%.0f", x);
+	else
+		snprintf(buf, n, "about %.2g", x);
+}
+
 static int print_list(FILE *f, value v)
 {
 	dps_list *l = as_list(v);
@@ -307,9 +315,9 @@ int value_print(FILE *f, value v)
 	case V_LIST:
 		return print_list(f, v);
 	case V_TABLE:
-		return table_print(f, as_table(v), 0, as_table(v)->nrows, TABLE_ALL);
+		return table_print(f, as_table(v), 0, as_table(v)->nrows, TABLE_ALL, TABLE_DIGITS);
 	case V_ROW:
-		return table_print(f, as_table(as_row(v)->table), as_row(v)->i, as_row(v)->i + 1, TABLE_ALL);
+		return table_print(f, as_table(as_row(v)->table), as_row(v)->i, as_row(v)->i + 1, TABLE_ALL, TABLE_DIGITS);
 	case V_FUNC:
 		fprintf(f, "<function %s>", ((dps_func *)v.o)->def->str);
 		break;
