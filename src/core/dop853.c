@@ -127,7 +127,9 @@ int dop853_init(dop853 *d, const dps_rods *r, double rtol, double atol, size_t d
 {
 	if (dim < DPS_NSTATE || dim > DOP853_MAXDIM || (dim > DPS_NSTATE && !sys))
 		return -1;
-	*d = (dop853){.rods = *r, .rtol = rtol, .atol = atol, .dim = dim, .sys = sys};
+	*d = (dop853){.rods = *r, .rtol = rtol, .dim = dim, .sys = sys};
+	for (int i = 0; i < DPS_NSTATE; i++)
+		d->atol[i] = atol;
 	return 0;
 }
 
@@ -169,7 +171,7 @@ int dop853_start(dop853 *d, const double *y0)
 	 * at most 100 times the explicit Euler guess */
 	double dnf = 0, dny = 0, y1[DOP853_MAXDIM], f1[DOP853_MAXDIM];
 	for (int i = 0; i < DPS_NSTATE; i++) {
-		double sk = d->atol + d->rtol * fabs(d->y[i]);
+		double sk = d->atol[i] + d->rtol * fabs(d->y[i]);
 		dnf += (d->f[i] / sk) * (d->f[i] / sk);
 		dny += (d->y[i] / sk) * (d->y[i] / sk);
 	}
@@ -183,7 +185,7 @@ int dop853_start(dop853 *d, const double *y0)
 	}
 	double der2 = 0;
 	for (int i = 0; i < DPS_NSTATE; i++) {
-		double sk = d->atol + d->rtol * fabs(d->y[i]);
+		double sk = d->atol[i] + d->rtol * fabs(d->y[i]);
 		der2 += ((f1[i] - d->f[i]) / sk) * ((f1[i] - d->f[i]) / sk);
 	}
 	der2 = sqrt(der2) / h;
@@ -262,7 +264,7 @@ static inline __attribute__((always_inline)) int step_n(dop853 *d, double tend, 
 		/* the error estimate: order 5, weighted against order 3 (Hairer) */
 		double err = 0, err2 = 0;
 		for (int i = 0; i < DPS_NSTATE; i++) {
-			double sk = d->atol + d->rtol * fmax(fabs(y[i]), fabs(y1[i]));
+			double sk = d->atol[i] + d->rtol * fmax(fabs(y[i]), fabs(y1[i]));
 			double e3 = b1 * k1[i] + b6 * k6[i] + b7 * k7[i] + b8 * k8[i] + b9 * k9[i]
 			            + b10 * k10[i] + b11 * k11[i] + b12 * k12[i]
 			            - bhh1 * k1[i] - bhh2 * k9[i] - bhh3 * k12[i];

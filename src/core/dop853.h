@@ -18,7 +18,8 @@ typedef void (*dop853_rhs)(const dps_rods *r, size_t dim, const double *y, doubl
 
 typedef struct {
 	dps_rods rods;
-	double rtol, atol;
+	double rtol;
+	double atol[DPS_NSTATE];  /* of phi, psi, dphi, dpsi (the steps are chosen for them alone) */
 	size_t dim;             /* states integrated: DPS_NSTATE, or a system's */
 	dop853_rhs sys;         /* the system's right-hand side (dim > DPS_NSTATE) */
 	double t, y[DOP853_MAXDIM], f[DOP853_MAXDIM];  /* end of the last accepted step, f = f(y) */

@@ -42,9 +42,18 @@ typedef struct {
 /* The phrase for an end ("energy reached", ...): into buf, which it returns. */
 const char *dps_fam_end_string(const dps_fam_result *e, char *buf, size_t n);
 
-/* The amplitude the tolerances and the tests of x are relative to:
- * max(|A1|, |A2|), at most 1 (larger orbits keep the tolerances asked). */
+/* The amplitude of x: max(|A1|, |A2|), at most 1 (larger orbits keep
+ * the tolerances asked). */
 double dps_fam_scale(const double x[3]);
+
+/* The sizes the tolerances and the tests of x are relative to, one per
+ * coordinate: s[0] of phi, |A1|, s[1] of psi, |A2|, each at most 1 and at
+ * least DPS_FAM_SCALE_FLOOR times dps_fam_scale (a coordinate at rest at 0
+ * still moves).  One size for both would leave the smaller coordinate's
+ * error uncontrolled: at mu = 1e-3, lambda = 1e3 psi is 667 times phi on
+ * NNM1, and A2 came out 3e-8 wrong (tests/unit/extreme_test). */
+#define DPS_FAM_SCALE_FLOOR 1e-6
+void dps_fam_scales(const double x[3], double s[2]);
 
 /* Samples of the first quarter period for the harmonic content: 4 x this
  * many per period resolve the harmonics up to 2 x this (an internal

@@ -15,8 +15,8 @@
 #include "core/variational.h"
 
 /* Newton stops when the correction that the orbit's own check would still
- * make is below CONT_XTOL, in A1 and A2 relative to the amplitude
- * (dps_fam_scale) and in T/T_lin: the integration at the default
+ * make is below CONT_XTOL, in A1 and A2 each relative to its size
+ * (dps_fam_scales) and in T/T_lin: the integration at the default
  * tolerances is good to ~1e-12 relative.  The check (one run of the orbit
  * alone, the run that gives its row) is tried once the last correction is
  * below CONT_NEAR, where the next one is ~its square.  Where the residual's
@@ -24,10 +24,18 @@
  * sensitivity keeps the corrections above CONT_XTOL, they stop shrinking:
  * then the point is taken if they are below CONT_XTOL_NOISE, with that
  * much error (measured: 4e-10 at the start of mode 1 of mu = 1, lambda =
- * 1e3, where omega2/omega1 = 41 and the quarter period is 40 time units). */
+ * 1e3, where omega2/omega1 = 41 and the quarter period is 40 time units).
+ * The last correction is then only the size of the noise, not the error:
+ * over 204 single points of mode 1 at the rods (1, 1e3), (1e3, 1e3), (0.1,
+ * 1e3), (0.01, 1e3), (0.3, 1e3), (1e3, 1e-3), A1 = 1e-6 .. 1e-3, against
+ * the long-double reference, the error was 0.2 to 190 times it, never more
+ * than CONT_NOISE_ERR times it at an error above 1e-10: the row's estimate
+ * is that multiple, so that a row whose error may reach the printed digits
+ * is warned of (DPS_ROW_ERR_WARN; tests/unit/extreme_test). */
 #define CONT_XTOL 1e-11
 #define CONT_NEAR 1e-6
 #define CONT_XTOL_NOISE 1e-9
+#define CONT_NOISE_ERR 3.0
 #define CONT_MAXITER 10
 /* A correction taking more than CONT_EASY iterations keeps the step; one
  * taking at most that grows it by CONT_GROW, up to DPS_CONT_DS_MAX. */
@@ -93,6 +101,13 @@ double dps_fam_scale(const double x[3])
 	return fmin(1.0, fmax(fabs(x[0]), fabs(x[1])));
 }
 
+void dps_fam_scales(const double x[3], double s[2])
+{
+	const double least = DPS_FAM_SCALE_FLOOR * dps_fam_scale(x);
+	for (int k = 0; k < 2; k++)
+		s[k] = fmin(1.0, fmax(fabs(x[k]), least));
+}
+
 static int in_range(const double x[3])
 {
 	return isfinite(x[0]) && isfinite(x[1]) && isfinite(x[2]) && fabs(x[0]) < DPS_PI
@@ -143,11 +158,12 @@ static int newton_correction(const cont *c, const double x[3], const double G[2]
 	return dps_gauss(3, A, b, NULL);
 }
 
-/* |b| with A1, A2 relative to the amplitude of x. */
+/* |b| with A1 and A2 each relative to its own size (dps_fam_scales). */
 static double scaled_norm(const double x[3], const double b[3])
 {
-	const double a = dps_fam_scale(x);
-	return fmax(fmax(fabs(b[0]), fabs(b[1])) / a, fabs(b[2]));
+	double s[2];
+	dps_fam_scales(x, s);
+	return fmax(fmax(fabs(b[0]) / s[0], fabs(b[1]) / s[1]), fabs(b[2]));
 }
 
 /* Newton on the quarter-period condition with the constraint, from p->x;
@@ -187,7 +203,7 @@ static int cont_newton(cont *c, cont_point *p, const constraint *k)
 			const double next = scaled_norm(x, b);
 			/* converged, or no longer converging at the noise */
 			if (next < CONT_XTOL || (next < CONT_XTOL_NOISE && next > 0.5 * fmin(step, last))) {
-				p->err = fmax(next, CONT_XTOL);
+				p->err = next < CONT_XTOL ? CONT_XTOL : CONT_NOISE_ERR * next;
 				cross_tangent(DG, p->t);
 				return it;
 			}

@@ -24,6 +24,9 @@
  * motion (a huge velocity) that the tolerance cannot follow: the run fails
  * at the time it reached instead of running for hours. */
 #define INTEG_MAX_STEPS 100000L
+/* The largest system whose tolerances dps_integ_scale_atol sets (the
+ * core's largest is DPS_TANGENT_DIM = 20). */
+#define INTEG_SCALED_MAXDIM 64
 
 struct dps_integ {
 	dps_rods rods;
@@ -144,13 +147,20 @@ dps_status dps_integ_new_system(const dps_rods *r, const dps_tol *tol, dps_integ
 	return integ_create(r, tol, kind, dim, rhs, out);
 }
 
-dps_status dps_integ_scale_atol(dps_integ *in, double scale)
+dps_status dps_integ_scale_atol(dps_integ *in, double sphi, double spsi)
 {
-	const double atol = in->atol * scale;
-	if (!(atol > 0) || !isfinite(atol))
+	const double s[DPS_NSTATE] = {sphi, spsi, sphi, spsi}, rest = fmax(sphi, spsi);
+	double atol[INTEG_SCALED_MAXDIM];
+	if (in->dim > INTEG_SCALED_MAXDIM)
 		return DPS_EPARAM;
+	for (size_t i = 0; i < in->dim; i++) {
+		atol[i] = in->atol * (i < DPS_NSTATE ? s[i] : rest);
+		if (!(atol[i] > 0) || !isfinite(atol[i]))
+			return DPS_EPARAM;
+	}
 	if (in->kind == DPS_INTEGRATOR_DOP853) {
-		in->dop.atol = atol;
+		for (int i = 0; i < DPS_NSTATE; i++)
+			in->dop.atol[i] = atol[i];
 		return DPS_OK;
 	}
 	return dps_cvode_tolerances(in->cv, in->rtol, atol) == 0 ? DPS_OK : DPS_EINTEGRATOR;

@@ -40,10 +40,14 @@ typedef void (*dps_integ_rhs)(const dps_rods *r, size_t dim, const double *y, do
  * then holds dim values. */
 dps_status dps_integ_new_system(const dps_rods *r, const dps_tol *tol, dps_integrator kind,
                                 size_t dim, dps_integ_rhs rhs, dps_integ **out);
-/* The absolute tolerance from the next start on: tol->atol times scale
- * (> 0), e.g. the amplitude of a small orbit, so that its error is
- * relative to its size (an atol of 1e-13 is 1e-5 of an orbit of 1e-8). */
-dps_status dps_integ_scale_atol(dps_integ *in, double scale);
+/* The absolute tolerances from the next start on: tol->atol times sphi
+ * for phi and dphi, times spsi for psi and dpsi (both > 0), and times the
+ * larger for the further states of a system: e.g. each coordinate's
+ * amplitude in a small orbit, so that its error is relative to its own
+ * size (an atol of 1e-13 is 1e-5 of an orbit of 1e-8, and a light rod's
+ * angle 667 times smaller than the other's needs its own; DPS_EPARAM for
+ * a system of more than 64 states). */
+dps_status dps_integ_scale_atol(dps_integ *in, double sphi, double spsi);
 /* Adds the RHS evaluations spent to ctl->rhs_evals (ctl may be NULL). */
 void dps_integ_free(dps_integ *in, dps_control *ctl);
 

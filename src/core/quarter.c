@@ -30,12 +30,14 @@ void dps_quarter_free(dps_quarter *q)
 	q->sys = q->orb = q->chk = NULL;
 }
 
-/* Start in at rest at (A1, A2) with the absolute tolerance relative to the
- * amplitude; y0 holds the start of a system (dim values). */
+/* Start in at rest at (A1, A2) with the absolute tolerances relative to
+ * the sizes of phi and psi (dps_fam_scales); y0 holds the start of a
+ * system (dim values). */
 static int quarter_start(dps_quarter *q, dps_integ *in, const double x[3], const double *y0)
 {
-	const double s = dps_fam_scale(x);
-	q->st = s > 0 ? dps_integ_scale_atol(in, s) : DPS_EPARAM;
+	double s[2];
+	dps_fam_scales(x, s);
+	q->st = s[0] > 0 && s[1] > 0 ? dps_integ_scale_atol(in, s[0], s[1]) : DPS_EPARAM;
 	if (q->st == DPS_OK)
 		q->st = dps_integ_start(in, y0, DPS_EVENT_NONE);
 	return q->st == DPS_OK ? 0 : -1;

@@ -86,6 +86,7 @@ static void sun_dense_free(sun_dense *d)
  * ------------------------------------------------------------------------- */
 struct dps_cvode {
 	sun_dense d;
+	N_Vector atol;   /* dps_cvode_tolerances' (CVODE keeps a copy) */
 	void *cv;
 	size_t dim;
 	dps_cvode_rhs f;
@@ -143,13 +144,20 @@ void dps_cvode_free(dps_cvode *s)
 		return;
 	if (s->cv)
 		CVodeFree(&s->cv);
+	if (s->atol)
+		N_VDestroy(s->atol);
 	sun_dense_free(&s->d);
 	free(s);
 }
 
-int dps_cvode_tolerances(dps_cvode *s, double rtol, double atol)
+int dps_cvode_tolerances(dps_cvode *s, double rtol, const double *atol)
 {
-	return CVodeSStolerances(s->cv, rtol, atol);
+	if (!s->atol && !(s->atol = N_VClone(s->d.y)))
+		return CV_MEM_FAIL;
+	double *a = N_VGetArrayPointer(s->atol);
+	for (size_t i = 0; i < s->dim; i++)
+		a[i] = atol[i];
+	return CVodeSVtolerances(s->cv, rtol, s->atol);
 }
 
 int dps_cvode_restart(dps_cvode *s, const double *y0, int dir)

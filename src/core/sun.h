@@ -28,8 +28,9 @@ dps_cvode *dps_cvode_new(size_t dim, double rtol, double atol, long max_steps, d
                          dps_cvode_root g, void *ud);
 void dps_cvode_free(dps_cvode *cv);
 
-/* The tolerances from the next restart on; 0, or a CVODE flag (< 0). */
-int dps_cvode_tolerances(dps_cvode *cv, double rtol, double atol);
+/* The tolerances from the next restart on, the absolute one of each state
+ * (dim values); 0, or a CVODE flag (< 0). */
+int dps_cvode_tolerances(dps_cvode *cv, double rtol, const double *atol);
 
 /* Restart at t = 0 from y0, the root sought in direction dir (-1: g
  * decreasing only, 0: either); 0, or a CVODE flag (< 0).  The counts of

@@ -34,7 +34,9 @@ static int brake_run(brake *b, const double x[3], double Y[BRAKE_DIM], dps_statu
 {
 	const double Y0[BRAKE_DIM] = {x[0], x[1], 0, 0, 1, 0, 0, 0, 0, 1, 0, 0};
 	const double th = 0.5 * b->Tlin * x[2];
-	dps_status s = dps_integ_scale_atol(b->sys, dps_fam_scale(x));
+	double sc[2];
+	dps_fam_scales(x, sc);
+	dps_status s = dps_integ_scale_atol(b->sys, sc[0], sc[1]);
 	if (s == DPS_OK)
 		s = dps_integ_start(b->sys, Y0, DPS_EVENT_NONE);
 	if (s == DPS_OK)
