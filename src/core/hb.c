@@ -192,6 +192,8 @@ static const char *hb_branch_check(const hb_problem *p, const double *u, double 
 		A2 += u[H + k];
 	if (!(u[2 * H] > 0))
 		return "omega is not positive";
+	if (!(fabs(A2) < DPS_PI))
+		return "|A2| reached pi";
 	if (A2 * p->A1 * b <= 0)
 		return "A2/A1 changed sign from the mode's b_k";
 	if (omega_prev > 0 && fabs(u[2 * H] - omega_prev) > HB_OMEGA_JUMP * omega_prev)
@@ -228,6 +230,9 @@ static dps_status hb_follow(dps_kinsol *s, hb_problem *p, int mode, const double
 	dps_linear lm;
 	dps_linear_modes(p->r, &lm);
 	const double b = lm.ratio[mode - 1];
+	dps_levels lv;
+	dps_levels_of(p->r, &lv);
+	const double saddle = dps_levels_saddle(&lv);
 	double a_cur = 0, a_prev = 0;
 	int have_cur = 0, have_prev = 0;
 	for (size_t i = 0; i < n; i++) {
@@ -290,6 +295,15 @@ static dps_status hb_follow(dps_kinsol *s, hb_problem *p, int mode, const double
 		double A2 = 0;
 		for (size_t k = 0; k < H; k++)
 			A2 += cur[H + k];
+		/* past the lower separatrix the orbit leaves the well of the NNM
+		 * families (nnm ends there too): no longer a normal mode */
+		const double y[4] = {target, A2, 0, 0};
+		if (dps_energy(p->r, y) > saddle) {
+			dps_note_add(ctl, "NNM%d ends at the separatrix energy %s = %.6g of Eq. %d: E = %.6g at A1 = %.12g",
+			             mode, lv.Es < lv.Esep ? "Es" : "Esep", saddle, lv.Es < lv.Esep ? 12 : 11,
+			             dps_energy(p->r, y), target);
+			return DPS_EBRANCH;
+		}
 		row[0] = target;
 		row[1] = A2;
 		row[2] = cur[2 * H];

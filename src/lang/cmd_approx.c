@@ -263,7 +263,10 @@ const dps_builtin dps_approx_commands[] = {
 	 .equations = "Eqs. (43)-(50), Figs. 10-12",
 	 .help = "harmonics=0: the paper's five unknowns Abar1, Bbar1, Abar2, Bbar2, omega of Eqs. (45)-(50), "
 	         "solved with KINSOL; harmonics=H: phi = sum a_k cos((2k-1) omega tau), psi likewise, balanced "
-	         "on the exact equations by alternating frequency-time.  Followed along A1 from the linear mode.",
+	         "on the exact equations by alternating frequency-time.  Followed along A1 from the linear mode; "
+	         "the branch ends (a warning says where, the rows before are kept) where the energy at rest at "
+	         "(A1, A2) passes the lower separatrix, min(Esep, Es) of Eqs. 11-12, as nnm's family does, or "
+	         "where it cannot be followed.",
 	 .example = "lambda = 4/3; hb mode=1 A1=0.3"},
 	{.name = "lphistory", .is_command = 1, DPS_PARAMS(p_lphistory), .fn = cmd_lphistory,
 	 .summary = "time history of the Lindstedt-Poincare solution", .columns = "t phi psi X Y",

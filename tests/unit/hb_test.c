@@ -3,6 +3,7 @@
  * shooting as H grows, the linear limit, the LP curvature for other rods,
  * the validity limits of LP and HB, Fig. 10's history and the error statuses. */
 #include <math.h>
+#include <string.h>
 
 #include "core/approx.h"
 #include "check.h"
@@ -351,18 +352,57 @@ static void test_errors(void)
 	dps_status st = dps_hb(&paper_rods, 1, &A1, 1, 4, &ctl, &t);
 	check(st == DPS_EINTERRUPTED && t && t->nrows == 0, "a raised interrupt flag stops HB (DPS_EINTERRUPTED)");
 	dps_table_free(t);
-	/* the truncated Eqs. (43)-(44) lose NNM1 before A1 = 3: rows found, a note */
+	/* NNM1 does not reach A1 = 3: it ends at the separatrix energy
+	 * (Esep = -5/6 here, passed near A1 = 1.42; the truncated Eqs.
+	 * (43)-(44) used to be followed on to A1 ~ 2.1): rows found, a note */
 	double far[150];
 	ramp(far, 150, 0.02);
 	ctl.interrupt = NULL;
 	st = dps_hb(&paper_rods, 1, far, 150, 0, &ctl, &t);
-	check(st == DPS_EBRANCH && t && t->nrows > 100 && ctl.note[0], "paper HB NNM1 to A1 = 3: %s after %zu rows, note: %s",
+	check(st == DPS_EBRANCH && t && t->nrows > 60 && strstr(ctl.note, "separatrix"),
+	      "paper HB NNM1 to A1 = 3: %s after %zu rows, note: %s",
 	      dps_status_string(st), t ? t->nrows : 0, ctl.note);
 	dps_table_free(t);
 }
 
+/* Tester's A3: hb mode=2 A1=[1,2,3] harmonics=5 printed A2 = -3.2446
+ * (|A2| > pi) and rows past the separatrix, where no NNM is.  Every row
+ * must be at rest below the lower saddle (the energy of Eq. 8 and the
+ * saddles at (0, pi) and (pi, 0) written out here), the rest left out with
+ * DPS_EBRANCH and a note; the same grid stops where shooting does. */
+static void test_separatrix_end(void)
+{
+	const dps_rods r = {1, 1};
+	const double A1[] = {0.5, 0.8, 0.9, 1, 2, 3};
+	const double saddle = fmin(-(1 + 2 * r.mu - r.lambda * r.mu) / 2, (1 + 2 * r.mu - r.lambda * r.mu) / 2);
+	for (int H = 0; H <= 5; H += 5) {
+		dps_control ctl = {0};
+		dps_table *t = NULL;
+		dps_status st = dps_hb(&r, 2, A1, 6, H, &ctl, &t);
+		int below = t != NULL;
+		for (size_t i = 0; t && i < t->nrows; i++) {
+			const double a1 = dps_table_get(t, i, 0), a2 = dps_table_get(t, i, 1);
+			const double E = -((1 + 2 * r.mu) * cos(a1) + r.lambda * r.mu * cos(a2)) / 2;
+			below = below && fabs(a2) < M_PI && E <= saddle;
+		}
+		dps_table *s = NULL;
+		const dps_status ss = dps_nnm(&r, 2, A1, 6, &shoot_tol, NULL, &s);
+		/* the paper's two-harmonic form is farther from the orbit: its own
+		 * energy crosses the saddle past A1 = 1 */
+		const size_t want = H ? s->nrows : 4;
+		check(st == DPS_EBRANCH && below && t->nrows == want && ss == DPS_EBRANCH && s && s->nrows == 3
+		      && strstr(ctl.note, "separatrix"),
+		      "hb harmonics = %d, mu = lambda = 1, mode 2, A1 = 0.5 .. 3: %zu rows, all below the saddle E = %g "
+		      "with |A2| < pi (nnm's: %zu); note \"%s\"",
+		      H, t ? t->nrows : 0, saddle, s ? s->nrows : 0, ctl.note);
+		dps_table_free(t);
+		dps_table_free(s);
+	}
+}
+
 int main(void)
 {
+	test_separatrix_end();
 	test_paper_form();
 	test_convergence();
 	test_linear_limit();
