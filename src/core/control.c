@@ -42,3 +42,13 @@ void dps_note_clear(dps_control *ctl)
 	if (ctl)
 		ctl->note[0] = '\0';
 }
+
+void dps_num_pair(double v, double w, int min, char bv[DPS_NUM_CHARS], char bw[DPS_NUM_CHARS])
+{
+	for (int p = min < 1 ? 1 : min; p <= 17; p++) {
+		snprintf(bv, DPS_NUM_CHARS, "%.*g", p, v);
+		snprintf(bw, DPS_NUM_CHARS, "%.*g", p, w);
+		if (strcmp(bv, bw) != 0)
+			break;
+	}
+}

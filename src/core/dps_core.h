@@ -162,6 +162,14 @@ typedef struct dps_control {
  * ill-conditioned that the integration's rounding noise shows. */
 #define DPS_ROW_ERR_WARN 1e-10
 
+/* v and w in the fewest significant digits, at least min (1 .. 17), at
+ * which they read differently (17 when they are equal): a note or a
+ * message that names a value next to a limit can tell them apart ("mu =
+ * 1000.0000001 is outside [0.001, 1000]", not "mu = 1000").  Into bv and
+ * bw (DPS_NUM_CHARS bytes each). */
+#define DPS_NUM_CHARS 32
+void dps_num_pair(double v, double w, int min, char bv[DPS_NUM_CHARS], char bw[DPS_NUM_CHARS]);
+
 /* ---------------------------------------------------------------------------
  * Analyses.  Each fills a table whose first columns are those of
  * design/LANGUAGE.md; the caller owns and frees it (dps_table_free).

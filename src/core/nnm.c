@@ -44,11 +44,13 @@ static size_t find(const double *at, size_t n, double v)
 static void nnm_note(dps_control *ctl, int mode, const dps_fam_result *e, double missing,
                      const dps_levels *lv, double Eend)
 {
-	char why[80];
+	char why[80], at[DPS_NUM_CHARS], end[DPS_NUM_CHARS];
 	dps_note_clear(ctl);
+	/* the end to 8 digits at least (it is computed), more when the A1
+	 * asked is that close to it */
+	dps_num_pair(missing, e->x[0], 8, at, end);
 	if (fabs(missing) < e->x[0]) {
-		dps_note_add(ctl, "mode %d: no orbit found at A1 = %.8g (the family goes on to A1 = %.8g)", mode,
-		             missing, e->x[0]);
+		dps_note_add(ctl, "mode %d: no orbit found at A1 = %s (the family goes on to A1 = %s)", mode, at, end);
 		return;
 	}
 	if (e->why == DPS_FAM_ENERGY && isnan(Eend))
@@ -59,8 +61,8 @@ static void nnm_note(dps_control *ctl, int mode, const dps_fam_result *e, double
 		snprintf(why, sizeof why, "Eend = %.6g", Eend);
 	else
 		dps_fam_end_string(e, why, sizeof why);
-	dps_note_add(ctl, "mode %d ends at A1 = %.8g, E = %.6g (%.55s): no orbit at A1 = %.8g", mode, e->x[0],
-	             e->E, why, missing);
+	dps_note_add(ctl, "mode %d ends at A1 = %s, E = %.6g (%.55s): no orbit at A1 = %s", mode, end, e->E, why,
+	             at);
 }
 
 dps_status dps_nnm(const dps_rods *r, int mode, const double *A1, size_t n,

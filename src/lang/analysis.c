@@ -29,9 +29,15 @@ int analysis_rods(dps_call *c, dps_rods *r)
 		return -1;
 	const struct { const char *name; double v; } rod[] = {{"mu", r->mu}, {"lambda", r->lambda}};
 	for (int k = 0; k < 2; k++)
-		if (rod[k].v < DPS_RODS_MIN || rod[k].v > DPS_RODS_MAX)
-			return call_error(c, -1, "%s = %g is outside the supported range [%g, %g], where the model is "
-			                  "verified", rod[k].name, rod[k].v, DPS_RODS_MIN, DPS_RODS_MAX);
+		if (rod[k].v < DPS_RODS_MIN || rod[k].v > DPS_RODS_MAX) {
+			/* the value and the limit it passes told apart, the other limit as %g */
+			const int low = rod[k].v < DPS_RODS_MIN;
+			char v[DPS_NUM_CHARS], lim[DPS_NUM_CHARS], other[DPS_NUM_CHARS];
+			dps_num_pair(rod[k].v, low ? DPS_RODS_MIN : DPS_RODS_MAX, 6, v, lim);
+			snprintf(other, sizeof other, "%g", low ? DPS_RODS_MAX : DPS_RODS_MIN);
+			return call_error(c, -1, "%s = %s is outside the supported range [%s, %s], where the model is "
+			                  "verified", rod[k].name, v, low ? lim : other, low ? other : lim);
+		}
 	return 0;
 }
 
@@ -116,9 +122,14 @@ int analysis_energy_end(dps_call *c, int i, const dps_rods *r, double *Eend)
 	dps_levels lv;
 	dps_levels_of(r, &lv);
 	const double E = call_num(c, i);
-	if (!(E > lv.Emin && E <= lv.Emax))
-		return call_error(c, i, "Eend = %g is outside (Emin, Emax] = (%g, %g] (Eqs. 9-10)", E, lv.Emin,
-		                  lv.Emax);
+	if (!(E > lv.Emin && E <= lv.Emax)) {
+		const int low = !(E > lv.Emin);
+		char v[DPS_NUM_CHARS], lim[DPS_NUM_CHARS], other[DPS_NUM_CHARS];
+		dps_num_pair(E, low ? lv.Emin : lv.Emax, 6, v, lim);
+		snprintf(other, sizeof other, "%g", low ? lv.Emax : lv.Emin);
+		return call_error(c, i, "Eend = %s is outside (Emin, Emax] = (%s, %s] (Eqs. 9-10)", v, low ? lim : other,
+		                  low ? other : lim);
+	}
 	*Eend = E;
 	return 0;
 }
@@ -156,8 +167,12 @@ int analysis_amplitudes(dps_call *c, int i, int nonzero, double limit)
 			snprintf(at, sizeof at, " (element %zu)", k + 1);
 		if (nonzero && x == 0)
 			return call_error(c, i, "%s must not be 0%s", name, at);
-		if (fabs(x) >= limit)
-			return call_error(c, i, "%s = %g is beyond the limit |%s| < %g%s", name, x, name, limit, at);
+		if (fabs(x) >= limit) {
+			char v[DPS_NUM_CHARS], lim[DPS_NUM_CHARS];
+			dps_num_pair(fabs(x), limit, 6, v, lim);
+			return call_error(c, i, "%s = %s%s is beyond the limit |%s| < %s%s", name, x < 0 ? "-" : "", v, name,
+			                  lim, at);
+		}
 	}
 	return 0;
 }
@@ -175,7 +190,10 @@ int analysis_bounded(dps_call *c, int i, double limit, const char *why)
 		char at[32] = "";
 		if (n > 1)
 			snprintf(at, sizeof at, " (element %zu)", k + 1);
-		return call_error(c, i, "%s = %g%s is outside |%s| <= %g%s", name, x, at, name, limit, why);
+		char sx[DPS_NUM_CHARS], lim[DPS_NUM_CHARS];
+		dps_num_pair(fabs(x), limit, 6, sx, lim);
+		return call_error(c, i, "%s = %s%s%s is outside |%s| <= %s%s", name, x < 0 ? "-" : "", sx, at, name, lim,
+		                  why);
 	}
 	return 0;
 }
