@@ -74,6 +74,11 @@ typedef struct {
  * (left alone on success). */
 typedef struct {
 	void *ud;
+	/* how far G may be off, relative to each coordinate's size
+	 * (dps_fam_scales), at the tolerances it runs at: Newton's test cannot
+	 * see it, and near a fold of the held coordinate it becomes the rows'
+	 * error (follow.c, conditioned_err) */
+	double err;
 	/* G(x) (2 values) and its Jacobian DG (2 x 3, row-major, by A1, A2
 	 * and x[2]): the family is G = 0, its tangent the null vector of DG */
 	int (*residual)(void *ud, const double x[3], double G[2], double DG[6], dps_status *st);
@@ -89,7 +94,9 @@ typedef struct {
 /* Where a follower starts: the point x near the family is corrected onto
  * it with x[hold] fixed (hold 0, 1, 2), or on the hyperplane through x
  * normal to t (hold < 0), and the family followed in the direction of t
- * (any length). */
+ * (any length); below an amplitude of 1e-6, t is also taken as the
+ * tangent there (the one from the Jacobian being noise at such sizes), as
+ * it is for the linear mode (Eq. 16). */
 typedef struct {
 	double x[3], t[3];
 	int hold;

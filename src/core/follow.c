@@ -46,6 +46,8 @@
  * corrector moves farther than the step, may have jumped to another
  * family: it is retried at half the step. */
 #define CONT_COS_MIN 0.9
+/* A seed below this amplitude is followed in its own direction (cont_seed). */
+#define CONT_SEED_TANGENT_AMP 1e-6
 /* An amplitude this close to pi is the upright rod: the family ends. */
 #define CONT_AMPLITUDE_MAX (DPS_PI - 1e-3)
 /* A normal mode vibrates at one frequency: the family ends where phi or
@@ -166,6 +168,27 @@ static double scaled_norm(const double x[3], const double b[3])
 	return fmax(fmax(fabs(b[0]) / s[0], fabs(b[1]) / s[1]), fabs(b[2]));
 }
 
+/* How far the point may be from the family when the residual is off by
+ * its error (the hook's err) of each coordinate's size: the Newton
+ * system's sensitivity (in the norm of scaled_norm) times that.  Near a
+ * fold of the held coordinate it grows as 1/sqrt(distance) (2.8e4 at 1e-9
+ * before the fold in A1 of mode 2 of mu = 3, lambda = 0.5, where Newton
+ * converges to 1e-12 and yet A2 is off by 1.6e-10; 1 to 10 elsewhere);
+ * the error estimate of a row is at least this. */
+static double conditioned_err(const cont *c, const double x[3], const double DG[6], const constraint *k)
+{
+	double s[2], kappa = 0;
+	dps_fam_scales(x, s);
+	for (int m = 0; m < 2; m++) {
+		double G[2] = {0, 0}, d[3];
+		G[m] = s[m];
+		if (newton_correction(c, x, G, DG, k, d) != 0)
+			return INFINITY;
+		kappa = fmax(kappa, scaled_norm(x, d));
+	}
+	return kappa * c->res->err;
+}
+
 /* Newton on the quarter-period condition with the constraint, from p->x;
  * on success p holds the point, its unit tangent (the null vector of DG,
  * the cross product of its rows, up to sign; DG from the last iterate,
@@ -176,6 +199,12 @@ static int cont_newton(cont *c, cont_point *p, const constraint *k)
 {
 	double G[2], DG[6], b[3];
 	double *x = p->x, last = INFINITY;
+	/* the checked iterate whose check asked for the least correction: where
+	 * the residual's noise makes Newton wander (mode 1 of mu = 0.3, lambda =
+	 * 1e3 at A1 = 1e-4: its steps stay at 4e-10 while every other iterate's
+	 * check asks for 4e-11), it is the point */
+	cont_point best;
+	double best_next = INFINITY, best_DG[6];
 	for (int it = 1; it <= CONT_MAXITER; it++) {
 		if (!in_range(x))
 			return -1;
@@ -188,6 +217,9 @@ static int cont_newton(cont *c, cont_point *p, const constraint *k)
 		 * may double a small amplitude) */
 		const double step = scaled_norm(x, b);
 		const double wild = fmax(fabs(b[0]), fmax(fabs(b[1]), fabs(b[2])));
+		/* Newton's steps no longer shrink: the noise; take the best iterate */
+		if (best_next < CONT_XTOL_NOISE && step > 0.5 * last)
+			break;
 		for (int j = 0; j < 3; j++)
 			x[j] += b[j];
 		if (k->kind == CON_LINEAR && k->coord >= 0)
@@ -203,14 +235,25 @@ static int cont_newton(cont *c, cont_point *p, const constraint *k)
 			const double next = scaled_norm(x, b);
 			/* converged, or no longer converging at the noise */
 			if (next < CONT_XTOL || (next < CONT_XTOL_NOISE && next > 0.5 * fmin(step, last))) {
-				p->err = next < CONT_XTOL ? CONT_XTOL : CONT_NOISE_ERR * next;
+				p->err = fmax(next < CONT_XTOL ? CONT_XTOL : CONT_NOISE_ERR * next,
+				              conditioned_err(c, x, DG, k));
 				cross_tangent(DG, p->t);
 				return it;
+			}
+			if (next < best_next) {
+				best = *p;
+				best_next = next;
+				memcpy(best_DG, DG, sizeof best_DG);
 			}
 		}
 		last = step;
 	}
-	return -1;
+	if (!(best_next < CONT_XTOL_NOISE))
+		return -1;
+	*p = best;
+	p->err = fmax(CONT_NOISE_ERR * best_next, conditioned_err(c, p->x, best_DG, k));
+	cross_tangent(best_DG, p->t);
+	return CONT_MAXITER;
 }
 
 /* The tangent at p from DG at p itself (cont_newton's is from the last
@@ -824,6 +867,17 @@ static int cont_seed(cont *c, const dps_fam_seed *seed, cont_point *p)
 	if (cont_newton(c, p, &k) < 0 || cont_floquet(c, p))
 		return -1;
 	orient(p->t, seed->t);
+	/* At a tiny amplitude A the period column of DG is O(A), below the
+	 * integration's noise in the other two (~1e-13): the tangent from DG
+	 * points anywhere (at A1 = 1e-14 the first step missed the family at
+	 * every length down to 1e-7, at 1e-12 a fold at A1 < 0 was reported).
+	 * There the seed's own direction is the tangent, as exact as the
+	 * linear mode of Eq. (16) it is there (to O(A)). */
+	if (dps_fam_scale(p->x) < CONT_SEED_TANGENT_AMP) {
+		const double n = sqrt(seed->t[0] * seed->t[0] + seed->t[1] * seed->t[1] + seed->t[2] * seed->t[2]);
+		for (int j = 0; j < 3; j++)
+			p->t[j] = seed->t[j] / n;
+	}
 	return 0;
 }
 

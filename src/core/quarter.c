@@ -8,10 +8,21 @@
 /* The orbit and two deviation vectors, those of A1 and A2. */
 #define QUARTER_DIM (DPS_NSTATE + 8)
 
+/* G's error relative to the amplitude at the default rtol, for DOP853 and
+ * for CVODE, taken proportional to rtol: measured as the rows' error over
+ * the Newton system's sensitivity 1e-9 and 1e-8 before the fold in A1 of
+ * mode 2 of mu = 3, lambda = 0.5 (sensitivities 2.8e4 and 7.3e3): 6e-15
+ * and 1e-12 (tests/unit/extreme_test). */
+#define QUARTER_ERR_DOP853 1e-14
+#define QUARTER_ERR_CVODE 2e-12
+
 dps_status dps_quarter_new(dps_quarter *q, const dps_rods *r, double Tlin, const dps_tol *tol,
                            dps_integrator kind, dps_control *ctl)
 {
 	*q = (dps_quarter){.r = r, .Tlin = Tlin, .ctl = ctl, .st = DPS_OK};
+	q->err = (kind == DPS_INTEGRATOR_CVODE ? QUARTER_ERR_CVODE : QUARTER_ERR_DOP853)
+	         * (tol ? tol->rtol : DPS_RTOL_DEFAULT)
+	         / DPS_RTOL_DEFAULT;
 	for (int m = 0; m < 4 * DPS_FAM_SAMPLES; m++)
 		q->cosq[m] = cos(0.5 * DPS_PI * m / DPS_FAM_SAMPLES);
 	dps_status st = dps_integ_new_system(r, tol, kind, QUARTER_DIM, dps_tangent_rhs, &q->sys);
@@ -152,6 +163,6 @@ static int hook_overtone(void *ud, const dps_fam_orbit *o, int c)
 
 dps_fam_residual dps_quarter_hook(dps_quarter *q)
 {
-	return (dps_fam_residual){.ud = q, .residual = hook_residual, .check = hook_check,
+	return (dps_fam_residual){.ud = q, .err = q->err, .residual = hook_residual, .check = hook_check,
 	                          .overtone = hook_overtone};
 }

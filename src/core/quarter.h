@@ -23,6 +23,7 @@ typedef struct {
 	                       * depend on all states), so that both see the same orbit */
 	dps_control *ctl;
 	dps_status st;        /* the integrator's failure or interruption, else DPS_OK */
+	double err;           /* the hook's err (family.h) */
 	double cosq[4 * DPS_FAM_SAMPLES];  /* cos(pi m / (2 N)), m = 0 .. 4N - 1 */
 } dps_quarter;
 

@@ -4,7 +4,7 @@
 # (The core reads no environment: each test passes the choice down in
 # dps_control, tests/unit/integrator.h.)
 status=0
-for t in simulate_test model_test nnm_test poincare_test reentrant_test threads_test; do
+for t in simulate_test model_test nnm_test extreme_test poincare_test reentrant_test threads_test; do
 	DPS_INTEGRATOR=cvode ./tests/unit/$t >tests/unit/cvode-$t.out 2>&1 || {
 		echo "FAIL: $t with DPS_INTEGRATOR=cvode"
 		grep FAIL tests/unit/cvode-$t.out

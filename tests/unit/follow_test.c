@@ -105,8 +105,9 @@ static dps_status follow_brake(const dps_rods *r, const dps_cont_opts *o, dps_co
 	if (st == DPS_OK) {
 		const double A1_0 = DPS_CONT_START / sqrt(1 + b * b);
 		const dps_fam_seed seed = {.x = {A1_0, b * A1_0, 1.0}, .t = {1.0, b, 0.0}, .hold = 0};
-		const dps_fam_residual hook = {.ud = &k, .residual = brake_residual, .check = brake_check,
-		                               .overtone = brake_overtone};
+		/* the velocities at T/2 are off by about what the angles at T/4 are */
+		const dps_fam_residual hook = {.ud = &k, .err = k.q.err, .residual = brake_residual,
+		                               .check = brake_check, .overtone = brake_overtone};
 		st = dps_cont_follow(r, o, 0, k.Tlin, &seed, &hook, &tol, ctl, t, ev, NULL);
 		dps_quarter_free(&k.q);
 	}
