@@ -76,6 +76,11 @@ void dps_energy_gradient(const dps_rods *r, const double y[4], double g[4]);
  * to 1.4e-10 for k = 1e4, and at phi0 = 1e300 phi cannot move at all.  The
  * velocities are checked against the long-double reference up to 1e3. */
 #define DPS_ANGLE_MAX 1e3
+/* The smallest nonzero amplitude A1 the NNM commands take: below it A1^2
+ * (the size of the nonlinear terms relative to A1) underflows and the
+ * orbit is the linear mode of Eq. (16) to every digit anyway (at 1e-320 A1
+ * itself has lost its digits to subnormal numbers). */
+#define DPS_AMPLITUDE_MIN 1e-150
 #define DPS_VELOCITY_MAX 1e3
 
 /* x as an angle in (-pi, pi]. */

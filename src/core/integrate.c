@@ -154,9 +154,10 @@ dps_status dps_integ_scale_atol(dps_integ *in, double sphi, double spsi)
 	if (in->dim > INTEG_SCALED_MAXDIM)
 		return DPS_EPARAM;
 	for (size_t i = 0; i < in->dim; i++) {
-		atol[i] = in->atol * (i < DPS_NSTATE ? s[i] : rest);
-		if (!(atol[i] > 0) || !isfinite(atol[i]))
+		if (!(s[i < DPS_NSTATE ? i : 0] > 0) || !(rest > 0) || !isfinite(rest))
 			return DPS_EPARAM;
+		/* a tiny atol times a tiny amplitude stays a normal number */
+		atol[i] = fmax(in->atol * (i < DPS_NSTATE ? s[i] : rest), DBL_MIN);
 	}
 	if (in->kind == DPS_INTEGRATOR_DOP853) {
 		for (int i = 0; i < DPS_NSTATE; i++)

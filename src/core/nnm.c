@@ -79,7 +79,7 @@ dps_status dps_nnm_to(const dps_rods *r, int mode, const double *A1, size_t n, d
 	if (dps_rods_check(r) != DPS_OK || (mode != 1 && mode != 2) || n == 0)
 		return DPS_EPARAM;
 	for (size_t i = 0; i < n; i++)
-		if (!isfinite(A1[i]) || A1[i] == 0 || fabs(A1[i]) >= DPS_PI)
+		if (!isfinite(A1[i]) || fabs(A1[i]) < DPS_AMPLITUDE_MIN || fabs(A1[i]) >= DPS_PI)
 			return DPS_EPARAM;
 	if ((double)n * NNM_NCOLS > (double)DPS_TABLE_MAX_CELLS)
 		return DPS_ENOMEM;

@@ -167,6 +167,9 @@ int analysis_amplitudes(dps_call *c, int i, int nonzero, double limit)
 			snprintf(at, sizeof at, " (element %zu)", k + 1);
 		if (nonzero && x == 0)
 			return call_error(c, i, "%s must not be 0%s", name, at);
+		if (nonzero && fabs(x) < DPS_AMPLITUDE_MIN)
+			return call_error(c, i, "|%s| = %g%s is below %g, where its square underflows (the orbit is the "
+			                  "linear mode of Eq. 16 there)", name, fabs(x), at, DPS_AMPLITUDE_MIN);
 		if (fabs(x) >= limit) {
 			char v[DPS_NUM_CHARS], lim[DPS_NUM_CHARS];
 			dps_num_pair(fabs(x), limit, 6, v, lim);
