@@ -70,12 +70,12 @@ static const char *const floquet_cols[] = {"A1", "A2", "omega", "period", "re1",
                                            "re2", "im2", "stable", "z", "trivial_err", "det_err"};
 #define FLOQUET_NCOLS 12
 
-dps_status dps_floquet_nnm(const dps_rods *r, int mode, const double *A1, size_t n,
+dps_status dps_floquet_nnm(const dps_rods *r, int mode, const double *A1, size_t n, double Eend,
                            const dps_tol *tol, dps_control *ctl, dps_table **out)
 {
 	*out = NULL;
 	dps_table *orbits = NULL;
-	dps_status st = dps_nnm(r, mode, A1, n, tol, ctl, &orbits);
+	dps_status st = dps_nnm_to(r, mode, A1, n, Eend, tol, ctl, &orbits);
 	if (st != DPS_OK && st != DPS_EBRANCH) {
 		dps_table_free(orbits);
 		return st;

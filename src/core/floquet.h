@@ -39,10 +39,10 @@ void dps_floquet_of(const double M[16], dps_floquet *f);
 
 /* Columns of dps_floquet_nnm: A1 A2 omega period re1 im1 re2 im2 stable
  * z trivial_err (|z_trivial - 2|) det_err (|det M - 1|).  Orbits are those
- * of dps_nnm (same arguments, same DPS_EBRANCH end, same ctl->note, and
- * see DPS_FLOQUET_ERR); the multipliers (re1, im1), (re2, im2) are the
- * non-trivial pair. */
-dps_status dps_floquet_nnm(const dps_rods *r, int mode, const double *A1, size_t n,
+ * of dps_nnm_to (same arguments, Eend NAN for the default, same
+ * DPS_EBRANCH end, same ctl->note, and see DPS_FLOQUET_ERR); the
+ * multipliers (re1, im1), (re2, im2) are the non-trivial pair. */
+dps_status dps_floquet_nnm(const dps_rods *r, int mode, const double *A1, size_t n, double Eend,
                            const dps_tol *tol, dps_control *ctl, dps_table **out);
 /* An orbit whose trivial_err or det_err is over this has its multipliers
  * named in ctl->note as good to that only. */

@@ -32,6 +32,9 @@ static int cmd_floquet(dps_call *c, value *out)
 	const double points = (double)call_list(c, 1)->n;
 	if (analysis_work(c, 6.0 * points * dps_tau_max(&r), 13.0 * points))
 		return -1;
+	double Eend;
+	if (analysis_energy_end(c, 2, &r, &Eend))
+		return -1;
 	size_t n;
 	double *A1 = analysis_doubles(c, 1, &n);
 	if (!A1)
@@ -39,7 +42,7 @@ static int cmd_floquet(dps_call *c, value *out)
 	dps_control ctl;
 	analysis_control(c, &ctl);
 	dps_table *t = NULL;
-	dps_status st = dps_floquet_nnm(&r, (int)call_num(c, 0), A1, n, &tol, &ctl, &t);
+	dps_status st = dps_floquet_nnm(&r, (int)call_num(c, 0), A1, n, Eend, &tol, &ctl, &t);
 	free(A1);
 	return analysis_finish(c, st, &ctl, t, n, out);
 }
@@ -308,6 +311,7 @@ static int cmd_lyapunov(dps_call *c, value *out)
 static const dps_param p_floquet[] = {
 	{.name = "mode", .type = P_INT, .help = "1: in-phase NNM1, 2: out-of-phase NNM2"},
 	{.name = "A1", .type = P_NUMLIST, .help = "phi(0) amplitudes, rad, as for nnm"},
+	{.name = "Eend", .type = P_NUM, .def = "min(Esep,Es)", .help = "as for nnm"},
 };
 static const dps_param p_nnmcont[] = {
 	{.name = "mode", .type = P_INT, .help = "1: in-phase family, 2: out-of-phase family"},

@@ -78,7 +78,7 @@ static void check_orbit(double mu, double la, int mode, double A1, int linear_li
 	const dps_rods r = {mu, la};
 	dps_control ctl = {0};
 	dps_table *t;
-	dps_status st = dps_floquet_nnm(&r, mode, &A1, 1, &tol, &ctl, &t);
+	dps_status st = dps_floquet_nnm(&r, mode, &A1, 1, NAN, &tol, &ctl, &t);
 	if (!(st == DPS_OK && t->nrows == 1)) {
 		check(0, "mu = %g, lambda = %g, mode %d, A1 = %g: floquet_nnm (%s)", mu, la, mode, A1,
 		      dps_status_string(st));
@@ -127,7 +127,7 @@ static void check_inherited(void)
 		grid[i] = 0.05 * (i + 1);
 	dps_control ctl = {0};
 	dps_table *f = NULL, *g = NULL;
-	dps_status sf = dps_floquet_nnm(&r, 1, &A1, 1, &tol, &ctl, &f);
+	dps_status sf = dps_floquet_nnm(&r, 1, &A1, 1, NAN, &tol, &ctl, &f);
 	dps_status sg = dps_nnm(&r, 1, grid, 20, &tol, &ctl, &g);
 	const int ok = sf == DPS_OK && sg == DPS_OK && f->nrows == 1 && g->nrows == 20;
 	const double A2 = ok ? dps_table_get(f, 0, 1) : NAN, T = ok ? dps_table_get(f, 0, 3) : NAN;
@@ -161,8 +161,30 @@ static void check_inherited(void)
 	dps_table_free(g);
 }
 
+/* floquet takes nnm's Eend (the man page: "same arguments"): the rows at
+ * rest energy (Eq. 8, reference.h) up to Eend, the first A1 past it left
+ * out with DPS_EBRANCH. */
+static void check_eend(void)
+{
+	const dps_rods r = {1, 1};
+	const double A1[] = {0.3, 0.5, 0.9}, Eend = -1.5;
+	dps_control ctl = {0};
+	dps_table *t = NULL;
+	const dps_status st = dps_floquet_nnm(&r, 1, A1, 3, Eend, &tol, &ctl, &t);
+	int below = t != NULL;
+	for (size_t i = 0; t && i < t->nrows; i++) {
+		const ld y[4] = {dps_table_get(t, i, 0), dps_table_get(t, i, 1), 0, 0};
+		below = below && ref_energy(r.mu, r.lambda, y) <= Eend;
+	}
+	check(st == DPS_EBRANCH && t && t->nrows == 2 && below,
+	      "floquet mu = lambda = 1, mode 1, A1 = 0.3, 0.5, 0.9 with Eend = -1.5: %zu rows, each below Eend",
+	      t ? t->nrows : 0);
+	dps_table_free(t);
+}
+
 int main(void)
 {
+	check_eend();
 	check_inherited();
 	const double y[4] = {0.7, -0.4, 0.3, -1.1};
 	const dps_rods rods[] = {{1, 1}, {1, 4.0 / 3.0}, {0.5, 2}, {2, 0.5}};
