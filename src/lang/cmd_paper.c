@@ -321,9 +321,11 @@ const dps_builtin dps_paper_commands[] = {
 	 .equations = "Eqs. (6)-(7)",
 	 .help = "Rows at t = 0, dt, 2dt, ..., tend; E is the energy of each row.  The exact flow keeps E "
 	         "constant; with project=1 (DOP853, the default integrator) every step is projected back onto "
-	         "E(0), so |E - E(0)| stays below 1e-10 over tau = 1e4 at every energy (measured: at most 1.1e-11) "
-	         "and the orbit is as accurate as without; with project=0, and always with DPS_INTEGRATOR=cvode "
-	         "(CVODE cannot project), E drifts by about 1e-13 (CVODE up to 3e-12) per unit time and shows the "
+	         "E(0), so |E - E(0)| stays below 1e-10 |Emin|/2 (Eq. 9; 1e-10 at mu = lambda = 1) over tau = 1e4 "
+	         "at every energy (measured: at most 1.1e-11 at mu = lambda = 1, 1.4e-12 |Emin| over rods from "
+	         "1e-3 to 1e3), and the orbit is as accurate as without; with project=0, and "
+	         "always with DPS_INTEGRATOR=cvode (CVODE cannot project), E drifts by about 1e-13 (CVODE up to "
+	         "3e-12) per unit time at mu = lambda = 1, in proportion to |Emin|/2 elsewhere, and shows the "
 	         "integration error.  A warning when phi or psi passes 1000 rad, where angles lose digits.",
 	 .example = "simulate phi0=0.5 psi0=0.7 tend=2 dt=0.5"},
 	{.name = "fscan", .is_command = 1, DPS_PARAMS(p_fscan), .fn = cmd_fscan,

@@ -92,6 +92,31 @@ int main(void)
 	check(worst <= bound, "%s: |E(tau) - E(0)| <= %.0e over tau = %g at every level Emin..Emax (worst %.1e "
 	      "at E = %g)", cvode ? "CVODE" : "DOP853", bound, tau, worst, wE);
 
+	/* The promise scales with the energy: |E(tau) - E(0)| <= 1e-10 |Emin|/2
+	 * (|Emin| = 2 here; the help and man page).  At mu = lambda = 1e3,
+	 * |Emin| = 5e5, the rows between the projected steps (the dense output)
+	 * were off by 5.1e-8 at E = 0, the worst of 4 levels from Emin to Emax
+	 * (1.4e-12 |Emin| at most over 7 rods from 1e-3 to 1e3).  Checked here
+	 * to 1e-12 |Emin|/2, which the unprojected run (4.5e-7) fails; DOP853
+	 * only, CVODE's drift is promised only per unit time. */
+	if (!cvode) {
+		const dps_rods big = {1e3, 1e3};
+		dps_levels bl;
+		dps_levels_of(&big, &bl);
+		const double bbound = 1e-12 * fabs(bl.Emin) / 2, E = 0;
+		double y[4] = {0, 0, 0, 0}, bworst = INFINITY;
+		for (double psi0 = DPS_PI / 2; psi0 <= DPS_PI; psi0 += 0.01)
+			if (dps_phi0_from_energy(&big, E, psi0, &y[0]) == DPS_OK) {
+				y[1] = psi0;
+				break;
+			}
+		if (dps_simulate(&big, y, 1e4, 10, 1, &tol, &ctl, &t) == DPS_OK)
+			bworst = max_energy_drift(t);
+		dps_table_free(t);
+		check(bworst <= bbound, "DOP853, mu = lambda = 1e3, E = 0: |E(tau) - E(0)| = %.1e <= 1e-12 |Emin|/2 = %.1e over "
+		      "tau = 1e4", bworst, bbound);
+	}
+
 	/* the projection moves the state along grad E only: the orbit stays as
 	 * close to the reference as without it (tau = 500, regular orbits;
 	 * CVODE, which does not project, is a few times further off) */
