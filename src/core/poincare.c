@@ -1,6 +1,7 @@
 /* poincare.c: Poincare sections at a fixed energy E (Sec. 3.2, Fig. 2c):
  * orbits from rest with phi0 from Eq. (8), a point at each dphi = 0
  * crossing from + to -, located by the integrator's root finder. */
+#include <float.h>
 #include <math.h>
 #include <stdlib.h>
 
@@ -66,12 +67,20 @@ static dps_status poincare_orbit(const void *ud, void *state, size_t i, dps_tabl
 	return st;
 }
 
-/* Whether y (at rest) is an equilibrium of Eqs. (6)-(7): nothing moves. */
-static int at_equilibrium(const dps_rods *r, const double y[4])
+/* Whether y (at rest) is an equilibrium of Eqs. (6)-(7) to the rounding of
+ * its angles: each within 4 ulps of a multiple of pi, where the sines of
+ * the forces vanish.  In exact arithmetic nothing moves from there; what
+ * moves is rounding (sin(pi) = 1.2e-16 in doubles), and from the upright
+ * equilibria it grows into a whole orbit (E = Emax, psi0 = pi: 4 points
+ * from t = 18 on). */
+static int at_equilibrium(const double y[4])
 {
-	double d[4];
-	dps_rhs(r, y, d);
-	return d[DPS_DPHI] == 0 && d[DPS_DPSI] == 0;
+	for (int k = 0; k < 2; k++) {
+		const double a = y[k], m = nearbyint(a / DPS_PI);
+		if (fabs(a - m * DPS_PI) > 4 * DBL_EPSILON * fmax(1.0, fabs(a)))
+			return 0;
+	}
+	return 1;
 }
 
 /* What the caller should know of a finished section of n orbits, info
@@ -80,16 +89,24 @@ static int at_equilibrium(const dps_rods *r, const double y[4])
 static void poincare_note(const poincare_job *j, size_t n, const double *info, dps_control *ctl)
 {
 	size_t skipped = 0, first_skipped = 0, shorts = 0, first_short = 0, wound = 0, first_wound = 0;
+	size_t still = 0, first_still = 0;
 	for (size_t i = 0; i < n; i++) {
 		const double *in = info + i * POINCARE_NINFO;
+		const double y0[4] = {j->phi0[i], j->psi0[i], 0, 0};
 		if (isnan(j->phi0[i])) {
 			if (skipped++ == 0)
 				first_skipped = i;
 		} else if (in[POINCARE_INFO_POINTS] < (double)j->crossings && shorts++ == 0)
 			first_short = i;
+		if (!isnan(j->phi0[i]) && in[POINCARE_INFO_POINTS] > 0 && at_equilibrium(y0) && still++ == 0)
+			first_still = i;
 		if (!isnan(in[POINCARE_INFO_WOUND]) && wound++ == 0)
 			first_wound = i;
 	}
+	if (still)
+		dps_note_add(ctl, "%zu orbits start at rest on an equilibrium to rounding, whose points come from the "
+		             "rounding alone (first: orbit %zu, (phi0, psi0) = (%.8g, %.8g))", still, first_still + 1,
+		             j->phi0[first_still], j->psi0[first_still]);
 	if (skipped)
 		dps_note_add(ctl, "%zu of %zu psi0 skipped, no phi0 gives E = %.8g at rest (Eq. 8) (first: orbit %zu, "
 		             "psi0 = %.8g)", skipped, n, j->E, first_skipped + 1, j->psi0[first_skipped]);
@@ -97,7 +114,7 @@ static void poincare_note(const poincare_job *j, size_t n, const double *info, d
 		const double y0[4] = {j->phi0[first_short], j->psi0[first_short], 0, 0};
 		dps_note_add(ctl, "%zu of %zu orbits stopped at t = %.6g before %zu crossings (first: orbit %zu%s)",
 		             shorts, n - skipped, j->tmax, j->crossings, first_short + 1,
-		             at_equilibrium(j->spec.r, y0) ? ", at rest at an equilibrium" : "");
+		             at_equilibrium(y0) ? ", at rest at an equilibrium" : "");
 	}
 	if (wound)
 		dps_note_add(ctl, "orbits that wind past %g rad: %zu (first: orbit %zu at t = %.6g), where the angles "

@@ -355,7 +355,8 @@ const dps_builtin dps_paper_commands[] = {
 	         "dphi check the integration) and psi0, the orbit's seed.  psi and phi are in (-pi, pi] "
 	         "unless wrap=0.  A psi0 that Eq. (8) cannot start at E is skipped with a warning (with none, "
 	         "an error); a warning also flags orbits that make fewer crossings within 20 linear periods "
-	         "each, and orbits that wind past 1000 rad.",
+	         "each, orbits that wind past 1000 rad, and orbits that start at rest on an equilibrium to "
+	         "rounding (E = Emax, psi0 = pi: the upright rods), whose points come from rounding alone.",
 	 .example = "poincare E=-1.9 psi0=0.2 crossings=5"},
 	{0},
 };

@@ -9,9 +9,31 @@
 #include "integrator.h"
 #include "reference.h"
 
+/* Tester's F-core: at E = Emax and psi0 = pi the start is the upright
+ * equilibrium (pi, pi) (Eq. 8 there, written out in reference.h, is
+ * Emax); the points dps found came from rounding, with no warning.  They
+ * are now named in the note; an orbit off the equilibrium is not. */
+static void check_equilibrium_start(const dps_tol *tol)
+{
+	const dps_rods r = {1, 1};
+	const ld top[4] = {DPS_PI, DPS_PI, 0, 0};
+	const double Etop = (double)ref_energy(r.mu, r.lambda, top), psi0 = DPS_PI, off = 0.5;
+	dps_control ctl = {.integrator = test_integrator()};
+	dps_table *t = NULL;
+	dps_status st = dps_poincare(&r, Etop, &psi0, 1, 3, 1, tol, &ctl, &t);
+	const int named = strstr(ctl.note, "equilibrium") != NULL;
+	dps_table_free(t);
+	st = st == DPS_OK ? dps_poincare(&r, 0.0, &off, 1, 3, 1, tol, &ctl, &t) : st;
+	check(st == DPS_OK && named && !strstr(ctl.note, "equilibrium"),
+	      "poincare from rest at (pi, pi), E = %g: the note names the equilibrium; from psi0 = 0.5 at E = 0 it "
+	      "does not (\"%s\")", Etop, ctl.note);
+	dps_table_free(t);
+}
+
 int main(void)
 {
 	const dps_tol tol = {DPS_RTOL_DEFAULT, DPS_ATOL_DEFAULT};
+	check_equilibrium_start(&tol);
 	const dps_rods eq = {1, 1};
 	const double E = -1.5, psi0[] = {0.1, 0.5, -0.3};
 	const size_t n = 3, crossings = 5;
