@@ -42,9 +42,18 @@ typedef struct {
 /* The phrase for an end ("energy reached", ...): into buf, which it returns. */
 const char *dps_fam_end_string(const dps_fam_result *e, char *buf, size_t n);
 
-/* The amplitude the tolerances and the tests of x are relative to:
- * max(|A1|, |A2|), at most 1 (larger orbits keep the tolerances asked). */
+/* The amplitude of x: max(|A1|, |A2|), at most 1 (larger orbits keep
+ * the tolerances asked). */
 double dps_fam_scale(const double x[3]);
+
+/* The sizes the tolerances and the tests of x are relative to, one per
+ * coordinate: s[0] of phi, |A1|, s[1] of psi, |A2|, each at most 1 and at
+ * least DPS_FAM_SCALE_FLOOR times dps_fam_scale (a coordinate at rest at 0
+ * still moves).  One size for both would leave the smaller coordinate's
+ * error uncontrolled: at mu = 1e-3, lambda = 1e3 psi is 667 times phi on
+ * NNM1, and A2 came out 3e-8 wrong (tests/unit/extreme_test). */
+#define DPS_FAM_SCALE_FLOOR 1e-6
+void dps_fam_scales(const double x[3], double s[2]);
 
 /* Samples of the first quarter period for the harmonic content: 4 x this
  * many per period resolve the harmonics up to 2 x this (an internal
@@ -65,6 +74,11 @@ typedef struct {
  * (left alone on success). */
 typedef struct {
 	void *ud;
+	/* how far G may be off, relative to each coordinate's size
+	 * (dps_fam_scales), at the tolerances it runs at: Newton's test cannot
+	 * see it, and near a fold of the held coordinate it becomes the rows'
+	 * error (follow.c, conditioned_err) */
+	double err;
 	/* G(x) (2 values) and its Jacobian DG (2 x 3, row-major, by A1, A2
 	 * and x[2]): the family is G = 0, its tangent the null vector of DG */
 	int (*residual)(void *ud, const double x[3], double G[2], double DG[6], dps_status *st);
@@ -80,7 +94,9 @@ typedef struct {
 /* Where a follower starts: the point x near the family is corrected onto
  * it with x[hold] fixed (hold 0, 1, 2), or on the hyperplane through x
  * normal to t (hold < 0), and the family followed in the direction of t
- * (any length). */
+ * (any length); below an amplitude of 1e-6, t is also taken as the
+ * tangent there (the one from the Jacobian being noise at such sizes), as
+ * it is for the linear mode (Eq. 16). */
 typedef struct {
 	double x[3], t[3];
 	int hold;

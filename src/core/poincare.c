@@ -3,6 +3,7 @@
  * section dphi = 0, or from any states; a point at each crossing of the
  * section (the paper's: dphi = 0 from + to -), located by the integrator's
  * root finder. */
+#include <float.h>
 #include <math.h>
 #include <stdlib.h>
 
@@ -76,12 +77,22 @@ static dps_status poincare_orbit(const void *ud, void *state, size_t i, dps_tabl
 	return st;
 }
 
-/* Whether y is an equilibrium of Eqs. (6)-(7): nothing moves. */
-static int at_equilibrium(const dps_rods *r, const double y[4])
+/* Whether y is an equilibrium of Eqs. (6)-(7) to the rounding of its
+ * angles: at rest, each angle within 4 ulps of a multiple of pi, where the
+ * sines of the forces vanish.  In exact arithmetic nothing moves from
+ * there; what moves is rounding (sin(pi) = 1.2e-16 in doubles), and from
+ * the upright equilibria it grows into a whole orbit (E = Emax, psi0 = pi:
+ * 4 points from t = 18 on). */
+static int at_equilibrium(const double y[4])
 {
-	double d[4];
-	dps_rhs(r, y, d);
-	return d[DPS_PHI] == 0 && d[DPS_PSI] == 0 && d[DPS_DPHI] == 0 && d[DPS_DPSI] == 0;
+	if (y[DPS_DPHI] != 0 || y[DPS_DPSI] != 0)
+		return 0;
+	for (int k = 0; k < 2; k++) {
+		const double a = y[k], m = nearbyint(a / DPS_PI);
+		if (fabs(a - m * DPS_PI) > 4 * DBL_EPSILON * fmax(1.0, fabs(a)))
+			return 0;
+	}
+	return 1;
 }
 
 /* The first seed skipped for reason why, and how many are. */
@@ -103,14 +114,21 @@ static void poincare_note(const poincare_job *j, const double *info, dps_control
 {
 	const dps_seeds *s = j->seeds;
 	const size_t n = s->n;
-	size_t shorts = 0, first_short = 0, wound = 0, first_wound = 0, fn = 0, fw = 0;
+	size_t shorts = 0, first_short = 0, wound = 0, first_wound = 0, fn = 0, fw = 0, still = 0, first_still = 0;
 	for (size_t i = 0; i < n; i++) {
 		const double *in = info + i * POINCARE_NINFO;
-		if (j->skip[i] == SEED_STARTS && in[POINCARE_INFO_POINTS] < (double)j->crossings && shorts++ == 0)
+		const int starts = j->skip[i] == SEED_STARTS;
+		if (starts && in[POINCARE_INFO_POINTS] < (double)j->crossings && shorts++ == 0)
 			first_short = i;
+		if (starts && in[POINCARE_INFO_POINTS] > 0 && at_equilibrium(j->y0 + 4 * i) && still++ == 0)
+			first_still = i;
 		if (!isnan(in[POINCARE_INFO_WOUND]) && wound++ == 0)
 			first_wound = i;
 	}
+	if (still)
+		dps_note_add(ctl, "%zu orbits start at rest on an equilibrium to rounding, whose points come from the "
+		             "rounding alone (first: orbit %zu, (phi0, psi0) = (%.8g, %.8g))", still, first_still + 1,
+		             j->y0[4 * first_still + DPS_PHI], j->y0[4 * first_still + DPS_PSI]);
 	const size_t no_phi = skipped(j, SEED_NO_PHI, &fn), wrong = skipped(j, SEED_WRONG_WAY, &fw);
 	if (no_phi && s->kind == DPS_SEED_REST)
 		dps_note_add(ctl, "%zu of %zu psi0 skipped, no phi0 gives E = %.8g at rest (Eq. 8) (first: orbit %zu, "
@@ -125,8 +143,7 @@ static void poincare_note(const poincare_job *j, const double *info, dps_control
 	if (shorts)
 		dps_note_add(ctl, "%zu of %zu orbits stopped at t = %.6g before %zu crossings (first: orbit %zu%s)",
 		             shorts, n - no_phi - wrong, j->tmax, j->crossings, first_short + 1,
-		             at_equilibrium(j->spec.r, j->y0 + 4 * first_short) ? ", at rest at an equilibrium"
-		                                                                  : "");
+		             at_equilibrium(j->y0 + 4 * first_short) ? ", at rest at an equilibrium" : "");
 	if (wound)
 		dps_note_add(ctl, "orbits that wind past %g rad: %zu (first: orbit %zu at t = %.6g), where the angles "
 		             "carry errors of about rtol x |angle|", DPS_ANGLE_MAX, wound, first_wound + 1,

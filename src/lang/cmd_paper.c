@@ -461,9 +461,11 @@ const dps_builtin dps_paper_commands[] = {
 	 .equations = "Eqs. (6)-(7)",
 	 .help = "Rows at t = 0, dt, 2dt, ..., tend; E is the energy of each row.  The exact flow keeps E "
 	         "constant; with project=1 (DOP853, the default integrator) every step is projected back onto "
-	         "E(0), so |E - E(0)| stays below 1e-10 over tau = 1e4 at every energy (measured: at most 1.1e-11) "
-	         "and the orbit is as accurate as without; with project=0, and always with DPS_INTEGRATOR=cvode "
-	         "(CVODE cannot project), E drifts by about 1e-13 (CVODE up to 3e-12) per unit time and shows the "
+	         "E(0), so |E - E(0)| stays below 1e-10 |Emin|/2 (Eq. 9; 1e-10 at mu = lambda = 1) over tau = 1e4 "
+	         "at every energy (measured: at most 1.1e-11 at mu = lambda = 1, 1.4e-12 |Emin| over rods from "
+	         "1e-3 to 1e3), and the orbit is as accurate as without; with project=0, and "
+	         "always with DPS_INTEGRATOR=cvode (CVODE cannot project), E drifts by about 1e-13 (CVODE up to "
+	         "3e-12) per unit time at mu = lambda = 1, in proportion to |Emin|/2 elsewhere, and shows the "
 	         "integration error.  A warning when phi or psi passes 1000 rad, where angles lose digits.",
 	 .example = "simulate phi0=0.5 psi0=0.7 tend=2 dt=0.5"},
 	{.name = "fscan", .is_command = 1, DPS_PARAMS(p_fscan), .fn = cmd_fscan,
@@ -480,7 +482,8 @@ const dps_builtin dps_paper_commands[] = {
 	         "mode `mode` (Eq. 16) followed continuously from it as nnmcont follows it; omega = 2 pi/period, "
 	         "period = 4 tau.  Then E, return_err = max |y(period) - y(0)| and dE = |E(period) - E(0)|.  "
 	         "A2 and omega are good to about 1e-11 relative at the default tolerances, for any A1 from "
-	         "1e-8 up.  The family ends (a warning says where and why; the rows before the first A1 past "
+	         "1e-8 up (up to a few 1e-10 where the condition is ill-conditioned, near lambda = 1e3 or a fold "
+	         "in A1: a warning names those rows).  The family ends (a warning says where and why; the rows before the first A1 past "
 	         "the end are kept) at its first fold in A1, at Eend (by default the lower separatrix energy, "
 	         "min(Esep, Es) of Eqs. 11-12), where phi or psi has most of its "
 	         "power above the fundamental (an internal resonance), at a period over 20 linear periods, or "
@@ -496,7 +499,9 @@ const dps_builtin dps_paper_commands[] = {
 	         "section=\"phi\", \"psi\", \"dpsi\" and direction=1 or 0 choose other sections, as XPPAUT's "
 	         "POIVAR and POISGN.  psi and phi are in (-pi, pi] unless wrap=0.  A seed that cannot start "
 	         "is skipped with a warning (with none, an error); a warning also flags orbits that make fewer "
-	         "crossings within 20 linear periods each, and orbits that wind past 1000 rad.",
+	         "crossings within 20 linear periods each, orbits that wind past 1000 rad, and orbits that "
+	         "start at rest on an equilibrium to rounding (E = Emax, psi0 = pi: the upright rods), whose "
+	         "points come from rounding alone.",
 	 .example = "poincare E=-1.9 psi0=0.2 crossings=5"},
 	{0},
 };

@@ -34,7 +34,9 @@ static int brake_run(brake *b, const double x[3], double Y[BRAKE_DIM], dps_statu
 {
 	const double Y0[BRAKE_DIM] = {x[0], x[1], 0, 0, 1, 0, 0, 0, 0, 1, 0, 0};
 	const double th = 0.5 * b->Tlin * x[2];
-	dps_status s = dps_integ_scale_atol(b->sys, dps_fam_scale(x));
+	double sc[2];
+	dps_fam_scales(x, sc);
+	dps_status s = dps_integ_scale_atol(b->sys, sc[0], sc[1]);
 	if (s == DPS_OK)
 		s = dps_integ_start(b->sys, Y0, DPS_EVENT_NONE);
 	if (s == DPS_OK)
@@ -103,8 +105,9 @@ static dps_status follow_brake(const dps_rods *r, const dps_cont_opts *o, dps_co
 	if (st == DPS_OK) {
 		const double A1_0 = DPS_CONT_START / sqrt(1 + b * b);
 		const dps_fam_seed seed = {.x = {A1_0, b * A1_0, 1.0}, .t = {1.0, b, 0.0}, .hold = 0};
-		const dps_fam_residual hook = {.ud = &k, .residual = brake_residual, .check = brake_check,
-		                               .overtone = brake_overtone};
+		/* the velocities at T/2 are off by about what the angles at T/4 are */
+		const dps_fam_residual hook = {.ud = &k, .err = k.q.err, .residual = brake_residual,
+		                               .check = brake_check, .overtone = brake_overtone};
 		st = dps_cont_follow(r, o, 0, k.Tlin, &seed, &hook, &tol, ctl, t, ev, NULL);
 		dps_quarter_free(&k.q);
 	}
