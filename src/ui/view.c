@@ -101,8 +101,8 @@ void view_status(const view *v, char *line, size_t size)
 		snprintf(line + n, size - (size_t)n, "%s", v->message);
 	} else if (v->help) {
 		snprintf(line + n, size - (size_t)n, "%s",
-		         v->nframes ? "q back  space pause  . step  > faster  < slower  arrows pan  + - zoom  a auto  l legend  g grid  s save"
-		                    : "q back  arrows pan  + - zoom  a auto  l legend  g grid  s save TSV  h help");
+		         v->nframes ? "q back  ^C stop  space pause  . step  > faster  < slower  arrows pan  + - zoom  a auto  l legend  g grid  s save"
+		                    : "q back  ^C stop  arrows pan  + - zoom  a auto  l legend  g grid  s save TSV  h help");
 	} else {
 		dps_render_opts ro = view_render_opts(v);
 		dps_plot p = view_plot(v);

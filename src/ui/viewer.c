@@ -267,6 +267,23 @@ static int view_read_key(const view *v, int *fast_errors)
 	return KEY_TICK;
 }
 
+/* Ctrl-C in the viewer is the program's Ctrl-C, as it would be were the
+ * terminal not raw: with a flag to raise, the viewer leaves (curses left
+ * already) and the caller's SIGINT handler raises it, so that what runs
+ * stops as it does on Ctrl-C anywhere (a script ends with status 130, the
+ * REPL goes back to its prompt).  Leaving went well: DPS_VIEW_OK, the
+ * interrupt is the caller's to answer.  A flag raised already (Ctrl-C
+ * while a plot is drawn, SIGTERM) is not raised twice: a second SIGINT
+ * would count towards the program's escape hatch. */
+static dps_view_status interrupt_answer(dps_view_status st, const dps_view_opts *o)
+{
+	if (st != DPS_VIEW_INTERRUPTED || !o || !o->interrupt)
+		return st;
+	if (!*o->interrupt)
+		raise(SIGINT);
+	return DPS_VIEW_OK;
+}
+
 static dps_view_status view_run(view *v, const dps_view_opts *o)
 {
 	int fast_errors = 0;
@@ -329,7 +346,7 @@ static dps_view_status view_run(view *v, const dps_view_opts *o)
 	endwin();
 	if (catch_stop)
 		sigaction(SIGTSTP, &old_stop, NULL);
-	return st;
+	return interrupt_answer(st, o);
 }
 
 dps_view_status dps_view_plot(const dps_plot *p, const dps_view_opts *o)

@@ -10,8 +10,9 @@
 #include "ui/plot.h"
 
 typedef enum {
-	DPS_VIEW_OK = 0,        /* left with q or Esc, or the input ended */
-	DPS_VIEW_INTERRUPTED,   /* Ctrl-C in the viewer, or *interrupt was raised */
+	DPS_VIEW_OK = 0,        /* left with q or Esc, or the input ended; or left
+	                         * with o->interrupt raised (Ctrl-C, see below) */
+	DPS_VIEW_INTERRUPTED,   /* Ctrl-C in a viewer given no interrupt flag */
 	DPS_VIEW_NOTERM,        /* no screen-capable terminal (no tty, TERM unset or
 	                         * dumb, no cursor addressing): print text instead */
 	DPS_VIEW_ENOMEM
@@ -21,12 +22,15 @@ typedef struct {
 	/* Saved data go to PREFIX-N.tsv in the working directory, the first N
 	 * not taken; NULL means "dps-plot". */
 	const char *save_prefix;
-	/* Polled about every 100 ms and while a plot is drawn; nonzero leaves
-	 * with DPS_VIEW_INTERRUPTED.  May be NULL. */
+	/* Polled about every 100 ms and while a plot is drawn; nonzero leaves.
+	 * Ctrl-C in the viewer raises it: the viewer leaves and raises SIGINT
+	 * (the caller's handler sets the flag) unless the flag is set already,
+	 * and returns DPS_VIEW_OK with the flag set, for the caller to stop its
+	 * work as on Ctrl-C anywhere.  May be NULL. */
 	const volatile sig_atomic_t *interrupt;
 } dps_view_opts;
 
-/* Show p until q/Esc (DPS_VIEW_OK) or Ctrl-C (DPS_VIEW_INTERRUPTED).
+/* Show p until q/Esc (DPS_VIEW_OK) or Ctrl-C (*o->interrupt raised).
  * Keys: arrows pan, + - zoom, a autoscale, l legend, g grid, h help,
  * s save the data as TSV, Ctrl-Z stop (fg draws it again); a resize
  * redraws.  p and its data must stay valid during the call.  o may be

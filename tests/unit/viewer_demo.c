@@ -1,7 +1,7 @@
 /* viewer_demo.c: opens the viewer on a built-in plot (the test driver
  * runs it inside tmux): `plot`, `heatmap`, or `anim` (the pendulum moving).
- * Afterwards it prints how the viewer ended and whether the terminal is
- * back in cooked mode, then waits for a line so the pane stays readable. */
+ * Afterwards it prints how the viewer ended (and whether its interrupt flag
+ * was raised: Ctrl-C) and whether the terminal is back in cooked mode, then waits for a line so the pane stays readable. */
 #if !defined _XOPEN_SOURCE || _XOPEN_SOURCE < 700
 #undef _XOPEN_SOURCE
 #define _XOPEN_SOURCE 700
@@ -79,7 +79,7 @@ int main(int argc, char **argv)
 		st = dps_view_plot(plot_fixture(FIX_ENERGY_MAP), &o);
 	else
 		st = dps_view_plot(plot_fixture(FIX_TIME_HISTORY), &o);
-	printf("viewer: %s\n", status_name(st));
+	printf("viewer: %s%s\n", status_name(st), interrupted ? ", interrupt raised" : "");
 	int fd = open("/dev/tty", O_RDONLY);
 	struct termios tio;
 	if (fd >= 0 && tcgetattr(fd, &tio) == 0)

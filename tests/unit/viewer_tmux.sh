@@ -1,9 +1,9 @@
 #!/bin/sh
 # viewer_tmux.sh: the viewer in a real terminal (tmux): open a plot, zoom,
-# pan, resize, save, q back with the terminal restored; Ctrl-C leaves
-# cleanly too; Ctrl-Z is ignored where SIGTSTP is (tests/tui/viewer-stop.sh
-# stops and continues it); an animation pauses and steps; TERM=dumb is
-# refused.
+# pan, resize, save, q back with the terminal restored (no interrupt);
+# Ctrl-C leaves cleanly too, with the program's interrupt raised; Ctrl-Z
+# is ignored where SIGTSTP is (tests/tui/viewer-stop.sh stops and
+# continues it); an animation pauses and steps; TERM=dumb is refused.
 # Skips (77) without tmux.  Polls the screen instead of sleeping.
 command -v tmux >/dev/null 2>&1 || { echo "tmux not installed"; exit 77; }
 # make check runs tests from the top build directory (not srcdir)
@@ -64,12 +64,14 @@ wait_for "+ - zoom"
 keys q
 wait_for "viewer: ok"
 wait_for "tty: sane"
+screen | grep -qF "interrupt raised" && { echo "FAIL: q raised the interrupt"; screen; exit 1; }
 
-# Ctrl-C inside the viewer ends it and restores the terminal.
+# Ctrl-C inside the viewer ends it, raises the program's SIGINT (its
+# handler sets the flag) and restores the terminal.
 start plot
 wait_for "time histories"
 keys C-c
-wait_for "viewer: interrupted"
+wait_for "viewer: ok, interrupt raised"
 wait_for "tty: sane"
 
 # The animation plays, pauses, steps.
