@@ -31,7 +31,8 @@ typedef struct {
 	dps_status fail_st;
 	dps_control fail_ctl;   /* its control: t_reached and note */
 	int stop;               /* an item failed: hand out no more */
-	size_t reported;        /* the last done count given to ctl->progress */
+	size_t partial;         /* the steps told by the items running now (job->steps > 0) */
+	size_t reported;        /* the last count given to ctl->progress */
 	unsigned char *worker;  /* per item: the worker that ran it ... */
 	uint32_t *count;        /* ... and the rows it appended */
 	double *info;           /* per item: ninfo numbers */
@@ -45,7 +46,44 @@ typedef struct {
 	int have_state;
 	dps_control acc;        /* what the worker's state spent, freed into it */
 	long evals;
+	size_t partial;         /* the steps its running item has told of */
 } worker;
+
+/* Of the whole job: every step of the items done, and those the running
+ * items told of.  Under q->mu. */
+static size_t steps_done(const queue *q)
+{
+	size_t steps = q->job->steps ? q->job->steps : 1;
+	return q->done * steps + q->partial;
+}
+
+/* The calling thread tells the caller; counts only grow (a worker's item
+ * that ends replaces its partial steps by all of them). */
+static void report(queue *q, const worker *wk, size_t done)
+{
+	if (wk->w != 0 || !q->ctl || !q->ctl->progress || done <= q->reported)
+		return;
+	q->reported = done;
+	q->ctl->progress(q->ctl->ud, done, q->job->n * (q->job->steps ? q->job->steps : 1));
+}
+
+/* wctl->progress of an item: done of the job's steps. */
+static void item_progress(void *ud, size_t done, size_t total)
+{
+	(void)total;
+	worker *wk = ud;
+	queue *q = wk->q;
+	if (done > q->job->steps)
+		done = q->job->steps;
+	pthread_mutex_lock(&q->mu);
+	if (done > wk->partial) {   /* told again or less: nothing new */
+		q->partial += done - wk->partial;
+		wk->partial = done;
+	}
+	size_t all = steps_done(q);
+	pthread_mutex_unlock(&q->mu);
+	report(q, wk, all);
+}
 
 /* Item i on worker wk; its status. */
 static dps_status run_item(worker *wk, size_t i, dps_control *wctl)
@@ -81,10 +119,17 @@ static void *queue_work(void *arg)
 			break;
 		dps_control wctl = {.interrupt = q->ctl ? q->ctl->interrupt : NULL,
 		                    .integrator = q->ctl ? q->ctl->integrator : 0, .threads = 1};
+		if (q->job->steps && q->ctl && q->ctl->progress) {
+			wctl.progress = item_progress;
+			wctl.ud = wk;
+		}
 		dps_status st = run_item(wk, i, &wctl);
 		wk->evals += wctl.rhs_evals;
 		pthread_mutex_lock(&q->mu);
-		size_t done = ++q->done;
+		q->done++;
+		q->partial -= wk->partial;
+		wk->partial = 0;
+		size_t done = steps_done(q);
 		if (st != DPS_OK) {
 			q->stop = 1;
 			if (i < q->fail) {
@@ -94,10 +139,8 @@ static void *queue_work(void *arg)
 			}
 		}
 		pthread_mutex_unlock(&q->mu);
-		if (wk->w == 0 && st == DPS_OK && q->ctl && q->ctl->progress) {
-			q->reported = done;
-			q->ctl->progress(q->ctl->ud, done, n);
-		}
+		if (st == DPS_OK)
+			report(q, wk, done);
 	}
 	if (wk->have_state && q->job->worker_free)
 		q->job->worker_free(wk->state, &wk->acc);
@@ -165,8 +208,9 @@ dps_status dps_parallel_rows(const dps_rows_job *job, const void *ud, dps_contro
 			if (q.fail_ctl.note[0])
 				dps_note_add(ctl, "%s", q.fail_ctl.note);
 		}
-		if (ctl && ctl->progress && q.fail == n && n > 0 && q.reported != n)
-			ctl->progress(ctl->ud, n, n);
+		const size_t total = n * (job->steps ? job->steps : 1);
+		if (ctl && ctl->progress && q.fail == n && n > 0 && q.reported != total)
+			ctl->progress(ctl->ud, total, total);
 		*first_fail = q.fail;
 		*out = gather(&q, wk, q.fail < n ? q.fail + 1 : n);
 		if (!*out) {

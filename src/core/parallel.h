@@ -31,9 +31,17 @@ typedef struct {
 	 * may hold rows of earlier items: append only), its ninfo numbers into
 	 * info (NAN on entry), with wctl a control of its own (the caller's
 	 * interrupt flag and integrator; t_reached and note for its failure;
-	 * no progress).  The rows an item appended before it failed are kept. */
+	 * progress as steps says).  The rows an item appended before it failed
+	 * are kept. */
 	dps_status (*item)(const void *ud, void *state, size_t i, dps_table *rows, double *info,
 	                   dps_control *wctl);
+	/* The steps of one item, for progress that moves while long items run
+	 * (the crossings of a Poincare orbit).  0: an item is one step, told
+	 * when it ends, and wctl->progress is NULL.  Else, when the caller
+	 * asked for progress, wctl->progress is set (any thread may call it)
+	 * and the item calls it with the steps it has done (of steps) as it
+	 * goes; an item that ends counts as all of its steps. */
+	size_t steps;
 } dps_rows_job;
 
 /* Run the job's items on the threads ctl asks for (dps_threads_of), handed
@@ -46,8 +54,10 @@ typedef struct {
  * is the first failing item (n when none).  Returns that item's status,
  * its t_reached and note in ctl (DPS_OK when none fails); adds every
  * worker's RHS evaluations to ctl->rhs_evals; calls ctl->progress from the
- * calling thread only, with the count of items done.  A thread that cannot
- * be started leaves its share to the others. */
+ * calling thread only, with the steps done of n x steps (items done of n
+ * when steps is 0), never decreasing, ending at the total when no item
+ * fails.  A thread that cannot be started leaves its share to the
+ * others. */
 dps_status dps_parallel_rows(const dps_rows_job *job, const void *ud, dps_control *ctl,
                              dps_table **out, double **info, size_t *first_fail);
 

@@ -61,6 +61,8 @@ static dps_status poincare_orbit(const void *ud, void *state, size_t i, dps_tabl
 		if (dps_table_add_row(rows, row) != 0)
 			st = DPS_ENOMEM;
 		k++;
+		if (wctl->progress)   /* a long orbit moves the bar crossing by crossing */
+			wctl->progress(wctl->ud, k, j->crossings);
 	}
 	info[POINCARE_INFO_POINTS] = (double)k;
 	return st;
@@ -147,7 +149,8 @@ dps_status dps_poincare(const dps_rods *r, double E, const double *psi0, size_t 
 	j.tmax = (double)crossings * POINCARE_PERIODS_PER_POINT * 2.0 * DPS_PI / lm.omega[0];
 	const dps_rows_job job = {.n = n, .ncols = POINCARE_NCOLS, .names = poincare_cols,
 	                          .ninfo = POINCARE_NINFO, .worker_new = dps_integ_worker_new,
-	                          .worker_free = dps_integ_worker_free, .item = poincare_orbit};
+	                          .worker_free = dps_integ_worker_free, .item = poincare_orbit,
+	                          .steps = crossings};
 	/* the orbits up to the first that failed (its points kept), in order */
 	dps_table *t;
 	double *info;

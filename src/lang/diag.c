@@ -99,9 +99,13 @@ static size_t col_offset(const char *line, size_t n, int col)
 	return i;
 }
 
+void (*dps_diag_before)(void);
+
 /* "FILE:LINE:COL: KIND: MSG" (or "dps: KIND: MSG" without a source). */
 static void print_head(FILE *f, const dps_loc *loc, const char *kind, const char *msg)
 {
+	if (dps_diag_before)
+		dps_diag_before();
 	if (loc->src)
 		fprintf(f, "%s:%d:%d: %s: %s\n", loc->src->name, loc->line, loc->col, kind, msg);
 	else

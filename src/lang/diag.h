@@ -48,6 +48,10 @@ void dps_error_set(dps_error *e, dps_loc loc, const char *fmt, ...)
 	__attribute__((format(printf, 3, 4)));
 void dps_error_vset(dps_error *e, dps_loc loc, const char *fmt, va_list ap);
 
+/* When set, called before every diagnostic is printed: the ui erases its
+ * progress bar there, so that a message never starts after one. */
+extern void (*dps_diag_before)(void);
+
 /* Print e to f in the contract's format, with the source line and a caret. */
 void dps_error_print(FILE *f, const dps_error *e);
 

@@ -1,4 +1,4 @@
-# src/ui: the program: main, REPL, completion, session (signals, progress),
+# src/ui: the program: main, REPL, completion, session (signals), progress,
 # the plot commands.
 bin_PROGRAMS += src/dps
 src_dps_SOURCES = \
@@ -6,6 +6,7 @@ src_dps_SOURCES = \
 	src/ui/repl.c src/ui/repl.h \
 	src/ui/complete.c src/ui/complete.h \
 	src/ui/session.c src/ui/session.h \
+	src/ui/progress.c src/ui/progress.h \
 	src/ui/cmd_plot.c src/ui/cmd_plot.h
 src_dps_LDADD = src/ui/libdpsplot.a src/lang/libdpslang.a $(CORE_LIBS) $(READLINE_LIBS) $(NCURSESW_LIBS)
 # The plotting core and the viewer list themselves here.

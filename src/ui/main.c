@@ -17,6 +17,7 @@
 #include "lang/readfile.h"
 #include "lang/scriptpath.h"
 #include "ui/cmd_plot.h"
+#include "ui/progress.h"
 #include "ui/repl.h"
 #include "ui/session.h"
 
@@ -86,7 +87,9 @@ static int run_text(dps_interp *in, const char *name, const char *path, const ch
 		return EXIT_ERROR;
 	}
 	int rc = EXIT_OK;
-	if (dps_run_source(in, src)) {
+	int failed = dps_run_source(in, src);
+	progress_clear();   /* a run that stopped part way leaves no bar behind */
+	if (failed) {
 		fflush(stdout);
 		dps_error_print(stderr, &in->err);
 		rc = in->err.interrupted ? EXIT_INTERRUPTED : EXIT_ERROR;
@@ -288,7 +291,8 @@ int main(int argc, char **argv)
 	}
 	if (tsv)
 		in->text = stderr;   /* stdout carries nothing but the tables */
-	session_begin(in, EXIT_INTERRUPTED);
+	session_begin(EXIT_INTERRUPTED);
+	progress_begin(in);
 
 	int rc = EXIT_OK;
 	for (int i = 0; i < nevals && rc == EXIT_OK && !in->quit; i++)
@@ -307,7 +311,7 @@ int main(int argc, char **argv)
 		rc = EXIT_SIGNAL + session_hangup;   /* as if the signal had ended us */
 	if (stdout_close_error() && rc == EXIT_OK)
 		rc = EXIT_ERROR;
-	session_end(in);
+	progress_clear();
 	dps_interp_free(in);
 	dps_sources_collect();
 	free(evals);

@@ -21,6 +21,7 @@
 #include "lang/lex.h"
 #include "ui/complete.h"
 #include "ui/jobctl.h"
+#include "ui/progress.h"
 #include "ui/repl.h"
 #include "ui/session.h"
 
@@ -422,8 +423,9 @@ void repl_run(dps_interp *in, int quiet)
 		session_interrupt_reset();
 		if (!prog)
 			in->err = syntax;
-		if (!prog || dps_program_run(in, prog)) {
-			session_progress_clear();
+		int failed = !prog || dps_program_run(in, prog);
+		progress_clear();   /* a command that stopped part way leaves no bar behind */
+		if (failed) {
 			fflush(stdout);
 			dps_error_print(stderr, &in->err);
 		}

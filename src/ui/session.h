@@ -1,6 +1,6 @@
-/* session.h: what a run of dps owns beyond the interpreter: signal
- * handlers (Ctrl-C stops long work, SIGHUP/SIGTERM end the session cleanly),
- * and the progress bar of long commands on stderr. */
+/* session.h: the signal handlers of a run of dps: Ctrl-C stops long
+ * work, SIGHUP/SIGTERM end the session cleanly (the progress bar is
+ * progress.h). */
 #ifndef DPS_SESSION_H
 #define DPS_SESSION_H
 
@@ -12,13 +12,10 @@
  * and leave with status 128 + the number. */
 extern volatile sig_atomic_t session_hangup;
 
-/* Install the handlers and the progress bar; a third Ctrl-C while the
- * first is still unanswered exits at once with escape_status. */
-void session_begin(dps_interp *in, int escape_status);
-void session_end(dps_interp *in);
+/* Install the handlers; a third Ctrl-C while the first is still
+ * unanswered exits at once with escape_status. */
+void session_begin(int escape_status);
 /* Clear the Ctrl-C flag before the next statement. */
 void session_interrupt_reset(void);
-/* Erase the progress bar if one is showing. */
-void session_progress_clear(void);
 
 #endif

@@ -1,7 +1,8 @@
 /* threads_test.c: poincare, fscan and lyapunov spread their orbits,
  * points and cells over threads (dps_control.threads, the one parallel map
  * of core/parallel.h) with results bit for bit those of one thread, with
- * either integrator; progress still ends at n of n. */
+ * either integrator; progress still ends at its total, for poincare
+ * crossing by crossing. */
 #include <math.h>
 #include <string.h>
 
@@ -14,11 +15,16 @@ static int same(const dps_table *a, const dps_table *b)
 	       && memcmp(a->data, b->data, a->nrows * a->ncols * sizeof(double)) == 0;
 }
 
+/* last: the done and total of the last call, the calls, and 1 once done
+ * went down */
 static void count_progress(void *ud, size_t done, size_t total)
 {
 	size_t *last = ud;
+	if (done < last[0])
+		last[3] = 1;
 	last[0] = done;
 	last[1] = total;
+	last[2]++;
 }
 
 int main(void)
@@ -31,7 +37,7 @@ int main(void)
 	for (int k = 0; k < 2; k++) {
 		dps_integrator integ = k ? DPS_INTEGRATOR_CVODE : DPS_INTEGRATOR_DOP853;
 		dps_table *t1, *t2, *t3;
-		size_t last[2] = {0, 0};
+		size_t last[4] = {0, 0, 0, 0};
 		dps_control c1 = {.integrator = integ, .threads = 1};
 		dps_control c2 = {.integrator = integ, .threads = 2, .progress = count_progress, .ud = last};
 		dps_control c3 = {.integrator = integ, .threads = 3};
@@ -39,10 +45,12 @@ int main(void)
 		dps_status s2 = dps_poincare(&eq, -1.0, psi0, 7, 30, 1, &tol, &c2, &t2);
 		dps_status s3 = dps_poincare(&eq, -1.0, psi0, 7, 30, 1, &tol, &c3, &t3);
 		check(s1 == DPS_OK && s2 == DPS_OK && s3 == DPS_OK && same(t1, t2) && same(t1, t3)
-		          && c1.rhs_evals == c2.rhs_evals && last[0] == 7 && last[1] == 7,
+		          && c1.rhs_evals == c2.rhs_evals && last[0] == 7 * 30 && last[1] == 7 * 30
+		          && last[2] > 7 && !last[3],
 		      "%s: a Poincare section of 7 orbits at E = -1 (chaotic) on 1, 2 and 3 threads: "
-		      "the same table bit for bit, the same %ld RHS evaluations, progress at 7 of 7",
-		      name[k], c1.rhs_evals);
+		      "the same table bit for bit, the same %ld RHS evaluations; progress by crossings, "
+		      "never back, %zu calls ending at 210 of 210 (7 orbits x 30)",
+		      name[k], c1.rhs_evals, last[2]);
 		dps_table_free(t1);
 		dps_table_free(t2);
 		dps_table_free(t3);
@@ -62,7 +70,7 @@ int main(void)
 	const double E[] = {-1.5, -0.9}, lpsi[] = {-0.5, 0.2, 0.6, 2.5};
 	{
 		dps_table *t1, *t2, *t3;
-		size_t last[2] = {0, 0};
+		size_t last[4] = {0, 0, 0, 0};
 		dps_control c1 = {.threads = 1};
 		dps_control c2 = {.threads = 2, .progress = count_progress, .ud = last};
 		dps_control c3 = {.threads = 3};
@@ -72,7 +80,7 @@ int main(void)
 		check(s1 == DPS_OK && s2 == DPS_OK && s3 == DPS_OK && same(t1, t2) && same(t1, t3)
 		          && t1->nrows == 8 && isnan(dps_table_get(t1, 3, 3)) && !isnan(dps_table_get(t1, 4, 3))
 		          && c1.rhs_evals == c2.rhs_evals && c1.rhs_evals == c3.rhs_evals && last[0] == 8
-		          && last[1] == 8,
+		          && last[1] == 8 && !last[3],
 		      "lyapunov of 2 x 4 cells on 1, 2 and 3 threads: the same table bit for bit (the cell "
 		      "without phi0 nan in its place), the same %ld RHS evaluations, progress at 8 of 8",
 		      c1.rhs_evals);
