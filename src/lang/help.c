@@ -1,5 +1,7 @@
 /* help.c: `help` and `help NAME`, generated from the built-in table and a
  * few topics about the language itself. */
+#include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "lang/command.h"
@@ -116,7 +118,9 @@ static void builtin_help(FILE *f, const dps_builtin *b)
 		fprintf(f, "example: %s\n", b->example);
 }
 
-int dps_help(FILE *f, const char *topic)
+int (*dps_help_show)(FILE *f, const char *text, size_t len);
+
+static int help_write(FILE *f, const char *topic)
 {
 	if (!topic) {
 		fputs("Analysis commands (as a statement `nnm mode=1 A1=0.1:0.1:0.5` prints the table;\n"
@@ -153,6 +157,27 @@ int dps_help(FILE *f, const char *topic)
 			return 0;
 		}
 	return -1;
+}
+
+/* The whole text first, when the ui shows it its own way. */
+int dps_help(FILE *f, const char *topic)
+{
+	if (!dps_help_show)
+		return help_write(f, topic);
+	char *text = NULL;
+	size_t len = 0;
+	FILE *m = open_memstream(&text, &len);
+	if (!m)
+		return help_write(f, topic);
+	int rc = help_write(m, topic);
+	if (fclose(m) != 0) {
+		free(text);
+		return help_write(f, topic);
+	}
+	if (rc == 0)
+		dps_help_show(f, text, len);
+	free(text);
+	return rc;
 }
 
 /* For completion: every help topic name in turn (NULL at the end). */

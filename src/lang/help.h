@@ -8,6 +8,9 @@
 
 /* Write help for a topic (NULL: the list) to f; -1 when there is none. */
 int dps_help(FILE *f, const char *topic);
+/* When set, the whole help text for f goes through it instead (the ui on
+ * a terminal wraps it at words and pages it); NULL: written as it is. */
+extern int (*dps_help_show)(FILE *f, const char *text, size_t len);
 /* Help topic names beyond the built-ins, for completion; NULL past the end. */
 const char *dps_help_topic(size_t i);
 

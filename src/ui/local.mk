@@ -7,6 +7,7 @@ src_dps_SOURCES = \
 	src/ui/complete.c src/ui/complete.h \
 	src/ui/session.c src/ui/session.h \
 	src/ui/progress.c src/ui/progress.h \
+	src/ui/pager.c src/ui/pager.h \
 	src/ui/cmd_plot.c src/ui/cmd_plot.h
 src_dps_LDADD = src/ui/libdpsplot.a src/lang/libdpslang.a $(CORE_LIBS) $(READLINE_LIBS) $(NCURSESW_LIBS)
 # The plotting core and the viewer list themselves here.

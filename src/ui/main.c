@@ -12,11 +12,13 @@
 #include "config.h"
 #include "core/dps_core.h"
 #include "lang/escape.h"
+#include "lang/help.h"
 #include "lang/interp.h"
 #include "lang/names.h"
 #include "lang/readfile.h"
 #include "lang/scriptpath.h"
 #include "ui/cmd_plot.h"
+#include "ui/pager.h"
 #include "ui/progress.h"
 #include "ui/repl.h"
 #include "ui/session.h"
@@ -293,6 +295,7 @@ int main(int argc, char **argv)
 		in->text = stderr;   /* stdout carries nothing but the tables */
 	session_begin(EXIT_INTERRUPTED);
 	progress_begin(in);
+	dps_help_show = pager_show;   /* help on a terminal: wrapped, paged */
 
 	int rc = EXIT_OK;
 	for (int i = 0; i < nevals && rc == EXIT_OK && !in->quit; i++)
