@@ -44,6 +44,8 @@ static void usage(FILE *f)
 	      "      --no-warnings       do not show warnings (they go to stderr by default)\n"
 	      "      --strict            make every warning an error (exit status 1)\n"
 	      "      --warnings          accepted and ignored (warnings are shown by default)\n"
+	      "  -i, --interactive       after the -e statements and FILE, stay in the REPL\n"
+	      "                          with their variables (even after an error)\n"
 	      "  -q, --quiet             no banner in the REPL\n"
 	      "      --list-scripts      list the scripts found by name from any directory\n"
 	      "  -h, --help              show this help and exit\n"
@@ -210,6 +212,7 @@ int main(int argc, char **argv)
 		{"no-warnings", no_argument, NULL, 'W'},
 		{"strict", no_argument, NULL, 'S'},
 		{"quiet", no_argument, NULL, 'q'},
+		{"interactive", no_argument, NULL, 'i'},
 		{"list-scripts", no_argument, NULL, 'L'},
 		{"list-names", no_argument, NULL, 'N'},    /* for tools: not in --help */
 		{"list-params", no_argument, NULL, 'P'},   /* for the man page test: not in --help */
@@ -218,7 +221,7 @@ int main(int argc, char **argv)
 		{NULL, 0, NULL, 0},
 	};
 	const char **evals = calloc((size_t)argc, sizeof *evals);
-	int nevals = 0, tsv = 0, quiet = 0, list_names = 0, list_params = 0;
+	int nevals = 0, tsv = 0, quiet = 0, interactive = 0, list_names = 0, list_params = 0;
 	dps_warn_mode warnings = DPS_WARN_SHOW;   /* the last of --no-warnings, --strict */
 	dps_plot_mode plot = PLOT_AUTO;
 	if (!evals)
@@ -227,7 +230,7 @@ int main(int argc, char **argv)
 	opterr = 0;   /* our messages name the program "dps", whatever argv[0] is */
 	/* '+': stop at the first non-option, the script; its arguments are its own;
 	 * ':': a missing option argument is told apart from an unknown option */
-	while ((c = getopt_long(argc, argv, "+:e:qhV", longopts, NULL)) != -1) {
+	while ((c = getopt_long(argc, argv, "+:e:iqhV", longopts, NULL)) != -1) {
 		switch (c) {
 		case 'e': evals[nevals++] = optarg; break;
 		case 't': tsv = 1; break;
@@ -235,6 +238,7 @@ int main(int argc, char **argv)
 		case 'W': warnings = DPS_WARN_SILENT; break;
 		case 'S': warnings = DPS_WARN_ERROR; break;
 		case 'q': quiet = 1; break;
+		case 'i': interactive = 1; break;
 		case 'N': list_names = 1; break;
 		case 'P': list_params = 1; break;
 		case 'L':
@@ -300,12 +304,18 @@ int main(int argc, char **argv)
 	int rc = EXIT_OK;
 	for (int i = 0; i < nevals && rc == EXIT_OK && !in->quit; i++)
 		rc = run_text(in, "<eval>", NULL, evals[i], strlen(evals[i]));
-	if (rc == EXIT_OK && !in->quit) {
-		if (file)
-			rc = run_file(in, file);
-		else if (nevals == 0 && isatty(STDIN_FILENO))
+	if (rc == EXIT_OK && !in->quit && file)
+		rc = run_file(in, file);
+	/* -i as python -i: the statements read next see what the script made,
+	 * also after it failed or was interrupted; quit in it still quits */
+	if (interactive && !in->quit && !session_hangup) {
+		session_interrupt_reset();
+		rc = EXIT_OK;
+	}
+	if (rc == EXIT_OK && !in->quit && !session_hangup && ((nevals == 0 && !file) || interactive)) {
+		if (isatty(STDIN_FILENO))
 			repl_run(in, quiet);
-		else if (nevals == 0)
+		else
 			rc = run_stdin(in);
 	}
 	if (rc == EXIT_OK && in->quit)

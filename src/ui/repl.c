@@ -18,6 +18,7 @@
 #include "config.h"
 #include "lang/command.h"
 #include "lang/escape.h"
+#include "lang/interp.h"
 #include "lang/lex.h"
 #include "ui/complete.h"
 #include "ui/jobctl.h"
@@ -26,7 +27,6 @@
 #include "ui/session.h"
 
 #define HISTORY_MAX 1000
-#define PROMPT "dps> "
 #define PROMPT2 "...> "
 
 static char histfile[4096];
@@ -365,6 +365,31 @@ static int parse_typed(pending *p, const char *line, dps_source **src, dps_progr
 	return 0;
 }
 
+/* A rod ratio as the prompt and banner show it: 4 digits (a reminder of
+ * what the next command computes for, not the value), "?" when it is not
+ * a number. */
+static void rod_text(dps_interp *in, const char *name, char *buf, size_t size)
+{
+	value v;
+	if (dps_get_var(in, name, &v) == 0 && v.kind == V_NUM)
+		snprintf(buf, size, "%.4g", v.num);
+	else
+		snprintf(buf, size, "?");
+}
+
+/* "dps> " for the paper's first rods (mu = lambda = 1, the defaults),
+ * else "dps mu=0.5 lambda=2> ". */
+static void make_prompt(dps_interp *in, char *buf, size_t size)
+{
+	char mu[32], lambda[32];
+	rod_text(in, "mu", mu, sizeof mu);
+	rod_text(in, "lambda", lambda, sizeof lambda);
+	if (strcmp(mu, "1") == 0 && strcmp(lambda, "1") == 0)
+		snprintf(buf, size, "dps> ");
+	else
+		snprintf(buf, size, "dps mu=%s lambda=%s> ", mu, lambda);
+}
+
 static int blank(const char *s)
 {
 	return s[strspn(s, " \t\r\n")] == '\0';
@@ -380,13 +405,18 @@ void repl_run(dps_interp *in, int quiet)
 	complete_install(in);
 	history_quiet = in->warnings == DPS_WARN_SILENT;
 	history_open();
-	if (!quiet)
-		printf("%s: normal modes of a double pendulum.  Type help for the commands, quit to leave.\n",
-		       PACKAGE_STRING);
+	if (!quiet) {
+		char mu[32], lambda[32];
+		rod_text(in, "mu", mu, sizeof mu);
+		rod_text(in, "lambda", lambda, sizeof lambda);
+		printf("%s: normal modes of a double pendulum, mu = %s, lambda = %s.\n"
+		       "Type help for the commands, quit to leave.\n", PACKAGE_STRING, mu, lambda);
+	}
 	pending stmt = {0};
 	for (;;) {
-		char *line = NULL;
-		int r = read_line(stmt.len ? PROMPT2 : PROMPT, &line);
+		char *line = NULL, prompt[96];
+		make_prompt(in, prompt, sizeof prompt);
+		int r = read_line(stmt.len ? PROMPT2 : prompt, &line);
 		if (r == READ_HANGUP)
 			break;
 		if (r == READ_INTERRUPT) {

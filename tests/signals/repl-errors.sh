@@ -1,7 +1,8 @@
 #!/bin/sh
 # tests/signals/repl-errors.sh: the REPL in tmux.  A syntax error, an unknown
 # name, Ctrl-C in a long command and a bad mu each print their located error
-# and the session goes on with x intact.  Skips (77) without tmux.
+# and the session goes on with x intact (the prompt then shows the bad mu).
+# Skips (77) without tmux.
 set -u
 command -v tmux > /dev/null || exit 77
 dps=${DPS:-$(pwd)/src/dps}
@@ -41,9 +42,9 @@ dps> mu = nan; linear
 <stdin>:1:11: error: linear: mu must be a finite number > 0 (it is nan)
 mu = nan; linear
           ^
-dps> print x * 2
+dps mu=nan lambda=1> print x * 2
 10
-dps>
+dps mu=nan lambda=1>
 END
 diff -u "$tmp/want" "$tmp/got" || { echo "FAIL: the REPL session differs"; exit 1; }
 echo "ok: errors and Ctrl-C in the REPL leave the session and x intact"

@@ -15,6 +15,7 @@ TUI_TESTS = \
 	tests/tui/viewer-script.sh \
 	tests/tui/progress.sh \
 	tests/tui/help.sh \
+	tests/tui/interactive.sh \
 	tests/tui/plot-interrupt.sh \
 	tests/tui/table.sh \
 	tests/tui/pipe.sh \
