@@ -248,7 +248,9 @@ int dps_plot_gnuplot(const dps_plot *p, FILE *f)
 {
 	const dps_heatmap *h = p->kind == DPS_PLOT_HEATMAP && p->heatmap && p->heatmap->nx
 	                       && p->heatmap->ny ? p->heatmap : NULL;
-	fputs("# written by dps; run with gnuplot -p FILE, or load it after choosing a terminal\n", f);
+	fputs("# written by dps.  In a window (a gnuplot with qt, wxt or x11): gnuplot -p FILE.  Debian's\n"
+	      "# gnuplot-nox has none: gnuplot -e \"set term dumb\" FILE draws it as text, and\n"
+	      "# gnuplot -e \"set term pngcairo; set output 'fig.png'\" FILE writes fig.png\n", f);
 	for (size_t k = 0; k < p->nseries; k++)
 		gp_series_block(f, &p->series[k], k);
 	if (h)

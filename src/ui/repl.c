@@ -377,17 +377,16 @@ static void rod_text(dps_interp *in, const char *name, char *buf, size_t size)
 		snprintf(buf, size, "?");
 }
 
-/* "dps> " for the paper's first rods (mu = lambda = 1, the defaults),
- * else "dps mu=0.5 lambda=2> ". */
+/* "dps> ", with each rod ratio that is not its default 1 (the paper's
+ * first rods): "dps lambda=1.333> ", "dps mu=0.5 lambda=2> ". */
 static void make_prompt(dps_interp *in, char *buf, size_t size)
 {
 	char mu[32], lambda[32];
 	rod_text(in, "mu", mu, sizeof mu);
 	rod_text(in, "lambda", lambda, sizeof lambda);
-	if (strcmp(mu, "1") == 0 && strcmp(lambda, "1") == 0)
-		snprintf(buf, size, "dps> ");
-	else
-		snprintf(buf, size, "dps mu=%s lambda=%s> ", mu, lambda);
+	int show_mu = strcmp(mu, "1") != 0, show_lambda = strcmp(lambda, "1") != 0;
+	snprintf(buf, size, "dps%s%s%s%s> ", show_mu ? " mu=" : "", show_mu ? mu : "",
+	         show_lambda ? " lambda=" : "", show_lambda ? lambda : "");
 }
 
 static int blank(const char *s)

@@ -42,9 +42,9 @@ dps> mu = nan; linear
 <stdin>:1:11: error: linear: mu must be a finite number > 0 (it is nan)
 mu = nan; linear
           ^
-dps mu=nan lambda=1> print x * 2
+dps mu=nan> print x * 2
 10
-dps mu=nan lambda=1>
+dps mu=nan>
 END
 diff -u "$tmp/want" "$tmp/got" || { echo "FAIL: the REPL session differs"; exit 1; }
 echo "ok: errors and Ctrl-C in the REPL leave the session and x intact"

@@ -1,8 +1,7 @@
 #!/bin/sh
 # dps -i FILE (as python -i): the script runs, then the REPL goes on with
 # its variables and functions, also after an error in it; the prompt shows
-# mu and lambda when they are not the defaults (1 and 1) and the banner
-# always; quit in the script still quits; without a terminal the
+# mu or lambda when it is not the default 1, the banner both always; quit in the script still quits; without a terminal the
 # statements come from standard input.
 . "${DPS_SRCDIR:-$(dirname "$0")/../..}/tests/tui/lib.sh"
 cat >"$tmp/work/setup.dps" <<'EOF'
@@ -23,7 +22,7 @@ pane() {
 pane '-i setup.dps'
 wait_line 'setup done'
 wait_for 'normal modes of a double pendulum, mu = 1, lambda = 1.333.'
-wait_line 'dps mu=1 lambda=1.333>'
+wait_line 'dps lambda=1.333>'
 type_text 'print twice(t.omega[2])'
 keys Enter
 wait_line '4.24264068712'
@@ -32,7 +31,7 @@ keys Enter
 wait_line 'dps>'
 type_text 'mu = 0.5'
 keys Enter
-wait_line 'dps mu=0.5 lambda=1>'
+wait_line 'dps mu=0.5>'
 keys C-d
 wait_for '[dps exited 0]'
 

@@ -16,6 +16,7 @@ TUI_TESTS = \
 	tests/tui/progress.sh \
 	tests/tui/help.sh \
 	tests/tui/interactive.sh \
+	tests/tui/readme-session.sh \
 	tests/tui/plot-interrupt.sh \
 	tests/tui/table.sh \
 	tests/tui/pipe.sh \

@@ -1,7 +1,8 @@
 /* export_test.c: TSV and gnuplot files from the fixture plots: written
  * atomically (no temporary left, a failed write leaves nothing), TSV rows
  * as expected, and, when gnuplot is installed, every script renders with
- * exit status 0 and nothing on stderr. */
+ * exit status 0 and nothing on stderr, and the header's commands for a
+ * gnuplot without a window (gnuplot-nox) work as written. */
 #if !defined _XOPEN_SOURCE || _XOPEN_SOURCE < 700  /* mkdtemp */
 #undef _XOPEN_SOURCE
 #define _XOPEN_SOURCE 700
@@ -65,6 +66,40 @@ static void check_gnuplot(const char *dir, const char *gp)
 		unlink(err);
 }
 
+/* The header's advice for Debian's gnuplot-nox (no window terminal)
+ * works as written: each command is in the header word for word, and run
+ * on the script (FILE) in dir it exits 0, says nothing on stderr, and the
+ * PNG is written. */
+static void check_header_advice(const char *dir, const char *gp)
+{
+	static const char *const advice[] = {
+		"gnuplot -e \"set term dumb\" FILE",
+		"gnuplot -e \"set term pngcairo; set output 'fig.png'\" FILE",
+	};
+	char head[1024] = "";
+	FILE *f = fopen(gp, "r");
+	size_t n = f ? fread(head, 1, sizeof head - 1, f) : 0;
+	head[n] = '\0';
+	if (f)
+		fclose(f);
+	for (size_t k = 0; k < sizeof advice / sizeof advice[0]; k++) {
+		CHECK(strstr(head, advice[k]) != NULL, "the header does not say: %s", advice[k]);
+		char cmd[1400], err[600];
+		snprintf(err, sizeof err, "%s/advice.err", dir);
+		snprintf(cmd, sizeof cmd, "cd '%s' && %.*s'%s' >/dev/null 2>'%s'", dir,
+		         (int)(strlen(advice[k]) - strlen("FILE")), advice[k], gp, err);
+		int rc = system(cmd);
+		CHECK(rc == 0 && file_size(err) == 0, "the header's advice failed (status %d, see %s): %s", rc, err,
+		      advice[k]);
+		if (rc == 0 && file_size(err) == 0)
+			unlink(err);
+	}
+	char png[600];
+	snprintf(png, sizeof png, "%s/fig.png", dir);
+	CHECK(file_size(png) > 0, "the header's pngcairo advice wrote no %s", png);
+	unlink(png);
+}
+
 int main(void)
 {
 	char dir[] = "/tmp/dps-export-XXXXXX";
@@ -101,8 +136,10 @@ int main(void)
 	char path[512];
 	snprintf(path, sizeof path, "%s/empty.gp", dir);
 	CHECK(dps_plot_write_gnuplot(&empty, path) == 0, "empty plot");
-	if (gnuplot)
+	if (gnuplot) {
 		check_gnuplot(dir, path);
+		check_header_advice(dir, path);
+	}
 	unlink(path);
 
 	/* An unwritable place fails and leaves nothing. */
