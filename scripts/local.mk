@@ -1,5 +1,5 @@
 # scripts: the analyses, installed under $(pkgdatadir) as the tree holds them
-# (paper.dps, tour.dps, paper/, beyond/), where dps finds them by name from
+# (paper.dps, tour.dps, paper/, beyond/, lab/), where dps finds them by name from
 # any directory (src/lang/scriptpath.h).  A new script, or a new folder with
 # its own dir variable, is listed here: tests/install/listed.sh fails on a
 # .dps file of the tree that is not installed.
@@ -22,4 +22,7 @@ dist_beyond_DATA = \
 	scripts/beyond/lyapunov-paper.dps \
 	scripts/beyond/nnmcont-paper.dps \
 	scripts/beyond/resonance-mu1-lambda05.dps
-DPS_SCRIPTS_INSTALLED = $(dist_pkgdata_DATA) $(dist_paper_DATA) $(dist_beyond_DATA)
+labdir = $(pkgdatadir)/lab
+dist_lab_DATA = \
+	scripts/lab/normal-modes.dps
+DPS_SCRIPTS_INSTALLED = $(dist_pkgdata_DATA) $(dist_paper_DATA) $(dist_beyond_DATA) $(dist_lab_DATA)

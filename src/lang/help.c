@@ -55,6 +55,14 @@ static const struct {
 	 "  mu, lambda: 1e-3 to 1e3 (where the model is verified)\n"
 	 "  starting angles: |phi0|, |psi0| <= 1000 rad   starting velocities: <= 1000\n"
 	 "Division by zero follows IEEE: 1/0 = inf, -1/0 = -inf, 0/0 = nan, x % 0 = nan.\n"},
+	{.name = "lab",
+	 .text = "A lab sheet to work through: dps lab/normal-modes.dps (in the source tree,\n"
+	 "src/dps scripts/lab/normal-modes.dps); dps -i lab/normal-modes.dps stays at the\n"
+	 "prompt afterwards with its variables.  Each step says what to read and to type,\n"
+	 "then checks its numbers with assert:\n"
+	 "  1. mu, lambda and the linear modes, Eqs. 13-20   help variables, help linear\n"
+	 "  2. both NNMs at one amplitude, A1 = 0.3          help fscan, help nnm, help simulate\n"
+	 "  3. a Poincare map going chaotic as E rises       help poincare, help plot\n"},
 	/* read from the disk when asked: DPS_PATH and the installed scripts */
 	{.name = "scripts"},
 };
@@ -135,7 +143,8 @@ static int help_write(FILE *f, const char *topic)
 				if (!b->is_command)
 					fprintf(f, "  %-10s %s\n", b->name, b->summary);
 		fputs("Topics: help language, help variables, help ranges, help tables, help limits,\n"
-		      "help scripts (the scripts dps finds by name); help NAME for any command.\n", f);
+		      "help scripts (the scripts dps finds by name), help lab (a lab sheet to follow);\n"
+		      "help NAME for any command.\n", f);
 		return 0;
 	}
 	const dps_builtin *b = dps_builtin_find(topic);

@@ -1,9 +1,11 @@
 # tests/paper: every script under scripts/ runs in batch with its assertions,
 # and the documentation is checked against the program: the man page's
-# examples run, `help` and the man page agree, --version matches configure.ac.
+# examples run, `help` and the man page agree, --version matches configure.ac,
+# the lab sheet can be followed from help (its typed lines run).
 PAPER_TESTS = \
 	tests/paper/scripts.sh \
 	tests/paper/man-examples.sh \
+	tests/paper/lab.sh \
 	tests/paper/help-man.sh \
 	tests/paper/version.sh
 TESTS += $(PAPER_TESTS)

@@ -6,10 +6,7 @@
 # it is when stdout is not a terminal.
 . "${DPS_SRCDIR:-$(dirname "$0")/../..}/tests/tui/lib.sh"
 session() {
-	tm kill-session -t dps >/dev/null 2>&1
-	tm new-session -d -s dps -x 80 -y 24 -c "$tmp/work" \
-		"env -u PAGER TERM=tmux-256color LANG=C.UTF-8 HOME='$tmp/home' DPS_HISTFILE='$hist' $1 '$dps' -q; echo \"[dps exited \$?]\"; sleep 60" ||
-		fail "cannot start tmux"
+	pane 80 24 "env -u PAGER TERM=tmux-256color LANG=C.UTF-8 HOME='$tmp/home' DPS_HISTFILE='$hist' $1 '$dps' -q; echo \"[dps exited \$?]\"; sleep 60"
 	wait_line 'dps>'
 }
 # the lines after the last "dps> $1" up to the next prompt, as words

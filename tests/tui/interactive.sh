@@ -12,14 +12,11 @@ print "setup done"
 EOF
 printf 'x = 7\ny = no_such_name\nprint "not reached"\n' >"$tmp/work/broken.dps"
 printf 'quit 3\n' >"$tmp/work/quits.dps"
-pane() {
-	tm kill-session -t dps >/dev/null 2>&1
-	tm new-session -d -s dps -x 100 -y 30 -c "$tmp/work" \
-		"env TERM=tmux-256color LANG=C.UTF-8 HOME='$tmp/home' DPS_HISTFILE='$hist' '$dps' $1; echo \"[dps exited \$?]\"; sleep 60" ||
-		fail "cannot start tmux"
+run() {
+	pane 100 30 "env TERM=tmux-256color LANG=C.UTF-8 HOME='$tmp/home' DPS_HISTFILE='$hist' '$dps' $1; echo \"[dps exited \$?]\"; sleep 60"
 }
 
-pane '-i setup.dps'
+run '-i setup.dps'
 wait_line 'setup done'
 wait_for 'normal modes of a double pendulum, mu = 1, lambda = 1.333.'
 wait_line 'dps lambda=1.333>'
@@ -36,7 +33,7 @@ keys C-d
 wait_for '[dps exited 0]'
 
 # an error in the script: said, and the REPL has what ran before it
-pane '-q -i broken.dps'
+run '-q -i broken.dps'
 wait_for "broken.dps:2:5: error:"
 wait_line 'dps>'
 screen | grep -qx 'not reached' && fail "the script went on after its error"
@@ -47,7 +44,7 @@ keys C-d
 wait_for '[dps exited 0]'
 
 # quit in the script: no REPL
-pane '-i quits.dps'
+run '-i quits.dps'
 wait_for '[dps exited 3]'
 screen | grep -qF 'dps>' && fail "quit in the script still opened the REPL"
 

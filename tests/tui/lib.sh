@@ -28,6 +28,20 @@ fail() {
 	exit 1
 }
 
+# pane W H COMMAND: the session "dps", a W x H pane in $tmp/work running
+# COMMAND (any session before it ended).  A new tmux server now and then
+# exits at once while others start beside it (make -j2 check: "server
+# exited unexpectedly"): tried up to three times.
+pane() {
+	tm kill-session -t dps >/dev/null 2>&1
+	_tries=0
+	until tm new-session -d -s dps -x "$1" -y "$2" -c "$tmp/work" "$3"; do
+		_tries=$((_tries + 1))
+		[ $_tries -lt 3 ] || fail "cannot start tmux"
+		sleep 0.5
+	done
+}
+
 # start [VAR=value ...]: run dps -q in the pane, in $tmp/work, with the
 # variables given; when dps ends the pane shows "[dps exited N]" and stays.
 # $dps_pid is dps's process id.
@@ -45,26 +59,22 @@ start() {
 		echo 'echo "[dps exited $?]"'
 		echo 'exec sleep 60'
 	} >"$tmp/run.sh"
-	# a new tmux server now and then exits at once while others start
-	# beside it (make -j2 check: "server exited unexpectedly"); try again
-	tries=0
-	until tm new-session -d -s dps -x 100 -y 30 -c "$tmp/work" "sh '$tmp/run.sh'"; do
-		tries=$((tries + 1))
-		[ $tries -lt 3 ] || fail "cannot start tmux"
-		sleep 0.5
-	done
+	pane 100 30 "sh '$tmp/run.sh'"
 	wait_line 'dps>'
 	dps_pid=$(cat "$tmp/pid")
+}
+
+# shell_pane: an interactive bash in the pane (job control), at its prompt
+shell_pane() {
+	pane 100 30 "env -u LC_ALL TERM=tmux-256color LANG=C.UTF-8 HOME='$tmp/home' DPS_HISTFILE='$hist' PS1='sh$ ' bash --norc --noprofile -i"
+	wait_line 'sh$'
 }
 
 # start_shell [DPS ARGS]: an interactive bash in the pane (job control, for
 # Ctrl-Z and fg) that runs dps -q ARGS; skips (77) without bash.
 start_shell() {
 	command -v bash >/dev/null 2>&1 || { echo "SKIP: no bash for job control"; exit 77; }
-	tm new-session -d -s dps -x 100 -y 30 -c "$tmp/work" \
-		"env -u LC_ALL TERM=tmux-256color LANG=C.UTF-8 HOME='$tmp/home' DPS_HISTFILE='$hist' PS1='sh$ ' bash --norc --noprofile -i" ||
-		fail "cannot start tmux"
-	wait_line 'sh$'
+	shell_pane
 	type_text "'$dps' -q $*"
 	keys Enter
 	wait_line 'dps>'

@@ -27,10 +27,7 @@ keys C-d
 wait_for '[dps exited 0]'
 
 # batch (-e): the same, and status 130
-tm kill-session -t dps >/dev/null 2>&1
-tm new-session -d -s dps -x 80 -y 24 -c "$tmp/work" \
-	"env TERM=tmux-256color LANG=C.UTF-8 DPS_THREADS=1 '$dps' -e '$section'; echo \"[dps exited \$?]\"; sleep 60" ||
-	fail "cannot start tmux"
+pane 80 24 "env TERM=tmux-256color LANG=C.UTF-8 DPS_THREADS=1 '$dps' -e '$section'; echo \"[dps exited \$?]\"; sleep 60"
 wait_for '/100000' 10
 keys C-c
 wait_line '<eval>:1:1: error: poincare: interrupted' 5
@@ -38,10 +35,7 @@ wait_for '[dps exited 130]'
 screen | grep -qF '/100000' && fail "the bar is still on the screen after Ctrl-C in batch"
 
 # stderr in a pipe or a file: no bar, whatever the terminal
-tm kill-session -t dps >/dev/null 2>&1
-tm new-session -d -s dps -x 80 -y 24 -c "$tmp/work" \
-	"env TERM=tmux-256color LANG=C.UTF-8 DPS_THREADS=1 '$dps' -e 'poincare E=-0.8 psi0=0:0.05:0.2 crossings=3000' 2>'$tmp/err' | tail -1; echo \"[dps exited \$?]\"; sleep 60" ||
-	fail "cannot start tmux"
+pane 80 24 "env TERM=tmux-256color LANG=C.UTF-8 DPS_THREADS=1 '$dps' -e 'poincare E=-0.8 psi0=0:0.05:0.2 crossings=3000' 2>'$tmp/err' | tail -1; echo \"[dps exited \$?]\"; sleep 60"
 wait_for '[dps exited 0]' 30
 [ -s "$tmp/err" ] && fail "stderr in a file got: $(od -c "$tmp/err" | head -3)"
 echo "progress bar tests passed"

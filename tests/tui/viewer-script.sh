@@ -9,10 +9,7 @@
 . "${DPS_SRCDIR:-$(dirname "$0")/../..}/tests/tui/lib.sh"
 command -v bash >/dev/null 2>&1 || { echo "SKIP: no bash for job control"; exit 77; }
 viewer='h help  q back'
-tm new-session -d -s dps -x 100 -y 30 -c "$tmp/work" \
-	"env -u LC_ALL TERM=tmux-256color LANG=C.UTF-8 HOME='$tmp/home' DPS_HISTFILE='$hist' PS1='sh$ ' bash --norc --noprofile -i" ||
-	fail "cannot start tmux"
-wait_line 'sh$'
+shell_pane
 type_text "'$dps' '$DPS_SRCDIR/scripts/paper.dps'"
 keys Enter
 wait_for 'Fig. 2b' 20
