@@ -102,16 +102,18 @@ static int run_text(dps_interp *in, const char *name, const char *path, const ch
 	return rc;
 }
 
-static int run_file(dps_interp *in, const char *name)
+/* *unread is set when the file could not be read at all. */
+static int run_file(dps_interp *in, const char *name, int *unread)
 {
 	char *text;
 	size_t len;
 	char path[4096], why[1400];
 	if (strcmp(name, "-") == 0)
-		return run_file(in, "/dev/stdin");
+		return run_file(in, "/dev/stdin", unread);
 	if (dps_script_find(NULL, name, path, sizeof path, why, sizeof why)
 	    || dps_read_file(path, &text, &len, why, sizeof why)) {
 		fprintf(stderr, "dps: cannot read '%s': %s\n", name, why);
+		*unread = 1;
 		return dps_interrupt_flag ? EXIT_INTERRUPTED : EXIT_ERROR;
 	}
 	int rc = run_text(in, path, path, text, len);
@@ -304,11 +306,13 @@ int main(int argc, char **argv)
 	int rc = EXIT_OK;
 	for (int i = 0; i < nevals && rc == EXIT_OK && !in->quit; i++)
 		rc = run_text(in, "<eval>", NULL, evals[i], strlen(evals[i]));
+	int unread = 0;
 	if (rc == EXIT_OK && !in->quit && file)
-		rc = run_file(in, file);
+		rc = run_file(in, file, &unread);
 	/* -i as python -i: the statements read next see what the script made,
-	 * also after it failed or was interrupted; quit in it still quits */
-	if (interactive && !in->quit && !session_hangup) {
+	 * also after it failed or was interrupted; quit in it still quits, and
+	 * a script that cannot be read (a typo in its name) is no session */
+	if (interactive && !in->quit && !session_hangup && !unread) {
 		session_interrupt_reset();
 		rc = EXIT_OK;
 	}

@@ -367,14 +367,16 @@ static int parse_typed(pending *p, const char *line, dps_source **src, dps_progr
 
 /* A rod ratio as the prompt and banner show it: 4 digits (a reminder of
  * what the next command computes for, not the value), "?" when it is not
- * a number. */
-static void rod_text(dps_interp *in, const char *name, char *buf, size_t size)
+ * a number; 0 when it is exactly the default, 1. */
+static int rod_text(dps_interp *in, const char *name, char *buf, size_t size)
 {
 	value v;
-	if (dps_get_var(in, name, &v) == 0 && v.kind == V_NUM)
-		snprintf(buf, size, "%.4g", v.num);
-	else
+	if (dps_get_var(in, name, &v) != 0 || v.kind != V_NUM) {
 		snprintf(buf, size, "?");
+		return 1;
+	}
+	snprintf(buf, size, "%.4g", v.num);
+	return v.num != 1;
 }
 
 /* "dps> ", with each rod ratio that is not its default 1 (the paper's
@@ -382,9 +384,8 @@ static void rod_text(dps_interp *in, const char *name, char *buf, size_t size)
 static void make_prompt(dps_interp *in, char *buf, size_t size)
 {
 	char mu[32], lambda[32];
-	rod_text(in, "mu", mu, sizeof mu);
-	rod_text(in, "lambda", lambda, sizeof lambda);
-	int show_mu = strcmp(mu, "1") != 0, show_lambda = strcmp(lambda, "1") != 0;
+	int show_mu = rod_text(in, "mu", mu, sizeof mu);
+	int show_lambda = rod_text(in, "lambda", lambda, sizeof lambda);
 	snprintf(buf, size, "dps%s%s%s%s> ", show_mu ? " mu=" : "", show_mu ? mu : "",
 	         show_lambda ? " lambda=" : "", show_lambda ? lambda : "");
 }

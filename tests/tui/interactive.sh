@@ -1,8 +1,9 @@
 #!/bin/sh
 # dps -i FILE (as python -i): the script runs, then the REPL goes on with
 # its variables and functions, also after an error in it; the prompt shows
-# mu or lambda when it is not the default 1, the banner both always; quit in the script still quits; without a terminal the
-# statements come from standard input.
+# mu or lambda when it is not the default 1, the banner both always; quit
+# in the script still quits, a script that cannot be read opens no
+# session; without a terminal the statements come from standard input.
 . "${DPS_SRCDIR:-$(dirname "$0")/../..}/tests/tui/lib.sh"
 cat >"$tmp/work/setup.dps" <<'EOF'
 lambda = 4/3
@@ -52,4 +53,9 @@ screen | grep -qF 'dps>' && fail "quit in the script still opened the REPL"
 out=$(printf 'print twice(21)\n' | "$dps" -i "$tmp/work/setup.dps" 2>&1)
 [ "$out" = "setup done
 42" ] || fail "dps -i with standard input a pipe printed: $out"
+# a script that cannot be read: said, no session (exit 1)
+out=$(printf 'print 1\n' | "$dps" -i "$tmp/work/missing.dps" 2>&1)
+rc=$?
+[ $rc = 1 ] && [ "$out" = "dps: cannot read '$tmp/work/missing.dps': No such file or directory" ] ||
+	fail "dps -i with a missing script: status $rc, printed: $out"
 echo "dps -i tests passed"
