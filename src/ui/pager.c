@@ -58,6 +58,8 @@ static void wrap_line(FILE *out, const char *s, size_t n, int width, size_t *lin
 		return;
 	}
 	size_t indent = hanging_indent(s, n, width);
+	if (indent > (size_t)width / 2)
+		indent = 0;   /* a line indented past the middle: continued at the margin */
 	size_t lead = strspn(s, " ");
 	size_t pos = 0;
 	for (int first = 1; pos < n; first = 0) {
