@@ -141,10 +141,14 @@ static void put_blank(FILE *f, const char *s, size_t n)
 	}
 }
 
+void (*dps_diag_before)(void);
+
 /* "FILE:LINE:COL: KIND: MSG" (or "dps: KIND: MSG" without a source); the
  * file's name is shown escaped, as anything else from outside. */
 static void print_head(FILE *f, const dps_loc *loc, const char *kind, const char *msg)
 {
+	if (dps_diag_before)
+		dps_diag_before();
 	if (loc->src) {
 		put_shown(f, loc->src->name, strlen(loc->src->name));
 		fprintf(f, ":%d:%d: %s: %s\n", loc->line, loc->col, kind, msg);

@@ -1,6 +1,7 @@
 /* help.c: `help` and `help NAME`, generated from the built-in table and a
  * few topics about the language itself. */
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "lang/command.h"
@@ -65,6 +66,14 @@ static const struct {
 	 "  mu, lambda: 1e-3 to 1e3 (where the model is verified)\n"
 	 "  starting angles: |phi0|, |psi0| <= 1000 rad   starting velocities: <= 1000\n"
 	 "Division by zero follows IEEE: 1/0 = inf, -1/0 = -inf, 0/0 = nan, x % 0 = nan.\n"},
+	{.name = "lab",
+	 .text = "A lab sheet to work through: dps lab/normal-modes.dps (in the source tree,\n"
+	 "src/dps scripts/lab/normal-modes.dps); dps -i lab/normal-modes.dps stays at the\n"
+	 "prompt afterwards with its variables.  Each step says what to read and to type,\n"
+	 "then checks its numbers with assert:\n"
+	 "  1. mu, lambda and the linear modes, Eqs. 13-20   help variables, help linear\n"
+	 "  2. both NNMs at one amplitude, A1 = 0.3          help fscan, help nnm, help simulate\n"
+	 "  3. a Poincare map going chaotic as E rises       help poincare, help plot\n"},
 	/* read from the disk when asked: DPS_PATH and the installed scripts */
 	{.name = "scripts"},
 };
@@ -128,7 +137,9 @@ static void builtin_help(FILE *f, const dps_builtin *b)
 		fprintf(f, "example: %s\n", b->example);
 }
 
-int dps_help(FILE *f, const char *topic)
+int (*dps_help_show)(FILE *f, const char *text, size_t len);
+
+static int help_write(FILE *f, const char *topic)
 {
 	if (!topic) {
 		fputs("Analysis commands (as a statement `nnm mode=1 A1=0.1:0.1:0.5` prints the table;\n"
@@ -143,7 +154,8 @@ int dps_help(FILE *f, const char *topic)
 				if (!b->is_command)
 					fprintf(f, "  %-10s %s\n", b->name, b->summary);
 		fputs("Topics: help language, help variables, help ranges, help tables, help limits,\n"
-		      "help scripts (the scripts dps finds by name); help NAME for any command.\n", f);
+		      "help scripts (the scripts dps finds by name), help lab (a lab sheet to follow);\n"
+		      "help NAME for any command.\n", f);
 		return 0;
 	}
 	const dps_builtin *b = dps_builtin_find(topic);
@@ -194,6 +206,27 @@ const char *dps_help_suggest(const char *topic, char *buf, size_t n)
 	else if (n)
 		buf[0] = '\0';
 	return buf;
+}
+
+/* The whole text first, when the ui shows it its own way. */
+int dps_help(FILE *f, const char *topic)
+{
+	if (!dps_help_show)
+		return help_write(f, topic);
+	char *text = NULL;
+	size_t len = 0;
+	FILE *m = open_memstream(&text, &len);
+	if (!m)
+		return help_write(f, topic);
+	int rc = help_write(m, topic);
+	if (fclose(m) != 0) {
+		free(text);
+		return help_write(f, topic);
+	}
+	if (rc == 0)
+		dps_help_show(f, text, len);
+	free(text);
+	return rc;
 }
 
 /* For completion: every help topic name in turn (NULL at the end). */

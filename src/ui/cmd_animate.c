@@ -158,8 +158,6 @@ int cmd_animate(dps_call *c, value *out)
 		dps_view_opts vo = {"dps-anim", &dps_interrupt_flag};
 		fflush(stdout);
 		dps_view_status st = dps_view_animate(anim_frame, &a, nframes, fps, &vo);
-		if (st == DPS_VIEW_INTERRUPTED)
-			dps_interrupt_flag = 0;
 		if (st == DPS_VIEW_ENOMEM)
 			rc = call_error(c, -1, "out of memory");
 		if (st != DPS_VIEW_NOTERM)

@@ -1,4 +1,4 @@
-# src/ui: the program: main, REPL, completion, session (signals, progress),
+# src/ui: the program: main, REPL, completion, session (signals), progress,
 # the plot commands.
 bin_PROGRAMS += src/dps
 src_dps_SOURCES = \
@@ -6,6 +6,8 @@ src_dps_SOURCES = \
 	src/ui/repl.c src/ui/repl.h \
 	src/ui/complete.c src/ui/complete.h \
 	src/ui/session.c src/ui/session.h \
+	src/ui/progress.c src/ui/progress.h \
+	src/ui/pager.c src/ui/pager.h \
 	$(PLOT_COMMAND_SOURCES)
 # the plot commands and the plot pieces as language values (the fuzz
 # harness builds them too)

@@ -12,11 +12,14 @@
 #include "config.h"
 #include "core/dps_core.h"
 #include "lang/escape.h"
+#include "lang/help.h"
 #include "lang/interp.h"
 #include "lang/names.h"
 #include "lang/readfile.h"
 #include "lang/scriptpath.h"
+#include "ui/pager.h"
 #include "ui/plot_table.h"
+#include "ui/progress.h"
 #include "ui/repl.h"
 #include "ui/session.h"
 
@@ -41,6 +44,8 @@ static void usage(FILE *f)
 	      "      --no-warnings       do not show warnings (they go to stderr by default)\n"
 	      "      --strict            make every warning an error (exit status 1)\n"
 	      "      --warnings          accepted and ignored (warnings are shown by default)\n"
+	      "  -i, --interactive       after the -e statements and FILE, stay in the REPL\n"
+	      "                          with their variables (even after an error)\n"
 	      "  -q, --quiet             no banner in the REPL\n"
 	      "      --list-scripts      list the scripts found by name from any directory\n"
 	      "  -h, --help              show this help and exit\n"
@@ -86,7 +91,9 @@ static int run_text(dps_interp *in, const char *name, const char *path, const ch
 		return EXIT_ERROR;
 	}
 	int rc = EXIT_OK;
-	if (dps_run_source(in, src)) {
+	int failed = dps_run_source(in, src);
+	progress_clear();   /* a run that stopped part way leaves no bar behind */
+	if (failed) {
 		fflush(stdout);
 		dps_error_print(stderr, &in->err);
 		rc = in->err.interrupted ? EXIT_INTERRUPTED : EXIT_ERROR;
@@ -95,19 +102,21 @@ static int run_text(dps_interp *in, const char *name, const char *path, const ch
 	return rc;
 }
 
-static int run_file(dps_interp *in, const char *name)
+/* *unread is set when the file could not be read at all. */
+static int run_file(dps_interp *in, const char *name, int *unread)
 {
 	char *text;
 	size_t len;
 	char path[4096], why[1400];
 	if (strcmp(name, "-") == 0)
-		return run_file(in, "/dev/stdin");
+		return run_file(in, "/dev/stdin", unread);
 	if (dps_script_find(NULL, name, path, sizeof path, why, sizeof why)
 	    || dps_read_file(path, &text, &len, why, sizeof why)) {
 		char shown[1024], why_shown[1600];   /* a name from the command line is shown escaped */
 		dps_escape(shown, sizeof shown, name, strlen(name));
 		dps_escape(why_shown, sizeof why_shown, why, strlen(why));
 		fprintf(stderr, "dps: cannot read '%s': %s\n", shown, why_shown);
+		*unread = 1;
 		return dps_interrupt_flag ? EXIT_INTERRUPTED : EXIT_ERROR;
 	}
 	int rc = run_text(in, path, path, text, len);
@@ -208,6 +217,7 @@ int main(int argc, char **argv)
 		{"no-warnings", no_argument, NULL, 'W'},
 		{"strict", no_argument, NULL, 'S'},
 		{"quiet", no_argument, NULL, 'q'},
+		{"interactive", no_argument, NULL, 'i'},
 		{"list-scripts", no_argument, NULL, 'L'},
 		{"list-names", no_argument, NULL, 'N'},    /* for tools: not in --help */
 		{"list-params", no_argument, NULL, 'P'},   /* for the man page test: not in --help */
@@ -216,7 +226,7 @@ int main(int argc, char **argv)
 		{NULL, 0, NULL, 0},
 	};
 	const char **evals = calloc((size_t)argc, sizeof *evals);
-	int nevals = 0, tsv = 0, quiet = 0, list_names = 0, list_params = 0;
+	int nevals = 0, tsv = 0, quiet = 0, interactive = 0, list_names = 0, list_params = 0;
 	dps_warn_mode warnings = DPS_WARN_SHOW;   /* the last of --no-warnings, --strict */
 	dps_plot_mode plot = PLOT_AUTO;
 	if (!evals)
@@ -225,7 +235,7 @@ int main(int argc, char **argv)
 	opterr = 0;   /* our messages name the program "dps", whatever argv[0] is */
 	/* '+': stop at the first non-option, the script; its arguments are its own;
 	 * ':': a missing option argument is told apart from an unknown option */
-	while ((c = getopt_long(argc, argv, "+:e:qhV", longopts, NULL)) != -1) {
+	while ((c = getopt_long(argc, argv, "+:e:iqhV", longopts, NULL)) != -1) {
 		switch (c) {
 		case 'e': evals[nevals++] = optarg; break;
 		case 't': tsv = 1; break;
@@ -233,6 +243,7 @@ int main(int argc, char **argv)
 		case 'W': warnings = DPS_WARN_SILENT; break;
 		case 'S': warnings = DPS_WARN_ERROR; break;
 		case 'q': quiet = 1; break;
+		case 'i': interactive = 1; break;
 		case 'N': list_names = 1; break;
 		case 'P': list_params = 1; break;
 		case 'L':
@@ -291,17 +302,27 @@ int main(int argc, char **argv)
 	}
 	if (tsv)
 		in->text = stderr;   /* stdout carries nothing but the tables */
-	session_begin(in, EXIT_INTERRUPTED);
+	session_begin(EXIT_INTERRUPTED);
+	progress_begin(in);
+	dps_help_show = pager_show;   /* help on a terminal: wrapped, paged */
 
 	int rc = EXIT_OK;
 	for (int i = 0; i < nevals && rc == EXIT_OK && !in->quit; i++)
 		rc = run_text(in, "<eval>", NULL, evals[i], strlen(evals[i]));
-	if (rc == EXIT_OK && !in->quit) {
-		if (file)
-			rc = run_file(in, file);
-		else if (nevals == 0 && isatty(STDIN_FILENO))
+	int unread = 0;
+	if (rc == EXIT_OK && !in->quit && file)
+		rc = run_file(in, file, &unread);
+	/* -i as python -i: the statements read next see what the script made,
+	 * also after it failed or was interrupted; quit in it still quits, and
+	 * a script that cannot be read (a typo in its name) is no session */
+	if (interactive && !in->quit && !session_hangup && !unread) {
+		session_interrupt_reset();
+		rc = EXIT_OK;
+	}
+	if (rc == EXIT_OK && !in->quit && !session_hangup && ((nevals == 0 && !file) || interactive)) {
+		if (isatty(STDIN_FILENO))
 			repl_run(in, quiet);
-		else if (nevals == 0)
+		else
 			rc = run_stdin(in);
 	}
 	if (rc == EXIT_OK && in->quit)
@@ -310,7 +331,7 @@ int main(int argc, char **argv)
 		rc = EXIT_SIGNAL + session_hangup;   /* as if the signal had ended us */
 	if (stdout_close_error() && rc == EXIT_OK)
 		rc = EXIT_ERROR;
-	session_end(in);
+	progress_clear();
 	dps_interp_free(in);
 	dps_sources_collect();
 	free(evals);

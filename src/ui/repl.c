@@ -18,14 +18,15 @@
 #include "config.h"
 #include "lang/command.h"
 #include "lang/escape.h"
+#include "lang/interp.h"
 #include "lang/lex.h"
 #include "ui/complete.h"
 #include "ui/jobctl.h"
+#include "ui/progress.h"
 #include "ui/repl.h"
 #include "ui/session.h"
 
 #define HISTORY_MAX 1000
-#define PROMPT "dps> "
 #define PROMPT2 "...> "
 
 static char histfile[4096];
@@ -364,6 +365,31 @@ static int parse_typed(pending *p, const char *line, dps_source **src, dps_progr
 	return 0;
 }
 
+/* A rod ratio as the prompt and banner show it: 4 digits (a reminder of
+ * what the next command computes for, not the value), "?" when it is not
+ * a number; 0 when it is exactly the default, 1. */
+static int rod_text(dps_interp *in, const char *name, char *buf, size_t size)
+{
+	value v;
+	if (dps_get_var(in, name, &v) != 0 || v.kind != V_NUM) {
+		snprintf(buf, size, "?");
+		return 1;
+	}
+	snprintf(buf, size, "%.4g", v.num);
+	return v.num != 1;
+}
+
+/* "dps> ", with each rod ratio that is not its default 1 (the paper's
+ * first rods): "dps lambda=1.333> ", "dps mu=0.5 lambda=2> ". */
+static void make_prompt(dps_interp *in, char *buf, size_t size)
+{
+	char mu[32], lambda[32];
+	int show_mu = rod_text(in, "mu", mu, sizeof mu);
+	int show_lambda = rod_text(in, "lambda", lambda, sizeof lambda);
+	snprintf(buf, size, "dps%s%s%s%s> ", show_mu ? " mu=" : "", show_mu ? mu : "",
+	         show_lambda ? " lambda=" : "", show_lambda ? lambda : "");
+}
+
 static int blank(const char *s)
 {
 	return s[strspn(s, " \t\r\n")] == '\0';
@@ -379,13 +405,18 @@ void repl_run(dps_interp *in, int quiet)
 	complete_install(in);
 	history_quiet = in->warnings == DPS_WARN_SILENT;
 	history_open();
-	if (!quiet)
-		printf("%s: normal modes of a double pendulum.  Type help for the commands, quit to leave.\n",
-		       PACKAGE_STRING);
+	if (!quiet) {
+		char mu[32], lambda[32];
+		rod_text(in, "mu", mu, sizeof mu);
+		rod_text(in, "lambda", lambda, sizeof lambda);
+		printf("%s: normal modes of a double pendulum, mu = %s, lambda = %s.\n"
+		       "Type help for the commands, quit to leave.\n", PACKAGE_STRING, mu, lambda);
+	}
 	pending stmt = {0};
 	for (;;) {
-		char *line = NULL;
-		int r = read_line(stmt.len ? PROMPT2 : PROMPT, &line);
+		char *line = NULL, prompt[96];
+		make_prompt(in, prompt, sizeof prompt);
+		int r = read_line(stmt.len ? PROMPT2 : prompt, &line);
 		if (r == READ_HANGUP)
 			break;
 		if (r == READ_INTERRUPT) {
@@ -422,8 +453,9 @@ void repl_run(dps_interp *in, int quiet)
 		session_interrupt_reset();
 		if (!prog)
 			in->err = syntax;
-		if (!prog || dps_program_run(in, prog)) {
-			session_progress_clear();
+		int failed = !prog || dps_program_run(in, prog);
+		progress_clear();   /* a command that stopped part way leaves no bar behind */
+		if (failed) {
 			fflush(stdout);
 			dps_error_print(stderr, &in->err);
 		}

@@ -80,12 +80,10 @@ int plot_show(dps_call *c, const dps_plot *p, double w_opt, double h_opt)
 		dps_view_opts vo = {"dps-plot", &dps_interrupt_flag};
 		fflush(stdout);
 		dps_view_status st = dps_view_plot(p, &vo);
-		if (st == DPS_VIEW_OK)
+		/* Ctrl-C in the viewer raised the interrupt flag (viewer.h): the
+		 * statement and the script stop, as after Ctrl-C anywhere else */
+		if (st == DPS_VIEW_OK || st == DPS_VIEW_INTERRUPTED)
 			return 0;
-		if (st == DPS_VIEW_INTERRUPTED) {
-			dps_interrupt_flag = 0;   /* Ctrl-C in the viewer only leaves it */
-			return 0;
-		}
 		if (st == DPS_VIEW_ENOMEM)
 			return call_error(c, -1, "out of memory");
 	}

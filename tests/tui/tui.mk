@@ -12,6 +12,11 @@ TUI_TESTS = \
 	tests/tui/paste.sh \
 	tests/tui/stop.sh \
 	tests/tui/viewer-stop.sh \
+	tests/tui/viewer-script.sh \
+	tests/tui/progress.sh \
+	tests/tui/help.sh \
+	tests/tui/interactive.sh \
+	tests/tui/readme-session.sh \
 	tests/tui/plot-interrupt.sh \
 	tests/tui/table.sh \
 	tests/tui/pipe.sh \
