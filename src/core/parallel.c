@@ -81,10 +81,14 @@ static void *queue_work(void *arg)
 			break;
 		dps_control wctl = {.interrupt = q->ctl ? q->ctl->interrupt : NULL,
 		                    .integrator = q->ctl ? q->ctl->integrator : 0, .threads = 1};
+		const size_t before = wk->rows->nrows;
 		dps_status st = run_item(wk, i, &wctl);
 		wk->evals += wctl.rhs_evals;
 		pthread_mutex_lock(&q->mu);
 		size_t done = ++q->done;
+		if (st == DPS_OK && q->job->done
+		    && q->job->done(q->job->done_ud, i, wk->rows->data + before * q->job->ncols, q->count[i]))
+			st = DPS_EINTERRUPTED;
 		if (st != DPS_OK) {
 			q->stop = 1;
 			if (i < q->fail) {

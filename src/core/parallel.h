@@ -34,6 +34,16 @@ typedef struct {
 	 * no progress).  The rows an item appended before it failed are kept. */
 	dps_status (*item)(const void *ud, void *state, size_t i, dps_table *rows, double *info,
 	                   dps_control *wctl);
+	/* May be NULL: told of each item done without failure as it is done,
+	 * one call at a time, in the order the items finish (which depends on
+	 * the schedule: a caller keeps a log of them, a checkpoint, and the
+	 * table's order comes from *out), with its rows (nrows x ncols,
+	 * row-major).  The one place where results leave as they come, for a
+	 * backend of processes too (where the process that gathers calls it).
+	 * Nonzero stops the job as if item i had failed with
+	 * DPS_EINTERRUPTED. */
+	int (*done)(void *done_ud, size_t i, const double *rows, size_t nrows);
+	void *done_ud;
 } dps_rows_job;
 
 /* Run the job's items on the threads ctl asks for (dps_threads_of), handed

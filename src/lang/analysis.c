@@ -4,6 +4,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 
+#include "core/continuation.h"
 #include "lang/analysis.h"
 #include "lang/interp.h"
 
@@ -120,6 +121,18 @@ int analysis_energy_end(dps_call *c, int i, const dps_rods *r, double *Eend)
 		return call_error(c, i, "Eend = %g is outside (Emin, Emax] = (%g, %g] (Eqs. 9-10)", E, lv.Emin,
 		                  lv.Emax);
 	*Eend = E;
+	return 0;
+}
+
+int analysis_cont_steps(dps_call *c, int i, double *ds, size_t *maxsteps)
+{
+	*ds = call_num(c, i);
+	if (!(*ds > 0 && *ds <= DPS_CONT_DS_MAX))
+		return call_error(c, i, "ds must be in (0, %g] (it is %g)", DPS_CONT_DS_MAX, *ds);
+	const double m = call_num(c, i + 1);
+	if (m < 1 || m > ANALYSIS_CONT_STEPS_MAX)
+		return call_error(c, i + 1, "maxsteps must be from 1 to %d (it is %g)", ANALYSIS_CONT_STEPS_MAX, m);
+	*maxsteps = (size_t)m;
 	return 0;
 }
 

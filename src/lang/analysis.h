@@ -35,6 +35,11 @@ int analysis_finish(dps_call *c, dps_status st, const dps_control *ctl, dps_tabl
  * (Eqs. 9-10); NAN when not given (the lower separatrix energy,
  * dps_levels_saddle).  0, or -1 after a located error. */
 int analysis_energy_end(dps_call *c, int i, const dps_rods *r, double *Eend);
+/* Arguments i and i + 1, ds and maxsteps of an NNM family follower
+ * (continuation.h): ds in (0, DPS_CONT_DS_MAX], maxsteps from 1 to
+ * ANALYSIS_CONT_STEPS_MAX.  0, or -1 after a located error. */
+#define ANALYSIS_CONT_STEPS_MAX 100000
+int analysis_cont_steps(dps_call *c, int i, double *ds, size_t *maxsteps);
 /* List argument i (numbers, checked) as a malloc'd array; NULL after an error. */
 double *analysis_doubles(dps_call *c, int i, size_t *n);
 /* Argument i is mode 1 (NNM1, in phase) or 2 (NNM2, out of phase). */

@@ -175,22 +175,40 @@ static int bi_append(dps_call *c, value *out)
 	return 0;
 }
 
-static int bi_linspace(dps_call *c, value *out)
+/* n values from a to b evenly spaced, or (logspace) their powers of 10;
+ * the ends exact. */
+static int spaced(dps_call *c, int logarithmic, value *out)
 {
 	double a = call_num(c, 0), b = call_num(c, 1), n = call_num(c, 2);
 	if (!isfinite(a) || !isfinite(b))
 		return call_error(c, isfinite(a) ? 1 : 0, "needs finite ends");
 	if (n < 1 || n > DPS_MAX_LIST)
 		return call_error(c, 2, "n must be from 1 to %d (it is %g)", DPS_MAX_LIST, n);
+	/* 10^308 is the largest power a double holds, 10^-323 the smallest */
+	if (logarithmic && (fabs(a) > 308 || fabs(b) > 308))
+		return call_error(c, fabs(a) > 308 ? 0 : 1, "the exponents must be within [-308, 308] (10^%g is "
+		                  "beyond the numbers)", fabs(a) > 308 ? a : b);
 	if (dps_charge(c->in, c->loc, n))
 		return -1;
 	value r = value_list((size_t)n);
 	if (!r.o)
 		return call_error(c, -1, "out of memory");
-	for (size_t k = 0; k < (size_t)n; k++)
-		list_push(r, value_num(n == 1 ? a : k + 1 == (size_t)n ? b : a + (b - a) * (double)k / (n - 1)));
+	for (size_t k = 0; k < (size_t)n; k++) {
+		const double x = n == 1 ? a : k + 1 == (size_t)n ? b : a + (b - a) * (double)k / (n - 1);
+		list_push(r, value_num(logarithmic ? pow(10.0, x) : x));
+	}
 	*out = r;
 	return 0;
+}
+
+static int bi_linspace(dps_call *c, value *out)
+{
+	return spaced(c, 0, out);
+}
+
+static int bi_logspace(dps_call *c, value *out)
+{
+	return spaced(c, 1, out);
 }
 
 static int bi_format(dps_call *c, value *out)
@@ -308,6 +326,11 @@ static const dps_param p_linspace[] = {
 	{.name = "b", .type = P_NUM, .help = "last value"},
 	{.name = "n", .type = P_INT, .help = "how many values"},
 };
+static const dps_param p_logspace[] = {
+	{.name = "a", .type = P_NUM, .help = "log10 of the first value, within [-308, 308]"},
+	{.name = "b", .type = P_NUM, .help = "log10 of the last value, within [-308, 308]"},
+	{.name = "n", .type = P_INT, .help = "how many values"},
+};
 static const dps_param p_table[] = {{.name = "t", .type = P_TABLE}};
 static const dps_param p_path[] = {{.name = "file", .type = P_STR, .help = "a TSV file as `save` writes it"}};
 
@@ -343,6 +366,9 @@ const dps_builtin dps_math_builtins[] = {
 	 .summary = "append(list, x): a new list with x at the end"},
 	{.name = "linspace", DPS_PARAMS(p_linspace), .fn = bi_linspace,
 	 .summary = "linspace(a, b, n): n evenly spaced values from a to b"},
+	{.name = "logspace", DPS_PARAMS(p_logspace), .fn = bi_logspace,
+	 .summary = "logspace(a, b, n): n values from 10^a to 10^b, evenly spaced in log10",
+	 .example = "mu = logspace(-1, 1, 5)"},
 	{.name = "format", .arity = DPS_VARIADIC, .fn = bi_format,
 	 .summary = "format(fmt, ...): a string, as printf would print it"},
 	{.name = "str", DPS_PARAMS(p_any), .fn = bi_str, .summary = "str(x): x as text, as print shows it"},

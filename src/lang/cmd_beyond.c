@@ -18,7 +18,6 @@
 /* lyapunov: the grid times tend, in time units integrated (about 0.15 ms
  * each with the default tolerances: 1e6 is a few minutes, interruptible). */
 #define LYAP_WORK_MAX 1e6
-#define CONT_STEPS_MAX 100000
 
 
 static int cmd_floquet(dps_call *c, value *out)
@@ -50,16 +49,8 @@ static int cont_options(dps_call *c, const dps_rods *r, int e, dps_cont_opts *o)
 {
 	if (analysis_mode(c, 0))
 		return -1;
-	*o = (dps_cont_opts){.mode = (int)call_num(c, 0), .by = DPS_CONT_STEPS,
-	                     .ds = call_num(c, e + 1), .maxsteps = (size_t)call_num(c, e + 2)};
-	if (analysis_energy_end(c, e, r, &o->Eend))
-		return -1;
-	if (!(o->ds > 0 && o->ds <= DPS_CONT_DS_MAX))
-		return call_error(c, e + 1, "ds must be in (0, %g] (it is %g)", DPS_CONT_DS_MAX, o->ds);
-	double m = call_num(c, e + 2);
-	if (m < 1 || m > CONT_STEPS_MAX)
-		return call_error(c, e + 2, "maxsteps must be from 1 to %d (it is %g)", CONT_STEPS_MAX, m);
-	return 0;
+	*o = (dps_cont_opts){.mode = (int)call_num(c, 0), .by = DPS_CONT_STEPS};
+	return analysis_energy_end(c, e, r, &o->Eend) || analysis_cont_steps(c, e + 1, &o->ds, &o->maxsteps);
 }
 
 static int cmp_double(const void *a, const void *b)

@@ -8,6 +8,7 @@ const dps_builtin *dps_builtin_groups[DPS_MAX_GROUPS + 1] = {
 	dps_paper_commands,
 	dps_approx_commands,
 	dps_beyond_commands,
+	dps_atlas_commands,
 	dps_math_builtins,
 	NULL,
 };

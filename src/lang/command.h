@@ -109,5 +109,6 @@ extern const dps_builtin dps_math_builtins[];
 extern const dps_builtin dps_paper_commands[];
 extern const dps_builtin dps_approx_commands[];
 extern const dps_builtin dps_beyond_commands[];
+extern const dps_builtin dps_atlas_commands[];
 
 #endif

@@ -25,4 +25,6 @@ src_lang_libdpslang_a_SOURCES = \
 	src/lang/analysis.c src/lang/analysis.h \
 	src/lang/cmd_paper.c \
 	src/lang/cmd_approx.c \
-	src/lang/cmd_beyond.c
+	src/lang/cmd_beyond.c \
+	src/lang/checkpoint.c src/lang/checkpoint.h \
+	src/lang/cmd_atlas.c

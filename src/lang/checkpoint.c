@@ -1,0 +1,249 @@
+/* checkpoint.c: files of rows appended as they are done (checkpoint.h):
+ * opened, checked against the arguments' key, read back, cut to their last
+ * whole line, and appended to one checked write a row. */
+#include <errno.h>
+#include <fcntl.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/file.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "lang/checkpoint.h"
+#include "lang/readfile.h"
+
+struct dps_checkpoint {
+	int fd;
+	size_t ncols;
+	int err;        /* the errno of the first failed append, 0 when none */
+	char *line;     /* room for one row */
+	size_t nline;
+};
+
+uint64_t dps_hash(uint64_t h, const void *p, size_t n)
+{
+	const unsigned char *b = p;
+	for (size_t i = 0; i < n; i++) {
+		h ^= b[i];
+		h *= 1099511628211ull;
+	}
+	return h;
+}
+
+static void describe(char *why, size_t nwhy, int e)
+{
+	if (e == EISDIR)
+		snprintf(why, nwhy, "it is a directory");
+	else if (e == EWOULDBLOCK)
+		snprintf(why, nwhy, "another run is using it");
+	else
+		snprintf(why, nwhy, "%s", strerror(e));
+}
+
+static int write_all(int fd, const char *p, size_t n)
+{
+	while (n > 0) {
+		ssize_t w = write(fd, p, n);
+		if (w < 0 && errno == EINTR)
+			continue;
+		if (w <= 0)
+			return w < 0 ? errno : EIO;
+		p += w;
+		n -= (size_t)w;
+	}
+	return fdatasync(fd) != 0 ? errno : 0;
+}
+
+/* The whole file open on fd, NUL-terminated: 0, or an errno. */
+static int read_all(int fd, char **text, size_t *len)
+{
+	size_t cap = 4096, n = 0;
+	char *t = malloc(cap);
+	while (t) {
+		if (n + 1 == cap) {
+			char *u = cap < DPS_MAX_SOURCE ? realloc(t, cap * 2) : NULL;
+			if (!u)
+				break;
+			t = u;
+			cap *= 2;
+		}
+		ssize_t r = read(fd, t + n, cap - 1 - n);
+		if (r < 0 && errno == EINTR)
+			continue;
+		if (r < 0) {
+			int e = errno;
+			free(t);
+			return e;
+		}
+		if (r == 0) {
+			t[n] = '\0';
+			*text = t;
+			*len = n;
+			return 0;
+		}
+		n += (size_t)r;
+	}
+	free(t);
+	return ENOMEM;
+}
+
+/* The first two lines a file of key has. */
+static char *start_of(uint64_t key, const char *what, size_t ncols, const char *const *names)
+{
+	size_t n = 64 + strlen(what);
+	for (size_t j = 0; j < ncols; j++)
+		n += strlen(names[j]) + 1;
+	char *s = malloc(n);
+	if (!s)
+		return NULL;
+	size_t k = (size_t)snprintf(s, n, "# dps checkpoint %016llx: %s\n", (unsigned long long)key, what);
+	for (size_t j = 0; j < ncols; j++)
+		k += (size_t)snprintf(s + k, n - k, "%s%c", names[j], j + 1 < ncols ? '\t' : '\n');
+	return s;
+}
+
+/* The rows after the first two lines, from p to end (whole lines). */
+static int parse_rows(const char *p, const char *end, size_t ncols, dps_table *t, char *why, size_t nwhy)
+{
+	double row[64];
+	for (int lineno = 3; p < end; lineno++) {
+		const char *nl = memchr(p, '\n', (size_t)(end - p));
+		size_t j = 0;
+		int ok = ncols <= sizeof row / sizeof row[0];
+		for (const char *f = p; ok && f < nl; j++) {
+			char *e;
+			row[j < ncols ? j : 0] = strtod(f, &e);
+			ok = e != f && (*e == '\t' || e == nl) && j < ncols;
+			f = e + 1;
+		}
+		if (!ok || j != ncols) {
+			snprintf(why, nwhy, "line %d is not a row of %zu numbers", lineno, ncols);
+			return -1;
+		}
+		if (dps_table_add_row(t, row)) {
+			snprintf(why, nwhy, "out of memory");
+			return -1;
+		}
+		p = nl + 1;
+	}
+	return 0;
+}
+
+/* The file's text checked against start: its rows into t and the length
+ * of its whole lines into *keep; -1 and why when it is not such a file. */
+static int check_text(const char *text, size_t len, const char *start, size_t ncols, dps_table *t,
+                      size_t *keep, char *why, size_t nwhy)
+{
+	const char *last = len ? memrchr(text, '\n', len) : NULL;
+	const size_t whole = last ? (size_t)(last - text) + 1 : 0, ns = strlen(start);
+	*keep = whole;
+	if (whole < ns && memcmp(text, start, len < ns ? len : ns) == 0) {
+		*keep = 0;   /* the first lines were cut: start again */
+		return 0;
+	}
+	static const char tag[] = "# dps checkpoint ";
+	const char *nl1 = strchr(start, '\n');
+	if (len < ns || memcmp(text, start, ns) != 0) {
+		if (strncmp(text, tag, sizeof tag - 1) != 0)
+			snprintf(why, nwhy, "it is not a checkpoint of dps (its first line)");
+		else if (strncmp(text, start, (size_t)(nl1 - start)) == 0)
+			snprintf(why, nwhy, "its columns (line 2) are not this command's");
+		else
+			snprintf(why, nwhy, "it was written for other arguments (its line 1 has another key)");
+		return -1;
+	}
+	return parse_rows(text + ns, text + whole, ncols, t, why, nwhy);
+}
+
+int dps_checkpoint_open(const char *path, uint64_t key, const char *what, size_t ncols,
+                        const char *const *names, dps_table **rows, dps_checkpoint **cp, char *why,
+                        size_t nwhy)
+{
+	*rows = NULL;
+	*cp = NULL;
+	if (!dps_file_access) {
+		snprintf(why, nwhy, "file access is off");
+		return -1;
+	}
+	char *start = start_of(key, what, ncols, names), *text = NULL;
+	dps_table *t = dps_table_new(ncols, names);
+	dps_checkpoint *c = calloc(1, sizeof *c);
+	if (!start || !t || !c) {
+		snprintf(why, nwhy, "out of memory");
+		goto fail_mem;
+	}
+	c->ncols = ncols;
+	c->nline = ncols * 32 + 2;
+	c->line = malloc(c->nline);
+	c->fd = open(path, O_RDWR | O_APPEND | O_CREAT | O_CLOEXEC | O_NOCTTY, 0666);
+	if (!c->line) {
+		snprintf(why, nwhy, "out of memory");
+		goto fail;
+	}
+	struct stat st;
+	int e = c->fd < 0 ? errno : fstat(c->fd, &st) != 0 ? errno : 0;
+	if (!e && !S_ISREG(st.st_mode)) {
+		snprintf(why, nwhy, "it is not a regular file");
+		goto fail;
+	}
+	if (!e && flock(c->fd, LOCK_EX | LOCK_NB) != 0)
+		e = errno;
+	size_t len = 0, keep = 0;
+	if (!e)
+		e = read_all(c->fd, &text, &len);
+	if (e) {
+		describe(why, nwhy, e);
+		goto fail;
+	}
+	if (check_text(text, len, start, ncols, t, &keep, why, nwhy))
+		goto fail;
+	if (keep < len && ftruncate(c->fd, (off_t)keep) != 0) {
+		describe(why, nwhy, errno);
+		goto fail;
+	}
+	if (keep == 0 && (e = write_all(c->fd, start, strlen(start))) != 0) {
+		describe(why, nwhy, e);
+		goto fail;
+	}
+	free(start);
+	free(text);
+	*rows = t;
+	*cp = c;
+	return 0;
+fail:
+	if (c->fd >= 0)
+		close(c->fd);
+	free(c->line);
+fail_mem:
+	free(c);
+	free(start);
+	free(text);
+	dps_table_free(t);
+	return -1;
+}
+
+int dps_checkpoint_append(dps_checkpoint *cp, const double *row)
+{
+	if (cp->err)
+		return -1;
+	size_t k = 0;
+	for (size_t j = 0; j < cp->ncols; j++)
+		k += (size_t)snprintf(cp->line + k, cp->nline - k, "%.17g%c", row[j], j + 1 < cp->ncols ? '\t' : '\n');
+	cp->err = k < cp->nline ? write_all(cp->fd, cp->line, k) : ENOMEM;
+	return cp->err ? -1 : 0;
+}
+
+int dps_checkpoint_close(dps_checkpoint *cp, char *why, size_t nwhy)
+{
+	if (!cp)
+		return 0;
+	int e = cp->err;
+	if (close(cp->fd) != 0 && !e)
+		e = errno;
+	free(cp->line);
+	free(cp);
+	if (e)
+		describe(why, nwhy, e);
+	return e ? -1 : 0;
+}
