@@ -16,6 +16,7 @@ dist_paper_DATA = \
 	scripts/paper/fig10-12-hb.dps
 beyonddir = $(pkgdatadir)/beyond
 dist_beyond_DATA = \
+	scripts/beyond/atlas-small.dps \
 	scripts/beyond/fep-paper.dps \
 	scripts/beyond/floquet-paper.dps \
 	scripts/beyond/folds-mu3-lambda05.dps \

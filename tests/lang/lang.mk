@@ -9,6 +9,7 @@ LANG_TESTS = \
 	tests/lang/tables.dps \
 	tests/lang/approx.dps \
 	tests/lang/sections.dps \
+	tests/lang/atlas.dps \
 	tests/lang/err_unknown_name.dps \
 	tests/lang/err_syntax.dps \
 	tests/lang/err_command_arg.dps \

@@ -1,10 +1,12 @@
 /* threads_test.c: poincare, fscan and lyapunov spread their orbits,
  * points and cells over threads (dps_control.threads, the one parallel map
  * of core/parallel.h) with results bit for bit those of one thread, with
- * either integrator; progress still ends at n of n. */
+ * either integrator; progress still ends at n of n; so does the atlas,
+ * whose rows are told as its cells finish (the parallel map's done). */
 #include <math.h>
 #include <string.h>
 
+#include "core/atlas.h"
 #include "core/lyapunov.h"
 #include "check.h"
 
@@ -12,6 +14,23 @@ static int same(const dps_table *a, const dps_table *b)
 {
 	return a && b && a->nrows == b->nrows && a->ncols == b->ncols
 	       && memcmp(a->data, b->data, a->nrows * a->ncols * sizeof(double)) == 0;
+}
+
+/* The atlas's row_done: which cells were told, and (stop) ask to stop
+ * at the first. */
+typedef struct {
+	int seen[8];
+	size_t calls;
+	int stop;
+} cells_told;
+
+static int tell_row(void *ud, size_t cell, const double row[DPS_ATLAS_NCOLS])
+{
+	cells_told *t = ud;
+	(void)row;
+	t->seen[cell]++;
+	t->calls++;
+	return t->stop;
 }
 
 static void count_progress(void *ud, size_t done, size_t total)
@@ -79,6 +98,36 @@ int main(void)
 		dps_table_free(t1);
 		dps_table_free(t2);
 		dps_table_free(t3);
+	}
+
+	/* the atlas: 4 cells of cheap families; each told once as it is done,
+	 * the table in cell order whatever the threads; a row_done that says
+	 * stop stops it */
+	{
+		const dps_atlas_cell cells[4] = {{3, 0.3, 1}, {0.1, 0.1, 1}, {3, 0.3, 2}, {1, 1, 1}};
+		cells_told k1 = {.stop = 0}, k3 = {.stop = 0}, ks = {.stop = 1};
+		const dps_atlas_opts o1 = {.ds = 0.02, .maxsteps = 2000, .row_done = tell_row, .ud = &k1};
+		const dps_atlas_opts o3 = {.ds = 0.02, .maxsteps = 2000, .row_done = tell_row, .ud = &k3};
+		const dps_atlas_opts os = {.ds = 0.02, .maxsteps = 2000, .row_done = tell_row, .ud = &ks};
+		dps_control c1 = {.threads = 1}, c3 = {.threads = 3}, cs = {.threads = 1};
+		dps_table *t1, *t3, *ts;
+		dps_status s1 = dps_atlas(cells, 4, &o1, &tol, &c1, &t1);
+		dps_status s3 = dps_atlas(cells, 4, &o3, &tol, &c3, &t3);
+		dps_status ss = dps_atlas(cells, 4, &os, &tol, &cs, &ts);
+		int once = k1.calls == 4 && k3.calls == 4;
+		for (int i = 0; i < 4; i++)
+			once = once && k1.seen[i] == 1 && k3.seen[i] == 1
+			       && dps_table_get(t1, (size_t)i, DPS_ATLAS_MU) == cells[i].mu
+			       && dps_table_get(t1, (size_t)i, DPS_ATLAS_MODE) == cells[i].mode;
+		check(s1 == DPS_OK && s3 == DPS_OK && same(t1, t3) && t1->nrows == 4 && once && c1.rhs_evals == c3.rhs_evals,
+		      "atlas of 4 cells on 1 and 3 threads: the same table bit for bit in cell order, each cell's "
+		      "row told once, the same %ld RHS evaluations", c1.rhs_evals);
+		check(ss == DPS_EINTERRUPTED && ks.calls == 1 && ts && ts->nrows == 1,
+		      "a row_done that says stop stops the atlas after its cell (status %d, %zu rows)", ss,
+		      ts ? ts->nrows : 0);
+		dps_table_free(t1);
+		dps_table_free(t3);
+		dps_table_free(ts);
 	}
 
 	/* a psi0 without phi0 is skipped: the same rows on 1 and 2 threads */

@@ -19,13 +19,14 @@ syn keyword dpsOperator     and or not
 syn keyword dpsConstant     true false none
 
 " analysis commands (a statement prints the table, a call returns it)
-syn keyword dpsCommand      animate compare emap energy fep floquet fscan hb
+syn keyword dpsCommand      animate atlas compare emap energy fep floquet fscan hb
 syn keyword dpsCommand      hbhistory levels linear lp lphistory lyapunov nnm
 syn keyword dpsCommand      nnmcont nnmfolds plot poincare simulate
 
 " built-in functions
 syn keyword dpsFunction     abs acos all any append asin atan atan2 ceil columns
 syn keyword dpsFunction     cos exp floor format heatmap isnan len linspace load
+syn keyword dpsFunction     logspace
 syn keyword dpsFunction     log max mean min rods round series sin sqrt str sum
 syn keyword dpsFunction     table tan
 
