@@ -1,14 +1,15 @@
 # bench: the paper's workloads, timed (make bench); never part of make check.
 # workloads runs W1 (NNM branches) and W2 (Poincare sections) with their
 # accuracy against independent references; repl_nnm.sh times one nnm
-# command through the program, as the REPL runs it.
+# command through the program, as the REPL runs it; atlas_cells.sh the
+# atlas's cells per second on 1 and 2 threads.
 EXTRA_PROGRAMS = bench/workloads
 bench_workloads_SOURCES = bench/workloads.c
 bench_workloads_CFLAGS = $(AM_CFLAGS) -pthread
 bench_workloads_LDADD = $(CORE_LIBS)
 bench_workloads_LDFLAGS = $(AM_LDFLAGS) -pthread
 CLEANFILES += bench/workloads
-EXTRA_DIST += bench/repl_nnm.sh
+EXTRA_DIST += bench/repl_nnm.sh bench/atlas_cells.sh
 
 BENCH_ARGS =
 bench: bench/workloads src/dps
@@ -16,4 +17,5 @@ bench: bench/workloads src/dps
 	bench/workloads w1 -pb -noref $(BENCH_ARGS)
 	bench/workloads -i cvode $(BENCH_ARGS)
 	DPS='$(abs_top_builddir)/src/dps' $(SHELL) $(srcdir)/bench/repl_nnm.sh
+	DPS='$(abs_top_builddir)/src/dps' $(SHELL) $(srcdir)/bench/atlas_cells.sh
 .PHONY: bench
