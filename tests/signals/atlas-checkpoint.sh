@@ -4,8 +4,9 @@
 # the rows of the cells it finished in its checkpoint, and a rerun with the
 # same arguments computes only the others (each cell once in the file) and
 # prints the table of the run that was never stopped, a line cut by the
-# kill dropped; a checkpoint of other arguments, or in use by another run,
-# is refused and left as it is.  The reference is a run without checkpoint.
+# kill dropped; a checkpoint of other arguments, in use by another run, or
+# edited (a row of no cell, a cell twice, a line that is no row) is refused
+# and left as it is.  The reference is a run without checkpoint.
 set -u
 dps=${DPS:-$(pwd)/src/dps}
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/dps-atlas.XXXXXX") || exit 99
@@ -91,6 +92,27 @@ if [ $? = 1 ] && grep -q 'another key' "$tmp/err"; then
 else
 	bad "other tolerances were not refused"
 fi
+
+# a checkpoint edited by hand: a row of no cell of the grid, a cell twice,
+# a line that is no row: each refused with its line, the file as it was
+# refuse WHAT MESSAGE: the error for the checkpoint $tmp/ed.tsv
+refuse() {
+	cp "$tmp/ed.tsv" "$tmp/ed.before"
+	"$dps" -e "$grid checkpoint=\"$tmp/ed.tsv\"" >/dev/null 2>"$tmp/err"
+	rc=$?
+	if [ $rc = 1 ] && [ "$(head -n 1 "$tmp/err")" = "<eval>:1:48: error: atlas: $2" ] && cmp -s "$tmp/ed.tsv" "$tmp/ed.before"; then
+		echo "ok: $1 is refused"
+	else
+		bad "$1: status $rc"
+		cat "$tmp/err"
+	fi
+}
+sed '3s/^0\.5	/0.25	/' "$ck" >"$tmp/ed.tsv"
+refuse "a row of another cell" "the checkpoint '$tmp/ed.tsv' has a row (line 3) for mu = 0.25, lambda = $(sed -n 3p "$ck" | cut -f2), mode 2, which is no cell of this atlas"
+{ sed -n 1,3p "$ck"; sed -n 3p "$ck"; } >"$tmp/ed.tsv"
+refuse "a cell twice" "the checkpoint '$tmp/ed.tsv' has two rows (lines 3 and 4) for mu = $(sed -n 3p "$ck" | cut -f1), lambda = $(sed -n 3p "$ck" | cut -f2), mode 2"
+{ sed -n 1,2p "$ck"; printf '1\t2\n'; } >"$tmp/ed.tsv"
+refuse "a line that is no row" "cannot use the checkpoint '$tmp/ed.tsv': line 3 is not a row of 17 numbers"
 
 # Ctrl-C: status 130, the rows kept; a second run on the same file while
 # the first runs is refused
