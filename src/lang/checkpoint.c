@@ -176,6 +176,14 @@ int dps_checkpoint_open(const char *path, uint64_t key, const char *what, size_t
 	c->ncols = ncols;
 	c->nline = ncols * 32 + 2;
 	c->line = malloc(c->nline);
+	/* as the writer of outfile.h: a link to nothing is refused, not
+	 * followed to make a file where it points */
+	struct stat lst;
+	if (lstat(path, &lst) == 0 && S_ISLNK(lst.st_mode) && access(path, F_OK) != 0 && errno == ENOENT) {
+		snprintf(why, nwhy, "it is a symbolic link to a missing file");
+		c->fd = -1;
+		goto fail;
+	}
 	c->fd = open(path, O_RDWR | O_APPEND | O_CREAT | O_CLOEXEC | O_NOCTTY, 0666);
 	if (!c->line) {
 		snprintf(why, nwhy, "out of memory");

@@ -9,9 +9,9 @@
  * (fdatasync) before the next; a last line without its newline (the write
  * cut by a crash) is dropped when the file is opened again.  A file with
  * another KEY or other columns is refused, never overwritten; a file in
- * use by another run (flock) too.  This is not the writer of outfile.h:
- * that one replaces a file whole at its end, this one must keep every
- * line written before a kill. */
+ * use by another run (flock) too, and a symbolic link to nothing.  This
+ * is not the writer of outfile.h: that one replaces a file whole at its
+ * end, this one must keep every line written before a kill. */
 #ifndef DPS_CHECKPOINT_H
 #define DPS_CHECKPOINT_H
 
