@@ -123,6 +123,7 @@ static void *queue_work(void *arg)
 			wctl.progress = item_progress;
 			wctl.ud = wk;
 		}
+		const size_t before = wk->rows->nrows;
 		dps_status st = run_item(wk, i, &wctl);
 		wk->evals += wctl.rhs_evals;
 		pthread_mutex_lock(&q->mu);
@@ -130,6 +131,9 @@ static void *queue_work(void *arg)
 		q->partial -= wk->partial;
 		wk->partial = 0;
 		size_t done = steps_done(q);
+		if (st == DPS_OK && q->job->done
+		    && q->job->done(q->job->done_ud, i, wk->rows->data + before * q->job->ncols, q->count[i]))
+			st = DPS_EINTERRUPTED;
 		if (st != DPS_OK) {
 			q->stop = 1;
 			if (i < q->fail) {

@@ -42,6 +42,16 @@ typedef struct {
 	 * and the item calls it with the steps it has done (of steps) as it
 	 * goes; an item that ends counts as all of its steps. */
 	size_t steps;
+	/* May be NULL: told of each item done without failure as it is done,
+	 * one call at a time, in the order the items finish (which depends on
+	 * the schedule: a caller keeps a log of them, a checkpoint, and the
+	 * table's order comes from *out), with its rows (nrows x ncols,
+	 * row-major).  The one place where results leave as they come, for a
+	 * backend of processes too (where the process that gathers calls it).
+	 * Nonzero stops the job as if item i had failed with
+	 * DPS_EINTERRUPTED. */
+	int (*done)(void *done_ud, size_t i, const double *rows, size_t nrows);
+	void *done_ud;
 } dps_rows_job;
 
 /* Run the job's items on the threads ctl asks for (dps_threads_of), handed

@@ -5,6 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "core/continuation.h"
 #include "lang/analysis.h"
 #include "lang/interp.h"
 
@@ -155,6 +156,18 @@ int analysis_energy_end(dps_call *c, int i, const dps_rods *r, double *Eend)
 		                  low ? other : lim);
 	}
 	*Eend = E;
+	return 0;
+}
+
+int analysis_cont_steps(dps_call *c, int i, double *ds, size_t *maxsteps)
+{
+	*ds = call_num(c, i);
+	if (!(*ds > 0 && *ds <= DPS_CONT_DS_MAX))
+		return call_error(c, i, "ds must be in (0, %g] (it is %g)", DPS_CONT_DS_MAX, *ds);
+	const double m = call_num(c, i + 1);
+	if (m < 1 || m > ANALYSIS_CONT_STEPS_MAX)
+		return call_error(c, i + 1, "maxsteps must be from 1 to %d (it is %g)", ANALYSIS_CONT_STEPS_MAX, m);
+	*maxsteps = (size_t)m;
 	return 0;
 }
 

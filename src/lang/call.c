@@ -366,11 +366,21 @@ static value default_value(const dps_param *p)
 	return value_num(strtod(p->def, NULL));
 }
 
+/* Whether b has a parameter of this name. */
+static int has_param(const dps_builtin *b, const char *name)
+{
+	for (int k = 0; k < b->nparams; k++)
+		if (strcmp(b->params[k].name, name) == 0)
+			return 1;
+	return 0;
+}
+
 /* mu, lambda, rtol and atol given by name to a built-in that takes its
  * own parameters are for this call only: they move out of a into c, for
  * analysis.h to read before the variables.  One the built-in does not read
- * is an error once it has run (see settings_unread).  0, or -1 after an
- * error (one given twice). */
+ * is an error once it has run (see settings_unread).  A built-in with a
+ * parameter of that name (atlas mu=LIST) takes it as that parameter.  0,
+ * or -1 after an error (one given twice). */
 static int take_settings(const dps_builtin *b, call_args *a, dps_call *c)
 {
 	static const char *const settings[] = {"mu", "lambda", "rtol", "atol"};
@@ -381,7 +391,7 @@ static int take_settings(const dps_builtin *b, call_args *a, dps_call *c)
 	int rc = 0;
 	for (size_t i = 0; i < a->n; i++) {
 		size_t k = ns;
-		if (a->name[i] && rc == 0)
+		if (a->name[i] && rc == 0 && !has_param(b, a->name[i]))
 			for (k = 0; k < ns && strcmp(a->name[i], settings[k]) != 0; k++)
 				;
 		for (size_t j = 0; k < ns && j < c->nset; j++)

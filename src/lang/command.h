@@ -132,5 +132,6 @@ extern const dps_builtin dps_paper_commands[];
 extern const dps_builtin dps_approx_commands[];
 extern const dps_builtin dps_beyond_commands[];
 extern const dps_builtin dps_session_commands[];
+extern const dps_builtin dps_atlas_commands[];
 
 #endif
