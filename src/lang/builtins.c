@@ -246,7 +246,7 @@ static int bi_table(dps_call *c, value *out)
 		return call_error(c, -1, "needs columns, e.g. table(A1=[0.1, 0.2], A2=[0.3, 0.4])");
 	if (c->nextra > 256)
 		return call_error(c, -1, "at most 256 columns");
-	const char *names[256];
+	const char *names[256] = {0};   /* set before use; -Wmaybe-uninitialized cannot see it under -O1 sanitizers */
 	size_t rows = 0;
 	for (size_t j = 0; j < c->nextra; j++) {
 		value v = c->extra[j];
