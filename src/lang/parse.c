@@ -26,7 +26,15 @@ struct dps_parser {
 	dps_arena *arena;            /* of the statement being parsed */
 	dps_error *e;
 	int depth;
+	size_t nodes;                /* of the statement being parsed */
 };
+
+/* The parts (nodes) one top-level statement may have.  Each costs about
+ * 200 bytes while parsed and run (the node, its place in its parent's
+ * lists, its value as an argument): so a statement stays under about
+ * 250 MB however long its line (a 40 MB printf of 20 million arguments
+ * took 4.5 GB and 33 s).  Data that large belongs in a file (load). */
+#define PARSE_MAX_NODES 1000000
 
 typedef struct dps_parser parser;
 
@@ -111,6 +119,12 @@ static int expect(parser *P, dps_tok_kind k)
 
 static dps_node *node_new(parser *P, dps_node_kind kind, dps_loc loc)
 {
+	if (++P->nodes > PARSE_MAX_NODES) {
+		if (!P->e->msg[0])
+			dps_error_set(P->e, loc, "this statement has more than %d parts (numbers, names, operators): "
+			              "put large data in a file and load() it", PARSE_MAX_NODES);
+		return NULL;
+	}
 	dps_node *n = dps_arena_alloc(P->arena, sizeof *n);
 	if (!n) {
 		dps_error_set(P->e, loc, "out of memory");
@@ -906,6 +920,7 @@ int dps_parse_statement(dps_parser *P, dps_arena *a, dps_node **out)
 {
 	P->arena = a;
 	P->depth = 0;
+	P->nodes = 0;
 	while (accept(P, T_NEWLINE) || accept(P, T_SEMI))
 		;
 	if (P->e->msg[0])

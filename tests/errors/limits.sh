@@ -6,7 +6,8 @@
 # Under a CPU-time limit (ulimit -t) far above what linear work takes: a
 # def of 100000 parameters and a call naming 30000 of them (quadratic:
 # 23.5 s and 6.5 s).  A script of exactly 64 MiB is read, one byte more is
-# refused, as a script and as an include.
+# refused, as a script and as an include.  One statement of more than a
+# million parts is refused as the parser passes the limit.
 set -u
 dps=${DPS:-$(pwd)/src/dps}
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/dps-limits.XXXXXX") || exit 99
@@ -56,6 +57,14 @@ awk 'BEGIN {
 	print "b=7)"
 }' > params.dps
 check "def of 100000 parameters, 30000 named in a call, in ${cpu} s" 0 170005 "-t $cpu" params.dps
+
+# one statement of 10 million parts (20 MB on one line) is refused with
+# the limit's own message as soon as the parser passes it, in 300 MB (it
+# took 2.3 GB and 16 s: 200 bytes a part while parsed and run)
+awk 'BEGIN { printf "printf \"\""; for (i = 0; i < 10000000; i++) printf ", 1"; print "" }' > huge.dps
+check "a statement of 10 million parts, refused in 300 MB" 1 "" "$lim" huge.dps
+grep -q '^huge.dps:1:[0-9]*: error: this statement has more than 1000000 parts' err ||
+	{ echo "FAIL: a statement of 10 million parts: $(head -c 300 err)"; fail=1; }
 
 # exactly 64 MiB: a statement and a comment filling the rest
 size=67108864
