@@ -35,10 +35,36 @@ static char *escaped_name(const char *name)
 	return s;
 }
 
+int (*dps_table_width)(void);
+
+/* Rows [from, to) of the columns cols[0..k) under their header. */
+static int print_block(FILE *f, const dps_table *t, size_t from, size_t to, int elide, int digits,
+                       const size_t *cols, size_t k, const size_t *width, const char *const *name)
+{
+	char buf[64];
+	for (size_t c = 0; c < k; c++)
+		fprintf(f, "%s%*s", c ? "  " : "", (int)width[cols[c]], name[cols[c]]);
+	fputc('\n', f);
+	for (size_t i = from; i < to; i++) {
+		if (dps_interrupt_flag || ferror(f))
+			return -1;
+		if (elide && i == from + ELIDE_HEAD) {
+			fprintf(f, "  ... %zu more rows ...\n", to - from - ELIDE_HEAD - ELIDE_TAIL);
+			i = to - ELIDE_TAIL;
+		}
+		for (size_t c = 0; c < k; c++) {
+			cell_text(buf, sizeof buf, dps_table_get(t, i, cols[c]), digits);
+			fprintf(f, "%s%*s", c ? "  " : "", (int)width[cols[c]], buf);
+		}
+		fputc('\n', f);
+	}
+	return 0;
+}
+
 int table_print(FILE *f, const dps_table *t, size_t from, size_t to, int mode, int digits)
 {
 	size_t nc = t->ncols;
-	size_t width[TABLE_MAX_COLS];
+	size_t width[TABLE_MAX_COLS], cols[TABLE_MAX_COLS];
 	const char *name[TABLE_MAX_COLS];
 	char *escaped[TABLE_MAX_COLS];
 	char buf[64];
@@ -63,22 +89,26 @@ int table_print(FILE *f, const dps_table *t, size_t from, size_t to, int mode, i
 				width[j] = w;
 		}
 	}
-	for (size_t j = 0; j < nc; j++)
-		fprintf(f, "%s%*s", j ? "  " : "", (int)width[j], name[j]);
-	fputc('\n', f);
-	for (size_t i = from; i < to; i++) {
-		if (dps_interrupt_flag || ferror(f))
+	/* wider than the terminal: blocks of columns that fit, each after the
+	 * first column again (A1, E, mode: what tells the rows apart), one
+	 * under the other, instead of lines the terminal wraps into pairs */
+	const int w = dps_table_width ? dps_table_width() : 0;
+	size_t next = 0;
+	do {
+		size_t k = 0, used = 0;
+		if (next > 0) {
+			cols[k++] = 0;
+			used = width[0];
+			fputc('\n', f);
+		}
+		/* at least one column not shown yet, then as many as fit */
+		while (next < nc && (k == (next > 0) || w <= 0 || used + 2 + width[next] <= (size_t)w)) {
+			used += (k ? 2 : 0) + width[next];
+			cols[k++] = next++;
+		}
+		if (print_block(f, t, from, to, elide, digits, cols, k, width, name))
 			goto done;
-		if (elide && i == from + ELIDE_HEAD) {
-			fprintf(f, "  ... %zu more rows ...\n", to - from - ELIDE_HEAD - ELIDE_TAIL);
-			i = to - ELIDE_TAIL;
-		}
-		for (size_t j = 0; j < nc; j++) {
-			cell_text(buf, sizeof buf, dps_table_get(t, i, j), digits);
-			fprintf(f, "%s%*s", j ? "  " : "", (int)width[j], buf);
-		}
-		fputc('\n', f);
-	}
+	} while (next < nc);
 	if (to == from)
 		fputs("(no rows)\n", f);
 	rc = 0;

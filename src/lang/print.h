@@ -17,6 +17,10 @@ enum {
  * digits significant digits (1 to 17).  0, or -1 when Ctrl-C
  * (dps_interrupt_flag) or a failed write (ferror) stopped it part way. */
 int table_print(FILE *f, const dps_table *t, size_t from, size_t to, int mode, int digits);
+/* The width tables must fit, in columns (the terminal's), or 0 for no
+ * limit; set by the program (NULL: no limit).  A wider table prints as
+ * blocks of columns one under the other, each after the first column. */
+extern int (*dps_table_width)(void);
 /* Header of names separated by tabs, then rows, every number with %.15g,
  * or (exact set, for save) with as many digits as give the same double
  * back, up to 17; 0, or -1 as table_print. */

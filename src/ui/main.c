@@ -13,6 +13,7 @@
 #include "core/dps_core.h"
 #include "lang/escape.h"
 #include "lang/help.h"
+#include "lang/print.h"
 #include "lang/interp.h"
 #include "lang/names.h"
 #include "lang/readfile.h"
@@ -305,6 +306,7 @@ int main(int argc, char **argv)
 	session_begin(EXIT_INTERRUPTED);
 	progress_begin(in);
 	dps_help_show = pager_show;   /* help on a terminal: wrapped, paged */
+	dps_table_width = pager_width;   /* tables on a terminal: column blocks that fit */
 
 	int rc = EXIT_OK;
 	for (int i = 0; i < nevals && rc == EXIT_OK && !in->quit; i++)

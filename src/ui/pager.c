@@ -232,3 +232,12 @@ int pager_show(FILE *f, const char *text, size_t len)
 	free(wrapped);
 	return rc;
 }
+
+int pager_width(void)
+{
+	struct winsize ws;
+	const char *term = getenv("TERM");
+	if (!isatty(STDOUT_FILENO) || (term && strcmp(term, "dumb") == 0) || ioctl(STDOUT_FILENO, TIOCGWINSZ, &ws) != 0)
+		return 0;
+	return ws.ws_col;
+}

@@ -10,6 +10,9 @@
 
 /* Show text (len bytes of lines) on f: 0, or -1 on a write error. */
 int pager_show(FILE *f, const char *text, size_t len);
+/* The width of the terminal on standard output, in columns; 0 when it is
+ * not one (a pipe, a file, TERM=dumb): then nothing is fitted to it. */
+int pager_width(void);
 
 /* text wrapped at words to width columns (UTF-8 characters count one
  * each), a continued line indented under the column its text began in
