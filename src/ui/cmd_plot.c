@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "lang/eval.h"
+#include "ui/image.h"
 #include "ui/pieces.h"
 #include "ui/plot_opts.h"
 #include "ui/plot_table.h"
@@ -42,6 +43,18 @@ static int write_file(dps_call *c, const dps_plot *p, int k, int (*write)(const 
 	if (!c->given[k] || write(p, call_str(c, k)) == 0)
 		return 0;
 	return call_error(c, -1, "cannot write '%s': %s", call_str(c, k), strerror(errno));
+}
+
+/* export=: an image (.png, .svg, .pdf, drawn by gnuplot) or, any other
+ * name, the gnuplot script itself. */
+static int write_export(dps_call *c, const dps_plot *p)
+{
+	if (!c->given[PLOT_EXPORT] || !dps_image_terminal(call_str(c, PLOT_EXPORT)))
+		return write_file(c, p, PLOT_EXPORT, dps_plot_write_gnuplot);
+	char why[512];
+	if (dps_plot_write_image(p, call_str(c, PLOT_EXPORT), why, sizeof why) == 0)
+		return 0;
+	return call_error(c, PLOT_EXPORT, "cannot write '%s': %s", call_str(c, PLOT_EXPORT), why);
 }
 
 int cmd_plot(dps_call *c, value *out)
@@ -86,7 +99,7 @@ int cmd_plot(dps_call *c, value *out)
 		p.heatmap = hm;
 	}
 	plot_opts_apply(&p, &o);
-	if (write_file(c, &p, PLOT_EXPORT, dps_plot_write_gnuplot) || write_file(c, &p, PLOT_SAVE, dps_plot_write_tsv))
+	if (write_export(c, &p) || write_file(c, &p, PLOT_SAVE, dps_plot_write_tsv))
 		goto done;
 	rc = plot_show(c, &p, o.width, o.height);
 done:

@@ -18,6 +18,7 @@ PLOT_CORE_SOURCES = \
 	src/ui/rods.c \
 	src/ui/textplot.c \
 	src/ui/export.c \
+	src/ui/image.c src/ui/image.h \
 	src/ui/view.c src/ui/view.h
 # the curses shell, and stopping for Ctrl-Z (the REPL's prompt uses it too)
 src_ui_libdpsplot_a_SOURCES = $(PLOT_CORE_SOURCES) src/ui/viewer.c src/ui/viewer.h \

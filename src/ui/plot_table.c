@@ -31,7 +31,8 @@ static const dps_param p_plot[] = {
 	                .help = "vertical lines at these x (finite)"},
 	[PLOT_WIDTH] = OPT_WIDTH,
 	[PLOT_HEIGHT] = OPT_HEIGHT,
-	[PLOT_EXPORT] = {.name = "export", .type = P_STR, .help = "also write a gnuplot script (data inline)"},
+	[PLOT_EXPORT] = {.name = "export", .type = P_STR,
+	                 .help = "also write the figure: NAME.png, .svg or .pdf drawn by gnuplot, else its gnuplot script"},
 	[PLOT_SAVE] = {.name = "save", .type = P_STR, .help = "also write the data as TSV"},
 };
 

@@ -18,6 +18,8 @@ TESTS += tests/unit/export_test
 # Labels written into a gnuplot script run nothing (gnuplot runs it).
 TESTS += tests/unit/export_inert.sh
 EXTRA_DIST += tests/unit/export_inert.sh
+TESTS += tests/unit/export_image.sh
+EXTRA_DIST += tests/unit/export_image.sh
 check_PROGRAMS += tests/unit/textplot_test
 tests_unit_textplot_test_LDADD = $(PLOT_LIBS)
 TESTS += tests/unit/textplot_test
