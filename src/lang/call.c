@@ -377,7 +377,7 @@ static int has_param(const dps_builtin *b, const char *name)
 
 /* mu, lambda, rtol and atol given by name to a built-in that takes its
  * own parameters are for this call only: they move out of a into c, for
- * analysis.h to read before the variables.  One the built-in does not read
+ * cmd_shared.h to read before the variables.  One the built-in does not read
  * is an error once it has run (see settings_unread).  A built-in with a
  * parameter of that name (atlas mu=LIST) takes it as that parameter.  0,
  * or -1 after an error (one given twice). */

@@ -5,7 +5,7 @@
 #include <string.h>
 
 #include "core/approx.h"
-#include "lang/analysis.h"
+#include "lang/cmd_shared.h"
 
 #define AMPLITUDE_LIMIT DPS_PI
 

@@ -9,7 +9,7 @@
 #include "config.h"
 #include "core/atlas.h"
 #include "core/continuation.h"
-#include "lang/analysis.h"
+#include "lang/cmd_shared.h"
 #include "lang/checkpoint.h"
 #include "lang/interp.h"
 

@@ -11,7 +11,7 @@
 #include "core/floquet.h"
 #include "core/frequency_energy.h"
 #include "core/lyapunov.h"
-#include "lang/analysis.h"
+#include "lang/cmd_shared.h"
 
 /* Amplitudes inside (-pi, pi), as for nnm (Sect. 2.2). */
 #define AMPLITUDE_LIMIT DPS_PI

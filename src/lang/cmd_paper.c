@@ -6,7 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "lang/analysis.h"
+#include "lang/cmd_shared.h"
 
 /* Amplitudes must stay inside (-pi, pi): the region the paper studies (Sect. 2.2). */
 #define AMPLITUDE_LIMIT DPS_PI

@@ -70,7 +70,7 @@ typedef struct dps_call {
 	 * fails as interrupted */
 	int partial;
 	/* settings given to this call only (nnm mode=1 A1=0.3 mu=2): they
-	 * stand for the variables of the same names (analysis.h), and one the
+	 * stand for the variables of the same names (cmd_shared.h), and one the
 	 * built-in did not read (set_used) is an error after it */
 	size_t nset;
 	const char *set_name[4];

@@ -23,7 +23,7 @@ src_lang_libdpslang_a_SOURCES = \
 	src/lang/builtins.c \
 	src/lang/help.c src/lang/help.h \
 	src/lang/names.c src/lang/names.h \
-	src/lang/analysis.c src/lang/analysis.h \
+	src/lang/cmd_shared.c src/lang/cmd_shared.h \
 	src/lang/cmd_paper.c \
 	src/lang/cmd_approx.c \
 	src/lang/cmd_beyond.c \

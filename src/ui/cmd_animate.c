@@ -7,7 +7,7 @@
 #include <stdlib.h>
 #include <unistd.h>
 
-#include "lang/analysis.h"
+#include "lang/cmd_shared.h"
 #include "lang/eval.h"
 #include "ui/plot_opts.h"
 #include "ui/plot_table.h"

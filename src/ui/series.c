@@ -6,7 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "lang/analysis.h"
+#include "lang/cmd_shared.h"
 #include "lang/eval.h"
 #include "ui/pieces.h"
 #include "ui/plot_table.h"

@@ -1,8 +1,10 @@
-/* analysis.h: what the analysis commands share: reading the rods and the
- * tolerances from the script's variables, and turning core statuses into
- * located errors.  Used by the command files (cmd_*.c). */
-#ifndef DPS_ANALYSIS_H
-#define DPS_ANALYSIS_H
+/* cmd_shared.h: what the analysis commands (cmd_*.c) share, each named
+ * analysis_*: reading the rods and the tolerances from the script's
+ * variables or the call, checking the arguments every command has, the
+ * work charge, and turning core statuses into located errors and
+ * warnings. */
+#ifndef DPS_CMD_SHARED_H
+#define DPS_CMD_SHARED_H
 
 #include "core/dps_core.h"
 #include "lang/command.h"

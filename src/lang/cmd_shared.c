@@ -1,4 +1,4 @@
-/* analysis.c: the glue every analysis command uses between the language
+/* cmd_shared.c: the glue every analysis command uses between the language
  * and the core: parameters from variables, Ctrl-C, progress, statuses. */
 #include <math.h>
 #include <stdio.h>
@@ -6,7 +6,7 @@
 #include <string.h>
 
 #include "core/continuation.h"
-#include "lang/analysis.h"
+#include "lang/cmd_shared.h"
 #include "lang/interp.h"
 
 /* A setting: as given to this call (mu=2), else the variable; an error
