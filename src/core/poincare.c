@@ -97,12 +97,12 @@ static int at_equilibrium(const double y[4])
 	return 1;
 }
 
-/* The first seed skipped for reason why, and how many are. */
-static size_t skipped(const poincare_job *j, int why, size_t *first)
+/* How many of the n seeds are skipped for reason why, the first in *first. */
+static size_t skipped(const unsigned char *skip, size_t n, int why, size_t *first)
 {
 	size_t k = 0;
-	for (size_t i = j->seeds->n; i-- > 0;)
-		if (j->skip[i] == why) {
+	for (size_t i = n; i-- > 0;)
+		if (skip[i] == why) {
 			*first = i;
 			k++;
 		}
@@ -131,7 +131,7 @@ static void poincare_note(const poincare_job *j, const double *info, dps_control
 		dps_note_add(ctl, "%zu orbits start at rest on an equilibrium to rounding, whose points come from the "
 		             "rounding alone (first: orbit %zu, (phi0, psi0) = (%.8g, %.8g))", still, first_still + 1,
 		             j->y0[4 * first_still + DPS_PHI], j->y0[4 * first_still + DPS_PSI]);
-	const size_t no_phi = skipped(j, SEED_NO_PHI, &fn), wrong = skipped(j, SEED_WRONG_WAY, &fw);
+	const size_t no_phi = skipped(j->skip, n, SEED_NO_PHI, &fn), wrong = skipped(j->skip, n, SEED_WRONG_WAY, &fw);
 	if (no_phi && s->kind == DPS_SEED_REST)
 		dps_note_add(ctl, "%zu of %zu psi0 skipped, no phi0 gives E = %.8g at rest (Eq. 8) (first: orbit %zu, "
 		             "psi0 = %.8g)", no_phi, n, s->E, fn + 1, s->psi0[fn]);
@@ -274,7 +274,7 @@ dps_status dps_poincare_seeded(const dps_rods *r, const dps_seeds *s, dps_sectio
 		if (s->kind == DPS_SEED_REST)
 			dps_note_add(ctl, "no phi0 gives E = %.8g at rest with any of the %zu psi0 (Eq. 8)", s->E, n);
 		size_t first;
-		const int wrong = skipped(&(poincare_job){.seeds = s, .skip = skip}, SEED_WRONG_WAY, &first) > 0;
+		const int wrong = skipped(skip, n, SEED_WRONG_WAY, &first) > 0;
 		if (s->kind != DPS_SEED_REST)
 			dps_note_add(ctl, "none of the %zu seeds starts at E = %.8g: %s", n, s->E,
 			             wrong ? "no phi there crosses dphi = 0 in the section's direction, or none gives E"
