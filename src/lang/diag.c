@@ -99,28 +99,11 @@ static size_t col_offset(const char *line, size_t n, int col)
 	return i;
 }
 
-/* Bytes s[0..n) as a terminal may show them (escape.h), tabs kept: the
- * caret line below keeps them too, so that both line up. */
-static void put_shown(FILE *f, const char *s, size_t n)
-{
-	const char *p = s, *end = s + n;
-	while (p < end) {
-		char buf[5];
-		const char *shown;
-		size_t k;
-		if (*p == '\t') {
-			fputc('\t', f);
-			p++;
-			continue;
-		}
-		p += dps_escape_char(p, end, DPS_ESC_HEX, buf, &shown, &k);
-		fwrite(shown, 1, k, f);
-	}
-}
-
-/* Under s[0..n) as put_shown writes it: a tab for a tab, a space for every
- * other column. */
-static void put_blank(FILE *f, const char *s, size_t n)
+/* Bytes s[0..n) as a terminal may show them (escape.h), tabs kept; or,
+ * blank, the line under them: a tab for a tab, a space for every other
+ * column, so that a caret below lines up in any terminal.  A character kept
+ * is one column whatever its bytes; an escape is as many as it has. */
+static void put_line(FILE *f, const char *s, size_t n, int blank)
 {
 	const char *p = s, *end = s + n;
 	while (p < end) {
@@ -134,10 +117,10 @@ static void put_blank(FILE *f, const char *s, size_t n)
 		}
 		const char *at = p;
 		p += dps_escape_char(p, end, DPS_ESC_HEX, buf, &shown, &k);
-		/* a character kept is one column, whatever its bytes; an escape
-		 * as many as it has */
-		for (size_t i = 0; i < (shown == at ? 1 : k); i++)
-			fputc(' ', f);
+		if (!blank)
+			fwrite(shown, 1, k, f);
+		else
+			fprintf(f, "%*s", (int)(shown == at ? 1 : k), "");
 	}
 }
 
@@ -150,7 +133,7 @@ static void print_head(FILE *f, const dps_loc *loc, const char *kind, const char
 	if (dps_diag_before)
 		dps_diag_before();
 	if (loc->src) {
-		put_shown(f, loc->src->name, strlen(loc->src->name));
+		put_line(f, loc->src->name, strlen(loc->src->name), 0);
 		fprintf(f, ":%d:%d: %s: %s\n", loc->line, loc->col, kind, msg);
 	} else {
 		fprintf(f, "dps: %s: %s\n", kind, msg);
@@ -200,14 +183,14 @@ void dps_error_print(FILE *f, const dps_error *e)
 		from = at > QUOTE_MAX / 2 ? col_offset(line, n, e->loc.col - QUOTE_MAX / 2) : 0;
 		size_t to = col_offset(line + from, n - from, QUOTE_MAX) + from;
 		fputs(from ? "..." : "", f);
-		put_shown(f, line + from, to - from);
+		put_line(f, line + from, to - from, 0);
 		fputs(to < n ? "...\n" : "\n", f);
 		if (from)
 			fputs("   ", f);
 	} else {
-		put_shown(f, line, n);
+		put_line(f, line, n, 0);
 		fputc('\n', f);
 	}
-	put_blank(f, line + from, at - from);
+	put_line(f, line + from, at - from, 1);
 	fputs("^\n", f);
 }
