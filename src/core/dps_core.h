@@ -299,4 +299,23 @@ dps_status dps_poincare_seeded(const dps_rods *r, const dps_seeds *s, dps_sectio
                                size_t crossings, int wrap, const dps_tol *tol, dps_control *ctl,
                                dps_table **out);
 
+/* One orbit of a section followed crossing by crossing, for a caller that
+ * shows the points as they come (explore): from the state y0 (e.g. of
+ * dps_section_seed), the points dps_poincare_seeded gives for the same
+ * start, section, crossings and wrap, bit for bit, in whatever chunks they
+ * are asked for.  The rods and y0 are checked as there (DPS_EPARAM); ctl
+ * (may be NULL) names the integrator. */
+typedef struct dps_section_orbit dps_section_orbit;
+dps_status dps_section_orbit_new(const dps_rods *r, const double y0[4], dps_section sec, size_t crossings,
+                                 int wrap, const dps_tol *tol, const dps_control *ctl, dps_section_orbit **out);
+/* A point: psi dpsi t phi E dphi, as the columns of dps_poincare. */
+#define DPS_SECTION_NCOLS 6
+/* Up to max further points into pts (max rows of DPS_SECTION_NCOLS), *got
+ * of them; *ended set once the orbit has all its crossings or reached its
+ * time bound (crossings x 20 linear periods of mode 1, as dps_poincare's),
+ * or failed (the status: DPS_EINTEGRATOR, DPS_EINTERRUPTED by ctl's flag). */
+dps_status dps_section_orbit_next(dps_section_orbit *o, size_t max, double *pts, size_t *got, int *ended,
+                                  dps_control *ctl);
+void dps_section_orbit_free(dps_section_orbit *o);
+
 #endif

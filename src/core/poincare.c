@@ -37,45 +37,88 @@ static const char *const poincare_cols[] = {"orbit", "psi", "dpsi", "t", "phi", 
  * it wound past DPS_ANGLE_MAX (NAN when it did not). */
 enum { POINCARE_INFO_POINTS, POINCARE_INFO_WOUND, POINCARE_NINFO };
 
+/* One orbit of a section, crossing by crossing: what the orbits of
+ * dps_poincare_seeded and a dps_section_orbit share, so that both give
+ * the same points from the same seed and crossings (the same calls of the
+ * integrator, whatever the chunks they are asked for in). */
+typedef struct {
+	dps_integ *in;
+	const dps_rods *r;
+	double tmax, y[4];
+	size_t crossings, k;   /* asked, found */
+	int wrap, ended;       /* ended: all found, tmax reached or the integrator failed */
+	double wound;   /* the time it wound past DPS_ANGLE_MAX, NAN when it did not */
+} walk;
+
+/* Each orbit is integrated at most to this time (see dps_poincare). */
+static double walk_tmax(const dps_rods *r, size_t crossings)
+{
+	dps_linear lm;
+	dps_linear_modes(r, &lm);
+	return (double)crossings * POINCARE_PERIODS_PER_POINT * 2.0 * DPS_PI / lm.omega[0];
+}
+
+static dps_status walk_start(walk *w, dps_integ *in, const dps_rods *r, const double y0[4], dps_section sec,
+                             size_t crossings, int wrap)
+{
+	*w = (walk){.in = in, .r = r, .tmax = walk_tmax(r, crossings), .crossings = crossings, .wrap = wrap,
+	            .wound = NAN};
+	for (int k = 0; k < 4; k++)
+		w->y[k] = y0[k];
+	return dps_integ_start_section(in, w->y, sec);
+}
+
+/* The next point as DPS_SECTION_NCOLS values (psi dpsi t phi E dphi):
+ * *found 0 when the orbit has its crossings or reached tmax. */
+static dps_status walk_next(walk *w, double row[DPS_SECTION_NCOLS], int *found, dps_control *ctl)
+{
+	*found = 0;
+	if (w->ended)
+		return DPS_OK;
+	double tc;
+	double *y = w->y;
+	dps_status st = dps_integ_until_event(w->in, w->tmax, &tc, y, found, ctl);
+	if (st != DPS_OK || !*found) {
+		w->ended = 1;
+		*found = 0;
+		return st;
+	}
+	if (isnan(w->wound) && (fabs(y[DPS_PHI]) > DPS_ANGLE_MAX || fabs(y[DPS_PSI]) > DPS_ANGLE_MAX))
+		w->wound = tc;
+	row[0] = w->wrap ? dps_angle_wrap(y[DPS_PSI]) : y[DPS_PSI];
+	row[1] = y[DPS_DPSI];
+	row[2] = tc;
+	row[3] = w->wrap ? dps_angle_wrap(y[DPS_PHI]) : y[DPS_PHI];
+	row[4] = dps_energy(w->r, y);
+	row[5] = y[DPS_DPHI];
+	w->ended = ++w->k >= w->crossings;
+	return DPS_OK;
+}
+
 /* Orbit i: its points until `crossings` of them or tmax. */
 static dps_status poincare_orbit(const void *ud, void *state, size_t i, dps_table *rows, double *info,
                                  dps_control *wctl)
 {
 	const poincare_job *j = ud;
-	dps_integ *in = state;
 	info[POINCARE_INFO_POINTS] = 0;
 	if (j->skip[i] != SEED_STARTS)
 		return DPS_OK;
-	double y[4], tc;
-	for (int k = 0; k < 4; k++)
-		y[k] = j->y0[4 * i + (size_t)k];
-	const double seed_psi = y[DPS_PSI];
-	dps_status st = dps_integ_start_section(in, y, j->sec);
-	size_t k = 0;
-	while (st == DPS_OK && k < j->crossings) {
-		int found;
-		st = dps_integ_until_event(in, j->tmax, &tc, y, &found, wctl);
+	walk w;
+	dps_status st = walk_start(&w, state, j->spec.r, j->y0 + 4 * i, j->sec, j->crossings, j->wrap);
+	int found = 1;
+	while (st == DPS_OK && found) {
+		double row[POINCARE_NCOLS] = {(double)(i + 1)};
+		st = walk_next(&w, row + 1, &found, wctl);
 		if (st != DPS_OK || !found)
 			break;
-		if (isnan(info[POINCARE_INFO_WOUND])
-		    && (fabs(y[DPS_PHI]) > DPS_ANGLE_MAX || fabs(y[DPS_PSI]) > DPS_ANGLE_MAX))
-			info[POINCARE_INFO_WOUND] = tc;
-		const double row[POINCARE_NCOLS] = {
-			(double)(i + 1),
-			j->wrap ? dps_angle_wrap(y[DPS_PSI]) : y[DPS_PSI],
-			y[DPS_DPSI],
-			tc,
-			j->wrap ? dps_angle_wrap(y[DPS_PHI]) : y[DPS_PHI],
-			dps_energy(j->spec.r, y),
-			y[DPS_DPHI],
-			seed_psi};
+		row[POINCARE_NCOLS - 1] = j->y0[4 * i + DPS_PSI];   /* the seed's psi */
 		if (dps_table_add_row(rows, row) != 0)
 			st = DPS_ENOMEM;
-		k++;
 		if (wctl->progress)   /* a long orbit moves the bar crossing by crossing */
-			wctl->progress(wctl->ud, k, j->crossings);
+			wctl->progress(wctl->ud, w.k, j->crossings);
 	}
-	info[POINCARE_INFO_POINTS] = (double)k;
+	info[POINCARE_INFO_POINTS] = (double)w.k;
+	info[POINCARE_INFO_WOUND] = w.wound;
 	return st;
 }
 
@@ -283,11 +326,9 @@ dps_status dps_poincare_seeded(const dps_rods *r, const dps_seeds *s, dps_sectio
 		free(skip);
 		return wrong ? DPS_ENOROOT : DPS_ENOPHI0;
 	}
-	dps_linear lm;
-	dps_linear_modes(r, &lm);
 	poincare_job j = {.spec = {.r = r, .tol = tol, .kind = dps_integrator_of(ctl)}, .seeds = s, .sec = sec,
-	                  .y0 = y0, .skip = skip, .crossings = crossings, .wrap = wrap};
-	j.tmax = (double)crossings * POINCARE_PERIODS_PER_POINT * 2.0 * DPS_PI / lm.omega[0];
+	                  .y0 = y0, .skip = skip, .crossings = crossings, .wrap = wrap,
+	                  .tmax = walk_tmax(r, crossings)};
 	const dps_rows_job job = {.n = n, .ncols = POINCARE_NCOLS, .names = poincare_cols,
 	                          .ninfo = POINCARE_NINFO, .worker_new = dps_integ_worker_new,
 	                          .worker_free = dps_integ_worker_free, .item = poincare_orbit,
@@ -325,4 +366,60 @@ dps_status dps_poincare(const dps_rods *r, double E, const double *psi0, size_t 
 {
 	const dps_seeds s = {.kind = DPS_SEED_REST, .n = n, .E = E, .psi0 = psi0};
 	return dps_poincare_seeded(r, &s, (dps_section){DPS_DPHI, -1}, crossings, wrap, tol, ctl, out);
+}
+
+struct dps_section_orbit {
+	dps_rods rods;
+	walk w;
+};
+
+dps_status dps_section_orbit_new(const dps_rods *r, const double y0[4], dps_section sec, size_t crossings,
+                                 int wrap, const dps_tol *tol, const dps_control *ctl, dps_section_orbit **out)
+{
+	*out = NULL;
+	if (dps_rods_check(r) != DPS_OK || dps_tol_check(tol) != DPS_OK || dps_section_check(sec) != DPS_OK
+	    || crossings == 0)
+		return DPS_EPARAM;
+	for (int k = 0; k < 4; k++)
+		if (!isfinite(y0[k]) || fabs(y0[k]) > (k < DPS_DPHI ? DPS_ANGLE_MAX : DPS_VELOCITY_MAX))
+			return DPS_EPARAM;
+	dps_section_orbit *o = malloc(sizeof *o);
+	if (!o)
+		return DPS_ENOMEM;
+	o->rods = *r;
+	dps_integ *in;
+	dps_status st = dps_integ_new_kind(&o->rods, tol, dps_integrator_of(ctl), &in);
+	if (st != DPS_OK) {
+		free(o);
+		return st;
+	}
+	st = walk_start(&o->w, in, &o->rods, y0, sec, crossings, wrap);
+	if (st != DPS_OK) {
+		dps_section_orbit_free(o);
+		return st;
+	}
+	*out = o;
+	return DPS_OK;
+}
+
+dps_status dps_section_orbit_next(dps_section_orbit *o, size_t max, double *pts, size_t *got, int *ended,
+                                  dps_control *ctl)
+{
+	*got = 0;
+	dps_status st = DPS_OK;
+	int found = 1;
+	while (*got < max && found && st == DPS_OK) {
+		st = walk_next(&o->w, pts + DPS_SECTION_NCOLS * *got, &found, ctl);
+		*got += found;
+	}
+	*ended = o->w.ended;
+	return st;
+}
+
+void dps_section_orbit_free(dps_section_orbit *o)
+{
+	if (!o)
+		return;
+	dps_integ_free(o->w.in, NULL);
+	free(o);
 }

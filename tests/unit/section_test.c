@@ -168,6 +168,59 @@ int main(void)
 		dps_table_free(b);
 	}
 
+	/* an orbit followed crossing by crossing (explore's), in chunks of 1,
+	 * 2, 3, ... points: the reference's points, and poincare's bit for bit */
+	for (size_t k = 0; k < sizeof rods / sizeof rods[0]; k++) {
+		const dps_rods *r = &rods[k];
+		dps_levels lv;
+		dps_levels_of(r, &lv);
+		const double E = lv.Emin + 0.5 * (lv.Esep - lv.Emin), psi0 = 0.15, dpsi0 = -0.1;
+		const size_t crossings = 9;
+		double y0[4];
+		check(dps_section_seed(r, E, psi0, dpsi0, -1, y0) == DPS_OK, "the walker's seed starts");
+		dps_section_orbit *o = NULL;
+		dps_status st = dps_section_orbit_new(r, y0, (dps_section){DPS_DPHI, -1}, crossings, 1, &tol, &ctl, &o);
+		static const char *const cols[] = {"orbit", "psi", "dpsi", "t", "phi", "E", "dphi", "psi0"};
+		dps_table *w = dps_table_new(8, cols);
+		int ended = 0;
+		for (size_t chunk = 1; st == DPS_OK && !ended && chunk < 100; chunk++) {
+			double pts[DPS_SECTION_NCOLS * 100];
+			size_t got;
+			st = dps_section_orbit_next(o, chunk, pts, &got, &ended, &ctl);
+			for (size_t i = 0; i < got; i++) {
+				double row[8] = {1};
+				for (int c = 0; c < DPS_SECTION_NCOLS; c++)
+					row[1 + c] = pts[DPS_SECTION_NCOLS * i + (size_t)c];
+				row[7] = psi0;
+				dps_table_add_row(w, row);
+			}
+		}
+		dps_section_orbit_free(o);
+		char what[80];
+		snprintf(what, sizeof what, "mu = %g, lambda = %g: an orbit point by point", r->mu, r->lambda);
+		check(st == DPS_OK && ended, "%s: ends with its crossings", what);
+		/* the reference compares angles as integrated: wrap = 0 there */
+		dps_table *a = NULL, *b = NULL;
+		const dps_seeds s = {.kind = DPS_SEED_SECTION, .n = 1, .E = E, .psi0 = &psi0, .dpsi0 = &dpsi0};
+		dps_poincare_seeded(r, &s, (dps_section){DPS_DPHI, -1}, crossings, 1, &tol, &ctl, &a);
+		int same = a && a->nrows == w->nrows;
+		for (size_t i = 0; same && i < a->nrows * a->ncols; i++)
+			same = a->data[i] == w->data[i];
+		check(same, "%s: poincare's points bit for bit", what);
+		dps_poincare_seeded(r, &s, (dps_section){DPS_DPHI, -1}, crossings, 0, &tol, &ctl, &b);
+		check_worst(what, compare(r, b, y0, 1, crossings, DPS_DPHI, -1), crossings);
+		dps_table_free(a);
+		dps_table_free(b);
+		dps_table_free(w);
+	}
+	{
+		const double bad[4] = {0, 0, 0, NAN};
+		dps_section_orbit *o = NULL;
+		check(dps_section_orbit_new(&eq, bad, (dps_section){DPS_DPHI, -1}, 5, 1, &tol, &ctl, &o) == DPS_EPARAM
+		          && !o,
+		      "a walker from a state that is not finite: DPS_EPARAM");
+	}
+
 	/* seeds that do not start are skipped with a note; bad ones fail */
 	{
 		const double psi0[] = {0.1, 0.1}, dpsi0[] = {2.0, 0.1};
