@@ -19,7 +19,10 @@ PLOT_COMMAND_SOURCES = \
 	src/ui/plot_opts.c src/ui/plot_opts.h \
 	src/ui/show.c src/ui/show.h \
 	src/ui/cmd_plot.c \
-	src/ui/cmd_animate.c
+	src/ui/cmd_animate.c \
+	src/ui/cmd_explore.c \
+	src/ui/explore.c src/ui/explore.h \
+	src/ui/explore_nnm.c
 src_dps_LDADD = src/ui/libdpsplot.a src/lang/libdpslang.a $(CORE_LIBS) $(READLINE_LIBS) $(NCURSESW_LIBS)
 # The plotting core and the viewer list themselves here.
 include $(srcdir)/src/ui/plot.mk

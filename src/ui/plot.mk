@@ -21,6 +21,6 @@ PLOT_CORE_SOURCES = \
 	src/ui/image.c src/ui/image.h \
 	src/ui/view.c src/ui/view.h
 # the curses shell, and stopping for Ctrl-Z (the REPL's prompt uses it too)
-src_ui_libdpsplot_a_SOURCES = $(PLOT_CORE_SOURCES) src/ui/viewer.c src/ui/viewer.h \
+src_ui_libdpsplot_a_SOURCES = $(PLOT_CORE_SOURCES) src/ui/viewer.c src/ui/viewer.h src/ui/explore_screen.c \
 	src/ui/jobctl.c src/ui/jobctl.h
 PLOT_LIBS = src/ui/libdpsplot.a src/lang/libdpslang.a $(NCURSESW_LIBS) -lm

@@ -53,6 +53,16 @@ static const dps_param p_animate[] = {
 	                 .help = "frames printed in text mode, evenly spread"},
 };
 
+static const dps_param p_explore[] = {
+	[EXPLORE_E] = {.name = "E", .type = P_NUM, .help = "energy of the section, in [Emin, Emax] (Eqs. 9-10)"},
+	[EXPLORE_CROSSINGS] = {.name = "crossings", .type = P_INT, .def = "200", .own_check = 1,
+	                       .help = "points per orbit, 10 to 20000 (c and C halve and double it)"},
+	[EXPLORE_PSI0] = {.name = "psi0", .type = P_NUMLIST, .def = "none",
+	                  .help = "seeds to start with: psi of each, rad (e.g. t.psi0 of a table explore returned)"},
+	[EXPLORE_DPSI0] = {.name = "dpsi0", .type = P_NUMLIST, .def = "0",
+	                   .help = "dpsi of each seed (one for all, or one per psi0)"},
+};
+
 static const dps_param p_series[] = {
 	[SERIES_LABEL] = {.name = "label", .type = P_STR, .help = "legend text (with by=, before each value)"},
 	[SERIES_STYLE] = {.name = "style", .type = P_STR, .def = "lines", .help = "lines, points, dots or density"},
@@ -90,6 +100,24 @@ const dps_builtin dps_plot_commands[] = {
 	 "tables, one frame each.  In the viewer: space pause, . step, > faster, < slower, q back.  In "
 	 "text mode, `frames` frames are printed.",
 	 .example = "animate simulate(phi0=0.5, psi0=0.7, tend=1, dt=0.5), frames=1, width=30, height=12"},
+	{.name = "explore", .is_command = 1, DPS_PARAMS(p_explore), .fn = cmd_explore,
+	 .summary = "the Poincare section live: click to seed orbits, turn the energy", .equations = "Fig. 3, Animations 1-2",
+	 .columns = "orbit psi0 dpsi0 phi0 E mu lambda crossings mode stable",
+	 .help = "A full-screen section dphi = 0 (+ to -) at energy E, axes psi and dpsi, inside the energy "
+	 "boundary of the allowed region (Eq. 8 with dphi = 0).  Enter, space or a mouse click seeds an orbit at "
+	 "the cursor (arrows move it): phi from E as poincare's dpsi0= seeds take it, its crossings drawn as they "
+	 "are computed.  Keys: + - energy up, down by (Emax - Emin)/40, ] [ by a tenth of that; M m mu, L l lambda "
+	 "times, over 1.1; C c crossings doubled, halved (the orbits are computed again from their seeds at the "
+	 "new values, seeds with no orbit there dropped, as the status line says); n the fixed points of NNM1 and "
+	 "NNM2 at this E (fep's, a brake orbit crosses at (psi, dpsi) = (A2, 0) where phi = A1 turns back) "
+	 "labelled stable or unstable by their Floquet multipliers; u x drop the last orbit, all; s saves the "
+	 "points as explore-N.tsv and the seeds as explore-N-seeds.tsv; e exports the figure as explore-N.png "
+	 "(explore-N.gp without gnuplot); h help; q or Esc leaves, Ctrl-C leaves and stops the script, Ctrl-Z "
+	 "suspends.  The result has one row per orbit: its seed (psi0, dpsi0, phi0), E, mu, lambda and crossings "
+	 "as they were on leaving, mode 0 for a seed, 1 or 2 for an NNM fixed point with stable 1 or 0; poincare "
+	 "E=t.E[1] psi0=t.psi0 dpsi0=t.dpsi0 crossings=t.crossings[1] replays it, explore(E=..., psi0=t.psi0, "
+	 "dpsi0=t.dpsi0) goes on with it.  Without a terminal (a pipe, --plot=text or none) it is an error.",
+	 .example = "t = explore(E=-1.5)"},
 	{.name = "series", DPS_PARAMS(p_series), .arity = DPS_OPTIONS, .fn = fn_series,
 	 .summary = "series(x, y) or series(t, \"x\", \"y\", by=\"col\"): a plot series"},
 	{.name = "rods", DPS_PARAMS(p_rods), .fn = fn_rods,

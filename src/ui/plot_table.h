@@ -19,11 +19,14 @@ enum {
 	ANIM_TITLE, ANIM_XLABEL, ANIM_YLABEL, ANIM_XRANGE, ANIM_YRANGE, ANIM_ASPECT, ANIM_WIDTH, ANIM_HEIGHT,
 	ANIM_FPS, ANIM_STEP, ANIM_FRAMES
 };
+/* explore's */
+enum { EXPLORE_E, EXPLORE_CROSSINGS, EXPLORE_PSI0, EXPLORE_DPSI0 };
 /* series' */
 enum { SERIES_LABEL, SERIES_STYLE, SERIES_BY };
 
 int cmd_plot(dps_call *c, value *out);      /* cmd_plot.c */
 int cmd_animate(dps_call *c, value *out);   /* cmd_animate.c */
+int cmd_explore(dps_call *c, value *out);   /* cmd_explore.c */
 int fn_series(dps_call *c, value *out);     /* series.c */
 int fn_rods(dps_call *c, value *out);
 int fn_heatmap(dps_call *c, value *out);    /* heatmap.c */

@@ -17,7 +17,8 @@
  * Ctrl-C, 26 for Ctrl-Z, 27 for Esc). */
 enum {
 	VIEW_KEY_LEFT = 0x110000, VIEW_KEY_RIGHT, VIEW_KEY_UP, VIEW_KEY_DOWN,
-	VIEW_KEY_RESIZE         /* the screen size changed (view_resize first) */
+	VIEW_KEY_RESIZE,        /* the screen size changed (view_resize first) */
+	VIEW_KEY_CLICK          /* a mouse press (explore; dps_screen_key) */
 };
 
 /* What the shell does after a key. */

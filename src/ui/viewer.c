@@ -28,12 +28,31 @@
 
 static SCREEN *screen;
 static FILE *screen_tty;   /* /dev/tty when we opened it */
+static FILE *screen_out;   /* where curses writes */
 static int screen_colours;
+static int screen_mouse;   /* SGR mouse reports asked of the terminal */
+
+/* SGR mouse reports (\e[?1006h) of button presses (\e[?1000h), on and off:
+ * written to the terminal itself, whatever terminfo's kmous says, since
+ * tmux and xterm send SGR reports when asked and parse them ourselves
+ * (dps_screen_key); curses' own mouse (mousemask) is also asked for, so
+ * that a terminal whose kmous is SGR's (xterm) gives KEY_MOUSE. */
+static void mouse_set(int on)
+{
+	if (!screen_out || on == screen_mouse)
+		return;
+	mousemask(on ? BUTTON1_PRESSED | BUTTON1_CLICKED : 0, NULL);
+	fputs(on ? "\033[?1000h\033[?1006h" : "\033[?1006l\033[?1000l", screen_out);
+	fflush(screen_out);
+	screen_mouse = on;
+}
 
 void dps_view_restore(void)
 {
-	if (screen && !isendwin())
+	if (screen && !isendwin()) {
+		mouse_set(0);
 		endwin();
+	}
 }
 
 /* ncurses installs its catchers at newterm where the disposition is
@@ -72,6 +91,7 @@ static void screen_close(void)
 	if (screen_tty)
 		fclose(screen_tty);
 	screen_tty = NULL;
+	screen_out = NULL;
 }
 
 /* Into curses mode: the first time newterm, later just a refresh. */
@@ -95,6 +115,7 @@ static dps_view_status screen_enter(void)
 	else
 		return DPS_VIEW_NOTERM;
 	newterm_without_catchers(out, in);
+	screen_out = out;
 	/* TERM=dumb-like entries "work" but cannot address the cursor */
 	const char *cup = screen ? tigetstr("cup") : NULL;
 	if (!cup || cup == (const char *)-1) {
@@ -150,14 +171,27 @@ static void put_cell(int y, int x, const dps_cell *c)
 	mvadd_wch(y, x, &cc);
 }
 
-static void draw_status(const view *v)
+static void draw_status_line(const char *line)
 {
-	char line[1600];
-	view_status(v, line, sizeof line);
 	attron(A_REVERSE);
 	mvhline(LINES - 1, 0, ' ', COLS);
 	mvaddnstr(LINES - 1, 0, line, COLS);
 	attroff(A_REVERSE);
+}
+
+static void draw_status(const view *v)
+{
+	char line[1600];
+	view_status(v, line, sizeof line);
+	draw_status_line(line);
+}
+
+/* g's cells from the top left, as far as the screen above the status line reaches. */
+static void draw_grid(const dps_grid *g)
+{
+	for (int y = 0; y < g->h && y < LINES - 1; y++)
+		for (int x = 0; x < g->w && x < COLS; x++)
+			put_cell(y, x, &g->cells[y * g->w + x]);
 }
 
 /* The plot, drawn so that a long render stops on Ctrl-C: with an
@@ -186,9 +220,8 @@ static int view_draw(view *v)
 	}
 	dps_grid g;
 	int rc = render_stoppable(v, &g);
-	for (int y = 0; rc == 0 && y < g.h && y < LINES - 1; y++)
-		for (int x = 0; x < g.w && x < COLS; x++)
-			put_cell(y, x, &g.cells[y * g.w + x]);
+	if (rc == 0)
+		draw_grid(&g);
 	dps_grid_free(&g);
 	draw_status(v);
 	refresh();
@@ -209,22 +242,39 @@ static void on_stop(int sig)
  * again and draw everything anew (the shell has drawn over it). */
 static void screen_suspend(void)
 {
+	const int mouse = screen_mouse;
+	mouse_set(0);
 	endwin();
 	jobctl_stop();
 	reset_prog_mode();
 	clearok(curscr, TRUE);
+	mouse_set(mouse);
 }
 
 /* The data as PREFIX-N.tsv, N the first free number. */
+void dps_view_free_name(const char *prefix, const char *const *ext, size_t next, char *name, size_t size)
+{
+	int n;
+	for (n = 1; n < 10000; n++) {
+		size_t k = 0;
+		for (; k < next; k++) {
+			snprintf(name, size, "%s-%d%s", prefix, n, ext[k]);
+			if (access(name, F_OK) == 0)
+				break;
+		}
+		if (k == next)
+			break;
+	}
+	snprintf(name, size, "%s-%d", prefix, n);
+}
+
 static void view_save(view *v, const dps_view_opts *o)
 {
 	const char *prefix = o && o->save_prefix ? o->save_prefix : "dps-plot";
-	char name[1024];
-	for (int n = 1; n < 10000; n++) {
-		snprintf(name, sizeof name, "%s-%d.tsv", prefix, n);
-		if (access(name, F_OK) != 0)
-			break;
-	}
+	static const char *const tsv[] = {".tsv"};
+	char base[1000], name[1024];
+	dps_view_free_name(prefix, tsv, 1, base, sizeof base);
+	snprintf(name, sizeof name, "%s.tsv", base);
 	if (dps_plot_write_tsv(v->plot, name) == 0)
 		snprintf(v->message, sizeof v->message, "saved %s", name);
 	else
@@ -250,11 +300,8 @@ static int view_key_of(int ch)
  * never longer than POLL_MS, for the flags), KEY_QUIT when the input has
  * ended (getch() gives ERR at once, again and again: a closed tty must
  * not spin). */
-static int view_read_key(const view *v, int *fast_errors)
+static int read_key(int ms, int *fast_errors)
 {
-	int ms = view_wait_ms(v, now_seconds());
-	if (ms < 0 || ms > POLL_MS)
-		ms = POLL_MS;
 	timeout(ms);
 	double t0 = now_seconds();
 	int ch = getch();
@@ -262,9 +309,17 @@ static int view_read_key(const view *v, int *fast_errors)
 		*fast_errors = 0;
 		return view_key_of(ch);
 	}
-	if (now_seconds() - t0 < 0.5e-3 * ms && ++*fast_errors > 20)
+	if (ms > 0 && now_seconds() - t0 < 0.5e-3 * ms && ++*fast_errors > 20)
 		return KEY_QUIT;
 	return KEY_TICK;
+}
+
+static int view_read_key(const view *v, int *fast_errors)
+{
+	int ms = view_wait_ms(v, now_seconds());
+	if (ms < 0 || ms > POLL_MS)
+		ms = POLL_MS;
+	return read_key(ms, fast_errors);
 }
 
 /* Ctrl-C in the viewer is the program's Ctrl-C, as it would be were the
@@ -275,13 +330,39 @@ static int view_read_key(const view *v, int *fast_errors)
  * interrupt is the caller's to answer.  A flag raised already (Ctrl-C
  * while a plot is drawn, SIGTERM) is not raised twice: a second SIGINT
  * would count towards the program's escape hatch. */
-static dps_view_status interrupt_answer(dps_view_status st, const dps_view_opts *o)
+dps_view_status dps_view_interrupt_answer(dps_view_status st, const volatile sig_atomic_t *flag)
 {
-	if (st != DPS_VIEW_INTERRUPTED || !o || !o->interrupt)
+	if (st != DPS_VIEW_INTERRUPTED || !flag)
 		return st;
-	if (!*o->interrupt)
+	if (!*flag)
 		raise(SIGINT);
 	return DPS_VIEW_OK;
+}
+
+/* SIGTSTP (kill -TSTP, Ctrl-Z while a plot is drawn) is caught while
+ * the viewer runs, unless it is ignored (no job control): then it stays
+ * ignored and Ctrl-Z does nothing. */
+static struct sigaction old_stop;
+static int catch_stop;
+
+static void stop_catch(void)
+{
+	struct sigaction sa;
+	memset(&sa, 0, sizeof sa);
+	sigemptyset(&sa.sa_mask);
+	sa.sa_handler = on_stop;
+	sigaction(SIGTSTP, NULL, &old_stop);
+	catch_stop = old_stop.sa_handler != SIG_IGN;
+	if (catch_stop)
+		sigaction(SIGTSTP, &sa, NULL);
+	got_stop = 0;
+}
+
+static void stop_release(void)
+{
+	if (catch_stop)
+		sigaction(SIGTSTP, &old_stop, NULL);
+	catch_stop = 0;
 }
 
 static dps_view_status view_run(view *v, const dps_view_opts *o)
@@ -289,18 +370,7 @@ static dps_view_status view_run(view *v, const dps_view_opts *o)
 	int fast_errors = 0;
 	dps_view_status st = DPS_VIEW_OK;
 	v->interrupt = o ? o->interrupt : NULL;
-	/* SIGTSTP (kill -TSTP, Ctrl-Z while a plot is drawn) is caught while
-	 * the viewer runs, unless it is ignored (no job control): then it
-	 * stays ignored and Ctrl-Z does nothing */
-	struct sigaction sa, old_stop;
-	memset(&sa, 0, sizeof sa);
-	sigemptyset(&sa.sa_mask);
-	sa.sa_handler = on_stop;
-	sigaction(SIGTSTP, NULL, &old_stop);
-	int catch_stop = old_stop.sa_handler != SIG_IGN;
-	if (catch_stop)
-		sigaction(SIGTSTP, &sa, NULL);
-	got_stop = 0;
+	stop_catch();
 	for (;;) {
 		int drawn = view_draw(v);
 		if (drawn == DPS_PLOT_INTERRUPTED) {
@@ -344,9 +414,8 @@ static dps_view_status view_run(view *v, const dps_view_opts *o)
 		}
 	}
 	endwin();
-	if (catch_stop)
-		sigaction(SIGTSTP, &old_stop, NULL);
-	return interrupt_answer(st, o);
+	stop_release();
+	return dps_view_interrupt_answer(st, o ? o->interrupt : NULL);
 }
 
 dps_view_status dps_view_plot(const dps_plot *p, const dps_view_opts *o)
@@ -373,4 +442,121 @@ dps_view_status dps_view_animate(dps_frame_fn frame, void *ud, size_t nframes, d
 	v.colour = screen_colours;
 	v.due = now_seconds() + 1 / v.fps;
 	return view_run(&v, o);
+}
+
+/* ------------------------------------------------------------------------
+ * The same screen for another full-screen mode (viewer.h).
+ * ---------------------------------------------------------------------- */
+static int screen_fast_errors;
+
+dps_view_status dps_screen_open(int mouse, int *utf8, int *colour)
+{
+	dps_view_status st = screen_enter();
+	if (st != DPS_VIEW_OK)
+		return st;
+	*utf8 = locale_is_utf8();
+	*colour = screen_colours;
+	screen_fast_errors = 0;
+	stop_catch();
+	mouse_set(mouse);
+	return DPS_VIEW_OK;
+}
+
+void dps_screen_size(int *w, int *h)
+{
+	*w = COLS;
+	*h = LINES;
+}
+
+void dps_screen_draw(const dps_grid *g, const char *status)
+{
+	erase();
+	if (COLS < 20 || LINES < 8)
+		mvaddnstr(0, 0, "window too small", COLS);
+	else
+		draw_grid(g);
+	draw_status_line(status);
+	refresh();
+}
+
+/* The rest of an SGR mouse report after ESC [ < : "b;x;yM" (a press,
+ * 'm' a release), x and y from 1.  A press of the first button, not a
+ * motion or the wheel, is VIEW_KEY_CLICK at (x - 1, y - 1); anything else
+ * read whole is KEY_TICK. */
+static int sgr_mouse(int *mx, int *my)
+{
+	long v[3] = {0, 0, 0};
+	int k = 0, ch;
+	timeout(10);
+	while ((ch = getch()) != ERR) {
+		if (ch >= '0' && ch <= '9' && v[k] < 100000)
+			v[k] = 10 * v[k] + (ch - '0');
+		else if (ch == ';' && k < 2)
+			k++;
+		else
+			break;
+	}
+	if (k != 2 || (ch != 'M' && ch != 'm'))
+		return KEY_TICK;
+	if (ch == 'M' && (v[0] & 3) == 0 && !(v[0] & (32 | 64)) && v[1] >= 1 && v[2] >= 1) {
+		*mx = (int)v[1] - 1;
+		*my = (int)v[2] - 1;
+		return VIEW_KEY_CLICK;
+	}
+	return KEY_TICK;
+}
+
+int dps_screen_key(int ms, int *mx, int *my)
+{
+	if (got_stop) {
+		got_stop = 0;
+		return 26;   /* as Ctrl-Z */
+	}
+	int ch = read_key(ms < 0 ? POLL_MS : ms, &screen_fast_errors);
+	if (ch == KEY_QUIT)
+		return DPS_SCREEN_EOF;
+	if (ch == KEY_TICK)
+		return DPS_SCREEN_TICK;
+	if (ch == KEY_MOUSE) {
+		MEVENT ev;
+		if (getmouse(&ev) == OK && (ev.bstate & (BUTTON1_PRESSED | BUTTON1_CLICKED))) {
+			*mx = ev.x;
+			*my = ev.y;
+			return VIEW_KEY_CLICK;
+		}
+		return DPS_SCREEN_TICK;
+	}
+	if (ch == 27) {   /* Esc, or the start of an SGR mouse report */
+		timeout(10);
+		int c1 = getch();
+		if (c1 == ERR)
+			return 27;
+		if (c1 != '[') {
+			ungetch(c1);
+			return 27;
+		}
+		int c2 = getch();
+		if (c2 == '<') {
+			int k = sgr_mouse(mx, my);
+			return k == KEY_TICK ? DPS_SCREEN_TICK : k;
+		}
+		if (c2 != ERR)
+			ungetch(c2);
+		ungetch('[');
+		return 27;
+	}
+	return ch;
+}
+
+void dps_screen_suspend(void)
+{
+	if (catch_stop)
+		screen_suspend();
+}
+
+void dps_screen_close(void)
+{
+	mouse_set(0);
+	endwin();
+	stop_release();
 }

@@ -68,4 +68,39 @@ dps_view_status dps_view_animate(dps_frame_fn frame, void *ud, size_t nframes, d
  * async-signal-safe, so not from inside a handler. */
 void dps_view_restore(void);
 
+/* Ctrl-C answered as the viewer answers it (dps_view_opts.interrupt):
+ * DPS_VIEW_INTERRUPTED with a flag becomes DPS_VIEW_OK with SIGINT raised
+ * (unless the flag is up already, SIGTERM's or a Ctrl-C's); any other st
+ * is returned as it is. */
+dps_view_status dps_view_interrupt_answer(dps_view_status st, const volatile sig_atomic_t *flag);
+/* PREFIX-N into name, N the first number from 1 for which no PREFIX-N
+ * followed by any of the next endings exists in the working directory:
+ * the names the viewers save to. */
+void dps_view_free_name(const char *prefix, const char *const *ext, size_t next, char *name, size_t size);
+
+/* The viewer's screen for another full-screen mode (explore), entered and
+ * left as the viewer does (the same rules as above: newterm once, no
+ * ncurses catchers, endwin on every exit and in dps_view_restore, SIGTSTP
+ * caught while it is open).  dps_screen_open: DPS_VIEW_OK with the
+ * locale's UTF-8 and the terminal's colours, else DPS_VIEW_NOTERM; mouse
+ * set asks for SGR mouse reports of button presses (off again on close,
+ * on Ctrl-Z and in dps_view_restore). */
+dps_view_status dps_screen_open(int mouse, int *utf8, int *colour);
+/* The screen's size in cells, the status line included. */
+void dps_screen_size(int *w, int *h);
+/* g from the top left, status on the bottom line ("window too small"
+ * below 20 x 8). */
+void dps_screen_draw(const dps_grid *g, const char *status);
+/* The next key within ms milliseconds (0: what has come already; < 0:
+ * up to the viewer's poll time, 100 ms): a character (3 for Ctrl-C, 26 for
+ * Ctrl-Z and for a SIGTSTP caught, 27 Esc), a VIEW_KEY_* of view.h
+ * (VIEW_KEY_CLICK: a press of the first mouse button at cell (*mx, *my)),
+ * DPS_SCREEN_TICK when none came, DPS_SCREEN_EOF when the input ended. */
+enum { DPS_SCREEN_TICK = -2, DPS_SCREEN_EOF = -3 };
+int dps_screen_key(int ms, int *mx, int *my);
+/* Ctrl-Z: the terminal given back, stopped, taken again on fg (draw
+ * everything anew); nothing where SIGTSTP is ignored. */
+void dps_screen_suspend(void);
+void dps_screen_close(void);
+
 #endif
