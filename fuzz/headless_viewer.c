@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "fuzz/headless_viewer.h"
+#include "ui/explore.h"
 #include "ui/view.h"
 
 /* States shown (status line and render) per input, besides the last of
@@ -141,4 +142,14 @@ dps_view_status dps_view_animate(dps_frame_fn frame, void *ud, size_t nframes, d
 	if (view_init_animation(&v, frame, ud, nframes, fps, 80, 24, utf8, colour, now) < 0)
 		return DPS_VIEW_ENOMEM;
 	return run(&v, &now);
+}
+
+/* explore computes orbits for as long as its keys go on: the harness
+ * gives it no screen, so it answers as without a terminal (its key
+ * handling is explore.c's, tested through tmux in tests/tui/explore.sh). */
+dps_view_status explore_run(explore *x, const volatile sig_atomic_t *interrupt)
+{
+	(void)x;
+	(void)interrupt;
+	return DPS_VIEW_NOTERM;
 }

@@ -202,11 +202,12 @@ static void set_energy(explore *x, double E)
 	explore_restart(x, what);
 }
 
-/* mu or lambda times f, within the rods dps is checked on; E kept, or
+/* mu or lambda times or over ROD_FACTOR, within the rods dps is checked on; E kept, or
  * moved into the new [Emin, Emax]. */
-static void set_rod(explore *x, double *rod, double f, const char *name)
+static void set_rod(explore *x, double *rod, int up, const char *name)
 {
-	const double v = *rod * f;
+	/* divided on the way down, so that up then down gives the value back */
+	const double v = up ? *rod * ROD_FACTOR : *rod / ROD_FACTOR;
 	if (!(v >= DPS_RODS_MIN && v <= DPS_RODS_MAX)) {
 		snprintf(x->message, sizeof x->message, "%s stays within [%g, %g]", name, DPS_RODS_MIN, DPS_RODS_MAX);
 		return;
@@ -267,7 +268,7 @@ static void click(explore *x, int col, int row)
 {
 	const dps_plot_map *m = &x->map;
 	if (m->w <= 0 || col < m->left || col >= m->left + m->w || row < m->top || row >= m->top + m->h) {
-		snprintf(x->message, sizeof x->message, "click inside the frame to seed an orbit");
+		snprintf(x->message, sizeof x->message, "click in the frame to seed");
 		return;
 	}
 	x->cx = col - (m->left + m->w / 2);
@@ -302,10 +303,10 @@ explore_action explore_key(explore *x, int key, int mx, int my)
 	case '-': case '_': set_energy(x, x->E - E_COARSE * span); break;
 	case ']': set_energy(x, x->E + E_FINE * span); break;
 	case '[': set_energy(x, x->E - E_FINE * span); break;
-	case 'M': set_rod(x, &x->r.mu, ROD_FACTOR, "mu"); break;
-	case 'm': set_rod(x, &x->r.mu, 1 / ROD_FACTOR, "mu"); break;
-	case 'L': set_rod(x, &x->r.lambda, ROD_FACTOR, "lambda"); break;
-	case 'l': set_rod(x, &x->r.lambda, 1 / ROD_FACTOR, "lambda"); break;
+	case 'M': set_rod(x, &x->r.mu, 1, "mu"); break;
+	case 'm': set_rod(x, &x->r.mu, 0, "mu"); break;
+	case 'L': set_rod(x, &x->r.lambda, 1, "lambda"); break;
+	case 'l': set_rod(x, &x->r.lambda, 0, "lambda"); break;
 	case 'C': set_crossings(x, 2 * x->crossings); break;
 	case 'c': set_crossings(x, x->crossings / 2); break;
 	case 'n':
@@ -452,7 +453,10 @@ void explore_plot(const explore *x, dps_plot *p, dps_series *s, char *title, siz
 {
 	dps_plot_init(p);
 	size_t n = 0;
-	s[n++] = (dps_series){x->bx, x->by, x->nb, 0, NULL, DPS_STYLE_LINES, DPS_COLOUR_WHITE};
+	/* the boundary blue, the orbits in the other colours that show on dark and light backgrounds alike */
+	static const dps_colour orbit_colours[] = {DPS_COLOUR_RED, DPS_COLOUR_GREEN, DPS_COLOUR_YELLOW,
+	                                           DPS_COLOUR_MAGENTA, DPS_COLOUR_CYAN};
+	s[n++] = (dps_series){x->bx, x->by, x->nb, 0, NULL, DPS_STYLE_LINES, DPS_COLOUR_BLUE};
 	for (size_t i = 0; i < x->norb; i++) {
 		const explore_orbit *o = &x->orb[i];
 		if (o->mode)
@@ -460,7 +464,7 @@ void explore_plot(const explore *x, dps_plot *p, dps_series *s, char *title, siz
 			                      o->stable ? DPS_COLOUR_GREEN : DPS_COLOUR_RED};
 		else if (o->n)
 			s[n++] = (dps_series){o->pts, o->pts + 1, o->n, DPS_SECTION_NCOLS, NULL, DPS_STYLE_DOTS,
-			                      (dps_colour)(DPS_COLOUR_RED + i % 6)};
+			                      orbit_colours[i % (sizeof orbit_colours / sizeof orbit_colours[0])]};
 	}
 	snprintf(title, ntitle, "Poincare section dphi = 0 (+ to -), %zu crossings an orbit", x->crossings);
 	p->title = title;
@@ -552,12 +556,18 @@ int explore_render(explore *x, dps_grid *g)
 	cursor_cell(x, &col, &row);
 	if (col >= 0 && col < g->w && row >= 0 && row < g->h) {
 		dps_cell *c = &g->cells[row * g->w + col];
-		c->ch = L'+';
+		c->ch = x->utf8 ? L'\u254B' : L'#';   /* heavy cross: the markers' glyphs include + */
 		c->attr = DPS_ATTR_BOLD;
 		c->fg = x->colour ? DPS_COLOUR_YELLOW : DPS_COLOUR_DEFAULT;
 	}
 	if (x->help)
 		paint_help(g);
+	/* what the last key did, over the title (the status line holds the values) */
+	if (x->message[0] && g->h > 0) {
+		for (int c = 0; c < g->w; c++)
+			g->cells[c] = (dps_cell){L' ', 0, 0, 0};
+		paint_text(g, 1, 0, x->message);
+	}
 	return 0;
 }
 
@@ -576,10 +586,7 @@ void explore_status(const explore *x, char *buf, size_t n)
 		k += snprintf(buf + k, n - (size_t)k, "%s%s", coming ? " (computing)" : "", x->job.running ? " NNMs..." : "");
 	if (k < 0 || (size_t)k >= n)
 		return;
-	if (x->message[0])
-		snprintf(buf + k, n - (size_t)k, "  %s", x->message);
-	else
-		snprintf(buf + k, n - (size_t)k, "  psi %.3g dpsi %.3g  h help", psi, dpsi);
+	snprintf(buf + k, n - (size_t)k, "  psi %.3g dpsi %.3g  h help", psi, dpsi);
 }
 
 dps_table *explore_seeds_table(const explore *x)

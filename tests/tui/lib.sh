@@ -1,5 +1,6 @@
 # lib.sh: what the tmux-driven REPL tests share.  Each test sources it, gets
-# a private tmux server (-L, no config), a 100x30 pane, TERM=tmux-256color,
+# a private tmux server (-L, no config), a 100x30 pane (TUI_W x TUI_H when
+# set), TERM=tmux-256color,
 # LANG=C.UTF-8, a fresh HOME and history file, and helpers that poll the
 # screen instead of sleeping.  Exit 77 (skip) without tmux.
 set -u
@@ -59,14 +60,14 @@ start() {
 		echo 'echo "[dps exited $?]"'
 		echo 'exec sleep 60'
 	} >"$tmp/run.sh"
-	pane 100 30 "sh '$tmp/run.sh'"
+	pane "${TUI_W:-100}" "${TUI_H:-30}" "sh '$tmp/run.sh'"
 	wait_line 'dps>'
 	dps_pid=$(cat "$tmp/pid")
 }
 
 # shell_pane: an interactive bash in the pane (job control), at its prompt
 shell_pane() {
-	pane 100 30 "env -u LC_ALL TERM=tmux-256color LANG=C.UTF-8 HOME='$tmp/home' DPS_HISTFILE='$hist' PS1='sh$ ' bash --norc --noprofile -i"
+	pane "${TUI_W:-100}" "${TUI_H:-30}" "env -u LC_ALL TERM=tmux-256color LANG=C.UTF-8 HOME='$tmp/home' DPS_HISTFILE='$hist' PS1='sh$ ' bash --norc --noprofile -i"
 	wait_line 'sh$'
 }
 
