@@ -6,6 +6,7 @@
 dist_pkgdata_DATA = scripts/paper.dps scripts/tour.dps
 paperdir = $(pkgdatadir)/paper
 dist_paper_DATA = \
+	scripts/paper/anim01-02-explore.dps \
 	scripts/paper/eq17-20-linear.dps \
 	scripts/paper/fig02-energy.dps \
 	scripts/paper/fig03-poincare.dps \

@@ -108,7 +108,7 @@ const dps_builtin dps_plot_commands[] = {
 	 "the cursor (arrows move it): phi from E as poincare's dpsi0= seeds take it, its crossings drawn as they "
 	 "are computed.  Keys: + - energy up, down by (Emax - Emin)/40, ] [ by a tenth of that; M m mu, L l lambda "
 	 "times, over 1.1; C c crossings doubled, halved (the orbits are computed again from their seeds at the "
-	 "new values, seeds with no orbit there dropped, as the status line says); n the fixed points of NNM1 and "
+	 "new values, seeds with no orbit there dropped, and a message says so); n the fixed points of NNM1 and "
 	 "NNM2 at this E (fep's, a brake orbit crosses at (psi, dpsi) = (A2, 0) where phi = A1 turns back) "
 	 "labelled stable or unstable by their Floquet multipliers; u x drop the last orbit, all; s saves the "
 	 "points as explore-N.tsv and the seeds as explore-N-seeds.tsv; e exports the figure as explore-N.png "
