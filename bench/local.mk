@@ -2,20 +2,26 @@
 # workloads runs W1 (NNM branches) and W2 (Poincare sections) with their
 # accuracy against independent references; repl_nnm.sh times one nnm
 # command through the program, as the REPL runs it; atlas_cells.sh the
-# atlas's cells per second on 1 and 2 threads.
-EXTRA_PROGRAMS = bench/workloads
+# atlas's cells per second on 1 and 2 threads; explore_seed explore's time
+# from a seed to its first points on the screen.
+EXTRA_PROGRAMS = bench/workloads bench/explore_seed
 bench_workloads_SOURCES = bench/workloads.c
 bench_workloads_CFLAGS = $(AM_CFLAGS) -pthread
 bench_workloads_LDADD = $(CORE_LIBS)
 bench_workloads_LDFLAGS = $(AM_LDFLAGS) -pthread
-CLEANFILES += bench/workloads
+bench_explore_seed_SOURCES = bench/explore_seed.c src/ui/explore.c src/ui/explore_nnm.c
+bench_explore_seed_CFLAGS = $(AM_CFLAGS) -pthread
+bench_explore_seed_LDADD = src/ui/libdpsplot.a src/lang/libdpslang.a $(CORE_LIBS) $(NCURSESW_LIBS) -lm
+bench_explore_seed_LDFLAGS = $(AM_LDFLAGS) -pthread
+CLEANFILES += bench/workloads bench/explore_seed
 EXTRA_DIST += bench/repl_nnm.sh bench/atlas_cells.sh
 
 BENCH_ARGS =
-bench: bench/workloads src/dps
+bench: bench/workloads bench/explore_seed src/dps
 	bench/workloads $(BENCH_ARGS)
 	bench/workloads w1 -pb -noref $(BENCH_ARGS)
 	bench/workloads -i cvode $(BENCH_ARGS)
 	DPS='$(abs_top_builddir)/src/dps' $(SHELL) $(srcdir)/bench/repl_nnm.sh
 	DPS='$(abs_top_builddir)/src/dps' $(SHELL) $(srcdir)/bench/atlas_cells.sh
+	bench/explore_seed
 .PHONY: bench
