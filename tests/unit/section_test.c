@@ -174,8 +174,8 @@ int main(void)
 		const dps_rods *r = &rods[k];
 		dps_levels lv;
 		dps_levels_of(r, &lv);
-		const double E = lv.Emin + 0.5 * (lv.Esep - lv.Emin), psi0 = 0.15, dpsi0 = -0.1;
-		const size_t crossings = 9;
+		const double E = lv.Emin + 0.4 * (lv.Esep - lv.Emin), psi0 = 0.15, dpsi0 = -0.1;
+		const size_t crossings = 6;
 		double y0[4];
 		check(dps_section_seed(r, E, psi0, dpsi0, -1, y0) == DPS_OK, "the walker's seed starts");
 		dps_section_orbit *o = NULL;

@@ -19,8 +19,8 @@ syn keyword dpsOperator     and or not
 syn keyword dpsConstant     true false none
 
 " analysis commands (a statement prints the table, a call returns it)
-syn keyword dpsCommand      animate atlas compare emap energy fep floquet fscan hb
-syn keyword dpsCommand      hbhistory levels linear lp lphistory lyapunov nnm
+syn keyword dpsCommand      animate atlas compare emap energy explore fep floquet fscan
+syn keyword dpsCommand      hb hbhistory levels linear lp lphistory lyapunov nnm
 syn keyword dpsCommand      nnmcont nnmfolds plot poincare show simulate
 
 " built-in functions
