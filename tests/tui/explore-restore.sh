@@ -1,7 +1,7 @@
 #!/bin/sh
 # explore gives the terminal back (the shell's screen, no mouse reports,
 # the tty cooked and echoing) when SIGTERM or SIGHUP ends dps in the
-# middle of it, and on q; and it draws at 80x24 in colour, in monochrome
+# middle of it, on q, and on Ctrl-Z (fg takes it again); and it draws at 80x24 in colour, in monochrome
 # (NO_COLOR) and in ASCII (LANG=C, still in colour).  Needs bash in the pane for the tty's
 # modes after dps (skipped without).
 . "${DPS_SRCDIR:-$(dirname "$0")/../..}/tests/tui/lib.sh"
@@ -49,6 +49,24 @@ wait_line 'dps>' 2
 keys C-d
 wait_line 'sh$'
 given_back q
+
+# Ctrl-Z: the shell's screen back, no mouse reports; fg: explore again, with them
+explore_in_shell
+keys C-z
+wait_for 'Stopped'
+wait_line 'sh$'
+flags=$(tm display-message -p -t dps '#{alternate_on} #{mouse_any_flag} #{mouse_sgr_flag}')
+[ "$flags" = "0 0 0" ] || fail "after Ctrl-Z the terminal is not given back ($flags)"
+type_text 'fg'
+keys Enter
+wait_for '1 orbit'
+flags=$(tm display-message -p -t dps '#{alternate_on} #{mouse_any_flag} #{mouse_sgr_flag}')
+[ "$flags" = "1 1 1" ] || fail "after fg explore is not back with SGR mouse reports ($flags)"
+keys q
+wait_line 'dps>'
+keys C-d
+wait_line 'sh$'
+given_back "Ctrl-Z, fg and q"
 
 # the looks: colour by default, none with NO_COLOR, ASCII alone in LANG=C
 for look in colour NO_COLOR=1 LANG=C; do
