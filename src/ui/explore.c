@@ -540,6 +540,7 @@ int explore_render(explore *x, dps_grid *g)
 	int rc = dps_plot_render_map(&p, &ro, g, &x->map);
 	if (rc != 0)
 		return rc;
+	cursor_move(x, 0, 0);   /* inside the frame, should it have shrunk */
 	/* the NNMs' labels beside their markers */
 	for (size_t i = 0; i < x->norb; i++) {
 		const explore_orbit *o = &x->orb[i];

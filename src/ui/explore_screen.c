@@ -38,10 +38,14 @@ static void draw(explore *x)
 	int w, h;
 	dps_screen_size(&w, &h);
 	explore_resize(x, w, h);
-	dps_grid g;
+	dps_grid g = {0, 0, NULL};
 	char status[600];
-	if (explore_render(x, &g) != 0)
+	/* dps_screen_draw says "window too small" below 20 x 8 */
+	if (w >= 20 && h >= 8 && explore_render(x, &g) != 0) {
+		dps_grid_free(&g);
+		g = (dps_grid){0, 0, NULL};
 		snprintf(x->message, sizeof x->message, "out of memory drawing the section");
+	}
 	explore_status(x, status, sizeof status);
 	dps_screen_draw(&g, status);
 	dps_grid_free(&g);
