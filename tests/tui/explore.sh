@@ -80,6 +80,15 @@ keys h
 keys s
 wait_for 'saved explore-1.tsv and explore-1-seeds.tsv'
 [ -s "$tmp/work/explore-1.tsv" ] && [ -s "$tmp/work/explore-1-seeds.tsv" ] || fail "no saved files"
+# export: the image by gnuplot, or its script without gnuplot
+keys e
+if command -v gnuplot >/dev/null 2>&1; then
+	wait_for 'exported explore-1.png' 20
+	[ -s "$tmp/work/explore-1.png" ] || fail "no explore-1.png"
+else
+	wait_for 'wrote the gnuplot script explore-1.gp' 20
+	[ -s "$tmp/work/explore-1.gp" ] || fail "no explore-1.gp"
+fi
 keys q
 wait_line 'dps>'
 given_back q
@@ -110,5 +119,14 @@ given_back Ctrl-C
 type_text 'print "kept", len(t2)'
 keys Enter
 wait_line 'kept 3'
+# the rods of the call, not the session's
+type_text 'explore E=-2 mu=2'
+keys Enter
+wait_for 'E -2 (Emin -3.5 Esep -1.5) mu 2 lambda 1  0 orbits'
+keys q
+wait_line 'dps>'
+type_text 'print mu'
+keys Enter
+wait_line '1'
 keys C-d
 wait_for '[dps exited 0]'
