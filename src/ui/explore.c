@@ -294,7 +294,7 @@ explore_action explore_key(explore *x, int key, int mx, int my)
 	case VIEW_KEY_RIGHT: cursor_move(x, 1, 0); break;
 	case VIEW_KEY_UP: cursor_move(x, 0, 1); break;
 	case VIEW_KEY_DOWN: cursor_move(x, 0, -1); break;
-	case '\r': case '\n': case ' ': case 0x157 /* curses' KEY_ENTER */:
+	case '\r': case '\n': case ' ':
 		cursor_data(x, &psi, &dpsi);
 		explore_seed(x, psi, dpsi);
 		break;

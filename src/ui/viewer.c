@@ -292,6 +292,7 @@ static int view_key_of(int ch)
 	case KEY_UP: return VIEW_KEY_UP;
 	case KEY_DOWN: return VIEW_KEY_DOWN;
 	case KEY_RESIZE: return VIEW_KEY_RESIZE;
+	case KEY_ENTER: return '\r';   /* the keypad's Enter, as Return */
 	default: return ch;
 	}
 }

@@ -27,6 +27,13 @@ TESTS += tests/unit/textplot_test
 check_PROGRAMS += tests/unit/view_test
 tests_unit_view_test_LDADD = $(PLOT_LIBS)
 TESTS += tests/unit/view_test
+# explore's state and keys without a terminal.
+check_PROGRAMS += tests/unit/explore_test
+tests_unit_explore_test_SOURCES = tests/unit/explore_test.c src/ui/explore.c src/ui/explore_nnm.c
+tests_unit_explore_test_CFLAGS = $(AM_CFLAGS) -pthread
+tests_unit_explore_test_LDADD = $(PLOT_LIBS) $(CORE_LIBS)
+tests_unit_explore_test_LDFLAGS = $(AM_LDFLAGS) -pthread
+TESTS += tests/unit/explore_test
 # The viewer under tmux (skips without it).
 check_PROGRAMS += tests/unit/viewer_demo
 tests_unit_viewer_demo_LDADD = $(PLOT_TEST_LIBS)
