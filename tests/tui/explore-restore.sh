@@ -68,6 +68,18 @@ keys C-d
 wait_line 'sh$'
 given_back "Ctrl-Z, fg and q"
 
+# a click where terminfo's kmous is SGR's own (xterm: curses reads the report)
+start TERM=xterm-256color
+type_text 'explore E=-1.5'
+keys Enter
+wait_for 'h help'
+type_text "$(printf '\033[<0;31;12M\033[<0;31;12m')"
+wait_for '1 orbit'
+keys q
+wait_line 'dps>'
+flags=$(tm display-message -p -t dps '#{alternate_on} #{mouse_any_flag} #{mouse_sgr_flag}')
+[ "$flags" = "0 0 0" ] || fail "after q (TERM=xterm-256color) the terminal is not given back ($flags)"
+
 # the looks: colour by default, none with NO_COLOR, ASCII alone in LANG=C
 for look in colour NO_COLOR=1 LANG=C; do
 	if [ $look = colour ]; then start; else start "$look"; fi
