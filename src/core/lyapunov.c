@@ -115,3 +115,21 @@ dps_status dps_lyapunov(const dps_rods *r, const double *E, size_t nE, const dou
 	*out = t;
 	return st;
 }
+
+dps_status dps_lyapunov_orbit(const dps_rods *r, const double y0[4], double tend, const dps_tol *tol,
+                              dps_control *ctl, double *lam, double *dE)
+{
+	*lam = *dE = NAN;
+	if (dps_rods_check(r) != DPS_OK || dps_tol_check(tol) != DPS_OK || !(tend > 0) || !isfinite(tend))
+		return DPS_EPARAM;
+	for (int i = 0; i < DPS_NSTATE; i++)
+		if (!isfinite(y0[i]))
+			return DPS_EPARAM;
+	dps_integ *in;
+	dps_status st = dps_integ_new_system(r, tol, DPS_INTEGRATOR_CVODE, LYAP_DIM, dps_tangent_rhs, &in);
+	if (st != DPS_OK)
+		return st;
+	st = lyap_orbit(in, r, y0, tend, ctl, lam, dE);
+	dps_integ_free(in, ctl);
+	return st;
+}

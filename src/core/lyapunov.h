@@ -19,4 +19,10 @@ dps_status dps_lyapunov(const dps_rods *r, const double *E, size_t nE, const dou
                         size_t npsi, double tend, const dps_tol *tol, dps_control *ctl,
                         dps_table **out);
 
+/* The same exponent of one orbit from any state y0 (explore's orbits
+ * seeded on the section): *lam over [0, tend] and *dE = |E(tend) - E(0)|,
+ * bit for bit a cell of dps_lyapunov when y0 is that cell's start. */
+dps_status dps_lyapunov_orbit(const dps_rods *r, const double y0[4], double tend, const dps_tol *tol,
+                              dps_control *ctl, double *lam, double *dE);
+
 #endif

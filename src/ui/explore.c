@@ -8,6 +8,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "core/lyapunov.h"
 #include "ui/explore.h"
 #include "ui/view.h"
 
@@ -19,6 +20,11 @@
 #define E_FINE (1.0 / 400)
 #define ROD_FACTOR 1.1
 #define BOUNDARY_POINTS 201
+/* A selected orbit's lambda_max over lyapunov's default time, and the
+ * history t shows: about 10 periods of the slow mode at mu = lambda = 1. */
+#define LYAP_TEND 200.0
+#define HISTORY_TEND 40.0
+#define HISTORY_DT 0.05
 
 /* The section's energy boundary at dpsi = 0: psi with a phi of potential
  * <= E (Eq. 8): cos(phi) = (-2V - lambda mu cos psi)/(2 mu + 1) <= 1,
@@ -82,8 +88,17 @@ static void orbit_clear(explore_orbit *o)
 	memset(o, 0, sizeof *o);
 }
 
+/* No orbit selected, no history shown: before the orbits change places. */
+static void selection_clear(explore *x)
+{
+	dps_table_free(x->history);
+	x->history = NULL;
+	x->sel = 0;
+}
+
 void explore_free(explore *x)
 {
+	selection_clear(x);
 	explore_nnm_cancel(&x->job);
 	for (size_t i = 0; i < x->norb; i++)
 		orbit_clear(&x->orb[i]);
@@ -101,6 +116,7 @@ static dps_status orbit_start(explore *x, explore_orbit *o)
 	o->phi0 = y[DPS_PHI];
 	o->n = 0;
 	o->st = DPS_OK;
+	o->lyap = NAN;   /* of the orbit at other values */
 	if (o->mode)   /* a fixed point is its marker, not an orbit to draw */
 		return DPS_OK;
 	const dps_control ctl = {.integrator = x->integrator};
@@ -136,6 +152,7 @@ int explore_seed(explore *x, double psi0, double dpsi0)
 /* Drop the NNM markers (and the job finding them). */
 static void nnm_drop(explore *x)
 {
+	selection_clear(x);
 	explore_nnm_cancel(&x->job);
 	size_t k = 0;
 	for (size_t i = 0; i < x->norb; i++) {
@@ -164,7 +181,7 @@ static void nnm_find(explore *x)
  * so); the fixed points found again. */
 static void explore_restart(explore *x, const char *what)
 {
-	nnm_drop(x);
+	nnm_drop(x);   /* the selection with it: its lambda_max was at the old values */
 	explore_frame(x);
 	size_t k = 0, dropped = 0;
 	dps_status why = DPS_OK;
@@ -278,12 +295,89 @@ static void click(explore *x, int col, int row)
 	explore_seed(x, psi, dpsi);
 }
 
+/* o: the orbit nearest the cursor (its seed or any of its points, in
+ * fractions of the frame), selected, and its largest Lyapunov exponent
+ * from its seed as lyapunov measures it (DPS_LYAP_RENORM, the deviation
+ * kept on the energy surface), over LYAP_TEND. */
+static void select_orbit(explore *x)
+{
+	if (x->norb == 0) {
+		snprintf(x->message, sizeof x->message, "no orbit to select: seed one first");
+		return;
+	}
+	double psi, dpsi;
+	cursor_data(x, &psi, &dpsi);
+	const double sx = x->x1 - x->x0, sy = x->y1 - x->y0;
+	size_t best = 0;
+	double dbest = INFINITY;
+	for (size_t i = 0; i < x->norb; i++) {
+		const explore_orbit *o = &x->orb[i];
+		for (size_t k = 0; k <= o->n; k++) {
+			const double px = k < o->n ? o->pts[k * DPS_SECTION_NCOLS] : o->psi0;
+			const double py = k < o->n ? o->pts[k * DPS_SECTION_NCOLS + 1] : o->dpsi0;
+			const double d = hypot((px - psi) / sx, (py - dpsi) / sy);
+			if (d < dbest)
+				dbest = d, best = i;
+		}
+	}
+	selection_clear(x);
+	x->sel = best + 1;
+	explore_orbit *o = &x->orb[best];
+	double y[4], dE;
+	dps_status st = dps_section_seed(&x->r, x->E, o->psi0, o->dpsi0, -1, y);
+	if (st == DPS_OK && isnan(o->lyap)) {
+		dps_control ctl = {.interrupt = x->interrupt, .integrator = x->integrator};
+		st = dps_lyapunov_orbit(&x->r, y, LYAP_TEND, &x->tol, &ctl, &o->lyap, &dE);
+	}
+	if (st != DPS_OK)
+		snprintf(x->message, sizeof x->message, "orbit %zu selected; no lambda_max: %s", best + 1,
+		         dps_status_string(st));
+	else
+		snprintf(x->message, sizeof x->message, "orbit %zu selected: lambda_max %.4g (over t = %g); t its history",
+		         best + 1, o->lyap, LYAP_TEND);
+}
+
+/* t: the selected orbit's psi(t), phi(t) from its seed over HISTORY_TEND
+ * (simulate's, the energy held), shown instead of the section; t again
+ * goes back. */
+static void history_toggle(explore *x)
+{
+	if (x->history) {
+		dps_table_free(x->history);
+		x->history = NULL;
+		return;
+	}
+	if (!x->sel)
+		select_orbit(x);
+	if (!x->sel)
+		return;
+	const explore_orbit *o = &x->orb[x->sel - 1];
+	double y[4];
+	dps_control ctl = {.interrupt = x->interrupt, .integrator = x->integrator};
+	dps_table *t = NULL;
+	dps_status st = dps_section_seed(&x->r, x->E, o->psi0, o->dpsi0, -1, y);
+	if (st == DPS_OK)
+		st = dps_simulate(&x->r, y, HISTORY_TEND, HISTORY_DT, 1, &x->tol, &ctl, &t);
+	if (st != DPS_OK) {
+		snprintf(x->message, sizeof x->message, "no history of orbit %zu: %s", x->sel, dps_status_string(st));
+		dps_table_free(t);
+		return;
+	}
+	x->history = t;
+}
+
 explore_action explore_key(explore *x, int key, int mx, int my)
 {
 	if (key != VIEW_KEY_RESIZE)
 		x->message[0] = 0;
 	double psi, dpsi;
 	const double span = x->lv.Emax - x->lv.Emin;
+	/* the history is a view of one orbit: what would change the section waits for the section */
+	if (x->history && !strchr("tqhse", key) && key != KEY_ESCAPE && key != KEY_CTRL_C && key != KEY_CTRL_Z
+	    && key != VIEW_KEY_RESIZE) {
+		snprintf(x->message, sizeof x->message, "the history of orbit %zu: t goes back to the section", x->sel);
+		return EXPLORE_GO;
+	}
 	switch (key) {
 	case 'q': case KEY_ESCAPE: return EXPLORE_QUIT;
 	case KEY_CTRL_C: return EXPLORE_INTERRUPT;
@@ -316,7 +410,10 @@ explore_action explore_key(explore *x, int key, int mx, int my)
 		else
 			nnm_drop(x);
 		break;
+	case 'o': select_orbit(x); break;
+	case 't': history_toggle(x); break;
 	case 'u':
+		selection_clear(x);
 		for (size_t i = x->norb; i-- > 0;)
 			if (x->orb[i].mode == 0) {
 				orbit_clear(&x->orb[i]);
@@ -326,6 +423,7 @@ explore_action explore_key(explore *x, int key, int mx, int my)
 			}
 		break;
 	case 'x':
+		selection_clear(x);
 		for (size_t i = 0; i < x->norb; i++)
 			if (x->orb[i].mode == 0)
 				orbit_clear(&x->orb[i]);
@@ -433,6 +531,7 @@ int explore_nnm_take(explore *x)
 		o->mode = mode;
 		o->stable = dps_table_get(t, i, 3) != 0;
 		o->psi0 = psi, o->dpsi0 = 0, o->phi0 = phi;
+		o->lyap = NAN;
 		found[mode - 1]++;
 	}
 	if (j->st != DPS_OK && j->st != DPS_EINTERRUPTED)
@@ -449,9 +548,29 @@ void explore_resize(explore *x, int width, int height)
 	x->width = width, x->height = height;
 }
 
+/* The selected orbit's psi(t) and phi(t) (simulate's columns t phi psi). */
+static void history_plot(const explore *x, dps_plot *p, dps_series *s, char *title, size_t ntitle)
+{
+	const dps_table *t = x->history;
+	const explore_orbit *o = &x->orb[x->sel - 1];
+	s[0] = (dps_series){t->data + 0, t->data + 1, t->nrows, t->ncols, "phi", DPS_STYLE_LINES, DPS_COLOUR_DEFAULT};
+	s[1] = (dps_series){t->data + 0, t->data + 2, t->nrows, t->ncols, "psi", DPS_STYLE_LINES, DPS_COLOUR_DEFAULT};
+	snprintf(title, ntitle, "orbit %zu from psi0 %.4g, dpsi0 %.4g at E %.6g: lambda_max %.4g", x->sel, o->psi0,
+	         o->dpsi0, x->E, o->lyap);
+	p->title = title;
+	p->xlabel = "t";
+	p->ylabel = "rad";
+	p->series = s;
+	p->nseries = 2;
+}
+
 void explore_plot(const explore *x, dps_plot *p, dps_series *s, char *title, size_t ntitle)
 {
 	dps_plot_init(p);
+	if (x->history) {
+		history_plot(x, p, s, title, ntitle);
+		return;
+	}
 	size_t n = 0;
 	/* the boundary blue, the orbits in the other colours that show on dark and light backgrounds alike */
 	static const dps_colour orbit_colours[] = {DPS_COLOUR_RED, DPS_COLOUR_GREEN, DPS_COLOUR_YELLOW,
@@ -500,6 +619,9 @@ static const char *const help_lines[] = {
 	"L l           lambda up, down (x 1.1)",
 	"C c           crossings an orbit x 2, / 2",
 	"n             NNM1, NNM2 fixed points",
+	"o             select the orbit nearest the cursor",
+	"              (its lambda_max, as lyapunov's)",
+	"t             its psi(t), phi(t); t: back",
 	"u  x          drop the last orbit, all",
 	"s             save the orbits (TSV)",
 	"e             export the figure",
@@ -523,6 +645,47 @@ static void paint_help(dps_grid *g)
 	}
 }
 
+/* A label beside the marker at (col, row): on its right where it fits. */
+static void paint_label(dps_grid *g, int col, int row, const char *label)
+{
+	const int len = (int)strlen(label);
+	paint_text(g, col + 2 + len <= g->w ? col + 2 : col - 1 - len, row, label);
+}
+
+/* Over the section: the NNMs' and the selection's labels, the cursor. */
+static void paint_section_marks(explore *x, dps_grid *g)
+{
+	cursor_move(x, 0, 0);   /* inside the frame, should it have shrunk */
+	/* the NNMs' labels beside their markers */
+	for (size_t i = 0; i < x->norb; i++) {
+		const explore_orbit *o = &x->orb[i];
+		int col, row;
+		if (!o->mode || !dps_map_cell(&x->map, o->psi0, o->dpsi0, &col, &row))
+			continue;
+		char label[32];
+		snprintf(label, sizeof label, "NNM%d %s", o->mode, o->stable ? "stable" : "unstable");
+		paint_label(g, col, row, label);
+	}
+	/* the selected orbit's number at its seed */
+	if (x->sel) {
+		const explore_orbit *o = &x->orb[x->sel - 1];
+		int col, row;
+		char label[32];
+		snprintf(label, sizeof label, "orbit %zu", x->sel);
+		if (!o->mode && dps_map_cell(&x->map, o->psi0, o->dpsi0, &col, &row))
+			paint_label(g, col, row, label);
+	}
+	/* the cursor */
+	int col, row;
+	cursor_cell(x, &col, &row);
+	if (col >= 0 && col < g->w && row >= 0 && row < g->h) {
+		dps_cell *c = &g->cells[row * g->w + col];
+		c->ch = x->utf8 ? L'\u254B' : L'#';   /* heavy cross: the markers' glyphs include + */
+		c->attr = DPS_ATTR_BOLD;
+		c->fg = x->colour ? DPS_COLOUR_YELLOW : DPS_COLOUR_DEFAULT;
+	}
+}
+
 int explore_render(explore *x, dps_grid *g)
 {
 	dps_series s[EXPLORE_MAX_ORBITS + 3];
@@ -535,32 +698,14 @@ int explore_render(explore *x, dps_grid *g)
 	ro.height = x->height - 1;
 	ro.utf8 = x->utf8;
 	ro.colour = x->colour;
-	ro.legend = 0;
+	ro.legend = x->history != NULL;
 	ro.interrupt = x->interrupt;
-	int rc = dps_plot_render_map(&p, &ro, g, &x->map);
+	dps_plot_map map;
+	int rc = dps_plot_render_map(&p, &ro, g, x->history ? &map : &x->map);
 	if (rc != 0)
 		return rc;
-	cursor_move(x, 0, 0);   /* inside the frame, should it have shrunk */
-	/* the NNMs' labels beside their markers */
-	for (size_t i = 0; i < x->norb; i++) {
-		const explore_orbit *o = &x->orb[i];
-		int col, row;
-		if (!o->mode || !dps_map_cell(&x->map, o->psi0, o->dpsi0, &col, &row))
-			continue;
-		char label[32];
-		snprintf(label, sizeof label, "NNM%d %s", o->mode, o->stable ? "stable" : "unstable");
-		const int len = (int)strlen(label);
-		paint_text(g, col + 2 + len <= g->w ? col + 2 : col - 1 - len, row, label);
-	}
-	/* the cursor */
-	int col, row;
-	cursor_cell(x, &col, &row);
-	if (col >= 0 && col < g->w && row >= 0 && row < g->h) {
-		dps_cell *c = &g->cells[row * g->w + col];
-		c->ch = x->utf8 ? L'\u254B' : L'#';   /* heavy cross: the markers' glyphs include + */
-		c->attr = DPS_ATTR_BOLD;
-		c->fg = x->colour ? DPS_COLOUR_YELLOW : DPS_COLOUR_DEFAULT;
-	}
+	if (!x->history)   /* one orbit's history has no cursor and no markers */
+		paint_section_marks(x, g);
 	if (x->help)
 		paint_help(g);
 	/* what the last key did, over the title (the status line holds the values) */
@@ -579,6 +724,12 @@ void explore_status(const explore *x, char *buf, size_t n)
 		coming += x->orb[i].walk != NULL;
 	double psi, dpsi;
 	cursor_data(x, &psi, &dpsi);
+	if (x->history) {
+		const explore_orbit *o = &x->orb[x->sel - 1];
+		snprintf(buf, n, "orbit %zu: psi0 %.4g dpsi0 %.4g phi0 %.4g  lambda_max %.4g  t section  h help", x->sel,
+		         o->psi0, o->dpsi0, o->phi0, o->lyap);
+		return;
+	}
 	int k = snprintf(buf, n, "E %.6g (Emin %.4g Esep %.4g) mu %.4g lambda %.4g  %zu orbit%s", x->E, x->lv.Emin,
 	                 x->lv.Esep, x->r.mu, x->r.lambda, x->norb, x->norb == 1 ? "" : "s");
 	if (k < 0 || (size_t)k >= n)
@@ -593,12 +744,12 @@ void explore_status(const explore *x, char *buf, size_t n)
 dps_table *explore_seeds_table(const explore *x)
 {
 	static const char *const cols[] = {"orbit", "psi0", "dpsi0", "phi0", "E", "mu", "lambda", "crossings", "mode",
-	                                   "stable"};
-	dps_table *t = dps_table_new(10, cols);
+	                                   "stable", "lambda_max"};
+	dps_table *t = dps_table_new(11, cols);
 	for (size_t i = 0; t && i < x->norb; i++) {
 		const explore_orbit *o = &x->orb[i];
-		const double row[10] = {(double)(i + 1), o->psi0, o->dpsi0, o->phi0, x->E, x->r.mu, x->r.lambda,
-		                        (double)x->crossings, o->mode, o->mode ? o->stable : NAN};
+		const double row[11] = {(double)(i + 1), o->psi0, o->dpsi0, o->phi0, x->E, x->r.mu, x->r.lambda,
+		                        (double)x->crossings, o->mode, o->mode ? o->stable : NAN, o->lyap};
 		if (dps_table_add_row(t, row) != 0) {
 			dps_table_free(t);
 			return NULL;

@@ -51,6 +51,7 @@ typedef struct {
 	size_t n, cap;
 	dps_section_orbit *walk;    /* NULL once ended */
 	dps_status st;              /* how it ended */
+	double lyap;                /* lambda_max once selected (o), else nan */
 } explore_orbit;
 
 #define EXPLORE_MAX_ORBITS 200
@@ -76,6 +77,8 @@ typedef struct {
 	/* the cursor: a cell of the plot area */
 	int cx, cy;
 	int nnm;                    /* the NNM overlay is on */
+	size_t sel;                 /* the selected orbit (o), 1-based; 0: none */
+	dps_table *history;         /* t: its psi(t), phi(t) (simulate's columns) shown, or NULL */
 	explore_nnm_job job;
 	int width, height, utf8, colour;
 	int help;
@@ -122,12 +125,14 @@ int explore_render(explore *x, dps_grid *g);
 void explore_status(const explore *x, char *buf, size_t n);
 
 /* The orbits as a table, one row per orbit: orbit psi0 dpsi0 phi0 E mu
- * lambda crossings mode stable (stable nan for mode 0); NULL on no memory. */
+ * lambda crossings mode stable lambda_max (stable nan for mode 0,
+ * lambda_max nan unless the orbit was selected); NULL on no memory. */
 dps_table *explore_seeds_table(const explore *x);
 /* The points, poincare's columns orbit psi dpsi t phi E dphi psi0 and
  * then dpsi0, orbit the row of the seeds table; NULL on no memory. */
 dps_table *explore_points_table(const explore *x);
-/* The plot of what is shown (borrowing x; s holds up to norb + 3 series). */
+/* The plot of what is shown, the section or the selected orbit's history
+ * (borrowing x; s holds up to norb + 3 series). */
 void explore_plot(const explore *x, dps_plot *p, dps_series *s, char *title, size_t ntitle);
 
 /* The section on the viewer's screen until q, Esc or Ctrl-C

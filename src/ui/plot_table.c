@@ -102,7 +102,7 @@ const dps_builtin dps_plot_commands[] = {
 	 .example = "animate simulate(phi0=0.5, psi0=0.7, tend=1, dt=0.5), frames=1, width=30, height=12"},
 	{.name = "explore", .is_command = 1, DPS_PARAMS(p_explore), .fn = cmd_explore,
 	 .summary = "the Poincare section live: click to seed orbits, turn the energy", .equations = "Fig. 3, Animations 1-2",
-	 .columns = "orbit psi0 dpsi0 phi0 E mu lambda crossings mode stable",
+	 .columns = "orbit psi0 dpsi0 phi0 E mu lambda crossings mode stable lambda_max",
 	 .help = "A full-screen section dphi = 0 (+ to -) at energy E, axes psi and dpsi, inside the energy "
 	 "boundary of the allowed region (Eq. 8 with dphi = 0).  Enter, space or a mouse click seeds an orbit at "
 	 "the cursor (arrows move it): phi from E as poincare's dpsi0= seeds take it, its crossings drawn as they "
@@ -110,11 +110,14 @@ const dps_builtin dps_plot_commands[] = {
 	 "times, over 1.1; C c crossings doubled, halved (the orbits are computed again from their seeds at the "
 	 "new values, seeds with no orbit there dropped, and a message says so); n the fixed points of NNM1 and "
 	 "NNM2 at this E (fep's, a brake orbit crosses at (psi, dpsi) = (A2, 0) where phi = A1 turns back) "
-	 "labelled stable or unstable by their Floquet multipliers; u x drop the last orbit, all; s saves the "
+	 "labelled stable or unstable by their Floquet multipliers; o selects the orbit nearest the cursor and "
+	 "measures its lambda_max (as lyapunov, over t = 200), t shows its phi(t), psi(t) from the seed (t again: "
+	 "back); u x drop the last orbit, all; s saves the "
 	 "points as explore-N.tsv and the seeds as explore-N-seeds.tsv; e exports the figure as explore-N.png "
 	 "(explore-N.gp without gnuplot); h help; q or Esc leaves, Ctrl-C leaves and stops the script, Ctrl-Z "
 	 "suspends.  The result has one row per orbit: its seed (psi0, dpsi0, phi0), E, mu, lambda and crossings "
-	 "as they were on leaving, mode 0 for a seed, 1 or 2 for an NNM fixed point with stable 1 or 0; poincare "
+	 "as they were on leaving, mode 0 for a seed, 1 or 2 for an NNM fixed point with stable 1 or 0, "
+	 "lambda_max of the orbits selected; poincare "
 	 "E=t.E[1] psi0=t.psi0 dpsi0=t.dpsi0 crossings=t.crossings[1] replays it, explore(E=..., psi0=t.psi0, "
 	 "dpsi0=t.dpsi0) goes on with it.  Without a terminal (a pipe, --plot=text or none) it is an error.",
 	 .example = "t = explore(E=-1.5)"},

@@ -1,7 +1,7 @@
 #!/bin/sh
 # explore at 80x24, driven with keys and SGR mouse reports: seeds by Enter
 # and by clicks, the energy, mu and the crossings turned, the NNM fixed
-# points overlaid, help, save; then, back in the REPL, the table it
+# points overlaid, help, an orbit selected (its lambda_max and history), save; then, back in the REPL, the table it
 # returned: its NNM1 and NNM2 fixed points against nnm at the same
 # amplitude (A2 and E to 1e-9), and poincare replaying its seeds gives the
 # saved points bit for bit.  The terminal is given back (no alternate
@@ -77,6 +77,17 @@ keys h
 wait_for 'mouse click   seed an orbit there'
 wait_for 'Ctrl-Z        suspend'
 keys h
+# o selects the orbit nearest the cursor with its lambda_max; t its history and back
+keys o
+wait_for 'selected: lambda_max' 20
+keys t
+wait_for 'lambda_max' 20
+wait_for 't section  h help'
+screen | grep -qF 'phi' || fail "the history has no phi legend"
+keys +
+wait_for 't goes back to the section'
+keys t
+wait_for 'E -1.4 (Emin'
 keys s
 wait_for 'saved explore-1.tsv and explore-1-seeds.tsv'
 [ -s "$tmp/work/explore-1.tsv" ] && [ -s "$tmp/work/explore-1-seeds.tsv" ] || fail "no saved files"

@@ -11,6 +11,7 @@
 #include <time.h>
 
 #include "check.h"
+#include "core/lyapunov.h"
 #include "ui/explore.h"
 #include "ui/view.h"
 
@@ -116,6 +117,57 @@ int main(void)
 	check(x->norb == 2, "x drops the seeded orbits, the fixed points stay");
 	explore_key(x, 'n', 0, 0);
 	check(x->norb == 0, "n again takes the fixed points off");
+
+	/* o selects the orbit nearest the cursor and measures its lambda_max
+	 * as lyapunov does; a seed with dpsi0 = 0 on dphi = 0 is at rest, a
+	 * cell of lyapunov's own map when its phi0 is the same */
+	check(explore_seed(x, 0.3, 0) == 0 && explore_seed(x, -0.9, 0.4) == 0, "two seeds");
+	finish(x);
+	dps_grid g = {0, 0, NULL};
+	check(explore_render(x, &g) == 0, "the section renders (the cursor's map)");
+	explore_key(x, 'o', 0, 0);
+	const size_t sel = x->sel;
+	check(sel == 1 && isfinite(x->orb[0].lyap) && strstr(x->message, "lambda_max"),
+	      "o at the middle selects orbit 1 (psi0 0.3, the nearer) and says its lambda_max: %s", x->message);
+	double y0[4], lam = NAN, dE = NAN;
+	dps_control c3 = {0};
+	dps_section_seed(&r, -1.5, 0.3, 0, -1, y0);
+	dps_lyapunov_orbit(&r, y0, 200, &tol, &c3, &lam, &dE);
+	check(lam == x->orb[0].lyap, "its lambda_max is dps_lyapunov_orbit's from its seed over t = 200, bit for bit");
+	const double Es = -1.5, ps = 0.3;
+	dps_table *ly = NULL;
+	dps_lyapunov(&r, &Es, 1, &ps, 1, 200, &tol, &c3, &ly);
+	const double lphi0 = ly ? dps_table_get(ly, 0, 2) : NAN;
+	const double yr[4] = {lphi0, 0.3, 0, 0};
+	dps_lyapunov_orbit(&r, yr, 200, &tol, &c3, &lam, &dE);
+	check(ly && lam == dps_table_get(ly, 0, 3) && fabs(fabs(lphi0) - fabs(y0[0])) < 1e-14,
+	      "from lyapunov's own start (E -1.5, psi0 0.3, phi0 %.6f) it is that cell's lambda_max bit for bit "
+	      "(%.6g), and explore's seed is that rest state up to the sign of phi0", lphi0, lam);
+	dps_table_free(ly);
+	dps_table *st = explore_seeds_table(x);
+	check(st && st->ncols == 11 && dps_table_get(st, 0, 10) == x->orb[0].lyap && isnan(dps_table_get(st, 1, 10)),
+	      "the table's lambda_max: orbit 1's, nan for the orbit not selected");
+	dps_table_free(st);
+
+	/* t: its history from the seed, the energy held */
+	explore_key(x, 't', 0, 0);
+	const dps_table *h = x->history;
+	double wH = 0;
+	for (size_t i = 0; h && i < h->nrows; i++)
+		wH = fmax(wH, fabs(dps_table_get(h, i, 5) - -1.5));
+	check(h && h->nrows == 801 && dps_table_get(h, 0, 1) == x->orb[0].phi0 && dps_table_get(h, 0, 2) == 0.3
+	          && wH < 1e-10,
+	      "t shows 801 rows of psi(t), phi(t) from the seed over t = 40, E(t) = -1.5 to 1e-10 (worst %.1e)", wH);
+	dps_grid_free(&g);
+	check(explore_render(x, &g) == 0, "the history renders");
+	explore_key(x, '+', 0, 0);
+	check(x->E == -1.5 && x->history && strstr(x->message, "t goes back"),
+	      "+ waits while the history is shown, and says how to go back");
+	explore_key(x, 't', 0, 0);
+	check(!x->history && x->sel == 1, "t again: the section, orbit 1 still selected");
+	explore_key(x, 'u', 0, 0);
+	check(x->sel == 0 && x->norb == 1, "u drops the last orbit and the selection");
+	dps_grid_free(&g);
 	explore_free(x);
 	free(x);
 	return check_done();
