@@ -101,7 +101,7 @@ static int cmd_show(dps_call *c, value *out)
 
 const dps_builtin dps_session_commands[] = {
 	{.name = "show", .is_command = 1, .fn = cmd_show,
-	 .summary = "the settings (mu, lambda, tolerances, digits) and your variables",
+	 .summary = "the settings (mu, lambda, tolerances, digits, ascii) and your variables",
 	 .help = "Prints one line a variable: the settings the commands read first, then every other variable in "
 	         "name order (args, _ for the last result, yours); a long list or a table is given by its size.",
 	 .example = "show"},

@@ -33,6 +33,7 @@ static const struct {
 	 "rtol    relative tolerance of the integrator (default 1e-13)\n"
 	 "atol    absolute tolerance of the integrator (default 1e-13)\n"
 	 "digits  significant digits of a printed table (default 10, 1 to 17)\n"
+	 "ascii   1: plots drawn in ASCII, not braille (default 0; dps --ascii sets 1)\n"
 	 "args    the script's arguments (numbers where they read as numbers)\n"
 	 "_       the last result printed\n"
 	 "pi e nan inf   constants: they cannot be assigned to\n"

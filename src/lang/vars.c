@@ -12,6 +12,7 @@ static const dps_start_var start_vars[] = {
 	{"rtol", DPS_VAR_SETTING, DPS_RTOL_DEFAULT, "relative tolerance of the integrator"},
 	{"atol", DPS_VAR_SETTING, DPS_ATOL_DEFAULT, "absolute tolerance of the integrator"},
 	{"digits", DPS_VAR_SETTING, 10, "significant digits of a printed table (1 to 17)"},
+	{"ascii", DPS_VAR_SETTING, 0, "1: plots in ASCII characters, no braille (as --ascii)"},
 	{"pi", DPS_VAR_CONSTANT, DPS_PI, NULL},
 	{"e", DPS_VAR_CONSTANT, M_E, NULL},
 	{"nan", DPS_VAR_CONSTANT, NAN, NULL},

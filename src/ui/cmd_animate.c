@@ -152,10 +152,15 @@ int cmd_animate(dps_call *c, value *out)
 		goto done;
 	}
 	dps_plot_mode mode = plot_mode(c->in);
+	int ascii;
+	if (plot_ascii(c, &ascii)) {
+		rc = -1;
+		goto done;
+	}
 	if (mode == PLOT_NONE)
 		goto done;
 	if (mode == PLOT_TUI) {
-		dps_view_opts vo = {"dps-anim", &dps_interrupt_flag};
+		dps_view_opts vo = {"dps-anim", &dps_interrupt_flag, ascii};
 		fflush(stdout);
 		dps_view_status st = dps_view_animate(anim_frame, &a, nframes, fps, &vo);
 		if (st == DPS_VIEW_ENOMEM)

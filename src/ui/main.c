@@ -42,6 +42,7 @@ static void usage(FILE *f)
 	      "  -e, --eval=STATEMENTS   run these statements (repeatable, in order), then FILE\n"
 	      "      --tsv               print every table as TSV on stdout, nothing else there\n"
 	      "      --plot=MODE         auto (viewer on a terminal, else text), tui, text, none\n"
+	      "      --ascii             plots in ASCII characters, no braille (the setting ascii)\n"
 	      "      --no-warnings       do not show warnings (they go to stderr by default)\n"
 	      "      --strict            make every warning an error (exit status 1)\n"
 	      "      --warnings          accepted and ignored (warnings are shown by default)\n"
@@ -214,6 +215,7 @@ int main(int argc, char **argv)
 		{"eval", required_argument, NULL, 'e'},
 		{"tsv", no_argument, NULL, 't'},
 		{"plot", required_argument, NULL, 'p'},
+		{"ascii", no_argument, NULL, 'A'},
 		{"warnings", no_argument, NULL, 'w'},
 		{"no-warnings", no_argument, NULL, 'W'},
 		{"strict", no_argument, NULL, 'S'},
@@ -227,7 +229,7 @@ int main(int argc, char **argv)
 		{NULL, 0, NULL, 0},
 	};
 	const char **evals = calloc((size_t)argc, sizeof *evals);
-	int nevals = 0, tsv = 0, quiet = 0, interactive = 0, list_names = 0, list_params = 0;
+	int nevals = 0, tsv = 0, ascii = 0, quiet = 0, interactive = 0, list_names = 0, list_params = 0;
 	dps_warn_mode warnings = DPS_WARN_SHOW;   /* the last of --no-warnings, --strict */
 	dps_plot_mode plot = PLOT_AUTO;
 	if (!evals)
@@ -240,6 +242,7 @@ int main(int argc, char **argv)
 		switch (c) {
 		case 'e': evals[nevals++] = optarg; break;
 		case 't': tsv = 1; break;
+		case 'A': ascii = 1; break;
 		case 'w': break;   /* the default since contract v2 */
 		case 'W': warnings = DPS_WARN_SILENT; break;
 		case 'S': warnings = DPS_WARN_ERROR; break;
@@ -296,6 +299,14 @@ int main(int argc, char **argv)
 	in->tsv = tsv;
 	in->warnings = warnings;
 	in->plot_mode = plot;
+	/* the setting, as `ascii = 1` would set it (replacing a number: no
+	 * allocation, but checked as every store is) */
+	if (ascii && dps_set_var(in, "ascii", value_num(1))) {
+		fputs("dps: out of memory\n", stderr);
+		dps_interp_free(in);
+		free(evals);
+		return EXIT_ERROR;
+	}
 	if (read_environment(in)) {
 		dps_interp_free(in);
 		free(evals);

@@ -259,8 +259,12 @@ static int read_line(const char *prompt, char **out)
 	have_line = got_eof = 0;
 	got_line = NULL;
 	static int initialized;   /* readline initializes itself at the first install */
+	/* the window may have changed while a statement ran: its size read
+	 * again, without rl_resize_terminal's redisplay, which writes the old
+	 * prompt once more where a terminal cannot erase it (TERM=dumb showed
+	 * "dps> dps>") */
 	if (initialized)
-		rl_resize_terminal();   /* the window may have changed while a statement ran */
+		rl_reset_screen_size();
 	initialized = 1;
 	rl_callback_handler_install(prompt, on_line);
 	int result = -1;

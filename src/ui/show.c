@@ -64,10 +64,29 @@ dps_plot_mode plot_mode(const dps_interp *in)
 	return !in->tsv && isatty(STDOUT_FILENO) && isatty(STDIN_FILENO) ? PLOT_TUI : PLOT_TEXT;
 }
 
+int plot_ascii(dps_call *c, int *ascii)
+{
+	value v;
+	*ascii = 0;
+	if (dps_get_var(c->in, "ascii", &v))
+		return 0;
+	if (v.kind != V_NUM || (v.num != 0 && v.num != 1)) {
+		char buf[64] = "";
+		if (v.kind == V_NUM)
+			format_number(buf, sizeof buf, v.num);
+		return call_error(c, -1, "ascii must be 0 or 1 (it is %s)", v.kind == V_NUM ? buf : value_kind_article(v));
+	}
+	*ascii = v.num == 1;
+	return 0;
+}
+
 int plot_show(dps_call *c, const dps_plot *p, double w_opt, double h_opt)
 {
 	dps_interp *in = c->in;
 	dps_plot_mode mode = plot_mode(in);
+	int ascii;
+	if (plot_ascii(c, &ascii))   /* a bad setting is an error with --plot=none too */
+		return -1;
 	if (mode == PLOT_NONE)
 		return 0;
 	FILE *f = in->tsv ? in->text : in->out;
@@ -77,7 +96,7 @@ int plot_show(dps_call *c, const dps_plot *p, double w_opt, double h_opt)
 	if (dps_charge(in, c->loc, draw_work(p, o.width, o.height)))
 		return -1;
 	if (mode == PLOT_TUI) {
-		dps_view_opts vo = {"dps-plot", &dps_interrupt_flag};
+		dps_view_opts vo = {"dps-plot", &dps_interrupt_flag, ascii};
 		fflush(stdout);
 		dps_view_status st = dps_view_plot(p, &vo);
 		/* Ctrl-C in the viewer raised the interrupt flag (viewer.h): the
@@ -87,7 +106,7 @@ int plot_show(dps_call *c, const dps_plot *p, double w_opt, double h_opt)
 		if (st == DPS_VIEW_ENOMEM)
 			return call_error(c, -1, "out of memory");
 	}
-	o.utf8 = utf8_locale();
+	o.utf8 = utf8_locale() && !ascii;
 	o.colour = dps_colour_default(isatty(fileno(f)), getenv("TERM"), getenv("NO_COLOR"));
 	o.interrupt = &dps_interrupt_flag;
 	int rc = dps_plot_print(p, &o, f);

@@ -15,6 +15,10 @@ dps_plot_mode plot_mode(const dps_interp *in);
  * after an error of c's. */
 int plot_show(dps_call *c, const dps_plot *p, double w_opt, double h_opt);
 
+/* The setting ascii (1: the ASCII canvas, --ascii): 0, or -1 after c's
+ * error when it is neither 0 nor 1. */
+int plot_ascii(dps_call *c, int *ascii);
+
 /* c's error "interrupted" (Ctrl-C), marked as such; -1. */
 int plot_interrupted(dps_call *c);
 

@@ -110,7 +110,9 @@ static dps_view_status screen_enter(void)
 	keypad(stdscr, TRUE);
 	set_escdelay(25);
 	curs_set(0);
-	screen_colours = has_colors();
+	/* NO_COLOR (no-color.org): no colour escapes at all, as the text plots */
+	const char *no_color = getenv("NO_COLOR");
+	screen_colours = has_colors() && !(no_color && *no_color);
 	if (screen_colours) {
 		start_color();
 		use_default_colors();
@@ -122,6 +124,20 @@ static int locale_is_utf8(void)
 {
 	const char *cs = nl_langinfo(CODESET);
 	return cs && (strcmp(cs, "UTF-8") == 0 || strcmp(cs, "utf8") == 0);
+}
+
+/* Leave curses mode.  A terminal with no alternate screen (no smcup:
+ * vt100, linux consoles set so) keeps what the viewer drew, and the shell
+ * or the REPL would write over the status line: clear the screen first,
+ * so the next output starts on a clean one as it does after rmcup. */
+static void screen_leave(void)
+{
+	const char *smcup = tigetstr("smcup");
+	if (!smcup || smcup == (const char *)-1) {
+		clear();
+		refresh();
+	}
+	endwin();
 }
 
 static double now_seconds(void)
@@ -343,7 +359,7 @@ static dps_view_status view_run(view *v, const dps_view_opts *o)
 			break;
 		}
 	}
-	endwin();
+	screen_leave();
 	if (catch_stop)
 		sigaction(SIGTSTP, &old_stop, NULL);
 	return interrupt_answer(st, o);
@@ -355,7 +371,7 @@ dps_view_status dps_view_plot(const dps_plot *p, const dps_view_opts *o)
 	if (st != DPS_VIEW_OK)
 		return st;
 	view v;
-	view_init_plot(&v, p, COLS, LINES, locale_is_utf8(), screen_colours, now_seconds());
+	view_init_plot(&v, p, COLS, LINES, locale_is_utf8() && !(o && o->ascii), screen_colours, now_seconds());
 	return view_run(&v, o);
 }
 
@@ -365,7 +381,8 @@ dps_view_status dps_view_animate(dps_frame_fn frame, void *ud, size_t nframes, d
 	if (nframes == 0)
 		return DPS_VIEW_OK;
 	view v;
-	if (view_init_animation(&v, frame, ud, nframes, fps, 80, 24, locale_is_utf8(), 0, now_seconds()) < 0)
+	if (view_init_animation(&v, frame, ud, nframes, fps, 80, 24, locale_is_utf8() && !(o && o->ascii), 0,
+	                        now_seconds()) < 0)
 		return DPS_VIEW_ENOMEM;
 	dps_view_status st = screen_enter();
 	if (st != DPS_VIEW_OK)

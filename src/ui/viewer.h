@@ -28,6 +28,8 @@ typedef struct {
 	 * and returns DPS_VIEW_OK with the flag set, for the caller to stop its
 	 * work as on Ctrl-C anywhere.  May be NULL. */
 	const volatile sig_atomic_t *interrupt;
+	/* Nonzero: the ASCII canvas even in a UTF-8 locale (--ascii, ascii = 1). */
+	int ascii;
 } dps_view_opts;
 
 /* Show p until q/Esc (DPS_VIEW_OK) or Ctrl-C (*o->interrupt raised).
@@ -38,9 +40,11 @@ typedef struct {
  *
  * The terminal: the first call enters curses with newterm() on /dev/tty
  * (else stdin/stdout when both are terminals); every call leaves with
- * endwin(), so the REPL owns the terminal between plots.  Call
+ * endwin() (on a terminal with no alternate screen the screen is cleared
+ * first), so the REPL owns the terminal between plots.  Call
  * setlocale(LC_CTYPE, "") first (UTF-8 glyphs are used only in a UTF-8
- * locale) and install the program's SIGINT/SIGTERM handlers before the
+ * locale, and not with o->ascii; colours only when NO_COLOR is unset or
+ * empty) and install the program's SIGINT/SIGTERM handlers before the
  * first call: ncurses installs catchers (that _exit() on SIGINT and
  * SIGTERM, that take the terminal back on SIGCONT) only where the
  * disposition is still SIG_DFL, and the viewer hides SIG_DFL from it while

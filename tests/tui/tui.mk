@@ -1,6 +1,6 @@
 # tests/tui: the REPL driven through tmux (completion, multi-line input,
 # Ctrl-C, Ctrl-Z also in and after the plot viewer, history, signals, locale,
-# paste, tables) and batch stdin.
+# paste, tables, NO_COLOR, --ascii, vt100 and dumb terminals) and batch stdin.
 # Each skips (77) when tmux is missing.
 TUI_TESTS = \
 	tests/tui/complete.sh \
@@ -21,6 +21,7 @@ TUI_TESTS = \
 	tests/tui/table.sh \
 	tests/tui/pipe.sh \
 	tests/tui/scale.sh \
+	tests/tui/terminals.sh \
 	tests/tui/histfile.sh
 TESTS += $(TUI_TESTS)
 EXTRA_DIST += $(TUI_TESTS) tests/tui/lib.sh

@@ -31,7 +31,7 @@ syn keyword dpsFunction     log max mean min rods round series sin sqrt str sum
 syn keyword dpsFunction     table tan
 
 " the variables a session starts with
-syn keyword dpsVariable     args atol digits e inf lambda mu nan pi rtol
+syn keyword dpsVariable     args ascii atol digits e inf lambda mu nan pi rtol
 
 " numbers: 1  0.5  .5  1e-3
 syn match   dpsNumber       "\<\d\+\(\.\d*\)\=\([eE][-+]\=\d\+\)\=\>"
