@@ -7,7 +7,7 @@ FUZZ_CC = clang
 FUZZ_FLAGS = -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
 FUZZ_TIME = 60
 # the plot files are wrapped: their text is made, no file written
-FUZZ_WRAP = -Wl,--wrap=dps_plot_write_tsv -Wl,--wrap=dps_plot_write_gnuplot
+FUZZ_WRAP = -Wl,--wrap=dps_plot_write_tsv -Wl,--wrap=dps_plot_write_gnuplot -Wl,--wrap=dps_plot_write_image
 FUZZ_HARNESS = fuzz/fuzz_script.c fuzz/headless_viewer.c fuzz/headless_viewer.h
 FUZZ_INPUTS = $(FUZZ_HARNESS) $(PLOT_COMMAND_SOURCES) \
 	$(PLOT_CORE_SOURCES) \

@@ -25,6 +25,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
  * and thrown away, no file is touched. */
 int __wrap_dps_plot_write_tsv(const dps_plot *p, const char *path);
 int __wrap_dps_plot_write_gnuplot(const dps_plot *p, const char *path);
+int __wrap_dps_plot_write_image(const dps_plot *p, const char *path, char *why, size_t nwhy);
 
 static FILE *sink;
 
@@ -37,6 +38,13 @@ int __wrap_dps_plot_write_tsv(const dps_plot *p, const char *path)
 int __wrap_dps_plot_write_gnuplot(const dps_plot *p, const char *path)
 {
 	(void)path;
+	return dps_plot_gnuplot(p, sink);
+}
+
+/* an image: its gnuplot script made, gnuplot not run */
+int __wrap_dps_plot_write_image(const dps_plot *p, const char *path, char *why, size_t nwhy)
+{
+	(void)path, (void)why, (void)nwhy;
 	return dps_plot_gnuplot(p, sink);
 }
 

@@ -83,6 +83,11 @@ static int cmd_show(dps_call *c, value *out)
 		if (sv->kind == DPS_VAR_SETTING && dps_get_var(in, sv->name, &v) == 0)
 			show_value(f, sv->name, v, sv->help);
 	}
+	/* the plot options' defaults (set width=100) */
+	const char *name;
+	value v;
+	for (size_t i = 0; in->ui_setting && in->ui_setting(in->ui, i, &name, &v); i++)
+		show_value(f, name, v, "a default of plot's options (unset to drop)");
 	/* the user's variables (and args), sorted; the constants are not news */
 	const dps_scope *g = in->globals;
 	const char **names = malloc((g->n ? g->n : 1) * sizeof *names);
@@ -102,8 +107,9 @@ static int cmd_show(dps_call *c, value *out)
 const dps_builtin dps_session_commands[] = {
 	{.name = "show", .is_command = 1, .fn = cmd_show,
 	 .summary = "the settings (mu, lambda, tolerances, digits, ascii) and your variables",
-	 .help = "Prints one line a variable: the settings the commands read first, then every other variable in "
-	         "name order (args, _ for the last result, yours); a long list or a table is given by its size.",
+	 .help = "Prints one line a variable: the settings the commands read first, the defaults `set` gave the "
+	         "plot options, then every other variable in name order (args, _ for the last result, yours); a "
+	         "long list or a table is given by its size.",
 	 .example = "show"},
 	{0},
 };

@@ -164,6 +164,8 @@ void dps_interp_free(dps_interp *in)
 {
 	if (!in)
 		return;
+	if (in->ui_free)
+		in->ui_free(in->ui);
 	scope_free(in->globals);
 	scope_free(in->warned);
 	for (size_t i = 0; i < in->nincluded; i++)

@@ -50,6 +50,13 @@ typedef struct dps_interp {
 	 * element or string byte built, and DPS_WORK_PER_TAU per unit of time
 	 * an analysis command is about to integrate (its own estimate). */
 	double work_limit, work_used;
+	/* What the ui keeps for the session (the plot commands' defaults and
+	 * last plot), freed with the interpreter by ui_free; and the i-th
+	 * setting of it for show (1 with its name and a borrowed value, 0
+	 * past the last).  NULL until the ui makes it. */
+	void *ui;
+	void (*ui_free)(void *ui);
+	int (*ui_setting)(const void *ui, size_t i, const char **name, value *v);
 } dps_interp;
 
 #define DPS_WORK_PER_TAU 1000.0

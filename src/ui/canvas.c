@@ -25,8 +25,9 @@ int canvas_init(canvas *c, int w, int h, int utf8)
 	c->count = calloc(n + 1, sizeof *c->count);
 	c->count_colour = calloc(n + 1, 1);
 	c->heat = malloc(2 * n + 1);
+	c->grid = calloc(n + 1, 1);
 	if (!c->dots || !c->glyph || !c->line_colour || !c->mark || !c->mark_colour
-	    || !c->count || !c->count_colour || !c->heat)
+	    || !c->count || !c->count_colour || !c->heat || !c->grid)
 		return -1;
 	for (size_t i = 0; i < 2 * n; i++)
 		c->heat[i] = -1;
@@ -43,6 +44,8 @@ void canvas_free(canvas *c)
 	free(c->count);
 	free(c->count_colour);
 	free(c->heat);
+	free(c->grid);
+	c->grid = NULL;
 	c->dots = NULL, c->glyph = NULL, c->line_colour = NULL, c->mark = NULL;
 	c->mark_colour = NULL, c->count = NULL, c->count_colour = NULL, c->heat = NULL;
 }
@@ -191,6 +194,12 @@ static void compose_heat(const canvas *c, size_t i, dps_cell *cell, int colour, 
 		cell->fg = canvas_heat_colour((int)lround(lev), nheat);
 }
 
+void canvas_grid(canvas *c, int cx, int cy)
+{
+	if (cx >= 0 && cy >= 0 && cx < c->w && cy < c->h)
+		c->grid[(size_t)cy * (size_t)c->w + (size_t)cx] = 1;
+}
+
 void canvas_compose(const canvas *c, dps_grid *g, int x0, int y0, int colour, int nheat)
 {
 	unsigned maxcount = 0;
@@ -216,6 +225,11 @@ void canvas_compose(const canvas *c, dps_grid *g, int x0, int y0, int colour, in
 				ch = c->glyph[i], fg = c->line_colour[i];
 			else if (c->count[i])
 				ch = canvas_shade((double)c->count[i] / maxcount, c->utf8), fg = c->count_colour[i];
+			if (!ch && c->grid[i] && cell->ch == L' ') {
+				cell->ch = c->utf8 ? L'·' : L'.';
+				cell->attr = DPS_ATTR_FAINT;
+				continue;
+			}
 			if (!ch)
 				continue;
 			/* Over a heatmap cell keep the colour behind (the upper half). */

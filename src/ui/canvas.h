@@ -19,6 +19,7 @@ typedef struct {
 	unsigned *count;      /* density hits */
 	unsigned char *count_colour;
 	signed char *heat;    /* 2 per cell (upper, lower): level, -1 = none */
+	unsigned char *grid;  /* a grid dot, shown where nothing else is */
 } canvas;
 
 /* 0, or -1 on no memory (canvas_free is still safe). */
@@ -44,6 +45,9 @@ void canvas_pixel(canvas *c, int px, int py, canvas_pen *pen);
 void canvas_line(canvas *c, double x0, double y0, double x1, double y1, canvas_pen *pen);
 void canvas_mark(canvas *c, int cx, int cy, wchar_t ch, unsigned char colour);
 void canvas_hit(canvas *c, int cx, int cy, unsigned char colour);
+/* A grid dot in cell (cx, cy): under everything else, its own glyph
+ * (a middle dot, '.' in ASCII), faint, so it is never read as data. */
+void canvas_grid(canvas *c, int cx, int cy);
 /* Heat pixel: cx, half-row hy in [0, 2h); level >= 0. */
 void canvas_heat(canvas *c, int cx, int hy, int level);
 
@@ -52,7 +56,8 @@ unsigned char canvas_heat_colour(int level, int nlevels);
 /* Shade glyph of a fraction in (0, 1] (" ░▒▓█" or ASCII " .:=#"). */
 wchar_t canvas_shade(double frac, int utf8);
 
-/* Compose into g at (x0, y0): markers over lines over density over heat. */
+/* Compose into g at (x0, y0): markers over lines over density over heat
+ * over grid dots. */
 void canvas_compose(const canvas *c, dps_grid *g, int x0, int y0, int colour, int nheat);
 
 #endif

@@ -10,6 +10,7 @@
 #include "lang/cmd_shared.h"
 #include "lang/eval.h"
 #include "ui/plot_opts.h"
+#include "ui/plot_state.h"
 #include "ui/plot_table.h"
 #include "ui/show.h"
 #include "ui/viewer.h"
@@ -36,7 +37,7 @@ static int frame_pendulum(anim *a, size_t k, dps_plot *p)
 	size_t row = k * a->step;
 	long jt = dps_table_col(t, "t"), jp = dps_table_col(t, "phi"), js = dps_table_col(t, "psi");
 	dps_rods_points(dps_table_get(t, row, (size_t)jp), dps_table_get(t, row, (size_t)js), a->lambda, a->rx, a->ry);
-	a->s[0] = (dps_series){a->rx, a->ry, 3, 0, NULL, DPS_STYLE_LINES, DPS_COLOUR_DEFAULT};
+	a->s[0] = (dps_series){a->rx, a->ry, 3, 0, NULL, DPS_STYLE_LINES, DPS_COLOUR_DEFAULT, 0};
 	dps_rods_frame(p, a->lambda);
 	plot_opts_apply(p, &a->o);
 	snprintf(a->title, sizeof a->title, "%s%st = %.2f", a->o.title ? a->o.title : "", a->o.title ? "   " : "",
@@ -68,7 +69,7 @@ static int frame_section(anim *a, size_t k, dps_plot *p)
 			a->cap = nc;
 		}
 		a->s[a->ns++] = (dps_series){t->data + i * t->ncols + jx, t->data + i * t->ncols + jy, j - i, t->ncols,
-		                             NULL, DPS_STYLE_DOTS, DPS_COLOUR_DEFAULT};
+		                             NULL, DPS_STYLE_DOTS, DPS_COLOUR_DEFAULT, 0};
 		i = j;
 	}
 	plot_opts_apply(p, &a->o);
@@ -142,6 +143,7 @@ int cmd_animate(dps_call *c, value *out)
 		return -1;
 	if (!c->given[ANIM_FPS])
 		fps = fps_default;
+	plot_state_defaults(c);
 	if (plot_opts_read(c, &a.o))
 		return -1;
 	a.s = calloc(1, sizeof *a.s);

@@ -2,13 +2,16 @@
  * drawn together (viewer, text or nothing, per --plot), and also written
  * as a gnuplot script or TSV when asked. */
 #include <errno.h>
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "lang/eval.h"
+#include "ui/geometry.h"
 #include "ui/image.h"
 #include "ui/pieces.h"
 #include "ui/plot_opts.h"
+#include "ui/plot_state.h"
 #include "ui/plot_table.h"
 #include "ui/show.h"
 
@@ -57,9 +60,47 @@ static int write_export(dps_call *c, const dps_plot *p)
 	return call_error(c, PLOT_EXPORT, "cannot write '%s': %s", call_str(c, PLOT_EXPORT), why);
 }
 
+/* One log axis (k the option, PLOT_XLOG or PLOT_YLOG): no heatmap, a
+ * fixed range and reference lines above 0, and the points at or below 0
+ * counted (they are left out: a warning), none left an error. */
+static int log_axis_check(dps_call *c, const dps_plot *p, int k)
+{
+	int is_x = k == PLOT_XLOG;
+	const char *axis = is_x ? "x" : "y", *opt = is_x ? "xlog=1" : "ylog=1";
+	if (p->kind == DPS_PLOT_HEATMAP)
+		return call_error(c, k, "%s is for series, not heatmaps", opt);
+	double lo = is_x ? p->xmin : p->ymin, hi = is_x ? p->xmax : p->ymax;
+	if ((!isnan(lo) && !(lo > 0)) || (!isnan(hi) && !(hi > 0)))
+		return call_error(c, is_x ? PLOT_XRANGE : PLOT_YRANGE, "%srange must be above 0 with %s (it is [%g, %g])",
+		                  axis, opt, lo, hi);
+	size_t nl = is_x ? p->nvlines : p->nhlines;
+	const double *l = is_x ? p->vlines : p->hlines;
+	for (size_t i = 0; i < nl; i++)
+		if (!(l[i] > 0))
+			return call_error(c, is_x ? PLOT_VLINE : PLOT_HLINE, "%s: a line at %g cannot be drawn with %s",
+			                  is_x ? "vline" : "hline", l[i], opt);
+	size_t out = 0, in = 0;
+	for (size_t j = 0; j < p->nseries; j++) {
+		const dps_series *s = &p->series[j];
+		for (size_t i = 0; i < s->n; i++) {
+			double v = is_x ? series_x(s, i) : series_y(s, i);
+			out += isfinite(v) && !(v > 0);
+			in += v > 0 && isfinite(v);
+		}
+	}
+	if (in == 0)
+		return call_error(c, k, "%s: no point has %s above 0", opt, axis);
+	if (out)
+		return call_warn(c, k, "%s leaves out %zu point%s with %s <= 0", opt, out, out == 1 ? "" : "s", axis);
+	return 0;
+}
+
 int cmd_plot(dps_call *c, value *out)
 {
 	(void)out;
+	int given[DPS_MAX_PARAMS];   /* as typed, for replot; the defaults (set) then fill in */
+	memcpy(given, c->given, (size_t)c->b->nparams * sizeof *given);
+	plot_state_defaults(c);
 	plot_opts o;
 	if (plot_opts_read(c, &o))
 		return -1;
@@ -99,9 +140,13 @@ int cmd_plot(dps_call *c, value *out)
 		p.heatmap = hm;
 	}
 	plot_opts_apply(&p, &o);
+	if ((p.xlog && log_axis_check(c, &p, PLOT_XLOG)) || (p.ylog && log_axis_check(c, &p, PLOT_YLOG)))
+		goto done;
 	if (write_export(c, &p) || write_file(c, &p, PLOT_SAVE, dps_plot_write_tsv))
 		goto done;
 	rc = plot_show(c, &p, o.width, o.height);
+	if (rc == 0 && !c->in->err.interrupted)
+		rc = plot_state_remember(c, given);
 done:
 	free(s);
 	plot_opts_free(&o);

@@ -9,6 +9,7 @@
 #include "ui/grid.h"
 #include "ui/geometry.h"
 #include "ui/scale.h"
+#include "ui/style.h"
 
 static double at(const double *v, const dps_series *s, size_t i)
 {
@@ -207,14 +208,23 @@ static void gp_series_plot(FILE *f, const dps_series *s, size_t k, int heat)
 	fprintf(f, "$s%zu using 1:2%s with ", k + 1, heat ? ":(0)" : "");
 	switch (s->style) {
 	case DPS_STYLE_LINES:
-		fprintf(f, "lines dt %zu", k % 4 + 1);
+		if (s->marker)
+			fprintf(f, "linespoints dt %zu pt %d pi 10", k % 4 + 1, style_marker_gnuplot(s->marker));
+		else
+			fprintf(f, "lines dt %zu", k % 4 + 1);
 		break;
 	case DPS_STYLE_POINTS:
-		fprintf(f, "points pt %zu", k % 6 + 1);
+		if (s->marker)
+			fprintf(f, "points pt %d", style_marker_gnuplot(s->marker));
+		else
+			fprintf(f, "points pt %zu", k % 6 + 1);
 		break;
 	case DPS_STYLE_DOTS:
 	case DPS_STYLE_DENSITY:
-		fputs("points pt 7 ps 0.2", f);
+		if (s->marker)
+			fprintf(f, "points pt %d ps 0.6", style_marker_gnuplot(s->marker));
+		else
+			fputs("points pt 7 ps 0.2", f);
 		break;
 	}
 	fprintf(f, " lc rgb \"%s\"", gp_colour(s->colour, k));
@@ -262,6 +272,10 @@ int dps_plot_gnuplot(const dps_plot *p, FILE *f)
 	plot_data_bounds(p, &dx0, &dx1, &dy0, &dy1);
 	gp_range(f, "x", p->xmin, p->xmax, dx0, dx1);
 	gp_range(f, "y", p->ymin, p->ymax, dy0, dy1);
+	if (p->xlog && !h)
+		fputs("set logscale x\nset format x \"%g\"\n", f);
+	if (p->ylog && !h)
+		fputs("set logscale y\nset format y \"%g\"\n", f);
 	if (p->aspect > 0) {
 		fputs("set size ratio -", f);
 		put_number(f, p->aspect);

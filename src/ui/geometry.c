@@ -1,6 +1,7 @@
 /* geometry.c: where the parts of a plot go on a grid of one size (the
  * title, the box, the ticks and their labels, the colour bar), the axes'
- * ranges, and the map between the plot area's cells and the data. */
+ * ranges, and the map between the plot area's cells and the data.  On a
+ * log axis ranges and ticks are in log10 of the data (axis_u). */
 #include <math.h>
 #include <string.h>
 
@@ -9,6 +10,7 @@
 
 void plot_data_bounds(const dps_plot *p, double *x0, double *x1, double *y0, double *y1)
 {
+	int xlog = p->xlog && p->kind != DPS_PLOT_HEATMAP, ylog = p->ylog && p->kind != DPS_PLOT_HEATMAP;
 	*x0 = *y0 = INFINITY, *x1 = *y1 = -INFINITY;
 	if (p->kind == DPS_PLOT_HEATMAP && p->heatmap) {
 		*x0 = fmin(p->heatmap->x0, p->heatmap->x1), *x1 = fmax(p->heatmap->x0, p->heatmap->x1);
@@ -19,7 +21,7 @@ void plot_data_bounds(const dps_plot *p, double *x0, double *x1, double *y0, dou
 		const dps_series *s = &p->series[k];
 		for (size_t i = 0; i < s->n; i++) {
 			double x = series_x(s, i), y = series_y(s, i);
-			if (!isfinite(x) || !isfinite(y))
+			if (!isfinite(x) || !isfinite(y) || (xlog && !(x > 0)) || (ylog && !(y > 0)))
 				continue;
 			*x0 = fmin(*x0, x), *x1 = fmax(*x1, x);
 			*y0 = fmin(*y0, y), *y1 = fmax(*y1, y);
@@ -27,9 +29,13 @@ void plot_data_bounds(const dps_plot *p, double *x0, double *x1, double *y0, dou
 	}
 }
 
-/* One axis: fixed ends as given, automatic ends from the data and rounded
- * out to a tick multiple (heatmaps keep their extents). */
-static void axis_range(double fixlo, double fixhi, double dlo, double dhi, int maxn, int nice,
+/* One axis: fixed ends as given; automatic ends from the data, widened
+ * so that the data keep one cell clear of the frame at each automatic end
+ * (a point at the extreme of a Poincare orbit is not drawn on the box
+ * line), as matplotlib's margins, and not rounded out to a tick: the
+ * ticks fall inside (rounding 0..30 out at 30 columns gave 0..40, a
+ * quarter of the plot empty).  Heatmaps keep their extents. */
+static void axis_range(double fixlo, double fixhi, double dlo, double dhi, int cells, int margin,
                        double *lo, double *hi)
 {
 	int alo = !isfinite(fixlo), ahi = !isfinite(fixhi);
@@ -42,15 +48,17 @@ static void axis_range(double fixlo, double fixhi, double dlo, double dhi, int m
 	else if (!isfinite(*hi))
 		*hi = *lo + 1;
 	scale_widen(lo, hi);
-	if (!nice || (!alo && !ahi))
+	int nauto = alo + ahi;
+	if (!margin || nauto == 0)
 		return;
-	/* one tick fewer: rounding out adds up to one (but not past DBL_MAX) */
-	double s = ticks_step(*lo, *hi, maxn > 3 ? maxn - 1 : 2);
-	double rlo = floor(*lo / s + 1e-9) * s + 0.0, rhi = ceil(*hi / s - 1e-9) * s + 0.0;
-	if (alo && isfinite(rlo))
-		*lo = rlo;
-	if (ahi && isfinite(rhi))
-		*hi = rhi;
+	/* the data over cells - nauto cells: one cell of pad at an automatic
+	 * end (a twentieth of the data's span on a plot too small for that) */
+	double span = 2 * scale_half(*lo, *hi);
+	double pad = cells > 2 * nauto + 2 ? span / (cells - nauto) : 0.05 * span;
+	if (isfinite(pad) && alo && isfinite(*lo - pad))
+		*lo -= pad;
+	if (isfinite(pad) && ahi && isfinite(*hi + pad))
+		*hi += pad;
 }
 
 static int yticks_max(int ph)
@@ -102,22 +110,42 @@ static int yticks_fit(const geometry *G, const ticks *t)
 /* The most ticks up to `want` that fit; if those are fewer than two, the
  * fewest beyond `want` that give two and still fit (a narrow range).
  * Beyond TICKS_MAX every count gives the same ticks. */
-static void fit_ticks(const geometry *G, double lo, double hi, int want, int most,
+static void fit_ticks(const geometry *G, double lo, double hi, int log, int want, int most,
                       int (*fits)(const geometry *, const ticks *), ticks *t)
 {
+	void (*make)(double, double, int, ticks *) = log ? ticks_log : ticks_nice;
 	want = want < TICKS_MAX ? want : TICKS_MAX;
 	most = most < TICKS_MAX ? most : TICKS_MAX;
 	ticks best;
 	best.n = 0;
 	for (int maxn = want; maxn >= 2 && best.n == 0; maxn--) {
-		ticks_nice(lo, hi, maxn, t);
+		make(lo, hi, maxn, t);
 		if (fits(G, t))
 			best = *t;
 	}
 	for (int maxn = want + 1; maxn <= most && best.n < 2; maxn++) {
-		ticks_nice(lo, hi, maxn, t);
+		make(lo, hi, maxn, t);
 		if (t->n >= 2 && fits(G, t))
 			best = *t;
+	}
+	/* still one: every second (third ...) tick of a finer set, which fits
+	 * where the coarser multiples leave one inside the margins */
+	for (int maxn = 3; maxn <= most && best.n < 2; maxn++) {
+		make(lo, hi, maxn, t);
+		for (int every = 2; every < t->n && best.n < 2; every++)
+			for (int first = 0; first < every && best.n < 2; first++) {
+				ticks th = *t;
+				th.n = 0, th.width = 0, th.step = t->step * every;
+				for (int i = first; i < t->n; i += every) {
+					th.value[th.n] = t->value[i];
+					memcpy(th.label[th.n], t->label[i], TICKS_LABEL);
+					if ((int)strlen(t->label[i]) > th.width)
+						th.width = (int)strlen(t->label[i]);
+					th.n++;
+				}
+				if (th.n >= 2 && fits(G, &th))
+					best = th;
+			}
 	}
 	if (best.n > 0)
 		*t = best;
@@ -171,20 +199,23 @@ void geometry_compute(const dps_plot *p, int w, int h, int legend_rows, geometry
 	G->xlabel_row = p->xlabel && *p->xlabel ? G->bottom + 2 : -1;
 	G->legend_row = legend_rows ? G->bottom + 2 + (G->xlabel_row >= 0) : -1;
 
+	int heat = p->kind == DPS_PLOT_HEATMAP && p->heatmap;
+	G->xlog = p->xlog && !heat, G->ylog = p->ylog && !heat;
 	double dx0, dx1, dy0, dy1;
 	plot_data_bounds(p, &dx0, &dx1, &dy0, &dy1);
-	int heat = p->kind == DPS_PLOT_HEATMAP && p->heatmap;
+	dx0 = axis_u(dx0, G->xlog), dx1 = axis_u(dx1, G->xlog);
+	dy0 = axis_u(dy0, G->ylog), dy1 = axis_u(dy1, G->ylog);
 	int cbar_w = 0;
 	if (heat) {
 		z_bounds(p->heatmap, &G->zmin, &G->zmax);
 		ticks_nice(G->zmin, G->zmax, yticks_max(G->ph), &G->zt);
 		cbar_w = 4 + G->zt.width;
 	}
-	axis_range(p->ymin, p->ymax, dy0, dy1, yticks_max(G->ph), !heat, &G->ymin, &G->ymax);
+	axis_range(axis_u(p->ymin, G->ylog), axis_u(p->ymax, G->ylog), dy0, dy1, G->ph, !heat, &G->ymin, &G->ymax);
 	/* Twice: the y labels' width sets the area, the area the aspect, and
 	 * the aspect may change the y range and so its labels. */
 	for (int pass = 0; pass < 2; pass++) {
-		fit_ticks(G, G->ymin, G->ymax, yticks_max(G->ph), G->ph, yticks_fit, &G->yt);
+		fit_ticks(G, G->ymin, G->ymax, G->ylog, yticks_max(G->ph), G->ph, yticks_fit, &G->yt);
 		G->left = G->yt.width + 1;
 		int right_margin = 3 + cbar_w;
 		G->pw = w - G->left - 2 - right_margin;
@@ -192,12 +223,13 @@ void geometry_compute(const dps_plot *p, int w, int h, int legend_rows, geometry
 			G->pw = 1;
 		G->right = G->left + G->pw + 1;
 		if (pass == 0)
-			axis_range(p->xmin, p->xmax, dx0, dx1, G->pw / 8 + 2, !heat, &G->xmin, &G->xmax);
+			axis_range(axis_u(p->xmin, G->xlog), axis_u(p->xmax, G->xlog), dx0, dx1, G->pw, !heat,
+			           &G->xmin, &G->xmax);
 		if (p->aspect > 0 && pass == 0)
 			keep_aspect(p->aspect, G);
 	}
 	G->cbar_col = heat ? G->right + 2 : -1;
-	fit_ticks(G, G->xmin, G->xmax, G->pw / 3 + 1, G->pw / 3 + 1, xticks_fit, &G->xt);
+	fit_ticks(G, G->xmin, G->xmax, G->xlog, G->pw / 3 + 1, G->pw / 3 + 1, xticks_fit, &G->xt);
 }
 
 void dps_plot_ranges(const dps_plot *p, const dps_render_opts *o,
@@ -207,7 +239,8 @@ void dps_plot_ranges(const dps_plot *p, const dps_render_opts *o,
 	dps_text_size(o->width, o->height, &w, &h);
 	geometry G;
 	geometry_compute(p, w, h, 0, &G);
-	*xmin = G.xmin, *xmax = G.xmax, *ymin = G.ymin, *ymax = G.ymax;
+	*xmin = axis_v(G.xmin, G.xlog), *xmax = axis_v(G.xmax, G.xlog);
+	*ymin = axis_v(G.ymin, G.ylog), *ymax = axis_v(G.ymax, G.ylog);
 }
 
 
@@ -221,13 +254,16 @@ void geometry_map(const geometry *G, int utf8, dps_plot_map *m)
 	m->left = G->left + 1, m->top = G->top + 1;
 	m->w = G->pw, m->h = G->ph;
 	m->sx = utf8 ? 2 : 1, m->sy = utf8 ? 4 : 1;
-	m->xmin = G->xmin, m->xmax = G->xmax, m->ymin = G->ymin, m->ymax = G->ymax;
+	m->xmin = axis_v(G->xmin, G->xlog), m->xmax = axis_v(G->xmax, G->xlog);
+	m->ymin = axis_v(G->ymin, G->ylog), m->ymax = axis_v(G->ymax, G->ylog);
+	m->xlog = G->xlog, m->ylog = G->ylog;
 }
 
 int dps_map_cell(const dps_plot_map *m, double x, double y, int *col, int *row)
 {
-	double px = round(scale_frac(x, m->xmin, m->xmax) * (m->w * m->sx - 1));
-	double py = round(scale_frac(y, m->ymax, m->ymin) * (m->h * m->sy - 1));
+	double u = axis_u(x, m->xlog), v = axis_u(y, m->ylog);
+	double px = round(scale_frac(u, axis_u(m->xmin, m->xlog), axis_u(m->xmax, m->xlog)) * (m->w * m->sx - 1));
+	double py = round(scale_frac(v, axis_u(m->ymax, m->ylog), axis_u(m->ymin, m->ylog)) * (m->h * m->sy - 1));
 	if (!(px >= 0 && px < m->w * m->sx && py >= 0 && py < m->h * m->sy))
 		return 0;
 	*col = m->left + (int)px / m->sx, *row = m->top + (int)py / m->sy;
@@ -238,6 +274,6 @@ void dps_map_data(const dps_plot_map *m, int col, int row, double *x, double *y)
 {
 	int nx = m->w * m->sx - 1, ny = m->h * m->sy - 1;
 	double px = (col - m->left) * m->sx + 0.5 * (m->sx - 1), py = (row - m->top) * m->sy + 0.5 * (m->sy - 1);
-	*x = scale_at(m->xmin, m->xmax, nx > 0 ? px / nx : 0.5);
-	*y = scale_at(m->ymax, m->ymin, ny > 0 ? py / ny : 0.5);
+	*x = axis_v(scale_at(axis_u(m->xmin, m->xlog), axis_u(m->xmax, m->xlog), nx > 0 ? px / nx : 0.5), m->xlog);
+	*y = axis_v(scale_at(axis_u(m->ymax, m->ylog), axis_u(m->ymin, m->ylog), ny > 0 ? py / ny : 0.5), m->ylog);
 }

@@ -6,6 +6,8 @@
 #ifndef DPS_GEOMETRY_H
 #define DPS_GEOMETRY_H
 
+#include <math.h>
+
 #include "ui/plot.h"
 #include "ui/ticks.h"
 
@@ -20,6 +22,19 @@ static inline double series_y(const dps_series *s, size_t i)
 	return s->y[i * (s->stride ? s->stride : 1)];
 }
 
+/* A data value in axis coordinates: its log10 on a log axis (NAN when it
+ * is not positive), itself on a linear one; and back. */
+static inline double axis_u(double v, int log)
+{
+	return !log ? v : v > 0 ? log10(v) : NAN;
+}
+
+static inline double axis_v(double u, int log)
+{
+	return log ? pow(10, u) : u;
+}
+
+/* Ranges and ticks are in axis coordinates. */
 typedef struct {
 	int title_row, ylabel_row;      /* -1 = none */
 	int top, bottom;                /* border rows */
@@ -27,7 +42,8 @@ typedef struct {
 	int pw, ph;                     /* inner plot area in cells */
 	int xtick_row, xlabel_row, legend_row;
 	int cbar_col;                   /* -1 = no colour bar */
-	double xmin, xmax, ymin, ymax;
+	int xlog, ylog;
+	double xmin, xmax, ymin, ymax;  /* axis coordinates */
 	double zmin, zmax;
 	ticks xt, yt, zt;
 } geometry;

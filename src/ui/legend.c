@@ -1,6 +1,8 @@
 /* legend.c: the legend: one entry per labelled series, a sample of its
  * look then its label, inside the plot area in the emptiest corner when
  * that covers no data, else below the plot, entries side by side. */
+#include <stdio.h>
+
 #include "ui/canvas.h"
 #include "ui/grid.h"
 #include "ui/legend.h"
@@ -67,23 +69,27 @@ static void legend_entry(dps_grid *g, int x, int y, const dps_plot *p, const sty
 	grid_text(g, x + LEGEND_SAMPLE + 1, y, p->series[k].label, utf8, 0, 0);
 }
 
-/* Non-blank cells of the inner area in a rectangle. */
+/* Non-blank cells of the inner area in a rectangle (grid dots are blank). */
 static int cells_used(const dps_grid *g, int x0, int y0, int w, int h)
 {
 	int n = 0;
 	for (int y = y0; y < y0 + h; y++)
 		for (int x = x0; x < x0 + w; x++)
-			n += g->cells[y * g->w + x].ch != L' ';
+			n += g->cells[y * g->w + x].ch != L' ' && !(g->cells[y * g->w + x].attr & DPS_ATTR_FAINT);
 	return n;
 }
 
 /* The legend inside, in the emptiest corner; 0 when it would cover data
- * (or does not fit), so the caller puts it below the plot. */
+ * or touch it (or does not fit), so the caller puts it below the plot.
+ * The corner checked is one cell wider than the entries on the sides
+ * towards the data (a blank column either side, a blank row on the
+ * inner side): a legend right against a curve reads as part of it (at
+ * 40 columns a time history's labels sat on its lines). */
 static int legend_inside(dps_grid *g, const dps_plot *p, const style_census *sc, const geometry *G, int utf8,
                          int colour)
 {
 	int lw, n = legend_entries(p, utf8, &lw);
-	int bw = lw + 2, bh = n;   /* one blank column either side */
+	int bw = lw + 2, bh = n + 1;
 	if (bw > G->pw || bh > G->ph)
 		return 0;
 	int xs[2] = {G->left + 1, G->right - bw}, ys[2] = {G->top + 1, G->bottom - bh};
@@ -96,7 +102,12 @@ static int legend_inside(dps_grid *g, const dps_plot *p, const style_census *sc,
 	}
 	if (best_used > 0)
 		return 0;
-	int x = xs[order[best][0]], y = ys[order[best][1]];
+	/* the entries in the rows nearest the frame: a bottom corner's blank
+	 * row is its first */
+	int x = xs[order[best][0]], y = ys[order[best][1]] + order[best][1];
+	for (int r = ys[order[best][1]]; r < ys[order[best][1]] + bh; r++)   /* no grid dots in it */
+		for (int cx = x; cx < x + bw; cx++)
+			grid_put(g, cx, r, L' ', 0, 0);
 	for (size_t k = 0; k < p->nseries; k++) {
 		if (!has_label(&p->series[k]))
 			continue;
@@ -115,20 +126,30 @@ int legend_rows_below(const dps_plot *p, int utf8, int w, int h)
 	return rows < most ? rows : most;
 }
 
+/* The entries side by side in the rows below the plot; those that do not
+ * fit in them are dropped, and the last place that fits says how many
+ * ("(+12 more)") so that a missing orbit is not taken for none. */
 static void legend_below(dps_grid *g, const dps_plot *p, const style_census *sc, const geometry *G, int utf8,
                          int colour)
 {
-	int lw;
-	legend_entries(p, utf8, &lw);
+	int lw, n = legend_entries(p, utf8, &lw), shown = 0;
 	int x = 0, y = G->legend_row;
-	for (size_t k = 0; k < p->nseries && y < g->h; k++) {
+	for (size_t k = 0; k < p->nseries; k++) {
 		if (!has_label(&p->series[k]))
 			continue;
 		if (x > 0 && x + lw > g->w)
 			x = 0, y++;
-		if (y >= g->h)
+		int last_place = y == g->h - 1 && !(x + 2 * lw + 3 <= g->w);
+		if (y >= g->h || (last_place && shown + 1 < n)) {
+			if (y < g->h) {
+				char note[32];
+				snprintf(note, sizeof note, "(+%d more)", n - shown);
+				grid_text(g, x, y, note, utf8, 0, 0);
+			}
 			break;
+		}
 		legend_entry(g, x, y, p, sc, k, utf8, colour);
+		shown++;
 		x += lw + 3;
 	}
 }

@@ -17,6 +17,7 @@ PLOT_COMMAND_SOURCES = \
 	src/ui/series.c \
 	src/ui/heatmap.c \
 	src/ui/plot_opts.c src/ui/plot_opts.h \
+	src/ui/plot_state.c src/ui/plot_state.h \
 	src/ui/show.c src/ui/show.h \
 	src/ui/cmd_plot.c \
 	src/ui/cmd_animate.c

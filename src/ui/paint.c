@@ -27,14 +27,27 @@ static int stopped(const painter *P)
 	return P->interrupt && *P->interrupt;
 }
 
+/* Axis coordinates (log10 of the data on a log axis) to pixels. */
+static double pixel_u(const painter *P, double u)
+{
+	return scale_frac(u, P->G->xmin, P->G->xmax) * (P->c->w * P->c->sx - 1);
+}
+
+static double pixel_v(const painter *P, double v)
+{
+	return scale_frac(v, P->G->ymax, P->G->ymin) * (P->c->h * P->c->sy - 1);
+}
+
+/* Data to pixels: not a number for a value <= 0 on a log axis, which
+ * point_at has left out already and a line never reaches. */
 static double pixel_x(const painter *P, double x)
 {
-	return scale_frac(x, P->G->xmin, P->G->xmax) * (P->c->w * P->c->sx - 1);
+	return pixel_u(P, axis_u(x, P->G->xlog));
 }
 
 static double pixel_y(const painter *P, double y)
 {
-	return scale_frac(y, P->G->ymax, P->G->ymin) * (P->c->h * P->c->sy - 1);
+	return pixel_v(P, axis_u(y, P->G->ylog));
 }
 
 static void paint_segment(void *ud, double xa, double ya, double xb, double yb)
@@ -53,13 +66,14 @@ static int pixel_cell(const painter *P, double px, double py, int *cx, int *cy)
 	return 1;
 }
 
-/* Point i of s: 1, or 0 when there is none or it is not finite. */
-static int point_at(const dps_series *s, size_t i, double *x, double *y)
+/* Point i of s: 1, or 0 when there is none, it is not finite, or it is
+ * <= 0 on a log axis (so that a line breaks there). */
+static int point_at(const geometry *G, const dps_series *s, size_t i, double *x, double *y)
 {
 	if (i >= s->n)
 		return 0;
 	*x = series_x(s, i), *y = series_y(s, i);
-	return isfinite(*x) && isfinite(*y);
+	return isfinite(*x) && isfinite(*y) && (!G->xlog || *x > 0) && (!G->ylog || *y > 0);
 }
 
 /* Spaced markers along a line: one every MARK_GAP cells of its length
@@ -103,7 +117,7 @@ static int paint_series(painter *P, const dps_plot *p, const style_census *censu
 		if (i % POLL_EVERY == POLL_EVERY - 1 && stopped(P))
 			return -1;
 		double x, y, nx, ny;
-		if (!point_at(s, i, &x, &y))
+		if (!point_at(P->G, s, i, &x, &y))
 			continue;
 		int cx, cy, in = pixel_cell(P, pixel_x(P, x), pixel_y(P, y), &cx, &cy);
 		if (look.marks == MARKS_EVERY) {
@@ -113,11 +127,11 @@ static int paint_series(painter *P, const dps_plot *p, const style_census *censu
 		}
 		switch (s->style) {
 		case DPS_STYLE_LINES:
-			if (point_at(s, i + 1, &nx, &ny)) {
+			if (point_at(P->G, s, i + 1, &nx, &ny)) {
 				paint_segment(P, x, y, nx, ny);
 				if (look.marks == MARKS_SPACED)
 					mark_along(P, &to_next, x, y, nx, ny, &look);
-			} else if (!point_at(s, i - 1, &nx, &ny)) {   /* i - 1 wraps to none at 0 */
+			} else if (!point_at(P->G, s, i - 1, &nx, &ny)) {   /* i - 1 wraps to none at 0 */
 				paint_segment(P, x, y, x, y);   /* a lone point still shows */
 			}
 			break;
@@ -138,35 +152,47 @@ static int paint_series(painter *P, const dps_plot *p, const style_census *censu
 	return 0;
 }
 
-/* Reference lines and the optional grid: dotted, in the default colour,
- * drawn first so data lands on top.  0, or -1 when interrupted. */
+/* The grid: a faint dot in every other cell along the rows of the y
+ * ticks and in every cell down the columns of the x ticks, in a layer of
+ * its own under the data (braille grid dots looked like data dots). */
+static void paint_grid(painter *P)
+{
+	const geometry *G = P->G;
+	canvas *c = P->c;
+	int cx, cy;
+	for (int k = 0; k < G->yt.n; k++)
+		if (pixel_cell(P, 0, pixel_v(P, G->yt.value[k]), &cx, &cy))
+			for (int x = 1; x < c->w; x += 2)
+				canvas_grid(c, x, cy);
+	for (int k = 0; k < G->xt.n; k++)
+		if (pixel_cell(P, pixel_u(P, G->xt.value[k]), 0, &cx, &cy))
+			for (int y = 0; y < c->h; y++)
+				canvas_grid(c, cx, y);
+}
+
+/* Reference lines (hline=, vline=): dashed, in the default colour, drawn
+ * first so data lands on top; and the optional grid.  0, or -1 when
+ * interrupted. */
 static int paint_reflines(painter *P, const dps_plot *p, int grid)
 {
 	const geometry *G = P->G;
-	canvas_pen pen = {.colour = DPS_COLOUR_DEFAULT, .glyph = L'-', .pattern = 0x55};
-	for (int pass = 0; pass < 2; pass++) {
-		int is_grid = pass == 0;
-		if (is_grid && !grid)
-			continue;
-		size_t nh = is_grid ? (size_t)G->yt.n : p->nhlines;
-		size_t nv = is_grid ? (size_t)G->xt.n : p->nvlines;
-		pen.pattern = P->c->utf8 ? (is_grid ? 0x11 : 0x55) : (is_grid ? 0x11 : 0xFF);
-		pen.glyph = is_grid ? L'.' : L'-';
-		for (size_t k = 0; k < nh; k++) {
-			if (k % POLL_EVERY == POLL_EVERY - 1 && stopped(P))
-				return -1;
-			double y = is_grid ? G->yt.value[k] : p->hlines[k];
-			pen.phase = 0;
-			paint_segment(&(painter){G, P->c, pen, NULL}, G->xmin, y, G->xmax, y);
-		}
-		pen.glyph = is_grid ? L'.' : L':';
-		for (size_t k = 0; k < nv; k++) {
-			if (k % POLL_EVERY == POLL_EVERY - 1 && stopped(P))
-				return -1;
-			double x = is_grid ? G->xt.value[k] : p->vlines[k];
-			pen.phase = 0;
-			paint_segment(&(painter){G, P->c, pen, NULL}, x, G->ymin, x, G->ymax);
-		}
+	canvas_pen pen = {.colour = DPS_COLOUR_DEFAULT, .glyph = L'-', .pattern = P->c->utf8 ? 0x55 : 0xFF};
+	if (grid)
+		paint_grid(P);
+	for (size_t k = 0; k < p->nhlines; k++) {
+		if (k % POLL_EVERY == POLL_EVERY - 1 && stopped(P))
+			return -1;
+		pen.phase = 0;
+		paint_segment(&(painter){G, P->c, pen, NULL}, axis_v(G->xmin, G->xlog), p->hlines[k],
+		              axis_v(G->xmax, G->xlog), p->hlines[k]);
+	}
+	pen.glyph = L':';
+	for (size_t k = 0; k < p->nvlines; k++) {
+		if (k % POLL_EVERY == POLL_EVERY - 1 && stopped(P))
+			return -1;
+		pen.phase = 0;
+		paint_segment(&(painter){G, P->c, pen, NULL}, p->vlines[k], axis_v(G->ymin, G->ylog), p->vlines[k],
+		              axis_v(G->ymax, G->ylog));
 	}
 	return 0;
 }

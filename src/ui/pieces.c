@@ -10,6 +10,8 @@ typedef struct {
 	size_t n;
 	char *label;
 	dps_plot_style style;
+	dps_colour colour;
+	int marker;
 } series_obj;
 
 static void series_destroy(void *p)
@@ -76,12 +78,19 @@ value piece_heatmap_new(const dps_heatmap *h)
 	return value_object(&heatmap_type, m);
 }
 
+void piece_series_look(value v, dps_colour colour, int marker)
+{
+	series_obj *s = object_of(v, &series_type);
+	if (s)
+		s->colour = colour, s->marker = marker;
+}
+
 int piece_series(value v, dps_series *out)
 {
 	const series_obj *s = object_of(v, &series_type);
 	if (!s)
 		return -1;
-	*out = (dps_series){s->x, s->y, s->n, 0, s->label, s->style, DPS_COLOUR_DEFAULT};
+	*out = (dps_series){s->x, s->y, s->n, 0, s->label, s->style, s->colour, s->marker};
 	return 0;
 }
 

@@ -10,6 +10,8 @@
 /* A new series value owning x and y (malloc'd, n points; freed here on
  * failure); label NULL or "" for none.  VNONE when out of memory. */
 value piece_series_new(double *x, double *y, size_t n, const char *label, dps_plot_style style);
+/* Give series v its own colour and marker (0: picked from its index). */
+void piece_series_look(value v, dps_colour colour, int marker);
 /* A new heatmap value owning h's z and levels (malloc'd, freed here on
  * failure).  VNONE when out of memory. */
 value piece_heatmap_new(const dps_heatmap *h);

@@ -5,7 +5,7 @@
  * row-major dps_table t plotted in place:
  *
  *     dps_series s = {t->data + jt, t->data + jphi, t->nrows, t->ncols,
- *                     "φ", DPS_STYLE_LINES, DPS_COLOUR_DEFAULT};
+ *                     "φ", DPS_STYLE_LINES, DPS_COLOUR_DEFAULT, 0};
  *     dps_plot p;
  *     dps_plot_init(&p);
  *     p.title = "simulate", p.xlabel = "τ", p.series = &s, p.nseries = 1;
@@ -49,6 +49,8 @@ typedef struct {
 	const char *label;     /* UTF-8, borrowed; NULL or "" = not in the legend */
 	dps_plot_style style;
 	dps_colour colour;     /* DPS_COLOUR_DEFAULT = picked from the series index */
+	int marker;            /* 0 = picked from the index where needed, else a marker of
+	                        * style.h's table, drawn on lines (spaced) and dots too */
 } dps_series;
 
 /* z sampled on an nx-by-ny grid, z[j*nx + i] at x = x0 + i (x1-x0)/(nx-1),
@@ -76,6 +78,8 @@ typedef struct {
 	const char *title, *xlabel, *ylabel;   /* UTF-8, NULL = none */
 	double xmin, xmax, ymin, ymax;          /* NAN = automatic (each end on its own) */
 	double aspect;          /* 0 = fill the area; > 0: one y unit is `aspect` x units long (1 = equal) */
+	int xlog, ylog;         /* log axes (not for heatmaps): points <= 0 on one are not drawn (and
+	                         * break lines), a fixed end <= 0 counts as automatic */
 	const dps_series *series;
 	size_t nseries;
 	const dps_heatmap *heatmap;             /* DPS_PLOT_HEATMAP only; series are drawn over it */
@@ -91,7 +95,9 @@ void dps_plot_init(dps_plot *p);
 /* ------------------------------------------------------------------------
  * Rendering to a cell grid.
  * ---------------------------------------------------------------------- */
-enum { DPS_ATTR_BOLD = 1 };
+/* FAINT: a grid dot (drawn dim where the terminal can, and never taken
+ * for data: a legend may cover it). */
+enum { DPS_ATTR_BOLD = 1, DPS_ATTR_FAINT = 2 };
 
 typedef struct {
 	wchar_t ch;            /* never U+2800: blank cells are L' ' */
@@ -136,7 +142,8 @@ void dps_grid_free(dps_grid *g);
 typedef struct {
 	int left, top, w, h;    /* the area: columns left .. left+w-1, rows top .. top+h-1 */
 	int sx, sy;             /* pixels per cell (braille 2 x 4, ASCII 1 x 1) */
-	double xmin, xmax, ymin, ymax;
+	double xmin, xmax, ymin, ymax;   /* data values, also on a log axis */
+	int xlog, ylog;         /* log axes: positions go with log10 of the data */
 } dps_plot_map;
 
 /* dps_plot_render, and the map of what it drew in m (may be NULL). */

@@ -75,6 +75,19 @@ static int lines_opt(dps_call *c, const char *name, double **out, size_t *n)
 	return 0;
 }
 
+/* A switch (xlog=1), when given: 0 or 1. */
+static int flag_opt(dps_call *c, const char *name, int *out)
+{
+	int k = given(c, name);
+	if (k < 0)
+		return 0;
+	double x = call_num(c, k);
+	if (x != 0 && x != 1)
+		return call_error(c, k, "%s must be 0 or 1 (it is %g)", name, x);
+	*out = x == 1;
+	return 0;
+}
+
 int plot_opts_read(dps_call *c, plot_opts *o)
 {
 	memset(o, 0, sizeof *o);
@@ -93,6 +106,8 @@ int plot_opts_read(dps_call *c, plot_opts *o)
 			return call_error(c, k, "aspect must be 0 (fill the area) or from 1e-6 to 1e6 "
 			                  "(1 = equal scales; it is %g)", o->aspect);
 	}
+	if (flag_opt(c, "xlog", &o->xlog) || flag_opt(c, "ylog", &o->ylog))
+		return -1;
 	if (lines_opt(c, "hline", &o->hl, &o->nhl))
 		return -1;
 	if (lines_opt(c, "vline", &o->vl, &o->nvl)) {
@@ -124,6 +139,7 @@ void plot_opts_apply(dps_plot *p, const plot_opts *o)
 	}
 	if (o->aspect > 0)
 		p->aspect = o->aspect;
+	p->xlog = o->xlog, p->ylog = o->ylog;
 	p->hlines = o->hl;
 	p->nhlines = o->nhl;
 	p->vlines = o->vl;

@@ -14,6 +14,7 @@ typedef struct {
 	double xr[2], yr[2];   /* nan when not set */
 	double aspect;         /* 0 when not set */
 	double width, height;  /* 0 when not set */
+	int xlog, ylog;        /* 1: a log axis */
 	double *hl, *vl;
 	size_t nhl, nvl;
 } plot_opts;

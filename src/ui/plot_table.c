@@ -3,6 +3,7 @@
  * options (DPS_OPTIONS), series() its values and options, rods() and
  * heatmap() fixed parameters.  The binder (lang/call.c) checks each
  * option's type from here; the commands check their limits. */
+#include "ui/plot_state.h"
 #include "ui/plot_table.h"
 
 /* The options plot and animate share, the same in both tables. */
@@ -18,6 +19,11 @@
 #define OPT_HEIGHT {.name = "height", .type = P_INT, .own_check = 1, \
 	.help = "text plot lines, 5 to 1000 (else the terminal's)"}
 
+#define OPT_XLOG {.name = "xlog", .type = P_NUM, .own_check = 1, \
+	.help = "1: a log10 x axis (not for heatmaps; points with x <= 0 left out, warned of)"}
+#define OPT_YLOG {.name = "ylog", .type = P_NUM, .own_check = 1, \
+	.help = "1: a log10 y axis (not for heatmaps; points with y <= 0 left out, warned of)"}
+
 static const dps_param p_plot[] = {
 	[PLOT_TITLE] = OPT_TITLE,
 	[PLOT_XLABEL] = OPT_XLABEL,
@@ -31,9 +37,16 @@ static const dps_param p_plot[] = {
 	                .help = "vertical lines at these x (finite)"},
 	[PLOT_WIDTH] = OPT_WIDTH,
 	[PLOT_HEIGHT] = OPT_HEIGHT,
+	[PLOT_XLOG] = OPT_XLOG,
+	[PLOT_YLOG] = OPT_YLOG,
 	[PLOT_EXPORT] = {.name = "export", .type = P_STR,
 	                 .help = "also write the figure: NAME.png, .svg or .pdf drawn by gnuplot, else its gnuplot script"},
 	[PLOT_SAVE] = {.name = "save", .type = P_STR, .help = "also write the data as TSV"},
+};
+
+/* set: the options plot takes from it when not given (plot_state.c) */
+static const dps_param p_set[] = {
+	OPT_TITLE, OPT_XLABEL, OPT_YLABEL, OPT_XRANGE, OPT_YRANGE, OPT_ASPECT, OPT_WIDTH, OPT_HEIGHT, OPT_XLOG, OPT_YLOG,
 };
 
 static const dps_param p_animate[] = {
@@ -57,6 +70,11 @@ static const dps_param p_series[] = {
 	[SERIES_LABEL] = {.name = "label", .type = P_STR, .help = "legend text (with by=, before each value)"},
 	[SERIES_STYLE] = {.name = "style", .type = P_STR, .def = "lines", .help = "lines, points, dots or density"},
 	[SERIES_BY] = {.name = "by", .type = P_STR, .help = "a column: one series per value of it (a list)"},
+	[SERIES_MARKER] = {.name = "marker", .type = P_STR,
+	                   .help = "dot, circle, square, box, triangle, diamond, plus, cross, star or disc: "
+	                           "at every point (spaced along lines)"},
+	[SERIES_COLOR] = {.name = "color", .type = P_STR,
+	                  .help = "red, green, blue, magenta, cyan, yellow, black or white (else by its place)"},
 };
 
 static const dps_param p_rods[] = {
@@ -82,8 +100,24 @@ const dps_builtin dps_plot_commands[] = {
 	 "(a list of series), rods(phi, psi) or one heatmap(t, ...).  --plot=auto opens the viewer on a "
 	 "terminal (q back, arrows pan, + - zoom, a autoscale, l legend, g grid, h help, s save, Ctrl-Z "
 	 "stop), else prints text, width x height characters (as set, else the terminal's size, else "
-	 "COLUMNS x LINES).",
+	 "COLUMNS x LINES).  xlog=1, ylog=1: log axes.",
 	 .example = "plot series([0, 1, 2], [0, 1, 4], label=\"y = x^2\"), width=40, height=12"},
+	{.name = "replot", .is_command = 1, DPS_PARAMS(p_plot), .arity = DPS_OPTIONS, .fn = cmd_replot,
+	 .summary = "draw the last plot again, with more series or other options",
+	 .help = "replot [S...], [options]: the last plot's series and options (not its export= and save=), the "
+	 "series given here added, the options given here in place of its own; the defaults of set fill in the "
+	 "rest, as for plot.",
+	 .example = "plot series([1, 2, 3], [1, 4, 9]), width=40, height=12; replot ylog=1"},
+	{.name = "set", .is_command = 1, DPS_PARAMS(p_set), .arity = DPS_OPTIONS, .fn = cmd_set,
+	 .summary = "defaults for the options of plot and animate (set width=100)",
+	 .help = "set OPTION=value, ...: plot and animate take these options from here when not given (title, "
+	 "xlabel, ylabel, xrange, yrange, aspect, width, height, xlog, ylog), checked now as plot checks them; "
+	 "show lists them, unset drops them.",
+	 .example = "set width=60, height=16"},
+	{.name = "unset", .is_command = 1, .arity = DPS_OPTIONS, .fn = cmd_unset,
+	 .summary = "drop defaults set: unset \"width\", or all of them",
+	 .help = "unset \"NAME\", ...: drops those defaults of set (names as strings); unset alone drops them all.",
+	 .example = "unset \"width\""},
 	{.name = "animate", .is_command = 1, DPS_PARAMS(p_animate), .arity = DPS_OPTIONS, .fn = cmd_animate,
 	 .summary = "animate the pendulum or Poincare sections as E rises", .equations = "Animations 1-2",
 	 .help = "animate T: the pendulum moving, from a simulate table.  animate L: a list of poincare "
@@ -91,7 +125,7 @@ const dps_builtin dps_plot_commands[] = {
 	 "text mode, `frames` frames are printed.",
 	 .example = "animate simulate(phi0=0.5, psi0=0.7, tend=1, dt=0.5), frames=1, width=30, height=12"},
 	{.name = "series", DPS_PARAMS(p_series), .arity = DPS_OPTIONS, .fn = fn_series,
-	 .summary = "series(x, y) or series(t, \"x\", \"y\", by=\"col\"): a plot series"},
+	 .summary = "series(x, y) or series(t, \"x\", \"y\", by=\"col\"): a plot series (marker=, color=)"},
 	{.name = "rods", DPS_PARAMS(p_rods), .fn = fn_rods,
 	 .summary = "rods(phi, psi): the pendulum as two rods, for plot (Fig. 7)", .equations = "Fig. 7"},
 	{.name = "heatmap", DPS_PARAMS(p_heatmap), .fn = fn_heatmap,

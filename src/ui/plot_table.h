@@ -12,7 +12,7 @@ extern const dps_builtin dps_plot_commands[];
 /* plot's options, in the order its messages list them */
 enum {
 	PLOT_TITLE, PLOT_XLABEL, PLOT_YLABEL, PLOT_XRANGE, PLOT_YRANGE, PLOT_ASPECT, PLOT_HLINE, PLOT_VLINE,
-	PLOT_WIDTH, PLOT_HEIGHT, PLOT_EXPORT, PLOT_SAVE
+	PLOT_WIDTH, PLOT_HEIGHT, PLOT_XLOG, PLOT_YLOG, PLOT_EXPORT, PLOT_SAVE
 };
 /* animate's */
 enum {
@@ -20,7 +20,7 @@ enum {
 	ANIM_FPS, ANIM_STEP, ANIM_FRAMES
 };
 /* series' */
-enum { SERIES_LABEL, SERIES_STYLE, SERIES_BY };
+enum { SERIES_LABEL, SERIES_STYLE, SERIES_BY, SERIES_MARKER, SERIES_COLOR };
 
 int cmd_plot(dps_call *c, value *out);      /* cmd_plot.c */
 int cmd_animate(dps_call *c, value *out);   /* cmd_animate.c */

@@ -10,6 +10,7 @@
 #include "lang/eval.h"
 #include "ui/pieces.h"
 #include "ui/plot_table.h"
+#include "ui/style.h"
 
 /* A table column by name as a malloc'd array; an error at loc when the
  * table has no such column. */
@@ -120,6 +121,33 @@ static int parse_style(dps_call *c, dps_plot_style *style)
 	return call_error(c, SERIES_STYLE, "style must be lines, points, dots or density, not %s", s);
 }
 
+/* marker= and color=, when given, by name. */
+static int parse_look(dps_call *c, dps_colour *colour, int *marker)
+{
+	*colour = DPS_COLOUR_DEFAULT, *marker = 0;
+	if (c->given[SERIES_MARKER] && !(*marker = style_marker_parse(call_str(c, SERIES_MARKER))))
+		return call_error(c, SERIES_MARKER, "marker must be one of %s, not %s", style_marker_names,
+		                  call_str(c, SERIES_MARKER));
+	if (c->given[SERIES_COLOR]) {
+		int k = style_colour_parse(call_str(c, SERIES_COLOR));
+		if (k < 0)
+			return call_error(c, SERIES_COLOR, "color must be one of %s, not %s", style_colour_names,
+			                  call_str(c, SERIES_COLOR));
+		*colour = (dps_colour)k;
+	}
+	return 0;
+}
+
+/* The look asked for on a series, or on each of a list of them (by=). */
+static void give_look(value v, dps_colour colour, int marker)
+{
+	if (v.kind == V_LIST)
+		for (size_t i = 0; i < as_list(v)->n; i++)
+			piece_series_look(as_list(v)->v[i], colour, marker);
+	else
+		piece_series_look(v, colour, marker);
+}
+
 /* series(t, "xcol", "ycol"), split by= when given. */
 static int table_series(dps_call *c, const char *label, dps_plot_style style, value *out)
 {
@@ -151,7 +179,20 @@ static int table_series(dps_call *c, const char *label, dps_plot_style style, va
 	return rc;
 }
 
+static int series_made(dps_call *c, value *out);
+
 int fn_series(dps_call *c, value *out)
+{
+	dps_colour colour;
+	int marker;
+	if (parse_look(c, &colour, &marker) || series_made(c, out))
+		return -1;
+	give_look(*out, colour, marker);
+	return 0;
+}
+
+/* What series() makes, before its look. */
+static int series_made(dps_call *c, value *out)
 {
 	if (c->nextra > 3)
 		return dps_fail(c->in, c->extra_loc[3], "series: too many values (x, y or table, x, y)");

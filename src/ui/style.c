@@ -1,4 +1,6 @@
 /* style.c: the series' look (style.h). */
+#include <string.h>
+
 #include "ui/style.h"
 
 static const unsigned char series_palette[6] = {
@@ -12,6 +14,54 @@ static const unsigned char series_palette[6] = {
 static const wchar_t series_glyph_ascii[LOOKS] = {L'*', L'+', L'o', L'x', L'#', L'%', L'@', L'=', L'$', L'&'};
 static const wchar_t series_marker_utf8[LOOKS] = {L'•', L'○', L'×', L'+', L'◇', L'△', L'□', L'▽', L'*', L'■'};
 static const unsigned char series_pattern[4] = {0xFF, 0x0F, 0x55, 0x3F};
+
+/* The markers by name: glyph in UTF-8, in ASCII, gnuplot's pointtype
+ * (pngcairo's: 1 plus, 2 cross, 3 star, 4 square, 5 box, 6 circle, 7 disc,
+ * 8 triangle, 12 diamond). */
+static const struct {
+	const char *name;
+	wchar_t utf8, ascii;
+	int gp;
+} markers[STYLE_NMARKERS] = {
+	{"dot", L'•', L'*', 7}, {"circle", L'○', L'o', 6}, {"square", L'□', L'#', 4}, {"box", L'■', L'%', 5},
+	{"triangle", L'△', L'^', 8}, {"diamond", L'◇', L'&', 12}, {"plus", L'+', L'+', 1}, {"cross", L'×', L'x', 2},
+	{"star", L'*', L'$', 3}, {"disc", L'●', L'@', 7},
+};
+const char style_marker_names[] = "dot, circle, square, box, triangle, diamond, plus, cross, star, disc";
+
+int style_marker_parse(const char *name)
+{
+	for (int k = 0; k < STYLE_NMARKERS; k++)
+		if (strcmp(markers[k].name, name) == 0)
+			return k + 1;
+	return 0;
+}
+
+wchar_t style_marker_glyph(int marker, int utf8)
+{
+	if (marker < 1 || marker > STYLE_NMARKERS)
+		return utf8 ? L'•' : L'*';
+	return utf8 ? markers[marker - 1].utf8 : markers[marker - 1].ascii;
+}
+
+int style_marker_gnuplot(int marker)
+{
+	return marker >= 1 && marker <= STYLE_NMARKERS ? markers[marker - 1].gp : 7;
+}
+
+/* In dps_colour's order from DPS_COLOUR_BLACK. */
+static const char *const colour_names[DPS_NCOLOURS - 1] = {
+	"black", "red", "green", "yellow", "blue", "magenta", "cyan", "white"
+};
+const char style_colour_names[] = "red, green, blue, magenta, cyan, yellow, black, white";
+
+int style_colour_parse(const char *name)
+{
+	for (int k = 0; k < DPS_NCOLOURS - 1; k++)
+		if (strcmp(colour_names[k], name) == 0)
+			return k + 1;
+	return -1;
+}
 
 /* Lines are one kind, points another, dots and density a third. */
 static int kind_of(dps_plot_style s)
@@ -37,7 +87,10 @@ void style_look(const dps_plot *p, const style_census *census, size_t k, int utf
 	look->line_glyph = series_glyph_ascii[k % LOOKS];
 	look->pattern = utf8 ? series_pattern[k % 4] : 0xFF;
 	look->marker = utf8 ? series_marker_utf8[k % LOOKS] : series_glyph_ascii[k % LOOKS];
-	if (s->style == DPS_STYLE_POINTS)
+	if (s->marker) {   /* a marker asked for is drawn, in colour too */
+		look->marker = style_marker_glyph(s->marker, utf8);
+		look->marks = s->style == DPS_STYLE_LINES ? MARKS_SPACED : MARKS_EVERY;
+	} else if (s->style == DPS_STYLE_POINTS)
 		look->marks = MARKS_EVERY;
 	else if (colour || !twin)
 		look->marks = MARKS_NONE;

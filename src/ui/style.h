@@ -25,6 +25,20 @@ typedef struct {
 	style_marks marks;
 } series_look;
 
+/* The markers a series may be given (marker="circle"): 1 .. STYLE_NMARKERS
+ * in series.marker; 0 for none given. */
+#define STYLE_NMARKERS 10
+/* The marker named, or 0 when there is none of that name. */
+int style_marker_parse(const char *name);
+/* Its glyph in UTF-8 or ASCII, and gnuplot's pointtype for it. */
+wchar_t style_marker_glyph(int marker, int utf8);
+int style_marker_gnuplot(int marker);
+/* The names, "dot, circle, ...", for messages and help. */
+extern const char style_marker_names[];
+/* The colour named (red, green, blue ...), or -1. */
+int style_colour_parse(const char *name);
+extern const char style_colour_names[];
+
 /* How many series of a plot have points, of each kind (lines; points;
  * dots and density): taken once per plot, so that each look is O(1). */
 typedef struct {

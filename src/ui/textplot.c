@@ -21,6 +21,8 @@ static void put_sgr(FILE *f, const dps_cell *c)
 	fputs("\033[0", f);
 	if (c->attr & DPS_ATTR_BOLD)
 		fputs(";1", f);
+	if (c->attr & DPS_ATTR_FAINT)
+		fputs(";2", f);
 	if (c->fg != DPS_COLOUR_DEFAULT)
 		fprintf(f, ";%d", 30 + c->fg - 1);
 	if (c->bg != DPS_COLOUR_DEFAULT)

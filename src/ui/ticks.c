@@ -114,3 +114,92 @@ void ticks_nice(double lo, double hi, int maxn, ticks *t)
 			t->width = w;
 	}
 }
+
+/* ------------------------------------------------------------------------
+ * Log axes: lo and hi are exponents (log10 of the data).
+ * ---------------------------------------------------------------------- */
+/* m 10^k, as text: "0.02", "500" when every tick is within 1e-3 .. 1e3
+ * (plain), else "2e-5", "1e12" (and "1" for 10^0). */
+static void log_label(int m, int k, int plain, char *buf)
+{
+	if (!plain && k != 0)
+		snprintf(buf, TICKS_LABEL, "%de%d", m, k);
+	else if (k >= 0)
+		snprintf(buf, TICKS_LABEL, "%.0f", m * pow(10, k));
+	else
+		snprintf(buf, TICKS_LABEL, "%.*f", -k, m * pow(10, k));
+}
+
+/* The ticks m 10^k for the mantissas m of mant[] (1 first) and every k*d
+ * in [lo, hi]; their count, or TICKS_MAX + 1 when there would be more. */
+static int log_ticks(double lo, double hi, double d, const int *mant, int nmant, ticks *t)
+{
+	double k0 = ceil(lo / d - 1e-9) - 1, k1 = floor(hi / d + 1e-9);
+	int n = 0, plain = lo > -3.5 && hi < 3.5;
+	for (double j = k0; j <= k1; j++) {
+		for (int i = 0; i < nmant; i++) {
+			double u = j * d + log10(mant[i]) + 0.0;
+			if (u < lo - 1e-9 || u > hi + 1e-9)
+				continue;
+			if (n == TICKS_MAX)
+				return TICKS_MAX + 1;
+			t->value[n] = u;
+			log_label(mant[i], (int)(j * d), plain, t->label[n]);
+			n++;
+		}
+	}
+	t->n = n;
+	t->step = d;
+	t->width = 0;
+	for (int i = 0; i < n; i++)
+		if ((int)strlen(t->label[i]) > t->width)
+			t->width = (int)strlen(t->label[i]);
+	return n;
+}
+
+/* The 1-2-5 number after d (itself one). */
+static double next_125(double d)
+{
+	double p = pow(10, floor(log10(d) + 1e-9)), m = d / p;
+	return (m < 1.5 ? 2 : m < 3.5 ? 5 : 10) * p;
+}
+
+void ticks_log(double lo, double hi, int maxn, ticks *t)
+{
+	static const int decade[1] = {1}, one_two_five[3] = {1, 2, 5};
+	scale_widen(&lo, &hi);
+	if (maxn > TICKS_MAX)
+		maxn = TICKS_MAX;
+	if (maxn < 2)
+		maxn = 2;
+	double whole = floor(hi + 1e-9) - ceil(lo - 1e-9) + 1;   /* decades 10^k inside */
+	if (whole >= 2) {
+		/* 1, 2 and 5 times each decade when there is room, else every
+		 * d-th decade, d = 1, 2, 5, 10 ... (a few steps: at most 632
+		 * decades between the smallest and the largest double) */
+		if (3 * whole <= maxn && log_ticks(lo, hi, 1, one_two_five, 3, t) <= maxn)
+			return;
+		for (double d = 1;; d = next_125(d))
+			if (log_ticks(lo, hi, d, decade, 1, t) <= maxn)
+				return;
+	}
+	int n = log_ticks(lo, hi, 1, one_two_five, 3, t);
+	if (n >= 2 && n <= maxn)
+		return;
+	/* less than a decade or two: linear ticks of the data, placed on the
+	 * log axis */
+	ticks lin;
+	ticks_nice(pow(10, lo), pow(10, hi), maxn, &lin);
+	t->n = 0;
+	t->width = 0;
+	for (int i = 0; i < lin.n; i++) {
+		if (!(lin.value[i] > 0))
+			continue;
+		t->value[t->n] = log10(lin.value[i]);
+		memcpy(t->label[t->n], lin.label[i], TICKS_LABEL);
+		if ((int)strlen(lin.label[i]) > t->width)
+			t->width = (int)strlen(lin.label[i]);
+		t->n++;
+	}
+	t->step = lin.step;
+}

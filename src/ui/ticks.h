@@ -25,4 +25,10 @@ double ticks_step(double lo, double hi, int maxn);
  * exponent format that shows every one exactly. */
 void ticks_nice(double lo, double hi, int maxn, ticks *t);
 
+/* Ticks of a log axis: lo and hi are exponents (log10 of the data ends),
+ * the values too; labels are the data (1e-12, 0.01, 500).  Every d-th
+ * decade (d = 1, 2, 5, 10 ...) as fits maxn; over a few decades also 2
+ * and 5 times each; within less than one, nice linear values. */
+void ticks_log(double lo, double hi, int maxn, ticks *t);
+
 #endif

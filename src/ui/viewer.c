@@ -162,7 +162,8 @@ static void put_cell(int y, int x, const dps_cell *c)
 			pair = 0;
 	}
 	cchar_t cc;
-	setcchar(&cc, wc, c->attr & DPS_ATTR_BOLD ? A_BOLD : A_NORMAL, 0, &pair);
+	attr_t a = c->attr & DPS_ATTR_BOLD ? A_BOLD : c->attr & DPS_ATTR_FAINT ? A_DIM : A_NORMAL;
+	setcchar(&cc, wc, a, 0, &pair);
 	mvadd_wch(y, x, &cc);
 }
 

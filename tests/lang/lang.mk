@@ -11,6 +11,7 @@ LANG_TESTS = \
 	tests/lang/sections.dps \
 	tests/lang/conveniences.dps \
 	tests/lang/session.dps \
+	tests/lang/plot_state.dps \
 	tests/lang/atlas.dps \
 	tests/lang/err_unknown_name.dps \
 	tests/lang/err_syntax.dps \

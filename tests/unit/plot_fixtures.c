@@ -21,8 +21,8 @@ static void time_history(void)
 		phi[i] = 0.2 * cos(0.80178 * t[i]) + 0.1 * cos(2.1213 * t[i]);
 		psi[i] = 0.3 * cos(0.80178 * t[i]) - 0.15 * cos(2.1213 * t[i]);
 	}
-	dps_series a = {t, phi, N, 0, "φ", DPS_STYLE_LINES, DPS_COLOUR_DEFAULT};
-	dps_series b = {t, psi, N, 0, "ψ", DPS_STYLE_LINES, DPS_COLOUR_DEFAULT};
+	dps_series a = {t, phi, N, 0, "φ", DPS_STYLE_LINES, DPS_COLOUR_DEFAULT, 0};
+	dps_series b = {t, psi, N, 0, "ψ", DPS_STYLE_LINES, DPS_COLOUR_DEFAULT, 0};
 	s[0] = a, s[1] = b;
 	plot.title = "time histories";
 	plot.xlabel = "τ";
@@ -46,7 +46,7 @@ static void section(dps_plot_style style, int orbits)
 			x[k][i] = r * cos(a) * (1 + 0.3 * r * sin(3 * a));
 			y[k][i] = 1.5 * r * sin(a);
 		}
-		dps_series one = {x[k], y[k], PER, 0, names[k], style, DPS_COLOUR_DEFAULT};
+		dps_series one = {x[k], y[k], PER, 0, names[k], style, DPS_COLOUR_DEFAULT, 0};
 		s[k] = one;
 	}
 	plot.title = "Poincaré section E = -1.8";
@@ -92,10 +92,10 @@ static void rods(void)
 	static dps_series s[4];
 	dps_rods_points(0.4, 0.4 * 1.5, 4.0 / 3, x[0], y[0]);
 	dps_rods_points(-0.4, -0.4 * 1.5, 4.0 / 3, x[1], y[1]);
-	dps_series a = {x[0], y[0], 3, 0, "A1 = 0.4", DPS_STYLE_LINES, DPS_COLOUR_DEFAULT};
-	dps_series b = {x[1], y[1], 3, 0, "A1 = -0.4", DPS_STYLE_LINES, DPS_COLOUR_DEFAULT};
-	dps_series c = {x[0], y[0], 3, 0, NULL, DPS_STYLE_POINTS, DPS_COLOUR_DEFAULT};
-	dps_series d = {x[1], y[1], 3, 0, NULL, DPS_STYLE_POINTS, DPS_COLOUR_DEFAULT};
+	dps_series a = {x[0], y[0], 3, 0, "A1 = 0.4", DPS_STYLE_LINES, DPS_COLOUR_DEFAULT, 0};
+	dps_series b = {x[1], y[1], 3, 0, "A1 = -0.4", DPS_STYLE_LINES, DPS_COLOUR_DEFAULT, 0};
+	dps_series c = {x[0], y[0], 3, 0, NULL, DPS_STYLE_POINTS, DPS_COLOUR_DEFAULT, 0};
+	dps_series d = {x[1], y[1], 3, 0, NULL, DPS_STYLE_POINTS, DPS_COLOUR_DEFAULT, 0};
 	s[0] = a, s[1] = b, s[2] = c, s[3] = d;
 	dps_rods_frame(&plot, 4.0 / 3);
 	plot.title = "mode 1, λ = 4/3";
@@ -112,8 +112,8 @@ static void fscan(void)
 		a2[i] = -1 + 0.05 * i;
 		f[i] = i == 17 || i == 18 ? NAN : 0.3 * sin(2.5 * a2[i]) + 0.05;
 	}
-	dps_series a = {a2, f, N, 0, "f(A2)", DPS_STYLE_LINES, DPS_COLOUR_DEFAULT};
-	dps_series b = {a2, f, N, 0, NULL, DPS_STYLE_POINTS, DPS_COLOUR_DEFAULT};
+	dps_series a = {a2, f, N, 0, "f(A2)", DPS_STYLE_LINES, DPS_COLOUR_DEFAULT, 0};
+	dps_series b = {a2, f, N, 0, NULL, DPS_STYLE_POINTS, DPS_COLOUR_DEFAULT, 0};
 	s[0] = a, s[1] = b;
 	plot.title = "f(A2), A1 = 0.2";
 	plot.xlabel = "A2";
@@ -124,15 +124,34 @@ static void fscan(void)
 static void single_point(void)
 {
 	static const double x = 0.7, y = -2.5;
-	static const dps_series s = {&x, &y, 1, 0, "single", DPS_STYLE_POINTS, DPS_COLOUR_DEFAULT};
+	static const dps_series s = {&x, &y, 1, 0, "single", DPS_STYLE_POINTS, DPS_COLOUR_DEFAULT, 0};
 	plot.series = &s, plot.nseries = 1;
 }
 
 static void all_equal(void)
 {
 	static const double x[4] = {1, 2, 3, 4}, y[4] = {3, 3, 3, 3};
-	static const dps_series s = {x, y, 4, 0, NULL, DPS_STYLE_LINES, DPS_COLOUR_DEFAULT};
+	static const dps_series s = {x, y, 4, 0, NULL, DPS_STYLE_LINES, DPS_COLOUR_DEFAULT, 0};
 	plot.series = &s, plot.nseries = 1;
+}
+
+static void log_deviation(void)
+{
+	enum { N = 21 };
+	static double it[N], dev[N], res[N];
+	static dps_series s[2];
+	for (int i = 0; i < N; i++) {
+		it[i] = i;
+		dev[i] = pow(10, -2 - 0.5 * i);       /* 1e-2 down to 1e-12 */
+		res[i] = i == 10 ? 0 : 3 * pow(10, -1 - 0.4 * i);
+	}
+	dps_series a = {it, dev, N, 0, "deviation", DPS_STYLE_LINES, DPS_COLOUR_RED, 2};   /* circle */
+	dps_series b = {it, res, N, 0, "residual", DPS_STYLE_POINTS, DPS_COLOUR_BLUE, 3};  /* square */
+	s[0] = a, s[1] = b;
+	plot.title = "shooting";
+	plot.xlabel = "iteration";
+	plot.series = s, plot.nseries = 2;
+	plot.ylog = 1;
 }
 
 const dps_plot *plot_fixture(plot_fixture_id id)
@@ -149,6 +168,7 @@ const dps_plot *plot_fixture(plot_fixture_id id)
 	case FIX_FSCAN: fscan(); break;
 	case FIX_SINGLE_POINT: single_point(); break;
 	case FIX_ALL_EQUAL: all_equal(); break;
+	case FIX_LOG_DEVIATION: log_deviation(); break;
 	case FIX_COUNT: break;
 	}
 	return &plot;

@@ -16,6 +16,8 @@ typedef enum {
 	FIX_FSCAN,          /* f(A2) with the zero line and a nan gap (Fig. 4) */
 	FIX_SINGLE_POINT,
 	FIX_ALL_EQUAL,
+	FIX_LOG_DEVIATION,  /* shooting's deviations 1e-12 .. 1e-2 on a log y axis, one
+	                     * with a zero (left out), markers and colours given */
 	FIX_COUNT
 } plot_fixture_id;
 

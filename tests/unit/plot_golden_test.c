@@ -15,13 +15,13 @@
 
 static int failures;
 
-static char *render(const dps_plot *p, int w, int h, int utf8, int colour, size_t *len)
+static char *render(const dps_plot *p, int w, int h, int utf8, int colour, int grid, size_t *len)
 {
 	char *buf = NULL;
 	FILE *f = open_memstream(&buf, len);
 	dps_render_opts o;
 	dps_render_opts_init(&o);
-	o.width = w, o.height = h, o.utf8 = utf8, o.colour = colour;
+	o.width = w, o.height = h, o.utf8 = utf8, o.colour = colour, o.grid = grid;
 	if (!f || dps_plot_print(p, &o, f) < 0) {
 		fprintf(stderr, "render failed\n");
 		exit(1);
@@ -30,10 +30,10 @@ static char *render(const dps_plot *p, int w, int h, int utf8, int colour, size_
 	return buf;
 }
 
-static void golden(const char *name, const dps_plot *p, int w, int h, int utf8, int colour)
+static void golden(const char *name, const dps_plot *p, int w, int h, int utf8, int colour, int grid)
 {
 	size_t len;
-	char *got = render(p, w, h, utf8, colour, &len);
+	char *got = render(p, w, h, utf8, colour, grid, &len);
 	const char *srcdir = getenv("srcdir") ? getenv("srcdir") : ".";
 	char path[512];
 	snprintf(path, sizeof path, "%s/tests/unit/golden/%s.txt", srcdir, name);
@@ -72,7 +72,7 @@ static void golden(const char *name, const dps_plot *p, int w, int h, int utf8, 
 static void distinct_marks(const char *name, const dps_plot *p, int utf8, const char *prefix)
 {
 	size_t len;
-	char *got = render(p, 64, 22, utf8, 0, &len);
+	char *got = render(p, 64, 22, utf8, 0, 0, &len);
 	wchar_t text[8192], want[64], marks[64];
 	size_t n = 0, wl = mbstowcs(want, prefix, 64);
 	if (!got || mbstowcs(text, got, 8192) >= 8192 || wl >= 64) {
@@ -105,33 +105,44 @@ int main(void)
 	static const struct {
 		const char *name;
 		plot_fixture_id id;
-		int w, h, utf8, colour;
+		int w, h, utf8, colour, grid;
 	} cases[] = {
-		{"lines_utf8", FIX_TIME_HISTORY, 72, 20, 1, 0},
-		{"lines_utf8_ansi", FIX_TIME_HISTORY, 72, 20, 1, 1},
-		{"lines_ascii", FIX_TIME_HISTORY, 72, 20, 0, 0},
-		{"density_utf8", FIX_SECTION, 64, 22, 1, 0},
-		{"density_ascii", FIX_SECTION, 64, 22, 0, 0},
-		{"dots_utf8_ansi", FIX_SECTION_DOTS, 64, 22, 1, 1},
-		{"section9_utf8", FIX_SECTION_NINE, 64, 22, 1, 0},
-		{"section9_ascii", FIX_SECTION_NINE, 64, 22, 0, 0},
-		{"heatmap_utf8_ansi", FIX_ENERGY_MAP, 72, 24, 1, 1},
-		{"heatmap_utf8", FIX_ENERGY_MAP, 72, 24, 1, 0},
-		{"heatmap_ascii", FIX_ENERGY_MAP, 72, 24, 0, 0},
-		{"heatmap_low_utf8_ansi", FIX_ENERGY_MAP_LOW, 72, 24, 1, 1},
-		{"heatmap_low_utf8", FIX_ENERGY_MAP_LOW, 72, 24, 1, 0},
-		{"rods_utf8", FIX_RODS, 60, 24, 1, 0},
-		{"rods_ascii", FIX_RODS, 60, 24, 0, 0},
-		{"fscan_utf8", FIX_FSCAN, 60, 16, 1, 0},
-		{"single_point_ascii", FIX_SINGLE_POINT, 40, 10, 0, 0},
-		{"all_equal_utf8", FIX_ALL_EQUAL, 40, 10, 1, 0},
+		{"lines_utf8", FIX_TIME_HISTORY, 72, 20, 1, 0, 0},
+		{"lines_utf8_ansi", FIX_TIME_HISTORY, 72, 20, 1, 1, 0},
+		{"lines_ascii", FIX_TIME_HISTORY, 72, 20, 0, 0, 0},
+		{"density_utf8", FIX_SECTION, 64, 22, 1, 0, 0},
+		{"density_ascii", FIX_SECTION, 64, 22, 0, 0, 0},
+		{"dots_utf8_ansi", FIX_SECTION_DOTS, 64, 22, 1, 1, 0},
+		{"section9_utf8", FIX_SECTION_NINE, 64, 22, 1, 0, 0},
+		{"section9_ascii", FIX_SECTION_NINE, 64, 22, 0, 0, 0},
+		{"heatmap_utf8_ansi", FIX_ENERGY_MAP, 72, 24, 1, 1, 0},
+		{"heatmap_utf8", FIX_ENERGY_MAP, 72, 24, 1, 0, 0},
+		{"heatmap_ascii", FIX_ENERGY_MAP, 72, 24, 0, 0, 0},
+		{"heatmap_low_utf8_ansi", FIX_ENERGY_MAP_LOW, 72, 24, 1, 1, 0},
+		{"heatmap_low_utf8", FIX_ENERGY_MAP_LOW, 72, 24, 1, 0, 0},
+		{"rods_utf8", FIX_RODS, 60, 24, 1, 0, 0},
+		{"rods_ascii", FIX_RODS, 60, 24, 0, 0, 0},
+		{"fscan_utf8", FIX_FSCAN, 60, 16, 1, 0, 0},
+		{"single_point_ascii", FIX_SINGLE_POINT, 40, 10, 0, 0, 0},
+		{"all_equal_utf8", FIX_ALL_EQUAL, 40, 10, 1, 0, 0},
+		/* the grid's faint dots, not braille; the data over them */
+		{"grid_utf8", FIX_TIME_HISTORY, 72, 20, 1, 0, 1},
+		{"grid_utf8_ansi", FIX_TIME_HISTORY, 72, 20, 1, 1, 1},
+		{"grid_ascii", FIX_TIME_HISTORY, 72, 20, 0, 0, 1},
+		/* narrow: ticks inside the data's range, the legend off the data */
+		{"lines_narrow_utf8", FIX_TIME_HISTORY, 40, 14, 1, 0, 0},
+		{"lines_narrow30_utf8", FIX_TIME_HISTORY, 30, 12, 1, 0, 0},
+		/* a log y axis (1e-12 .. 1e-2), markers asked for, colours given */
+		{"log_utf8", FIX_LOG_DEVIATION, 64, 20, 1, 0, 0},
+		{"log_ascii", FIX_LOG_DEVIATION, 64, 20, 0, 0, 0},
+		{"log_utf8_ansi", FIX_LOG_DEVIATION, 64, 20, 1, 1, 0},
 	};
 	/* The printer does not depend on the locale; set it anyway so a
 	 * regression that starts to would still pass the same everywhere. */
 	setlocale(LC_CTYPE, "C.UTF-8");
 	for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++)
 		golden(cases[i].name, plot_fixture(cases[i].id), cases[i].w, cases[i].h,
-		       cases[i].utf8, cases[i].colour);
+		       cases[i].utf8, cases[i].colour, cases[i].grid);
 	distinct_marks("section9_utf8 marks", plot_fixture(FIX_SECTION_NINE), 1, "ψ0=");
 	distinct_marks("section9_ascii marks", plot_fixture(FIX_SECTION_NINE), 0, "psi0=");
 	distinct_marks("density_utf8 marks", plot_fixture(FIX_SECTION), 1, "ψ0=");

@@ -129,9 +129,9 @@ static void test_degenerate_plots(void)
 	static const double bad[5] = {NAN, INFINITY, -INFINITY, NAN, 1e308};
 	static const double ok[5] = {1, 2, 3, 4, 5};
 	dps_series s[3] = {
-		{bad, bad, 5, 0, "bad", DPS_STYLE_LINES, DPS_COLOUR_DEFAULT},
-		{ok, bad, 5, 0, "mixed φ", DPS_STYLE_POINTS, DPS_COLOUR_DEFAULT},
-		{bad, ok, 5, 0, "density", DPS_STYLE_DENSITY, DPS_COLOUR_DEFAULT},
+		{bad, bad, 5, 0, "bad", DPS_STYLE_LINES, DPS_COLOUR_DEFAULT, 0},
+		{ok, bad, 5, 0, "mixed φ", DPS_STYLE_POINTS, DPS_COLOUR_DEFAULT, 0},
+		{bad, ok, 5, 0, "density", DPS_STYLE_DENSITY, DPS_COLOUR_DEFAULT, 0},
 	};
 	dps_plot p;
 	dps_plot_init(&p);
@@ -145,7 +145,7 @@ static void test_degenerate_plots(void)
 		render_ok(&p, 12, 5, utf8, "small grid");
 	}
 	static const double x1 = 5, y1 = 5;
-	dps_series one = {&x1, &y1, 1, 0, NULL, DPS_STYLE_LINES, DPS_COLOUR_DEFAULT};
+	dps_series one = {&x1, &y1, 1, 0, NULL, DPS_STYLE_LINES, DPS_COLOUR_DEFAULT, 0};
 	dps_plot_init(&p);
 	p.series = &one, p.nseries = 1;
 	p.aspect = 1;
@@ -171,7 +171,7 @@ static void test_aspect(void)
 	static double x[N], y[N];
 	for (int i = 0; i < N; i++)
 		x[i] = cos(2 * M_PI * i / N), y[i] = sin(2 * M_PI * i / N);
-	dps_series s = {x, y, N, 0, NULL, DPS_STYLE_POINTS, DPS_COLOUR_DEFAULT};
+	dps_series s = {x, y, N, 0, NULL, DPS_STYLE_POINTS, DPS_COLOUR_DEFAULT, 0};
 	dps_plot p;
 	dps_plot_init(&p);
 	p.series = &s, p.nseries = 1;
@@ -236,7 +236,7 @@ static void test_ylabels(void)
 	static double x[N], y[N];
 	for (int i = 0; i < N; i++)
 		x[i] = -1 + 0.05 * i, y[i] = 0.3 * sin(2.5 * x[i]) + 0.05;
-	dps_series s = {x, y, N, 0, NULL, DPS_STYLE_LINES, DPS_COLOUR_DEFAULT};
+	dps_series s = {x, y, N, 0, NULL, DPS_STYLE_LINES, DPS_COLOUR_DEFAULT, 0};
 	dps_plot p;
 	dps_plot_init(&p);
 	p.series = &s, p.nseries = 1;
@@ -303,8 +303,8 @@ static void test_extreme_plots(void)
 			snprintf(what, sizeof what, "points (%g, %g) and (%g, %g)", x[i], y[j], x[j], y[i]);
 			double px[2] = {x[i], x[j]}, py[2] = {y[j], y[i]};
 			dps_series s[2] = {
-				{px, py, 2, 0, "a", DPS_STYLE_LINES, DPS_COLOUR_DEFAULT},
-				{x, y, NEXTREMES, 0, "all", (dps_plot_style)((i + j) % 4), DPS_COLOUR_DEFAULT},
+				{px, py, 2, 0, "a", DPS_STYLE_LINES, DPS_COLOUR_DEFAULT, 0},
+				{x, y, NEXTREMES, 0, "all", (dps_plot_style)((i + j) % 4), DPS_COLOUR_DEFAULT, 0},
 			};
 			dps_plot p;
 			dps_plot_init(&p);
@@ -340,6 +340,56 @@ static void test_extreme_plots(void)
 		}
 }
 
+/* Log axes: the ticks are exponents, their labels the data; each label
+ * reads back as 10 to the tick (to the label's own digits), the ticks are
+ * in the range, increasing, and as many as asked at most. */
+static void check_log_ticks(double lo, double hi, int maxn, const char *what)
+{
+	ticks t;
+	ticks_log(lo, hi, maxn, &t);
+	scale_widen(&lo, &hi);   /* as ticks_log takes them */
+	CHECK(t.n >= 1 && t.n <= (maxn > 2 ? maxn : 2), "%s: %d ticks for at most %d", what, t.n, maxn);
+	for (int i = 0; i < t.n; i++) {
+		char *end;
+		double v = strtod(t.label[i], &end);
+		CHECK(*end == 0 && v > 0, "%s: label \"%s\"", what, t.label[i]);
+		CHECK(fabs(log10(v) - t.value[i]) < 1e-12 * fmax(1, fabs(t.value[i])), "%s: label %s at 10^%.17g", what,
+		      t.label[i], t.value[i]);
+		CHECK(t.value[i] >= lo - 1e-9 && t.value[i] <= hi + 1e-9, "%s: tick 10^%g outside", what, t.value[i]);
+		CHECK(i == 0 || t.value[i] > t.value[i - 1], "%s: ticks out of order", what);
+		CHECK((int)strlen(t.label[i]) <= t.width, "%s: width", what);
+	}
+}
+
+static void test_log_ticks(void)
+{
+	ticks t;
+	/* shooting's deviations: 1e-12 .. 1e-2, every second decade at 6 */
+	ticks_log(-12, -2, 6, &t);
+	check(t.n == 6 && strcmp(t.label[0], "1e-12") == 0 && strcmp(t.label[5], "1e-2") == 0,
+	      "1e-12 .. 1e-2 at most 6: %d ticks, %s .. %s", t.n, t.label[0], t.label[t.n - 1]);
+	/* a few decades, room for more: 1, 2 and 5 in each, plainly written */
+	ticks_log(-1, 1, 9, &t);
+	check(t.n == 7 && strcmp(t.label[0], "0.1") == 0 && strcmp(t.label[1], "0.2") == 0
+	      && strcmp(t.label[6], "10") == 0, "0.1 .. 10: %d ticks, %s %s .. %s", t.n, t.label[0], t.label[1],
+	      t.label[t.n - 1]);
+	/* 10^0 reads 1 among powers */
+	ticks_log(-6, 0, 7, &t);
+	check(strcmp(t.label[t.n - 1], "1") == 0 && strcmp(t.label[0], "1e-6") == 0, "1e-6 .. 1: %s .. %s",
+	      t.label[0], t.label[t.n - 1]);
+	/* within a decade: linear values 2 .. 8 on the log axis */
+	ticks_log(log10(2), log10(8), 4, &t);
+	check(t.n >= 2 && strcmp(t.label[0], "2") == 0, "2 .. 8: %d ticks from %s", t.n, t.label[0]);
+	for (int maxn = 2; maxn <= 12; maxn++) {
+		check_log_ticks(-12, -2, maxn, "1e-12 .. 1e-2");
+		check_log_ticks(-323.3, 308.2, maxn, "the doubles");
+		check_log_ticks(-0.5, 0.7, maxn, "0.3 .. 5");
+		check_log_ticks(5.1, 5.2, maxn, "a tenth of a decade");
+		check_log_ticks(3, 3, maxn, "one value");
+	}
+}
+
+
 int main(void)
 {
 	alarm(120);   /* a tick search that loops ends the test (SIGALRM) */
@@ -350,5 +400,6 @@ int main(void)
 	test_widen();
 	test_degenerate_plots();
 	test_aspect();
+	test_log_ticks();
 	return check_done();
 }

@@ -18,7 +18,7 @@ static const double px[3] = {0, 0.5, 1}, py[3] = {0, 1, 0.25};
 
 static void plot_of(dps_plot *p, dps_series *s)
 {
-	*s = (dps_series){px, py, 3, 0, "a", DPS_STYLE_LINES, DPS_COLOUR_DEFAULT};
+	*s = (dps_series){px, py, 3, 0, "a", DPS_STYLE_LINES, DPS_COLOUR_DEFAULT, 0};
 	dps_plot_init(p);
 	p->series = s, p->nseries = 1;
 }
@@ -98,7 +98,7 @@ static int count_frame(void *ud, size_t k, dps_plot *p)
 	static dps_series s;
 	(void)ud;
 	frame_xy[0] = frame_xy[1] = (double)k;
-	s = (dps_series){&frame_xy[0], &frame_xy[1], 1, 0, NULL, DPS_STYLE_POINTS, DPS_COLOUR_DEFAULT};
+	s = (dps_series){&frame_xy[0], &frame_xy[1], 1, 0, NULL, DPS_STYLE_POINTS, DPS_COLOUR_DEFAULT, 0};
 	p->series = &s, p->nseries = 1;
 	return 0;
 }

@@ -36,8 +36,8 @@ static int rods_frame(void *ud, size_t k, dps_plot *frame)
 	double phi = 0.5 * cos(0.80178 * t) + 0.2 * cos(2.1213 * t);
 	double psi = 0.75 * cos(0.80178 * t) - 0.3 * cos(2.1213 * t);
 	dps_rods_points(phi, psi, 4.0 / 3, x, y);
-	dps_series rod = {x, y, 3, 0, "rods", DPS_STYLE_LINES, DPS_COLOUR_DEFAULT};
-	dps_series joints = {x, y, 3, 0, NULL, DPS_STYLE_POINTS, DPS_COLOUR_DEFAULT};
+	dps_series rod = {x, y, 3, 0, "rods", DPS_STYLE_LINES, DPS_COLOUR_DEFAULT, 0};
+	dps_series joints = {x, y, 3, 0, NULL, DPS_STYLE_POINTS, DPS_COLOUR_DEFAULT, 0};
 	s[0] = rod, s[1] = joints;
 	dps_rods_frame(frame, 4.0 / 3);
 	frame->title = "pendulum";

@@ -40,21 +40,22 @@ session() {
 start() { session tmux-256color "$1"; }
 keys() { $T send-keys -t S "$@" || { echo "FAIL: send-keys $*"; exit 1; }; }
 
-# A plot: zoom, pan, resize, autoscale, save, back.
+# A plot: zoom, pan, resize, autoscale, save, back.  The data end at 0 and
+# 30; autoscale keeps them one cell clear of the frame (0.44 at 80 columns).
 start plot
 wait_for "time histories"
-wait_for "x 0..30"
+wait_for "x -0.4412..30.44"
 keys +
-wait_for "x 3..27"
+wait_for "x 2.647..27.35"
 keys Right
-wait_for "x 5.4..29.4"
+wait_for "x 5.118..29.82"
 $T resize-window -t S -x 60 -y 15
-wait_for "x 5.4..29.4"
+wait_for "x 5.118..29.82"
 width=$(screen | LC_ALL=C.UTF-8 wc -L)
 [ "$width" -le 60 ] || { echo "FAIL: $width columns after resizing to 60"; screen; exit 1; }
 screen | grep -q '┘' || { echo "FAIL: no plot box after resize"; screen; exit 1; }
 keys a
-wait_for "x 0..30"
+wait_for "x -0.625..30.62"   # the data, a cell clear of the frame at 60 columns
 keys s
 wait_for "saved dps-plot-1.tsv"
 [ -s "$work/dps-plot-1.tsv" ] || { echo "FAIL: dps-plot-1.tsv not written"; exit 1; }
@@ -95,10 +96,10 @@ n=$((n + 1))
 T="tmux -L dpsplot-$$-$n -f /dev/null"
 $T new-session -d -s S -x 80 -y 24 -c "$work" \
 	"env TERM=tmux-256color LANG=C.UTF-8 LC_ALL= NO_COLOR= sh -c 'trap \"\" TSTP; exec \"\$0\" plot' $demo" || exit 1
-wait_for "x 0..30"
+wait_for "x -0.4412..30.44"
 keys C-z
 keys +
-wait_for "x 3..27"
+wait_for "x 2.647..27.35"
 keys q
 wait_for "viewer: ok"
 

@@ -21,7 +21,8 @@ syn keyword dpsConstant     true false none
 " analysis commands (a statement prints the table, a call returns it)
 syn keyword dpsCommand      animate atlas compare emap energy fep floquet fscan hb
 syn keyword dpsCommand      hbhistory levels linear lp lphistory lyapunov nnm
-syn keyword dpsCommand      nnmcont nnmfolds plot poincare show simulate
+syn keyword dpsCommand      nnmcont nnmfolds plot poincare replot set show simulate
+syn keyword dpsCommand      unset
 
 " built-in functions
 syn keyword dpsFunction     abs acos all any append asin atan atan2 ceil columns
