@@ -142,7 +142,7 @@ int cmd_plot(dps_call *c, value *out)
 	plot_opts_apply(&p, &o);
 	if ((p.xlog && log_axis_check(c, &p, PLOT_XLOG)) || (p.ylog && log_axis_check(c, &p, PLOT_YLOG)))
 		goto done;
-	if (write_export(c, &p) || write_file(c, &p, PLOT_SAVE, dps_plot_write_tsv))
+	if (write_export(c, &p) || write_file(c, &p, PLOT_SAVE, dps_plot_write_tsv) || plot_state_figure(c, &p))
 		goto done;
 	rc = plot_show(c, &p, o.width, o.height);
 	if (rc == 0 && !c->in->err.interrupted)

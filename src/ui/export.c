@@ -272,6 +272,13 @@ int dps_plot_gnuplot(const dps_plot *p, FILE *f)
 	plot_data_bounds(p, &dx0, &dx1, &dy0, &dy1);
 	gp_range(f, "x", p->xmin, p->xmax, dx0, dx1);
 	gp_range(f, "y", p->ymin, p->ymax, dy0, dy1);
+	/* as the text plots: autoscaled data a little clear of the frame (gnuplot
+	 * applies offsets to autoscaled ends only), the key over the data
+	 * opaque */
+	if (!h)
+		fputs("set offsets graph 0.03, graph 0.03, graph 0.03, graph 0.03\nset key opaque\n", f);
+	else   /* a heatmap fills its box, as in text */
+		fputs("set autoscale xfix\nset autoscale yfix\n", f);
 	if (p->xlog && !h)
 		fputs("set logscale x\nset format x \"%g\"\n", f);
 	if (p->ylog && !h)

@@ -19,6 +19,7 @@
 #include "lang/readfile.h"
 #include "lang/scriptpath.h"
 #include "ui/pager.h"
+#include "ui/plot_state.h"
 #include "ui/plot_table.h"
 #include "ui/progress.h"
 #include "ui/repl.h"
@@ -43,6 +44,8 @@ static void usage(FILE *f)
 	      "      --tsv               print every table as TSV on stdout, nothing else there\n"
 	      "      --plot=MODE         auto (viewer on a terminal, else text), tui, text, none\n"
 	      "      --ascii             plots in ASCII characters, no braille (the setting ascii)\n"
+	      "      --figures=DIR       also write every plot as DIR/NAME-N.png, .svg (gnuplot)\n"
+	      "                          and .gp, NAME the script's (make figures)\n"
 	      "      --no-warnings       do not show warnings (they go to stderr by default)\n"
 	      "      --strict            make every warning an error (exit status 1)\n"
 	      "      --warnings          accepted and ignored (warnings are shown by default)\n"
@@ -191,6 +194,26 @@ static int read_environment(dps_interp *in)
 	return bad;
 }
 
+/* --figures=DIR: the images of every plot in DIR, named for the script
+ * (its file name without the directory and .dps; "dps" for -e and stdin).
+ * 1 on no memory. */
+static int figures_begin(dps_interp *in, const char *dir, const char *file)
+{
+	char name[256] = "dps";
+	if (file) {
+		const char *b = strrchr(file, '/');
+		b = b ? b + 1 : file;
+		size_t n = strlen(b);
+		if (n > 4 && strcmp(b + n - 4, ".dps") == 0)
+			n -= 4;
+		snprintf(name, sizeof name, "%.*s", (int)n, b);
+	}
+	if (plot_state_figures(in, dir, name) == 0)
+		return 0;
+	fputs("dps: out of memory\n", stderr);
+	return 1;
+}
+
 /* What was printed last must be written too (coreutils' close_stdout):
  * `dps -e linear > /dev/full` fails, it does not report success. */
 static int stdout_close_error(void)
@@ -216,6 +239,7 @@ int main(int argc, char **argv)
 		{"tsv", no_argument, NULL, 't'},
 		{"plot", required_argument, NULL, 'p'},
 		{"ascii", no_argument, NULL, 'A'},
+		{"figures", required_argument, NULL, 'F'},
 		{"warnings", no_argument, NULL, 'w'},
 		{"no-warnings", no_argument, NULL, 'W'},
 		{"strict", no_argument, NULL, 'S'},
@@ -229,6 +253,7 @@ int main(int argc, char **argv)
 		{NULL, 0, NULL, 0},
 	};
 	const char **evals = calloc((size_t)argc, sizeof *evals);
+	const char *figures = NULL;
 	int nevals = 0, tsv = 0, ascii = 0, quiet = 0, interactive = 0, list_names = 0, list_params = 0;
 	dps_warn_mode warnings = DPS_WARN_SHOW;   /* the last of --no-warnings, --strict */
 	dps_plot_mode plot = PLOT_AUTO;
@@ -243,6 +268,7 @@ int main(int argc, char **argv)
 		case 'e': evals[nevals++] = optarg; break;
 		case 't': tsv = 1; break;
 		case 'A': ascii = 1; break;
+		case 'F': figures = optarg; break;
 		case 'w': break;   /* the default since contract v2 */
 		case 'W': warnings = DPS_WARN_SILENT; break;
 		case 'S': warnings = DPS_WARN_ERROR; break;
@@ -308,6 +334,11 @@ int main(int argc, char **argv)
 		return EXIT_ERROR;
 	}
 	if (read_environment(in)) {
+		dps_interp_free(in);
+		free(evals);
+		return EXIT_ERROR;
+	}
+	if (figures && figures_begin(in, figures, file)) {
 		dps_interp_free(in);
 		free(evals);
 		return EXIT_ERROR;

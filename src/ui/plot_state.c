@@ -2,11 +2,13 @@
  * the defaults `set` gives plot's options and the last plot, for replot,
  * both as the values the calls were given (references held), so that a
  * later call is bound and checked exactly as if they were typed there. */
+#include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "lang/eval.h"
+#include "ui/image.h"
 #include "ui/plot_opts.h"
 #include "ui/plot_state.h"
 #include "ui/plot_table.h"
@@ -31,6 +33,8 @@ typedef struct plot_state {
 	size_t nlast_extra;
 	named_value last_opt[DPS_MAX_PARAMS];
 	size_t nlast_opt;
+	char *fig_dir, *fig_name;           /* --figures: every plot also as images */
+	unsigned fig_n;
 } plot_state;
 
 static void last_clear(plot_state *s)
@@ -54,6 +58,8 @@ static void state_free(void *ui)
 	for (size_t i = 0; i < NSETTABLE; i++)
 		value_unref(s->defaults[i].v);
 	last_clear(s);
+	free(s->fig_dir);
+	free(s->fig_name);
 	free(s);
 }
 
@@ -73,17 +79,14 @@ static int state_setting(const void *ui, size_t i, const char **name, value *v)
 	return 0;
 }
 
-/* The session's state, made on first use; NULL (c's error) on no memory. */
-static plot_state *state_of(dps_call *c)
+/* The session's state, made on first use; NULL on no memory. */
+static plot_state *state_new(dps_interp *in)
 {
-	dps_interp *in = c->in;
 	if (in->ui)
 		return in->ui;
 	plot_state *s = calloc(1, sizeof *s);
-	if (!s) {
-		call_error(c, -1, "out of memory");
+	if (!s)
 		return NULL;
-	}
 	for (size_t k = 0; k < NSETTABLE; k++) {
 		s->defaults[k] = (named_value){settable[k], VNONE};
 		snprintf(s->shown[k], sizeof s->shown[k], "set %s", settable[k]);
@@ -92,6 +95,50 @@ static plot_state *state_of(dps_call *c)
 	in->ui_free = state_free;
 	in->ui_setting = state_setting;
 	return s;
+}
+
+/* The same, or NULL after c's error. */
+static plot_state *state_of(dps_call *c)
+{
+	plot_state *s = state_new(c->in);
+	if (!s)
+		call_error(c, -1, "out of memory");
+	return s;
+}
+
+int plot_state_figures(dps_interp *in, const char *dir, const char *name)
+{
+	plot_state *s = state_new(in);
+	if (!s)
+		return -1;
+	free(s->fig_dir);
+	free(s->fig_name);
+	s->fig_dir = strdup(dir);
+	s->fig_name = strdup(name);
+	s->fig_n = 0;
+	return s->fig_dir && s->fig_name ? 0 : -1;
+}
+
+int plot_state_figure(dps_call *c, const dps_plot *p)
+{
+	plot_state *s = c->in->ui;
+	if (!s || !s->fig_dir)
+		return 0;
+	s->fig_n++;
+	/* the images, and the gnuplot script they are drawn from (to redraw
+	 * at another size: make readme-figures) */
+	static const char *const kinds[3] = {"png", "svg", "gp"};
+	for (int k = 0; k < 3; k++) {
+		char path[4096], why[512];
+		if (snprintf(path, sizeof path, "%s/%s-%u.%s", s->fig_dir, s->fig_name, s->fig_n, kinds[k])
+		    >= (int)sizeof path)
+			return call_error(c, -1, "--figures: the directory's name is too long");
+		if (k == 2 && dps_plot_write_gnuplot(p, path))
+			return call_error(c, -1, "--figures: cannot write '%s': %s", path, strerror(errno));
+		if (k < 2 && dps_plot_write_image(p, path, why, sizeof why))
+			return call_error(c, -1, "--figures: cannot write '%s': %s", path, why);
+	}
+	return 0;
 }
 
 static long param_of(const dps_call *c, const char *name)
