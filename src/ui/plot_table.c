@@ -98,7 +98,7 @@ const dps_builtin dps_plot_commands[] = {
 	 .summary = "draw series, rods and heatmaps", .equations = "Figs. 2-12",
 	 .help = "plot S1, S2, ...: each S is series(x, y, label=, style=), series(t, \"x\", \"y\", by=\"col\") "
 	 "(a list of series), rods(phi, psi) or one heatmap(t, ...).  --plot=auto opens the viewer on a "
-	 "terminal (q back, arrows pan, + - zoom, a autoscale, l legend, g grid, h help, s save, Ctrl-Z "
+	 "terminal (q back, arrows pan, + - zoom, a autoscale, l legend, g grid, c crosshair, h help, s save, Ctrl-Z "
 	 "stop), else prints text, width x height characters (as set, else the terminal's size, else "
 	 "COLUMNS x LINES).  xlog=1, ylog=1: log axes.",
 	 .example = "plot series([0, 1, 2], [0, 1, 4], label=\"y = x^2\"), width=40, height=12"},

@@ -82,11 +82,68 @@ int view_too_small(const view *v)
 	return v->width < 20 || v->height < 8;
 }
 
+/* The crosshair's cell, kept inside the plot area of m. */
+static void cursor_cell(const view *v, const dps_plot_map *m, int *col, int *row)
+{
+	*col = v->ccol < 0 ? m->left + m->w / 2 : v->ccol;
+	*row = v->crow < 0 ? m->top + m->h / 2 : v->crow;
+	*col = *col < m->left ? m->left : *col >= m->left + m->w ? m->left + m->w - 1 : *col;
+	*row = *row < m->top ? m->top : *row >= m->top + m->h ? m->top + m->h - 1 : *row;
+}
+
 int view_render(const view *v, dps_grid *g)
 {
 	dps_render_opts ro = view_render_opts(v);
 	dps_plot p = view_plot(v);
-	return dps_plot_render(&p, &ro, g);
+	dps_plot_map m;
+	int rc = dps_plot_render_map(&p, &ro, g, &m);
+	if (rc == 0 && v->cursor) {
+		int col, row;
+		cursor_cell(v, &m, &col, &row);
+		dps_cell *c = &g->cells[row * g->w + col];
+		c->ch = v->utf8 ? L'╋' : L'+';
+		c->attr = DPS_ATTR_BOLD;
+	}
+	return rc;
+}
+
+/* The crosshair's readout: where it is, and the nearest point drawn. */
+static void cursor_status(const view *v, char *line, size_t size)
+{
+	dps_render_opts ro = view_render_opts(v);
+	dps_plot p = view_plot(v);
+	dps_plot_map m;
+	dps_grid g;
+	int rc = dps_plot_render_map(&p, &ro, &g, &m);
+	dps_grid_free(&g);
+	if (rc != 0) {
+		snprintf(line, size, "cannot place the crosshair (out of memory)");
+		return;
+	}
+	int col, row;
+	cursor_cell(v, &m, &col, &row);
+	double x, y, bx = NAN, by = NAN, best = INFINITY;
+	const char *label = NULL;
+	dps_map_data(&m, col, row, &x, &y);
+	for (size_t k = 0; k < p.nseries; k++) {
+		const dps_series *s = &p.series[k];
+		size_t stride = s->stride ? s->stride : 1;
+		for (size_t i = 0; i < s->n; i++) {
+			double sx = s->x[i * stride], sy = s->y[i * stride];
+			int pc, pr;
+			if (!isfinite(sx) || !isfinite(sy) || !dps_map_cell(&m, sx, sy, &pc, &pr))
+				continue;
+			double d = (double)(pc - col) * (pc - col) + 4.0 * (pr - row) * (pr - row);
+			if (d < best)
+				best = d, bx = sx, by = sy, label = s->label;
+		}
+	}
+	int n = snprintf(line, size, "+ x %.6g  y %.6g", x, y);
+	if (n >= 0 && (size_t)n < size && isfinite(best))
+		n += snprintf(line + n, size - (size_t)n, "   nearest %.10g, %.10g%s%s", bx, by,
+		              label && *label ? "  " : "", label && *label ? label : "");
+	if (n >= 0 && (size_t)n < size)
+		snprintf(line + n, size - (size_t)n, "   c off");
 }
 
 void view_status(const view *v, char *line, size_t size)
@@ -99,10 +156,12 @@ void view_status(const view *v, char *line, size_t size)
 		return;
 	if (v->message[0]) {
 		snprintf(line + n, size - (size_t)n, "%s", v->message);
+	} else if (v->cursor) {
+		cursor_status(v, line + n, size - (size_t)n);
 	} else if (v->help) {
 		snprintf(line + n, size - (size_t)n, "%s",
 		         v->nframes ? "q back  ^C stop  space pause  . step  > faster  < slower  arrows pan  + - zoom  a auto  l legend  g grid  s save"
-		                    : "q back  ^C stop  arrows pan  + - zoom  a auto  l legend  g grid  s save TSV  h help");
+		                    : "q back  ^C stop  arrows pan  + - zoom  a auto  l legend  g grid  c crosshair  s save TSV  h help");
 	} else {
 		dps_render_opts ro = view_render_opts(v);
 		dps_plot p = view_plot(v);
@@ -156,6 +215,23 @@ static int view_step(view *v)
 	return view_load_frame(v);
 }
 
+/* The crosshair a cell on, kept inside the plot area. */
+static void cursor_move(view *v, int dc, int dr)
+{
+	dps_render_opts ro = view_render_opts(v);
+	dps_plot p = view_plot(v);
+	dps_plot_map m;
+	dps_grid g;
+	int rc = dps_plot_render_map(&p, &ro, &g, &m);
+	dps_grid_free(&g);
+	if (rc != 0)
+		return;
+	int col, row;
+	cursor_cell(v, &m, &col, &row);
+	v->ccol = col + dc, v->crow = row + dr;
+	cursor_cell(v, &m, &v->ccol, &v->crow);
+}
+
 view_action view_key(view *v, int key, double now)
 {
 	if (key != VIEW_KEY_RESIZE)
@@ -165,10 +241,14 @@ view_action view_key(view *v, int key, double now)
 	case KEY_CTRL_C: return VIEW_INTERRUPT;
 	case KEY_CTRL_Z: return VIEW_SUSPEND;
 	case 's': return VIEW_SAVE;
-	case VIEW_KEY_LEFT: view_pan(v, -0.1, 0); break;
-	case VIEW_KEY_RIGHT: view_pan(v, 0.1, 0); break;
-	case VIEW_KEY_UP: view_pan(v, 0, 0.1); break;
-	case VIEW_KEY_DOWN: view_pan(v, 0, -0.1); break;
+	case VIEW_KEY_LEFT: v->cursor ? cursor_move(v, -1, 0) : view_pan(v, -0.1, 0); break;
+	case VIEW_KEY_RIGHT: v->cursor ? cursor_move(v, 1, 0) : view_pan(v, 0.1, 0); break;
+	case VIEW_KEY_UP: v->cursor ? cursor_move(v, 0, -1) : view_pan(v, 0, 0.1); break;
+	case VIEW_KEY_DOWN: v->cursor ? cursor_move(v, 0, 1) : view_pan(v, 0, -0.1); break;
+	case 'c':
+		v->cursor = !v->nframes && !v->cursor;   /* not in animations: the frames move */
+		v->ccol = v->crow = -1;
+		break;
 	case '+': case '=': view_zoom(v, 0.8); break;
 	case '-': case '_': view_zoom(v, 1.25); break;
 	case 'a': v->zoomed = 0; break;

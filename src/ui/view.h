@@ -41,6 +41,8 @@ typedef struct {
 	int zoomed;                  /* the ranges below replace the plot's */
 	double x0, x1, y0, y1;
 	int legend, grid, help;
+	int cursor;                  /* c: the crosshair is shown, the arrows move it */
+	int ccol, crow;              /* its cell on the screen (-1: the area's middle) */
 	int width, height;           /* the screen in cells, status line included */
 	int utf8, colour;
 	const volatile sig_atomic_t *interrupt;   /* polled while rendering; may be NULL */
@@ -68,7 +70,9 @@ int view_too_small(const view *v);
 /* The plot as shown: the top height - 1 rows.  0, or -1 on no memory
  * (free g with dps_grid_free either way). */
 int view_render(const view *v, dps_grid *g);
-/* The status line (the bottom row). */
+/* The status line (the bottom row); with the crosshair, its (x, y) and
+ * the data point nearest to it on the screen (a row counting as two
+ * columns, cells being twice as tall as wide). */
 void view_status(const view *v, char *buf, size_t n);
 
 #endif

@@ -33,7 +33,8 @@ typedef struct {
 } dps_view_opts;
 
 /* Show p until q/Esc (DPS_VIEW_OK) or Ctrl-C (*o->interrupt raised).
- * Keys: arrows pan, + - zoom, a autoscale, l legend, g grid, h help,
+ * Keys: arrows pan (or move the crosshair), + - zoom, a autoscale, l legend,
+ * g grid, c crosshair (its x, y and the nearest point on the status line), h help,
  * s save the data as TSV, Ctrl-Z stop (fg draws it again); a resize
  * redraws.  p and its data must stay valid during the call.  o may be
  * NULL.

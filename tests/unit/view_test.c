@@ -144,6 +144,47 @@ static void test_actions(void)
 	check_state(&v, "the largest screen");
 }
 
+/* The crosshair: c shows it in the middle of the area, the arrows move it
+ * a cell at a time (not the ranges) and stop at the area's edges, and the
+ * status reads its x and the nearest of three points on a line, which the
+ * test knows from where the cursor is: the middle one at the start, the
+ * first at the left edge, the last at the right; c again pans. */
+static void test_crosshair(void)
+{
+	static const double x[3] = {0, 5, 10}, y[3] = {0, 0, 0};
+	dps_series s = {x, y, 3, 0, "row", DPS_STYLE_POINTS, DPS_COLOUR_DEFAULT, 0};
+	dps_plot p;
+	dps_plot_init(&p);
+	p.series = &s, p.nseries = 1;
+	view v;
+	view_init_plot(&v, &p, 60, 16, 1, 0, 0);
+	char line[1600];
+	double cx;
+	CHECK(view_key(&v, 'c', 0) == VIEW_REDRAW && v.cursor, "c: the crosshair on");
+	view_status(&v, line, sizeof line);
+	CHECK(sscanf(line, "+ x %lf", &cx) == 1 && fabs(cx - 5) < 0.5, "the middle: %s", line);
+	CHECK(strstr(line, "nearest 5, 0  row") != NULL, "the middle point is nearest: %s", line);
+	dps_grid g;
+	CHECK(view_render(&v, &g) == 0, "render");
+	int shown = 0;
+	for (int i = 0; i < g.w * g.h; i++)
+		shown += g.cells[i].ch == L'╋';
+	dps_grid_free(&g);
+	CHECK(shown == 1, "the crosshair drawn once (%d)", shown);
+	press(&v, VIEW_KEY_LEFT, 200, "");
+	CHECK(!v.zoomed, "the arrows moved the crosshair, not the ranges");
+	view_status(&v, line, sizeof line);
+	CHECK(sscanf(line, "+ x %lf", &cx) == 1 && cx < 0.5 && cx > -1, "at the left edge: %s", line);
+	CHECK(strstr(line, "nearest 0, 0") != NULL, "the first point is nearest: %s", line);
+	press(&v, VIEW_KEY_RIGHT, 200, "");
+	view_status(&v, line, sizeof line);
+	CHECK(sscanf(line, "+ x %lf", &cx) == 1 && cx > 9.5 && cx < 11, "at the right edge: %s", line);
+	CHECK(strstr(line, "nearest 10, 0") != NULL, "the last point is nearest: %s", line);
+	view_key(&v, 'c', 0);
+	view_key(&v, VIEW_KEY_LEFT, 0);
+	CHECK(!v.cursor && v.zoomed, "c again: the arrows pan");
+}
+
 int main(void)
 {
 	alarm(120);   /* a loop in the ranges ends the test (SIGALRM) */
@@ -151,5 +192,6 @@ int main(void)
 	test_zoom_in();
 	test_animation();
 	test_actions();
+	test_crosshair();
 	return check_done();
 }

@@ -60,6 +60,13 @@ keys s
 wait_for "saved dps-plot-1.tsv"
 [ -s "$work/dps-plot-1.tsv" ] || { echo "FAIL: dps-plot-1.tsv not written"; exit 1; }
 head -1 "$work/dps-plot-1.tsv" | grep -q '^series	x	y$' || { echo "FAIL: TSV header"; exit 1; }
+keys c
+wait_for "nearest "
+screen | grep -q '╋' || { echo "FAIL: no crosshair on the plot"; screen; exit 1; }
+keys Left Left
+wait_for "nearest "
+keys c
+wait_for "h help  q back"
 keys h
 wait_for "+ - zoom"
 keys q
