@@ -22,7 +22,7 @@ keys Enter
 wait_for "$viewer"
 wait_for 'stop me'
 keys +
-wait_for 'x 0.2..1.8'
+wait_for 'x 0.182..1.818'   # zoomed in from the data (0..2) a cell clear of the frame
 
 # SIGTSTP from outside while the viewer waits for a key: the same
 pid=$(ps -o pid= --ppid "$(tm display-message -p -t dps '#{pane_pid}')" | tr -d ' ')
@@ -32,7 +32,7 @@ wait_line 'sh$'
 screen | grep -qF "$viewer" && fail "the viewer is still on the screen after SIGTSTP"
 type_text 'fg'
 keys Enter
-wait_for 'x 0.2..1.8'
+wait_for 'x 0.182..1.818'   # zoomed in from the data (0..2) a cell clear of the frame
 keys q
 wait_line 'dps>'
 keys C-l
