@@ -72,8 +72,21 @@ static int kind_of(dps_plot_style s)
 void style_census_take(const dps_plot *p, style_census *census)
 {
 	census->of_kind[0] = census->of_kind[1] = census->of_kind[2] = 0;
-	for (size_t j = 0; j < p->nseries; j++)
+	census->asked = 0;
+	for (size_t j = 0; j < p->nseries; j++) {
 		census->of_kind[kind_of(p->series[j].style)] += p->series[j].n > 0;
+		if (p->series[j].marker >= 1 && p->series[j].marker <= STYLE_NMARKERS)
+			census->asked |= 1u << p->series[j].marker;
+	}
+}
+
+/* Whether glyph g is a marker some series asked for. */
+static int asked_for(const style_census *census, wchar_t g, int utf8)
+{
+	for (int m = 1; m <= STYLE_NMARKERS; m++)
+		if ((census->asked >> m & 1) && style_marker_glyph(m, utf8) == g)
+			return 1;
+	return 0;
 }
 
 void style_look(const dps_plot *p, const style_census *census, size_t k, int utf8, int colour,
@@ -84,9 +97,14 @@ void style_look(const dps_plot *p, const style_census *census, size_t k, int utf
 	int twin = census->of_kind[kind_of(s->style)] > (s->n > 0);
 	look->colour = s->colour > DPS_COLOUR_DEFAULT && s->colour < DPS_NCOLOURS
 	               ? (unsigned char)s->colour : series_palette[k % 6];
-	look->line_glyph = series_glyph_ascii[k % LOOKS];
+	/* the glyph of its place, or the next one no series asked for */
+	size_t g = k % LOOKS;
+	for (int tries = 0; census->asked && !s->marker && tries < LOOKS; tries++, g = (g + 1) % LOOKS)
+		if (!asked_for(census, utf8 ? series_marker_utf8[g] : series_glyph_ascii[g], utf8))
+			break;
+	look->line_glyph = series_glyph_ascii[g];
 	look->pattern = utf8 ? series_pattern[k % 4] : 0xFF;
-	look->marker = utf8 ? series_marker_utf8[k % LOOKS] : series_glyph_ascii[k % LOOKS];
+	look->marker = utf8 ? series_marker_utf8[g] : series_glyph_ascii[g];
 	if (s->marker) {   /* a marker asked for is drawn, in colour too */
 		look->marker = style_marker_glyph(s->marker, utf8);
 		look->marks = s->style == DPS_STYLE_LINES ? MARKS_SPACED : MARKS_EVERY;

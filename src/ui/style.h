@@ -43,6 +43,7 @@ extern const char style_colour_names[];
  * dots and density): taken once per plot, so that each look is O(1). */
 typedef struct {
 	size_t of_kind[3];
+	unsigned asked;   /* bit m: marker m was asked for by a series (marker=) */
 } style_census;
 
 void style_census_take(const dps_plot *p, style_census *census);

@@ -147,5 +147,18 @@ int main(void)
 	distinct_marks("section9_ascii marks", plot_fixture(FIX_SECTION_NINE), 0, "psi0=");
 	distinct_marks("density_utf8 marks", plot_fixture(FIX_SECTION), 1, "ψ0=");
 	distinct_marks("rods_utf8 marks", plot_fixture(FIX_RODS), 1, "A1 = ");
+	/* markers asked for (dot, circle) are not given to the other series */
+	static const double x[3] = {0, 1, 2}, y[4][3] = {{0, 1, 2}, {1, 2, 3}, {2, 3, 4}, {3, 4, 5}};
+	dps_series asked[4] = {
+		{x, y[0], 3, 0, "line 1", DPS_STYLE_LINES, DPS_COLOUR_DEFAULT, 1},
+		{x, y[1], 3, 0, "line 2", DPS_STYLE_LINES, DPS_COLOUR_DEFAULT, 0},
+		{x, y[2], 3, 0, "line 3", DPS_STYLE_LINES, DPS_COLOUR_DEFAULT, 2},
+		{x, y[3], 3, 0, "line 4", DPS_STYLE_LINES, DPS_COLOUR_DEFAULT, 0},
+	};
+	dps_plot mixed;
+	dps_plot_init(&mixed);
+	mixed.series = asked, mixed.nseries = 4;
+	distinct_marks("asked markers utf8", &mixed, 1, "line ");
+	distinct_marks("asked markers ascii", &mixed, 0, "line ");
 	return failures ? 1 : 0;
 }
