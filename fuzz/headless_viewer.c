@@ -147,9 +147,10 @@ dps_view_status dps_view_animate(dps_frame_fn frame, void *ud, size_t nframes, d
 /* explore computes orbits for as long as its keys go on: the harness
  * gives it no screen, so it answers as without a terminal (its key
  * handling is explore.c's, tested through tmux in tests/tui/explore.sh). */
-dps_view_status explore_run(explore *x, const volatile sig_atomic_t *interrupt)
+dps_view_status explore_run(explore *x, const volatile sig_atomic_t *interrupt, int ascii)
 {
 	(void)x;
 	(void)interrupt;
+	(void)ascii;
 	return DPS_VIEW_NOTERM;
 }

@@ -38,6 +38,9 @@ int cmd_explore(dps_call *c, value *out)
 	if (nseeds > EXPLORE_MAX_ORBITS)
 		return call_error(c, EXPLORE_PSI0, "%zu seeds, more than the %d orbits explore shows", nseeds,
 		                  EXPLORE_MAX_ORBITS);
+	int ascii;
+	if (plot_ascii(c, &ascii))
+		return -1;
 	if (plot_mode(c->in) != PLOT_TUI)
 		return call_error(c, -1, "needs a terminal (it is interactive): run it in dps on a terminal, and poincare "
 		                  "in scripts");
@@ -53,7 +56,7 @@ int cmd_explore(dps_call *c, value *out)
 	if (skipped)
 		snprintf(x->message, sizeof x->message, "%zu of %zu seeds have no orbit at E = %g", skipped, nseeds, E);
 	fflush(stdout);
-	dps_view_status st = explore_run(x, &dps_interrupt_flag);
+	dps_view_status st = explore_run(x, &dps_interrupt_flag, ascii);
 	dps_table *t = st == DPS_VIEW_OK ? explore_seeds_table(x) : NULL;
 	explore_free(x);
 	free(x);

@@ -553,8 +553,8 @@ static void history_plot(const explore *x, dps_plot *p, dps_series *s, char *tit
 {
 	const dps_table *t = x->history;
 	const explore_orbit *o = &x->orb[x->sel - 1];
-	s[0] = (dps_series){t->data + 0, t->data + 1, t->nrows, t->ncols, "phi", DPS_STYLE_LINES, DPS_COLOUR_DEFAULT};
-	s[1] = (dps_series){t->data + 0, t->data + 2, t->nrows, t->ncols, "psi", DPS_STYLE_LINES, DPS_COLOUR_DEFAULT};
+	s[0] = (dps_series){t->data + 0, t->data + 1, t->nrows, t->ncols, "phi", DPS_STYLE_LINES, DPS_COLOUR_DEFAULT, 0};
+	s[1] = (dps_series){t->data + 0, t->data + 2, t->nrows, t->ncols, "psi", DPS_STYLE_LINES, DPS_COLOUR_DEFAULT, 0};
 	snprintf(title, ntitle, "orbit %zu from psi0 %.4g, dpsi0 %.4g at E %.6g: lambda_max %.4g", x->sel, o->psi0,
 	         o->dpsi0, x->E, o->lyap);
 	p->title = title;
@@ -575,15 +575,15 @@ void explore_plot(const explore *x, dps_plot *p, dps_series *s, char *title, siz
 	/* the boundary blue, the orbits in the other colours that show on dark and light backgrounds alike */
 	static const dps_colour orbit_colours[] = {DPS_COLOUR_RED, DPS_COLOUR_GREEN, DPS_COLOUR_YELLOW,
 	                                           DPS_COLOUR_MAGENTA, DPS_COLOUR_CYAN};
-	s[n++] = (dps_series){x->bx, x->by, x->nb, 0, NULL, DPS_STYLE_LINES, DPS_COLOUR_BLUE};
+	s[n++] = (dps_series){x->bx, x->by, x->nb, 0, NULL, DPS_STYLE_LINES, DPS_COLOUR_BLUE, 0};
 	for (size_t i = 0; i < x->norb; i++) {
 		const explore_orbit *o = &x->orb[i];
 		if (o->mode)
 			s[n++] = (dps_series){&o->psi0, &o->dpsi0, 1, 0, NULL, DPS_STYLE_POINTS,
-			                      o->stable ? DPS_COLOUR_GREEN : DPS_COLOUR_RED};
+			                      o->stable ? DPS_COLOUR_GREEN : DPS_COLOUR_RED, 0};
 		else if (o->n)
 			s[n++] = (dps_series){o->pts, o->pts + 1, o->n, DPS_SECTION_NCOLS, NULL, DPS_STYLE_DOTS,
-			                      orbit_colours[i % (sizeof orbit_colours / sizeof orbit_colours[0])]};
+			                      orbit_colours[i % (sizeof orbit_colours / sizeof orbit_colours[0])], 0};
 	}
 	snprintf(title, ntitle, "Poincare section dphi = 0 (+ to -), %zu crossings an orbit", x->crossings);
 	p->title = title;

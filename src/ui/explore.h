@@ -139,7 +139,8 @@ void explore_plot(const explore *x, dps_plot *p, dps_series *s, char *title, siz
  * (explore_screen.c): DPS_VIEW_OK (after Ctrl-C with SIGINT raised for
  * the caller's handler, as the viewer does, or with *interrupt raised by
  * SIGTERM or SIGHUP), DPS_VIEW_NOTERM without a terminal.  x's orbits are
- * those shown when it left. */
-dps_view_status explore_run(explore *x, const volatile sig_atomic_t *interrupt);
+ * those shown when it left.  ascii: no braille, whatever the locale
+ * (--ascii, the setting ascii). */
+dps_view_status explore_run(explore *x, const volatile sig_atomic_t *interrupt, int ascii);
 
 #endif

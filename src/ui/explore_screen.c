@@ -105,13 +105,13 @@ static void work(explore *x)
 			break;
 }
 
-dps_view_status explore_run(explore *x, const volatile sig_atomic_t *interrupt)
+dps_view_status explore_run(explore *x, const volatile sig_atomic_t *interrupt, int ascii)
 {
 	int utf8, colour;
 	dps_view_status st = dps_screen_open(1, &utf8, &colour);
 	if (st != DPS_VIEW_OK)
 		return st;
-	x->utf8 = utf8;
+	x->utf8 = utf8 && !ascii;
 	x->colour = colour && dps_colour_default(1, getenv("TERM"), getenv("NO_COLOR"));
 	x->interrupt = interrupt;
 	double drawn = -1e9;

@@ -21,7 +21,8 @@ syn keyword dpsConstant     true false none
 " analysis commands (a statement prints the table, a call returns it)
 syn keyword dpsCommand      animate atlas compare emap energy explore fep floquet fscan
 syn keyword dpsCommand      hb hbhistory levels linear lp lphistory lyapunov nnm
-syn keyword dpsCommand      nnmcont nnmfolds plot poincare show simulate
+syn keyword dpsCommand      nnmcont nnmfolds plot poincare replot set show simulate
+syn keyword dpsCommand      unset
 
 " built-in functions
 syn keyword dpsFunction     abs acos all any append asin atan atan2 ceil columns
@@ -31,7 +32,7 @@ syn keyword dpsFunction     log max mean min rods round series sin sqrt str sum
 syn keyword dpsFunction     table tan
 
 " the variables a session starts with
-syn keyword dpsVariable     args atol digits e inf lambda mu nan pi rtol
+syn keyword dpsVariable     args ascii atol digits e inf lambda mu nan pi rtol
 
 " numbers: 1  0.5  .5  1e-3
 syn match   dpsNumber       "\<\d\+\(\.\d*\)\=\([eE][-+]\=\d\+\)\=\>"
