@@ -71,7 +71,7 @@ int main(int argc, char **argv)
 	signal(SIGHUP, SIG_IGN);
 
 	const char *what = argc > 1 ? argv[1] : "plot";
-	dps_view_opts o = {"dps-plot", &interrupted};
+	dps_view_opts o = {"dps-plot", &interrupted, 0};
 	dps_view_status st;
 	if (strcmp(what, "anim") == 0)
 		st = dps_view_animate(rods_frame, NULL, 400, 10, &o);
