@@ -2,9 +2,10 @@
 # workloads runs W1 (NNM branches) and W2 (Poincare sections) with their
 # accuracy against independent references; repl_nnm.sh times one nnm
 # command through the program, as the REPL runs it; atlas_cells.sh the
-# atlas's cells per second on 1 and 2 threads.
+# atlas's cells per second on 1 and 2 threads.  kernel.c is the floor W1
+# and W2 are measured against (dps/kernel).
 EXTRA_PROGRAMS = bench/workloads
-bench_workloads_SOURCES = bench/workloads.c
+bench_workloads_SOURCES = bench/workloads.c bench/kernel.c bench/kernel.h
 bench_workloads_CFLAGS = $(AM_CFLAGS) -pthread
 bench_workloads_LDADD = $(CORE_LIBS)
 bench_workloads_LDFLAGS = $(AM_LDFLAGS) -pthread

@@ -6,6 +6,8 @@
  *       -0.8, 8 psi0 each spread over the range where phi0 exists, 200
  *       crossings each: 6400 points.
  *   repl: the REPL's nnm mode=1 A1=0.01:0.01:0.7, in-process.
+ * W1 and W2 are also run by the minimal kernel (kernel.h), checked against
+ * the same references, and dps's time is given as a multiple of its.
  * Usage: workloads [w1] [w2] [repl] [-i dop853|cvode] [-t threads] [-r reps]
  *                  [-tol x] [-pb] [-v] [-noref]
  * -t: dps_control.threads of poincare (0: the processors);
@@ -21,6 +23,7 @@
 #include "core/dps_core.h"
 #include "core/integrate.h"
 #include "../tests/unit/reference.h"
+#include "kernel.h"
 
 static double now(void)
 {
@@ -89,6 +92,7 @@ static const double w1_rods[2][2] = {{1, 1}, {1, 4.0 / 3.0}};
 typedef struct {
 	double A2[4][W1_N];      /* the run under test */
 	long double ref[4][W1_N];
+	double kA2[4][W1_N];     /* the kernel's */
 	const options *o;
 	long evals[4];
 } w1_data;
@@ -146,20 +150,46 @@ static void w1(const options *o)
 		sum += dt;
 		evals = ev;
 	}
+	/* the kernel, the 4 branches one after the other */
+	double kbest = INFINITY;
+	long kev = 0;
+	for (int rep = 0; rep < o->reps; rep++) {
+		double t0 = now(), A1[W1_N];
+		kev = 0;
+		for (int i = 0; i < W1_N; i++)
+			A1[i] = (i + 1) / 100.0;
+		for (int b = 0; b < 4; b++) {
+			const dps_rods r = {w1_rods[b / 2][0], w1_rods[b / 2][1]};
+			dps_linear lm;
+			dps_linear_modes(&r, &lm);
+			long e = kernel_nnm(r.mu, r.lambda, lm.ratio[b % 2], A1, W1_N, o->tol, w.kA2[b]);
+			if (e < 0) {
+				fprintf(stderr, "W1: the kernel found no orbit on branch %d\n", b);
+				exit(1);
+			}
+			kev += e;
+		}
+		kbest = fmin(kbest, now() - t0);
+	}
 	printf("W1 NNM branches (%s, rtol = atol = %g, %s): 280 points\n", integ_name(o->integ), o->tol,
 	       o->branches_parallel ? "the 4 branches on 2 threads" : "one thread");
 	printf("  wall %.2f ms (best of %d; mean %.2f ms; CPU %.2f ms), %.0f points/s, %ld RHS evaluations (%.0f per point)\n",
 	       1e3 * best, o->reps, 1e3 * sum / o->reps, 1e3 * bestcpu, 280 / best, evals, evals / 280.0);
+	printf("  kernel: wall %.2f ms (best of %d), %ld RHS evaluations (%.0f per point);"
+	       " dps/kernel = %.2f (wall), RHS calls %.2f\n", 1e3 * kbest, o->reps, kev, kev / 280.0,
+	       best / kbest, (double)evals / kev);
 	if (!o->ref)
 		return;
 	double t0 = now();
 	pool_run(4 * W1_N, w1_ref_one, &w);
-	double worst = 0;
+	double worst = 0, kworst = 0;
 	for (int b = 0; b < 4; b++)
-		for (int i = 0; i < W1_N; i++)
+		for (int i = 0; i < W1_N; i++) {
 			worst = fmax(worst, (double)fabsl((w.A2[b][i] - w.ref[b][i]) / w.ref[b][i]));
-	printf("  accuracy: max |A2 - A2_ref|/|A2_ref| = %.1e (reference: long-double RK4, h = 5e-4,"
-	       " secant to 1e-16; %.1f s)\n", worst, now() - t0);
+			kworst = fmax(kworst, (double)fabsl((w.kA2[b][i] - w.ref[b][i]) / w.ref[b][i]));
+		}
+	printf("  accuracy: max |A2 - A2_ref|/|A2_ref| = %.1e, the kernel's %.1e (reference: long-double"
+	       " RK4, h = 5e-4, secant to 1e-16; %.1f s)\n", worst, kworst, now() - t0);
 }
 
 /* The REPL's "nnm mode=1 A1=0.01:0.01:0.7" in-process: branch 0 of W1
@@ -211,6 +241,7 @@ typedef struct {
 	double refA[W2_E][W2_ORBITS][W2_CROSS][5];  /* the other integrator at 1e-15 */
 	double refB[W2_E][W2_ORBITS][W2_CROSS][5];  /* this integrator at 1e-15 */
 	double loc[W2_E][W2_ORBITS][W2_CROSS][5];   /* one crossing of the other at 1e-15 from run[k-1] */
+	double kern[W2_E][W2_ORBITS][W2_CROSS][5];  /* the kernel's, from rest */
 	int nA[W2_E][W2_ORBITS], nB[W2_E][W2_ORBITS];
 	double rk4[W2_E][W2_ORBITS][3][5];          /* long-double RK4 from rest, 3 crossings */
 	dps_integrator other, self;
@@ -322,10 +353,35 @@ static void w2(const options *o)
 		sum += dt;
 		evals = ev;
 	}
+	/* the kernel: the 32 orbits one after the other on one thread */
+	double kbest = INFINITY, kbestcpu = INFINITY;
+	long kev = 0;
+	for (int rep = 0; rep < o->reps; rep++) {
+		double t0 = now(), c0 = cpu();
+		kev = 0;
+		for (int e = 0; e < W2_E; e++)
+			for (int j = 0; j < W2_ORBITS; j++) {
+				double phi0;
+				dps_phi0_from_energy(&w2_rods, w2_E[e], w.psi0[e][j], &phi0);
+				long n = kernel_poincare(w2_rods.mu, w2_rods.lambda, phi0, w.psi0[e][j], W2_CROSS,
+				                         o->tol, 1e4, w.kern[e][j]);
+				if (n < 0) {
+					fprintf(stderr, "W2: the kernel missed a crossing (E = %g)\n", w2_E[e]);
+					exit(1);
+				}
+				kev += n;
+			}
+		kbest = fmin(kbest, now() - t0);
+		kbestcpu = fmin(kbestcpu, cpu() - c0);
+	}
 	printf("W2 Poincare sections (%s, rtol = atol = %g, threads = %d): 6400 points\n",
 	       integ_name(o->integ), o->tol, o->threads);
 	printf("  wall %.1f ms (best of %d; mean %.1f ms; CPU %.1f ms), %.0f points/s, %ld RHS evaluations (%.0f per point)\n",
 	       1e3 * best, o->reps, 1e3 * sum / o->reps, 1e3 * bestcpu, 6400 / best, evals, evals / 6400.0);
+	printf("  kernel (one thread): wall %.1f ms (best of %d; CPU %.1f ms), %ld RHS evaluations (%.0f per"
+	       " point);\n  dps/kernel per crossing = %.2f (CPU), %.2f (wall), RHS calls %.2f\n", 1e3 * kbest,
+	       o->reps, 1e3 * kbestcpu, kev, kev / 6400.0, bestcpu / kbestcpu, best / kbest,
+	       (double)evals / kev);
 	if (!o->ref)
 		return;
 	double t0 = now();
@@ -340,6 +396,7 @@ static void w2(const options *o)
 				rk = fmax(rk, fmax(pt_err(w.refA[e][j][k], w.rk4[e][j][k]),
 				                   fabs(w.refA[e][j][k][0] - w.rk4[e][j][k][0])));
 	printf("  reference A vs long-double RK4 (h = 5e-4), first 3 crossings of all 32 orbits: %.1e\n", rk);
+	double kerr = 0, derr = 0;  /* the kernel's and dps's, where a reference exists */
 	for (int e = 0; e < W2_E; e++) {
 		/* per crossing: every point against L.  From rest: each orbit over
 		 * the crossings where A and B (two methods at 1e-15) agree to 1e-9,
@@ -363,6 +420,9 @@ static void w2(const options *o)
 			for (int k = 0; k < n; k++) {
 				oe = fmax(oe, pt_err(w.run[e][j][k], w.refA[e][j][k]));
 				ot = fmax(ot, fabs(w.run[e][j][k][0] - w.refA[e][j][k][0]));
+				kerr = fmax(kerr, fmax(pt_err(w.kern[e][j][k], w.refA[e][j][k]),
+				                       fabs(w.kern[e][j][k][0] - w.refA[e][j][k][0])));
+				derr = fmax(derr, fmax(oe, ot));
 			}
 			if (o->verbose) {
 				double e50 = pt_err(w.run[e][j][49], w.refA[e][j][49]);
@@ -388,6 +448,7 @@ static void w2(const options *o)
 		       w2_E[e], missing ? ", SOME NOT FOUND" : "", loc, loct, nfull, full, fullt,
 		       W2_ORBITS - nfull, nmin, chaos);
 	}
+	printf("  from rest (vs A, where A and B agree), all orbits: dps %.1e, the kernel %.1e\n", derr, kerr);
 }
 
 int main(int argc, char **argv)

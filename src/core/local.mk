@@ -10,7 +10,7 @@ src_core_libdpscore_a_SOURCES = \
 	src/core/roots.c src/core/roots.h \
 	src/core/gauss.c src/core/gauss.h \
 	src/core/integrate.c src/core/integrate.h \
-	src/core/dop853.c src/core/dop853.h \
+	src/core/dop853.c src/core/dop853.h src/core/dop853_coef.h \
 	src/core/sun.c src/core/sun.h \
 	src/core/simulate.c \
 	src/core/fscan.c \
