@@ -128,13 +128,40 @@ static void w1_ref_one(size_t idx, void *ud)
 	w->ref[b][i] = ref_nnm(mu, la, A1, A2, A2 * (1 + 1e-7L), 5e-4L, &tau);
 }
 
+/* W1 by the kernel, the 4 branches one after the other: its RHS calls. */
+static long w1_kernel(w1_data *w)
+{
+	double A1[W1_N];
+	long kev = 0;
+	for (int i = 0; i < W1_N; i++)
+		A1[i] = (i + 1) / 100.0;
+	for (int b = 0; b < 4; b++) {
+		const dps_rods r = {w1_rods[b / 2][0], w1_rods[b / 2][1]};
+		dps_linear lm;
+		dps_linear_modes(&r, &lm);
+		long e = kernel_nnm(r.mu, r.lambda, lm.ratio[b % 2], A1, W1_N, w->o->tol, w->kA2[b]);
+		if (e < 0) {
+			fprintf(stderr, "W1: the kernel found no orbit on branch %d\n", b);
+			exit(1);
+		}
+		kev += e;
+	}
+	return kev;
+}
+
 static void w1(const options *o)
 {
 	static w1_data w;
 	w.o = o;
-	double best = INFINITY, sum = 0, bestcpu = INFINITY;
-	long evals = 0;
+	double best = INFINITY, sum = 0, bestcpu = INFINITY, kbest = INFINITY, kbestcpu = INFINITY;
+	long evals = 0, kev = 0;
+	/* dps and the kernel in turn, so that both see the machine's same
+	 * moments (other programs load it) */
 	for (int rep = 0; rep < o->reps; rep++) {
+		double k0 = now(), kc0 = cpu();
+		kev = w1_kernel(&w);
+		kbest = fmin(kbest, now() - k0);
+		kbestcpu = fmin(kbestcpu, cpu() - kc0);
 		long ev = 0;
 		double t0 = now(), c0 = cpu();
 		if (o->branches_parallel)
@@ -150,34 +177,13 @@ static void w1(const options *o)
 		sum += dt;
 		evals = ev;
 	}
-	/* the kernel, the 4 branches one after the other */
-	double kbest = INFINITY;
-	long kev = 0;
-	for (int rep = 0; rep < o->reps; rep++) {
-		double t0 = now(), A1[W1_N];
-		kev = 0;
-		for (int i = 0; i < W1_N; i++)
-			A1[i] = (i + 1) / 100.0;
-		for (int b = 0; b < 4; b++) {
-			const dps_rods r = {w1_rods[b / 2][0], w1_rods[b / 2][1]};
-			dps_linear lm;
-			dps_linear_modes(&r, &lm);
-			long e = kernel_nnm(r.mu, r.lambda, lm.ratio[b % 2], A1, W1_N, o->tol, w.kA2[b]);
-			if (e < 0) {
-				fprintf(stderr, "W1: the kernel found no orbit on branch %d\n", b);
-				exit(1);
-			}
-			kev += e;
-		}
-		kbest = fmin(kbest, now() - t0);
-	}
 	printf("W1 NNM branches (%s, rtol = atol = %g, %s): 280 points\n", integ_name(o->integ), o->tol,
 	       o->branches_parallel ? "the 4 branches on 2 threads" : "one thread");
 	printf("  wall %.2f ms (best of %d; mean %.2f ms; CPU %.2f ms), %.0f points/s, %ld RHS evaluations (%.0f per point)\n",
 	       1e3 * best, o->reps, 1e3 * sum / o->reps, 1e3 * bestcpu, 280 / best, evals, evals / 280.0);
-	printf("  kernel: wall %.2f ms (best of %d), %ld RHS evaluations (%.0f per point);"
-	       " dps/kernel = %.2f (wall), RHS calls %.2f\n", 1e3 * kbest, o->reps, kev, kev / 280.0,
-	       best / kbest, (double)evals / kev);
+	printf("  kernel: wall %.2f ms (best of %d; CPU %.2f ms), %ld RHS evaluations (%.0f per point);\n"
+	       "  dps/kernel = %.2f (CPU), %.2f (wall), RHS calls %.2f\n", 1e3 * kbest, o->reps,
+	       1e3 * kbestcpu, kev, kev / 280.0, bestcpu / kbestcpu, best / kbest, (double)evals / kev);
 	if (!o->ref)
 		return;
 	double t0 = now();
@@ -310,6 +316,25 @@ static double pt_err(const double a[5], const double b[5])
 	return fmax(fabs(a[2] - b[2]), fabs(a[4] - b[4]));
 }
 
+/* W2 by the kernel: the 32 orbits one after the other on one thread. */
+static long w2_kernel(w2_data *w, double tol)
+{
+	long kev = 0;
+	for (int e = 0; e < W2_E; e++)
+		for (int j = 0; j < W2_ORBITS; j++) {
+			double phi0;
+			dps_phi0_from_energy(&w2_rods, w2_E[e], w->psi0[e][j], &phi0);
+			long n = kernel_poincare(w2_rods.mu, w2_rods.lambda, phi0, w->psi0[e][j], W2_CROSS, tol,
+			                         1e4, w->kern[e][j]);
+			if (n < 0) {
+				fprintf(stderr, "W2: the kernel missed a crossing (E = %g)\n", w2_E[e]);
+				exit(1);
+			}
+			kev += n;
+		}
+	return kev;
+}
+
 static void w2(const options *o)
 {
 	static w2_data w;
@@ -321,9 +346,13 @@ static void w2(const options *o)
 			w.psi0[e][j] = pm * (-1.0 + (2.0 * j + 1.0) / W2_ORBITS);
 	}
 	const dps_tol tol = {o->tol, o->tol};
-	double best = INFINITY, sum = 0, bestcpu = INFINITY;
-	long evals = 0;
+	double best = INFINITY, sum = 0, bestcpu = INFINITY, kbest = INFINITY, kbestcpu = INFINITY;
+	long evals = 0, kev = 0;
 	for (int rep = 0; rep < o->reps; rep++) {
+		double k0 = now(), kc0 = cpu();
+		kev = w2_kernel(&w, o->tol);
+		kbest = fmin(kbest, now() - k0);
+		kbestcpu = fmin(kbestcpu, cpu() - kc0);
 		long ev = 0;
 		double t0 = now(), c0 = cpu();
 		for (int e = 0; e < W2_E; e++) {
@@ -352,27 +381,6 @@ static void w2(const options *o)
 		best = fmin(best, dt);
 		sum += dt;
 		evals = ev;
-	}
-	/* the kernel: the 32 orbits one after the other on one thread */
-	double kbest = INFINITY, kbestcpu = INFINITY;
-	long kev = 0;
-	for (int rep = 0; rep < o->reps; rep++) {
-		double t0 = now(), c0 = cpu();
-		kev = 0;
-		for (int e = 0; e < W2_E; e++)
-			for (int j = 0; j < W2_ORBITS; j++) {
-				double phi0;
-				dps_phi0_from_energy(&w2_rods, w2_E[e], w.psi0[e][j], &phi0);
-				long n = kernel_poincare(w2_rods.mu, w2_rods.lambda, phi0, w.psi0[e][j], W2_CROSS,
-				                         o->tol, 1e4, w.kern[e][j]);
-				if (n < 0) {
-					fprintf(stderr, "W2: the kernel missed a crossing (E = %g)\n", w2_E[e]);
-					exit(1);
-				}
-				kev += n;
-			}
-		kbest = fmin(kbest, now() - t0);
-		kbestcpu = fmin(kbestcpu, cpu() - c0);
 	}
 	printf("W2 Poincare sections (%s, rtol = atol = %g, threads = %d): 6400 points\n",
 	       integ_name(o->integ), o->tol, o->threads);

@@ -10,6 +10,7 @@
 
 #include "core/dop853.h"
 #include "core/dop853_coef.h"
+#include "core/model.h"
 
 /* Step-size control (Hairer's defaults): safety factor, the bounds of
  * h_new/h, and the rejections in a row after which the step is given up. */
@@ -18,13 +19,22 @@
 #define FAC_MAX 6.0
 #define MAX_REJECTS 100
 
-/* f(y), counted. */
-static inline void rhs(dop853 *d, const double *y, double *f, size_t n)
+/* f(y), counted.  The orbit's Eqs. (6)-(7) are inlined into the stages
+ * (model.h's terms, the very operations of dps_rhs, so the results are
+ * the same bits): called through model.c they cost a call and the spill
+ * of the stage's registers each time (W1's 4-state runs: bench/). */
+static inline __attribute__((always_inline)) void rhs(dop853 *d, const double *y, double *f,
+                                                      size_t n)
 {
 	d->nfev++;
-	if (n == DPS_NSTATE)
-		dps_rhs(&d->rods, y, f);
-	else
+	if (n == DPS_NSTATE) {
+		dps_model_terms m;
+		dps_model_terms_of(&d->rods, y, &m);
+		f[DPS_PHI] = y[DPS_DPHI];
+		f[DPS_PSI] = y[DPS_DPSI];
+		f[DPS_DPHI] = m.a1;
+		f[DPS_DPSI] = m.a2;
+	} else
 		d->sys(&d->rods, n, y, f);
 }
 
