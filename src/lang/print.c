@@ -37,26 +37,118 @@ static char *escaped_name(const char *name)
 
 int (*dps_table_width)(void);
 
-/* Rows [from, to) of the columns cols[0..k) under their header. */
-static int print_block(FILE *f, const dps_table *t, size_t from, size_t to, int elide, int digits,
-                       const size_t *cols, size_t k, const size_t *width, const char *const *name)
+/* The cells of the rows shown, each formatted once (snprintf is most of
+ * the cost of printing: formatting twice, for the widths and then for the
+ * rows, took 3.1 us a row of 7 columns), kept one after another in text:
+ * the r-th row shown starts at text[start[r]], its cell j is len[r * nc +
+ * j] bytes long.  The text is bounded by PRINT_KEEP_BYTES (with the
+ * lengths and starts, 9 bytes a row and 1 a cell, the tables's own 8 a
+ * cell); the rows after it are formatted again when printed. */
+#define PRINT_KEEP_BYTES ((size_t)1 << 27)
+#define CELL_MAX 64
+typedef struct {
+	const dps_table *t;
+	size_t from, to, nc, nshown;
+	int elide, digits;
+	char *text;
+	size_t used, cap;
+	size_t *start;          /* of each row kept */
+	unsigned char *len;     /* of each cell kept (< CELL_MAX) */
+	size_t nkept;           /* rows kept */
+} cells;
+
+/* The table row of the r-th row shown. */
+static size_t row_of(const cells *cs, size_t r)
 {
-	char buf[64];
+	return cs->elide && r >= ELIDE_HEAD ? cs->to - ELIDE_TAIL + (r - ELIDE_HEAD) : cs->from + r;
+}
+
+/* Format every cell shown, keeping the rows that fit, and the columns'
+ * widths.  -1 when Ctrl-C stopped it. */
+static int cells_format(cells *cs, size_t *width)
+{
+	char buf[CELL_MAX];
+	const size_t nc = cs->nc, n = cs->nshown;
+	size_t cap = n * nc < PRINT_KEEP_BYTES / 16 ? n * nc * 16 : PRINT_KEEP_BYTES;
+	cs->start = malloc(n * sizeof *cs->start);
+	cs->len = cs->start ? malloc(n * nc) : NULL;
+	cs->text = cs->len ? malloc(cap + 1) : NULL;
+	cs->cap = cs->text ? cap : 0;
+	int keep = cs->text != NULL;
+	for (size_t r = 0; r < n; r++) {
+		if (dps_interrupt_flag)
+			return -1;
+		const size_t i = row_of(cs, r), at = cs->used;
+		for (size_t j = 0; j < nc; j++) {
+			cell_text(buf, sizeof buf, dps_table_get(cs->t, i, j), cs->digits);
+			const size_t len = strlen(buf);
+			if (len > width[j])
+				width[j] = len;
+			if (keep && cs->used + len > cs->cap) {
+				/* grow up to the bound, else keep no more rows */
+				size_t c2 = cs->cap < PRINT_KEEP_BYTES / 2 ? 2 * cs->cap : PRINT_KEEP_BYTES;
+				char *t = c2 >= cs->used + len ? realloc(cs->text, c2 + 1) : NULL;
+				if (t) {
+					cs->text = t;
+					cs->cap = c2;
+				} else
+					keep = 0;
+			}
+			if (keep) {
+				memcpy(cs->text + cs->used, buf, len);
+				cs->used += len;
+				cs->len[r * nc + j] = (unsigned char)len;
+			}
+		}
+		if (keep) {
+			cs->start[r] = at;
+			cs->nkept = r + 1;
+		}
+	}
+	return 0;
+}
+
+/* The rows shown of the columns cols[0..k) under their header, each line
+ * built in line (long enough for the widths) and written at once. */
+static int print_block(FILE *f, const cells *cs, const size_t *cols, size_t k, const size_t *width,
+                       const char *const *name, char *line)
+{
+	char scratch[CELL_MAX];
 	for (size_t c = 0; c < k; c++)
 		fprintf(f, "%s%*s", c ? "  " : "", (int)width[cols[c]], name[cols[c]]);
 	fputc('\n', f);
-	for (size_t i = from; i < to; i++) {
+	for (size_t r = 0; r < cs->nshown; r++) {
 		if (dps_interrupt_flag || ferror(f))
 			return -1;
-		if (elide && i == from + ELIDE_HEAD) {
-			fprintf(f, "  ... %zu more rows ...\n", to - from - ELIDE_HEAD - ELIDE_TAIL);
-			i = to - ELIDE_TAIL;
+		if (cs->elide && r == ELIDE_HEAD)
+			fprintf(f, "  ... %zu more rows ...\n", cs->to - cs->from - ELIDE_HEAD - ELIDE_TAIL);
+		/* where the row's cells start (kept), or each formatted again */
+		const int kept = r < cs->nkept;
+		size_t at[TABLE_MAX_COLS + 1];
+		if (kept) {
+			at[0] = cs->start[r];
+			for (size_t j = 0; j < cs->nc; j++)
+				at[j + 1] = at[j] + cs->len[r * cs->nc + j];
 		}
+		char *p = line;
 		for (size_t c = 0; c < k; c++) {
-			cell_text(buf, sizeof buf, dps_table_get(t, i, cols[c]), digits);
-			fprintf(f, "%s%*s", c ? "  " : "", (int)width[cols[c]], buf);
+			const size_t j = cols[c];
+			const char *s = scratch;
+			size_t len;
+			if (kept) {
+				s = cs->text + at[j];
+				len = cs->len[r * cs->nc + j];
+			} else {
+				cell_text(scratch, sizeof scratch, dps_table_get(cs->t, row_of(cs, r), j), cs->digits);
+				len = strlen(scratch);
+			}
+			const size_t pad = (c ? 2 : 0) + width[j] - len;
+			memset(p, ' ', pad);
+			memcpy(p + pad, s, len);
+			p += pad + len;
 		}
-		fputc('\n', f);
+		*p++ = '\n';
+		fwrite(line, 1, (size_t)(p - line), f);
 	}
 	return 0;
 }
@@ -66,29 +158,25 @@ int table_print(FILE *f, const dps_table *t, size_t from, size_t to, int mode, i
 	size_t nc = t->ncols;
 	size_t width[TABLE_MAX_COLS], cols[TABLE_MAX_COLS];
 	const char *name[TABLE_MAX_COLS];
-	char *escaped[TABLE_MAX_COLS];
-	char buf[64];
+	char *escaped[TABLE_MAX_COLS], *line = NULL;
 	int rc = -1;
 	if (nc > TABLE_MAX_COLS)
 		nc = TABLE_MAX_COLS;
+	cells cs = {.t = t, .from = from, .to = to, .nc = nc, .digits = digits};
+	cs.elide = mode == TABLE_ELIDE && to - from > ELIDE_HEAD + ELIDE_TAIL + 1;
+	cs.nshown = cs.elide ? ELIDE_HEAD + ELIDE_TAIL : to - from;
+	size_t linelen = 1;
 	for (size_t j = 0; j < nc; j++) {
 		escaped[j] = escaped_name(t->names[j]);
 		name[j] = escaped[j] ? escaped[j] : t->names[j];
-	}
-	int elide = mode == TABLE_ELIDE && to - from > ELIDE_HEAD + ELIDE_TAIL + 1;
-	for (size_t j = 0; j < nc; j++) {
 		width[j] = strlen(name[j]);
-		for (size_t i = from; i < to; i++) {
-			if (dps_interrupt_flag)
-				goto done;
-			if (elide && i == from + ELIDE_HEAD)
-				i = to - ELIDE_TAIL;
-			cell_text(buf, sizeof buf, dps_table_get(t, i, j), digits);
-			size_t w = strlen(buf);
-			if (w > width[j])
-				width[j] = w;
-		}
 	}
+	if (nc > 0 && cells_format(&cs, width))
+		goto done;
+	for (size_t j = 0; j < nc; j++)
+		linelen += 2 + width[j];
+	if (!(line = malloc(linelen)))
+		goto done;
 	/* wider than the terminal: blocks of columns that fit, each after the
 	 * first column again (A1, E, mode: what tells the rows apart), one
 	 * under the other, instead of lines the terminal wraps into pairs */
@@ -106,7 +194,7 @@ int table_print(FILE *f, const dps_table *t, size_t from, size_t to, int mode, i
 			used += (k ? 2 : 0) + width[next];
 			cols[k++] = next++;
 		}
-		if (print_block(f, t, from, to, elide, digits, cols, k, width, name))
+		if (print_block(f, &cs, cols, k, width, name, line))
 			goto done;
 	} while (next < nc);
 	if (to == from)
@@ -115,6 +203,10 @@ int table_print(FILE *f, const dps_table *t, size_t from, size_t to, int mode, i
 done:
 	for (size_t j = 0; j < nc; j++)
 		free(escaped[j]);
+	free(line);
+	free(cs.text);
+	free(cs.len);
+	free(cs.start);
 	return rc;
 }
 
