@@ -1,7 +1,7 @@
 # bench: the paper's workloads, timed (make bench); never part of make check.
 # workloads runs W1 (NNM branches) and W2 (Poincare sections) with their
-# accuracy against independent references; repl_nnm.sh times one nnm
-# command through the program, as the REPL runs it; atlas_cells.sh the
+# accuracy against independent references; repl_latency.sh times the
+# REPL's nnm and poincare commands through the program; atlas_cells.sh the
 # atlas's cells per second on 1 and 2 threads.  kernel.c is the floor W1
 # and W2 are measured against (dps/kernel).
 EXTRA_PROGRAMS = bench/workloads
@@ -10,13 +10,13 @@ bench_workloads_CFLAGS = $(AM_CFLAGS) -pthread
 bench_workloads_LDADD = $(CORE_LIBS)
 bench_workloads_LDFLAGS = $(AM_LDFLAGS) -pthread
 CLEANFILES += bench/workloads
-EXTRA_DIST += bench/repl_nnm.sh bench/atlas_cells.sh
+EXTRA_DIST += bench/repl_latency.sh bench/atlas_cells.sh
 
 BENCH_ARGS =
 bench: bench/workloads src/dps
 	bench/workloads $(BENCH_ARGS)
 	bench/workloads w1 -pb -noref $(BENCH_ARGS)
 	bench/workloads -i cvode $(BENCH_ARGS)
-	DPS='$(abs_top_builddir)/src/dps' $(SHELL) $(srcdir)/bench/repl_nnm.sh
+	DPS='$(abs_top_builddir)/src/dps' $(SHELL) $(srcdir)/bench/repl_latency.sh
 	DPS='$(abs_top_builddir)/src/dps' $(SHELL) $(srcdir)/bench/atlas_cells.sh
 .PHONY: bench
