@@ -59,8 +59,9 @@ enum { DPS_CONT_EV_KIND, DPS_CONT_EV_A1, DPS_CONT_EV_A2, DPS_CONT_EV_E, DPS_CONT
 /* Columns A1 A2 omega period E s fold stable re1 im1 re2 im2 z return_err
  * dE: s the arclength, fold the number of folds of the output parameter
  * (A1 for DPS_CONT_STEPS) passed before the point, stable and the
- * non-trivial multipliers as in dps_floquet, return_err = max |y(T) -
- * y(0)|, dE = |E(T) - E(0)|.  ctl->note lists the folds and stability
+ * non-trivial multipliers as in dps_floquet, return_err = max |y(T/2) +
+ * y(0)| (the return over the period, checked at T/2 by the orbit's
+ * symmetry: quarter.c), dE = |E(T/2) - E(0)|.  ctl->note lists the folds and stability
  * changes (first few) and why the family ended: "energy reached" (Eend),
  * "period blow-up near a separatrix", "amplitude reached pi", "phi (or
  * psi) has most power in overtones (mostly harmonic k)" (the fundamental

@@ -217,8 +217,9 @@ dps_status dps_fscan(const dps_rods *r, double A1, const double *A2, size_t n,
  * (Eq. 16) by the continuation of continuation.h, landed on each |A1| in
  * increasing order with whatever steps it takes between them.  Columns A1
  * A2 omega period (= 4 tau), then E (energy of the orbit), return_err
- * (largest |y(period) - y(0)| of the four states) and dE (|E(period) -
- * E(0)|).  At the default tolerances A2 and omega are good to ~1e-11
+ * (largest |y(period/2) + y(0)| of the four states: the orbit's symmetry
+ * puts it at rest at -(A1, A2) at half its period, and so back at its
+ * start at the period) and dE (|E(period/2) - E(0)|).  At the default tolerances A2 and omega are good to ~1e-11
  * relative for any A1 from 1e-8 up (the absolute tolerance scales with the
  * amplitude); rows good to less than 1e-10 (the quarter-period condition
  * ill-conditioned, near an internal resonance) are named in ctl->note.

@@ -60,13 +60,13 @@ void dps_fam_scales(const double x[3], double s[2]);
  * resonance k:1 with k up to ~60). */
 #define DPS_FAM_SAMPLES 32
 
-/* The orbit of a point checked alone, over one period. */
+/* The orbit of a point checked alone, over its period (run to T/2). */
 typedef struct {
 	double G[2];          /* the residual again, from the run that gives the row */
 	double p1[2];         /* of phi and psi: the fraction of the mean square in the fundamental */
 	double q[2][DPS_FAM_SAMPLES + 1];  /* phi, psi at t_j = j T / (4 N), j = 0 .. N */
-	double return_err;    /* max |y(T) - y(0)| of the four states */
-	double dE;            /* |E(T) - E(0)| */
+	double return_err;    /* max |y(T/2) + y(0)| of the four states (at rest at -y(0) at T/2) */
+	double dE;            /* |E(T/2) - E(0)| */
 } dps_fam_orbit;
 
 /* The condition a family is followed on.  Each function returns 0, or -1

@@ -114,12 +114,19 @@ int dps_quarter_orbit_of(dps_quarter *q, const double x[3], dps_fam_orbit *o)
 		const double a1 = harmonic(q, o, c, 1);
 		o->p1[c] = ms > 0 ? fmin(1.0, 0.5 * a1 * a1 / ms) : 1.0;
 	}
-	q->st = dps_integ_advance(q->chk, T, T, y, q->ctl);
+	/* The return over the period, checked at T/2: an orbit from rest at
+	 * x0 through phi = psi = 0 at T/4 is x(t) = -x(T/2 - t) (both solve
+	 * Eqs. 6-7, odd in the angles, with the same state at T/4), so it is at
+	 * rest at -x0 at T/2; with x(-t) = x(t) (from rest) x(t + T/2) = -x(t),
+	 * back at x0 at T.  Half the period tells the same (the quarter after
+	 * T/4 instead of the three quarters: W1's RHS calls 1767 -> 1109 a
+	 * point, bench/). */
+	q->st = dps_integ_advance(q->chk, 0.5 * T, 0.5 * T, y, q->ctl);
 	if (q->st != DPS_OK)
 		return -1;
 	o->return_err = 0;
 	for (int i = 0; i < DPS_NSTATE; i++)
-		o->return_err = fmax(o->return_err, fabs(y[i] - y0[i]));
+		o->return_err = fmax(o->return_err, fabs(y[i] + y0[i]));
 	o->dE = fabs(dps_energy(q->r, y) - dps_energy(q->r, y0));
 	return 0;
 }

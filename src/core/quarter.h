@@ -1,6 +1,6 @@
 /* quarter.h: the condition of an NNM at its quarter period (Sec. 3.2.1,
  * Fig. 4) as a residual of x = (A1, A2, T/T_lin) with its Jacobian, and the
- * check of an orbit over one period (internal to the core).
+ * check of an orbit over its period, at half of it (internal to the core).
  *
  * From rest at (A1, A2) an NNM passes through the equilibrium phi = psi = 0
  * at T/4 (the paper's f(A2) = 0 at the quarter period, both coordinates at
@@ -39,9 +39,9 @@ void dps_quarter_free(dps_quarter *q);
  * failed (q->st says why). */
 int dps_quarter_residual(dps_quarter *q, const double x[3], double G[2], double DG[6]);
 
-/* The check of the orbit from rest at (A1, A2) over one period T = x[2]
- * Tlin, o->G being (phi, psi)(T/4) in the same steps as
- * dps_quarter_residual.  The orbit of an NNM is symmetric about T/4 (see
+/* The check of the orbit from rest at (A1, A2) over its period T = x[2]
+ * Tlin, run to T/2 (return_err and dE there: quarter.c), o->G being (phi,
+ * psi)(T/4) in the same steps as dps_quarter_residual.  The orbit of an NNM is symmetric about T/4 (see
  * above), so its Fourier series has only the odd cosines a_k cos(k w t)
  * and the first quarter gives them (trapezoid rule on DPS_FAM_SAMPLES + 1
  * points: exact for a periodic orbit up to the resolved harmonics).  -1

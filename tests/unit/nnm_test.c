@@ -33,7 +33,7 @@ static void check_against_reference(double mu, double la, int mode, int end)
 	          : st == DPS_OK && k == n,
 	      "mu = %g, lambda = %g, mode %d: branch followed over A1 = 0.01 ... 0.7%s (%zu rows; %s%s%s)", mu,
 	      la, mode, end ? " up to Esep" : "", k, dps_status_string(st), ctl.note[0] ? ": " : "", ctl.note);
-	double wA2 = 0, wom = 0, wret = 0, wdE = 0;
+	double wA2 = 0, wom = 0, wret = 0, wdE = 0, wfull = 0, whalf = 0;
 	int sign_ok = 1;
 	for (size_t i = 0; i < k; i++) {
 		ld A2 = dps_table_get(t, i, 1), tau;
@@ -44,6 +44,27 @@ static void check_against_reference(double mu, double la, int mode, int end)
 		wom = fmax(wom, (double)fabsl((dps_table_get(t, i, 2) - om) / om));
 		wret = fmax(wret, dps_table_get(t, i, 5));
 		wdE = fmax(wdE, dps_table_get(t, i, 6));
+		/* the row's orbit (A1, A2, period) by the reference over the whole
+		 * period: back at its start, and at T/2 as far from -(A1, A2) at
+		 * rest as return_err says (dps checks the return at T/2 by the
+		 * orbit's symmetry) */
+		const ld T = dps_table_get(t, i, 3), y0[4] = {A1[i], A2, 0, 0};
+		const long m = (long)ceill(T / 2 / REF_STEP);
+		const ld h = T / 2 / m;
+		ld y[4] = {y0[0], y0[1], 0, 0}, half = 0, full = 0;
+		for (long j = 0; j < 2 * m; j++) {
+			ld yn[4];
+			ref_step(mu, la, y, h, yn);
+			for (int c = 0; c < 4; c++)
+				y[c] = yn[c];
+			if (j + 1 == m)
+				for (int c = 0; c < 4; c++)
+					half = fmaxl(half, fabsl(y[c] + y0[c]));
+		}
+		for (int c = 0; c < 4; c++)
+			full = fmaxl(full, fabsl(y[c] - y0[c]));
+		wfull = fmax(wfull, (double)full);
+		whalf = fmax(whalf, fabs(dps_table_get(t, i, 5) - (double)half));
 	}
 	check(wA2 < 1e-9 && wom < 1e-9,
 	      "mu = %g, lambda = %g, mode %d: A2 and omega equal the long-double RK4 reference to 1e-9 (worst %.1e, %.1e)",
@@ -51,8 +72,14 @@ static void check_against_reference(double mu, double la, int mode, int end)
 	check(sign_ok, "mu = %g, lambda = %g, mode %d: A2 keeps the sign of b%d (%s)", mu, la, mode, mode,
 	      mode == 1 ? "in phase" : "out of phase");
 	check(wret < 1e-8 && wdE < 1e-10,
-	      "mu = %g, lambda = %g, mode %d: each orbit returns to its start after one period (worst %.1e) with |dE| %.1e",
+	      "mu = %g, lambda = %g, mode %d: each orbit at rest at -(A1, A2) after half a period (worst %.1e) with |dE| %.1e",
 	      mu, la, mode, wret, wdE);
+	/* measured worst: DOP853 4.8e-13 and 2.0e-13, CVODE 2.1e-11 and 6.3e-12 */
+	const int cv = test_integrator() == DPS_INTEGRATOR_CVODE;
+	check(wfull < (cv ? 1e-10 : 5e-12) && whalf < (cv ? 3e-11 : 2e-12),
+	      "mu = %g, lambda = %g, mode %d: by the reference each row's orbit is back at its start after the period "
+	      "(worst %.1e) and return_err is its distance from -(A1, A2) at T/2 (to %.1e)",
+	      mu, la, mode, wfull, whalf);
 	dps_table_free(t);
 }
 
