@@ -181,7 +181,7 @@ static void w1(const options *o)
 	       o->branches_parallel ? "the 4 branches on 2 threads" : "one thread");
 	printf("  wall %.2f ms (best of %d; mean %.2f ms; CPU %.2f ms), %.0f points/s, %ld RHS evaluations (%.0f per point)\n",
 	       1e3 * best, o->reps, 1e3 * sum / o->reps, 1e3 * bestcpu, 280 / best, evals, evals / 280.0);
-	printf("  kernel: wall %.2f ms (best of %d; CPU %.2f ms), %ld RHS evaluations (%.0f per point);\n"
+	printf("  kernel (DOP853): wall %.2f ms (best of %d; CPU %.2f ms), %ld RHS evaluations (%.0f per point);\n"
 	       "  dps/kernel = %.2f (CPU), %.2f (wall), RHS calls %.2f\n", 1e3 * kbest, o->reps,
 	       1e3 * kbestcpu, kev, kev / 280.0, bestcpu / kbestcpu, best / kbest, (double)evals / kev);
 	if (!o->ref)
@@ -386,7 +386,7 @@ static void w2(const options *o)
 	       integ_name(o->integ), o->tol, o->threads);
 	printf("  wall %.1f ms (best of %d; mean %.1f ms; CPU %.1f ms), %.0f points/s, %ld RHS evaluations (%.0f per point)\n",
 	       1e3 * best, o->reps, 1e3 * sum / o->reps, 1e3 * bestcpu, 6400 / best, evals, evals / 6400.0);
-	printf("  kernel (one thread): wall %.1f ms (best of %d; CPU %.1f ms), %ld RHS evaluations (%.0f per"
+	printf("  kernel (DOP853, one thread): wall %.1f ms (best of %d; CPU %.1f ms), %ld RHS evaluations (%.0f per"
 	       " point);\n  dps/kernel per crossing = %.2f (CPU), %.2f (wall), RHS calls %.2f\n", 1e3 * kbest,
 	       o->reps, 1e3 * kbestcpu, kev, kev / 6400.0, bestcpu / kbestcpu, best / kbest,
 	       (double)evals / kev);

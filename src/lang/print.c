@@ -41,10 +41,14 @@ int (*dps_table_width)(void);
  * the cost of printing: formatting twice, for the widths and then for the
  * rows, took 3.1 us a row of 7 columns), kept one after another in text:
  * the r-th row shown starts at text[start[r]], its cell j is len[r * nc +
- * j] bytes long.  The text is bounded by PRINT_KEEP_BYTES (with the
- * lengths and starts, 9 bytes a row and 1 a cell, the tables's own 8 a
- * cell); the rows after it are formatted again when printed. */
+ * j] bytes long.  The rows kept are bounded: PRINT_KEEP_ROWS rows and
+ * PRINT_KEEP_CELLS cells at most (their starts 8 bytes a row, their lengths
+ * a byte a cell, beside the table's own 8 a cell: 32 MB each at most) and
+ * PRINT_KEEP_BYTES of text; the rows after those are formatted again when
+ * printed. */
 #define PRINT_KEEP_BYTES ((size_t)1 << 27)
+#define PRINT_KEEP_ROWS ((size_t)1 << 22)
+#define PRINT_KEEP_CELLS ((size_t)1 << 25)
 #define CELL_MAX 64
 typedef struct {
 	const dps_table *t;
@@ -69,15 +73,19 @@ static int cells_format(cells *cs, size_t *width)
 {
 	char buf[CELL_MAX];
 	const size_t nc = cs->nc, n = cs->nshown;
-	size_t cap = n * nc < PRINT_KEEP_BYTES / 16 ? n * nc * 16 : PRINT_KEEP_BYTES;
-	cs->start = malloc(n * sizeof *cs->start);
-	cs->len = cs->start ? malloc(n * nc) : NULL;
+	size_t nk = n < PRINT_KEEP_ROWS ? n : PRINT_KEEP_ROWS;
+	if (nk > PRINT_KEEP_CELLS / nc)
+		nk = PRINT_KEEP_CELLS / nc;
+	size_t cap = nk * nc < PRINT_KEEP_BYTES / 16 ? nk * nc * 16 : PRINT_KEEP_BYTES;
+	cs->start = malloc(nk * sizeof *cs->start);
+	cs->len = cs->start ? malloc(nk * nc) : NULL;
 	cs->text = cs->len ? malloc(cap + 1) : NULL;
 	cs->cap = cs->text ? cap : 0;
 	int keep = cs->text != NULL;
 	for (size_t r = 0; r < n; r++) {
 		if (dps_interrupt_flag)
 			return -1;
+		keep = keep && r < nk;
 		const size_t i = row_of(cs, r), at = cs->used;
 		for (size_t j = 0; j < nc; j++) {
 			cell_text(buf, sizeof buf, dps_table_get(cs->t, i, j), cs->digits);
