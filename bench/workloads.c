@@ -6,6 +6,8 @@
  *       -0.8, 8 psi0 each spread over the range where phi0 exists, 200
  *       crossings each: 6400 points.
  *   repl: the REPL's nnm mode=1 A1=0.01:0.01:0.7, in-process.
+ * W1 and W2 are also run by the minimal kernel (kernel.h), checked against
+ * the same references, and dps's time is given as a multiple of its.
  * Usage: workloads [w1] [w2] [repl] [-i dop853|cvode] [-t threads] [-r reps]
  *                  [-tol x] [-pb] [-v] [-noref]
  * -t: dps_control.threads of poincare (0: the processors);
@@ -21,6 +23,7 @@
 #include "core/dps_core.h"
 #include "core/integrate.h"
 #include "../tests/unit/reference.h"
+#include "kernel.h"
 
 static double now(void)
 {
@@ -89,6 +92,7 @@ static const double w1_rods[2][2] = {{1, 1}, {1, 4.0 / 3.0}};
 typedef struct {
 	double A2[4][W1_N];      /* the run under test */
 	long double ref[4][W1_N];
+	double kA2[4][W1_N];     /* the kernel's */
 	const options *o;
 	long evals[4];
 } w1_data;
@@ -124,13 +128,40 @@ static void w1_ref_one(size_t idx, void *ud)
 	w->ref[b][i] = ref_nnm(mu, la, A1, A2, A2 * (1 + 1e-7L), 5e-4L, &tau);
 }
 
+/* W1 by the kernel, the 4 branches one after the other: its RHS calls. */
+static long w1_kernel(w1_data *w)
+{
+	double A1[W1_N];
+	long kev = 0;
+	for (int i = 0; i < W1_N; i++)
+		A1[i] = (i + 1) / 100.0;
+	for (int b = 0; b < 4; b++) {
+		const dps_rods r = {w1_rods[b / 2][0], w1_rods[b / 2][1]};
+		dps_linear lm;
+		dps_linear_modes(&r, &lm);
+		long e = kernel_nnm(r.mu, r.lambda, lm.ratio[b % 2], A1, W1_N, w->o->tol, w->kA2[b]);
+		if (e < 0) {
+			fprintf(stderr, "W1: the kernel found no orbit on branch %d\n", b);
+			exit(1);
+		}
+		kev += e;
+	}
+	return kev;
+}
+
 static void w1(const options *o)
 {
 	static w1_data w;
 	w.o = o;
-	double best = INFINITY, sum = 0, bestcpu = INFINITY;
-	long evals = 0;
+	double best = INFINITY, sum = 0, bestcpu = INFINITY, kbest = INFINITY, kbestcpu = INFINITY;
+	long evals = 0, kev = 0;
+	/* dps and the kernel in turn, so that both see the machine's same
+	 * moments (other programs load it) */
 	for (int rep = 0; rep < o->reps; rep++) {
+		double k0 = now(), kc0 = cpu();
+		kev = w1_kernel(&w);
+		kbest = fmin(kbest, now() - k0);
+		kbestcpu = fmin(kbestcpu, cpu() - kc0);
 		long ev = 0;
 		double t0 = now(), c0 = cpu();
 		if (o->branches_parallel)
@@ -150,16 +181,21 @@ static void w1(const options *o)
 	       o->branches_parallel ? "the 4 branches on 2 threads" : "one thread");
 	printf("  wall %.2f ms (best of %d; mean %.2f ms; CPU %.2f ms), %.0f points/s, %ld RHS evaluations (%.0f per point)\n",
 	       1e3 * best, o->reps, 1e3 * sum / o->reps, 1e3 * bestcpu, 280 / best, evals, evals / 280.0);
+	printf("  kernel (DOP853): wall %.2f ms (best of %d; CPU %.2f ms), %ld RHS evaluations (%.0f per point);\n"
+	       "  dps/kernel = %.2f (CPU), %.2f (wall), RHS calls %.2f\n", 1e3 * kbest, o->reps,
+	       1e3 * kbestcpu, kev, kev / 280.0, bestcpu / kbestcpu, best / kbest, (double)evals / kev);
 	if (!o->ref)
 		return;
 	double t0 = now();
 	pool_run(4 * W1_N, w1_ref_one, &w);
-	double worst = 0;
+	double worst = 0, kworst = 0;
 	for (int b = 0; b < 4; b++)
-		for (int i = 0; i < W1_N; i++)
+		for (int i = 0; i < W1_N; i++) {
 			worst = fmax(worst, (double)fabsl((w.A2[b][i] - w.ref[b][i]) / w.ref[b][i]));
-	printf("  accuracy: max |A2 - A2_ref|/|A2_ref| = %.1e (reference: long-double RK4, h = 5e-4,"
-	       " secant to 1e-16; %.1f s)\n", worst, now() - t0);
+			kworst = fmax(kworst, (double)fabsl((w.kA2[b][i] - w.ref[b][i]) / w.ref[b][i]));
+		}
+	printf("  accuracy: max |A2 - A2_ref|/|A2_ref| = %.1e, the kernel's %.1e (reference: long-double"
+	       " RK4, h = 5e-4, secant to 1e-16; %.1f s)\n", worst, kworst, now() - t0);
 }
 
 /* The REPL's "nnm mode=1 A1=0.01:0.01:0.7" in-process: branch 0 of W1
@@ -211,6 +247,7 @@ typedef struct {
 	double refA[W2_E][W2_ORBITS][W2_CROSS][5];  /* the other integrator at 1e-15 */
 	double refB[W2_E][W2_ORBITS][W2_CROSS][5];  /* this integrator at 1e-15 */
 	double loc[W2_E][W2_ORBITS][W2_CROSS][5];   /* one crossing of the other at 1e-15 from run[k-1] */
+	double kern[W2_E][W2_ORBITS][W2_CROSS][5];  /* the kernel's, from rest */
 	int nA[W2_E][W2_ORBITS], nB[W2_E][W2_ORBITS];
 	double rk4[W2_E][W2_ORBITS][3][5];          /* long-double RK4 from rest, 3 crossings */
 	dps_integrator other, self;
@@ -279,6 +316,25 @@ static double pt_err(const double a[5], const double b[5])
 	return fmax(fabs(a[2] - b[2]), fabs(a[4] - b[4]));
 }
 
+/* W2 by the kernel: the 32 orbits one after the other on one thread. */
+static long w2_kernel(w2_data *w, double tol)
+{
+	long kev = 0;
+	for (int e = 0; e < W2_E; e++)
+		for (int j = 0; j < W2_ORBITS; j++) {
+			double phi0;
+			dps_phi0_from_energy(&w2_rods, w2_E[e], w->psi0[e][j], &phi0);
+			long n = kernel_poincare(w2_rods.mu, w2_rods.lambda, phi0, w->psi0[e][j], W2_CROSS, tol,
+			                         1e4, w->kern[e][j]);
+			if (n < 0) {
+				fprintf(stderr, "W2: the kernel missed a crossing (E = %g)\n", w2_E[e]);
+				exit(1);
+			}
+			kev += n;
+		}
+	return kev;
+}
+
 static void w2(const options *o)
 {
 	static w2_data w;
@@ -290,9 +346,13 @@ static void w2(const options *o)
 			w.psi0[e][j] = pm * (-1.0 + (2.0 * j + 1.0) / W2_ORBITS);
 	}
 	const dps_tol tol = {o->tol, o->tol};
-	double best = INFINITY, sum = 0, bestcpu = INFINITY;
-	long evals = 0;
+	double best = INFINITY, sum = 0, bestcpu = INFINITY, kbest = INFINITY, kbestcpu = INFINITY;
+	long evals = 0, kev = 0;
 	for (int rep = 0; rep < o->reps; rep++) {
+		double k0 = now(), kc0 = cpu();
+		kev = w2_kernel(&w, o->tol);
+		kbest = fmin(kbest, now() - k0);
+		kbestcpu = fmin(kbestcpu, cpu() - kc0);
 		long ev = 0;
 		double t0 = now(), c0 = cpu();
 		for (int e = 0; e < W2_E; e++) {
@@ -326,6 +386,10 @@ static void w2(const options *o)
 	       integ_name(o->integ), o->tol, o->threads);
 	printf("  wall %.1f ms (best of %d; mean %.1f ms; CPU %.1f ms), %.0f points/s, %ld RHS evaluations (%.0f per point)\n",
 	       1e3 * best, o->reps, 1e3 * sum / o->reps, 1e3 * bestcpu, 6400 / best, evals, evals / 6400.0);
+	printf("  kernel (DOP853, one thread): wall %.1f ms (best of %d; CPU %.1f ms), %ld RHS evaluations (%.0f per"
+	       " point);\n  dps/kernel per crossing = %.2f (CPU), %.2f (wall), RHS calls %.2f\n", 1e3 * kbest,
+	       o->reps, 1e3 * kbestcpu, kev, kev / 6400.0, bestcpu / kbestcpu, best / kbest,
+	       (double)evals / kev);
 	if (!o->ref)
 		return;
 	double t0 = now();
@@ -340,6 +404,7 @@ static void w2(const options *o)
 				rk = fmax(rk, fmax(pt_err(w.refA[e][j][k], w.rk4[e][j][k]),
 				                   fabs(w.refA[e][j][k][0] - w.rk4[e][j][k][0])));
 	printf("  reference A vs long-double RK4 (h = 5e-4), first 3 crossings of all 32 orbits: %.1e\n", rk);
+	double kerr = 0, derr = 0;  /* the kernel's and dps's, where a reference exists */
 	for (int e = 0; e < W2_E; e++) {
 		/* per crossing: every point against L.  From rest: each orbit over
 		 * the crossings where A and B (two methods at 1e-15) agree to 1e-9,
@@ -363,6 +428,9 @@ static void w2(const options *o)
 			for (int k = 0; k < n; k++) {
 				oe = fmax(oe, pt_err(w.run[e][j][k], w.refA[e][j][k]));
 				ot = fmax(ot, fabs(w.run[e][j][k][0] - w.refA[e][j][k][0]));
+				kerr = fmax(kerr, fmax(pt_err(w.kern[e][j][k], w.refA[e][j][k]),
+				                       fabs(w.kern[e][j][k][0] - w.refA[e][j][k][0])));
+				derr = fmax(derr, fmax(oe, ot));
 			}
 			if (o->verbose) {
 				double e50 = pt_err(w.run[e][j][49], w.refA[e][j][49]);
@@ -388,6 +456,7 @@ static void w2(const options *o)
 		       w2_E[e], missing ? ", SOME NOT FOUND" : "", loc, loct, nfull, full, fullt,
 		       W2_ORBITS - nfull, nmin, chaos);
 	}
+	printf("  from rest (vs A, where A and B agree), all orbits: dps %.1e, the kernel %.1e\n", derr, kerr);
 }
 
 int main(int argc, char **argv)
