@@ -125,6 +125,51 @@ AC_MSG_CHECKING([where the bash completion goes])
 AC_MSG_RESULT([$bashcompletiondir])
 AC_SUBST([bashcompletiondir])
 
+dnl ---------------------------------------------------------------------------
+dnl MPI (issue 17), off by default: --with-mpi builds the backend of processes
+dnl of the parallel map (src/core/parallel_mpi.c).  The flags: MPI_CFLAGS and
+dnl MPI_LIBS when given, else what the wrapper $MPICC (default mpicc) says it
+dnl adds (Open MPI's --showme, MPICH's -compile-info/-link-info), else
+dnl pkg-config's mpi-c.
+dnl ---------------------------------------------------------------------------
+AC_ARG_WITH([mpi],
+  [AS_HELP_STRING([--with-mpi], [deal the cells of atlas, poincare, fscan and lyapunov out to MPI processes (Debian: libopenmpi-dev openmpi-bin)])],
+  [], [with_mpi=no])
+AC_ARG_VAR([MPICC], [the MPI compiler wrapper whose flags --with-mpi uses (default mpicc)])
+AC_ARG_VAR([MPI_CFLAGS], [preprocessor flags for mpi.h (--with-mpi)])
+AC_ARG_VAR([MPI_LIBS], [linker flags for the MPI library (--with-mpi)])
+AS_IF([test "x$with_mpi" != xno], [
+  AS_IF([test -z "$MPI_CFLAGS$MPI_LIBS"], [
+    AC_PATH_PROG([dps_mpicc], [${MPICC:-mpicc}])
+    AS_IF([test -n "$dps_mpicc"], [
+      MPI_CFLAGS=`$dps_mpicc --showme:compile 2>/dev/null || $dps_mpicc -compile-info 2>/dev/null | sed 's/^[[^ ]]* //'`
+      MPI_LIBS=`$dps_mpicc --showme:link 2>/dev/null || $dps_mpicc -link-info 2>/dev/null | sed 's/^[[^ ]]* //'`])
+    AS_IF([test -z "$MPI_LIBS" && test -n "$PKG_CONFIG" && $PKG_CONFIG --exists mpi-c], [
+      MPI_CFLAGS=`$PKG_CONFIG --cflags mpi-c`
+      MPI_LIBS=`$PKG_CONFIG --libs mpi-c`])])
+  dps_save_CPPFLAGS=$CPPFLAGS
+  dps_save_LIBS=$LIBS
+  CPPFLAGS="$CPPFLAGS $MPI_CFLAGS"
+  LIBS="$MPI_LIBS $LIBS"
+  AC_CHECK_HEADER([mpi.h], [],
+    [AC_MSG_ERROR([--with-mpi: mpi.h not found (Debian: apt-get install libopenmpi-dev openmpi-bin, or ./bootstrap --with-mpi; else set MPICC or MPI_CFLAGS and MPI_LIBS)])])
+  AC_MSG_CHECKING([whether a program calling MPI_Init links])
+  AC_LINK_IFELSE([AC_LANG_PROGRAM([[#include <mpi.h>]], [[return MPI_Init(0, 0);]])],
+    [AC_MSG_RESULT([yes])],
+    [AC_MSG_RESULT([no])
+     AC_MSG_ERROR([--with-mpi: cannot link with MPI (MPI_LIBS='$MPI_LIBS'; Debian: apt-get install libopenmpi-dev)])])
+  CPPFLAGS=$dps_save_CPPFLAGS
+  LIBS=$dps_save_LIBS
+  AC_DEFINE([DPS_MPI], [1], [Define to 1 for the MPI backend of the parallel map.])
+  AC_PATH_PROG([DPS_MPIRUN], [mpirun])
+  AS_IF([test -z "$DPS_MPIRUN"],
+    [AC_MSG_WARN([--with-mpi: no mpirun, the MPI tests will skip (Debian: apt-get install openmpi-bin)])])],
+  [MPI_CFLAGS= MPI_LIBS= DPS_MPIRUN=])
+AM_CONDITIONAL([DPS_MPI], [test "x$with_mpi" != xno])
+AC_SUBST([MPI_CFLAGS])
+AC_SUBST([MPI_LIBS])
+AC_SUBST([DPS_MPIRUN])
+
 AC_PATH_PROG([TMUX], [tmux])
 AC_PATH_PROG([VALGRIND], [valgrind])
 

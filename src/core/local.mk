@@ -16,8 +16,15 @@ src_core_libdpscore_a_SOURCES = \
 	src/core/fscan.c \
 	src/core/nnm.c \
 	src/core/poincare.c \
-	src/core/parallel.c src/core/parallel.h
-CORE_LIBS = src/core/libdpscore.a $(SUNDIALS_LIBS) $(LIBS)
+	src/core/parallel.c src/core/parallel.h src/core/procs.h
+# the processes of a run: MPI's ranks (configure --with-mpi), or one
+if DPS_MPI
+src_core_libdpscore_a_SOURCES += src/core/parallel_mpi.c src/core/parallel_mpi.h
+else
+src_core_libdpscore_a_SOURCES += src/core/procs_one.c
+endif
+AM_CPPFLAGS += $(MPI_CFLAGS)
+CORE_LIBS = src/core/libdpscore.a $(SUNDIALS_LIBS) $(MPI_LIBS) $(LIBS)
 # The approximations (Lindstedt-Poincare, harmonic balance) list themselves here.
 include $(srcdir)/src/core/approx.mk
 include $(srcdir)/src/core/beyond.mk

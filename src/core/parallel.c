@@ -1,10 +1,10 @@
-/* parallel.c: the parallel map (parallel.h) over pthreads.  The queue is a
- * counter under a mutex, so items are taken in order and the first
- * failure stops the handing out with every earlier item done.  Each worker
- * appends its items' rows to a table of its own; as a worker takes its
- * items in increasing order, item i's block is the next unread one of the
- * worker that ran it, and the gathering needs only that worker and the
- * block's length per item. */
+/* parallel.c: the parallel map (parallel.h) over pthreads, and over the
+ * processes of an MPI run (parallel_mpi.h) when there are several.  The
+ * queue is a counter under a mutex, so items are taken in order and the
+ * first failure stops the handing out with every earlier item done.  Each
+ * worker appends its items' rows to a table of its own, and the rows that
+ * other ranks send to one more; per item the gathering needs the table,
+ * the block's first row and its length. */
 #include <math.h>
 #include <pthread.h>
 #include <stdint.h>
@@ -12,8 +12,17 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "config.h"
 #include "core/control.h"
 #include "core/parallel.h"
+#include "core/procs.h"
+#ifdef DPS_MPI
+#include "core/parallel_mpi.h"
+#endif
+
+/* Inside an item (of this thread): a map it calls runs on its threads,
+ * in this process alone. */
+static _Thread_local int in_item;
 
 int dps_threads_of(const dps_control *ctl)
 {
@@ -33,9 +42,13 @@ typedef struct {
 	int stop;               /* an item failed: hand out no more */
 	size_t partial;         /* the steps told by the items running now (job->steps > 0) */
 	size_t reported;        /* the last count given to ctl->progress */
-	unsigned char *worker;  /* per item: the worker that ran it ... */
-	uint32_t *count;        /* ... and the rows it appended */
+	unsigned char *src;     /* per item: the worker that ran it (nthreads: another rank) ... */
+	size_t *first;          /* ... the first row of its block in that worker's table ... */
+	uint32_t *count;        /* ... and the rows in it */
 	double *info;           /* per item: ninfo numbers */
+	int nthreads;
+	dps_table *remote;      /* the rows other ranks sent, in the order they came */
+	long remote_evals;      /* the RHS evaluations other ranks spent */
 } queue;
 
 typedef struct {
@@ -90,7 +103,8 @@ static dps_status run_item(worker *wk, size_t i, dps_control *wctl)
 {
 	const dps_rows_job *job = wk->q->job;
 	double *info = wk->q->info ? wk->q->info + i * job->ninfo : NULL;
-	wk->q->worker[i] = (unsigned char)wk->w;
+	wk->q->src[i] = (unsigned char)wk->w;
+	wk->q->first[i] = wk->rows->nrows;
 	wk->q->count[i] = 0;
 	for (size_t k = 0; info && k < job->ninfo; k++)
 		info[k] = NAN;
@@ -100,10 +114,39 @@ static dps_status run_item(worker *wk, size_t i, dps_control *wctl)
 			return st;
 		wk->have_state = 1;
 	}
-	const size_t before = wk->rows->nrows;
+	in_item = 1;
 	dps_status st = job->item(wk->q->ud, wk->state, i, wk->rows, info, wctl);
-	wk->q->count[i] = (uint32_t)(wk->rows->nrows - before);
+	in_item = 0;
+	wk->q->count[i] = (uint32_t)(wk->rows->nrows - wk->q->first[i]);
 	return st;
+}
+
+/* Item i done with status st (its control wctl): counted, told to the
+ * done hook, a failure recorded.  Under q->mu.  Its status after the
+ * hook. */
+static dps_status finish(queue *q, size_t i, dps_status st, const dps_control *wctl, const double *rows)
+{
+	q->done++;
+	if (st == DPS_OK && q->job->done && q->job->done(q->job->done_ud, i, rows, q->count[i]))
+		st = DPS_EINTERRUPTED;
+	if (st != DPS_OK) {
+		q->stop = 1;
+		if (i < q->fail) {
+			q->fail = i;
+			q->fail_st = st;
+			q->fail_ctl = *wctl;
+		}
+	}
+	return st;
+}
+
+/* The next item to hand out, n when no more. */
+static size_t take(queue *q)
+{
+	pthread_mutex_lock(&q->mu);
+	size_t i = q->stop ? q->job->n : q->next++;
+	pthread_mutex_unlock(&q->mu);
+	return i;
 }
 
 static void *queue_work(void *arg)
@@ -112,9 +155,7 @@ static void *queue_work(void *arg)
 	queue *q = wk->q;
 	const size_t n = q->job->n;
 	for (;;) {
-		pthread_mutex_lock(&q->mu);
-		size_t i = q->stop ? n : q->next++;
-		pthread_mutex_unlock(&q->mu);
+		size_t i = take(q);
 		if (i >= n)
 			break;
 		dps_control wctl = {.interrupt = q->ctl ? q->ctl->interrupt : NULL,
@@ -123,25 +164,13 @@ static void *queue_work(void *arg)
 			wctl.progress = item_progress;
 			wctl.ud = wk;
 		}
-		const size_t before = wk->rows->nrows;
 		dps_status st = run_item(wk, i, &wctl);
 		wk->evals += wctl.rhs_evals;
 		pthread_mutex_lock(&q->mu);
-		q->done++;
 		q->partial -= wk->partial;
 		wk->partial = 0;
+		st = finish(q, i, st, &wctl, wk->rows->data + q->first[i] * q->job->ncols);
 		size_t done = steps_done(q);
-		if (st == DPS_OK && q->job->done
-		    && q->job->done(q->job->done_ud, i, wk->rows->data + before * q->job->ncols, q->count[i]))
-			st = DPS_EINTERRUPTED;
-		if (st != DPS_OK) {
-			q->stop = 1;
-			if (i < q->fail) {
-				q->fail = i;
-				q->fail_st = st;
-				q->fail_ctl = wctl;
-			}
-		}
 		pthread_mutex_unlock(&q->mu);
 		if (st == DPS_OK)
 			report(q, wk, done);
@@ -151,24 +180,88 @@ static void *queue_work(void *arg)
 	return NULL;
 }
 
-/* The blocks of items 0 .. items - 1 in item order, each from its
- * worker's next unread rows. */
+/* The blocks of items 0 .. items - 1 in item order, each from where its
+ * worker, or the rank that sent it, left it. */
 static dps_table *gather(const queue *q, const worker *wk, size_t items)
 {
 	const dps_rows_job *job = q->job;
 	dps_table *t = dps_table_new(job->ncols, job->names);
-	size_t cursor[DPS_THREADS_MAX] = {0};
 	for (size_t i = 0; t && i < items; i++) {
-		const int w = q->worker[i];
+		const dps_table *from = q->src[i] == q->nthreads ? q->remote : wk[q->src[i]].rows;
 		for (uint32_t r = 0; r < q->count[i]; r++)
-			if (dps_table_add_row(t, wk[w].rows->data + (cursor[w] + r) * job->ncols) != 0) {
+			if (dps_table_add_row(t, from->data + (q->first[i] + r) * job->ncols) != 0) {
 				dps_table_free(t);
 				return NULL;
 			}
-		cursor[w] += q->count[i];
 	}
 	return t;
 }
+
+#ifdef DPS_MPI
+/* parallel_mpi.h's give: item i from another rank, its block appended to
+ * q->remote. */
+static void remote_give(void *ud, size_t i, dps_status st, const dps_control *wctl, const double *rows,
+                        size_t nrows, const double *info)
+{
+	queue *q = ud;
+	const dps_rows_job *job = q->job;
+	pthread_mutex_lock(&q->mu);
+	q->src[i] = (unsigned char)q->nthreads;
+	q->first[i] = q->remote->nrows;
+	for (size_t r = 0; r < nrows; r++)
+		if (dps_table_add_row(q->remote, rows + r * job->ncols) != 0) {
+			st = DPS_ENOMEM;
+			break;
+		}
+	q->count[i] = (uint32_t)(q->remote->nrows - q->first[i]);
+	for (size_t k = 0; q->info && k < job->ninfo; k++)
+		q->info[i * job->ninfo + k] = info ? info[k] : NAN;
+	q->remote_evals += wctl->rhs_evals;
+	finish(q, i, st, wctl, q->remote->data + q->first[i] * job->ncols);
+	pthread_mutex_unlock(&q->mu);
+}
+
+static size_t remote_take(void *ud)
+{
+	return take(ud);
+}
+
+static void *serve(void *srv)
+{
+	dps_procs_serve(srv);
+	return NULL;
+}
+
+/* A rank > 0: its share of the items, then rank 0's result. */
+static dps_status other_rank(const dps_rows_job *job, const void *ud, dps_control *ctl, dps_table **out,
+                             double **info, size_t *first_fail)
+{
+	in_item = 1;   /* a map inside an item stays in this process */
+	dps_procs_work(job, ud, ctl);
+	in_item = 0;
+	dps_procs_result r;
+	const int bad = dps_procs_share_result(&r, out, info, job);
+	*first_fail = r.fail;
+	if (ctl) {
+		ctl->rhs_evals += r.evals;
+		if (r.fail < job->n) {
+			ctl->t_reached = r.t_reached;
+			if (r.note[0])
+				dps_note_add(ctl, "%s", r.note);
+		}
+	}
+	if (bad) {
+		dps_table_free(*out);
+		*out = NULL;
+		if (info) {
+			free(*info);
+			*info = NULL;
+		}
+		return DPS_ENOMEM;
+	}
+	return r.st;
+}
+#endif
 
 dps_status dps_parallel_rows(const dps_rows_job *job, const void *ud, dps_control *ctl,
                              dps_table **out, double **info, size_t *first_fail)
@@ -178,22 +271,42 @@ dps_status dps_parallel_rows(const dps_rows_job *job, const void *ud, dps_contro
 	if (info)
 		*info = NULL;
 	*first_fail = n;
+	/* several processes: one thread each computes (one rank a core) */
+	const int procs = !in_item && dps_procs_size() > 1;
+#ifdef DPS_MPI
+	if (procs && dps_procs_rank() > 0)
+		return other_rank(job, ud, ctl, out, info, first_fail);
+#endif
 	queue q = {.job = job, .ud = ud, .ctl = ctl, .fail = n, .fail_st = DPS_OK};
-	q.worker = malloc(n ? n : 1);
+	q.src = malloc(n ? n : 1);
+	q.first = malloc((n ? n : 1) * sizeof *q.first);
 	q.count = malloc((n ? n : 1) * sizeof *q.count);
 	q.info = job->ninfo ? malloc((n ? n : 1) * job->ninfo * sizeof *q.info) : NULL;
-	int threads = dps_threads_of(ctl);
+	q.remote = procs ? dps_table_new(job->ncols, job->names) : NULL;
+	int threads = procs ? 1 : dps_threads_of(ctl);
 	if ((size_t)threads > n)
 		threads = n ? (int)n : 1;
+	q.nthreads = threads;
 	worker wk[DPS_THREADS_MAX];
-	int ok = q.worker && q.count && (!job->ninfo || q.info);
+	int ok = q.src && q.first && q.count && (!job->ninfo || q.info) && (!procs || q.remote);
 	for (int w = 0; w < threads; w++) {
 		wk[w] = (worker){.q = &q, .w = w, .rows = dps_table_new(job->ncols, job->names)};
 		ok = ok && wk[w].rows;
 	}
 	dps_status st = DPS_ENOMEM;
+	pthread_mutex_init(&q.mu, NULL);
+	q.stop = !ok;   /* the other ranks are told there is nothing */
+#ifdef DPS_MPI
+	dps_procs_server srv = {.job = job, .q = &q, .take = remote_take, .give = remote_give};
+	pthread_t server;
+	int served = 0;
+	if (procs) {
+		served = pthread_create(&server, NULL, serve, &srv) == 0;
+		if (!served)
+			dps_procs_serve(&srv);   /* no thread for it: the other ranks take every item */
+	}
+#endif
 	if (ok) {
-		pthread_mutex_init(&q.mu, NULL);
 		pthread_t th[DPS_THREADS_MAX];
 		int started = 1;
 		for (int w = 1; w < threads; w++, started++)
@@ -202,10 +315,17 @@ dps_status dps_parallel_rows(const dps_rows_job *job, const void *ud, dps_contro
 		queue_work(&wk[0]);
 		for (int w = 1; w < started; w++)
 			pthread_join(th[w], NULL);
-		pthread_mutex_destroy(&q.mu);
+#ifdef DPS_MPI
+		if (served)
+			pthread_join(server, NULL);
+		q.remote_evals += srv.evals;
+#endif
+		long evals = q.remote_evals;
 		for (int w = 0; w < started; w++)
-			if (ctl)
-				ctl->rhs_evals += wk[w].evals + wk[w].acc.rhs_evals;
+			evals += wk[w].evals + wk[w].acc.rhs_evals;
+		if (ctl)
+			ctl->rhs_evals += evals;
+		q.remote_evals = evals;
 		st = q.fail_st;
 		if (ctl && q.fail < n) {
 			ctl->t_reached = q.fail_ctl.t_reached;
@@ -217,16 +337,33 @@ dps_status dps_parallel_rows(const dps_rows_job *job, const void *ud, dps_contro
 			ctl->progress(ctl->ud, total, total);
 		*first_fail = q.fail;
 		*out = gather(&q, wk, q.fail < n ? q.fail + 1 : n);
-		if (!*out) {
+		if (!*out)
 			st = DPS_ENOMEM;
-		} else if (info) {
-			*info = q.info;
-			q.info = NULL;
-		}
+	}
+#ifdef DPS_MPI
+	else if (served) {
+		pthread_join(server, NULL);
+	}
+#endif
+	pthread_mutex_destroy(&q.mu);
+#ifdef DPS_MPI
+	if (procs) {
+		dps_procs_result r = {.st = st, .fail = *first_fail, .t_reached = q.fail_ctl.t_reached,
+		                      .evals = q.remote_evals};
+		memcpy(r.note, q.fail_ctl.note, sizeof r.note);
+		if (dps_procs_share_result(&r, out, *out && info ? &q.info : NULL, job) != 0)
+			st = DPS_ENOMEM;
+	}
+#endif
+	if (*out && info) {
+		*info = q.info;
+		q.info = NULL;
 	}
 	for (int w = 0; w < threads; w++)
 		dps_table_free(wk[w].rows);
-	free(q.worker);
+	dps_table_free(q.remote);
+	free(q.src);
+	free(q.first);
 	free(q.count);
 	free(q.info);
 	return st;

@@ -3,8 +3,8 @@
  * cells of a Lyapunov map), each mapped to a block of table rows, the
  * blocks gathered in item order.  Each item is computed alone from a fresh
  * start, so the table is bit for bit the same whatever ran it: any number
- * of threads here, or (issue 17) processes of an MPI backend behind the
- * same call, which is why an item may touch nothing but what it is given:
+ * of threads here, or the processes of the MPI backend behind the same
+ * call (parallel_mpi.h), which is why an item may touch nothing but what it is given:
  * it reads ud (the same in every process of an SPMD run) and its index,
  * keeps its worker's state (an integrator), and writes only its rows, its
  * info numbers and its control. */
@@ -55,7 +55,11 @@ typedef struct {
 } dps_rows_job;
 
 /* Run the job's items on the threads ctl asks for (dps_threads_of), handed
- * out in increasing order, the calling thread one of the workers; after
+ * out in increasing order, the calling thread one of the workers; in a
+ * run of several processes (procs.h), every rank calling it with the same
+ * job, on the ranks instead, one thread each (parallel_mpi.h), and every
+ * rank returns rank 0's result (the done hook and progress on rank 0
+ * alone); inside an item, on this process's threads alone.  After
  * an item fails no further items are handed out, so every item before the
  * first failing one is done.  *out (NULL on DPS_ENOMEM) receives the row
  * blocks of the items up to and including the first failing one (all n

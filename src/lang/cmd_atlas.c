@@ -9,6 +9,7 @@
 #include "config.h"
 #include "core/atlas.h"
 #include "core/continuation.h"
+#include "core/procs.h"
 #include "lang/cmd_shared.h"
 #include "lang/checkpoint.h"
 #include "lang/interp.h"
@@ -220,7 +221,17 @@ static int cmd_atlas(dps_call *c, value *out)
 		         (size_t)n, nmu, mu[0], mu[nmu - 1], nlam, lam[0], lam[nlam - 1],
 		         nmodes == 2 ? "1 and 2" : modes[0] == 1 ? "1" : "2");
 		const uint64_t key = atlas_key(mu, nmu, lam, nlam, modes, nmodes, o.ds, o.maxsteps, &tol, ctl.integrator);
-		if (dps_checkpoint_open(path, key, what, DPS_ATLAS_NCOLS, dps_atlas_columns, &done, &cp, why, sizeof why)) {
+		/* of several processes, rank 0 alone has the file (core/procs.h),
+		 * and every rank its rows */
+		snprintf(why, sizeof why, "process 0 could not open it");
+		const int bad = dps_procs_rank() == 0
+		                && dps_checkpoint_open(path, key, what, DPS_ATLAS_NCOLS, dps_atlas_columns, &done, &cp,
+		                                       why, sizeof why);
+		if (dps_procs_share_table(&done, DPS_ATLAS_NCOLS, dps_atlas_columns) != 0) {
+			call_error(c, -1, "out of memory");
+			goto done;
+		}
+		if (bad || !done) {
 			call_error(c, A_CHECKPOINT, "cannot use the checkpoint '%s': %s", path, why);
 			goto done;
 		}
@@ -308,8 +319,9 @@ const dps_builtin dps_atlas_commands[] = {
 	         "E_stab) the first change of its Floquet stability, mult = +1 or -1 the multiplier the "
 	         "non-trivial pair passes (nnmfolds kinds 4-7), nan when there is none; err the largest "
 	         "err of those events and of the family's rows, and a warning names cells where it is over "
-	         "1e-9, and the cells that failed.  The cells spread over threads (DPS_THREADS); the table "
-	         "does not depend on how many.  checkpoint=\"file\" appends each cell's row to the file as it "
+	         "1e-9, and the cells that failed.  The cells spread over threads (DPS_THREADS), or over the "
+	         "processes of an MPI run (mpirun, with a dps built --with-mpi); the table does not depend "
+	         "on how many.  checkpoint=\"file\" appends each cell's row to the file as it "
 	         "finishes (every number to 17 digits, flushed to the disk); run again with the same arguments "
 	         "(and tolerances), the atlas computes only the cells the file lacks and gives the same table.  "
 	         "The file's first line holds a key of the arguments: a checkpoint of other arguments, or a "

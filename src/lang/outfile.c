@@ -12,10 +12,12 @@
 
 #include "lang/outfile.h"
 
+int dps_outfile_discard;
+
 typedef enum {
 	OUT_REPLACE,    /* a temporary, renamed over target at the end */
 	OUT_STREAM,     /* stdout or stderr, written through their FILE */
-	OUT_IN_PLACE    /* a terminal, device or FIFO, opened as it is */
+	OUT_IN_PLACE    /* a terminal, device or FIFO, opened as it is; /dev/null on ranks > 0 */
 } out_kind;
 
 struct dps_outfile {
@@ -101,6 +103,10 @@ dps_outfile *dps_outfile_open(const char *path, char *why, size_t nwhy)
 	dps_outfile *of = calloc(1, sizeof *of);
 	if (!of)
 		return fail(NULL, ENOMEM, why, nwhy);
+	if (dps_outfile_discard) {
+		of->kind = OUT_IN_PLACE;
+		return (of->f = fopen("/dev/null", "we")) ? of : fail(of, errno, why, nwhy);
+	}
 	struct stat st, lst;
 	int exists = stat(path, &st) == 0;
 	if (!exists && errno != ENOENT)

@@ -10,7 +10,9 @@
  *     /dev/fd/1, or its name) is written through that stream, after what
  *     was printed before and without truncating it (`dps ... >> log`);
  *   - a terminal, a device or a FIFO is written in place, never replaced;
- *   - a directory, and a link to nothing, are refused.
+ *   - a directory, and a link to nothing, are refused;
+ *   - with dps_outfile_discard set, every file is /dev/null (the ranks > 0
+ *     of a run of several processes, core/procs.h: rank 0 writes).
  * A blocked open or write ended by a signal (Ctrl-C on a FIFO nobody reads)
  * fails with EINTR, described as "interrupted". */
 #ifndef DPS_OUTFILE_H
@@ -20,6 +22,8 @@
 #include <stdio.h>
 
 typedef struct dps_outfile dps_outfile;
+
+extern int dps_outfile_discard;
 
 /* Open path under the policy: the writer, or NULL with errno set and why
  * (for messages: "it is a directory", strerror ...) filled. */

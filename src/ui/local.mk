@@ -8,6 +8,7 @@ src_dps_SOURCES = \
 	src/ui/session.c src/ui/session.h \
 	src/ui/progress.c src/ui/progress.h \
 	src/ui/pager.c src/ui/pager.h \
+	src/ui/ranks.c src/ui/ranks.h \
 	$(PLOT_COMMAND_SOURCES)
 # the plot commands and the plot pieces as language values (the fuzz
 # harness builds them too)

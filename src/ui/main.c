@@ -11,6 +11,7 @@
 
 #include "config.h"
 #include "core/dps_core.h"
+#include "core/procs.h"
 #include "lang/escape.h"
 #include "lang/help.h"
 #include "lang/print.h"
@@ -21,6 +22,7 @@
 #include "ui/pager.h"
 #include "ui/plot_table.h"
 #include "ui/progress.h"
+#include "ui/ranks.h"
 #include "ui/repl.h"
 #include "ui/session.h"
 
@@ -204,7 +206,7 @@ static int stdout_close_error(void)
 	return 1;
 }
 
-int main(int argc, char **argv)
+static int run(int argc, char **argv)
 {
 	/* Only the character type follows the user's locale: LC_NUMERIC stays
 	 * "C" so that 0.5 reads and prints the same everywhere. */
@@ -293,9 +295,16 @@ int main(int argc, char **argv)
 		free(evals);
 		return bad ? EXIT_ERROR : EXIT_OK;
 	}
+	if (dps_procs_size() > 1 && ((nevals == 0 && !file) || interactive)) {
+		fprintf(stderr, "dps: error: a run of %d processes (mpirun) runs a script or -e statements, "
+		        "not the REPL or standard input\n", dps_procs_size());
+		dps_interp_free(in);
+		free(evals);
+		return EXIT_USAGE;
+	}
 	in->tsv = tsv;
 	in->warnings = warnings;
-	in->plot_mode = plot;
+	in->plot_mode = dps_procs_rank() > 0 ? PLOT_NONE : plot;   /* rank 0 plots */
 	if (read_environment(in)) {
 		dps_interp_free(in);
 		free(evals);
@@ -338,4 +347,11 @@ int main(int argc, char **argv)
 	dps_sources_collect();
 	free(evals);
 	return rc;
+}
+
+int main(int argc, char **argv)
+{
+	if (ranks_begin(&argc, &argv) != 0)
+		return EXIT_ERROR;
+	return ranks_end(run(argc, argv));
 }
