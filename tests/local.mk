@@ -11,6 +11,7 @@ include $(srcdir)/tests/tui/tui.mk
 include $(srcdir)/tests/paper/paper.mk
 include $(srcdir)/tests/signals/signals.mk
 include $(srcdir)/tests/install/install.mk
+include $(srcdir)/tests/mpi/mpi.mk
 
 # Script tests: each NAME.dps runs through tests/dps-test.sh.
 TEST_EXTENSIONS = .dps .sh
@@ -22,5 +23,6 @@ SH_LOG_COMPILER = $(SHELL)
 AM_TESTS_ENVIRONMENT = DPS='$(abs_top_builddir)/src/dps'; export DPS; \
 	DPS_SRCDIR='$(abs_top_srcdir)'; export DPS_SRCDIR; \
 	DPS_PKGDATADIR='$(pkgdatadir)'; export DPS_PKGDATADIR; unset DPS_PATH; \
-	DPS_SCRIPTS_INSTALLED='$(DPS_SCRIPTS_INSTALLED)'; export DPS_SCRIPTS_INSTALLED;
+	DPS_SCRIPTS_INSTALLED='$(DPS_SCRIPTS_INSTALLED)'; export DPS_SCRIPTS_INSTALLED; \
+	DPS_MPIRUN='$(DPS_MPIRUN)'; export DPS_MPIRUN;
 EXTRA_DIST += tests/dps-test.sh
