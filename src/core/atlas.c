@@ -7,11 +7,12 @@
 #include "core/control.h"
 #include "core/family.h"
 #include "core/integrate.h"
+#include "core/lyapunov.h"
 #include "core/parallel.h"
 
 const char *const dps_atlas_columns[DPS_ATLAS_NCOLS] = {
 	"mu", "lambda", "mode", "omega1", "omega2", "rho", "b", "end", "k", "A1_end", "E_end",
-	"A1_fold", "E_fold", "A1_stab", "E_stab", "mult", "err"};
+	"A1_fold", "E_fold", "A1_stab", "E_stab", "mult", "err", "p", "q", "chaos"};
 
 const char *dps_atlas_end_string(dps_atlas_end e)
 {
@@ -38,6 +39,59 @@ static dps_atlas_end end_of(dps_fam_end why)
 	case DPS_FAM_STEP: return DPS_ATLAS_LOST;
 	default: return DPS_ATLAS_STEPS;   /* DPS_FAM_LIMIT: FOLD_A1 and DONE are shooting's */
 	}
+}
+
+int dps_resonance_near(double rho, double restol, int *p, int *q)
+{
+	if (!(rho > 0) || !(restol >= 0))
+		return 0;
+	for (int order = 2; order <= DPS_RESONANCE_ORDER; order++) {
+		int best = 0;
+		double dist = INFINITY;
+		for (int b = 1; b < order; b++) {
+			const double d = fabs((double)(order - b) / b - rho);
+			/* b grows, so p = order - b falls: a tie keeps the smaller p */
+			if (d <= restol * rho && d <= dist) {
+				best = b;
+				dist = d;
+			}
+		}
+		if (best) {
+			*p = order - best;
+			*q = best;
+			return 1;
+		}
+	}
+	return 0;
+}
+
+/* The chaotic share of the cell's seeds (dps_atlas_opts), from the
+ * Lyapunov map of its rods on this worker's thread; its RHS evaluations
+ * into wctl.  DPS_OK with *share nan when there is nothing to count or
+ * the map fails; only an interruption or memory is passed on. */
+static dps_status chaos_share(const dps_rods *r, const dps_atlas_opts *o, const dps_tol *tol,
+                              dps_control *wctl, double *share)
+{
+	*share = NAN;
+	if (o->nchaos_E == 0)
+		return DPS_OK;
+	dps_control lctl = {.interrupt = wctl->interrupt, .integrator = wctl->integrator, .threads = 1};
+	dps_table *t = NULL;
+	dps_status st = dps_lyapunov(r, o->chaos_E, o->nchaos_E, o->chaos_psi0, o->nchaos_psi0, o->chaos_tend, tol,
+	                             &lctl, &t);
+	wctl->rhs_evals += lctl.rhs_evals;
+	if (st == DPS_OK) {
+		size_t seeds = 0, above = 0;
+		for (size_t i = 0; i < t->nrows; i++) {
+			const double lam = dps_table_get(t, i, 3);
+			seeds += !isnan(lam);
+			above += lam > o->chaos_min;
+		}
+		if (seeds)
+			*share = (double)above / (double)seeds;
+	}
+	dps_table_free(t);
+	return st == DPS_EINTERRUPTED || st == DPS_ENOMEM ? st : DPS_OK;
 }
 
 typedef struct {
@@ -106,6 +160,11 @@ static dps_status atlas_cell(const void *ud, void *state, size_t i, dps_table *r
 	row[DPS_ATLAS_OMEGA2] = lm.omega[1];
 	row[DPS_ATLAS_RHO] = lm.omega[1] / lm.omega[0];
 	row[DPS_ATLAS_B] = lm.ratio[cell->mode - 1];
+	int p, q;
+	if (dps_resonance_near(row[DPS_ATLAS_RHO], j->o->restol, &p, &q)) {
+		row[DPS_ATLAS_P] = p;
+		row[DPS_ATLAS_Q] = q;
+	}
 	const dps_cont_opts co = {.mode = cell->mode, .by = DPS_CONT_STEPS, .Eend = NAN, .ds = j->o->ds,
 	                          .maxsteps = j->o->maxsteps};
 	dps_table *t = NULL, *ev = NULL;
@@ -119,6 +178,8 @@ static dps_status atlas_cell(const void *ud, void *state, size_t i, dps_table *r
 	dps_table_free(ev);
 	if (st == DPS_ESOLVER || st == DPS_EINTEGRATOR)
 		st = DPS_OK;
+	if (st == DPS_OK)
+		st = chaos_share(&r, j->o, j->tol, wctl, &row[DPS_ATLAS_CHAOS]);
 	if (st == DPS_OK && dps_table_add_row(rows, row) != 0)
 		st = DPS_ENOMEM;
 	return st;
@@ -137,7 +198,8 @@ dps_status dps_atlas(const dps_atlas_cell *cells, size_t n, const dps_atlas_opts
 	*out = NULL;
 	dps_control_begin(ctl);
 	if (n == 0 || dps_tol_check(tol) != DPS_OK || !(o->ds > 0 && o->ds <= DPS_CONT_DS_MAX)
-	    || o->maxsteps == 0)
+	    || o->maxsteps == 0 || !(o->restol >= 0)
+	    || (o->nchaos_E && (!o->nchaos_psi0 || !(o->chaos_tend > 0) || !isfinite(o->chaos_tend))))
 		return DPS_EPARAM;
 	for (size_t i = 0; i < n; i++) {
 		const dps_rods r = {cells[i].mu, cells[i].lambda};

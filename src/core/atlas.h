@@ -40,13 +40,33 @@ enum {
 	DPS_ATLAS_A1_FOLD, DPS_ATLAS_E_FOLD,                  /* its first fold in A1 (where nnm stops) */
 	DPS_ATLAS_A1_STAB, DPS_ATLAS_E_STAB, DPS_ATLAS_MULT,  /* first stability change, through +1 or -1 */
 	DPS_ATLAS_ERR,
+	DPS_ATLAS_P, DPS_ATLAS_Q,                             /* the p:q resonance near rho (dps_resonance_near) */
+	DPS_ATLAS_CHAOS,                                      /* the chaotic share of the seeds (dps_atlas_opts) */
 	DPS_ATLAS_NCOLS
 };
 extern const char *const dps_atlas_columns[DPS_ATLAS_NCOLS];
 
+/* The p:q resonances looked for: p, q >= 1, p + q at most this. */
+#define DPS_RESONANCE_ORDER 10
+
+/* The lowest-order p:q near a frequency ratio rho > 0: of the p:q with p,
+ * q >= 1 and p + q <= DPS_RESONANCE_ORDER whose ratio p/q is within
+ * restol * rho of rho, the one of the smallest p + q (so p and q have no
+ * common factor), of two the nearer to rho, of two as near the smaller p.
+ * 1 with *p, *q set, or 0 when there is none. */
+int dps_resonance_near(double rho, double restol, int *p, int *q);
+
 typedef struct {
 	double ds;           /* the follower's first step, as dps_cont_opts */
 	size_t maxsteps;
+	double restol;       /* dps_resonance_near's, for p q; >= 0 */
+	/* The chaos column: the share of the orbits from rest at (chaos_E[i],
+	 * chaos_psi0[j]) that have a phi0 (Eq. 8) whose largest Lyapunov
+	 * exponent over chaos_tend (dps_lyapunov, the same orbits) is above
+	 * chaos_min; nan with nchaos_E = 0, or when no seed has a phi0 */
+	const double *chaos_E, *chaos_psi0;
+	size_t nchaos_E, nchaos_psi0;
+	double chaos_tend, chaos_min;
 	/* May be NULL: each cell's row as it is done, one call at a time, in
 	 * the order the cells finish (parallel.h's done); nonzero stops the
 	 * atlas (DPS_EINTERRUPTED) */
@@ -64,7 +84,9 @@ typedef struct {
  * nan when none); (A1_stab, E_stab) the first change of its Floquet
  * stability (kinds 4-7), mult +1 or -1 the multiplier the non-trivial
  * pair passes (nan when none); err the largest of those events' err
- * (continuation.h) and of the family's row error estimate (row_err).
+ * (continuation.h) and of the family's row error estimate (row_err);
+ * p, q the resonance near rho (nan, nan when none), chaos as the options
+ * say (nan when the Lyapunov map of its rods fails).
  * DPS_EPARAM for a cell with rods out of range or a mode not 1 or 2, or
  * bad options; DPS_ENOMEM past DPS_TABLE_MAX_CELLS; DPS_EINTERRUPTED
  * (with the rows of the cells before the first one stopped) when the

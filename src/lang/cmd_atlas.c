@@ -19,8 +19,11 @@
 #define ATLAS_CELLS_MAX 100000
 /* Cells a warning names before "and N more". */
 #define ATLAS_NAMED 3
+/* The chaos column's seeds when chaos_psi0 is not given: 0.25, 0.5 .. 3. */
+#define ATLAS_CHAOS_SEEDS 12
 
-enum { A_MU, A_LAMBDA, A_MODE, A_CHECKPOINT, A_DS, A_MAXSTEPS };
+enum { A_MU, A_LAMBDA, A_MODE, A_CHECKPOINT, A_DS, A_MAXSTEPS, A_RESTOL, A_CHAOS, A_CHAOS_PSI0, A_CHAOS_TEND,
+       A_CHAOS_MIN };
 
 /* List argument i as rods: each in [DPS_RODS_MIN, DPS_RODS_MAX], none
  * twice (a cell is named by its values).  The array, or NULL after an error. */
@@ -73,12 +76,15 @@ static int modes_of(dps_call *c, int modes[2], size_t *n)
 }
 
 /* Everything a cell's row depends on, hashed: the grid in order, the
- * follower's options, the tolerances, the integrator and the version (a
- * new dps may compute otherwise).  Not the threads: they change nothing. */
+ * follower's, the resonances' and the chaos column's options, the
+ * tolerances, the integrator and the version (a new dps may compute
+ * otherwise).  Not the threads: they change nothing. */
 static uint64_t atlas_key(const double *mu, size_t nmu, const double *lam, size_t nlam,
-                          const int *modes, size_t nmodes, double ds, size_t maxsteps, const dps_tol *tol,
+                          const int *modes, size_t nmodes, const dps_atlas_opts *o, const dps_tol *tol,
                           int integrator)
 {
+	const double ds = o->ds;
+	const size_t maxsteps = o->maxsteps;
 	uint64_t h = dps_hash(DPS_HASH_START, "atlas " PACKAGE_VERSION, sizeof "atlas " PACKAGE_VERSION);
 	const double sizes[3] = {(double)nmu, (double)nlam, (double)nmodes};
 	const double opts[5] = {ds, (double)maxsteps, tol->rtol, tol->atol, integrator};
@@ -86,7 +92,54 @@ static uint64_t atlas_key(const double *mu, size_t nmu, const double *lam, size_
 	h = dps_hash(h, mu, nmu * sizeof *mu);
 	h = dps_hash(h, lam, nlam * sizeof *lam);
 	h = dps_hash(h, modes, nmodes * sizeof *modes);
-	return dps_hash(h, opts, sizeof opts);
+	h = dps_hash(h, opts, sizeof opts);
+	const double chaos[5] = {o->restol, (double)o->nchaos_E, (double)o->nchaos_psi0, o->chaos_tend, o->chaos_min};
+	h = dps_hash(h, chaos, sizeof chaos);
+	h = dps_hash(h, o->chaos_E, o->nchaos_E * sizeof *o->chaos_E);
+	return dps_hash(h, o->chaos_psi0, o->nchaos_psi0 * sizeof *o->chaos_psi0);
+}
+
+/* The chaos column's arguments into o (chaos_E, chaos_psi0 malloc'd,
+ * NULL without chaos=).  0, or -1 after a located error. */
+static int chaos_args(dps_call *c, dps_atlas_opts *o)
+{
+	o->restol = call_num(c, A_RESTOL);
+	if (!(o->restol >= 0 && o->restol < 1))
+		return call_error(c, A_RESTOL, "restol must be in [0, 1) (it is %g)", o->restol);
+	o->chaos_tend = call_num(c, A_CHAOS_TEND);
+	o->chaos_min = call_num(c, A_CHAOS_MIN);
+	if (!c->given[A_CHAOS])
+		return 0;
+	if (!(o->chaos_tend > 0) || !isfinite(o->chaos_tend))
+		return call_error(c, A_CHAOS_TEND, "chaos_tend must be > 0 (it is %g)", o->chaos_tend);
+	if (!isfinite(o->chaos_min))
+		return call_error(c, A_CHAOS_MIN, "chaos_min must be a number (it is %g)", o->chaos_min);
+	double *E = analysis_doubles(c, A_CHAOS, &o->nchaos_E);
+	if (!E)
+		return -1;
+	if (o->nchaos_E == 0) {
+		free(E);
+		return call_error(c, A_CHAOS, "chaos needs at least one energy");
+	}
+	o->chaos_E = E;
+	if (!c->given[A_CHAOS_PSI0]) {
+		double *psi0 = malloc(ATLAS_CHAOS_SEEDS * sizeof *psi0);
+		if (!psi0)
+			return call_error(c, -1, "out of memory");
+		for (size_t k = 0; k < ATLAS_CHAOS_SEEDS; k++)
+			psi0[k] = 0.25 * (double)(k + 1);
+		o->chaos_psi0 = psi0;
+		o->nchaos_psi0 = ATLAS_CHAOS_SEEDS;
+	} else if (analysis_angles(c, A_CHAOS_PSI0)
+	           || !(o->chaos_psi0 = analysis_doubles(c, A_CHAOS_PSI0, &o->nchaos_psi0))) {
+		return -1;
+	} else if (o->nchaos_psi0 == 0) {
+		return call_error(c, A_CHAOS_PSI0, "chaos_psi0 needs at least one value");
+	}
+	if ((double)o->nchaos_E * (double)o->nchaos_psi0 * o->chaos_tend > ANALYSIS_LYAP_WORK_MAX)
+		return call_error(c, A_CHAOS_TEND, "%zu x %zu orbits a cell to chaos_tend = %g is more than the limit "
+		                  "of %.0f time units", o->nchaos_E, o->nchaos_psi0, o->chaos_tend, ANALYSIS_LYAP_WORK_MAX);
+	return 0;
 }
 
 /* The index of x in v[0..n), or n. */
@@ -184,9 +237,16 @@ static int cmd_atlas(dps_call *c, value *out)
 	size_t nmu = 0, nlam = 0, nmodes = 0;
 	if (analysis_tol(c, &tol) || modes_of(c, modes, &nmodes) || analysis_cont_steps(c, A_DS, &o.ds, &o.maxsteps))
 		return -1;
+	if (chaos_args(c, &o)) {
+		free((double *)o.chaos_E);
+		free((double *)o.chaos_psi0);
+		return -1;
+	}
 	double *mu = rods_list(c, A_MU, &nmu), *lam = mu ? rods_list(c, A_LAMBDA, &nlam) : NULL;
 	if (!lam) {
 		free(mu);
+		free((double *)o.chaos_E);
+		free((double *)o.chaos_psi0);
 		return -1;
 	}
 	const double n = (double)nmu * (double)nlam * (double)nmodes;
@@ -220,7 +280,7 @@ static int cmd_atlas(dps_call *c, value *out)
 		snprintf(what, sizeof what, "atlas of %zu cells, mu %zu values in [%g, %g], lambda %zu in [%g, %g], mode %s",
 		         (size_t)n, nmu, mu[0], mu[nmu - 1], nlam, lam[0], lam[nlam - 1],
 		         nmodes == 2 ? "1 and 2" : modes[0] == 1 ? "1" : "2");
-		const uint64_t key = atlas_key(mu, nmu, lam, nlam, modes, nmodes, o.ds, o.maxsteps, &tol, ctl.integrator);
+		const uint64_t key = atlas_key(mu, nmu, lam, nlam, modes, nmodes, &o, &tol, ctl.integrator);
 		/* of several processes, rank 0 alone has the file (core/procs.h),
 		 * and every rank its rows */
 		snprintf(why, sizeof why, "process 0 could not open it");
@@ -241,11 +301,13 @@ static int cmd_atlas(dps_call *c, value *out)
 	/* the cells to compute, each charged as nnmfolds is */
 	size_t ntodo = 0;
 	double tau = 0;
+	const double chaos_tau = 2.0 * (double)o.nchaos_E * (double)o.nchaos_psi0 * o.chaos_tend;   /* as lyapunov */
 	for (size_t cell = 0; cell < (size_t)n; cell++)
 		if (at[cell] == SIZE_MAX) {
 			cells[ntodo] = cells[cell];
 			todo[ntodo++] = cell;
-			tau += 10.0 * (double)o.maxsteps * dps_tau_max(&(dps_rods){cells[cell].mu, cells[cell].lambda});
+			tau += 10.0 * (double)o.maxsteps * dps_tau_max(&(dps_rods){cells[cell].mu, cells[cell].lambda})
+			       + chaos_tau;
 		}
 	if (analysis_work(c, tau, (5.0 * (double)o.maxsteps + DPS_ATLAS_NCOLS) * (double)ntodo))
 		goto done;
@@ -283,6 +345,8 @@ done:
 		dps_checkpoint_close(cp, why, sizeof why);   /* the error said is the first */
 	free(mu);
 	free(lam);
+	free((double *)o.chaos_E);
+	free((double *)o.chaos_psi0);
 	free(cells);
 	free(at);
 	free(todo);
@@ -301,12 +365,23 @@ static const dps_param p_atlas[] = {
 	[A_DS] = {.name = "ds", .type = P_NUM, .def = "0.02", .help = "first arclength step, at most 0.1"},
 	[A_MAXSTEPS] = {.name = "maxsteps", .type = P_INT, .def = "2000",
 	                .help = "bound on the continuation steps of each family"},
+	[A_RESTOL] = {.name = "restol", .type = P_NUM, .def = "0.02",
+	              .help = "p:q is near rho when |p/q - rho| <= restol rho; in [0, 1)"},
+	[A_CHAOS] = {.name = "chaos", .type = P_NUMLIST, .def = "none",
+	             .help = "energies of the chaos column's seeds (Eq. 8); none: chaos is nan"},
+	[A_CHAOS_PSI0] = {.name = "chaos_psi0", .type = P_NUMLIST, .def = "0.25:0.25:3",
+	                  .help = "psi(0) of the seeds, rad, |psi0| <= 1000, at rest"},
+	[A_CHAOS_TEND] = {.name = "chaos_tend", .type = P_NUM, .def = "100",
+	                  .help = "time of each seed's orbit, as lyapunov's tend"},
+	[A_CHAOS_MIN] = {.name = "chaos_min", .type = P_NUM, .def = "0.05",
+	                 .help = "a seed is chaotic when its lambda_max is above this"},
 };
 
 const dps_builtin dps_atlas_commands[] = {
 	{.name = "atlas", .is_command = 1, DPS_PARAMS(p_atlas), .fn = cmd_atlas,
 	 .summary = "how the NNM families end and lose stability over a grid of (mu, lambda)",
-	 .columns = "mu lambda mode omega1 omega2 rho b end k A1_end E_end A1_fold E_fold A1_stab E_stab mult err",
+	 .columns = "mu lambda mode omega1 omega2 rho b end k A1_end E_end A1_fold E_fold A1_stab E_stab mult err p q "
+	            "chaos",
 	 .equations = "Eqs. (11)-(12), (15)-(16)",
 	 .help = "For each cell (mu outer, then lambda, then mode) one row: omega1, omega2 of Eq. (15), "
 	         "rho = omega2/omega1, b = A2/A1 of the mode (Eq. 16); the family followed as by nnmcont and "
@@ -319,7 +394,12 @@ const dps_builtin dps_atlas_commands[] = {
 	         "E_stab) the first change of its Floquet stability, mult = +1 or -1 the multiplier the "
 	         "non-trivial pair passes (nnmfolds kinds 4-7), nan when there is none; err the largest "
 	         "err of those events and of the family's rows, and a warning names cells where it is over "
-	         "1e-9, and the cells that failed.  The cells spread over threads (DPS_THREADS), or over the "
+	         "1e-9, and the cells that failed.  p:q is the lowest-order resonance near the linear ratio "
+	         "rho: of p, q >= 1 with p + q <= 10 and |p/q - rho| <= restol rho, the smallest p + q (of "
+	         "two, the nearer; nan nan when none).  With chaos=[E1, E2, ...], chaos is the share of the "
+	         "seeds at rest at (E, psi0), each E and each chaos_psi0, that have a phi0 (Eq. 8) and whose "
+	         "largest Lyapunov exponent (as lyapunov, with tend = chaos_tend) is above chaos_min (nan when "
+	         "none has a phi0); without, nan.  The cells spread over threads (DPS_THREADS), or over the "
 	         "processes of an MPI run (mpirun, with a dps built --with-mpi); the table does not depend "
 	         "on how many.  checkpoint=\"file\" appends each cell's row to the file as it "
 	         "finishes (every number to 17 digits, flushed to the disk); run again with the same arguments "

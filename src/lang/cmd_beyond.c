@@ -15,9 +15,6 @@
 
 /* Amplitudes inside (-pi, pi), as for nnm (Sect. 2.2). */
 #define AMPLITUDE_LIMIT DPS_PI
-/* lyapunov: the grid times tend, in time units integrated (about 0.15 ms
- * each with the default tolerances: 1e6 is a few minutes, interruptible). */
-#define LYAP_WORK_MAX 1e6
 
 
 static int cmd_floquet(dps_call *c, value *out)
@@ -271,9 +268,9 @@ static int cmd_lyapunov(dps_call *c, value *out)
 	if (!(tend > 0))
 		return call_error(c, 2, "tend must be > 0 (it is %g)", tend);
 	dps_list *le = call_list(c, 0), *lp = call_list(c, 1);
-	if ((double)le->n * (double)lp->n * tend > LYAP_WORK_MAX)
+	if ((double)le->n * (double)lp->n * tend > ANALYSIS_LYAP_WORK_MAX)
 		return call_error(c, 2, "%zu x %zu orbits to tend = %g is more than the limit of %.0f time units",
-		                  le->n, lp->n, tend, LYAP_WORK_MAX);
+		                  le->n, lp->n, tend, ANALYSIS_LYAP_WORK_MAX);
 	if (analysis_work(c, 2.0 * (double)le->n * (double)lp->n * tend, 5.0 * (double)le->n * (double)lp->n))
 		return -1;
 	size_t nE, np;

@@ -42,6 +42,10 @@ int analysis_energy_end(dps_call *c, int i, const dps_rods *r, double *Eend);
  * ANALYSIS_CONT_STEPS_MAX.  0, or -1 after a located error. */
 #define ANALYSIS_CONT_STEPS_MAX 100000
 int analysis_cont_steps(dps_call *c, int i, double *ds, size_t *maxsteps);
+/* A Lyapunov map (lyapunov, atlas's chaos=): the grid times tend, in time
+ * units integrated (about 0.15 ms each with the default tolerances: 1e6
+ * is a few minutes, interruptible). */
+#define ANALYSIS_LYAP_WORK_MAX 1e6
 /* List argument i (numbers, checked) as a malloc'd array; NULL after an error. */
 double *analysis_doubles(dps_call *c, int i, size_t *n);
 /* Argument i is mode 1 (NNM1, in phase) or 2 (NNM2, out of phase). */

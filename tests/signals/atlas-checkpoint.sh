@@ -112,7 +112,7 @@ refuse "a row of another cell" "the checkpoint '$tmp/ed.tsv' has a row (line 3) 
 { sed -n 1,3p "$ck"; sed -n 3p "$ck"; } >"$tmp/ed.tsv"
 refuse "a cell twice" "the checkpoint '$tmp/ed.tsv' has two rows (lines 3 and 4) for mu = $(sed -n 3p "$ck" | cut -f1), lambda = $(sed -n 3p "$ck" | cut -f2), mode 2"
 { sed -n 1,2p "$ck"; printf '1\t2\n'; } >"$tmp/ed.tsv"
-refuse "a line that is no row" "cannot use the checkpoint '$tmp/ed.tsv': line 3 is not a row of 17 numbers"
+refuse "a line that is no row" "cannot use the checkpoint '$tmp/ed.tsv': line 3 is not a row of 20 numbers"
 
 # Ctrl-C: status 130, the rows kept; a second run on the same file while
 # the first runs is refused
