@@ -13,7 +13,7 @@ noinst_PROGRAMS =
 check_PROGRAMS =
 check_LIBRARIES =
 TESTS =
-EXTRA_DIST = bootstrap README HACKING NEWS COPYING .ci/run .ci/deb
+EXTRA_DIST = bootstrap README HACKING NEWS COPYING .ci/run .ci/deb .ci/mpi
 CLEANFILES =
 dist_man_MANS = man/dps.1
 
