@@ -2,7 +2,9 @@
 # workloads runs W1 (NNM branches) and W2 (Poincare sections) with their
 # accuracy against independent references; repl_nnm.sh times one nnm
 # command through the program, as the REPL runs it; atlas_cells.sh the
-# atlas's cells per second on 1 and 2 threads.
+# atlas's cells per second on 1 and 2 processes (mpirun when built with
+# MPI, else threads); mpi_sched (a build with MPI) the MPI scheduler's
+# cost per item.
 EXTRA_PROGRAMS = bench/workloads
 bench_workloads_SOURCES = bench/workloads.c
 bench_workloads_CFLAGS = $(AM_CFLAGS) -pthread
@@ -10,12 +12,27 @@ bench_workloads_LDADD = $(CORE_LIBS)
 bench_workloads_LDFLAGS = $(AM_LDFLAGS) -pthread
 CLEANFILES += bench/workloads
 EXTRA_DIST += bench/repl_nnm.sh bench/atlas_cells.sh
+# the MPI scheduler's cost per item, with many oversubscribed ranks
+if DPS_MPI
+EXTRA_PROGRAMS += bench/mpi_sched
+CLEANFILES += bench/mpi_sched
+BENCH_MPI = bench/mpi_sched
+endif
+bench_mpi_sched_SOURCES = bench/mpi_sched.c
+bench_mpi_sched_CFLAGS = $(AM_CFLAGS) -pthread
+bench_mpi_sched_LDADD = $(CORE_LIBS)
+bench_mpi_sched_LDFLAGS = $(AM_LDFLAGS) -pthread
+MPI_SCHED_RANKS = 8
 
 BENCH_ARGS =
-bench: bench/workloads src/dps
+bench: bench/workloads src/dps $(BENCH_MPI)
 	bench/workloads $(BENCH_ARGS)
 	bench/workloads w1 -pb -noref $(BENCH_ARGS)
 	bench/workloads -i cvode $(BENCH_ARGS)
 	DPS='$(abs_top_builddir)/src/dps' $(SHELL) $(srcdir)/bench/repl_nnm.sh
-	DPS='$(abs_top_builddir)/src/dps' $(SHELL) $(srcdir)/bench/atlas_cells.sh
+	DPS='$(abs_top_builddir)/src/dps' DPS_MPIRUN='$(DPS_MPIRUN)' $(SHELL) $(srcdir)/bench/atlas_cells.sh
+	if [ -n '$(BENCH_MPI)' ]; then \
+	  OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 \
+	    $(DPS_MPIRUN) -n $(MPI_SCHED_RANKS) --oversubscribe bench/mpi_sched; \
+	else echo "mpi_sched: dps is built without MPI (configure --with-mpi): no scheduler to time"; fi
 .PHONY: bench

@@ -13,12 +13,15 @@
  * rows, and rank 0 drops a message it has no room for and fails the item
  * it had handed out to that rank.
  *
- * Waiting is polling with a sleep that grows to WAIT_MAX_NS: MPI's
+ * Waiting is polling: for WAIT_SPIN_NS giving the core up between polls
+ * (sched_yield), then with a sleep that grows to WAIT_MAX_NS.  MPI's
  * blocking calls spin, and a rank that waits on a busy core (rank 0's
  * server beside its own computing, ranks > 0 while rank 0 finishes its
- * last item) would take the core from the one computing. */
+ * last item) would take the core from the one computing; sleeping at
+ * once would make every reply wait for the timer (50 us at least). */
 #include <math.h>
 #include <mpi.h>
+#include <sched.h>
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
@@ -28,8 +31,12 @@
 #include "core/parallel_mpi.h"
 #include "core/procs.h"
 
-/* 100 us: an item waits for its rank to be told on average half of it,
- * 0.5% of a 10 ms cell, and a waiting rank wakes 10000 times a second */
+/* 50 us: a reply on one machine comes in a few; a rank that waits for
+ * one after every cell of 10 ms spends at most 0.5% so */
+#define WAIT_SPIN_NS 50000L
+/* 100 us: after the spin, an item waits for its rank to be told on
+ * average half of it, 0.5% of a 10 ms cell, and a waiting rank wakes
+ * 10000 times a second */
 #define WAIT_MAX_NS 100000L
 
 enum { TAG_ASK = 1, TAG_ITEM, TAG_BYE };
@@ -54,24 +61,43 @@ static void check(int rc)
 		MPI_Abort(MPI_COMM_WORLD, 1);
 }
 
-static void nap(long *ns)
+typedef struct {
+	struct timespec since;   /* when the wait began */
+	long ns;                 /* the next sleep */
+} waiter;
+
+static void wait_begin(waiter *w)
 {
-	struct timespec ts = {0, *ns};
+	clock_gettime(CLOCK_MONOTONIC, &w->since);
+	w->ns = 1000;
+}
+
+/* Between two polls: the core given up, or after WAIT_SPIN_NS a sleep. */
+static void wait_more(waiter *w)
+{
+	struct timespec now;
+	clock_gettime(CLOCK_MONOTONIC, &now);
+	if ((now.tv_sec - w->since.tv_sec) * 1000000000L + (now.tv_nsec - w->since.tv_nsec) < WAIT_SPIN_NS) {
+		sched_yield();
+		return;
+	}
+	struct timespec ts = {0, w->ns};
 	nanosleep(&ts, NULL);
-	if (*ns < WAIT_MAX_NS)
-		*ns *= 2;
+	if (w->ns < WAIT_MAX_NS)
+		w->ns *= 2;
 }
 
 /* Request r done, polled. */
 static void wait_for(MPI_Request *r)
 {
-	long ns = 1000;
+	waiter w;
+	wait_begin(&w);
 	for (;;) {
 		int flag = 0;
 		check(MPI_Test(r, &flag, MPI_STATUS_IGNORE));
 		if (flag)
 			return;
-		nap(&ns);
+		wait_more(&w);
 	}
 }
 
@@ -221,7 +247,8 @@ void dps_procs_serve(dps_procs_server *s)
 	const dps_rows_job *job = s->job;
 	char *buf = NULL;
 	size_t cap = 0;
-	long ns = 1000;
+	waiter w;
+	wait_begin(&w);
 	/* per rank the item it was handed last; without room for that, rank 0
 	 * hands out nothing and computes every item itself */
 	uint64_t *handed = malloc((size_t)size * sizeof *handed);
@@ -230,10 +257,10 @@ void dps_procs_serve(dps_procs_server *s)
 		MPI_Status ms;
 		check(MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, comm, &flag, &ms));
 		if (!flag) {
-			nap(&ns);
+			wait_more(&w);
 			continue;
 		}
-		ns = 1000;
+		wait_begin(&w);
 		check(MPI_Get_count(&ms, MPI_BYTE, &bytes));
 		if (room(&buf, &cap, (size_t)bytes) != 0) {
 			/* received into nothing, the message is dropped (MPI_ERR_TRUNCATE,

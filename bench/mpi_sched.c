@@ -1,0 +1,58 @@
+/* mpi_sched.c: the MPI scheduler's own cost per item (make bench in a
+ * build --with-mpi; HACKING: where rank 0 becomes the bottleneck).  Run
+ * under mpirun -n R: N items of one row each, trivial on ranks > 0; on
+ * rank 0 each item sleeps 1 ms, so that its main thread computes few and
+ * its server thread deals nearly all of them.  The wall time of the map
+ * over the items rank 0 dealt bounds from above what it spends on one
+ * (with R - 1 ranks asking as fast as they can, on however few cores). */
+#include <stdio.h>
+#include <stdlib.h>
+#include <time.h>
+
+#include "core/parallel.h"
+#include "core/procs.h"
+
+static size_t own;   /* the items rank 0 computed itself */
+
+static dps_status item(const void *ud, void *state, size_t i, dps_table *rows, double *info, dps_control *wctl)
+{
+	(void)ud, (void)state, (void)info, (void)wctl;
+	if (dps_procs_rank() == 0) {
+		own++;   /* rank 0 computes on one thread: no race */
+		nanosleep(&(struct timespec){0, 1000000}, NULL);
+	}
+	const double row[1] = {(double)i};
+	return dps_table_add_row(rows, row) == 0 ? DPS_OK : DPS_ENOMEM;
+}
+
+int main(int argc, char **argv)
+{
+	if (dps_procs_init(&argc, &argv) != 0)
+		return 1;
+	const size_t n = argc > 1 ? strtoul(argv[1], NULL, 10) : 100000;
+	static const char *const names[] = {"i"};
+	const dps_rows_job job = {.n = n, .ncols = 1, .names = names, .item = item};
+	dps_control ctl = {.threads = 1};
+	dps_table *t;
+	size_t fail;
+	struct timespec t0, t1;
+	clock_gettime(CLOCK_MONOTONIC, &t0);
+	dps_status st = dps_parallel_rows(&job, NULL, &ctl, &t, NULL, &fail);
+	clock_gettime(CLOCK_MONOTONIC, &t1);
+	int bad = st != DPS_OK || !t || t->nrows != n;
+	for (size_t i = 0; !bad && i < n; i++)
+		bad = t->data[i] != (double)i;
+	if (dps_procs_rank() == 0) {
+		const double wall = (double)(t1.tv_sec - t0.tv_sec) + 1e-9 * (double)(t1.tv_nsec - t0.tv_nsec);
+		const size_t dealt = n - own;
+		const double s = dealt ? wall / (double)dealt * 1e6 : 0;
+		printf("mpi_sched: %zu items on %d ranks in %.3f s, %zu dealt by rank 0 (%zu its own): at most %.2f us an "
+		       "item dealt%s\n", n, dps_procs_size(), wall, dealt, own, s, bad ? "; THE TABLE IS WRONG" : "");
+		if (s > 0)
+			printf("mpi_sched: rank 0 keeps up with R ranks while R < c / s: cells of c = 10 ms on up to %.0f "
+			       "ranks, of 0.1 s on %.0f\n", 1e4 / s, 1e5 / s);
+	}
+	dps_table_free(t);
+	dps_procs_end();
+	return bad;
+}
