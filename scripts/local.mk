@@ -16,6 +16,7 @@ dist_paper_DATA = \
 	scripts/paper/fig10-12-hb.dps
 beyonddir = $(pkgdatadir)/beyond
 dist_beyond_DATA = \
+	scripts/beyond/atlas-map.dps \
 	scripts/beyond/atlas-small.dps \
 	scripts/beyond/fep-paper.dps \
 	scripts/beyond/floquet-paper.dps \
@@ -27,3 +28,5 @@ labdir = $(pkgdatadir)/lab
 dist_lab_DATA = \
 	scripts/lab/normal-modes.dps
 DPS_SCRIPTS_INSTALLED = $(dist_pkgdata_DATA) $(dist_paper_DATA) $(dist_beyond_DATA) $(dist_lab_DATA)
+# the Slurm batch script for atlases on a cluster (MPI): in the source only
+EXTRA_DIST += scripts/cluster/atlas.sbatch
