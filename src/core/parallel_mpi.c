@@ -142,20 +142,32 @@ _Noreturn void dps_procs_abort(int status)
 	exit(status);   /* MPI_Abort does not return; if it did, this process still ends */
 }
 
+/* Broadcasts go in pieces of this many bytes, the same on every rank
+ * (their counts must match), so that a rank without the memory for the
+ * whole takes part into a piece's room (share_drop). */
+#define SHARE_PIECE 65536
+
 /* n bytes from rank 0 to all, polled. */
 static void share(void *buf, size_t n)
 {
-	for (size_t at = 0; at < n;) {
-		const int k = n - at > INT32_MAX / 2 ? INT32_MAX / 2 : (int)(n - at);
+	for (size_t at = 0; at < n; at += SHARE_PIECE) {
 		MPI_Request r;
-		check(MPI_Ibcast((char *)buf + at, k, MPI_BYTE, 0, comm, &r));
+		check(MPI_Ibcast((char *)buf + at, (int)(n - at < SHARE_PIECE ? n - at : SHARE_PIECE), MPI_BYTE, 0, comm,
+		                 &r));
 		wait_for(&r);
-		at += (size_t)k;
 	}
 }
 
+/* share's part of a rank > 0 that has no room for the n bytes. */
+static void share_drop(size_t n)
+{
+	static char piece[SHARE_PIECE];
+	for (size_t at = 0; at < n; at += SHARE_PIECE)
+		share(piece, n - at < SHARE_PIECE ? n - at : SHARE_PIECE);
+}
+
 /* Rank 0's rows into *t (NULL: none) on every rank; rows is its row
- * count, SIZE_MAX for no table. */
+ * count, UINT64_MAX for no table. */
 static int share_rows(dps_table **t, uint64_t rows, size_t ncols, const char *const *names)
 {
 	if (rows == UINT64_MAX)
@@ -169,16 +181,10 @@ static int share_rows(dps_table **t, uint64_t rows, size_t ncols, const char *co
 		data = rows ? malloc(rows * ncols * sizeof *data) : NULL;
 		ok = *t && (!rows || data);
 	}
-	/* a rank without the memory still takes part, in pieces it can hold */
-	if (ok) {
+	if (ok)
 		share(data, rows * ncols * sizeof *data);
-	} else {
-		double row[64];
-		for (uint64_t i = 0; i < rows * ncols; i += sizeof row / sizeof *row) {
-			const uint64_t k = rows * ncols - i < sizeof row / sizeof *row ? rows * ncols - i : sizeof row / sizeof *row;
-			share(row, k * sizeof *row);
-		}
-	}
+	else
+		share_drop(rows * ncols * sizeof *data);
 	if (rank == 0)
 		return 0;
 	for (uint64_t i = 0; ok && i < rows; i++)
@@ -217,10 +223,7 @@ int dps_procs_share_result(dps_procs_result *r, dps_table **t, double **info, co
 		share(v, k * sizeof *v);
 	} else {
 		bad = -1;
-		for (size_t i = 0; i < k; i++) {
-			double x;
-			share(&x, sizeof x);
-		}
+		share_drop(k * sizeof *v);
 	}
 	if (rank != 0 && info)
 		*info = v;
