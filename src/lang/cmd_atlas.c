@@ -110,18 +110,11 @@ static int chaos_args(dps_call *c, dps_atlas_opts *o)
 	o->chaos_min = call_num(c, A_CHAOS_MIN);
 	if (!c->given[A_CHAOS])
 		return 0;
-	if (!(o->chaos_tend > 0) || !isfinite(o->chaos_tend))
+	if (!(o->chaos_tend > 0))   /* numbers are finite (call.c) */
 		return call_error(c, A_CHAOS_TEND, "chaos_tend must be > 0 (it is %g)", o->chaos_tend);
-	if (!isfinite(o->chaos_min))
-		return call_error(c, A_CHAOS_MIN, "chaos_min must be a number (it is %g)", o->chaos_min);
-	double *E = analysis_doubles(c, A_CHAOS, &o->nchaos_E);
-	if (!E)
+	/* an empty list is refused before (call.c) */
+	if (!(o->chaos_E = analysis_doubles(c, A_CHAOS, &o->nchaos_E)))
 		return -1;
-	if (o->nchaos_E == 0) {
-		free(E);
-		return call_error(c, A_CHAOS, "chaos needs at least one energy");
-	}
-	o->chaos_E = E;
 	if (!c->given[A_CHAOS_PSI0]) {
 		double *psi0 = malloc(ATLAS_CHAOS_SEEDS * sizeof *psi0);
 		if (!psi0)
@@ -133,8 +126,6 @@ static int chaos_args(dps_call *c, dps_atlas_opts *o)
 	} else if (analysis_angles(c, A_CHAOS_PSI0)
 	           || !(o->chaos_psi0 = analysis_doubles(c, A_CHAOS_PSI0, &o->nchaos_psi0))) {
 		return -1;
-	} else if (o->nchaos_psi0 == 0) {
-		return call_error(c, A_CHAOS_PSI0, "chaos_psi0 needs at least one value");
 	}
 	if ((double)o->nchaos_E * (double)o->nchaos_psi0 * o->chaos_tend > ANALYSIS_LYAP_WORK_MAX)
 		return call_error(c, A_CHAOS_TEND, "%zu x %zu orbits a cell to chaos_tend = %g is more than the limit "
