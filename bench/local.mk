@@ -2,9 +2,11 @@
 # workloads runs W1 (NNM branches) and W2 (Poincare sections) with their
 # accuracy against independent references; repl_latency.sh times the
 # REPL's nnm and poincare commands through the program; atlas_cells.sh the
-# atlas's cells per second on 1 and 2 threads; explore_seed explore's time
-# from a seed to its first points on the screen.  kernel.c is the floor W1
-# and W2 are measured against (dps/kernel).
+# atlas's cells per second on 1 and 2 processes (mpirun when built with
+# MPI, else threads); mpi_sched (a build with MPI) the MPI scheduler's
+# cost per item; explore_seed explore's time from a seed to its first
+# points on the screen.  kernel.c is the floor W1 and W2 are measured
+# against (dps/kernel).
 EXTRA_PROGRAMS = bench/workloads bench/explore_seed
 bench_workloads_SOURCES = bench/workloads.c bench/kernel.c bench/kernel.h
 bench_workloads_CFLAGS = $(AM_CFLAGS) -pthread
@@ -16,13 +18,28 @@ bench_explore_seed_LDADD = src/ui/libdpsplot.a src/lang/libdpslang.a $(CORE_LIBS
 bench_explore_seed_LDFLAGS = $(AM_LDFLAGS) -pthread
 CLEANFILES += bench/workloads bench/explore_seed
 EXTRA_DIST += bench/repl_latency.sh bench/atlas_cells.sh
+# the MPI scheduler's cost per item, with many oversubscribed ranks
+if DPS_MPI
+EXTRA_PROGRAMS += bench/mpi_sched
+CLEANFILES += bench/mpi_sched
+BENCH_MPI = bench/mpi_sched
+endif
+bench_mpi_sched_SOURCES = bench/mpi_sched.c
+bench_mpi_sched_CFLAGS = $(AM_CFLAGS) -pthread
+bench_mpi_sched_LDADD = $(CORE_LIBS)
+bench_mpi_sched_LDFLAGS = $(AM_LDFLAGS) -pthread
+MPI_SCHED_RANKS = 8
 
 BENCH_ARGS =
-bench: bench/workloads bench/explore_seed src/dps
+bench: bench/workloads bench/explore_seed src/dps $(BENCH_MPI)
 	bench/workloads $(BENCH_ARGS)
 	bench/workloads w1 -pb -noref $(BENCH_ARGS)
 	bench/workloads -i cvode $(BENCH_ARGS)
 	DPS='$(abs_top_builddir)/src/dps' $(SHELL) $(srcdir)/bench/repl_latency.sh
-	DPS='$(abs_top_builddir)/src/dps' $(SHELL) $(srcdir)/bench/atlas_cells.sh
+	DPS='$(abs_top_builddir)/src/dps' DPS_MPIRUN='$(DPS_MPIRUN)' $(SHELL) $(srcdir)/bench/atlas_cells.sh
 	bench/explore_seed
+	if [ -n '$(BENCH_MPI)' ]; then \
+	  OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 \
+	    $(DPS_MPIRUN) -n $(MPI_SCHED_RANKS) --oversubscribe bench/mpi_sched; \
+	else echo "mpi_sched: dps is built without MPI (configure --with-mpi): no scheduler to time"; fi
 .PHONY: bench

@@ -11,6 +11,7 @@
 
 #include "config.h"
 #include "core/dps_core.h"
+#include "core/procs.h"
 #include "lang/escape.h"
 #include "lang/help.h"
 #include "lang/print.h"
@@ -22,6 +23,7 @@
 #include "ui/plot_state.h"
 #include "ui/plot_table.h"
 #include "ui/progress.h"
+#include "ui/ranks.h"
 #include "ui/repl.h"
 #include "ui/session.h"
 
@@ -228,7 +230,7 @@ static int stdout_close_error(void)
 	return 1;
 }
 
-int main(int argc, char **argv)
+static int run(int argc, char **argv)
 {
 	/* Only the character type follows the user's locale: LC_NUMERIC stays
 	 * "C" so that 0.5 reads and prints the same everywhere. */
@@ -322,9 +324,16 @@ int main(int argc, char **argv)
 		free(evals);
 		return bad ? EXIT_ERROR : EXIT_OK;
 	}
+	if (dps_procs_size() > 1 && ((nevals == 0 && !file) || interactive)) {
+		fprintf(stderr, "dps: error: a run of %d processes (mpirun) runs a script or -e statements, "
+		        "not the REPL or standard input\n", dps_procs_size());
+		dps_interp_free(in);
+		free(evals);
+		return EXIT_USAGE;
+	}
 	in->tsv = tsv;
 	in->warnings = warnings;
-	in->plot_mode = plot;
+	in->plot_mode = dps_procs_rank() > 0 ? PLOT_NONE : plot;   /* rank 0 plots */
 	/* the setting, as `ascii = 1` would set it (replacing a number: no
 	 * allocation, but checked as every store is) */
 	if (ascii && dps_set_var(in, "ascii", value_num(1))) {
@@ -380,4 +389,11 @@ int main(int argc, char **argv)
 	dps_sources_collect();
 	free(evals);
 	return rc;
+}
+
+int main(int argc, char **argv)
+{
+	if (ranks_begin(&argc, &argv) != 0)
+		return EXIT_ERROR;
+	return ranks_end(run(argc, argv));
 }
