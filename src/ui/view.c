@@ -215,21 +215,37 @@ static int view_step(view *v)
 	return view_load_frame(v);
 }
 
-/* The crosshair a cell on, kept inside the plot area. */
-static void cursor_move(view *v, int dc, int dr)
+/* Where the plot area is on the screen as it would be drawn now: 0, or
+ * -1 (no memory). */
+static int view_map(const view *v, dps_plot_map *m)
 {
 	dps_render_opts ro = view_render_opts(v);
 	dps_plot p = view_plot(v);
-	dps_plot_map m;
 	dps_grid g;
-	int rc = dps_plot_render_map(&p, &ro, &g, &m);
+	int rc = dps_plot_render_map(&p, &ro, &g, m);
 	dps_grid_free(&g);
-	if (rc != 0)
+	return rc;
+}
+
+/* The crosshair a cell on, kept inside the plot area. */
+static void cursor_move(view *v, int dc, int dr)
+{
+	dps_plot_map m;
+	if (view_map(v, &m) != 0)
 		return;
 	int col, row;
 	cursor_cell(v, &m, &col, &row);
 	v->ccol = col + dc, v->crow = row + dr;
 	cursor_cell(v, &m, &v->ccol, &v->crow);
+}
+
+void view_click(view *v, int col, int row)
+{
+	dps_plot_map m;
+	if (!v->cursor || view_map(v, &m) != 0)
+		return;
+	v->ccol = col, v->crow = row;
+	cursor_cell(v, &m, &v->ccol, &v->crow);   /* a click beside the area: its edge */
 }
 
 view_action view_key(view *v, int key, double now)

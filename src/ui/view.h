@@ -18,7 +18,7 @@
 enum {
 	VIEW_KEY_LEFT = 0x110000, VIEW_KEY_RIGHT, VIEW_KEY_UP, VIEW_KEY_DOWN,
 	VIEW_KEY_RESIZE,        /* the screen size changed (view_resize first) */
-	VIEW_KEY_CLICK          /* a mouse press (explore; dps_screen_key) */
+	VIEW_KEY_CLICK          /* a mouse press (dps_screen_key): explore, the crosshair */
 };
 
 /* What the shell does after a key. */
@@ -59,6 +59,9 @@ int view_init_animation(view *v, dps_frame_fn fn, void *ud, size_t nframes, doub
 void view_resize(view *v, int width, int height);
 /* A key pressed at time now. */
 view_action view_key(view *v, int key, double now);
+/* A mouse press at screen cell (col, row) (VIEW_KEY_CLICK): the crosshair,
+ * when it is shown, there (at the plot area's edge for a click beside it). */
+void view_click(view *v, int col, int row);
 /* Time passed: the frames that fell due by now are shown (VIEW_REDRAW), or
  * VIEW_ENOMEM. */
 view_action view_time(view *v, double now);

@@ -31,6 +31,7 @@ static FILE *screen_tty;   /* /dev/tty when we opened it */
 static FILE *screen_out;   /* where curses writes */
 static int screen_colours;
 static int screen_mouse;   /* SGR mouse reports asked of the terminal */
+static int screen_fast_errors;   /* getch() errors in a row (read_key) */
 
 /* SGR mouse reports (\e[?1006h) of button presses (\e[?1000h), on and off:
  * written to the terminal itself, whatever terminfo's kmous says, since
@@ -332,14 +333,6 @@ static int read_key(int ms, int *fast_errors)
 	return KEY_TICK;
 }
 
-static int view_read_key(const view *v, int *fast_errors)
-{
-	int ms = view_wait_ms(v, now_seconds());
-	if (ms < 0 || ms > POLL_MS)
-		ms = POLL_MS;
-	return read_key(ms, fast_errors);
-}
-
 /* Ctrl-C in the viewer is the program's Ctrl-C, as it would be were the
  * terminal not raw: with a flag to raise, the viewer leaves (curses left
  * already) and the caller's SIGINT handler raises it, so that what runs
@@ -385,11 +378,14 @@ static void stop_release(void)
 
 static dps_view_status view_run(view *v, const dps_view_opts *o)
 {
-	int fast_errors = 0;
 	dps_view_status st = DPS_VIEW_OK;
 	v->interrupt = o ? o->interrupt : NULL;
+	screen_fast_errors = 0;
 	stop_catch();
 	for (;;) {
+		/* mouse reports only while the crosshair is shown: a click puts it
+		 * there; without it the terminal keeps its own selection */
+		mouse_set(v->cursor);
 		int drawn = view_draw(v);
 		if (drawn == DPS_PLOT_INTERRUPTED) {
 			st = DPS_VIEW_INTERRUPTED;
@@ -399,18 +395,18 @@ static dps_view_status view_run(view *v, const dps_view_opts *o)
 			st = DPS_VIEW_ENOMEM;
 			break;
 		}
-		int ch = got_stop ? KEY_TICK : view_read_key(v, &fast_errors);
+		int ms = view_wait_ms(v, now_seconds()), mx = 0, my = 0;
+		const int ch = dps_screen_key(ms < 0 || ms > POLL_MS ? POLL_MS : ms, &mx, &my);
 		if (o && o->interrupt && *o->interrupt) {
 			st = DPS_VIEW_INTERRUPTED;
 			break;
 		}
-		if (ch == KEY_QUIT)
+		if (ch == DPS_SCREEN_EOF)
 			break;
-		view_action act = ch == KEY_TICK ? view_time(v, now_seconds()) : view_key(v, ch, now_seconds());
-		if (got_stop) {
-			got_stop = 0;
-			act = act == VIEW_REDRAW ? VIEW_SUSPEND : act;
-		}
+		if (ch == VIEW_KEY_CLICK)
+			view_click(v, mx, my);
+		view_action act = ch == DPS_SCREEN_TICK || ch == VIEW_KEY_CLICK ? view_time(v, now_seconds())
+		                                                              : view_key(v, ch, now_seconds());
 		if (act == VIEW_SUSPEND) {   /* Ctrl-Z does nothing where SIGTSTP is ignored */
 			if (catch_stop)
 				screen_suspend();
@@ -466,8 +462,6 @@ dps_view_status dps_view_animate(dps_frame_fn frame, void *ud, size_t nframes, d
 /* ------------------------------------------------------------------------
  * The same screen for another full-screen mode (viewer.h).
  * ---------------------------------------------------------------------- */
-static int screen_fast_errors;
-
 dps_view_status dps_screen_open(int mouse, int *utf8, int *colour)
 {
 	dps_view_status st = screen_enter();

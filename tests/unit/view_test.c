@@ -148,7 +148,8 @@ static void test_actions(void)
  * a cell at a time (not the ranges) and stop at the area's edges, and the
  * status reads its x and the nearest of three points on a line, which the
  * test knows from where the cursor is: the middle one at the start, the
- * first at the left edge, the last at the right; c again pans. */
+ * first at the left edge, the last at the right; a click puts it there
+ * (a click beside the area at its edge); c again pans. */
 static void test_crosshair(void)
 {
 	static const double x[3] = {0, 5, 10}, y[3] = {0, 0, 0};
@@ -180,7 +181,17 @@ static void test_crosshair(void)
 	view_status(&v, line, sizeof line);
 	CHECK(sscanf(line, "+ x %lf", &cx) == 1 && cx > 9.5 && cx < 11, "at the right edge: %s", line);
 	CHECK(strstr(line, "nearest 10, 0") != NULL, "the last point is nearest: %s", line);
+	view_click(&v, 0, 0);
+	view_status(&v, line, sizeof line);
+	CHECK(sscanf(line, "+ x %lf", &cx) == 1 && cx < 0.5 && cx > -1, "a click beside the area, top left: the "
+	      "crosshair at its left edge: %s", line);
+	view_click(&v, 30, 8);
+	view_status(&v, line, sizeof line);
+	CHECK(sscanf(line, "+ x %lf", &cx) == 1 && cx > 3 && cx < 7 && strstr(line, "nearest 5, 0"),
+	      "a click in the middle: the crosshair there, the middle point nearest: %s", line);
 	view_key(&v, 'c', 0);
+	view_click(&v, 0, 0);
+	CHECK(!v.cursor, "without the crosshair a click does nothing");
 	view_key(&v, VIEW_KEY_LEFT, 0);
 	CHECK(!v.cursor && v.zoomed, "c again: the arrows pan");
 }

@@ -65,8 +65,22 @@ wait_for "nearest "
 screen | grep -q '╋' || { echo "FAIL: no crosshair on the plot"; screen; exit 1; }
 keys Left Left
 wait_for "nearest "
+# with the crosshair the terminal reports mouse presses (SGR), and a click
+# puts it there: beside the plot area's left edge, at the edge (x < 1 of
+# the data's 0..30 at 60 columns); without it, no reports
+[ "$($T display-message -p -t S '#{mouse_any_flag}#{mouse_sgr_flag}')" = 11 ] ||
+	{ echo "FAIL: no SGR mouse reports asked with the crosshair"; exit 1; }
+$T send-keys -t S -l "$(printf '\033[<0;1;6M\033[<0;1;6m')"
+i=0
+until screen | grep -qE '^\+ x -?0\.[0-9]+ '; do
+	i=$((i + 1))
+	[ $i -gt 100 ] && { echo "FAIL: a click did not move the crosshair to the left edge"; screen; exit 1; }
+	sleep 0.1
+done
 keys c
 wait_for "h help  q back"
+[ "$($T display-message -p -t S '#{mouse_any_flag}#{mouse_sgr_flag}')" = 00 ] ||
+	{ echo "FAIL: mouse reports still asked without the crosshair"; exit 1; }
 keys h
 wait_for "+ - zoom"
 keys q
