@@ -38,17 +38,27 @@ ended() {
 	return 0
 }
 
-# Ctrl-C on rank 1 once the atlas has begun (its first cells take a
-# second and more)
-mpirun_dps 2 -e "$grid" >"$tmp/out" 2>"$tmp/err" &
-run=$!
-if p=$(pid_of 1); then
-	sleep 1
-	kill -s INT "$p"
-fi
-if ended $run; then
+# stop_rank1 DELAY N ARGS...: mpirun_dps N ARGS (stdout and stderr to
+# $tmp/out and $tmp/err) with SIGINT to rank 1 after DELAY seconds; rc its
+# status; fails when the run did not end within 20 s
+stop_rank1() {
+	delay=$1
+	shift
+	mpirun_dps "$@" >"$tmp/out" 2>"$tmp/err" &
+	run=$!
+	if p=$(pid_of 1); then
+		sleep "$delay"
+		kill -s INT "$p"
+	fi
+	ended $run || return 1
 	wait $run
 	rc=$?
+	return 0
+}
+
+# Ctrl-C on rank 1 once the atlas has begun (its first cells take a
+# second and more)
+if stop_rank1 1 2 -e "$grid"; then
 	if [ $rc != 0 ] && [ "$(grep -c '^<eval>:1:1: error: atlas: interrupted$' "$tmp/err")" = 1 ]; then
 		echo "ok: Ctrl-C on rank 1 stops the atlas (status $rc), told once"
 	else
@@ -70,15 +80,7 @@ else
 fi
 
 # rank 1 alone: it tells its own error and stops the run
-mpirun_dps 2 -e 'x = 0' -e 'while x < 1e12 { x += 1 }' >"$tmp/out" 2>"$tmp/err" &
-run=$!
-if p=$(pid_of 1); then
-	sleep 0.5
-	kill -s INT "$p"
-fi
-if ended $run; then
-	wait $run
-	rc=$?
+if stop_rank1 0.5 2 -e 'x = 0' -e 'while x < 1e12 { x += 1 }'; then
 	if [ $rc != 0 ] && grep -q '^dps: process 1 of 2 failed alone:$' "$tmp/err" \
 	   && grep -q '^<eval>:1:1: error: interrupted$' "$tmp/err"; then
 		echo "ok: rank 1 failing alone stops the run (status $rc) with its message"
