@@ -32,7 +32,15 @@ typedef struct {
 	double Eend;         /* stop at this energy (NAN: dps_levels_saddle, Eqs. 11-12) */
 	double ds;           /* first arclength step (> 0; the commands' at most DPS_CONT_DS_MAX) */
 	size_t maxsteps;     /* bound on the continuation steps */
+	/* 0, or record in the events table where the non-trivial multipliers
+	 * are exp(+-2 pi i p/q), 3 <= q <= qmax (kind DPS_CONT_EV_RESONANCE),
+	 * and, on a family of orbits symmetric under (phi, psi) -> -(phi, psi)
+	 * half a period on (the NNMs), where they pass -1 on the unit circle
+	 * (kind DPS_CONT_EV_DOUBLING); at most DPS_CONT_QMAX */
+	int qmax;
 } dps_cont_opts;
+
+#define DPS_CONT_QMAX 12
 
 #define DPS_CONT_START 1e-3
 /* The family counts as ending at a separatrix when T exceeds this many
@@ -51,10 +59,14 @@ typedef enum {
 	DPS_CONT_EV_UNSTABLE_PLUS = 4,  /* the non-trivial Floquet pair leaves the unit circle */
 	DPS_CONT_EV_UNSTABLE_MINUS = 5, /* through +1, -1 */
 	DPS_CONT_EV_STABLE_PLUS = 6,    /* it returns through +1, -1 */
-	DPS_CONT_EV_STABLE_MINUS = 7
+	DPS_CONT_EV_STABLE_MINUS = 7,
+	DPS_CONT_EV_RESONANCE = 8,      /* the pair at exp(+-2 pi i p/q), q >= 3 (qmax) */
+	DPS_CONT_EV_DOUBLING = 9        /* the pair passes -1 on the unit circle (qmax) */
 } dps_cont_event_kind;
-/* The columns of the events table. */
-enum { DPS_CONT_EV_KIND, DPS_CONT_EV_A1, DPS_CONT_EV_A2, DPS_CONT_EV_E, DPS_CONT_EV_OMEGA, DPS_CONT_EV_ERR };
+/* The columns of the events table: p, q the multiplier exp(2 pi i p/q) of
+ * the event (0, 1 at +1, 1, 2 at -1; 0, 0 for a fold or the end). */
+enum { DPS_CONT_EV_KIND, DPS_CONT_EV_A1, DPS_CONT_EV_A2, DPS_CONT_EV_E, DPS_CONT_EV_OMEGA, DPS_CONT_EV_ERR,
+       DPS_CONT_EV_P, DPS_CONT_EV_Q, DPS_CONT_EV_NCOLS };
 
 /* Columns A1 A2 omega period E s fold stable re1 im1 re2 im2 z return_err
  * dE: s the arclength, fold the number of folds of the output parameter
@@ -69,12 +81,13 @@ enum { DPS_CONT_EV_KIND, DPS_CONT_EV_A1, DPS_CONT_EV_A2, DPS_CONT_EV_E, DPS_CONT
  * harmonics; located where it keeps half), "step too small" (the family
  * lost), "step limit"; and rows good to less than 1e-10.  A family that
  * ends before Eend is still DPS_OK: the end is part of the result.
- * If fold_out is not NULL it receives a table (kind A1 A2 E omega err):
+ * If fold_out is not NULL it receives a table (kind A1 A2 E omega err p q):
  * kind 1, 2, 3 for a fold in A1, A2, E (a sign change of its derivative
  * along the family, located by regula falsi on it, each tangent from the
  * Jacobian at its own point), kind 4 and 5 where the non-trivial pair
  * leaves the unit circle through +1 or -1, kind 6 and 7 where it returns
- * (through +1, -1), and kind 0 the end (dps_cont_event_kind); err is how far along the family
+ * (through +1, -1), kinds 8 and 9 as qmax asks, and kind 0 the end
+ * (dps_cont_event_kind); err is how far along the family
  * (arclength in x) the event may be from its row: the noise of its
  * function (from a second correction started 1e-7 away) over its slope,
  * or the last bracket; 0 for an end that is not located (the last point,

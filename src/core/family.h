@@ -79,6 +79,12 @@ typedef struct {
 	 * see it, and near a fold of the held coordinate it becomes the rows'
 	 * error (follow.c, conditioned_err) */
 	double err;
+	/* 1 when every orbit of the family is symmetric under S: (phi, psi) ->
+	 * -(phi, psi) half a period on, y(T/2) = S y(0) (the NNMs, quarter.h):
+	 * then M = (S P)^2 with P = dy(T/2)/dy(0), and S P's own non-trivial
+	 * pair at +-i is where M's passes -1 without leaving the unit circle
+	 * (z = tr M - 2 only touches -2 there) */
+	int symmetric;
 	/* G(x) (2 values) and its Jacobian DG (2 x 3, row-major, by A1, A2
 	 * and x[2]): the family is G = 0, its tangent the null vector of DG */
 	int (*residual)(void *ud, const double x[3], double G[2], double DG[6], dps_status *st);
@@ -87,7 +93,8 @@ typedef struct {
 	 * psi, the samples q, return_err and dE */
 	int (*check)(void *ud, const double x[3], dps_fam_orbit *o, dps_status *st);
 	/* the harmonic above the fundamental that carries most of coordinate
-	 * c's mean square in o (for the note of a DPS_FAM_HARMONIC end) */
+	 * c's mean square in o (for the note of a DPS_FAM_HARMONIC end); NULL
+	 * when check keeps p1 at 1, so that there is no such end */
 	int (*overtone)(void *ud, const dps_fam_orbit *o, int c);
 } dps_fam_residual;
 

@@ -83,6 +83,9 @@ typedef struct {
 	dps_status st;      /* an integrator failure or interruption, else DPS_OK */
 	double worst;       /* the largest error estimate of a row, and its A1 */
 	double worst_A1;
+	int qmax;           /* o->qmax: the multiplier events asked for */
+	int halfmap;        /* qmax and a symmetric residual: each point's zh */
+	double ztarget;     /* the z of the multiplier event being located */
 } cont;
 
 typedef struct {
@@ -90,6 +93,7 @@ typedef struct {
 	double err;             /* the error Newton leaves, in the norm of CONT_XTOL */
 	dps_fam_orbit o;
 	dps_floquet f;
+	double zh;              /* c->halfmap: tr(S P) - 2 (family.h, symmetric); else NAN */
 } cont_point;
 
 static double rest_energy(const dps_rods *r, const double x[3])
@@ -281,6 +285,7 @@ static void orient(double t[3], const double ref[3])
 
 static int cont_floquet(cont *c, cont_point *p)
 {
+	p->zh = NAN;
 	if (!c->mono)
 		return 0;
 	const double y0[4] = {p->x[0], p->x[1], 0, 0};
@@ -289,6 +294,13 @@ static int cont_floquet(cont *c, cont_point *p)
 	if (c->st != DPS_OK)
 		return -1;
 	dps_floquet_of(M, &p->f);
+	if (c->halfmap) {
+		/* S = -I on (phi, psi, dphi, dpsi): tr(S P) = -tr P */
+		c->st = dps_tangent_run(c->mono, y0, 0.5 * c->Tlin * p->x[2], c->ctl, M, NULL);
+		if (c->st != DPS_OK)
+			return -1;
+		p->zh = -(M[0] + M[5] + M[10] + M[15]) - 2.0;
+	}
 	return 0;
 }
 
@@ -332,17 +344,18 @@ static double param_slope(const dps_rods *r, dps_cont_by by, const double x[3], 
 	return g[0] * t[0] + g[1] * t[1];
 }
 
-static const char *const event_cols[] = {"kind", "A1", "A2", "E", "omega", "err"};
+static const char *const event_cols[DPS_CONT_EV_NCOLS] = {"kind", "A1", "A2", "E", "omega", "err", "p", "q"};
 
-/* An event row; one located to worse than DPS_CONT_EVENT_ERR is named in
- * the note. */
-static int event_add(cont *c, dps_table *ev, int kind, const double x[3], double err)
+/* An event row, the multiplier exp(2 pi i p/q) (0, 0 for none); one
+ * located to worse than DPS_CONT_EVENT_ERR is named in the note. */
+static int event_add(cont *c, dps_table *ev, int kind, const double x[3], double err, int p, int q)
 {
 	if (err > DPS_CONT_EVENT_ERR)
 		dps_note_add(c->ctl, "the event at E = %.6g is located to ~%.0e only", rest_energy(c->r, x), err);
 	if (!ev)
 		return 0;
-	double row[6] = {kind, x[0], x[1], rest_energy(c->r, x), 2.0 * DPS_PI / (c->Tlin * x[2]), err};
+	double row[DPS_CONT_EV_NCOLS] = {kind, x[0], x[1], rest_energy(c->r, x), 2.0 * DPS_PI / (c->Tlin * x[2]),
+	                                 err, p, q};
 	return dps_table_add_row(ev, row);
 }
 
@@ -407,15 +420,19 @@ static int cont_land(cont *c, const dps_cont_opts *o, const cont_point *a, const
 }
 
 /* What changes sign at an event: the slope of A1, A2 or E along the
- * family (a fold), |z| - 2 (the non-trivial pair at +-1), or the least
- * fundamental fraction of phi and psi less CONT_FUNDAMENTAL_MIN. */
-typedef enum { EV_SLOPE_A1, EV_SLOPE_A2, EV_SLOPE_E, EV_CIRCLE, EV_HARMONIC } cont_event;
+ * family (a fold), |z| - 2 (the non-trivial pair at +-1), z - c->ztarget
+ * (the pair at exp(+-2 pi i p/q)), zh (the symmetric half map's pair at
+ * +-i, M's at -1), or the least fundamental fraction of phi and psi less
+ * CONT_FUNDAMENTAL_MIN. */
+typedef enum { EV_SLOPE_A1, EV_SLOPE_A2, EV_SLOPE_E, EV_CIRCLE, EV_TARGET, EV_HALF, EV_HARMONIC } cont_event;
 
 static double event_value(cont *c, cont_event e, const cont_point *pt)
 {
 	static const dps_cont_by by[3] = {DPS_CONT_A1, DPS_CONT_A2, DPS_CONT_E};
 	switch (e) {
 	case EV_CIRCLE: return fabs(pt->f.z) - 2.0;
+	case EV_TARGET: return pt->f.z - c->ztarget;
+	case EV_HALF: return pt->zh;
 	case EV_HARMONIC: return fmin(pt->o.p1[0], pt->o.p1[1]) - CONT_FUNDAMENTAL_MIN;
 	default: return param_slope(c->r, by[e], pt->x, pt->t);
 	}
@@ -444,6 +461,7 @@ static int cont_locate(cont *c, cont_event e, const cont_point *a0, const cont_p
 	/* a fold is where a tangent component vanishes: every tangent from DG
 	 * at its own point */
 	const int slope = e == EV_SLOPE_A1 || e == EV_SLOPE_A2 || e == EV_SLOPE_E;
+	const int multiplier = e == EV_CIRCLE || e == EV_TARGET || e == EV_HALF;
 	cont_point a = *a0, b = *b0;
 	if (slope && (exact_tangent(c, &a) || exact_tangent(c, &b)))
 		return -1;
@@ -465,7 +483,7 @@ static int cont_locate(cont *c, cont_event e, const cont_point *a0, const cont_p
 		if (cont_newton(c, &q, &k) < 0)
 			return c->st != DPS_OK ? -1 : 0;
 		orient(q.t, a.t);
-		if ((slope && exact_tangent(c, &q)) || (e == EV_CIRCLE && cont_floquet(c, &q)))
+		if ((slope && exact_tangent(c, &q)) || (multiplier && cont_floquet(c, &q)))
 			return -1;
 		q.s = a.s + sg;
 		*at = q;
@@ -479,7 +497,7 @@ static int cont_locate(cont *c, cont_event e, const cont_point *a0, const cont_p
 			*err = width;
 			if (cont_newton(c, &r, &k) > 0) {
 				orient(r.t, a.t);
-				if ((slope && exact_tangent(c, &r)) || (e == EV_CIRCLE && cont_floquet(c, &r)))
+				if ((slope && exact_tangent(c, &r)) || (multiplier && cont_floquet(c, &r)))
 					return -1;
 				*err = fmax(*err, (fabs(event_value(c, e, &r) - fg) + fabs(fg)) / slp);
 			} else if (c->st != DPS_OK)
@@ -684,6 +702,45 @@ static int cont_ends(cont *c, const cont_point *p, cont_point *q, double sg, dou
 	return have_end;
 }
 
+static int gcd(int a, int b)
+{
+	return b ? gcd(b, a % b) : a;
+}
+
+/* The multiplier events qmax asks for from p to q into ev: the pair at
+ * exp(+-2 pi i p/q), z = 2 cos(2 pi p/q), 0 < p/q < 1/2 in lowest terms,
+ * 3 <= q <= qmax, and where zh changes sign.  -1 when the integrator
+ * failed or the table is out of memory (c->st). */
+static int cont_multipliers(cont *c, const cont_point *p, const cont_point *q, dps_table *ev)
+{
+	for (int b = 3; b <= c->qmax; b++)
+		for (int a = 1; 2 * a < b; a++) {
+			c->ztarget = 2.0 * cos(2.0 * DPS_PI * a / b);
+			if (gcd(a, b) != 1 || !changes_sign(event_value(c, EV_TARGET, p), event_value(c, EV_TARGET, q)))
+				continue;
+			cont_point f;
+			double err;
+			if (cont_locate(c, EV_TARGET, p, q, q->s - p->s, &f, &err))
+				return -1;
+			if (event_add(c, ev, DPS_CONT_EV_RESONANCE, f.x, err, a, b)) {
+				c->st = DPS_ENOMEM;
+				return -1;
+			}
+		}
+	if (c->halfmap && changes_sign(p->zh, q->zh)) {
+		cont_point f;
+		double err;
+		if (cont_locate(c, EV_HALF, p, q, q->s - p->s, &f, &err))
+			return -1;
+		if (event_add(c, ev, DPS_CONT_EV_DOUBLING, f.x, err, 1, 2)) {
+			c->st = DPS_ENOMEM;
+			return -1;
+		}
+		dps_note_add(c->ctl, "the pair passes -1 at E = %.6g", rest_energy(c->r, f.x));
+	}
+	return 0;
+}
+
 /* The events from p to q into ev (may be NULL) and the note: folds in
  * A1, A2, E (not when shooting) and where the non-trivial Floquet pair
  * leaves or rejoins the unit circle.  1 when the output parameter of
@@ -703,7 +760,7 @@ static int cont_events(cont *c, dps_cont_by foldby, const cont_point *p, const c
 			return -1;
 		/* EV_SLOPE_A1, A2, E are DPS_CONT_A1, A2, E less one, and
 		 * DPS_CONT_EV_FOLD_A1, A2, E in that order */
-		if (event_add(c, ev, DPS_CONT_EV_FOLD_A1 + kp, f.x, err)) {
+		if (event_add(c, ev, DPS_CONT_EV_FOLD_A1 + kp, f.x, err, 0, 0)) {
 			c->st = DPS_ENOMEM;
 			return -1;
 		}
@@ -725,14 +782,14 @@ static int cont_events(cont *c, dps_cont_by foldby, const cont_point *p, const c
 		const int plus = (q->f.stable ? p->f.z : q->f.z) > 0;
 		const int kind = q->f.stable ? (plus ? DPS_CONT_EV_STABLE_PLUS : DPS_CONT_EV_STABLE_MINUS)
 		                             : (plus ? DPS_CONT_EV_UNSTABLE_PLUS : DPS_CONT_EV_UNSTABLE_MINUS);
-		if (event_add(c, ev, kind, f.x, err)) {
+		if (event_add(c, ev, kind, f.x, err, !plus, plus ? 1 : 2)) {
 			c->st = DPS_ENOMEM;
 			return -1;
 		}
 		dps_note_add(c->ctl, q->f.stable ? "stable again at E = %.6g (%+g)" : "unstable from E = %.6g (through %+g)",
 		             rest_energy(c->r, f.x), plus ? 1.0 : -1.0);
 	}
-	return fold_here;
+	return cont_multipliers(c, p, q, ev) ? -1 : fold_here;
 }
 
 /* The rows of the step from p to q: every point (DPS_CONT_STEPS), the
@@ -842,7 +899,7 @@ dps_status dps_cont_begin(const dps_rods *r, const dps_cont_opts *o, int shootin
 	dps_control_begin(ctl);
 	if (dps_rods_check(r) != DPS_OK || (o->mode != 1 && o->mode != 2) || !(o->ds > 0)
 	    || !isfinite(o->ds) || o->maxsteps == 0 || (o->by != DPS_CONT_STEPS && (!o->at || o->nat == 0))
-	    || (shooting && o->by != DPS_CONT_A1))
+	    || (shooting && o->by != DPS_CONT_A1) || o->qmax < 0 || o->qmax > DPS_CONT_QMAX)
 		return DPS_EPARAM;
 	dps_levels lv;
 	dps_levels_of(r, &lv);
@@ -889,12 +946,13 @@ dps_status dps_cont_follow(const dps_rods *r, const dps_cont_opts *o, int shooti
 	dps_status st = dps_cont_begin(r, o, shooting, ctl, out, fold_out, &Eend);
 	if (st != DPS_OK)
 		return st;
-	cont c = {.r = r, .res = res, .ctl = ctl, .Tlin = Tlin, .shooting = shooting, .st = DPS_OK};
+	cont c = {.r = r, .res = res, .ctl = ctl, .Tlin = Tlin, .shooting = shooting, .st = DPS_OK,
+	          .qmax = shooting ? 0 : o->qmax, .halfmap = !shooting && o->qmax > 0 && res->symmetric};
 	if (!shooting)
 		st = dps_integ_new_system(r, tol, DPS_INTEGRATOR_CVODE, DPS_TANGENT_DIM, dps_tangent_rhs,
 		                          &c.mono);
 	dps_table *t = st == DPS_OK ? dps_table_new(DPS_FAM_NCOLS, cont_cols) : NULL;
-	dps_table *ev = fold_out && t ? dps_table_new(6, event_cols) : NULL;
+	dps_table *ev = fold_out && t ? dps_table_new(DPS_CONT_EV_NCOLS, event_cols) : NULL;
 	if (st == DPS_OK && (!t || (fold_out && !ev)))
 		st = DPS_ENOMEM;
 	cont_point p;
@@ -915,9 +973,9 @@ dps_status dps_cont_follow(const dps_rods *r, const dps_cont_opts *o, int shooti
 		e.worst_A1 = c.worst_A1;
 		if (e.why == DPS_FAM_HARMONIC) {
 			e.coord = p.o.p1[1] < p.o.p1[0];
-			e.harmonic = res->overtone(res->ud, &p.o, e.coord);
+			e.harmonic = res->overtone ? res->overtone(res->ud, &p.o, e.coord) : 0;
 		}
-		if (event_add(&c, ev, DPS_CONT_EV_END, p.x, e.err))
+		if (event_add(&c, ev, DPS_CONT_EV_END, p.x, e.err, 0, 0))
 			st = DPS_ENOMEM;
 	}
 	if (st == DPS_OK) {

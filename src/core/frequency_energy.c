@@ -6,6 +6,7 @@
 #include <math.h>
 #include <stdio.h>
 
+#include "core/branch.h"
 #include "core/control.h"
 #include "core/family.h"
 #include "core/frequency_energy.h"
@@ -35,8 +36,8 @@ static void fep_resonance(double rho0, double rho, double *p, double *q)
 }
 
 static const char *const fep_cols[] = {"mode", "E", "omega", "stable", "rho", "p", "q",
-                                       "A1", "A2", "period"};
-#define FEP_NCOLS 10
+                                       "A1", "A2", "period", "branch", "parent", "type", "bp", "bq"};
+#define FEP_NCOLS 15
 /* Rows of the two families landed on the same requested E (each to the
  * Newton tolerance) match to this, relative. */
 #define FEP_SAME_E 1e-8
@@ -52,11 +53,53 @@ static double omega_at(const dps_table *t, double e)
 	return NAN;
 }
 
-dps_status dps_fep(const dps_rods *r, const double *E, size_t n, const dps_tol *tol,
-                   dps_control *ctl, dps_table **out)
+/* The branches of family `mode` at its bifurcation points of type 4 and
+ * 5 up to q = qmax (branch.h), landed on E[0..n): rows into t, numbered
+ * from *id on; other[] the other family's rows, for rho.  A branch that
+ * cannot start (no brake orbit there) is named in *skipped (counted). */
+static dps_status fep_branches(const dps_rods *r, int mode, int qmax, const double *E, size_t n,
+                               const dps_table *other, const dps_tol *tol, dps_control *ctl, dps_table *t,
+                               int *id, int *skipped)
+{
+	const dps_cont_opts ob = {.mode = mode, .by = DPS_CONT_STEPS, .Eend = NAN, .ds = 0.02,
+	                          .maxsteps = 2000, .qmax = qmax};
+	dps_table *b = NULL;
+	dps_status st = dps_bif(r, &ob, tol, ctl, &b);
+	for (size_t k = 0; st == DPS_OK && k < b->nrows; k++) {
+		const double type = dps_table_get(b, k, DPS_BIF_TYPE);
+		if (type != DPS_BIF_DOUBLING && type != DPS_BIF_RESONANCE)
+			continue;
+		const dps_cont_opts oe = {.mode = mode, .by = DPS_CONT_E, .at = E, .nat = n, .Eend = NAN,
+		                          .ds = 0.02, .maxsteps = 2000};
+		dps_table *br = NULL;
+		st = dps_branch(r, &oe, b, k, tol, ctl, &br);
+		if (st == DPS_EBRANCH || st == DPS_ESOLVER) {
+			++*skipped;
+			st = DPS_OK;
+			continue;
+		}
+		++*id;
+		for (size_t i = 0; br && i < br->nrows && st == DPS_OK; i++) {
+			const double e = dps_table_get(br, i, DPS_FAM_E), om = dps_table_get(br, i, DPS_FAM_OMEGA);
+			const double row[FEP_NCOLS] = {mode, e, om, dps_table_get(br, i, DPS_FAM_STABLE),
+			                               omega_at(other, e) / om, 0, 0, dps_table_get(br, i, DPS_FAM_A1),
+			                               dps_table_get(br, i, DPS_FAM_A2),
+			                               dps_table_get(br, i, DPS_FAM_PERIOD_COL), *id, mode, type,
+			                               dps_table_get(b, k, DPS_BIF_P), dps_table_get(b, k, DPS_BIF_Q)};
+			if (dps_table_add_row(t, row) != 0)
+				st = DPS_ENOMEM;
+		}
+		dps_table_free(br);
+	}
+	dps_table_free(b);
+	return st;
+}
+
+dps_status dps_fep(const dps_rods *r, const double *E, size_t n, int branches, const dps_tol *tol,
+                   dps_control *ctl, dps_table **out, int *skipped)
 {
 	*out = NULL;
-	if (dps_rods_check(r) != DPS_OK || n == 0)
+	if (dps_rods_check(r) != DPS_OK || n == 0 || (branches != 0 && (branches < 2 || branches > DPS_CONT_QMAX)))
 		return DPS_EPARAM;
 	dps_linear lm;
 	dps_linear_modes(r, &lm);
@@ -90,7 +133,7 @@ dps_status dps_fep(const dps_rods *r, const double *E, size_t n, const dps_tol *
 			const double rho = omega_at(other, e) / om;
 			double row[FEP_NCOLS] = {mode, e, om, dps_table_get(own, i, 7), rho, 0, 0,
 			                         dps_table_get(own, i, 0), dps_table_get(own, i, 1),
-			                         dps_table_get(own, i, 3)};
+			                         dps_table_get(own, i, 3), mode, 0, 0, 0, 0};
 			if (!isnan(rho0) && !isnan(rho))
 				fep_resonance(rho0, rho, &row[5], &row[6]);
 			rho0 = rho;
@@ -100,6 +143,23 @@ dps_status dps_fep(const dps_rods *r, const double *E, size_t n, const dps_tol *
 			}
 		}
 	}
+	/* the branches after the backbones (ids 1 and 2), each family's in
+	 * turn; their followers reset the note, which keeps the backbones' ends */
+	int id = 2, skip = 0;
+	char note[sizeof ctl->note] = "";
+	if (ctl)
+		snprintf(note, sizeof note, "%s", ctl->note);
+	const double row_err = ctl ? ctl->row_err : 0, row_err_A1 = ctl ? ctl->row_err_A1 : 0;
+	for (int mode = 1; branches && mode <= 2 && st == DPS_OK; mode++)
+		st = fep_branches(r, mode, branches, E, n, c[2 - mode], tol, ctl, t, &id, &skip);
+	if (ctl && branches) {
+		dps_note_clear(ctl);
+		dps_note_add(ctl, "%s", note);
+		ctl->row_err = row_err;
+		ctl->row_err_A1 = row_err_A1;
+	}
+	if (skipped)
+		*skipped = skip;
 	dps_table_free(c[0]);
 	dps_table_free(c[1]);
 	if (st != DPS_OK && st != DPS_EINTERRUPTED) {

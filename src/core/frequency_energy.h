@@ -16,8 +16,16 @@
  * where rho passes p/q from the previous row of the same mode (the first
  * row from the linear ratio of Eq. 15), else 0, 0.  A family folding in E
  * gives several rows per E.  ctl->note names rows good to less than 1e-10
- * (else it is empty). */
-dps_status dps_fep(const dps_rods *r, const double *E, size_t n, const dps_tol *tol,
-                   dps_control *ctl, dps_table **out);
+ * (else it is empty).  Columns branch parent type bp bq: branch 1 and 2
+ * the families (NNM1, NNM2; parent, type, bp, bq 0).  With branches = qmax
+ * (2 to DPS_CONT_QMAX; 0: none) the branches of brake orbits that split
+ * off each family at its bifurcation points of type 4 (-1) and 5 (p:q, q
+ * <= qmax) (dps_bif, dps_branch) follow, landed on the same E: branch 3,
+ * 4, ... in the order found, parent its family's mode (the column mode
+ * too), type and bp:bq those of its point (dps_bif), rho against the
+ * other family, p q 0; *skipped (may be NULL) the points whose branch
+ * did not start (DPS_EBRANCH or DPS_ESOLVER of dps_branch). */
+dps_status dps_fep(const dps_rods *r, const double *E, size_t n, int branches, const dps_tol *tol,
+                   dps_control *ctl, dps_table **out, int *skipped);
 
 #endif

@@ -163,6 +163,6 @@ static int hook_overtone(void *ud, const dps_fam_orbit *o, int c)
 
 dps_fam_residual dps_quarter_hook(dps_quarter *q)
 {
-	return (dps_fam_residual){.ud = q, .err = q->err, .residual = hook_residual, .check = hook_check,
+	return (dps_fam_residual){.ud = q, .err = q->err, .symmetric = 1, .residual = hook_residual, .check = hook_check,
 	                          .overtone = hook_overtone};
 }

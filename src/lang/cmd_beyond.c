@@ -214,15 +214,23 @@ static int cmd_fep(dps_call *c, value *out)
 			free(E);
 			return -1;
 		}
+	const double branches = call_num(c, 1);
+	if (branches != 0 && !(branches >= 2 && branches <= DPS_CONT_QMAX)) {
+		free(E);
+		return call_error(c, 1, "branches must be 0 or from 2 to %d (it is %g)", DPS_CONT_QMAX, branches);
+	}
 	dps_control ctl;
 	analysis_control(c, &ctl);
 	dps_table *t = NULL;
-	/* a continuation of each family up to the energies */
-	if (analysis_work(c, 2 * 2000.0 * dps_tau_max(&r), 11.0 * (double)n)) {
+	/* a continuation of each family up to the energies; with branches,
+	 * bif's and up to a few tens of branches (periods up to 20 linear) */
+	const double work = branches ? 40.0 : 2.0;
+	if (analysis_work(c, work * 2000.0 * dps_tau_max(&r), (branches ? 20.0 : 2.0) * 15.0 * (double)n)) {
 		free(E);
 		return -1;
 	}
-	dps_status st = dps_fep(&r, E, n, &tol, &ctl, &t);
+	int skipped = 0;
+	dps_status st = dps_fep(&r, E, n, (int)branches, &tol, &ctl, &t, &skipped);
 	/* every family at every E, or a warning naming the first gap: below
 	 * the family's first point (the linear mode at amplitude DPS_CONT_START,
 	 * Eq. 16) or past its end (ctl.note) */
@@ -231,7 +239,8 @@ static int cmd_fep(dps_call *c, value *out)
 	dps_linear_modes(&r, &lm);
 	for (int mode = 1; mode <= 2 && st == DPS_OK && !bad; mode++) {
 		double first = NAN;
-		size_t miss = unreached(t, 1, 0, mode, E, n, &first);
+		/* the family's own rows: branch = mode */
+		size_t miss = unreached(t, 1, 10, mode, E, n, &first);
 		if (!miss)
 			continue;
 		if (miss == SIZE_MAX) {
@@ -250,6 +259,9 @@ static int cmd_fep(dps_call *c, value *out)
 			                    mode, miss, n, first, ctl.note);
 	}
 	free(E);
+	if (!bad && skipped)
+		bad = call_warn(c, 1, "%d of the bifurcation points start no branch of brake orbits (see branch)",
+		                skipped);
 	if (bad) {
 		dps_table_free(t);
 		return -1;
@@ -325,6 +337,8 @@ static const dps_param p_nnmfolds[] = {
 };
 static const dps_param p_fep[] = {
 	{.name = "E", .type = P_NUMLIST, .help = "energies in (Emin, min(Esep, Es)] (Eqs. 9, 11-12)"},
+	{.name = "branches", .type = P_INT, .def = "0",
+	 .help = "0: the two families only; 2 to 12: also the branches at their points -1 and p:q up to this q (bif)"},
 };
 static const dps_param p_lyapunov[] = {
 	{.name = "E", .type = P_NUMLIST, .help = "energies (Eq. 8)"},
@@ -367,12 +381,13 @@ const dps_builtin dps_beyond_commands[] = {
 	         "family ends before Eend or a value of `at` has no row, and rows good to fewer than 10 digits.",
 	 .example = "nnmcont mode=2 by=\"A1\" at=0.1:0.1:0.3"},
 	{.name = "nnmfolds", .is_command = 1, DPS_PARAMS(p_nnmfolds), .fn = cmd_nnmfolds,
-	 .summary = "folds, bifurcations and the end of an NNM family", .columns = "kind A1 A2 E omega err",
+	 .summary = "folds, bifurcations and the end of an NNM family", .columns = "kind A1 A2 E omega err p q",
 	 .equations = "Eqs. (8), (11)",
 	 .help = "The events met by `nnmcont` along family `mode`: kind 1, 2, 3 a fold in A1, A2, E (its "
 	         "derivative along the family changes sign; located by regula falsi on it), "
 	         "kind 4, 5 the non-trivial Floquet pair leaving the unit circle through +1, -1 (stability "
-	         "lost), kind 6, 7 returning through +1, -1, kind 0 the last point of the family.  err is how "
+	         "lost), kind 6, 7 returning through +1, -1, kind 0 the last point of the family; p, q = 0, 1 at "
+	         "+1, 1, 2 at -1, else 0, 0 (the multiplier exp(2 pi i p/q); `bif` adds the points p:q).  err is how "
 	         "far along the family (arclength in A1, A2, T/T_lin) the event may be from its row: the noise "
 	         "of what changes sign there over its slope, 1e-11 or less for a sharp fold, 0 for an end that "
 	         "is not located (the last point reached, or the landing on Eend); A1 .. omega are good to about "
@@ -380,7 +395,8 @@ const dps_builtin dps_beyond_commands[] = {
 	 .example = "nnmfolds mode=2 ds=0.05"},
 	{.name = "fep", .is_command = 1, DPS_PARAMS(p_fep), .fn = cmd_fep,
 	 .summary = "frequency-energy data of both NNM families",
-	 .columns = "mode E omega stable rho p q A1 A2 period", .equations = "Eqs. (8), (15)",
+	 .columns = "mode E omega stable rho p q A1 A2 period branch parent type bp bq",
+	 .equations = "Eqs. (8), (15)",
 	 .help = "Both families continued (as in nnmcont, with its accuracy and ends) and landed on each E: one "
 	         "row per crossing, mode 1 rows first.  rho is the other family's frequency at the same energy "
 	         "over this orbit's frequency: omega_NNM2(E)/omega for mode 1, omega_NNM1(E)/omega for mode 2 "
@@ -390,7 +406,13 @@ const dps_builtin dps_beyond_commands[] = {
 	         "two families at one energy have commensurate frequencies; it is labelled on both families, "
 	         "p:q on one and q:p on the other, between the same two energies.  An energy that a family does not reach "
 	         "(below its first point, the linear mode at amplitude 1e-3, or past its end) has no row of that "
-	         "family, with a warning; a warning also names rows good to fewer than 10 digits.",
+	         "family, with a warning; a warning also names rows good to fewer than 10 digits.  branch is 1 "
+	         "and 2 for the families (parent, type, bp, bq 0).  With branches = qmax the branches of brake "
+	         "orbits that split off each family where `bif mode=.. qmax=..` finds type 4 (-1) or 5 (p:q) "
+	         "follow, each continued as by `branch` and landed on the same E: branch 3, 4, ... in the order "
+	         "found (mode 1's first), parent and mode the family it splits off, type and bp:bq those of its "
+	         "point, period its own (2T, qT), rho against the other family, p q 0; a point whose branch "
+	         "does not start (not of brake orbits, or Newton finds none) is counted in a warning.",
 	 .example = "fep E=-1.9:0.3:-1.3"},
 	{.name = "lyapunov", .is_command = 1, DPS_PARAMS(p_lyapunov), .fn = cmd_lyapunov,
 	 .summary = "largest Lyapunov exponent over a grid of (E, psi0)", .columns = "E psi0 phi0 lambda_max dE",

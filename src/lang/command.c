@@ -11,6 +11,7 @@ const dps_builtin *dps_builtin_groups[DPS_MAX_GROUPS + 1] = {
 	dps_beyond_commands,
 	dps_session_commands,
 	dps_atlas_commands,
+	dps_branch_commands,
 	dps_math_builtins,
 	NULL,
 };

@@ -133,5 +133,6 @@ extern const dps_builtin dps_approx_commands[];
 extern const dps_builtin dps_beyond_commands[];
 extern const dps_builtin dps_session_commands[];
 extern const dps_builtin dps_atlas_commands[];
+extern const dps_builtin dps_branch_commands[];
 
 #endif

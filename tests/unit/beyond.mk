@@ -15,3 +15,6 @@ TESTS += tests/unit/family_test
 check_PROGRAMS += tests/unit/follow_test
 tests_unit_follow_test_LDADD = $(CORE_LIBS)
 TESTS += tests/unit/follow_test
+check_PROGRAMS += tests/unit/branch_test
+tests_unit_branch_test_LDADD = $(CORE_LIBS)
+TESTS += tests/unit/branch_test

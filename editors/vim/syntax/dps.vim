@@ -19,9 +19,9 @@ syn keyword dpsOperator     and or not
 syn keyword dpsConstant     true false none
 
 " analysis commands (a statement prints the table, a call returns it)
-syn keyword dpsCommand      animate atlas compare emap energy fep floquet fscan hb
-syn keyword dpsCommand      hbhistory levels linear lp lphistory lyapunov nnm
-syn keyword dpsCommand      nnmcont nnmfolds plot poincare show simulate
+syn keyword dpsCommand      animate atlas bif branch compare emap energy fep floquet
+syn keyword dpsCommand      fscan hb hbhistory levels linear lp lphistory lyapunov
+syn keyword dpsCommand      nnm nnmcont nnmfolds plot poincare show simulate
 
 " built-in functions
 syn keyword dpsFunction     abs acos all any append asin atan atan2 ceil columns

@@ -1,0 +1,91 @@
+/* branch_brake.c: the brake condition at the half period as the
+ * follower's hook (branch_brake.h). */
+#include <math.h>
+
+#include "core/branch_brake.h"
+#include "core/variational.h"
+
+/* The orbit and its deviations by A1 and A2. */
+#define BRAKE_DIM (DPS_NSTATE + 8)
+
+/* G's error relative to the amplitude at the default rtol: CVODE's, as
+ * for the quarter-period condition (quarter.c), the run twice as long. */
+#define BRAKE_ERR 4e-12
+
+dps_status dps_brake_new(dps_brake *b, const dps_rods *r, double Tlin, const dps_tol *tol, dps_control *ctl)
+{
+	*b = (dps_brake){.r = r, .Tlin = Tlin, .ctl = ctl,
+	                 .err = BRAKE_ERR * (tol ? tol->rtol : DPS_RTOL_DEFAULT) / DPS_RTOL_DEFAULT};
+	return dps_integ_new_system(r, tol, DPS_INTEGRATOR_CVODE, BRAKE_DIM, dps_tangent_rhs, &b->sys);
+}
+
+void dps_brake_free(dps_brake *b)
+{
+	dps_integ_free(b->sys, b->ctl);
+	b->sys = NULL;
+}
+
+/* From rest at (A1, A2) to t with the deviations: Y. */
+static dps_status brake_run(dps_brake *b, const double x[3], double t, double Y[BRAKE_DIM])
+{
+	const double Y0[BRAKE_DIM] = {x[0], x[1], 0, 0, 1, 0, 0, 0, 0, 1, 0, 0};
+	double s[2];
+	dps_fam_scales(x, s);
+	dps_status st = s[0] > 0 && s[1] > 0 ? dps_integ_scale_atol(b->sys, s[0], s[1]) : DPS_EPARAM;
+	if (st == DPS_OK)
+		st = dps_integ_start(b->sys, Y0, DPS_EVENT_NONE);
+	if (st == DPS_OK)
+		st = dps_integ_advance(b->sys, t, t, Y, b->ctl);
+	return st;
+}
+
+/* G = (dphi, dpsi)(T/2); d/dA1, d/dA2 from the deviations, d/dx[2] =
+ * (Tlin/2) (phi'', psi'')(T/2) of Eqs. (6)-(7). */
+static int brake_residual(void *ud, const double x[3], double G[2], double DG[6], dps_status *st)
+{
+	dps_brake *b = ud;
+	double Y[BRAKE_DIM], f[4];
+	dps_status s = brake_run(b, x, 0.5 * b->Tlin * x[2], Y);
+	if (s != DPS_OK) {
+		*st = s;
+		return -1;
+	}
+	dps_rhs(b->r, Y, f);
+	for (int k = 0; k < 2; k++) {
+		G[k] = Y[DPS_DPHI + k];
+		DG[3 * k + 0] = Y[DPS_NSTATE + DPS_DPHI + k];
+		DG[3 * k + 1] = Y[2 * DPS_NSTATE + DPS_DPHI + k];
+		DG[3 * k + 2] = 0.5 * b->Tlin * f[DPS_DPHI + k];
+	}
+	return 0;
+}
+
+/* The residual's run, then on to T: G, return_err, dE. */
+static int brake_check(void *ud, const double x[3], dps_fam_orbit *o, dps_status *st)
+{
+	dps_brake *b = ud;
+	const double T = b->Tlin * x[2], y0[4] = {x[0], x[1], 0, 0};
+	double Y[BRAKE_DIM];
+	dps_status s = brake_run(b, x, 0.5 * T, Y);
+	if (s == DPS_OK) {
+		o->G[0] = Y[DPS_DPHI];
+		o->G[1] = Y[DPS_DPSI];
+		s = dps_integ_advance(b->sys, T, T, Y, b->ctl);
+	}
+	if (s != DPS_OK) {
+		*st = s;
+		return -1;
+	}
+	o->p1[0] = o->p1[1] = 1.0;
+	o->return_err = 0;
+	for (int i = 0; i < DPS_NSTATE; i++)
+		o->return_err = fmax(o->return_err, fabs(Y[i] - y0[i]));
+	o->dE = fabs(dps_energy(b->r, Y) - dps_energy(b->r, y0));
+	return 0;
+}
+
+dps_fam_residual dps_brake_hook(dps_brake *b)
+{
+	return (dps_fam_residual){.ud = b, .err = b->err, .symmetric = 0, .residual = brake_residual,
+	                          .check = brake_check, .overtone = NULL};
+}

@@ -1,0 +1,162 @@
+/* cmd_branch.c: the commands on the bifurcations of the NNM families
+ * (core/branch.h): bif: argument checks, then the core. */
+#include <math.h>
+
+#include "core/branch.h"
+#include "lang/cmd_shared.h"
+
+/* The column E of a family's table (nnmcont's columns). */
+#define FAMILY_E 4
+
+static int cmd_bif(dps_call *c, value *out)
+{
+	dps_rods r;
+	dps_tol tol;
+	if (analysis_rods(c, &r) || analysis_tol(c, &tol) || analysis_mode(c, 0))
+		return -1;
+	dps_cont_opts o = {.mode = (int)call_num(c, 0), .by = DPS_CONT_STEPS};
+	const double qmax = call_num(c, 1);
+	if (!(qmax >= 2 && qmax <= DPS_CONT_QMAX))
+		return call_error(c, 1, "qmax must be from 2 to %d (it is %g)", DPS_CONT_QMAX, qmax);
+	o.qmax = (int)qmax;
+	if (analysis_energy_end(c, 2, &r, &o.Eend) || analysis_cont_steps(c, 3, &o.ds, &o.maxsteps))
+		return -1;
+	/* each step: nnmcont's, with the monodromy to T/2 too; each event a
+	 * few tens of corrections */
+	if (analysis_work(c, 12.0 * (double)o.maxsteps * dps_tau_max(&r), 10.0 * (double)o.maxsteps))
+		return -1;
+	dps_control ctl;
+	analysis_control(c, &ctl);
+	dps_table *t = NULL;
+	dps_status st = dps_bif(&r, &o, &tol, &ctl, &t);
+	/* the points known to fewer digits than printed */
+	for (size_t i = 0; st == DPS_OK && i < t->nrows; i++)
+		if (dps_table_get(t, i, DPS_BIF_ERR) > DPS_CONT_EVENT_ERR
+		    && call_warn(c, -1, "the bifurcation point at E = %.6g is located to ~%.0e only (err)",
+		                 dps_table_get(t, i, DPS_BIF_E), dps_table_get(t, i, DPS_BIF_ERR))) {
+			dps_table_free(t);
+			return -1;
+		}
+	if (st == DPS_OK)
+		ctl.note[0] = '\0';   /* the end of the family is nnmcont's to warn of */
+	return analysis_finish(c, st, &ctl, t, 0, out);
+}
+
+static int cmd_branch(dps_call *c, value *out)
+{
+	dps_rods r;
+	dps_tol tol;
+	if (analysis_rods(c, &r) || analysis_tol(c, &tol) || analysis_mode(c, 0))
+		return -1;
+	dps_cont_opts o = {.mode = (int)call_num(c, 0), .by = DPS_CONT_STEPS};
+	const double qmax = call_num(c, 2), point = call_num(c, 1);
+	if (!(qmax >= 2 && qmax <= DPS_CONT_QMAX))
+		return call_error(c, 2, "qmax must be from 2 to %d (it is %g)", DPS_CONT_QMAX, qmax);
+	o.qmax = (int)qmax;
+	if (!(point >= 1))
+		return call_error(c, 1, "point must be a row of bif's table, from 1 (it is %g)", point);
+	if (analysis_energy_end(c, 3, &r, &o.Eend) || analysis_cont_steps(c, 4, &o.ds, &o.maxsteps))
+		return -1;
+	/* bif's family, then the branch: each step a Newton solve over a
+	 * period of up to 20 linear ones and its monodromy */
+	if (analysis_work(c, 60.0 * (double)o.maxsteps * dps_tau_max(&r), 25.0 * (double)o.maxsteps))
+		return -1;
+	dps_control ctl;
+	analysis_control(c, &ctl);
+	dps_table *b = NULL, *t = NULL;
+	/* bif's own defaults for the family: ds, maxsteps and Eend are the branch's */
+	const dps_cont_opts ob = {.mode = o.mode, .by = DPS_CONT_STEPS, .Eend = NAN, .ds = 0.02,
+	                          .maxsteps = 2000, .qmax = o.qmax};
+	dps_status st = dps_bif(&r, &ob, &tol, &ctl, &b);
+	if (st != DPS_OK) {
+		dps_table_free(b);
+		return analysis_status_error(c, -1, st, &ctl);
+	}
+	const size_t k = (size_t)point - 1;
+	if (k >= b->nrows) {
+		const size_t n = b->nrows;
+		dps_table_free(b);
+		return call_error(c, 1, "point = %g, but bif mode=%d qmax=%d has %zu rows", point, o.mode, o.qmax, n);
+	}
+	const double type = dps_table_get(b, k, DPS_BIF_TYPE);
+	if (type != DPS_BIF_DOUBLING && type != DPS_BIF_RESONANCE) {
+		dps_table_free(b);
+		return call_error(c, 1, "point %g of bif is of type %g: branches start only at type 4 (-1) and 5 (p:q)",
+		                  point, type);
+	}
+	st = dps_branch(&r, &o, b, k, &tol, &ctl, &t);
+	dps_table_free(b);
+	if (st == DPS_EBRANCH)
+		return call_error(c, 1, "the critical Floquet vector at point %g has no part at rest: its branch is "
+		                        "not of brake orbits", point);
+	if (st == DPS_ESOLVER)
+		return call_error(c, 1, "Newton found no brake orbit off point %g", point);
+	/* the end is warned of (ctl.note) only when it comes before Eend */
+	dps_levels lv;
+	dps_levels_of(&r, &lv);
+	const double Eend = isnan(o.Eend) ? dps_levels_saddle(&lv) : o.Eend;
+	if (st == DPS_OK && t->nrows > 0
+	    && dps_table_get(t, t->nrows - 1, FAMILY_E) >= Eend - 1e-9 * fmax(1, fabs(Eend)))
+		ctl.note[0] = '\0';
+	return analysis_finish(c, st, &ctl, t, 0, out);
+}
+
+static const dps_param p_bif[] = {
+	{.name = "mode", .type = P_INT, .help = "1: in-phase family, 2: out-of-phase family"},
+	{.name = "qmax", .type = P_INT, .def = "5",
+	 .help = "the resonances p:q up to this q (2 to 12; 2: only +1 and -1)"},
+	{.name = "Eend", .type = P_NUM, .def = "min(Esep,Es)",
+	 .help = "stop at this energy (by default the lower separatrix, Eqs. 11-12)"},
+	{.name = "ds", .type = P_NUM, .def = "0.02", .help = "first arclength step, at most 0.1"},
+	{.name = "maxsteps", .type = P_INT, .def = "2000", .help = "bound on the continuation steps"},
+};
+
+static const dps_param p_branch[] = {
+	{.name = "mode", .type = P_INT, .help = "1: in-phase family, 2: out-of-phase family"},
+	{.name = "point", .type = P_INT,
+	 .help = "the row of bif's table (same mode and qmax, its defaults otherwise) to start at"},
+	{.name = "qmax", .type = P_INT, .def = "5", .help = "as for bif"},
+	{.name = "Eend", .type = P_NUM, .def = "min(Esep,Es)",
+	 .help = "stop at this energy (by default the lower separatrix, Eqs. 11-12)"},
+	{.name = "ds", .type = P_NUM, .def = "0.02", .help = "first arclength step, at most 0.1"},
+	{.name = "maxsteps", .type = P_INT, .def = "2000", .help = "bound on the continuation steps"},
+};
+
+const dps_builtin dps_branch_commands[] = {
+	{.name = "bif", .is_command = 1, DPS_PARAMS(p_bif), .fn = cmd_bif,
+	 .summary = "bifurcation points of an NNM family from its Floquet multipliers",
+	 .columns = "A1 A2 E omega type p q re im err", .equations = "Eqs. (6)-(8), (11)",
+	 .help = "Family `mode` continued as by `nnmcont`, and the points where its non-trivial Floquet pair "
+	         "exp(+-i theta) (see `floquet`) is at +1, at -1, or at exp(+-2 pi i p/q) with 0 < p/q < 1/2 in "
+	         "lowest terms and 3 <= q <= qmax, in the order the family meets them.  Each is the root of a "
+	         "function of the arclength that changes sign there, found by regula falsi with every trial "
+	         "corrected onto the family: z - 2 cos(2 pi p/q) with z = tr M - 2 = 2 cos theta (M the monodromy "
+	         "matrix) for +1 and p:q; for -1 the z of the half map S P (P the fundamental matrix over half a "
+	         "period, S: (phi, psi) -> -(phi, psi)), since an NNM orbit has M = (S P)^2 and its pair passes "
+	         "-1 on the unit circle, where z only touches -2.  type: 1 a fold in E (+1), 2 a symmetry-breaking "
+	         "pitchfork (+1, S P at -1: orbits of period T without the symmetry S split off), 3 +1 with S P "
+	         "at +1 and no fold, 4 period doubling (-1: orbits of period 2T), 5 a p:q resonance (a tongue of "
+	         "orbits of period q T).  (re, im) = exp(2 pi i p/q) the multiplier (p, q = 0, 1 at +1 and 1, 2 "
+	         "at -1).  err is how far along the family (arclength in A1, A2, T/T_lin) the point may be, as "
+	         "for `nnmfolds`; a warning names a point with err over 1e-9.",
+	 .example = "bif mode=2 qmax=4"},
+	{.name = "branch", .is_command = 1, DPS_PARAMS(p_branch), .fn = cmd_branch,
+	 .summary = "the branch of brake orbits that splits off an NNM family at a bifurcation point",
+	 .columns = "A1 A2 omega period E s fold stable re1 im1 re2 im2 z return_err dE apart",
+	 .equations = "Eqs. (6)-(8), (11)",
+	 .help = "At row `point` of `bif`'s table (same mode and qmax, bif's defaults otherwise; type 4, -1, or 5, "
+	         "p:q) the orbits of "
+	         "period m T (m = 2 at -1, q at p:q) that split off the family and keep its time reversal: from "
+	         "rest at (A1, A2), at rest again at half their period (not through phi = psi = 0 at a quarter "
+	         "of it, as the NNMs).  Predicted from the critical Floquet vector, the direction at rest that "
+	         "M^m leaves fixed (M the monodromy matrix), 0.03 from the point and off the family repeated m "
+	         "times; then continued as by `nnmcont` on that condition (same columns; period the branch's own, "
+	         "omega = 2 pi/period), and apart = max |y(period/m) - y(0)| / max(|A1|, |A2|), 0 on the family "
+	         "repeated m times.  The branch ends as a family does: at Eend, at a period over 20 linear "
+	         "periods of the mode, at an amplitude near pi, when the step gets below 1e-7 (a fold it cannot "
+	         "pass), or at maxsteps; or where it meets the family again (apart risen over 1e-2 falls to a "
+	         "least below 1e-3: the table stops at that row); a warning says which, unless it reached Eend.  An error when the critical vector has no part at "
+	         "rest (that branch passes phi = psi = 0 instead) or Newton finds no orbit off the point.",
+	 .example = "branch mode=2 point=2 Eend=-1.7"},
+	{0},
+};
