@@ -1,6 +1,7 @@
 /* branch.c: the bifurcation points of the NNM families (branch.h): the
  * multiplier events of the follower (follow.c), each typed. */
 #include <math.h>
+#include <stdlib.h>
 
 #include "core/branch.h"
 #include "core/family.h"
@@ -91,23 +92,15 @@ static const char *const branch_cols[DPS_BRANCH_NCOLS] = {
 	"A1", "A2", "omega", "period", "E", "s", "fold", "stable", "re1", "im1", "re2", "im2", "z",
 	"return_err", "dE", "apart"};
 
-/* A branch whose apart has risen over BRANCH_APART and comes down to a
- * local least below BRANCH_MEETS has met the family again (repeated m
- * times): it is cut there. */
-#define BRANCH_APART 1e-2
-#define BRANCH_MEETS 1e-3
-
 /* The follower's table t (freed) with the column apart, into *out: the
  * orbit from rest at (A1, A2) after period/m, max |y(T/m) - y(0)| over
- * max(|A1|, |A2|), 0 on the family repeated m times; cut where the branch
- * meets the family again (noted). */
+ * max(|A1|, |A2|), 0 on the family repeated m times. */
 static dps_status branch_apart(const dps_rods *r, int m, const dps_tol *tol, dps_control *ctl,
                                dps_table *t, dps_table **out)
 {
 	dps_integ *in = NULL;
 	dps_table *w = dps_table_new(DPS_BRANCH_NCOLS, branch_cols);
 	dps_status st = w ? dps_integ_new_kind(r, tol, DPS_INTEGRATOR_CVODE, &in) : DPS_ENOMEM;
-	double risen = 0, last = INFINITY;
 	for (size_t i = 0; st == DPS_OK && i < t->nrows; i++) {
 		double row[DPS_BRANCH_NCOLS], y[4];
 		for (int j = 0; j < DPS_FAM_NCOLS; j++)
@@ -122,14 +115,6 @@ static dps_status branch_apart(const dps_rods *r, int m, const dps_tol *tol, dps
 		for (int j = 0; j < 4; j++)
 			d = fmax(d, fabs(y[j] - y0[j]));
 		row[DPS_BRANCH_APART] = d / fmax(fabs(y0[0]), fabs(y0[1]));
-		/* the least apart of the rows since it rose, at the row before */
-		if (risen > BRANCH_APART && last < BRANCH_MEETS && row[DPS_BRANCH_APART] > last) {
-			dps_note_add(ctl, "the branch meets the family again (repeated %d times) near E = %.6g", m,
-			             dps_table_get(w, w->nrows - 1, DPS_FAM_E));
-			break;
-		}
-		risen = fmax(risen, row[DPS_BRANCH_APART]);
-		last = row[DPS_BRANCH_APART];
 		if (dps_table_add_row(w, row) != 0)
 			st = DPS_ENOMEM;
 	}
@@ -258,9 +243,31 @@ dps_status dps_branch(const dps_rods *r, const dps_cont_opts *o, const dps_table
 		seed.t[j] = n[j] / nn;
 		seed.x[j] = (j == 2 ? m * T / Tlin : (j ? A2 : A1)) + BRANCH_EPS * seed.t[j];
 	}
+	/* where the branch ends: back at a point of the family of the same
+	 * p:q, or at its mirror image -(A1, A2) (the same orbit half a period
+	 * on), each at m times its period */
+	double *meet = malloc(2 * bif->nrows * 3 * sizeof *meet);
+	if (!meet)
+		return DPS_ENOMEM;
+	size_t nmeet = 0;
+	for (size_t i = 0; i < bif->nrows; i++) {
+		if (dps_table_get(bif, i, DPS_BIF_TYPE) != type || dps_table_get(bif, i, DPS_BIF_Q) != m
+		    || dps_table_get(bif, i, DPS_BIF_P) != dps_table_get(bif, row, DPS_BIF_P))
+			continue;
+		const double Ti = m * 2.0 * DPS_PI / dps_table_get(bif, i, DPS_BIF_OMEGA) / Tlin;
+		for (int sgn = 1; sgn >= -1; sgn -= 2) {
+			meet[3 * nmeet] = sgn * dps_table_get(bif, i, DPS_BIF_A1);
+			meet[3 * nmeet + 1] = sgn * dps_table_get(bif, i, DPS_BIF_A2);
+			meet[3 * nmeet + 2] = Ti;
+			nmeet++;
+		}
+	}
 	dps_brake b;
 	dps_table *t = NULL;
 	st = dps_brake_new(&b, r, Tlin, tol, ctl);
+	b.at = meet;
+	b.nat = nmeet;
+	b.radius = 2.0 * BRANCH_EPS;
 	if (st == DPS_OK) {
 		const dps_fam_residual hook = dps_brake_hook(&b);
 		dps_cont_opts ob = *o;
@@ -268,6 +275,7 @@ dps_status dps_branch(const dps_rods *r, const dps_cont_opts *o, const dps_table
 		st = dps_cont_follow(r, &ob, 0, Tlin, &seed, &hook, tol, ctl, &t, NULL, NULL);
 	}
 	dps_brake_free(&b);
+	free(meet);
 	if (st == DPS_OK)
 		st = branch_apart(r, m, tol, ctl, t, out);
 	else if (st == DPS_EINTERRUPTED)

@@ -40,9 +40,10 @@ dps_status dps_bif(const dps_rods *r, const dps_cont_opts *o, const dps_tol *tol
  * continued as dps_cont_follow does (nnmcont's columns, then apart: the
  * orbit's max |y(T/m) - y(0)| over max(|A1|, |A2|), 0 on the family
  * repeated; x[2] the period over the linear mode's, o->Eend its end,
- * ctl->note saying how it ended); a branch whose apart rises over 1e-2 and
- * falls to a least below 1e-3 has met the family again and is cut at that
- * row (noted).
+ * ctl->note saying how it ended); it also ends where it comes back (to
+ * 0.06 in A1, A2, after going 0.24 away) to a point of the family of the
+ * same type and p:q, or to its mirror image -(A1, A2), at about m times
+ * that point's period: "back at the family it splits off".
  * DPS_EPARAM for a row of another type; DPS_EBRANCH when the Floquet
  * vector has no part at rest (its branch passes phi = psi = 0 instead of
  * coming to rest: not a brake orbit). */

@@ -84,8 +84,28 @@ static int brake_check(void *ud, const double x[3], dps_fam_orbit *o, dps_status
 	return 0;
 }
 
+/* Back within radius of a point of at[] (of about its period), after
+ * having been 4 radius from all of them. */
+static int brake_meets(void *ud, const double x[3])
+{
+	dps_brake *b = ud;
+	double nearest = INFINITY, near_same = INFINITY;
+	for (size_t i = 0; i < b->nat; i++) {
+		const double *a = b->at + 3 * i, d = hypot(x[0] - a[0], x[1] - a[1]);
+		nearest = fmin(nearest, d);
+		if (fabs(x[2] - a[2]) < 0.05 * a[2])
+			near_same = fmin(near_same, d);
+	}
+	if (!b->left) {
+		b->left = nearest > 4.0 * b->radius;
+		return 0;
+	}
+	return near_same < b->radius;
+}
+
 dps_fam_residual dps_brake_hook(dps_brake *b)
 {
 	return (dps_fam_residual){.ud = b, .err = b->err, .symmetric = 0, .residual = brake_residual,
-	                          .check = brake_check, .overtone = NULL};
+	                          .check = brake_check, .overtone = NULL,
+	                          .meets = brake_meets};
 }

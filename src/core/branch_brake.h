@@ -17,6 +17,13 @@ typedef struct {
 	dps_integ *sys;     /* the orbit with d/dA1, d/dA2 (12 states, CVODE) */
 	dps_control *ctl;
 	double err;         /* the hook's err */
+	/* where a branch ends (the hook's meets): back within radius (in A1,
+	 * A2) of one of the points at[0..nat) (A1, A2, T/Tlin each, T/Tlin
+	 * within 5 %), after it has been 4 radius from all of them */
+	const double *at;
+	size_t nat;
+	double radius;
+	int left;
 } dps_brake;
 
 dps_status dps_brake_new(dps_brake *b, const dps_rods *r, double Tlin, const dps_tol *tol, dps_control *ctl);

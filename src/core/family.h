@@ -22,7 +22,8 @@ typedef enum {
 	DPS_FAM_FOLD_A1,     /* (shooting) A1 turns back: the family folds in A1 */
 	DPS_FAM_STEP,        /* no step of at least CONT_DS_MIN could be taken */
 	DPS_FAM_LIMIT,       /* maxsteps steps taken */
-	DPS_FAM_DONE         /* (shooting) every requested A1 reached */
+	DPS_FAM_DONE,        /* (shooting) every requested A1 reached */
+	DPS_FAM_MEETS        /* the hook's meets: it has come back to the family it split off */
 } dps_fam_end;
 
 /* Where and why it ended. */
@@ -96,6 +97,10 @@ typedef struct {
 	 * c's mean square in o (for the note of a DPS_FAM_HARMONIC end); NULL
 	 * when check keeps p1 at 1, so that there is no such end */
 	int (*overtone)(void *ud, const dps_fam_orbit *o, int c);
+	/* NULL, or 1 when the family at the accepted point x has met another
+	 * (a branch back at the family it split off): it ends there,
+	 * DPS_FAM_MEETS */
+	int (*meets)(void *ud, const double x[3]);
 } dps_fam_residual;
 
 /* Where a follower starts: the point x near the family is corrected onto

@@ -584,6 +584,7 @@ const char *dps_fam_end_string(const dps_fam_result *e, char *buf, size_t n)
 	case DPS_FAM_FOLD_A1: snprintf(buf, n, "fold in A1"); break;
 	case DPS_FAM_STEP: snprintf(buf, n, "step too small"); break;
 	case DPS_FAM_DONE: snprintf(buf, n, "every requested point reached"); break;
+	case DPS_FAM_MEETS: snprintf(buf, n, "back at the family it splits off"); break;
 	default: snprintf(buf, n, "step limit"); break;
 	}
 	return buf;
@@ -878,6 +879,10 @@ static dps_status cont_loop(cont *c, const dps_cont_opts *o, double Eend, cont_p
 		}
 		if (p->x[2] > DPS_CONT_PERIOD_MAX) {
 			e->why = DPS_FAM_PERIOD;
+			break;
+		}
+		if (c->res->meets && c->res->meets(c->res->ud, p->x)) {
+			e->why = DPS_FAM_MEETS;
 			break;
 		}
 		if (fabs(p->x[0]) > CONT_AMPLITUDE_MAX || fabs(p->x[1]) > CONT_AMPLITUDE_MAX) {

@@ -39,6 +39,8 @@ static int cmd_bif(dps_call *c, value *out)
 		}
 	if (st == DPS_OK)
 		ctl.note[0] = '\0';   /* the end of the family is nnmcont's to warn of */
+	if (st == DPS_OK && t->nrows == 0)
+		return analysis_result(c, t, out);   /* a family without such points: a result */
 	return analysis_finish(c, st, &ctl, t, 0, out);
 }
 
@@ -154,8 +156,10 @@ const dps_builtin dps_branch_commands[] = {
 	         "omega = 2 pi/period), and apart = max |y(period/m) - y(0)| / max(|A1|, |A2|), 0 on the family "
 	         "repeated m times.  The branch ends as a family does: at Eend, at a period over 20 linear "
 	         "periods of the mode, at an amplitude near pi, when the step gets below 1e-7 (a fold it cannot "
-	         "pass), or at maxsteps; or where it meets the family again (apart risen over 1e-2 falls to a "
-	         "least below 1e-3: the table stops at that row); a warning says which, unless it reached Eend.  An error when the critical vector has no part at "
+	         "pass), or at maxsteps; or back at the family it splits off: within 0.06 in (A1, A2), after going "
+	         "0.24 away, of a point of bif's table of the same type and p:q, or of its mirror image "
+	         "-(A1, A2) (the same orbit half a period on), at about m times that point's period; a warning "
+	         "says which, unless it reached Eend.  An error when the critical vector has no part at "
 	         "rest (that branch passes phi = psi = 0 instead) or Newton finds no orbit off the point.",
 	 .example = "branch mode=2 point=2 Eend=-1.7"},
 	{0},

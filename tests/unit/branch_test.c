@@ -118,8 +118,8 @@ static void check_family(double mu, double la, int mode, double A1end, size_t ex
 	dps_table_free(t);
 }
 
-/* RK4 steps per period of the reference: its error ~ (T/n)^4 well below
- * 1e-12 for periods under 10. */
+/* RK4 steps per period of the reference: a step under 6e-4 for the
+ * periods here (up to 23), an error ~ h^4 far below the 1e-9 asked. */
 #define REF_STEPS 40000
 
 /* The branch at row `point` of bif of (mu, la) family `mode`: every row
@@ -184,5 +184,9 @@ int main(void)
 	/* the orbits of period 2T where NNM2 of equal rods passes -1, to the
 	 * separatrix energy */
 	check_branch(1, 1, 2, 1, 2000);
+	/* the orbits of period 3T at the 1:3 points of both families: NNM2's
+	 * to the separatrix energy, NNM1's back to its mirror image */
+	check_branch(1, 1, 2, 3, 2000);
+	check_branch(1, 1, 1, 0, 2000);
 	return check_done();
 }
