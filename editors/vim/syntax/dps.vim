@@ -19,10 +19,10 @@ syn keyword dpsOperator     and or not
 syn keyword dpsConstant     true false none
 
 " analysis commands (a statement prints the table, a call returns it)
-syn keyword dpsCommand      animate atlas compare emap energy explore fep floquet fscan
-syn keyword dpsCommand      hb hbhistory levels linear lp lphistory lyapunov nnm
-syn keyword dpsCommand      nnmcont nnmfolds plot poincare replot set show simulate
-syn keyword dpsCommand      unset
+syn keyword dpsCommand      animate atlas bif branch compare emap energy explore fep
+syn keyword dpsCommand      floquet fscan hb hbhistory levels linear lp lphistory
+syn keyword dpsCommand      lyapunov nnm nnmcont nnmfolds plot poincare replot set
+syn keyword dpsCommand      show simulate unset
 
 " built-in functions
 syn keyword dpsFunction     abs acos all any append asin atan atan2 ceil columns
