@@ -14,7 +14,7 @@
 # job's output and appends each finished cell to the checkpoint, so a job
 # that hits its time limit, or loses a node, is resubmitted as it was and
 # computes only the cells the checkpoint lacks (the same arguments, or the
-# checkpoint is refused).  The 41 x 41 map is some 15 core-minutes: 64
+# checkpoint is refused).  The 41 x 41 map is some 11 core-minutes: 64
 # cores finish it in well under the hour asked for below.
 #SBATCH --job-name=dps-atlas
 #SBATCH --ntasks=64
