@@ -159,6 +159,12 @@ typedef struct dps_control {
 	 * called from the calling thread only. */
 	int integrator;
 	int threads;
+	/* Set by the caller, NULL for none: an analysis that streams (so far
+	 * dps_simulate) hands its rows to row_sink as computed instead of
+	 * keeping them (table.h's sink, with row_sink_ud), and the table it
+	 * returns has the columns, streamed rows and no data. */
+	int (*row_sink)(void *ud, const dps_table *t, const double *row);
+	void *row_sink_ud;
 } dps_control;
 
 /* Rows whose error estimate (dps_control.row_err) is above this are
@@ -190,7 +196,9 @@ void dps_num_pair(double v, double w, int min, char bv[DPS_NUM_CHARS], char bw[D
  * without it E drifts by about 1e-13 per unit time, and with CVODE, which
  * cannot project, by up to 3e-12 per unit time.  ctl->note tells when phi or psi passes
  * DPS_ANGLE_MAX.  On DPS_EINTEGRATOR or DPS_EINTERRUPTED *out holds the rows
- * computed before ctl->t_reached. */
+ * computed before ctl->t_reached.  With ctl->row_sink the rows are streamed
+ * (up to DPS_TABLE_MAX_STREAMED of them, DPS_ENOMEM past it), none kept;
+ * the sink's refusal stops the run with DPS_EINTERRUPTED. */
 dps_status dps_simulate(const dps_rods *r, const double y0[4], double tend, double dt, int conserve,
                         const dps_tol *tol, dps_control *ctl, dps_table **out);
 

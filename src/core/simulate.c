@@ -23,7 +23,8 @@ dps_status dps_simulate(const dps_rods *r, const double y0[4], double tend, doub
 	double steps = floor(tend / dt * (1.0 + 1e-12));
 	int add_tend = tend - steps * dt > 1e-9 * dt;
 	double rows = steps + 1.0 + add_tend;
-	if (rows * SIMULATE_NCOLS > (double)DPS_TABLE_MAX_CELLS)
+	const int stream = ctl && ctl->row_sink;
+	if (stream ? rows > DPS_TABLE_MAX_STREAMED : rows * SIMULATE_NCOLS > (double)DPS_TABLE_MAX_CELLS)
 		return DPS_ENOMEM;
 	size_t nrows = (size_t)rows;
 
@@ -35,6 +36,10 @@ dps_status dps_simulate(const dps_rods *r, const double y0[4], double tend, doub
 	if (!t) {
 		dps_integ_free(in, ctl);
 		return DPS_ENOMEM;
+	}
+	if (stream) {
+		t->sink = ctl->row_sink;
+		t->sink_ud = ctl->row_sink_ud;
 	}
 	dps_integ_conserve_energy(in, conserve);
 	st = dps_integ_start(in, y0, DPS_EVENT_NONE);
@@ -55,7 +60,7 @@ dps_status dps_simulate(const dps_rods *r, const double y0[4], double tend, doub
 				             DPS_ANGLE_MAX, tk);
 			}
 		if (dps_table_add_row(t, row) != 0)
-			st = DPS_ENOMEM;
+			st = stream ? DPS_EINTERRUPTED : DPS_ENOMEM;
 		if (ctl && ctl->progress && (k % 1024 == 0 || k + 1 == nrows))
 			ctl->progress(ctl->ud, k + 1, nrows);
 	}

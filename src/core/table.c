@@ -48,6 +48,12 @@ void dps_table_free(dps_table *t)
 
 int dps_table_add_row(dps_table *t, const double *row)
 {
+	if (t->sink) {
+		if (t->sink(t->sink_ud, t, row))
+			return -1;
+		t->streamed++;
+		return 0;
+	}
 	if (t->nrows == t->cap) {
 		size_t cap = t->cap ? 2 * t->cap : 16;
 		if (t->ncols && cap > DPS_TABLE_MAX_CELLS / t->ncols) {

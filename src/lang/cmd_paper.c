@@ -126,19 +126,26 @@ static int cmd_simulate(dps_call *c, value *out)
 		return call_error(c, 4, "tend = %g is beyond the limit 1e7", tend);
 	if (dt <= 0)
 		return call_error(c, 5, "dt must be > 0 (it is %g)", dt);
-	if (tend / dt + 1 > MAX_ROWS) {
+	dps_control ctl;
+	analysis_control(c, &ctl);
+	analysis_sink sink;
+	/* streamed rows are not kept: their bound is one of time, not memory */
+	const int stream = analysis_stream(c, &ctl, &sink);
+	const double max_rows = stream ? DPS_TABLE_MAX_STREAMED : MAX_ROWS;
+	if (tend / dt + 1 > max_rows) {
 		char rows[64];
 		format_count(rows, sizeof rows, floor(tend / dt) + 1);
-		return call_error(c, 5, "tend/dt gives %s rows, more than the limit %.0f", rows, MAX_ROWS);
+		return call_error(c, 5, "tend/dt gives %s rows, more than the limit %.0f%s", rows, max_rows,
+		                  stream ? " (streamed)" : "");
 	}
 	if (project != 0 && project != 1)
 		return call_error(c, 6, "project must be 1 (E held to E(0)) or 0 (E left free) (it is %g)", project);
 	if (analysis_work(c, tend, 6 * (tend / dt + 1)))
 		return -1;
-	dps_control ctl;
-	analysis_control(c, &ctl);
 	dps_table *t = NULL;
 	dps_status st = dps_simulate(&r, y0, tend, dt, (int)project, &tol, &ctl, &t);
+	if (stream)
+		return analysis_finish_streamed(c, st, &ctl, t, out);
 	return analysis_finish(c, st, &ctl, t, 0, out);
 }
 

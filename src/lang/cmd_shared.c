@@ -8,6 +8,7 @@
 #include "core/continuation.h"
 #include "lang/cmd_shared.h"
 #include "lang/interp.h"
+#include "lang/print.h"
 
 /* A setting: as given to this call (mu=2), else the variable; an error
  * is located at the argument, else at the call. */
@@ -87,6 +88,52 @@ void analysis_control(dps_call *c, dps_control *ctl)
 	ctl->integrator = c->in->integrator;
 }
 
+/* One row of a streamed table, as emit_table would print it in --tsv: a
+ * blank line after an earlier table, the header, then each row. */
+static int sink_row(void *ud, const dps_table *t, const double *row)
+{
+	analysis_sink *s = ud;
+	FILE *f = s->in->out;
+	if (!s->started) {
+		s->started = 1;
+		if (s->in->tables_written++)
+			fputc('\n', f);
+		table_print_tsv_header(f, t);
+	}
+	if (ferror(f))
+		return -1;
+	table_print_tsv_row(f, row, t->ncols, 0);
+	return 0;
+}
+
+int analysis_stream(dps_call *c, dps_control *ctl, analysis_sink *s)
+{
+	if (!c->in->stream_next)
+		return 0;
+	c->in->stream_next = 0;
+	*s = (analysis_sink){c->in, 0};
+	ctl->row_sink = sink_row;
+	ctl->row_sink_ud = s;
+	return 1;
+}
+
+int analysis_finish_streamed(dps_call *c, dps_status st, const dps_control *ctl, dps_table *t, value *out)
+{
+	/* a refused row is a failed write: the statement's output check
+	 * (eval.c) says so, with the stream's errno */
+	if (t && ferror(c->in->out)) {
+		dps_table_free(t);
+		*out = VNONE;
+		return 0;
+	}
+	if (analysis_finish(c, st, ctl, t, 0, out))
+		return -1;
+	value_unref(*out);
+	*out = VNONE;
+	c->in->streamed_last = 1;
+	return 0;
+}
+
 int analysis_status_error(dps_call *c, int i, dps_status st, const dps_control *ctl)
 {
 	if (st == DPS_EINTERRUPTED) {
@@ -116,17 +163,18 @@ int analysis_result(dps_call *c, dps_table *t, value *out)
 int analysis_finish(dps_call *c, dps_status st, const dps_control *ctl, dps_table *t, size_t asked,
                     value *out)
 {
-	const int ended = st == DPS_EBRANCH && t && t->nrows > 0;   /* the rows found, and a warning */
+	const int ended = st == DPS_EBRANCH && t && t->nrows + t->streamed > 0;   /* the rows found, and a warning */
 	if (st != DPS_OK && !ended) {
 		dps_table_free(t);
 		return analysis_status_error(c, -1, st, ctl);
 	}
 	const char *why = ctl->note[0] ? ctl->note : "the work ended early";
 	int bad = 0;
-	if (t->nrows == 0)
+	const size_t rows = t->nrows + t->streamed;
+	if (rows == 0)
 		bad = call_warn(c, -1, "no rows: %s", why);
-	else if (t->nrows < asked)
-		bad = call_warn(c, -1, "%zu of %zu rows: %s", t->nrows, asked, why);
+	else if (rows < asked)
+		bad = call_warn(c, -1, "%zu of %zu rows: %s", rows, asked, why);
 	else if (ended || ctl->note[0])
 		bad = call_warn(c, -1, "%s", why);
 	if (!bad && ctl->row_err > DPS_ROW_ERR_WARN)

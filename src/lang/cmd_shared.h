@@ -16,6 +16,19 @@ int analysis_tol(dps_call *c, dps_tol *tol);
 /* A control block wired to Ctrl-C and the progress bar, with the run's
  * threads and integrator (DPS_THREADS, DPS_INTEGRATOR as main read them). */
 void analysis_control(dps_call *c, dps_control *ctl);
+/* Batch --tsv and a command statement of its own (dps_interp.stream_next,
+ * consumed here): 1 after wiring ctl's row sink to write the rows to the
+ * table stream as computed, through s (the command's, alive until the
+ * analysis returns); else 0 and ctl as it was. */
+typedef struct analysis_sink {
+	struct dps_interp *in;
+	int started;   /* the header is written */
+} analysis_sink;
+int analysis_stream(dps_call *c, dps_control *ctl, analysis_sink *s);
+/* The end of a streamed analysis: analysis_finish's warnings and errors
+ * alike, the rows being already written; its value is none and the run
+ * knows _ was not kept. */
+int analysis_finish_streamed(dps_call *c, dps_status st, const dps_control *ctl, dps_table *t, value *out);
 /* A located error for a core status (argument i, or the call when i < 0). */
 int analysis_status_error(dps_call *c, int i, dps_status st, const dps_control *ctl);
 /* Charge the work a command is about to do (see dps_interp.work_limit):

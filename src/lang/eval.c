@@ -43,6 +43,9 @@ static int unknown_name(dps_interp *in, dps_loc loc, const char *name)
 static int lookup(dps_interp *in, const dps_node *n, value *out)
 {
 	value v;
+	if (in->streamed_last && strcmp(n->str, "_") == 0 && dps_var_slot(in, "_") == scope_get(in->globals, "_"))
+		return dps_fail(in, n->loc, "_ is not kept after a table streamed by --tsv: assign the table to a "
+		                "variable (t = simulate ...) to keep it");
 	if (dps_get_var(in, n->str, &v) == 0) {
 		*out = value_ref(v);
 		return 0;
@@ -345,6 +348,8 @@ static int assign(dps_interp *in, const dps_node *n)
 			value_unref(v);
 			return -1;
 		}
+		if (in->scope == in->globals && strcmp(target->str, "_") == 0)
+			in->streamed_last = 0;
 		if (dps_set_var(in, target->str, v))
 			return dps_fail_oom(in, n->loc);
 		return 0;
@@ -580,6 +585,7 @@ static int keep_last(dps_interp *in, dps_loc loc, value v)
 {
 	if (v.kind == V_NONE)
 		return 0;
+	in->streamed_last = 0;
 	return scope_set(in->globals, "_", value_ref(v)) ? dps_fail_oom(in, loc) : 0;
 }
 
@@ -628,7 +634,11 @@ static exec_status exec_node(dps_interp *in, const dps_node *n, flow *fl)
 		call_args a;
 		if (call_args_eval(in, n, &a))
 			return EX_ERR;
+		/* batch --tsv, a statement of its own at top level: its table is
+		 * printed and not kept, so the command may stream it */
+		in->stream_next = in->tsv && !in->interactive && in->block_depth == 0 && in->depth == 0;
 		t = call_builtin(in, b, n->loc, &a, &v);
+		in->stream_next = 0;
 		call_args_free(&a);
 		if (t)
 			return EX_ERR;

@@ -52,7 +52,8 @@ static const struct {
 	 "table(A1=list, A2=list) builds one; save t \"f.tsv\" writes it, every digit;\n"
 	 "load(\"f.tsv\") reads it back, or a CSV file; # lines are comments, ~/ is $HOME.\n"
 	 "digits = 6 prints 6 significant digits.\n"
-	 "With --tsv every printed table goes to stdout as TSV.\n"},
+	 "With --tsv every printed table goes to stdout as TSV; in a script, a simulate\n"
+	 "statement of its own at top level streams its rows, none kept (not as _ either).\n"},
 	{.name = "limits",
 	 .text = "Each is a located error, checked before the memory is taken:\n"
 	 "  a script or included file: 64 MiB      names: 255 characters\n"
@@ -62,7 +63,7 @@ static const struct {
 	 "  list or range: 10000000 elements, counting those of the lists inside (each time)\n"
 	 "  lists inside lists: 1000 deep          printf width or precision: 10000\n"
 	 "  string: 64 MiB, never a NUL byte (%c takes 1 to 255)\n"
-	 "  table: 134217728 cells; a command's table: 10000000 rows\n"
+	 "  table: 134217728 cells; a command's table: 10000000 rows (1e10 streamed, --tsv)\n"
 	 "  simulate: tend <= 1e7   poincare: crossings <= 1000000   amplitudes: |A| < pi\n"
 	 "  mu, lambda: 1e-3 to 1e3 (where the model is verified)\n"
 	 "  starting angles: |phi0|, |psi0| <= 1000 rad   starting velocities: <= 1000\n"

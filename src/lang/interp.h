@@ -41,6 +41,13 @@ typedef struct dps_interp {
 	int quit, exit_code;      /* quit / exit seen */
 	int kept_partial;         /* a command kept what it finished before Ctrl-C */
 	int tables_written;       /* --tsv: a blank line goes between tables */
+	/* Batch --tsv: the command being called is a statement of its own at
+	 * top level, its table printed and not kept, so a command that can
+	 * stream its rows (simulate) writes them as computed (stream_next,
+	 * read and cleared by the command).  A streamed table is not kept as
+	 * _: streamed_last makes a later read of _ an error that says so. */
+	int stream_next;
+	int streamed_last;
 	/* progress of long commands (the ui sets it; may be NULL) */
 	void (*progress)(void *ud, size_t done, size_t total);
 	void *progress_ud;

@@ -228,26 +228,36 @@ static void exact_text(char *buf, size_t n, double x)
 	}
 }
 
-int table_print_tsv(FILE *f, const dps_table *t, int exact)
+void table_print_tsv_header(FILE *f, const dps_table *t)
 {
-	char buf[64];
 	for (size_t j = 0; j < t->ncols; j++)
 		fprintf(f, "%s%s", j ? "\t" : "", t->names[j]);
 	fputc('\n', f);
+}
+
+void table_print_tsv_row(FILE *f, const double *row, size_t ncols, int exact)
+{
+	char buf[64];
+	for (size_t j = 0; j < ncols; j++) {
+		double x = row[j];
+		if (isnan(x) || isinf(x))
+			format_number(buf, sizeof buf, x);
+		else if (exact)
+			exact_text(buf, sizeof buf, x == 0 ? 0.0 : x);
+		else
+			snprintf(buf, sizeof buf, "%.15g", x == 0 ? 0.0 : x);
+		fprintf(f, "%s%s", j ? "\t" : "", buf);
+	}
+	fputc('\n', f);
+}
+
+int table_print_tsv(FILE *f, const dps_table *t, int exact)
+{
+	table_print_tsv_header(f, t);
 	for (size_t i = 0; i < t->nrows; i++) {
 		if (dps_interrupt_flag || ferror(f))
 			return -1;
-		for (size_t j = 0; j < t->ncols; j++) {
-			double x = dps_table_get(t, i, j);
-			if (isnan(x) || isinf(x))
-				format_number(buf, sizeof buf, x);
-			else if (exact)
-				exact_text(buf, sizeof buf, x == 0 ? 0.0 : x);
-			else
-				snprintf(buf, sizeof buf, "%.15g", x == 0 ? 0.0 : x);
-			fprintf(f, "%s%s", j ? "\t" : "", buf);
-		}
-		fputc('\n', f);
+		table_print_tsv_row(f, t->data + i * t->ncols, t->ncols, exact);
 	}
 	return 0;
 }

@@ -25,5 +25,9 @@ extern int (*dps_table_width)(void);
  * or (exact set, for save) with as many digits as give the same double
  * back, up to 17; 0, or -1 as table_print. */
 int table_print_tsv(FILE *f, const dps_table *t, int exact);
+/* Its two parts, for a table streamed row by row: the header line, and
+ * one row of ncols numbers. */
+void table_print_tsv_header(FILE *f, const dps_table *t);
+void table_print_tsv_row(FILE *f, const double *row, size_t ncols, int exact);
 
 #endif

@@ -30,6 +30,7 @@ expect() {
 
 expect 1 "<eval>:1:1: error: $full" -e linear
 expect 1 "<eval>:1:1: error: $full" --tsv -e linear
+expect 1 "<eval>:1:1: error: $full" --tsv -e 'simulate phi0=0.1 psi0=0.1 tend=1e3'
 expect 1 "<eval>:1:1: error: $full" -e 'print 1'
 expect 1 "<eval>:1:1: error: $full" -e 'printf "%d", 2'
 expect 1 "<eval>:1:1: error: $full" -e 'levels'
