@@ -12,6 +12,9 @@
 #include "core/parallel.h"
 #include "core/procs.h"
 
+/* an atlas row's width (its request ~200 bytes) */
+#define NCOLS 20
+
 static size_t own;   /* the items rank 0 computed itself */
 
 static dps_status item(const void *ud, void *state, size_t i, dps_table *rows, double *info, dps_control *wctl)
@@ -21,8 +24,15 @@ static dps_status item(const void *ud, void *state, size_t i, dps_table *rows, d
 		own++;   /* rank 0 computes on one thread: no race */
 		nanosleep(&(struct timespec){0, 1000000}, NULL);
 	}
-	const double row[1] = {(double)i};
+	double row[NCOLS] = {(double)i};
+	for (int k = 1; k < NCOLS; k++)
+		row[k] = (double)k;
 	return dps_table_add_row(rows, row) == 0 ? DPS_OK : DPS_ENOMEM;
+}
+
+static double seconds(struct timespec a, struct timespec b)
+{
+	return (double)(b.tv_sec - a.tv_sec) + 1e-9 * (double)(b.tv_nsec - a.tv_nsec);
 }
 
 int main(int argc, char **argv)
@@ -30,24 +40,35 @@ int main(int argc, char **argv)
 	if (dps_procs_init(&argc, &argv) != 0)
 		return 1;
 	const size_t n = argc > 1 ? strtoul(argv[1], NULL, 10) : 100000;
-	static const char *const names[] = {"i"};
-	const dps_rows_job job = {.n = n, .ncols = 1, .names = names, .item = item};
+	static const char *const names[NCOLS] = {"i", "c1", "c2", "c3", "c4", "c5", "c6", "c7", "c8", "c9", "c10",
+	                                         "c11", "c12", "c13", "c14", "c15", "c16", "c17", "c18", "c19"};
+	const dps_rows_job job = {.n = n, .ncols = NCOLS, .names = names, .item = item};
 	dps_control ctl = {.threads = 1};
 	dps_table *t;
 	size_t fail;
-	struct timespec t0, t1;
+	struct timespec t0, t1, p0, p1, m0, m1;
 	clock_gettime(CLOCK_MONOTONIC, &t0);
+	clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &p0);
+	clock_gettime(CLOCK_THREAD_CPUTIME_ID, &m0);
 	dps_status st = dps_parallel_rows(&job, NULL, &ctl, &t, NULL, &fail);
+	clock_gettime(CLOCK_THREAD_CPUTIME_ID, &m1);
+	clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &p1);
 	clock_gettime(CLOCK_MONOTONIC, &t1);
 	int bad = st != DPS_OK || !t || t->nrows != n;
 	for (size_t i = 0; !bad && i < n; i++)
-		bad = t->data[i] != (double)i;
+		bad = t->data[i * NCOLS] != (double)i || t->data[i * NCOLS + NCOLS - 1] != NCOLS - 1;
 	if (dps_procs_rank() == 0) {
-		const double wall = (double)(t1.tv_sec - t0.tv_sec) + 1e-9 * (double)(t1.tv_nsec - t0.tv_nsec);
+		const double wall = seconds(t0, t1);
+		/* the CPU time of rank 0's threads but the main one: its server's
+		 * (and MPI's own, if any), not counting the time other ranks had
+		 * its core */
+		const double cpu = seconds(p0, p1) - seconds(m0, m1);
 		const size_t dealt = n - own;
 		const double s = dealt ? wall / (double)dealt * 1e6 : 0;
 		printf("mpi_sched: %zu items on %d ranks in %.3f s, %zu dealt by rank 0 (%zu its own): at most %.2f us an "
 		       "item dealt%s\n", n, dps_procs_size(), wall, dealt, own, s, bad ? "; THE TABLE IS WRONG" : "");
+		printf("mpi_sched: rank 0's server thread used %.3f s of CPU: %.2f us an item dealt\n", cpu,
+		       dealt ? cpu / (double)dealt * 1e6 : 0);
 		if (s > 0)
 			printf("mpi_sched: rank 0 keeps up with R ranks while R < c / s: cells of c = 10 ms on up to %.0f "
 			       "ranks, of 0.1 s on %.0f\n", 1e4 / s, 1e5 / s);
