@@ -26,7 +26,7 @@ BENCH_MPI = bench/mpi_sched
 endif
 bench_mpi_sched_SOURCES = bench/mpi_sched.c
 bench_mpi_sched_CFLAGS = $(AM_CFLAGS) -pthread
-bench_mpi_sched_LDADD = $(CORE_LIBS)
+bench_mpi_sched_LDADD = src/lang/libdpslang.a $(CORE_LIBS)
 bench_mpi_sched_LDFLAGS = $(AM_LDFLAGS) -pthread
 MPI_SCHED_RANKS = 8
 
@@ -40,6 +40,9 @@ bench: bench/workloads bench/explore_seed src/dps $(BENCH_MPI)
 	bench/explore_seed
 	if [ -n '$(BENCH_MPI)' ]; then \
 	  OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 \
-	    $(DPS_MPIRUN) -n $(MPI_SCHED_RANKS) --oversubscribe bench/mpi_sched; \
+	    $(DPS_MPIRUN) -n $(MPI_SCHED_RANKS) --oversubscribe bench/mpi_sched && \
+	  OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 \
+	    $(DPS_MPIRUN) -n $(MPI_SCHED_RANKS) --oversubscribe bench/mpi_sched 100000 \
+	      "$${TMPDIR:-/tmp}/dps-mpi-sched-$$$$.tsv"; \
 	else echo "mpi_sched: dps is built without MPI (configure --with-mpi): no scheduler to time"; fi
 .PHONY: bench

@@ -1,6 +1,7 @@
 /* checkpoint.c: files of rows appended as they are done (checkpoint.h):
  * opened, checked against the arguments' key, read back, cut to their last
- * whole line, and appended to one checked write a row. */
+ * whole line, and appended to one checked write a row, flushed to the disk
+ * at most once every DPS_CHECKPOINT_SYNC_S seconds and at the close. */
 #include <errno.h>
 #include <fcntl.h>
 #include <stdio.h>
@@ -8,6 +9,7 @@
 #include <string.h>
 #include <sys/file.h>
 #include <sys/stat.h>
+#include <time.h>
 #include <unistd.h>
 
 #include "lang/checkpoint.h"
@@ -19,7 +21,17 @@ struct dps_checkpoint {
 	int err;        /* the errno of the first failed append, 0 when none */
 	char *line;     /* room for one row */
 	size_t nline;
+	struct timespec synced;   /* the last fdatasync */
 };
+
+/* 1 s: a row's write alone survives a kill of the process (the kernel has
+ * it); fdatasync, for a crash of the machine, takes 4 ms on the
+ * development machine's disk, and the rows of an MPI run are appended by
+ * rank 0's server thread, between its answers to the other ranks, so one
+ * a row would keep rank 0 busy 4 ms a cell (HACKING: where rank 0 becomes
+ * the bottleneck).  A crash loses at most the last second's rows, which
+ * a rerun computes again. */
+#define DPS_CHECKPOINT_SYNC_S 1
 
 uint64_t dps_hash(uint64_t h, const void *p, size_t n)
 {
@@ -52,7 +64,24 @@ static int write_all(int fd, const char *p, size_t n)
 		p += w;
 		n -= (size_t)w;
 	}
-	return fdatasync(fd) != 0 ? errno : 0;
+	return 0;
+}
+
+/* To the disk now: 0, or an errno. */
+static int sync_now(dps_checkpoint *cp)
+{
+	clock_gettime(CLOCK_MONOTONIC, &cp->synced);
+	return fdatasync(cp->fd) != 0 ? errno : 0;
+}
+
+/* To the disk when the last sync is DPS_CHECKPOINT_SYNC_S old: 0, or an
+ * errno. */
+static int sync_due(dps_checkpoint *cp)
+{
+	struct timespec now;
+	clock_gettime(CLOCK_MONOTONIC, &now);
+	const long long ns = (long long)(now.tv_sec - cp->synced.tv_sec) * 1000000000LL + (now.tv_nsec - cp->synced.tv_nsec);
+	return ns >= DPS_CHECKPOINT_SYNC_S * 1000000000LL ? sync_now(cp) : 0;
 }
 
 /* The whole file open on fd, NUL-terminated: 0, or an errno. */
@@ -210,7 +239,7 @@ int dps_checkpoint_open(const char *path, uint64_t key, const char *what, size_t
 		describe(why, nwhy, errno);
 		goto fail;
 	}
-	if (keep == 0 && (e = write_all(c->fd, start, strlen(start))) != 0) {
+	if ((keep == 0 && (e = write_all(c->fd, start, strlen(start))) != 0) || (e = sync_now(c)) != 0) {
 		describe(why, nwhy, e);
 		goto fail;
 	}
@@ -239,6 +268,8 @@ int dps_checkpoint_append(dps_checkpoint *cp, const double *row)
 	for (size_t j = 0; j < cp->ncols; j++)
 		k += (size_t)snprintf(cp->line + k, cp->nline - k, "%.17g%c", row[j], j + 1 < cp->ncols ? '\t' : '\n');
 	cp->err = k < cp->nline ? write_all(cp->fd, cp->line, k) : ENOMEM;
+	if (!cp->err)
+		cp->err = sync_due(cp);
 	return cp->err ? -1 : 0;
 }
 
@@ -247,6 +278,8 @@ int dps_checkpoint_close(dps_checkpoint *cp, char *why, size_t nwhy)
 	if (!cp)
 		return 0;
 	int e = cp->err;
+	if (!e)
+		e = sync_now(cp);
 	if (close(cp->fd) != 0 && !e)
 		e = errno;
 	free(cp->line);

@@ -5,8 +5,9 @@
  * a hash of every argument the rows depend on; WHAT for people), the
  * header of column names, then a line per row in the order they were
  * done, every number as %.17g (read back bit for bit).  Each row is one
- * checked write(2) to a descriptor opened O_APPEND, flushed to the disk
- * (fdatasync) before the next; a last line without its newline (the write
+ * checked write(2) to a descriptor opened O_APPEND (a kill of the process
+ * loses none), flushed to the disk (fdatasync) at most once a second and
+ * at the close (a crash of the machine loses at most that); a last line without its newline (the write
  * cut by a crash) is dropped when the file is opened again.  A file with
  * another KEY or other columns is refused, never overwritten; a file in
  * use by another run (flock) too, and a symbolic link to nothing.  This

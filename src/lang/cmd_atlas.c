@@ -393,7 +393,8 @@ const dps_builtin dps_atlas_commands[] = {
 	         "none has a phi0); without, nan.  The cells spread over threads (DPS_THREADS), or over the "
 	         "processes of an MPI run (mpirun, with a dps built --with-mpi); the table does not depend "
 	         "on how many.  checkpoint=\"file\" appends each cell's row to the file as it "
-	         "finishes (every number to 17 digits, flushed to the disk); run again with the same arguments "
+	         "finishes (every number to 17 digits; a killed run loses none, and the file is flushed to the "
+	         "disk at least once a second); run again with the same arguments "
 	         "(and tolerances), the atlas computes only the cells the file lacks and gives the same table.  "
 	         "The file's first line holds a key of the arguments: a checkpoint of other arguments, or a "
 	         "file that is not one, is refused, never overwritten.  At most 100000 cells.",
