@@ -60,15 +60,16 @@ static int write_export(dps_call *c, const dps_plot *p)
 	return call_error(c, PLOT_EXPORT, "cannot write '%s': %s", call_str(c, PLOT_EXPORT), why);
 }
 
-/* One log axis (k the option, PLOT_XLOG or PLOT_YLOG): no heatmap, a
- * fixed range and reference lines above 0, and the points at or below 0
+/* One log axis (k the option, PLOT_XLOG or PLOT_YLOG): a heatmap's grid,
+ * a fixed range and reference lines above 0, and the points at or below 0
  * counted (they are left out: a warning), none left an error. */
 static int log_axis_check(dps_call *c, const dps_plot *p, int k)
 {
 	int is_x = k == PLOT_XLOG;
 	const char *axis = is_x ? "x" : "y", *opt = is_x ? "xlog=1" : "ylog=1";
-	if (p->kind == DPS_PLOT_HEATMAP)
-		return call_error(c, k, "%s is for series, not heatmaps", opt);
+	if (p->kind == DPS_PLOT_HEATMAP && p->heatmap && !((is_x ? p->heatmap->x0 : p->heatmap->y0) > 0))
+		return call_error(c, k, "%s needs the heatmap's %s values above 0 (they start at %g)", opt, axis,
+		                  is_x ? p->heatmap->x0 : p->heatmap->y0);
 	double lo = is_x ? p->xmin : p->ymin, hi = is_x ? p->xmax : p->ymax;
 	if ((!isnan(lo) && !(lo > 0)) || (!isnan(hi) && !(hi > 0)))
 		return call_error(c, is_x ? PLOT_XRANGE : PLOT_YRANGE, "%srange must be above 0 with %s (it is [%g, %g])",
@@ -88,7 +89,7 @@ static int log_axis_check(dps_call *c, const dps_plot *p, int k)
 			in += v > 0 && isfinite(v);
 		}
 	}
-	if (in == 0)
+	if (in == 0 && p->kind != DPS_PLOT_HEATMAP)
 		return call_error(c, k, "%s: no point has %s above 0", opt, axis);
 	if (out)
 		return call_warn(c, k, "%s leaves out %zu point%s with %s <= 0", opt, out, out == 1 ? "" : "s", axis);

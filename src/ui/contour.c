@@ -12,18 +12,32 @@ static double edge_frac(double za, double zb, double level)
 	return za == zb ? 0.5 : (level - za) / (zb - za);
 }
 
-/* x and y at fractional grid indices; the plain formula while it cannot
- * overflow (extents near +-DBL_MAX), so ordinary maps stay as they were. */
+/* An evenly spaced grid by the plain formula while it cannot overflow
+ * (extents near +-DBL_MAX), so ordinary maps stay as they were. */
+double heatmap_at(const dps_heatmap *h, int axis, double f)
+{
+	const double *v = axis ? h->ys : h->xs;
+	const size_t n = axis ? h->ny : h->nx;
+	const double a = axis ? h->y0 : h->x0, b = axis ? h->y1 : h->x1;
+	if (n < 2)
+		return a;
+	if (v) {
+		double k = floor(f);
+		size_t i = !(k > 0) ? 0 : k >= (double)(n - 1) ? n - 2 : (size_t)k;
+		return v[i] + (f - (double)i) * (v[i + 1] - v[i]);
+	}
+	double d = (b - a) / (double)(n - 1);
+	return isfinite(d) ? a + f * d : scale_at(a, b, f / (double)(n - 1));
+}
+
 static double grid_x(const dps_heatmap *h, double fi)
 {
-	double d = (h->x1 - h->x0) / (double)(h->nx - 1);
-	return isfinite(d) ? h->x0 + fi * d : scale_at(h->x0, h->x1, fi / (double)(h->nx - 1));
+	return heatmap_at(h, 0, fi);
 }
 
 static double grid_y(const dps_heatmap *h, double fj)
 {
-	double d = (h->y1 - h->y0) / (double)(h->ny - 1);
-	return isfinite(d) ? h->y0 + fj * d : scale_at(h->y0, h->y1, fj / (double)(h->ny - 1));
+	return heatmap_at(h, 1, fj);
 }
 
 void contour_level(const dps_heatmap *h, double level,

@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "lang/outfile.h"
+#include "ui/contour.h"
 #include "ui/grid.h"
 #include "ui/geometry.h"
 #include "ui/scale.h"
@@ -36,8 +37,8 @@ static void put_number(FILE *f, double v)
 
 static void heatmap_xy(const dps_heatmap *h, size_t i, size_t j, double *x, double *y)
 {
-	*x = h->nx > 1 ? h->x0 + (h->x1 - h->x0) * (double)i / (double)(h->nx - 1) : h->x0;
-	*y = h->ny > 1 ? h->y0 + (h->y1 - h->y0) * (double)j / (double)(h->ny - 1) : h->y0;
+	*x = heatmap_at(h, 0, (double)i);
+	*y = heatmap_at(h, 1, (double)j);
 }
 
 int dps_plot_tsv(const dps_plot *p, FILE *f)

@@ -10,7 +10,7 @@
 
 void plot_data_bounds(const dps_plot *p, double *x0, double *x1, double *y0, double *y1)
 {
-	int xlog = p->xlog && p->kind != DPS_PLOT_HEATMAP, ylog = p->ylog && p->kind != DPS_PLOT_HEATMAP;
+	int xlog = p->xlog, ylog = p->ylog;
 	*x0 = *y0 = INFINITY, *x1 = *y1 = -INFINITY;
 	if (p->kind == DPS_PLOT_HEATMAP && p->heatmap) {
 		*x0 = fmin(p->heatmap->x0, p->heatmap->x1), *x1 = fmax(p->heatmap->x0, p->heatmap->x1);
@@ -200,7 +200,7 @@ void geometry_compute(const dps_plot *p, int w, int h, int legend_rows, geometry
 	G->legend_row = legend_rows ? G->bottom + 2 + (G->xlabel_row >= 0) : -1;
 
 	int heat = p->kind == DPS_PLOT_HEATMAP && p->heatmap;
-	G->xlog = p->xlog && !heat, G->ylog = p->ylog && !heat;
+	G->xlog = p->xlog, G->ylog = p->ylog;
 	double dx0, dx1, dy0, dy1;
 	plot_data_bounds(p, &dx0, &dx1, &dy0, &dy1);
 	dx0 = axis_u(dx0, G->xlog), dx1 = axis_u(dx1, G->xlog);

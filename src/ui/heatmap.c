@@ -39,17 +39,6 @@ static size_t index_in(const double *v, size_t n, double x)
 	return lo;
 }
 
-/* Whether sorted values u[0..m) are spaced otherwise than evenly, by more
- * than a millionth of a step (a range's rounding is far below it). */
-static int uneven(const double *u, size_t m)
-{
-	const double step = (u[m - 1] - u[0]) / (double)(m - 1);
-	for (size_t i = 1; i < m; i++)
-		if (fabs(u[i] - (u[0] + (double)i * step)) > 1e-6 * step)
-			return 1;
-	return 0;
-}
-
 /* heatmap(t, x="phi0", y="psi0", z="E", levels=[...]) from a grid table (emap) */
 int fn_heatmap(dps_call *c, value *out)
 {
@@ -88,17 +77,6 @@ int fn_heatmap(dps_call *c, value *out)
 	if (nx < 2 || ny < 2 || nx * ny != n) {
 		call_error(c, 0, "the table is not a full grid: %zu x %zu distinct values for %zu rows", nx, ny, n);
 		goto done;
-	}
-	/* the cells are drawn evenly spaced from the first value to the last:
-	 * a grid that is not (logspace's, an atlas over mu) would be drawn
-	 * against axis labels that are right at its ends only */
-	for (int a = 0; a < 2; a++) {
-		const double *u = a ? uy : ux;
-		const size_t m = a ? ny : nx;
-		if (uneven(u, m) && call_warn(c, a ? 2 : 1, "the %s values are not evenly spaced (%g to %g in %zu steps): "
-		                              "the cells are drawn evenly spaced, so the axis is right at its ends "
-		                              "only", a ? cy : cx, u[0], u[m - 1], m - 1))
-			goto done;
 	}
 	grid = malloc(n * sizeof *grid);
 	char *seen = calloc(n, 1);
@@ -152,8 +130,9 @@ int fn_heatmap(dps_call *c, value *out)
 	}
 	if (!c->given[5])
 		zmin = zmax = 0;
-	const dps_heatmap h = {grid, nx, ny, ux[0], ux[nx - 1], uy[0], uy[ny - 1], levels, nlev, zmin, zmax};
-	grid = levels = NULL;   /* the heatmap owns them now */
+	/* the samples where they are, whatever their spacing (logspace's) */
+	const dps_heatmap h = {grid, nx, ny, ux[0], ux[nx - 1], uy[0], uy[ny - 1], levels, nlev, zmin, zmax, ux, uy};
+	grid = levels = ux = uy = NULL;   /* the heatmap owns them now */
 	*out = piece_heatmap_new(&h);
 	rc = out->o ? 0 : call_error(c, -1, "out of memory");
 done:

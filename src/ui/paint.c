@@ -204,6 +204,36 @@ static int heat_level(const geometry *G, double z)
 	return !(k > 0) ? 0 : k >= HEAT_LEVELS ? HEAT_LEVELS - 1 : (int)k;
 }
 
+/* The sample of the grid along axis (0 x, 1 y) nearest to u, in axis
+ * units (log10 on a log axis, so that a logspace grid has cells of one
+ * width there); -1 past half a gap beyond its ends.  An evenly spaced grid
+ * on a linear axis by the plain formula. */
+static long nearest_sample(const dps_heatmap *h, int axis, double u, int log)
+{
+	const size_t n = axis ? h->ny : h->nx;
+	if (!log && !(axis ? h->ys : h->xs)) {
+		double f = scale_frac(u, axis ? h->y0 : h->x0, axis ? h->y1 : h->x1) * (double)(n - 1);
+		return f > -0.5 && f < (double)n - 0.5 ? lround(f) : -1;
+	}
+	size_t lo = 0, hi = n - 1;   /* the last sample at or below u, by halves */
+	if (!(u >= axis_u(heatmap_at(h, axis, 0), log)))
+		hi = 0;
+	while (lo < hi) {
+		size_t mid = (lo + hi + 1) / 2;
+		if (axis_u(heatmap_at(h, axis, (double)mid), log) <= u)
+			lo = mid;
+		else
+			hi = mid - 1;
+	}
+	const double a = axis_u(heatmap_at(h, axis, (double)lo), log);
+	if (u < a)   /* before the first: within half the first gap */
+		return a - u <= 0.5 * (axis_u(heatmap_at(h, axis, 1), log) - a) ? 0 : -1;
+	if (lo == n - 1)   /* past the last: likewise */
+		return u - a <= 0.5 * (a - axis_u(heatmap_at(h, axis, (double)(n - 2)), log)) ? (long)lo : -1;
+	const double b = axis_u(heatmap_at(h, axis, (double)(lo + 1)), log);
+	return (long)(u - a <= b - u ? lo : lo + 1);
+}
+
 /* Nearest-sample heat pixels, then the contour lines over them.  0, or
  * -1 when interrupted. */
 static int paint_heatmap(painter *P, const dps_heatmap *hm)
@@ -214,13 +244,13 @@ static int paint_heatmap(painter *P, const dps_heatmap *hm)
 		if (stopped(P))
 			return -1;
 		double y = scale_at(G->ymax, G->ymin, (hy + 0.5) / (2.0 * c->h));
-		double fj = scale_frac(y, hm->y0, hm->y1) * (double)(hm->ny - 1);
-		for (int cx = 0; cx < c->w; cx++) {
+		long j = nearest_sample(hm, 1, y, G->ylog);
+		for (int cx = 0; cx < c->w && j >= 0; cx++) {
 			double x = scale_at(G->xmin, G->xmax, (cx + 0.5) / c->w);
-			double fi = scale_frac(x, hm->x0, hm->x1) * (double)(hm->nx - 1);
-			if (!(fi > -0.5 && fi < hm->nx - 0.5 && fj > -0.5 && fj < hm->ny - 0.5))
+			long i = nearest_sample(hm, 0, x, G->xlog);
+			if (i < 0)
 				continue;
-			double z = hm->z[(size_t)lround(fj) * hm->nx + (size_t)lround(fi)];
+			double z = hm->z[(size_t)j * hm->nx + (size_t)i];
 			if (isfinite(z))
 				canvas_heat(c, cx, hy, heat_level(G, z));
 		}

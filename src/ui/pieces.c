@@ -25,10 +25,11 @@ static void series_destroy(void *p)
 
 static const dps_objtype series_type = {"a series", series_destroy};
 
-/* The heatmap and the arrays it owns (h.z and h.levels point into them). */
+/* The heatmap and the arrays it owns (h.z, h.levels, h.xs and h.ys point
+ * into them). */
 typedef struct {
 	dps_heatmap h;
-	double *z, *levels;
+	double *z, *levels, *xs, *ys;
 } heatmap_obj;
 
 static void heatmap_destroy(void *p)
@@ -36,6 +37,8 @@ static void heatmap_destroy(void *p)
 	heatmap_obj *m = p;
 	free(m->z);
 	free(m->levels);
+	free(m->xs);
+	free(m->ys);
 	free(m);
 }
 
@@ -70,11 +73,15 @@ value piece_heatmap_new(const dps_heatmap *h)
 	if (!m) {
 		free((double *)h->z);
 		free((double *)h->levels);
+		free((double *)h->xs);
+		free((double *)h->ys);
 		return VNONE;
 	}
 	m->h = *h;
 	m->z = (double *)h->z;
 	m->levels = (double *)h->levels;
+	m->xs = (double *)h->xs;
+	m->ys = (double *)h->ys;
 	return value_object(&heatmap_type, m);
 }
 

@@ -53,8 +53,10 @@ typedef struct {
 	                        * style.h's table, drawn on lines (spaced) and dots too */
 } dps_series;
 
-/* z sampled on an nx-by-ny grid, z[j*nx + i] at x = x0 + i (x1-x0)/(nx-1),
- * y = y0 + j (y1-y0)/(ny-1): row j = 0 is y0.  Borrowed.  nlevels contour
+/* z sampled on an nx-by-ny grid, z[j*nx + i] at x = xs[i], y = ys[j]
+ * (ascending, from x0 to x1 and y0 to y1: any spacing, logspace's too), or
+ * where xs, ys are NULL at x = x0 + i (x1-x0)/(nx-1), y = y0 + j
+ * (y1-y0)/(ny-1): row j = 0 is y0.  Borrowed.  nlevels contour
  * lines are drawn at levels[] (borrowed); levels == NULL with nlevels > 0
  * asks for about nlevels nice levels chosen from the z range.  The colour
  * scale spans [zmin, zmax] when zmin < zmax (values beyond take the end
@@ -66,6 +68,7 @@ typedef struct {
 	const double *levels;
 	size_t nlevels;
 	double zmin, zmax;
+	const double *xs, *ys;
 } dps_heatmap;
 
 typedef enum { DPS_PLOT_XY = 0, DPS_PLOT_HEATMAP } dps_plot_kind;

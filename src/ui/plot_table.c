@@ -20,9 +20,9 @@
 	.help = "text plot lines, 5 to 1000 (else the terminal's)"}
 
 #define OPT_XLOG {.name = "xlog", .type = P_NUM, .own_check = 1, \
-	.help = "1: a log10 x axis (not for heatmaps; points with x <= 0 left out, warned of)"}
+	.help = "1: a log10 x axis (points with x <= 0 left out, warned of; a heatmap's grid above 0)"}
 #define OPT_YLOG {.name = "ylog", .type = P_NUM, .own_check = 1, \
-	.help = "1: a log10 y axis (not for heatmaps; points with y <= 0 left out, warned of)"}
+	.help = "1: a log10 y axis (points with y <= 0 left out, warned of; a heatmap's grid above 0)"}
 
 static const dps_param p_plot[] = {
 	[PLOT_TITLE] = OPT_TITLE,

@@ -70,7 +70,7 @@ static void energy_map(int low)
 			z[j * NX + i] = -1.5 * cos(phi) - 0.5 * cos(psi);
 		}
 	static const double low_levels[4] = {-1.8, -1.6, -1.4, -1.2};
-	dps_heatmap h = {z, NX, NY, -M_PI, M_PI, -M_PI, M_PI, levels, 3, 0, 0};
+	dps_heatmap h = {z, NX, NY, -M_PI, M_PI, -M_PI, M_PI, levels, 3, 0, 0, NULL, NULL};
 	if (low) {
 		h.levels = low_levels, h.nlevels = 4;
 		h.zmin = -2, h.zmax = -1;

@@ -154,7 +154,7 @@ static void test_degenerate_plots(void)
 	render_ok(&p, 40, 12, 1, "fixed empty range");
 
 	static const double z[4] = {NAN, NAN, NAN, NAN};
-	dps_heatmap hm = {z, 2, 2, 0, 1, 0, 1, NULL, 4, 0, 0};
+	dps_heatmap hm = {z, 2, 2, 0, 1, 0, 1, NULL, 4, 0, 0, NULL, NULL};
 	dps_plot_init(&p);
 	p.kind = DPS_PLOT_HEATMAP;
 	p.heatmap = &hm;
@@ -327,7 +327,7 @@ static void test_extreme_plots(void)
 			static const double z[6] = {-DBL_MAX, 0, DBL_MAX, NAN, 1e308, -1e-300};
 			double lev[2] = {extremes[i], extremes[j]};
 			dps_heatmap hm = {z, 3, 2, extremes[i], extremes[j], extremes[j], extremes[i], lev, 2,
-			                  extremes[i], extremes[j]};
+			                  extremes[i], extremes[j], NULL, NULL};
 			if (!isfinite(hm.x0) || !isfinite(hm.x1) || !isfinite(hm.y0) || !isfinite(hm.y1))
 				continue;   /* heatmap() makes its extents from finite grid values */
 			dps_plot_init(&p);
