@@ -160,7 +160,17 @@ const dps_builtin dps_branch_commands[] = {
 	         "0.24 away, of a point of bif's table of the same type and p:q, or of its mirror image "
 	         "-(A1, A2) (the same orbit half a period on), at about m times that point's period; a warning "
 	         "says which, unless it reached Eend.  An error when the critical vector has no part at "
-	         "rest (that branch passes phi = psi = 0 instead) or Newton finds no orbit off the point.",
+	         "rest (that branch passes phi = psi = 0 instead) or Newton finds no orbit off the point."
+	         "  Which branches are followed: at -1 and p:q the one family of brake orbits whose critical "
+	         "vector has a part at rest.  Not followed: the second family of each such pair, orbits "
+	         "symmetric about a passage through phi = psi = 0 with velocity, which need not come to rest "
+	         "(every orbit of the follower is one from rest, its unknowns A1, A2 and the period: its "
+	         "energy, multipliers, ends and columns are read from them); the branches at +1: at type 1 the "
+	         "family itself turns back in E (nnmcont follows it), at type 2 the orbits without the "
+	         "symmetry S, and at type 3 the orbits that keep S, y(T/2) = S y(0), but not the time "
+	         "reversal, never at rest, which would need a follower of four unknowns (a start on a section "
+	         "and the period).  On the paper's rods the families meet no point of type 1 or 2 below the "
+	         "separatrix energy, and NNM2's last point below it is of type 3.",
 	 .example = "branch mode=2 point=2 Eend=-1.7"},
 	{0},
 };
