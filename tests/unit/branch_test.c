@@ -60,6 +60,53 @@ static int changes(double a, double b)
 	return (a > 0) != (b > 0);
 }
 
+/* At a point of type 4 or 5 (period m T = 2T, q T) of (A1, A2, T): N = M^m
+ * - I, M the monodromy matrix.  Its fixed directions are those of the two
+ * families that split off and the time shift f(y0) = (0, 0, phi'', psi'')
+ * (Eqs. 6-7 at rest).  *vel: |N (0, 0, v)| over |N| for the worst unit v:
+ * 0 when both velocity directions are fixed (the time shift and the
+ * second family's, a velocity at (A1, A2) with no part at rest); *rest:
+ * the least singular value of N's rest columns over |N| (0 for the brake
+ * family's direction, branch's seed). */
+static int fixed_directions(const dps_rods *r, double A1, double A2, double T, int m, double *vel, double *rest)
+{
+	const double y0[4] = {A1, A2, 0, 0};
+	double M[16], N[16], W[16];
+	if (dps_monodromy(r, y0, T, &tol, NULL, M, NULL) != DPS_OK)
+		return -1;
+	for (int i = 0; i < 16; i++)
+		N[i] = M[i];
+	for (int k = 1; k < m; k++) {
+		for (int i = 0; i < 4; i++)
+			for (int j = 0; j < 4; j++) {
+				W[4 * i + j] = 0;
+				for (int l = 0; l < 4; l++)
+					W[4 * i + j] += N[4 * i + l] * M[4 * l + j];
+			}
+		for (int i = 0; i < 16; i++)
+			N[i] = W[i];
+	}
+	double big = 0, sv[2][2];
+	for (int i = 0; i < 4; i++)
+		N[5 * i] -= 1.0;
+	for (int i = 0; i < 16; i++)
+		big = fmax(big, fabs(N[i]));
+	for (int c = 0; c < 2; c++) {
+		double g00 = 0, g01 = 0, g11 = 0;
+		for (int i = 0; i < 4; i++) {
+			g00 += N[4 * i + 2 * c] * N[4 * i + 2 * c];
+			g01 += N[4 * i + 2 * c] * N[4 * i + 2 * c + 1];
+			g11 += N[4 * i + 2 * c + 1] * N[4 * i + 2 * c + 1];
+		}
+		const double h = hypot(0.5 * (g00 - g11), g01);
+		sv[c][0] = sqrt(fmax(0.5 * (g00 + g11) - h, 0));
+		sv[c][1] = sqrt(0.5 * (g00 + g11) + h);
+	}
+	*rest = sv[0][0] / big;
+	*vel = sv[1][1] / big;
+	return 0;
+}
+
 /* Family `mode` of (mu, la): each point of dps_bif within 1e-6 in A1 of
  * the fine scan's root, and as many points of each p:q as the coarse scan
  * has sign changes (counting to A1 = A1end). */
@@ -74,11 +121,20 @@ static void check_family(double mu, double la, int mode, double A1end, size_t ex
 		check(0, "mu = %g, lambda = %g, mode %d: dps_bif failed (%s)", mu, la, mode, dps_status_string(st));
 		return;
 	}
-	double worst = 0, A1[MAXSCAN], z[MAXSCAN], zh[MAXSCAN];
+	double worst = 0, A1[MAXSCAN], z[MAXSCAN], zh[MAXSCAN], vel = 0, rest = 0;
+	int pairs = 0;
 	for (size_t i = 0; i < t->nrows; i++) {
 		const double a = dps_table_get(t, i, DPS_BIF_A1);
 		const int type = (int)dps_table_get(t, i, DPS_BIF_TYPE);
 		const int p = (int)dps_table_get(t, i, DPS_BIF_P), q = (int)dps_table_get(t, i, DPS_BIF_Q);
+		double v, w;
+		if ((type == DPS_BIF_DOUBLING || type == DPS_BIF_RESONANCE)
+		    && fixed_directions(&r, a, dps_table_get(t, i, DPS_BIF_A2),
+		                        2.0 * DPS_PI / dps_table_get(t, i, DPS_BIF_OMEGA), q, &v, &w) == 0) {
+			vel = fmax(vel, v);
+			rest = fmax(rest, w);
+			pairs++;
+		}
 		const double k0 = floor(a / FINE) - 2;
 		for (int k = 0; k < 6; k++)
 			A1[k] = (k0 + k) * FINE;
@@ -111,6 +167,11 @@ static void check_family(double mu, double la, int mode, double A1end, size_t ex
 			missed += crossings != rows;
 			found += rows;
 		}
+	check(pairs > 0 && vel < 1e-8 && rest < 1e-6,
+	      "mu = %g, lambda = %g, NNM%d: at its %d points of types 4 and 5, M^m - I is %.1e of its size on the "
+	      "velocities at (A1, A2) (1e-8 asked: fixed, the time shift and the second family, no part at rest) "
+	      "and has a direction at rest within %.1e (1e-6 asked: the brake family)",
+	      mu, la, mode, pairs, vel, rest);
 	check(t->nrows == expect && worst < 1e-6 && missed == 0 && m > 0,
 	      "mu = %g, lambda = %g, NNM%d: %zu bifurcation points (%zu expected), each within %.1e of a direct "
 	      "scan of the multipliers at spacing %g (1e-6 asked); the scan at spacing %g finds the same %zu "
