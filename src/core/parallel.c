@@ -124,6 +124,13 @@ static dps_status run_item(worker *wk, size_t i, dps_control *wctl)
 /* Item i done with status st (its control wctl): counted, told to the
  * done hook, a failure recorded.  Under q->mu.  Its status after the
  * hook. */
+/* Item i's rows in t, whose block starts at row first; NULL for a table
+ * of no rows yet (its data NULL: an offset from it, even of 0, is not C). */
+static const double *item_rows(const dps_table *t, size_t first, size_t ncols)
+{
+	return t->data ? t->data + first * ncols : NULL;
+}
+
 static dps_status finish(queue *q, size_t i, dps_status st, const dps_control *wctl, const double *rows)
 {
 	q->done++;
@@ -169,7 +176,7 @@ static void *queue_work(void *arg)
 		pthread_mutex_lock(&q->mu);
 		q->partial -= wk->partial;
 		wk->partial = 0;
-		st = finish(q, i, st, &wctl, wk->rows->data + q->first[i] * q->job->ncols);
+		st = finish(q, i, st, &wctl, item_rows(wk->rows, q->first[i], q->job->ncols));
 		size_t done = steps_done(q);
 		pthread_mutex_unlock(&q->mu);
 		if (st == DPS_OK)
@@ -217,7 +224,7 @@ static void remote_give(void *ud, size_t i, dps_status st, const dps_control *wc
 	for (size_t k = 0; q->info && k < job->ninfo; k++)
 		q->info[i * job->ninfo + k] = info ? info[k] : NAN;
 	q->remote_evals += wctl->rhs_evals;
-	finish(q, i, st, wctl, q->remote->data + q->first[i] * job->ncols);
+	finish(q, i, st, wctl, item_rows(q->remote, q->first[i], job->ncols));
 	pthread_mutex_unlock(&q->mu);
 }
 
