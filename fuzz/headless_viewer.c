@@ -15,6 +15,12 @@
 #define MAX_SHOWS 8
 /* Key presses per input, repeats included. */
 #define MAX_PRESSES 50000
+/* Cells of the plot laid out again per viewer (view.c lays the plot out
+ * again when a key changed its size or ranges and the crosshair then moves):
+ * about 30 layouts of a 255 x 255 screen, 1000 of 80 x 24, so that an input
+ * alternating such keys stays within a second or two under the sanitizers.
+ * The keys after it are not pressed, as if they had run out. */
+#define MAX_CELLS_LAID 2e6
 
 static FILE *sink;
 static const unsigned char *keys, *keys_end;
@@ -31,7 +37,7 @@ void headless_viewer_start(FILE *out, const unsigned char *k, size_t n)
 	presses = 0;
 }
 
-static void show(const view *v)
+static void show(view *v)
 {
 	char line[1600];
 	view_status(v, line, sizeof line);
@@ -83,8 +89,9 @@ static dps_view_status run(view *v, double *now)
 	int key;
 	long count;
 	view_action act = VIEW_REDRAW;
-	while (act == VIEW_REDRAW && next_token(v, &key, &count)) {
-		for (long i = 0; i < count && presses < MAX_PRESSES && act == VIEW_REDRAW; i++, presses++) {
+	while (act == VIEW_REDRAW && v->cells_laid < MAX_CELLS_LAID && next_token(v, &key, &count)) {
+		for (long i = 0; i < count && presses < MAX_PRESSES && v->cells_laid < MAX_CELLS_LAID
+		                 && act == VIEW_REDRAW; i++, presses++) {
 			if (key < 0) {
 				if (v->due > *now)
 					*now = v->due;

@@ -93,11 +93,21 @@ void ticks_nice(double lo, double hi, int maxn, ticks *t)
 	int ep = maxabs > 0 ? exp_decimals(maxabs, s) : 0;
 	int wfix = 0, wexp = 0;
 	for (int i = 0; i < t->n; i++) {
-		char a[64], b[64];
-		snprintf(a, sizeof a, "%.*f", fd, t->value[i]);
+		char b[64];
 		format_exp(t->value[i], ep, b, sizeof b);
-		wfix = fmax(wfix, (int)strlen(a));
 		wexp = fmax(wexp, (int)strlen(b));
+	}
+	/* From 1e21 up the widest fixed label has 22 digits or more, and
+	 * printing it costs one digit each, up to 309: skip it when the
+	 * exponent form is shorter than that anyway (the same choice). */
+	if (!(maxabs >= 1e21 && wexp < 22)) {
+		for (int i = 0; i < t->n; i++) {
+			char a[64];
+			snprintf(a, sizeof a, "%.*f", fd, t->value[i]);
+			wfix = fmax(wfix, (int)strlen(a));
+		}
+	} else {
+		wfix = 22;
 	}
 	int use_exp = wexp < wfix;
 	t->width = 0;

@@ -91,32 +91,79 @@ static void cursor_cell(const view *v, const dps_plot_map *m, int *col, int *row
 	*row = *row < m->top ? m->top : *row >= m->top + m->h ? m->top + m->h - 1 : *row;
 }
 
-int view_render(const view *v, dps_grid *g)
+/* Whether v->laid is the layout of the plot as v would draw it now. */
+static int laid_current(const view *v)
 {
+	return v->laid.valid && v->laid.plot == v->plot && v->laid.k == v->k
+	       && v->laid.width == v->width && v->laid.height == v->height
+	       && v->laid.legend == v->legend && v->laid.grid == v->grid
+	       && v->laid.zoomed == v->zoomed
+	       && (!v->zoomed || (v->laid.x0 == v->x0 && v->laid.x1 == v->x1
+	                          && v->laid.y0 == v->y0 && v->laid.y1 == v->y1));
+}
+
+static void laid_keep(view *v, const dps_plot_map *m)
+{
+	v->laid.valid = 1;
+	v->laid.plot = v->plot, v->laid.k = v->k;
+	v->laid.width = v->width, v->laid.height = v->height;
+	v->laid.legend = v->legend, v->laid.grid = v->grid, v->laid.zoomed = v->zoomed;
+	v->laid.x0 = v->x0, v->laid.x1 = v->x1, v->laid.y0 = v->y0, v->laid.y1 = v->y1;
+	v->laid.map = *m;
+}
+
+/* The plot drawn into g (when g is not NULL) and where its area is, in m:
+ * 0, or -1 (no memory). */
+static int view_lay_out(view *v, dps_grid *g, dps_plot_map *m)
+{
+	v->cells_laid += (double)v->width * v->height;
 	dps_render_opts ro = view_render_opts(v);
 	dps_plot p = view_plot(v);
+	dps_grid scratch;
+	int rc = dps_plot_render_map(&p, &ro, g ? g : &scratch, m);
+	if (!g)
+		dps_grid_free(&scratch);
+	return rc;
+}
+
+/* Where the plot area is on the screen as it would be drawn now: the last
+ * layout when nothing it depends on has changed since, else laid out
+ * afresh (and kept).  0, or -1 (no memory). */
+static int view_map(view *v, dps_plot_map *m)
+{
+	if (laid_current(v)) {
+		*m = v->laid.map;
+		return 0;
+	}
+	if (view_lay_out(v, NULL, m) != 0)
+		return -1;
+	laid_keep(v, m);
+	return 0;
+}
+
+int view_render(view *v, dps_grid *g)
+{
 	dps_plot_map m;
-	int rc = dps_plot_render_map(&p, &ro, g, &m);
-	if (rc == 0 && v->cursor) {
+	int rc = view_lay_out(v, g, &m);
+	if (rc != 0)
+		return rc;
+	laid_keep(v, &m);
+	if (v->cursor) {
 		int col, row;
 		cursor_cell(v, &m, &col, &row);
 		dps_cell *c = &g->cells[row * g->w + col];
 		c->ch = v->utf8 ? L'╋' : L'+';
 		c->attr = DPS_ATTR_BOLD;
 	}
-	return rc;
+	return 0;
 }
 
 /* The crosshair's readout: where it is, and the nearest point drawn. */
-static void cursor_status(const view *v, char *line, size_t size)
+static void cursor_status(view *v, char *line, size_t size)
 {
-	dps_render_opts ro = view_render_opts(v);
 	dps_plot p = view_plot(v);
 	dps_plot_map m;
-	dps_grid g;
-	int rc = dps_plot_render_map(&p, &ro, &g, &m);
-	dps_grid_free(&g);
-	if (rc != 0) {
+	if (view_map(v, &m) != 0) {
 		snprintf(line, size, "cannot place the crosshair (out of memory)");
 		return;
 	}
@@ -146,7 +193,7 @@ static void cursor_status(const view *v, char *line, size_t size)
 		snprintf(line + n, size - (size_t)n, "   c off");
 }
 
-void view_status(const view *v, char *line, size_t size)
+void view_status(view *v, char *line, size_t size)
 {
 	int n = 0;
 	if (v->nframes)
@@ -213,18 +260,6 @@ static int view_step(view *v)
 {
 	v->k = (v->k + 1) % v->nframes;
 	return view_load_frame(v);
-}
-
-/* Where the plot area is on the screen as it would be drawn now: 0, or
- * -1 (no memory). */
-static int view_map(const view *v, dps_plot_map *m)
-{
-	dps_render_opts ro = view_render_opts(v);
-	dps_plot p = view_plot(v);
-	dps_grid g;
-	int rc = dps_plot_render_map(&p, &ro, &g, m);
-	dps_grid_free(&g);
-	return rc;
 }
 
 /* The crosshair a cell on, kept inside the plot area. */

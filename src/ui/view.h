@@ -46,6 +46,18 @@ typedef struct {
 	int ccol, crow;              /* its cell on the screen (-1: the area's middle) */
 	int width, height;           /* the screen in cells, status line included */
 	int utf8, colour;
+	/* Where the plot area was on the screen the last time it was laid out,
+	 * and for what (view.c): the arrows move the crosshair a cell at a time,
+	 * which must not lay the whole plot out again for every key press. */
+	struct {
+		int valid;
+		const dps_plot *plot;
+		size_t k;
+		int width, height, zoomed, legend, grid;
+		double x0, x1, y0, y1;
+		dps_plot_map map;
+	} laid;
+	double cells_laid;           /* cells of every layout so far (the fuzz harness bounds it) */
 	const volatile sig_atomic_t *interrupt;   /* polled while rendering; may be NULL */
 	char message[1200];
 } view;
@@ -73,10 +85,10 @@ int view_wait_ms(const view *v, double now);
 int view_too_small(const view *v);
 /* The plot as shown: the top height - 1 rows.  0, or -1 on no memory
  * (free g with dps_grid_free either way). */
-int view_render(const view *v, dps_grid *g);
+int view_render(view *v, dps_grid *g);
 /* The status line (the bottom row); with the crosshair, its (x, y) and
  * the data point nearest to it on the screen (a row counting as two
  * columns, cells being twice as tall as wide). */
-void view_status(const view *v, char *buf, size_t n);
+void view_status(view *v, char *buf, size_t n);
 
 #endif

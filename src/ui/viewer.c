@@ -197,7 +197,7 @@ static void draw_status_line(const char *line)
 	attroff(A_REVERSE);
 }
 
-static void draw_status(const view *v)
+static void draw_status(view *v)
 {
 	char line[1600];
 	view_status(v, line, sizeof line);
@@ -215,7 +215,7 @@ static void draw_grid(const dps_grid *g)
 /* The plot, drawn so that a long render stops on Ctrl-C: with an
  * interrupt flag to poll, the keys raise signals meanwhile (the caller's
  * SIGINT handler sets the flag, ours below notes a Ctrl-Z). */
-static int render_stoppable(const view *v, dps_grid *g)
+static int render_stoppable(view *v, dps_grid *g)
 {
 	if (!v->interrupt)
 		return view_render(v, g);

@@ -76,6 +76,14 @@ static void test_ranges(void)
 	CHECK(t.width <= 6, "huge range labels too wide: %s", t.label[t.n - 1]);
 	ticks_nice(0, 1e-12, 6, &t);
 	CHECK(t.width <= 6, "tiny range labels too wide: %s", t.label[t.n - 1]);
+	/* From 1e21 up the fixed form is not tried when the exponent form is
+	 * shorter than its 22 digits (ticks.c): the labels read back, short;
+	 * narrow ranges there keep every digit they need. */
+	check_range(1e299, 2e299, 6, 2);
+	check_range(-3e21, 9e21, 6, 2);
+	check_range(1e22, 1e22 * (1 + 1e-9), 6, 11);
+	ticks_nice(1e299, 2e299, 6, &t);
+	CHECK(t.width <= 8, "1e299 labels too wide: %s", t.label[t.n - 1]);
 }
 
 static void test_widen(void)

@@ -25,7 +25,7 @@ static void plot_of(dps_plot *p, dps_series *s)
 
 /* The view's ranges (once zoom or pan has fixed them) are drawable, it
  * has a status line and renders. */
-static void check_state(const view *v, const char *what)
+static void check_state(view *v, const char *what)
 {
 	CHECK(!v->zoomed || (scale_drawable(v->x0, v->x1) && scale_drawable(v->y0, v->y1)),
 	      "%s: ranges [%g, %g] x [%g, %g]", what, v->x0, v->x1, v->y0, v->y1);
@@ -189,6 +189,28 @@ static void test_crosshair(void)
 	view_status(&v, line, sizeof line);
 	CHECK(sscanf(line, "+ x %lf", &cx) == 1 && cx > 3 && cx < 7 && strstr(line, "nearest 5, 0"),
 	      "a click in the middle: the crosshair there, the middle point nearest: %s", line);
+	/* The arrows move the crosshair on the layout already made: no plot is
+	 * laid out again per key (a fuzzing timeout: 5000 arrows on a huge
+	 * screen took minutes); a new size or range is laid out afresh, and the
+	 * crosshair stays inside the new area. */
+	double laid = v.cells_laid;
+	for (int i = 0; i < 500; i++)
+		view_key(&v, VIEW_KEY_RIGHT, 0);
+	view_status(&v, line, sizeof line);
+	CHECK(v.cells_laid == laid, "500 arrows laid the plot out again (%g cells)", v.cells_laid - laid);
+	CHECK(sscanf(line, "+ x %lf", &cx) == 1 && cx > 9.5 && cx < 11, "at the right edge again: %s", line);
+	view_resize(&v, 30, 10);
+	view_status(&v, line, sizeof line);
+	CHECK(v.cells_laid == laid + 300, "a new size is laid out once (%g cells)", v.cells_laid - laid);
+	view_key(&v, VIEW_KEY_LEFT, 0);
+	view_render(&v, &g);
+	shown = 0;
+	for (int i = 0; i < g.w * g.h; i++)
+		shown += g.cells[i].ch == L'╋';
+	dps_grid_free(&g);
+	CHECK(shown == 1, "after the resize the crosshair drawn once, inside (%d)", shown);
+	view_status(&v, line, sizeof line);
+	CHECK(sscanf(line, "+ x %lf", &cx) == 1 && cx > 8 && cx < 11, "a cell left of the right edge: %s", line);
 	view_key(&v, 'c', 0);
 	view_click(&v, 0, 0);
 	CHECK(!v.cursor, "without the crosshair a click does nothing");
