@@ -12,16 +12,36 @@ trap 'tmux -S "$sock" kill-server 2> /dev/null; rm -rf "$tmp"' EXIT
 tmux -S "$sock" new-session -d -x 100 -y 40 \
 	"env TERM=xterm LC_ALL=C.UTF-8 DPS_HISTFILE='$tmp/history' '$dps' -q" || exit 99
 type() { tmux -S "$sock" send-keys "$@"; sleep 0.5; }
-sleep 0.5
+screen() { tmux -S "$sock" capture-pane -p | sed '/^$/d'; }
+# until TEXT: poll the screen (up to 20 s: the machine may be loaded) until
+# it shows TEXT, so that no key is sent before the output it follows
+until_shown() {
+	_i=0
+	while ! screen | grep -qF -- "$1"; do
+		_i=$((_i + 1))
+		[ $_i -le 400 ] || { echo "FAIL: no '$1' on the screen after 20 s"; screen; exit 1; }
+		sleep 0.05
+	done
+}
+until_shown 'dps>'
 type 'x = 5' Enter
 type 'y = x +)' Enter
 type 'print nosuch' Enter
+until_shown "unknown name 'nosuch'"
 type 'nnm mode=1 A1=0.00001:0.00001:1' Enter
 type C-c
+until_shown 'error: nnm: interrupted'
 type 'print x + 1' Enter
 type 'mu = nan; linear' Enter
 type 'print x * 2' Enter
-tmux -S "$sock" capture-pane -p | sed '/^$/d' > "$tmp/got"
+until_shown '10'
+# the last prompt too, before the screen is compared
+_i=0
+while [ "$(screen | tail -n 1)" != 'dps mu=nan>' ] && [ $_i -lt 400 ]; do
+	_i=$((_i + 1))
+	sleep 0.05
+done
+screen > "$tmp/got"
 cat > "$tmp/want" <<'END'
 dps> x = 5
 dps> y = x +)
