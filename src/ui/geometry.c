@@ -29,13 +29,18 @@ void plot_data_bounds(const dps_plot *p, double *x0, double *x1, double *y0, dou
 	}
 }
 
+/* The doubles' ends in log10, just inside them (10^log10(DBL_MAX) rounds
+ * to inf): 10^-323.3 is the least denormal, 10^308.25 = 1.78e308. */
+#define LOG10_LEAST (-323.3)
+#define LOG10_MOST 308.25
+
 /* One axis: fixed ends as given; automatic ends from the data, widened
  * so that the data keep one cell clear of the frame at each automatic end
  * (a point at the extreme of a Poincare orbit is not drawn on the box
  * line), as matplotlib's margins, and not rounded out to a tick: the
  * ticks fall inside (rounding 0..30 out at 30 columns gave 0..40, a
  * quarter of the plot empty).  Heatmaps keep their extents. */
-static void axis_range(double fixlo, double fixhi, double dlo, double dhi, int cells, int margin,
+static void axis_range(double fixlo, double fixhi, double dlo, double dhi, int cells, int margin, int log,
                        double *lo, double *hi)
 {
 	int alo = !isfinite(fixlo), ahi = !isfinite(fixhi);
@@ -59,6 +64,13 @@ static void axis_range(double fixlo, double fixhi, double dlo, double dhi, int c
 		*lo -= pad;
 	if (isfinite(pad) && ahi && isfinite(*hi + pad))
 		*hi += pad;
+	/* On a log axis the pad stops at the doubles' ends, so that the ends
+	 * and every cell between stand for a number (data from 1e-300 to
+	 * 1e300 padded to 10^-309 .. 10^309 read 0 .. inf). */
+	if (log && alo && *lo < LOG10_LEAST)
+		*lo = fmin(LOG10_LEAST, dlo);
+	if (log && ahi && *hi > LOG10_MOST)
+		*hi = fmax(LOG10_MOST, dhi);
 }
 
 static int yticks_max(int ph)
@@ -211,7 +223,8 @@ void geometry_compute(const dps_plot *p, int w, int h, int legend_rows, geometry
 		ticks_nice(G->zmin, G->zmax, yticks_max(G->ph), &G->zt);
 		cbar_w = 4 + G->zt.width;
 	}
-	axis_range(axis_u(p->ymin, G->ylog), axis_u(p->ymax, G->ylog), dy0, dy1, G->ph, !heat, &G->ymin, &G->ymax);
+	axis_range(axis_u(p->ymin, G->ylog), axis_u(p->ymax, G->ylog), dy0, dy1, G->ph, !heat, G->ylog, &G->ymin,
+	           &G->ymax);
 	/* Twice: the y labels' width sets the area, the area the aspect, and
 	 * the aspect may change the y range and so its labels. */
 	for (int pass = 0; pass < 2; pass++) {
@@ -224,7 +237,7 @@ void geometry_compute(const dps_plot *p, int w, int h, int legend_rows, geometry
 		G->right = G->left + G->pw + 1;
 		if (pass == 0)
 			axis_range(axis_u(p->xmin, G->xlog), axis_u(p->xmax, G->xlog), dx0, dx1, G->pw, !heat,
-			           &G->xmin, &G->xmax);
+			           G->xlog, &G->xmin, &G->xmax);
 		if (p->aspect > 0 && pass == 0)
 			keep_aspect(p->aspect, G);
 	}

@@ -154,6 +154,7 @@ static int locale_is_utf8(void)
  * so the next output starts on a clean one as it does after rmcup. */
 static void screen_leave(void)
 {
+	mouse_set(0);   /* on every way out: q, Ctrl-C, SIGTERM (the crosshair's reports) */
 	const char *smcup = tigetstr("smcup");
 	if (!smcup || smcup == (const char *)-1) {
 		clear();
@@ -492,6 +493,14 @@ void dps_screen_draw(const dps_grid *g, const char *status)
 	refresh();
 }
 
+/* The rest of a control sequence from ch on, read and dropped: parameter
+ * and intermediate bytes up to its final byte (0x40-0x7e), or a pause. */
+static void csi_drop(int ch)
+{
+	while (ch != ERR && !(ch >= 0x40 && ch <= 0x7e))
+		ch = getch();
+}
+
 /* The rest of an SGR mouse report after ESC [ < : "b;x;yM" (a press,
  * 'm' a release), x and y from 1.  A press of the first button, not a
  * motion or the wheel, is VIEW_KEY_CLICK at (x - 1, y - 1); anything else
@@ -509,8 +518,10 @@ static int sgr_mouse(int *mx, int *my)
 		else
 			break;
 	}
-	if (k != 2 || (ch != 'M' && ch != 'm'))
+	if (k != 2 || (ch != 'M' && ch != 'm')) {
+		csi_drop(ch);   /* a malformed report's rest is not keys */
 		return KEY_TICK;
+	}
 	if (ch == 'M' && (v[0] & 3) == 0 && !(v[0] & (32 | 64)) && v[1] >= 1 && v[2] >= 1) {
 		*mx = (int)v[1] - 1;
 		*my = (int)v[2] - 1;
@@ -553,10 +564,14 @@ int dps_screen_key(int ms, int *mx, int *my)
 			int k = sgr_mouse(mx, my);
 			return k == KEY_TICK ? DPS_SCREEN_TICK : k;
 		}
-		if (c2 != ERR)
-			ungetch(c2);
-		ungetch('[');
-		return 27;
+		if (c2 == ERR) {
+			ungetch('[');
+			return 27;
+		}
+		/* a sequence curses does not know (a focus report ESC [ I, ...):
+		 * neither Esc (which leaves) nor keys */
+		csi_drop(c2);
+		return DPS_SCREEN_TICK;
 	}
 	return ch;
 }
@@ -569,7 +584,6 @@ void dps_screen_suspend(void)
 
 void dps_screen_close(void)
 {
-	mouse_set(0);
 	screen_leave();
 	stop_release();
 }

@@ -58,6 +58,13 @@ keys M
 wait_for 'mu 1.1 lambda 1 '
 keys m
 wait_for 'E -1.5 (Emin -2 Esep -1) mu 1 lambda 1 '
+# a focus report is not Esc, a malformed mouse report not the keys - and M
+tm send-keys -t dps -l "$(printf '\033[I\033[O\033[<0;-5;-5M')"
+keys C
+wait_for '400 crossings an orbit'
+keys c
+wait_for '200 crossings an orbit'
+screen | grep -qF 'E -1.5 (Emin -2 Esep -1) mu 1 lambda 1 ' || fail "escape sequences read as keys"
 keys +
 wait_for 'E -1.4 (Emin'
 keys ]

@@ -218,6 +218,36 @@ static void test_crosshair(void)
 	CHECK(!v.cursor && v.zoomed, "c again: the arrows pan");
 }
 
+/* Log axes over the whole doubles: the ranges and the crosshair read
+ * numbers, not 0, inf or nan (the margins were padded past 10^308). */
+static void test_log_extremes(void)
+{
+	static const double x[3] = {1e-300, 1, 1e300};
+	dps_series s = {x, x, 3, 0, "", DPS_STYLE_LINES, DPS_COLOUR_DEFAULT, 0};
+	dps_plot p;
+	dps_plot_init(&p);
+	p.series = &s, p.nseries = 1;
+	p.xlog = p.ylog = 1;
+	view v;
+	view_init_plot(&v, &p, 80, 24, 1, 0, 0);
+	char line[1600];
+	view_status(&v, line, sizeof line);
+	double x0, x1, y0, y1;
+	CHECK(sscanf(line, "x %lf..%lf  y %lf..%lf", &x0, &x1, &y0, &y1) == 4 && x0 > 0 && isfinite(x1)
+	      && y0 > 0 && isfinite(y1) && x0 <= 1e-300 && x1 >= 1e300, "log ranges: %s", line);
+	view_key(&v, 'c', 0);
+	for (int k = 0; k < 2; k++) {
+		for (int i = 0; i < 100; i++)
+			view_key(&v, k ? VIEW_KEY_RIGHT : VIEW_KEY_LEFT, 0);
+		for (int i = 0; i < 30; i++)
+			view_key(&v, k ? VIEW_KEY_UP : VIEW_KEY_DOWN, 0);
+		view_status(&v, line, sizeof line);
+		double cx, cy;
+		CHECK(sscanf(line, "+ x %lf  y %lf", &cx, &cy) == 2 && cx > 0 && isfinite(cx) && cy > 0
+		      && isfinite(cy), "log crosshair at a corner: %s", line);
+	}
+}
+
 int main(void)
 {
 	alarm(120);   /* a loop in the ranges ends the test (SIGALRM) */
@@ -226,5 +256,6 @@ int main(void)
 	test_animation();
 	test_actions();
 	test_crosshair();
+	test_log_extremes();
 	return check_done();
 }

@@ -83,9 +83,14 @@ wait_for "h help  q back"
 	{ echo "FAIL: mouse reports still asked without the crosshair"; exit 1; }
 keys h
 wait_for "+ - zoom"
+# leaving with the crosshair shown gives the mouse back too
+keys c
+wait_for "nearest "
 keys q
 wait_for "viewer: ok"
 wait_for "tty: sane"
+[ "$($T display-message -p -t S '#{mouse_any_flag}#{mouse_sgr_flag}')" = 00 ] ||
+	{ echo "FAIL: mouse reports still asked after q with the crosshair"; exit 1; }
 screen | grep -qF "interrupt raised" && { echo "FAIL: q raised the interrupt"; screen; exit 1; }
 
 # Ctrl-C inside the viewer ends it, raises the program's SIGINT (its
