@@ -45,13 +45,16 @@ static int write_file(dps_call *c, const dps_plot *p, int k, int (*write)(const 
 {
 	if (!c->given[k] || write(p, call_str(c, k)) == 0)
 		return 0;
-	return call_error(c, -1, "cannot write '%s': %s", call_str(c, k), strerror(errno));
+	return call_error(c, k, "cannot write '%s': %s", call_str(c, k), strerror(errno));
 }
 
 /* export=: an image (.png, .svg, .pdf, drawn by gnuplot) or, any other
  * name, the gnuplot script itself. */
 static int write_export(dps_call *c, const dps_plot *p)
 {
+	const char *misnamed = c->given[PLOT_EXPORT] ? dps_image_misnamed(call_str(c, PLOT_EXPORT)) : NULL;
+	if (misnamed)
+		return call_error(c, PLOT_EXPORT, "cannot write '%s': %s", call_str(c, PLOT_EXPORT), misnamed);
 	if (!c->given[PLOT_EXPORT] || !dps_image_terminal(call_str(c, PLOT_EXPORT)))
 		return write_file(c, p, PLOT_EXPORT, dps_plot_write_gnuplot);
 	char why[512];

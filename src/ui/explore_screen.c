@@ -85,10 +85,15 @@ static void export_figure(explore *x)
 	dps_plot p;
 	explore_plot(x, &p, s, title, sizeof title);
 	snprintf(name, sizeof name, "%s.png", base);
-	if (dps_plot_write_image(&p, name, why, sizeof why) == 0) {
+	dps_screen_signals(1);   /* Ctrl-C stops a gnuplot that hangs */
+	const int drawn = dps_plot_write_image(&p, name, why, sizeof why);
+	dps_screen_signals(0);
+	if (drawn == 0) {
 		snprintf(x->message, sizeof x->message, "exported %s", name);
 		return;
 	}
+	if (x->interrupt && *x->interrupt)
+		return;   /* Ctrl-C: explore ends, with no script instead */
 	snprintf(name, sizeof name, "%s.gp", base);
 	if (dps_plot_write_gnuplot(&p, name) == 0)
 		snprintf(x->message, sizeof x->message, "no image (%.100s): wrote the gnuplot script %s", why, name);

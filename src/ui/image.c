@@ -14,6 +14,7 @@
 #include <strings.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
+#include <time.h>
 #include <unistd.h>
 
 #include "lang/interp.h"
@@ -23,24 +24,68 @@
 extern char **environ;
 
 /* The cairo terminals of Debian's gnuplot-nox, at a size for slides and
- * papers (the svg and pdf ones scale; png is 1600 x 1000 pixels). */
+ * papers (the svg and pdf ones scale; png is 1600 x 1000 pixels), and how
+ * each file begins (an SVG: with its XML declaration, then <svg within
+ * the first lines), so that whatever else gnuplot writes with exit 0 (a
+ * wrapper's message, a different terminal) never replaces a file. */
 static const struct {
-	const char *ext, *terminal;
+	const char *ext, *terminal, *magic;
+	int near;   /* magic within the first 1024 bytes, not at the start */
 } kinds[] = {
-	{".png", "pngcairo size 1600,1000 font ',16' linewidth 2"},
-	{".svg", "svg size 1600,1000 dynamic font ',16' linewidth 2"},
-	{".pdf", "pdfcairo size 16cm,10cm font ',10' linewidth 2"},
+	{".png", "pngcairo size 1600,1000 font ',16' linewidth 2", "\x89PNG\r\n\x1a\n", 0},
+	{".svg", "svg size 1600,1000 dynamic font ',16' linewidth 2", "<svg", 1},
+	{".pdf", "pdfcairo size 16cm,10cm font ',10' linewidth 2", "%PDF-", 0},
 };
 
-const char *dps_image_terminal(const char *path)
+/* The kind of path's ending, or -1. */
+static int image_kind(const char *path)
 {
 	const size_t n = strlen(path);
 	for (size_t k = 0; k < sizeof kinds / sizeof kinds[0]; k++) {
 		const size_t e = strlen(kinds[k].ext);
 		if (n > e && strcasecmp(path + n - e, kinds[k].ext) == 0)
-			return kinds[k].terminal;
+			return (int)k;
 	}
+	return -1;
+}
+
+const char *dps_image_terminal(const char *path)
+{
+	const int k = image_kind(path);
+	return k < 0 ? NULL : kinds[k].terminal;
+}
+
+const char *dps_image_misnamed(const char *path)
+{
+	static const char *const others[] = {".jpg", ".jpeg", ".gif", ".bmp", ".tif", ".tiff", ".webp",
+	                                     ".eps", ".ps", ".emf"};
+	const char *base = strrchr(path, '/');
+	base = base ? base + 1 : path;
+	const char *dot = strrchr(base, '.');
+	if (!dot)
+		return NULL;
+	for (size_t k = 0; k < sizeof others / sizeof others[0]; k++)
+		if (strcasecmp(dot, others[k]) == 0)
+			return "dps draws .png, .svg and .pdf images (any other name gets the gnuplot script)";
+	if (dot == base)
+		for (size_t k = 0; k < sizeof kinds / sizeof kinds[0]; k++)
+			if (strcasecmp(dot, kinds[k].ext) == 0)
+				return "no name before the image's ending";
 	return NULL;
+}
+
+/* Whether the file open on fd begins as kind k's files do. */
+static int looks_like(int fd, int k)
+{
+	char head[1025];
+	const ssize_t n = pread(fd, head, sizeof head - 1, 0);
+	if (n <= 0)
+		return 0;
+	head[n] = 0;
+	const char *m = kinds[k].magic;
+	if (!kinds[k].near)
+		return (size_t)n >= strlen(m) && memcmp(head, m, strlen(m)) == 0;
+	return memmem(head, (size_t)n, m, strlen(m)) != NULL;
 }
 
 /* The gnuplot script of p for terminal, in memory (free it). */
@@ -57,6 +102,32 @@ static char *image_script(const dps_plot *p, const char *terminal, size_t *len)
 		return NULL;
 	}
 	return text;
+}
+
+/* Wait for gnuplot to end, into *st: 0, or -1 (errno).  Ctrl-C, SIGTERM or
+ * SIGHUP meanwhile (the interrupt flag) end it: SIGTERM, then SIGKILL when
+ * it is still there 2 s later (a gnuplot that never ends, or a wrapper
+ * that ignores SIGTERM, must not hang dps). */
+static int wait_gnuplot(pid_t pid, int *st)
+{
+	int polls = -1;   /* 10 ms polls since SIGTERM; -1: not sent */
+	for (;;) {
+		const pid_t r = waitpid(pid, st, polls >= 0 ? WNOHANG : 0);
+		if (r == pid)
+			return 0;
+		if (r < 0 && errno != EINTR)
+			return -1;
+		if (dps_interrupt_flag && polls < 0) {
+			kill(pid, SIGTERM);
+			polls = 0;
+		} else if (polls >= 0 && r == 0) {
+			if (++polls == 200) {
+				kill(pid, SIGKILL);
+				return waitpid(pid, st, 0) == pid ? 0 : -1;
+			}
+			nanosleep(&(struct timespec){0, 10000000}, NULL);
+		}
+	}
 }
 
 /* gnuplot's first line of complaint, from err, into why. */
@@ -114,11 +185,10 @@ static int run_gnuplot(const char *text, size_t len, int out, FILE *err, char *w
 	close(in[1]);
 	sigaction(SIGPIPE, &old, NULL);
 	int st;
-	while (waitpid(pid, &st, 0) < 0)
-		if (errno != EINTR) {
-			snprintf(why, nwhy, "%s", strerror(errno));
-			return -1;
-		}
+	if (wait_gnuplot(pid, &st) != 0) {
+		snprintf(why, nwhy, "%s", strerror(errno));
+		return -1;
+	}
 	if (dps_interrupt_flag) {
 		snprintf(why, nwhy, "interrupted");
 		return -1;
@@ -132,11 +202,12 @@ static int run_gnuplot(const char *text, size_t len, int out, FILE *err, char *w
 
 int dps_plot_write_image(const dps_plot *p, const char *path, char *why, size_t nwhy)
 {
-	const char *terminal = dps_image_terminal(path);
-	if (!terminal) {
+	const int kind = image_kind(path);
+	if (kind < 0) {
 		snprintf(why, nwhy, "not an image name (.png, .svg or .pdf)");
 		return -1;
 	}
+	const char *terminal = kinds[kind].terminal;
 	size_t len;
 	char *text = image_script(p, terminal, &len);
 	if (!text) {
@@ -155,10 +226,14 @@ int dps_plot_write_image(const dps_plot *p, const char *path, char *why, size_t 
 	}
 	FILE *o = dps_outfile_stream(of);
 	int ok = fflush(o) == 0 && run_gnuplot(text, len, fileno(o), err, why, nwhy) == 0;
-	/* a regular file (the temporary) must have come out with something in it */
+	/* a regular file (the temporary) must have come out with an image in it */
 	struct stat sb;
-	if (ok && fstat(fileno(o), &sb) == 0 && S_ISREG(sb.st_mode) && sb.st_size == 0) {
+	const int regular = ok && fstat(fileno(o), &sb) == 0 && S_ISREG(sb.st_mode);
+	if (regular && sb.st_size == 0) {
 		snprintf(why, nwhy, "gnuplot wrote nothing");
+		ok = 0;
+	} else if (regular && !looks_like(fileno(o), kind)) {
+		snprintf(why, nwhy, "gnuplot wrote no %s image", kinds[kind].ext + 1);
 		ok = 0;
 	}
 	free(text);

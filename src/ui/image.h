@@ -12,6 +12,11 @@
  * case), or NULL when it is not one. */
 const char *dps_image_terminal(const char *path);
 
+/* Why path is no name for export= (NULL when it is one): an image format
+ * dps does not draw (.jpg, .gif, .eps ...: it would get a gnuplot script
+ * under that name), or an image ending with no name before it. */
+const char *dps_image_misnamed(const char *path);
+
 /* p drawn into the image path names: 0, or -1 with why filled (gnuplot
  * missing, naming its package; gnuplot's own first complaint; the
  * writer's reason), the old file left as it was. */

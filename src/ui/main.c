@@ -270,7 +270,14 @@ static int run(int argc, char **argv)
 		case 'e': evals[nevals++] = optarg; break;
 		case 't': tsv = 1; break;
 		case 'A': ascii = 1; break;
-		case 'F': figures = optarg; break;
+		case 'F':
+			if (!*optarg) {   /* "" would put the images in / */
+				fputs("dps: --figures needs a directory (--figures=. for this one)\n", stderr);
+				free(evals);
+				return EXIT_USAGE;
+			}
+			figures = optarg;
+			break;
 		case 'w': break;   /* the default since contract v2 */
 		case 'W': warnings = DPS_WARN_SILENT; break;
 		case 'S': warnings = DPS_WARN_ERROR; break;

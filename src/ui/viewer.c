@@ -213,6 +213,16 @@ static void draw_grid(const dps_grid *g)
 			put_cell(y, x, &g->cells[y * g->w + x]);
 }
 
+void dps_screen_signals(int on)
+{
+	if (on) {
+		noraw();
+		cbreak();
+	} else {
+		raw();
+	}
+}
+
 /* The plot, drawn so that a long render stops on Ctrl-C: with an
  * interrupt flag to poll, the keys raise signals meanwhile (the caller's
  * SIGINT handler sets the flag, ours below notes a Ctrl-Z). */
@@ -220,10 +230,9 @@ static int render_stoppable(view *v, dps_grid *g)
 {
 	if (!v->interrupt)
 		return view_render(v, g);
-	noraw();
-	cbreak();
+	dps_screen_signals(1);
 	int rc = view_render(v, g);
-	raw();
+	dps_screen_signals(0);
 	return rc;
 }
 

@@ -106,6 +106,10 @@ int dps_screen_key(int ms, int *mx, int *my);
 /* Ctrl-Z: the terminal given back, stopped, taken again on fg (draw
  * everything anew); nothing where SIGTSTP is ignored. */
 void dps_screen_suspend(void);
+/* Around work that blocks the keys (a long render, gnuplot drawing an
+ * export): on, Ctrl-C raises SIGINT again (cbreak) instead of arriving as
+ * a key, so the caller's handler can stop it; off, raw again. */
+void dps_screen_signals(int on);
 void dps_screen_close(void);
 
 #endif

@@ -48,4 +48,30 @@ grep -q "cannot write 'f.png': gnuplot failed: bad terminal" err || fail "failin
 cmp -s f.png old.png || fail "failing gnuplot: the old f.png changed"
 ls -A | grep -q '^\.dps-' && fail "a temporary was left behind: $(ls -A)"
 echo "ok: without gnuplot, or with one that fails, an error and the old file kept"
+
+# a gnuplot that writes something else with exit 0: an error, the old file kept
+printf '#!/bin/sh\ncat >/dev/null; echo "not a png at all"; exit 0\n' > empty/gnuplot
+PATH=$work/empty:/usr/bin:/bin "$dps" --plot=none -e "$fig, export=\"f.png\"" 2> err && fail "garbage gnuplot: exit status 0"
+grep -q "cannot write 'f.png': gnuplot wrote no png image" err || fail "garbage gnuplot: $(cat err)"
+cmp -s f.png old.png || fail "garbage gnuplot: the old f.png changed"
+echo "ok: a gnuplot that writes no PNG replaces nothing"
+
+# a gnuplot that never ends (and ignores SIGTERM): SIGTERM to dps ends it
+# within the 2 s grace, with an error, the old file kept, nothing left
+printf '#!/bin/sh\ntrap "" TERM\ncat >/dev/null\nwhile :; do sleep 1; done\n' > empty/gnuplot
+PATH=$work/empty:/usr/bin:/bin "$dps" --plot=none -e "$fig, export=\"f.png\"" 2> err &
+pid=$!
+sleep 1
+kill -TERM $pid
+i=0
+while kill -0 $pid 2>/dev/null; do
+	i=$((i + 1))
+	[ $i -le 100 ] || { kill -9 $pid; fail "dps still waits for gnuplot 10 s after SIGTERM"; }
+	sleep 0.1
+done
+wait $pid && fail "hung gnuplot: exit status 0"
+grep -q "interrupted" err || fail "hung gnuplot: $(cat err)"
+cmp -s f.png old.png || fail "hung gnuplot: the old f.png changed"
+ls -A | grep -q '^\.dps-' && fail "a temporary was left behind: $(ls -A)"
+echo "ok: SIGTERM ends a gnuplot that never ends ($i tenths of a second)"
 exit 0
