@@ -17,6 +17,7 @@
 
 struct dps_checkpoint {
 	int fd;
+	uint64_t key;
 	size_t ncols;
 	int err;        /* the errno of the first failed append, 0 when none */
 	char *line;     /* room for one row */
@@ -128,26 +129,43 @@ static char *start_of(uint64_t key, const char *what, size_t ncols, const char *
 		return NULL;
 	size_t k = (size_t)snprintf(s, n, "# dps checkpoint %016llx: %s\n", (unsigned long long)key, what);
 	for (size_t j = 0; j < ncols; j++)
-		k += (size_t)snprintf(s + k, n - k, "%s%c", names[j], j + 1 < ncols ? '\t' : '\n');
+		k += (size_t)snprintf(s + k, n - k, "%s\t", names[j]);
+	snprintf(s + k, n - k, "check\n");
 	return s;
 }
 
-/* The rows after the first two lines, from p to end (whole lines). */
-static int parse_rows(const char *p, const char *end, size_t ncols, dps_table *t, char *why, size_t nwhy)
+/* A row's check: the hash of its text (the numbers and the tabs between
+ * them) under the file's key, so that a row changed by hand, or copied
+ * from another file, is told from one this program wrote. */
+static uint64_t row_check(uint64_t key, const char *text, size_t n)
+{
+	return dps_hash(dps_hash(DPS_HASH_START, &key, sizeof key), text, n);
+}
+
+/* The rows after the first two lines, from p to end (whole lines): each
+ * ncols numbers and its check, tab-separated. */
+static int parse_rows(const char *p, const char *end, uint64_t key, size_t ncols, dps_table *t, char *why,
+                      size_t nwhy)
 {
 	double row[64];
 	for (int lineno = 3; p < end; lineno++) {
-		const char *nl = memchr(p, '\n', (size_t)(end - p));
-		size_t j = 0;
+		const char *nl = memchr(p, '\n', (size_t)(end - p)), *f = p;
 		int ok = ncols <= sizeof row / sizeof row[0];
-		for (const char *f = p; ok && f < nl; j++) {
+		for (size_t j = 0; ok && j < ncols; j++) {
 			char *e;
-			row[j < ncols ? j : 0] = strtod(f, &e);
-			ok = e != f && (*e == '\t' || e == nl) && j < ncols;
+			row[j] = strtod(f, &e);
+			ok = e != f && e < nl && *e == '\t';
 			f = e + 1;
 		}
-		if (!ok || j != ncols) {
-			snprintf(why, nwhy, "line %d is not a row of %zu numbers", lineno, ncols);
+		/* f: the check, 16 hex digits to the end of the line */
+		char *e = NULL;
+		const unsigned long long check = ok ? strtoull(f, &e, 16) : 0;
+		if (!ok || e != nl || nl - f != 16) {
+			snprintf(why, nwhy, "line %d is not a row of %zu numbers and its check", lineno, ncols);
+			return -1;
+		}
+		if (check != row_check(key, p, (size_t)(f - 1 - p))) {
+			snprintf(why, nwhy, "line %d was changed after dps wrote it (its check does not match)", lineno);
 			return -1;
 		}
 		if (dps_table_add_row(t, row)) {
@@ -161,8 +179,8 @@ static int parse_rows(const char *p, const char *end, size_t ncols, dps_table *t
 
 /* The file's text checked against start: its rows into t and the length
  * of its whole lines into *keep; -1 and why when it is not such a file. */
-static int check_text(const char *text, size_t len, const char *start, size_t ncols, dps_table *t,
-                      size_t *keep, char *why, size_t nwhy)
+static int check_text(const char *text, size_t len, const char *start, uint64_t key, size_t ncols,
+                      dps_table *t, size_t *keep, char *why, size_t nwhy)
 {
 	const char *last = len ? memrchr(text, '\n', len) : NULL;
 	const size_t whole = last ? (size_t)(last - text) + 1 : 0, ns = strlen(start);
@@ -182,7 +200,7 @@ static int check_text(const char *text, size_t len, const char *start, size_t nc
 			snprintf(why, nwhy, "it was written for other arguments (its line 1 has another key)");
 		return -1;
 	}
-	return parse_rows(text + ns, text + whole, ncols, t, why, nwhy);
+	return parse_rows(text + ns, text + whole, key, ncols, t, why, nwhy);
 }
 
 int dps_checkpoint_open(const char *path, uint64_t key, const char *what, size_t ncols,
@@ -202,8 +220,9 @@ int dps_checkpoint_open(const char *path, uint64_t key, const char *what, size_t
 		snprintf(why, nwhy, "out of memory");
 		goto fail_mem;
 	}
+	c->key = key;
 	c->ncols = ncols;
-	c->nline = ncols * 32 + 2;
+	c->nline = ncols * 32 + 20;
 	c->line = malloc(c->nline);
 	/* as the writer of outfile.h: a link to nothing is refused, not
 	 * followed to make a file where it points */
@@ -233,7 +252,7 @@ int dps_checkpoint_open(const char *path, uint64_t key, const char *what, size_t
 		describe(why, nwhy, e);
 		goto fail;
 	}
-	if (check_text(text, len, start, ncols, t, &keep, why, nwhy))
+	if (check_text(text, len, start, key, ncols, t, &keep, why, nwhy))
 		goto fail;
 	if (keep < len && ftruncate(c->fd, (off_t)keep) != 0) {
 		describe(why, nwhy, errno);
@@ -265,8 +284,11 @@ int dps_checkpoint_append(dps_checkpoint *cp, const double *row)
 	if (cp->err)
 		return -1;
 	size_t k = 0;
-	for (size_t j = 0; j < cp->ncols; j++)
-		k += (size_t)snprintf(cp->line + k, cp->nline - k, "%.17g%c", row[j], j + 1 < cp->ncols ? '\t' : '\n');
+	for (size_t j = 0; j < cp->ncols && k < cp->nline; j++)
+		k += (size_t)snprintf(cp->line + k, cp->nline - k, "%.17g\t", row[j]);
+	if (k < cp->nline)
+		k += (size_t)snprintf(cp->line + k, cp->nline - k, "%016llx\n",
+		                      (unsigned long long)row_check(cp->key, cp->line, k - 1));
 	cp->err = k < cp->nline ? write_all(cp->fd, cp->line, k) : ENOMEM;
 	if (!cp->err)
 		cp->err = sync_due(cp);

@@ -3,8 +3,10 @@
  * kill or a crash, run again with the same arguments, does only the rest.
  * The file: a first line "# dps checkpoint KEY: WHAT" (KEY, 16 hex digits,
  * a hash of every argument the rows depend on; WHAT for people), the
- * header of column names, then a line per row in the order they were
- * done, every number as %.17g (read back bit for bit).  Each row is one
+ * header of column names (and "check"), then a line per row in the order
+ * they were done, every number as %.17g (read back bit for bit), and the
+ * row's check, 16 hex digits of a hash of its text under KEY: a row edited
+ * by hand, or copied from another file, is refused with its line.  Each row is one
  * checked write(2) to a descriptor opened O_APPEND (a kill of the process
  * loses none), flushed to the disk (fdatasync) at most once a second and
  * at the close (a crash of the machine loses at most that); a last line without its newline (the write

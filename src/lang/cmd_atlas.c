@@ -396,8 +396,9 @@ const dps_builtin dps_atlas_commands[] = {
 	         "finishes (every number to 17 digits; a killed run loses none, and the file is flushed to the "
 	         "disk at least once a second); run again with the same arguments "
 	         "(and tolerances), the atlas computes only the cells the file lacks and gives the same table.  "
-	         "The file's first line holds a key of the arguments: a checkpoint of other arguments, or a "
-	         "file that is not one, is refused, never overwritten.  At most 100000 cells.",
+	         "The file's first line holds a key of the arguments and each row ends with a check of its "
+	         "numbers: a checkpoint of other arguments, a row changed by hand, or a file that is not one, "
+	         "is refused, never overwritten.  At most 100000 cells.",
 	 .example = "atlas mu=[0.5, 2] lambda=1 mode=1"},
 	{0},
 };

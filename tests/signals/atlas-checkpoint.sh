@@ -5,7 +5,7 @@
 # same arguments computes only the others (each cell once in the file) and
 # prints the table of the run that was never stopped, a line cut by the
 # kill dropped; a checkpoint of other arguments, in use by another run, or
-# edited (a row of no cell, a cell twice, a line that is no row) is refused
+# edited (a row changed or moved: its check; a cell twice, a line that is no row) is refused
 # and left as it is.  The reference is a run without checkpoint.
 set -u
 dps=${DPS:-$(pwd)/src/dps}
@@ -108,11 +108,15 @@ refuse() {
 	fi
 }
 sed '3s/^0\.5	/0.25	/' "$ck" >"$tmp/ed.tsv"
-refuse "a row of another cell" "the checkpoint '$tmp/ed.tsv' has a row (line 3) for mu = 0.25, lambda = $(sed -n 3p "$ck" | cut -f2), mode 2, which is no cell of this atlas"
+refuse "a row moved to another cell" "cannot use the checkpoint '$tmp/ed.tsv': line 3 was changed after dps wrote it (its check does not match)"
+# a number changed (omega1, column 4, a value Eq. 15 fixes): tester 4 saw
+# it printed as the atlas's own, exit 0
+awk -F'\t' -v OFS='\t' 'NR == 4 { $4 = 0.5 } { print }' "$ck" >"$tmp/ed.tsv"
+refuse "a number changed" "cannot use the checkpoint '$tmp/ed.tsv': line 4 was changed after dps wrote it (its check does not match)"
 { sed -n 1,3p "$ck"; sed -n 3p "$ck"; } >"$tmp/ed.tsv"
 refuse "a cell twice" "the checkpoint '$tmp/ed.tsv' has two rows (lines 3 and 4) for mu = $(sed -n 3p "$ck" | cut -f1), lambda = $(sed -n 3p "$ck" | cut -f2), mode 2"
 { sed -n 1,2p "$ck"; printf '1\t2\n'; } >"$tmp/ed.tsv"
-refuse "a line that is no row" "cannot use the checkpoint '$tmp/ed.tsv': line 3 is not a row of 20 numbers"
+refuse "a line that is no row" "cannot use the checkpoint '$tmp/ed.tsv': line 3 is not a row of 20 numbers and its check"
 
 # Ctrl-C: status 130, the rows kept; a second run on the same file while
 # the first runs is refused
