@@ -3,6 +3,8 @@
 #ifndef DPS_LYAPUNOV_H
 #define DPS_LYAPUNOV_H
 
+#include <math.h>
+
 #include "core/dps_core.h"
 
 /* Largest Lyapunov exponent from the variational equations, with the
@@ -18,6 +20,20 @@
 dps_status dps_lyapunov(const dps_rods *r, const double *E, size_t nE, const double *psi0,
                         size_t npsi, double tend, const dps_tol *tol, dps_control *ctl,
                         dps_table **out);
+
+/* Whether lam over tend, computed at relative tolerance rtol, is past the
+ * horizon of a chaotic orbit: the integrator's error (~rtol) has grown by
+ * exp(lam tend) beyond 1/sqrt(rtol), so the orbit computed has left the
+ * true one from y0 and lam is a finite-time estimate along a neighbour,
+ * reproducible only in its first digit or two.  Measured at E = -0.8,
+ * psi0 = 0, tend = 200 (lam tend = 39): 0.165 to 0.193 for rtol 1e-8 to
+ * 1e-13; at E = -1 (lam tend = 23) 0.110 to 0.115 for 1e-11 to 1e-13;
+ * regular orbits (lam tend < 6) agree to 7 digits or more over 1e-11 to
+ * 1e-13. */
+static inline int dps_lyapunov_past_horizon(double lam, double tend, double rtol)
+{
+	return lam > 0 && rtol > 0 && lam * tend > 0.5 * log(1 / rtol);
+}
 
 /* The same exponent of one orbit from any state y0 (explore's orbits
  * seeded on the section): *lam over [0, tend] and *dE = |E(tend) - E(0)|,
