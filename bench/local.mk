@@ -1,7 +1,8 @@
 # bench: the paper's workloads, timed (make bench); never part of make check.
 # workloads runs W1 (NNM branches) and W2 (Poincare sections) with their
 # accuracy against independent references; repl_latency.sh times the
-# REPL's nnm and poincare commands through the program; atlas_cells.sh the
+# REPL's nnm and poincare commands through the program; print_rows.sh a
+# printed table's time a row (aligned and TSV); atlas_cells.sh the
 # atlas's cells per second on 1 and 2 processes (mpirun when built with
 # MPI, else threads); mpi_sched (a build with MPI) the MPI scheduler's
 # cost per item; explore_seed explore's time from a seed to its first
@@ -17,7 +18,7 @@ bench_explore_seed_CFLAGS = $(AM_CFLAGS) -pthread
 bench_explore_seed_LDADD = src/ui/libdpsplot.a src/lang/libdpslang.a $(CORE_LIBS) $(NCURSESW_LIBS) -lm
 bench_explore_seed_LDFLAGS = $(AM_LDFLAGS) -pthread
 CLEANFILES += bench/workloads bench/explore_seed
-EXTRA_DIST += bench/repl_latency.sh bench/atlas_cells.sh
+EXTRA_DIST += bench/repl_latency.sh bench/atlas_cells.sh bench/print_rows.sh
 # the MPI scheduler's cost per item, with many oversubscribed ranks
 if DPS_MPI
 EXTRA_PROGRAMS += bench/mpi_sched
@@ -36,6 +37,7 @@ bench: bench/workloads bench/explore_seed src/dps $(BENCH_MPI)
 	bench/workloads w1 -pb -noref $(BENCH_ARGS)
 	bench/workloads -i cvode $(BENCH_ARGS)
 	DPS='$(abs_top_builddir)/src/dps' $(SHELL) $(srcdir)/bench/repl_latency.sh
+	DPS='$(abs_top_builddir)/src/dps' $(SHELL) $(srcdir)/bench/print_rows.sh
 	DPS='$(abs_top_builddir)/src/dps' DPS_MPIRUN='$(DPS_MPIRUN)' $(SHELL) $(srcdir)/bench/atlas_cells.sh
 	bench/explore_seed
 	if [ -n '$(BENCH_MPI)' ]; then \

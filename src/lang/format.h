@@ -8,4 +8,9 @@
  * *out of *len bytes; -1 with a located error in in->err. */
 int dps_format(dps_interp *in, dps_loc loc, const value *args, size_t n, char **out, size_t *len);
 
+/* x as snprintf(buf, FORMAT_G_MAX, "%.*g", prec, x) writes it, byte for
+ * byte ("-0", "inf", "-nan" included), for prec from 0 to 17; the length. */
+#define FORMAT_G_MAX 32
+size_t format_g(char *buf, double x, int prec);
+
 #endif

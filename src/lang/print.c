@@ -1,9 +1,11 @@
 /* print.c: writes tables as aligned text (names escaped) or TSV (as they are). */
 #include <math.h>
+#include <stddef.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "lang/escape.h"
+#include "lang/format.h"
 #include "lang/interp.h"
 #include "lang/print.h"
 #include "lang/value.h"
@@ -13,12 +15,15 @@
 /* table() and load make at most 256 columns; wider tables print their first 256 */
 #define TABLE_MAX_COLS 256
 
-static void cell_text(char *buf, size_t n, double x, int digits)
+/* A cell as %.*g shows it (format_g: snprintf's bytes, several times
+ * faster), never "-0"; NaN and infinities as format_number.  Its length. */
+static size_t cell_text(char *buf, size_t n, double x, int digits)
 {
-	if (isnan(x) || isinf(x))
+	if (isnan(x) || isinf(x)) {
 		format_number(buf, n, x);
-	else
-		snprintf(buf, n, "%.*g", digits, x == 0 ? 0.0 : x);
+		return strlen(buf);
+	}
+	return format_g(buf, x == 0 ? 0.0 : x, digits);
 }
 
 /* A column name as people see it: a name from a file may hold control
@@ -37,8 +42,18 @@ static char *escaped_name(const char *name)
 
 int (*dps_table_width)(void);
 
-/* The cells of the rows shown, each formatted once (snprintf is most of
- * the cost of printing: formatting twice, for the widths and then for the
+/* A line of n bytes ending in a newline, written at once but for the
+ * newline: a write that fails drops what the stream held, and the newline
+ * written after it stays in the stream, so that the statement's last flush
+ * (eval.c) fails again and says why (errno). */
+static void write_line(FILE *f, const char *line, size_t n)
+{
+	fwrite(line, 1, n - 1, f);
+	fputc('\n', f);
+}
+
+/* The cells of the rows shown, each formatted once (formatting is most of
+ * the cost of printing: with snprintf, formatting twice, for the widths and then for the
  * rows, took 3.1 us a row of 7 columns), kept one after another in text:
  * the r-th row shown starts at text[start[r]], its cell j is len[r * nc +
  * j] bytes long.  The rows kept are bounded: PRINT_KEEP_ROWS rows and
@@ -50,6 +65,7 @@ int (*dps_table_width)(void);
 #define PRINT_KEEP_ROWS ((size_t)1 << 22)
 #define PRINT_KEEP_CELLS ((size_t)1 << 25)
 #define CELL_MAX 64
+_Static_assert(CELL_MAX >= FORMAT_G_MAX, "a cell holds format_g's text");
 typedef struct {
 	const dps_table *t;
 	size_t from, to, nc, nshown;
@@ -88,8 +104,7 @@ static int cells_format(cells *cs, size_t *width)
 		keep = keep && r < nk;
 		const size_t i = row_of(cs, r), at = cs->used;
 		for (size_t j = 0; j < nc; j++) {
-			cell_text(buf, sizeof buf, dps_table_get(cs->t, i, j), cs->digits);
-			const size_t len = strlen(buf);
+			const size_t len = cell_text(buf, sizeof buf, dps_table_get(cs->t, i, j), cs->digits);
 			if (len > width[j])
 				width[j] = len;
 			if (keep && cs->used + len > cs->cap) {
@@ -147,8 +162,7 @@ static int print_block(FILE *f, const cells *cs, const size_t *cols, size_t k, c
 				s = cs->text + at[j];
 				len = cs->len[r * cs->nc + j];
 			} else {
-				cell_text(scratch, sizeof scratch, dps_table_get(cs->t, row_of(cs, r), j), cs->digits);
-				len = strlen(scratch);
+				len = cell_text(scratch, sizeof scratch, dps_table_get(cs->t, row_of(cs, r), j), cs->digits);
 			}
 			const size_t pad = (c ? 2 : 0) + width[j] - len;
 			memset(p, ' ', pad);
@@ -156,7 +170,7 @@ static int print_block(FILE *f, const cells *cs, const size_t *cols, size_t k, c
 			p += pad + len;
 		}
 		*p++ = '\n';
-		fwrite(line, 1, (size_t)(p - line), f);
+		write_line(f, line, (size_t)(p - line));
 	}
 	return 0;
 }
@@ -219,13 +233,15 @@ done:
 }
 
 /* The shortest of %.15g, %.16g, %.17g that reads back as x. */
-static void exact_text(char *buf, size_t n, double x)
+static size_t exact_text(char *buf, double x)
 {
+	size_t n = 0;
 	for (int digits = 15; digits <= 17; digits++) {
-		snprintf(buf, n, "%.*g", digits, x);
+		n = format_g(buf, x, digits);
 		if (strtod(buf, NULL) == x)
-			return;
+			break;
 	}
+	return n;
 }
 
 void table_print_tsv_header(FILE *f, const dps_table *t)
@@ -235,20 +251,30 @@ void table_print_tsv_header(FILE *f, const dps_table *t)
 	fputc('\n', f);
 }
 
+/* A row built in one line (a tab or newline after each cell) and written
+ * at once (write_line). */
 void table_print_tsv_row(FILE *f, const double *row, size_t ncols, int exact)
 {
-	char buf[64];
+	char line[4096];
+	char *p = line;
 	for (size_t j = 0; j < ncols; j++) {
 		double x = row[j];
-		if (isnan(x) || isinf(x))
-			format_number(buf, sizeof buf, x);
-		else if (exact)
-			exact_text(buf, sizeof buf, x == 0 ? 0.0 : x);
+		if (p - line > (ptrdiff_t)(sizeof line - CELL_MAX - 1)) {
+			fwrite(line, 1, (size_t)(p - line), f);
+			p = line;
+		}
+		if (isnan(x) || isinf(x)) {
+			format_number(p, CELL_MAX, x);
+			p += strlen(p);
+		} else if (exact)
+			p += exact_text(p, x == 0 ? 0.0 : x);
 		else
-			snprintf(buf, sizeof buf, "%.15g", x == 0 ? 0.0 : x);
-		fprintf(f, "%s%s", j ? "\t" : "", buf);
+			p += format_g(p, x == 0 ? 0.0 : x, 15);
+		*p++ = j + 1 < ncols ? '\t' : '\n';
 	}
-	fputc('\n', f);
+	if (!ncols)
+		*p++ = '\n';
+	write_line(f, line, (size_t)(p - line));
 }
 
 int table_print_tsv(FILE *f, const dps_table *t, int exact)

@@ -31,3 +31,8 @@ EXTRA_DIST += tests/lang
 check_PROGRAMS += tests/unit/bind_test
 tests_unit_bind_test_LDADD = src/lang/libdpslang.a $(CORE_LIBS)
 TESTS += tests/unit/bind_test
+
+# format_g, the %.*g of aligned tables, against the C library's snprintf.
+check_PROGRAMS += tests/unit/format_g_test
+tests_unit_format_g_test_LDADD = src/lang/libdpslang.a $(CORE_LIBS)
+TESTS += tests/unit/format_g_test
