@@ -6,9 +6,10 @@
 # atlas's cells per second on 1 and 2 processes (mpirun when built with
 # MPI, else threads); mpi_sched (a build with MPI) the MPI scheduler's
 # cost per item; explore_seed explore's time from a seed to its first
-# points on the screen.  kernel.c is the floor W1 and W2 are measured
+# points on the screen; statements each top-level statement of the paper's
+# scripts as the REPL runs it (those over 50 ms).  kernel.c is the floor W1 and W2 are measured
 # against (dps/kernel).
-EXTRA_PROGRAMS = bench/workloads bench/explore_seed
+EXTRA_PROGRAMS = bench/workloads bench/explore_seed bench/statements
 bench_workloads_SOURCES = bench/workloads.c bench/kernel.c bench/kernel.h
 bench_workloads_CFLAGS = $(AM_CFLAGS) -pthread
 bench_workloads_LDADD = $(CORE_LIBS)
@@ -17,7 +18,11 @@ bench_explore_seed_SOURCES = bench/explore_seed.c src/ui/explore.c src/ui/explor
 bench_explore_seed_CFLAGS = $(AM_CFLAGS) -pthread
 bench_explore_seed_LDADD = src/ui/libdpsplot.a src/lang/libdpslang.a $(CORE_LIBS) $(NCURSESW_LIBS) -lm
 bench_explore_seed_LDFLAGS = $(AM_LDFLAGS) -pthread
-CLEANFILES += bench/workloads bench/explore_seed
+bench_statements_SOURCES = bench/statements.c $(PLOT_COMMAND_SOURCES)
+bench_statements_CFLAGS = $(AM_CFLAGS) -pthread
+bench_statements_LDADD = src/ui/libdpsplot.a src/lang/libdpslang.a $(CORE_LIBS) $(NCURSESW_LIBS) -lm
+bench_statements_LDFLAGS = $(AM_LDFLAGS) -pthread
+CLEANFILES += bench/workloads bench/explore_seed bench/statements
 EXTRA_DIST += bench/repl_latency.sh bench/atlas_cells.sh bench/print_rows.sh
 # the MPI scheduler's cost per item, with many oversubscribed ranks
 if DPS_MPI
@@ -32,7 +37,7 @@ bench_mpi_sched_LDFLAGS = $(AM_LDFLAGS) -pthread
 MPI_SCHED_RANKS = 8
 
 BENCH_ARGS =
-bench: bench/workloads bench/explore_seed src/dps $(BENCH_MPI)
+bench: bench/workloads bench/explore_seed bench/statements src/dps $(BENCH_MPI)
 	bench/workloads $(BENCH_ARGS)
 	bench/workloads w1 -pb -noref $(BENCH_ARGS)
 	bench/workloads -i cvode $(BENCH_ARGS)
@@ -40,6 +45,7 @@ bench: bench/workloads bench/explore_seed src/dps $(BENCH_MPI)
 	DPS='$(abs_top_builddir)/src/dps' $(SHELL) $(srcdir)/bench/print_rows.sh
 	DPS='$(abs_top_builddir)/src/dps' DPS_MPIRUN='$(DPS_MPIRUN)' $(SHELL) $(srcdir)/bench/atlas_cells.sh
 	bench/explore_seed
+	bench/statements $(srcdir)/scripts/paper/*.dps
 	if [ -n '$(BENCH_MPI)' ]; then \
 	  OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 \
 	    $(DPS_MPIRUN) -n $(MPI_SCHED_RANKS) --oversubscribe bench/mpi_sched && \

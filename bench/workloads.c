@@ -19,6 +19,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
+#include <unistd.h>
 
 #include "core/dps_core.h"
 #include "core/integrate.h"
@@ -249,6 +250,7 @@ typedef struct {
 	double loc[W2_E][W2_ORBITS][W2_CROSS][5];   /* one crossing of the other at 1e-15 from run[k-1] */
 	double kern[W2_E][W2_ORBITS][W2_CROSS][5];  /* the kernel's, from rest */
 	int nA[W2_E][W2_ORBITS], nB[W2_E][W2_ORBITS];
+	long kev[W2_E][W2_ORBITS];                  /* the kernel's RHS evaluations per orbit */
 	double rk4[W2_E][W2_ORBITS][3][5];          /* long-double RK4 from rest, 3 crossings */
 	dps_integrator other, self;
 } w2_data;
@@ -330,9 +332,75 @@ static long w2_kernel(w2_data *w, double tol)
 				fprintf(stderr, "W2: the kernel missed a crossing (E = %g)\n", w2_E[e]);
 				exit(1);
 			}
+			w->kev[e][j] = n;
 			kev += n;
 		}
 	return kev;
+}
+
+/* W2 by dps on that many threads: its rows into w->run, the RHS
+ * evaluations. */
+static long w2_dps(const options *o, w2_data *w, int threads)
+{
+	const dps_tol tol = {o->tol, o->tol};
+	long ev = 0;
+	for (int e = 0; e < W2_E; e++) {
+		dps_control ctl = {.integrator = o->integ, .threads = threads};
+		dps_table *t;
+		dps_status st = dps_poincare(&w2_rods, w2_E[e], w->psi0[e], W2_ORBITS, W2_CROSS, 0, &tol, &ctl, &t);
+		if (st != DPS_OK || t->nrows != W2_ORBITS * W2_CROSS) {
+			fprintf(stderr, "W2: E = %g: %s, %zu rows %s\n", w2_E[e], dps_status_string(st),
+			        t ? t->nrows : 0, ctl.note);
+			exit(1);
+		}
+		for (size_t r = 0; r < t->nrows; r++) {
+			double *p = w->run[e][r / W2_CROSS][r % W2_CROSS];
+			p[0] = dps_table_get(t, r, 3);
+			p[1] = dps_table_get(t, r, 4);
+			p[2] = dps_table_get(t, r, 1);
+			p[3] = dps_table_get(t, r, 6);
+			p[4] = dps_table_get(t, r, 2);
+		}
+		dps_table_free(t);
+		ev += ctl.rhs_evals;
+	}
+	return ev;
+}
+
+/* W2 on 1 and 2 threads in turn, best wall time of each, and the speed-up
+ * (issue 19 asks for >= 1.8x), beside the most that dealing each energy's 8
+ * orbits in order to 2 threads as they free up can give: each orbit's work
+ * taken as the kernel's RHS evaluations for it (dps's are the same to
+ * 0.1 %), the speed-up is the total over the sum of each energy's longer
+ * thread.  The load average is shown: on a shared machine the 2-thread run
+ * also waits for others' turns. */
+static void w2_threads(const options *o, w2_data *w)
+{
+	double load0[3] = {0}, load1[3] = {0};
+	getloadavg(load0, 3);
+	double best[2] = {INFINITY, INFINITY}, bestcpu[2] = {INFINITY, INFINITY};
+	for (int rep = 0; rep < o->reps; rep++)
+		for (int k = 0; k < 2; k++) {
+			double t0 = now(), c0 = cpu();
+			w2_dps(o, w, k + 1);
+			best[k] = fmin(best[k], now() - t0);
+			bestcpu[k] = fmin(bestcpu[k], cpu() - c0);
+		}
+	getloadavg(load1, 3);
+	double total = 0, span = 0;
+	for (int e = 0; e < W2_E; e++) {
+		double busy[2] = {0, 0};
+		for (int j = 0; j < W2_ORBITS; j++) {
+			busy[busy[1] < busy[0]] += (double)w->kev[e][j];
+			total += (double)w->kev[e][j];
+		}
+		span += fmax(busy[0], busy[1]);
+	}
+	printf("  1 -> 2 threads (best of %d each, in turn): wall %.1f -> %.1f ms (CPU %.1f -> %.1f ms): speed-up %.2fx"
+	       " (target >= 1.8x);\n  the dealing in order allows at most %.2fx; load average %.2f at the start,"
+	       " %.2f at the end, on %ld processors\n",
+	       o->reps, 1e3 * best[0], 1e3 * best[1], 1e3 * bestcpu[0], 1e3 * bestcpu[1], best[0] / best[1],
+	       total / span, load0[0], load1[0], sysconf(_SC_NPROCESSORS_ONLN));
 }
 
 static void w2(const options *o)
@@ -345,7 +413,6 @@ static void w2(const options *o)
 		for (int j = 0; j < W2_ORBITS; j++)
 			w.psi0[e][j] = pm * (-1.0 + (2.0 * j + 1.0) / W2_ORBITS);
 	}
-	const dps_tol tol = {o->tol, o->tol};
 	double best = INFINITY, sum = 0, bestcpu = INFINITY, kbest = INFINITY, kbestcpu = INFINITY;
 	long evals = 0, kev = 0;
 	for (int rep = 0; rep < o->reps; rep++) {
@@ -353,29 +420,8 @@ static void w2(const options *o)
 		kev = w2_kernel(&w, o->tol);
 		kbest = fmin(kbest, now() - k0);
 		kbestcpu = fmin(kbestcpu, cpu() - kc0);
-		long ev = 0;
 		double t0 = now(), c0 = cpu();
-		for (int e = 0; e < W2_E; e++) {
-			dps_control ctl = {.integrator = o->integ, .threads = o->threads};
-			dps_table *t;
-			dps_status st = dps_poincare(&w2_rods, w2_E[e], w.psi0[e], W2_ORBITS, W2_CROSS, 0, &tol,
-			                             &ctl, &t);
-			if (st != DPS_OK || t->nrows != W2_ORBITS * W2_CROSS) {
-				fprintf(stderr, "W2: E = %g: %s, %zu rows %s\n", w2_E[e], dps_status_string(st),
-				        t ? t->nrows : 0, ctl.note);
-				exit(1);
-			}
-			for (size_t r = 0; r < t->nrows; r++) {
-				double *p = w.run[e][r / W2_CROSS][r % W2_CROSS];
-				p[0] = dps_table_get(t, r, 3);
-				p[1] = dps_table_get(t, r, 4);
-				p[2] = dps_table_get(t, r, 1);
-				p[3] = dps_table_get(t, r, 6);
-				p[4] = dps_table_get(t, r, 2);
-			}
-			dps_table_free(t);
-			ev += ctl.rhs_evals;
-		}
+		long ev = w2_dps(o, &w, o->threads);
 		double dt = now() - t0;
 		bestcpu = fmin(bestcpu, cpu() - c0);
 		best = fmin(best, dt);
@@ -390,6 +436,7 @@ static void w2(const options *o)
 	       " point);\n  dps/kernel per crossing = %.2f (CPU), %.2f (wall), RHS calls %.2f\n", 1e3 * kbest,
 	       o->reps, 1e3 * kbestcpu, kev, kev / 6400.0, bestcpu / kbestcpu, best / kbest,
 	       (double)evals / kev);
+	w2_threads(o, &w);
 	if (!o->ref)
 		return;
 	double t0 = now();
