@@ -217,10 +217,11 @@ int dps_format(dps_interp *in, dps_loc loc, const value *args, size_t n, char **
  * time, from the exact value of the double, with unsigned 128-bit
  * arithmetic: |x| = m 2^e, and the P digits are m 2^e 10^s rounded to an
  * integer (s = P - 1 - X, X the decimal exponent), half to even as the C
- * library rounds in the default rounding mode.  Values whose numerator or
- * denominator would not fit in 128 bits (|x| above about 1e22 or below about
- * 1e-22 at 10 digits), precisions above 17 and compilers without the type
- * go to snprintf.  tests/unit/format_g_test compares the two. */
+ * library rounds in the default rounding mode (dps never sets another).
+ * Values whose numerator or denominator would not fit in 128 bits (at 10
+ * digits |x| below about 1e-22 or above 1e37; at 17, below 1e-16),
+ * precisions above 17 and compilers without the type go to snprintf.
+ * tests/unit/format_g_test compares the two. */
 #ifdef __SIZEOF_INT128__
 __extension__ typedef unsigned __int128 u128;
 
@@ -405,5 +406,6 @@ size_t format_g(char *buf, double x, int prec)
 		return (size_t)(o - buf);
 	}
 #endif
-	return (size_t)snprintf(buf, FORMAT_G_MAX, "%.*g", prec, x);
+	const int n = snprintf(buf, FORMAT_G_MAX, "%.*g", prec, x);
+	return n < 0 ? 0 : n < FORMAT_G_MAX ? (size_t)n : FORMAT_G_MAX - 1;   /* what buf holds */
 }
