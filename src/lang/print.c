@@ -53,14 +53,14 @@ static void write_line(FILE *f, const char *line, size_t n)
 }
 
 /* The cells of the rows shown, each formatted once (formatting is most of
- * the cost of printing: with snprintf, formatting twice, for the widths and then for the
- * rows, took 3.1 us a row of 7 columns), kept one after another in text:
- * the r-th row shown starts at text[start[r]], its cell j is len[r * nc +
- * j] bytes long.  The rows kept are bounded: PRINT_KEEP_ROWS rows and
- * PRINT_KEEP_CELLS cells at most (their starts 8 bytes a row, their lengths
- * a byte a cell, beside the table's own 8 a cell: 32 MB each at most) and
- * PRINT_KEEP_BYTES of text; the rows after those are formatted again when
- * printed. */
+ * the cost of printing: with snprintf, formatting twice, for the widths
+ * and then for the rows, took 3.1 us a row of 7 columns), kept one after
+ * another in text: the r-th row shown starts at text[start[r]], its cell j
+ * is len[r * nc + j] bytes long.  The rows kept are bounded:
+ * PRINT_KEEP_ROWS rows and PRINT_KEEP_CELLS cells at most (their starts 8
+ * bytes a row, their lengths a byte a cell, beside the table's own 8 a
+ * cell: 32 MB each at most) and PRINT_KEEP_BYTES of text; the rows after
+ * those are formatted again when printed. */
 #define PRINT_KEEP_BYTES ((size_t)1 << 27)
 #define PRINT_KEEP_ROWS ((size_t)1 << 22)
 #define PRINT_KEEP_CELLS ((size_t)1 << 25)
