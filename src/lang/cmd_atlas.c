@@ -175,14 +175,15 @@ static int match_rows(dps_call *c, const dps_table *done, const double *mu, size
 
 /* The warnings: the cells that failed, named with their reason, and the
  * cells whose events are located to fewer digits than printed. */
-static int atlas_warnings(dps_call *c, const dps_table *t)
+static int atlas_warnings(dps_call *c, const dps_table *t, int chaos)
 {
 	char names[512];
-	size_t failed = 0, vague = 0, k = 0;
+	size_t failed = 0, vague = 0, k = 0, no_chaos = 0;
 	double worst = 0;
 	names[0] = '\0';
 	for (size_t i = 0; i < t->nrows; i++) {
 		const double *row = t->data + i * t->ncols;
+		no_chaos += isnan(row[DPS_ATLAS_CHAOS]);
 		const int end = (int)row[DPS_ATLAS_END];
 		if (end == DPS_ATLAS_FAILED_START || end == DPS_ATLAS_FAILED_INTEGRATOR) {
 			if (failed++ < ATLAS_NAMED && k < sizeof names)
@@ -199,6 +200,12 @@ static int atlas_warnings(dps_call *c, const dps_table *t)
 		return -1;
 	if (vague && call_warn(c, -1, "%zu of %zu cells have events located to ~%.0e only (see their err)", vague,
 	                       t->nrows, worst))
+		return -1;
+	/* as lyapunov: a column of nothing but nan is not a result (no seed
+	 * at rest has any of those energies, Eq. 8) */
+	if (chaos && t->nrows && no_chaos == t->nrows
+	    && call_warn(c, A_CHAOS, "chaos is nan in every cell: no seed at rest (Eq. 8) has any of those E at "
+	                             "any chaos_psi0 in any cell's rods"))
 		return -1;
 	return 0;
 }
@@ -326,7 +333,7 @@ static int cmd_atlas(dps_call *c, value *out)
 		call_error(c, -1, "out of memory");
 		goto done;
 	}
-	if (atlas_warnings(c, t)) {
+	if (atlas_warnings(c, t, o.nchaos_E > 0)) {
 		dps_table_free(t);
 		goto done;
 	}
