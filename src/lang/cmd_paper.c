@@ -279,7 +279,7 @@ static int poincare_seeds(dps_call *c, const dps_rods *r, const dps_section *sec
 	if (c->given[PC_E]) {
 		s->E = call_num(c, PC_E);
 		if (s->E < lv.Emin || s->E > lv.Emax)
-			return call_error(c, PC_E, "E = %g is outside [Emin, Emax] = [%g, %g] (Eqs. 9-10)", s->E, lv.Emin,
+			return call_error(c, PC_E, "E = %.10g is outside [Emin, Emax] = [%.10g, %.10g] (Eqs. 9-10)", s->E, lv.Emin,
 			                  lv.Emax);
 	}
 	const int cols[] = {PC_PHI0, PC_PSI0, PC_DPHI0, PC_DPSI0};

@@ -25,10 +25,10 @@ int cmd_explore(dps_call *c, value *out)
 	dps_levels_of(&r, &lv);
 	const double E = call_num(c, EXPLORE_E), crossings = call_num(c, EXPLORE_CROSSINGS);
 	if (E < lv.Emin || E > lv.Emax)
-		return call_error(c, EXPLORE_E, "E = %g is outside [Emin, Emax] = [%g, %g] (Eqs. 9-10)", E, lv.Emin, lv.Emax);
-	if (crossings < EXPLORE_CROSSINGS_MIN || crossings > EXPLORE_CROSSINGS_MAX)
-		return call_error(c, EXPLORE_CROSSINGS, "crossings must be from %d to %d (it is %g)", EXPLORE_CROSSINGS_MIN,
-		                  EXPLORE_CROSSINGS_MAX, crossings);
+		return call_error(c, EXPLORE_E, "E = %.10g is outside [Emin, Emax] = [%.10g, %.10g] (Eqs. 9-10)", E, lv.Emin, lv.Emax);
+	if (crossings < EXPLORE_CROSSINGS_MIN || crossings > EXPLORE_CROSSINGS_MAX || crossings != floor(crossings))
+		return call_error(c, EXPLORE_CROSSINGS, "crossings must be a whole number from %d to %d (it is %g)",
+		                  EXPLORE_CROSSINGS_MIN, EXPLORE_CROSSINGS_MAX, crossings);
 	const dps_list *psi0 = call_list(c, EXPLORE_PSI0), *dpsi0 = call_list(c, EXPLORE_DPSI0);
 	const size_t nseeds = c->given[EXPLORE_PSI0] ? psi0->n : 0;
 	if (c->given[EXPLORE_DPSI0] && !c->given[EXPLORE_PSI0])
