@@ -97,9 +97,17 @@ static const char *ascii_spelling(wchar_t ch)
 		{L'é', "e"}, {L'è', "e"}, {L'·', "."}, {L'×', "x"}, {L'–', "-"}, {L'—', "-"},
 		{L'≈', "~"}, {L'≤', "<="}, {L'≥', ">="}, {L'−', "-"}, {L'²', "^2"}, {L'̇', "'"},
 	};
+	/* U+00C0 .. U+00FF: the letter without its accent (Æ A, ß s, þ t), each
+	 * followed by its NUL */
+	static const char latin1[] = "A\0A\0A\0A\0A\0A\0A\0C\0E\0E\0E\0E\0I\0I\0I\0I\0"
+	                             "D\0N\0O\0O\0O\0O\0O\0x\0O\0U\0U\0U\0U\0Y\0T\0s\0"
+	                             "a\0a\0a\0a\0a\0a\0a\0c\0e\0e\0e\0e\0i\0i\0i\0i\0"
+	                             "d\0n\0o\0o\0o\0o\0o\0/\0o\0u\0u\0u\0u\0y\0t\0y\0";
 	for (size_t i = 0; i < sizeof table / sizeof table[0]; i++)
 		if (table[i].ch == ch)
 			return table[i].ascii;
+	if (ch >= 0xC0 && ch <= 0xFF)
+		return latin1 + 2 * (ch - 0xC0);
 	return "?";
 }
 

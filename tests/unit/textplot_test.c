@@ -49,6 +49,16 @@ int main(void)
 	free(s);
 	dps_grid_free(&g);
 
+	/* ASCII text: the paper's symbols spelled, Latin-1 letters without
+	 * their accents (tester 4: a title's ü read ?, a label's é e) */
+	if (grid_alloc(&g, 24, 1) != 0)
+		return 1;
+	grid_text(&g, 0, 0, "φ0 ü é Ç ß ÿ À ⠿", 0, 0, 0);
+	s = print(&g, 0, 0);
+	CHECK(strcmp(s, "phi0 u e C s y A ?\n") == 0, "ASCII spellings: %s", s);
+	free(s);
+	dps_grid_free(&g);
+
 	CHECK(dps_colour_default(1, "xterm-256color", NULL) == 1, "a terminal gets colour");
 	CHECK(dps_colour_default(1, "xterm", "") == 1, "an empty NO_COLOR does not count");
 	CHECK(dps_colour_default(1, "xterm", "1") == 0, "NO_COLOR=1 turns colour off");
