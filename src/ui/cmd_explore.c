@@ -67,7 +67,8 @@ int cmd_explore(dps_call *c, value *out)
 		return call_error(c, -1, "out of memory");
 	if (dps_interrupt_flag) {
 		/* Ctrl-C: the orbits are kept (t = explore(...) still gives t), the statement stops */
-		if (call_warn(c, -1, "interrupted: the %zu orbits shown are returned", t->nrows)) {
+		if (call_warn(c, -1, "interrupted: the %zu orbit%s shown %s returned", t->nrows,
+		              t->nrows == 1 ? "" : "s", t->nrows == 1 ? "is" : "are")) {
 			dps_table_free(t);
 			return -1;
 		}

@@ -15,6 +15,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <curses.h>
@@ -287,7 +288,8 @@ void dps_view_free_name(const char *prefix, const char *const *ext, size_t next,
 		size_t k = 0;
 		for (; k < next; k++) {
 			snprintf(name, size, "%s-%d%s", prefix, n, ext[k]);
-			if (access(name, F_OK) == 0)
+			struct stat st;   /* lstat: a link to nothing is taken too (the writer refuses it) */
+			if (lstat(name, &st) == 0)
 				break;
 		}
 		if (k == next)
