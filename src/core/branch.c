@@ -7,6 +7,7 @@
 #include "core/family.h"
 #include "core/branch_brake.h"
 #include "core/floquet.h"
+#include "core/gauss.h"
 #include "core/quarter.h"
 
 static const char *const bif_cols[DPS_BIF_NCOLS] = {"A1", "A2", "E", "omega", "type",
@@ -90,31 +91,49 @@ dps_status dps_bif(const dps_rods *r, const dps_cont_opts *o, const dps_tol *tol
 _Static_assert((int)DPS_BRANCH_APART == (int)DPS_FAM_NCOLS, "apart follows the follower's columns");
 static const char *const branch_cols[DPS_BRANCH_NCOLS] = {
 	"A1", "A2", "omega", "period", "E", "s", "fold", "stable", "re1", "im1", "re2", "im2", "z",
-	"return_err", "dE", "apart"};
+	"return_err", "dE", "apart", "V1", "V2"};
 
-/* The follower's table t (freed) with the column apart, into *out: the
- * orbit from rest at (A1, A2) after period/m, max |y(T/m) - y(0)| over
- * max(|A1|, |A2|), 0 on the family repeated m times. */
-static dps_status branch_apart(const dps_rods *r, int m, const dps_tol *tol, dps_control *ctl,
+/* The follower's table t (freed) with the columns apart, V1, V2 into
+ * *out: for an origin hook the follower's A1, A2 are V1, V2 (the start
+ * (0, 0, V1, V2)), else the start is (A1, A2, 0, 0); apart is max
+ * |y(T/m) - y(0)| over the largest |y(0)|, 0 on the family repeated m
+ * times; for m = 1, max |(phi, psi)(T/4)| from rest, |(dphi, dpsi)(T/4)|
+ * from the origin, over the same, 0 on the family. */
+static dps_status branch_apart(const dps_rods *r, int m, int origin, const dps_tol *tol, dps_control *ctl,
                                dps_table *t, dps_table **out)
 {
 	dps_integ *in = NULL;
 	dps_table *w = dps_table_new(DPS_BRANCH_NCOLS, branch_cols);
 	dps_status st = w ? dps_integ_new_kind(r, tol, DPS_INTEGRATOR_CVODE, &in) : DPS_ENOMEM;
 	for (size_t i = 0; st == DPS_OK && i < t->nrows; i++) {
-		double row[DPS_BRANCH_NCOLS], y[4];
+		double row[DPS_BRANCH_NCOLS], y[4], y0[4] = {0, 0, 0, 0};
 		for (int j = 0; j < DPS_FAM_NCOLS; j++)
 			row[j] = dps_table_get(t, i, (size_t)j);
-		const double y0[4] = {row[DPS_FAM_A1], row[DPS_FAM_A2], 0, 0}, tm = row[DPS_FAM_PERIOD_COL] / m;
+		y0[2 * origin] = row[DPS_FAM_A1];
+		y0[2 * origin + 1] = row[DPS_FAM_A2];
+		/* at +1 (m = 1) the distance from the family is the other
+		 * reversal's condition at a quarter period: the NNM is at phi =
+		 * psi = 0 a quarter period after rest, and at rest a quarter
+		 * period after phi = psi = 0 */
+		const double tm = row[DPS_FAM_PERIOD_COL] / (m == 1 ? 4 : m);
 		st = dps_integ_start(in, y0, DPS_EVENT_NONE);
 		if (st == DPS_OK)
 			st = dps_integ_advance(in, tm, tm, y, ctl);
 		if (st != DPS_OK)
 			break;
-		double d = 0;
-		for (int j = 0; j < 4; j++)
-			d = fmax(d, fabs(y[j] - y0[j]));
-		row[DPS_BRANCH_APART] = d / fmax(fabs(y0[0]), fabs(y0[1]));
+		double d = 0, big = 0;
+		for (int j = 0; j < 4; j++) {
+			if (m > 1)
+				d = fmax(d, fabs(y[j] - y0[j]));
+			else if ((j < 2) != origin)
+				d = fmax(d, fabs(y[j]));
+			big = fmax(big, fabs(y0[j]));
+		}
+		row[DPS_BRANCH_APART] = d / big;
+		row[DPS_FAM_A1] = y0[0];
+		row[DPS_FAM_A2] = y0[1];
+		row[DPS_BRANCH_V1] = y0[2];
+		row[DPS_BRANCH_V2] = y0[3];
 		if (dps_table_add_row(w, row) != 0)
 			st = DPS_ENOMEM;
 	}
@@ -140,33 +159,35 @@ static void mat_mul(const double B[16], const double C[16], double A[16])
 		}
 }
 
-/* The unit u minimising |N (u, 0, 0)| over the first two columns of N:
- * the eigenvector of their 2 x 2 Gram matrix with the least eigenvalue,
- * which goes to *least (the square of the least singular value). */
-static void least_rest(const double N[16], double u[2], double *least)
+/* The unit u minimising |N (u in columns c0, c0 + 1)| (c0 = 0 the rest
+ * columns, 2 the velocity columns): the eigenvector of their 2 x 2 Gram
+ * matrix with the least eigenvalue, whose square root (the least singular
+ * value) goes to *least. */
+static void least_pair(const double N[16], int c0, double u[2], double *least)
 {
 	double g00 = 0, g01 = 0, g11 = 0;
 	for (int i = 0; i < 4; i++) {
-		g00 += N[4 * i] * N[4 * i];
-		g01 += N[4 * i] * N[4 * i + 1];
-		g11 += N[4 * i + 1] * N[4 * i + 1];
+		g00 += N[4 * i + c0] * N[4 * i + c0];
+		g01 += N[4 * i + c0] * N[4 * i + c0 + 1];
+		g11 += N[4 * i + c0 + 1] * N[4 * i + c0 + 1];
 	}
 	const double tr = g00 + g11, h = hypot(0.5 * (g00 - g11), g01);
-	*least = 0.5 * tr - h;
-	/* (G - least I) u = 0 */
-	if (fabs(g00 - *least) > fabs(g11 - *least)) {
+	const double l = 0.5 * tr - h;
+	/* (G - l I) u = 0 */
+	if (fabs(g00 - l) > fabs(g11 - l)) {
 		u[0] = -g01;
-		u[1] = g00 - *least;
+		u[1] = g00 - l;
 	} else {
-		u[0] = g11 - *least;
+		u[0] = g11 - l;
 		u[1] = -g01;
 	}
 	const double n = hypot(u[0], u[1]);
 	u[0] /= n;
 	u[1] /= n;
+	*least = sqrt(fmax(l, 0));
 }
 
-/* The Floquet vector at rest has |N (u, 0, 0)| below this times |N|: the
+/* The critical Floquet vector has |N (u)| below this times |N|: the
  * singular value of the critical direction is the error of M there. */
 #define BRANCH_NULL 1e-6
 /* The seed's distance from the point, in (A1, A2): nearer, the brake
@@ -174,26 +195,17 @@ static void least_rest(const double N[16], double u[2], double *least)
  * and the first rows' error estimates pass 1e-10 (1e-9 at 1e-3, 1e-10 at
  * 1e-2 on the branch at -1 of NNM2 of equal rods). */
 #define BRANCH_EPS 3e-2
+/* Two rays of the critical plane are the same below this |sin|. */
+#define BRANCH_SAME_RAY 1e-4
 
-dps_status dps_branch(const dps_rods *r, const dps_cont_opts *o, const dps_table *bif, size_t row,
-                      const dps_tol *tol, dps_control *ctl, dps_table **out)
+/* The critical vector of M^m at the start y (4 x 4 M from y over T): the
+ * unit u in the rest columns (origin 0) or the velocity columns (1) with
+ * M^m (u) = (u); *null its singular value of M^m - I over |M^m - I|. */
+static dps_status critical(const dps_rods *r, const double y[4], double T, int m, int origin,
+                           const dps_tol *tol, dps_control *ctl, double u[2], double *null)
 {
-	*out = NULL;
-	if (row >= bif->nrows)
-		return DPS_EPARAM;
-	const int type = (int)dps_table_get(bif, row, DPS_BIF_TYPE);
-	if (type != DPS_BIF_DOUBLING && type != DPS_BIF_RESONANCE)
-		return DPS_EPARAM;
-	const int m = (int)dps_table_get(bif, row, DPS_BIF_Q);
-	dps_linear lm;
-	dps_linear_modes(r, &lm);
-	const double Tlin = 2.0 * DPS_PI / lm.omega[o->mode - 1];
-	const double A1 = dps_table_get(bif, row, DPS_BIF_A1), A2 = dps_table_get(bif, row, DPS_BIF_A2);
-	const double T = 2.0 * DPS_PI / dps_table_get(bif, row, DPS_BIF_OMEGA);
-	/* M^m - I at the point */
-	const double y0[4] = {A1, A2, 0, 0};
 	double M[16], N[16], W[16];
-	dps_status st = dps_monodromy(r, y0, T, tol, ctl, M, NULL);
+	dps_status st = dps_monodromy(r, y, T, tol, ctl, M, NULL);
 	if (st != DPS_OK)
 		return st;
 	for (int i = 0; i < 16; i++)
@@ -208,12 +220,142 @@ dps_status dps_branch(const dps_rods *r, const dps_cont_opts *o, const dps_table
 		N[5 * i] -= 1.0;
 	for (int i = 0; i < 16; i++)
 		big = fmax(big, fabs(N[i]));
-	double u[2], least;
-	least_rest(N, u, &least);
-	if (!(sqrt(fmax(least, 0)) <= BRANCH_NULL * fmax(big, 1.0)))
+	least_pair(N, 2 * origin, u, null);
+	*null /= fmax(big, 1.0);
+	return DPS_OK;
+}
+
+/* The NNM at rest at (A1, A2), period T: its passage through phi = psi =
+ * 0 at T/4 (by its symmetries, quarter.h) into w = (0, 0, V1, V2) and
+ * dy(T/4)/dy(0) into Q. */
+static dps_status origin_of(const dps_rods *r, double A1, double A2, double T, const dps_tol *tol,
+                            dps_control *ctl, double w[4], double Q[16])
+{
+	const double y0[4] = {A1, A2, 0, 0};
+	dps_status st = dps_monodromy(r, y0, 0.25 * T, tol, ctl, Q, w);
+	w[0] = w[1] = 0;
+	return st;
+}
+
+/* |sin| of the angle between K x and K y (4-vectors). */
+static double sin_between(const double K[16], const double x[4], const double y[4])
+{
+	double a[4] = {0, 0, 0, 0}, b[4] = {0, 0, 0, 0}, aa = 0, bb = 0, ab = 0;
+	for (int i = 0; i < 4; i++)
+		for (int j = 0; j < 4; j++) {
+			a[i] += K[4 * i + j] * x[j];
+			b[i] += K[4 * i + j] * y[j];
+		}
+	for (int i = 0; i < 4; i++) {
+		aa += a[i] * a[i];
+		bb += b[i] * b[i];
+		ab += a[i] * b[i];
+	}
+	return sqrt(fmax(0.0, 1.0 - ab * ab / (aa * bb)));
+}
+
+/* Which symmetry the second family of a point of type 4 or 5 keeps, from
+ * the critical Floquet vectors.  Carried by the half map F = S P (P =
+ * dy(T/2)/dy(0), S = -I; F^2 = M), the brake family's vector u at rest
+ * visits the rays F^k u of the critical plane E_c, and the second family's
+ * rays lie half way between them.  The origin's critical vector c (a
+ * velocity at the passage through phi = psi = 0 at T/4, carried back by
+ * Q^-1, Q = dy(T/4)/dy(0)) is on one of the brake family's rays, or half
+ * way: the brake family then passes through the origin too, and the
+ * second family is the brake orbits from the opposite side, -u (it is at
+ * rest there, and through the origin too); else the second family is the
+ * origin's.  Rays are compared in E_c along the trivial directions (the
+ * flow and the energy, where M has its Jordan block at 1), by K = (M -
+ * I)^2, which maps E_c onto itself and kills them.  *sinmin: the least
+ * |sin| between K c and a K F^k u, k < 2m. */
+static dps_status brake_meets_origin(const dps_rods *r, const double y0[4], double T, int m, const double u[2],
+                                     const double Q[16], const double c[2], const dps_tol *tol, dps_control *ctl,
+                                     double *sinmin)
+{
+	double M[16], P[16], K[16], D[16], Qc[16];
+	dps_status st = dps_monodromy(r, y0, T, tol, ctl, M, NULL);
+	if (st == DPS_OK)
+		st = dps_monodromy(r, y0, 0.5 * T, tol, ctl, P, NULL);
+	if (st != DPS_OK)
+		return st;
+	for (int i = 0; i < 16; i++) {
+		D[i] = M[i] - (i % 5 == 0);
+		Qc[i] = Q[i];
+	}
+	mat_mul(D, D, K);
+	double b[4] = {0, 0, c[0], c[1]}, a[4] = {u[0], u[1], 0, 0};
+	if (dps_gauss(4, Qc, b, NULL) != 0)
+		return DPS_ESOLVER;
+	*sinmin = INFINITY;
+	for (int k = 0; k < 2 * m; k++) {
+		*sinmin = fmin(*sinmin, sin_between(K, a, b));
+		double n[4] = {0, 0, 0, 0};
+		for (int i = 0; i < 4; i++)
+			for (int j = 0; j < 4; j++)
+				n[i] -= P[4 * i + j] * a[j];
+		for (int i = 0; i < 4; i++)
+			a[i] = n[i];
+	}
+	return DPS_OK;
+}
+
+dps_status dps_branch(const dps_rods *r, const dps_cont_opts *o, const dps_table *bif, size_t row, int family,
+                      const dps_tol *tol, dps_control *ctl, dps_table **out)
+{
+	*out = NULL;
+	if (row >= bif->nrows || (family != 1 && family != 2))
+		return DPS_EPARAM;
+	const int type = (int)dps_table_get(bif, row, DPS_BIF_TYPE);
+	const int plus = type == DPS_BIF_PITCHFORK || type == DPS_BIF_PLUS;
+	if (!plus && type != DPS_BIF_DOUBLING && type != DPS_BIF_RESONANCE)
+		return DPS_EPARAM;
+	if (plus && family != 1)
+		return DPS_EPARAM;
+	const int m = (int)dps_table_get(bif, row, DPS_BIF_Q);
+	dps_linear lm;
+	dps_linear_modes(r, &lm);
+	const double Tlin = 2.0 * DPS_PI / lm.omega[o->mode - 1];
+	const double A1 = dps_table_get(bif, row, DPS_BIF_A1), A2 = dps_table_get(bif, row, DPS_BIF_A2);
+	const double T = 2.0 * DPS_PI / dps_table_get(bif, row, DPS_BIF_OMEGA);
+	/* the critical vector at rest at (A1, A2), and at the passage through
+	 * the origin at T/4: family 1 of -1 and p:q is the brake family along
+	 * +u, family 2 the second family, the origin's or the brake orbits
+	 * along -u (brake_meets_origin); at +1 the one branch keeps whichever
+	 * of the two time reversals its vector is in the fixed set of */
+	const double y0[4] = {A1, A2, 0, 0};
+	double w[4], Q[16], u[2], null = INFINITY, uo[2], nullo = INFINITY, side = 1;
+	dps_status st = origin_of(r, A1, A2, T, tol, ctl, w, Q);
+	if (st == DPS_OK)
+		st = critical(r, y0, T, m, 0, tol, ctl, u, &null);
+	if (st == DPS_OK && (family == 2 || (plus && !(null <= BRANCH_NULL))))
+		st = critical(r, w, T, m, 1, tol, ctl, uo, &nullo);
+	if (st != DPS_OK)
+		return st;
+	int origin = plus && !(null <= BRANCH_NULL);
+	if (family == 2 && null <= BRANCH_NULL && nullo <= BRANCH_NULL) {
+		double sinmin;
+		st = brake_meets_origin(r, y0, T, m, u, Q, uo, tol, ctl, &sinmin);
+		if (st != DPS_OK)
+			return st;
+		if (sinmin < BRANCH_SAME_RAY)
+			side = -1;
+		else
+			origin = 1;
+	} else if (family == 2)
+		null = INFINITY;
+	if (origin) {
+		u[0] = uo[0];
+		u[1] = uo[1];
+		null = nullo;
+	}
+	u[0] *= side;
+	u[1] *= side;
+	if (!(null <= BRANCH_NULL))
 		return DPS_EBRANCH;
 	/* the family's own direction there (the quarter condition's tangent,
-	 * its period m times over), and the seed off it */
+	 * its period m times over; at the origin, its velocities carried to
+	 * T/4 by Q, the acceleration being 0 at phi = psi = 0), and the seed
+	 * off it */
 	dps_quarter q;
 	st = dps_quarter_new(&q, r, Tlin, tol, DPS_INTEGRATOR_CVODE, ctl);
 	if (st != DPS_OK)
@@ -228,6 +370,11 @@ dps_status dps_branch(const dps_rods *r, const dps_cont_opts *o, const dps_table
 	dps_quarter_free(&q);
 	double told[3] = {DG[1] * DG[5] - DG[2] * DG[4], DG[2] * DG[3] - DG[0] * DG[5],
 	                  m * (DG[0] * DG[4] - DG[1] * DG[3])};
+	if (origin) {
+		const double t0 = told[0], t1 = told[1];
+		told[0] = Q[8] * t0 + Q[9] * t1;
+		told[1] = Q[12] * t0 + Q[13] * t1;
+	}
 	const double tn = sqrt(told[0] * told[0] + told[1] * told[1] + told[2] * told[2]);
 	double n[3] = {u[0], u[1], 0}, dot = 0;
 	for (int j = 0; j < 3; j++)
@@ -238,33 +385,42 @@ dps_status dps_branch(const dps_rods *r, const dps_cont_opts *o, const dps_table
 		nn += n[j] * n[j];
 	}
 	nn = sqrt(nn);
+	const double x0[2] = {origin ? w[2] : A1, origin ? w[3] : A2};
 	dps_fam_seed seed = {.hold = -1};
 	for (int j = 0; j < 3; j++) {
 		seed.t[j] = n[j] / nn;
-		seed.x[j] = (j == 2 ? m * T / Tlin : (j ? A2 : A1)) + BRANCH_EPS * seed.t[j];
+		seed.x[j] = (j == 2 ? m * T / Tlin : x0[j]) + BRANCH_EPS * seed.t[j];
 	}
 	/* where the branch ends: back at a point of the family of the same
-	 * p:q, or at its mirror image -(A1, A2) (the same orbit half a period
-	 * on), each at m times its period */
+	 * type and p:q, or at its mirror image (the same orbit half a period
+	 * on: -(A1, A2) at rest, -(V1, V2) through the origin), each at m times
+	 * its period */
 	double *meet = malloc(2 * bif->nrows * 3 * sizeof *meet);
 	if (!meet)
 		return DPS_ENOMEM;
 	size_t nmeet = 0;
-	for (size_t i = 0; i < bif->nrows; i++) {
+	for (size_t i = 0; st == DPS_OK && i < bif->nrows; i++) {
 		if (dps_table_get(bif, i, DPS_BIF_TYPE) != type || dps_table_get(bif, i, DPS_BIF_Q) != m
 		    || dps_table_get(bif, i, DPS_BIF_P) != dps_table_get(bif, row, DPS_BIF_P))
 			continue;
-		const double Ti = m * 2.0 * DPS_PI / dps_table_get(bif, i, DPS_BIF_OMEGA) / Tlin;
-		for (int sgn = 1; sgn >= -1; sgn -= 2) {
-			meet[3 * nmeet] = sgn * dps_table_get(bif, i, DPS_BIF_A1);
-			meet[3 * nmeet + 1] = sgn * dps_table_get(bif, i, DPS_BIF_A2);
-			meet[3 * nmeet + 2] = Ti;
+		const double Ti = 2.0 * DPS_PI / dps_table_get(bif, i, DPS_BIF_OMEGA);
+		double at[2] = {dps_table_get(bif, i, DPS_BIF_A1), dps_table_get(bif, i, DPS_BIF_A2)}, wi[4], Qi[16];
+		if (origin) {
+			st = origin_of(r, at[0], at[1], Ti, tol, ctl, wi, Qi);
+			at[0] = wi[2];
+			at[1] = wi[3];
+		}
+		for (int mirror = 1; mirror >= -1; mirror -= 2) {
+			meet[3 * nmeet] = mirror * at[0];
+			meet[3 * nmeet + 1] = mirror * at[1];
+			meet[3 * nmeet + 2] = m * Ti / Tlin;
 			nmeet++;
 		}
 	}
-	dps_brake b;
+	dps_brake b = {.ctl = ctl};
 	dps_table *t = NULL;
-	st = dps_brake_new(&b, r, Tlin, tol, ctl);
+	if (st == DPS_OK)
+		st = dps_brake_new(&b, r, origin, Tlin, tol, ctl);
 	b.at = meet;
 	b.nat = nmeet;
 	b.radius = 2.0 * BRANCH_EPS;
@@ -277,7 +433,7 @@ dps_status dps_branch(const dps_rods *r, const dps_cont_opts *o, const dps_table
 	dps_brake_free(&b);
 	free(meet);
 	if (st == DPS_OK)
-		st = branch_apart(r, m, tol, ctl, t, out);
+		st = branch_apart(r, m, origin, tol, ctl, t, out);
 	else if (st == DPS_EINTERRUPTED)
 		*out = t;
 	else

@@ -28,30 +28,43 @@ typedef enum {
 dps_status dps_bif(const dps_rods *r, const dps_cont_opts *o, const dps_tol *tol, dps_control *ctl,
                    dps_table **out);
 
-/* The branch of brake orbits (at rest at t = 0 and T/2, branch_brake.h)
- * that splits off family o->mode at row `row` of dps_bif's table `bif`
- * (found with the same o): at a point of type 4 (-1) the orbits of period
- * 2T, at type 5 (p:q) those of period q T.  Predicted from the critical
- * Floquet vector: the direction (dA1, dA2) at rest with M^m (dA1, dA2, 0,
- * 0) = (dA1, dA2, 0, 0), m = 2 or q, the least singular vector of the
- * columns 1-2 of M^m - I; the seed is 0.03 (in A1, A2) from the point along it, off
- * the family repeated m times (which satisfies the brake condition of
- * period m T too), and corrected on the hyperplane normal to it.  Then
- * continued as dps_cont_follow does (nnmcont's columns, then apart: the
- * orbit's max |y(T/m) - y(0)| over max(|A1|, |A2|), 0 on the family
- * repeated; x[2] the period over the linear mode's, o->Eend its end,
- * ctl->note saying how it ended); it also ends where it comes back (to
- * 0.06 in A1, A2, after going 0.24 away) to a point of the family of the
- * same type and p:q, or to its mirror image -(A1, A2), at about m times
- * that point's period: "back at the family it splits off".
- * DPS_EPARAM for a row of another type; DPS_EBRANCH when the Floquet
- * vector has no part at rest (its branch passes phi = psi = 0 instead of
- * coming to rest: not a brake orbit). */
-dps_status dps_branch(const dps_rods *r, const dps_cont_opts *o, const dps_table *bif, size_t row,
+/* A branch that splits off family o->mode at row `row` of dps_bif's
+ * table `bif` (found with the same o), of period m T (m = 2 at type 4,
+ * -1; q at type 5, p:q; 1 at types 2 and 3, +1).  The family's orbits keep
+ * both time reversals of Eqs. (6)-(7) (branch_brake.h); a branch keeps
+ * one: family 1 of -1 and p:q the brake orbits (from rest at (A1, A2), at
+ * rest again at half their period) along the critical vector u at rest;
+ * family 2 the second family that splits off there: the orbits through
+ * phi = psi = 0 with velocities (V1, V2), through it again at half their
+ * period, where family 1 never passes phi = psi = 0 with a velocity only
+ * (its rays of the critical plane and the origin's vector apart: |sin|
+ * over 1e-4, 0.16 to 0.70 measured on equal rods), else (it does: family
+ * 1 keeps both reversals, |sin| 1.5e-8 at the second 2:5 of NNM2 of equal
+ * rods) the brake orbits along -u, which keep both too.  At
+ * +1 (family 1 only) the one branch is the brake orbits where the critical
+ * vector is at rest, else the origin's where it is a velocity there, else
+ * DPS_EBRANCH (it keeps neither: a follower of four unknowns).  Predicted
+ * from the critical Floquet vector: at rest at (A1, A2), or at the
+ * family's passage through the origin at T/4, the direction u in the rest
+ * (velocity) plane with M^m u = u, the least singular vector of those
+ * columns of M^m - I (M the monodromy matrix from that start); the seed is
+ * 0.03 (in A1, A2 or V1, V2) from the point along u, off the family
+ * repeated m times (which satisfies the same condition of period m T),
+ * and corrected on the hyperplane normal to it.  Then continued as
+ * dps_cont_follow does (nnmcont's columns, A1 A2 the start's angles, then
+ * apart, V1, V2: the start's velocities; apart as branch_apart says, 0 on
+ * the family repeated; x[2] the period over the linear mode's, o->Eend
+ * its end, ctl->note saying how it ended); it also ends where it comes
+ * back (to 0.06 in A1, A2 or V1, V2, after going 0.24 away) to a point of
+ * the family of the same type and p:q, or to its mirror image, at about m
+ * times that point's period: "back at the family it splits off".
+ * DPS_EPARAM for a row of type 1, or family 2 at +1; DPS_EBRANCH when the
+ * critical vector has no part in the start's plane. */
+dps_status dps_branch(const dps_rods *r, const dps_cont_opts *o, const dps_table *bif, size_t row, int family,
                       const dps_tol *tol, dps_control *ctl, dps_table **out);
 
 /* The columns of dps_branch's table past nnmcont's (family.h's DPS_FAM_NCOLS = 15). */
-enum { DPS_BRANCH_APART = 15, DPS_BRANCH_NCOLS };
+enum { DPS_BRANCH_APART = 15, DPS_BRANCH_V1, DPS_BRANCH_V2, DPS_BRANCH_NCOLS };
 
 /* The columns of dps_bif's table. */
 enum { DPS_BIF_A1, DPS_BIF_A2, DPS_BIF_E, DPS_BIF_OMEGA, DPS_BIF_TYPE, DPS_BIF_P, DPS_BIF_Q, DPS_BIF_RE,

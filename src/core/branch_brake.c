@@ -1,20 +1,21 @@
-/* branch_brake.c: the brake condition at the half period as the
- * follower's hook (branch_brake.h). */
+/* branch_brake.c: the brake and the origin conditions at the half period
+ * as the follower's hooks (branch_brake.h). */
 #include <math.h>
 
 #include "core/branch_brake.h"
 #include "core/variational.h"
 
-/* The orbit and its deviations by A1 and A2. */
+/* The orbit and its deviations by x[0] and x[1]. */
 #define BRAKE_DIM (DPS_NSTATE + 8)
 
 /* G's error relative to the amplitude at the default rtol: CVODE's, as
  * for the quarter-period condition (quarter.c), the run twice as long. */
 #define BRAKE_ERR 4e-12
 
-dps_status dps_brake_new(dps_brake *b, const dps_rods *r, double Tlin, const dps_tol *tol, dps_control *ctl)
+dps_status dps_brake_new(dps_brake *b, const dps_rods *r, int origin, double Tlin, const dps_tol *tol,
+                         dps_control *ctl)
 {
-	*b = (dps_brake){.r = r, .Tlin = Tlin, .ctl = ctl,
+	*b = (dps_brake){.r = r, .origin = origin != 0, .Tlin = Tlin, .ctl = ctl,
 	                 .err = BRAKE_ERR * (tol ? tol->rtol : DPS_RTOL_DEFAULT) / DPS_RTOL_DEFAULT};
 	return dps_integ_new_system(r, tol, DPS_INTEGRATOR_CVODE, BRAKE_DIM, dps_tangent_rhs, &b->sys);
 }
@@ -25,11 +26,23 @@ void dps_brake_free(dps_brake *b)
 	b->sys = NULL;
 }
 
-/* From rest at (A1, A2) to t with the deviations: Y. */
+/* The start of x: at rest at (A1, A2), or through the origin with (V1, V2). */
+static void brake_start(const dps_brake *b, const double x[3], double y0[4])
+{
+	const int v = b->origin ? 2 : 0;
+	y0[0] = y0[1] = y0[2] = y0[3] = 0;
+	y0[v] = x[0];
+	y0[v + 1] = x[1];
+}
+
+/* From x's start to t with the deviations by x[0], x[1]: Y. */
 static dps_status brake_run(dps_brake *b, const double x[3], double t, double Y[BRAKE_DIM])
 {
-	const double Y0[BRAKE_DIM] = {x[0], x[1], 0, 0, 1, 0, 0, 0, 0, 1, 0, 0};
-	double s[2];
+	const int v = b->origin ? 2 : 0;
+	double Y0[BRAKE_DIM] = {0}, s[2];
+	brake_start(b, x, Y0);
+	Y0[DPS_NSTATE + v] = 1;
+	Y0[2 * DPS_NSTATE + v + 1] = 1;
 	dps_fam_scales(x, s);
 	dps_status st = s[0] > 0 && s[1] > 0 ? dps_integ_scale_atol(b->sys, s[0], s[1]) : DPS_EPARAM;
 	if (st == DPS_OK)
@@ -39,11 +52,13 @@ static dps_status brake_run(dps_brake *b, const double x[3], double t, double Y[
 	return st;
 }
 
-/* G = (dphi, dpsi)(T/2); d/dA1, d/dA2 from the deviations, d/dx[2] =
- * (Tlin/2) (phi'', psi'')(T/2) of Eqs. (6)-(7). */
+/* G = (dphi, dpsi)(T/2) (brake), (phi, psi)(T/2) (origin); d/dx[0],
+ * d/dx[1] from the deviations, d/dx[2] = (Tlin/2) times G's rate at T/2
+ * (Eqs. 6-7). */
 static int brake_residual(void *ud, const double x[3], double G[2], double DG[6], dps_status *st)
 {
 	dps_brake *b = ud;
+	const int g = b->origin ? DPS_PHI : DPS_DPHI;
 	double Y[BRAKE_DIM], f[4];
 	dps_status s = brake_run(b, x, 0.5 * b->Tlin * x[2], Y);
 	if (s != DPS_OK) {
@@ -52,10 +67,10 @@ static int brake_residual(void *ud, const double x[3], double G[2], double DG[6]
 	}
 	dps_rhs(b->r, Y, f);
 	for (int k = 0; k < 2; k++) {
-		G[k] = Y[DPS_DPHI + k];
-		DG[3 * k + 0] = Y[DPS_NSTATE + DPS_DPHI + k];
-		DG[3 * k + 1] = Y[2 * DPS_NSTATE + DPS_DPHI + k];
-		DG[3 * k + 2] = 0.5 * b->Tlin * f[DPS_DPHI + k];
+		G[k] = Y[g + k];
+		DG[3 * k + 0] = Y[DPS_NSTATE + g + k];
+		DG[3 * k + 1] = Y[2 * DPS_NSTATE + g + k];
+		DG[3 * k + 2] = 0.5 * b->Tlin * f[g + k];
 	}
 	return 0;
 }
@@ -64,12 +79,14 @@ static int brake_residual(void *ud, const double x[3], double G[2], double DG[6]
 static int brake_check(void *ud, const double x[3], dps_fam_orbit *o, dps_status *st)
 {
 	dps_brake *b = ud;
-	const double T = b->Tlin * x[2], y0[4] = {x[0], x[1], 0, 0};
-	double Y[BRAKE_DIM];
+	const double T = b->Tlin * x[2];
+	const int g = b->origin ? DPS_PHI : DPS_DPHI;
+	double Y[BRAKE_DIM], y0[4];
+	brake_start(b, x, y0);
 	dps_status s = brake_run(b, x, 0.5 * T, Y);
 	if (s == DPS_OK) {
-		o->G[0] = Y[DPS_DPHI];
-		o->G[1] = Y[DPS_DPSI];
+		o->G[0] = Y[g];
+		o->G[1] = Y[g + 1];
 		s = dps_integ_advance(b->sys, T, T, Y, b->ctl);
 	}
 	if (s != DPS_OK) {
@@ -105,7 +122,7 @@ static int brake_meets(void *ud, const double x[3])
 
 dps_fam_residual dps_brake_hook(dps_brake *b)
 {
-	return (dps_fam_residual){.ud = b, .err = b->err, .symmetric = 0, .residual = brake_residual,
+	return (dps_fam_residual){.ud = b, .err = b->err, .symmetric = 0, .origin = b->origin, .residual = brake_residual,
 	                          .check = brake_check, .overtone = NULL,
 	                          .meets = brake_meets};
 }

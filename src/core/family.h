@@ -86,6 +86,12 @@ typedef struct {
 	 * pair at +-i is where M's passes -1 without leaving the unit circle
 	 * (z = tr M - 2 only touches -2 there) */
 	int symmetric;
+	/* 0: x[0], x[1] are the angles (A1, A2) of a start at rest; 1 (an
+	 * origin hook, branch_brake.h): the velocities (V1, V2) of a start
+	 * through phi = psi = 0.  The follower takes the energy (Eq. 8) and
+	 * the multipliers from that start; the columns A1, A2 hold x[0], x[1]
+	 * either way, and there is no amplitude end at pi for velocities */
+	int origin;
 	/* G(x) (2 values) and its Jacobian DG (2 x 3, row-major, by A1, A2
 	 * and x[2]): the family is G = 0, its tangent the null vector of DG */
 	int (*residual)(void *ud, const double x[3], double G[2], double DG[6], dps_status *st);

@@ -36,8 +36,9 @@ static void fep_resonance(double rho0, double rho, double *p, double *q)
 }
 
 static const char *const fep_cols[] = {"mode", "E", "omega", "stable", "rho", "p", "q",
-                                       "A1", "A2", "period", "branch", "parent", "type", "bp", "bq"};
-#define FEP_NCOLS 15
+                                       "A1", "A2", "period", "branch", "parent", "type", "bp", "bq",
+                                       "family", "V1", "V2"};
+#define FEP_NCOLS 18
 /* Rows of the two families landed on the same requested E (each to the
  * Newton tolerance) match to this, relative. */
 #define FEP_SAME_E 1e-8
@@ -54,9 +55,9 @@ static double omega_at(const dps_table *t, double e)
 }
 
 /* The branches of family `mode` at its bifurcation points of type 4 and
- * 5 up to q = qmax (branch.h), landed on E[0..n): rows into t, numbered
- * from *id on; other[] the other family's rows, for rho.  A branch that
- * cannot start (no brake orbit there) is named in *skipped (counted). */
+ * 5 up to q = qmax (branch.h), both families of each, landed on E[0..n):
+ * rows into t, numbered from *id on; other[] the other family's rows, for
+ * rho.  A branch that cannot start is named in *skipped (counted). */
 static dps_status fep_branches(const dps_rods *r, int mode, int qmax, const double *E, size_t n,
                                const dps_table *other, const dps_tol *tol, dps_control *ctl, dps_table *t,
                                int *id, int *skipped)
@@ -65,14 +66,16 @@ static dps_status fep_branches(const dps_rods *r, int mode, int qmax, const doub
 	                          .maxsteps = 2000, .qmax = qmax};
 	dps_table *b = NULL;
 	dps_status st = dps_bif(r, &ob, tol, ctl, &b);
-	for (size_t k = 0; st == DPS_OK && k < b->nrows; k++) {
+	for (size_t kf = 0; st == DPS_OK && kf < 2 * b->nrows; kf++) {
+		const size_t k = kf / 2;
+		const int family = 1 + (int)(kf % 2);
 		const double type = dps_table_get(b, k, DPS_BIF_TYPE);
 		if (type != DPS_BIF_DOUBLING && type != DPS_BIF_RESONANCE)
 			continue;
 		const dps_cont_opts oe = {.mode = mode, .by = DPS_CONT_E, .at = E, .nat = n, .Eend = NAN,
 		                          .ds = 0.02, .maxsteps = 2000};
 		dps_table *br = NULL;
-		st = dps_branch(r, &oe, b, k, tol, ctl, &br);
+		st = dps_branch(r, &oe, b, k, family, tol, ctl, &br);
 		if (st == DPS_EBRANCH || st == DPS_ESOLVER) {
 			++*skipped;
 			st = DPS_OK;
@@ -85,7 +88,9 @@ static dps_status fep_branches(const dps_rods *r, int mode, int qmax, const doub
 			                               omega_at(other, e) / om, 0, 0, dps_table_get(br, i, DPS_FAM_A1),
 			                               dps_table_get(br, i, DPS_FAM_A2),
 			                               dps_table_get(br, i, DPS_FAM_PERIOD_COL), *id, mode, type,
-			                               dps_table_get(b, k, DPS_BIF_P), dps_table_get(b, k, DPS_BIF_Q)};
+			                               dps_table_get(b, k, DPS_BIF_P), dps_table_get(b, k, DPS_BIF_Q),
+			                               family, dps_table_get(br, i, DPS_BRANCH_V1),
+			                               dps_table_get(br, i, DPS_BRANCH_V2)};
 			if (dps_table_add_row(t, row) != 0)
 				st = DPS_ENOMEM;
 		}
@@ -133,7 +138,7 @@ dps_status dps_fep(const dps_rods *r, const double *E, size_t n, int branches, c
 			const double rho = omega_at(other, e) / om;
 			double row[FEP_NCOLS] = {mode, e, om, dps_table_get(own, i, 7), rho, 0, 0,
 			                         dps_table_get(own, i, 0), dps_table_get(own, i, 1),
-			                         dps_table_get(own, i, 3), mode, 0, 0, 0, 0};
+			                         dps_table_get(own, i, 3), mode, 0, 0, 0, 0, 0, 0, 0};
 			if (!isnan(rho0) && !isnan(rho))
 				fep_resonance(rho0, rho, &row[5], &row[6]);
 			rho0 = rho;

@@ -7,7 +7,8 @@
 #include "core/dps_core.h"
 
 /* Frequency-energy data: both families landed on each E[i] (Emin < E <
- * Esep), columns mode E omega stable rho p q A1 A2 period.  rho is the
+ * Esep), columns mode E omega stable rho p q A1 A2 period (then those
+ * below).  rho is the
  * other family's frequency at the same energy over this orbit's frequency
  * (omega_NNM2(E)/omega for mode 1, omega_NNM1(E)/omega for mode 2; the
  * other family's first orbit at E, before any fold in E; nan where that
@@ -16,15 +17,17 @@
  * where rho passes p/q from the previous row of the same mode (the first
  * row from the linear ratio of Eq. 15), else 0, 0.  A family folding in E
  * gives several rows per E.  ctl->note names rows good to less than 1e-10
- * (else it is empty).  Columns branch parent type bp bq: branch 1 and 2
- * the families (NNM1, NNM2; parent, type, bp, bq 0).  With branches = qmax
- * (2 to DPS_CONT_QMAX; 0: none) the branches of brake orbits that split
- * off each family at its bifurcation points of type 4 (-1) and 5 (p:q, q
- * <= qmax) (dps_bif, dps_branch) follow, landed on the same E: branch 3,
- * 4, ... in the order found, parent its family's mode (the column mode
- * too), type and bp:bq those of its point (dps_bif), rho against the
- * other family, p q 0; *skipped (may be NULL) the points whose branch
- * did not start (DPS_EBRANCH or DPS_ESOLVER of dps_branch). */
+ * (else it is empty).  Columns branch parent type bp bq family V1 V2:
+ * branch 1 and 2 the families (NNM1, NNM2; parent, type, bp, bq, family,
+ * V1, V2 0).  With branches = qmax (2 to DPS_CONT_QMAX; 0: none) the
+ * branches that split off each family at its bifurcation points of type 4
+ * (-1) and 5 (p:q, q <= qmax) (dps_bif, dps_branch), both families of each
+ * point (family 1 then 2), follow, landed on the same E: branch 3, 4, ...
+ * in the order found, parent its family's mode (the column mode too),
+ * type and bp:bq those of its point (dps_bif), family dps_branch's, A1 A2
+ * V1 V2 the orbit's start, rho against the other family, p q 0; *skipped
+ * (may be NULL) the branches that did not start (DPS_EBRANCH or
+ * DPS_ESOLVER of dps_branch). */
 dps_status dps_fep(const dps_rods *r, const double *E, size_t n, int branches, const dps_tol *tol,
                    dps_control *ctl, dps_table **out, int *skipped);
 

@@ -257,7 +257,7 @@ static int cmd_fep(dps_call *c, value *out)
 	}
 	free(E);
 	if (!bad && skipped)
-		bad = call_warn(c, 1, "%d of the bifurcation points start no branch of brake orbits (see branch)",
+		bad = call_warn(c, 1, "%d of the branches at the bifurcation points do not start (see branch)",
 		                skipped);
 	if (bad) {
 		dps_table_free(t);
@@ -393,7 +393,7 @@ const dps_builtin dps_beyond_commands[] = {
 	 .example = "nnmfolds mode=2 ds=0.05"},
 	{.name = "fep", .is_command = 1, DPS_PARAMS(p_fep), .fn = cmd_fep,
 	 .summary = "frequency-energy data of both NNM families",
-	 .columns = "mode E omega stable rho p q A1 A2 period branch parent type bp bq",
+	 .columns = "mode E omega stable rho p q A1 A2 period branch parent type bp bq family V1 V2",
 	 .equations = "Eqs. (8), (15)",
 	 .help = "Both families continued (as in nnmcont, with its accuracy and ends) and landed on each E: one "
 	         "row per crossing, mode 1 rows first.  rho is the other family's frequency at the same energy "
@@ -405,12 +405,15 @@ const dps_builtin dps_beyond_commands[] = {
 	         "p:q on one and q:p on the other, between the same two energies.  An energy that a family does not reach "
 	         "(below its first point, the linear mode at amplitude 1e-3, or past its end) has no row of that "
 	         "family, with a warning; a warning also names rows good to fewer than 10 digits.  branch is 1 "
-	         "and 2 for the families (parent, type, bp, bq 0).  With branches = qmax the branches of brake "
-	         "orbits that split off each family where `bif mode=.. qmax=..` finds type 4 (-1) or 5 (p:q) "
-	         "follow, each continued as by `branch` and landed on the same E: branch 3, 4, ... in the order "
-	         "found (mode 1's first), parent and mode the family it splits off, type and bp:bq those of its "
-	         "point, period its own (2T, qT), rho against the other family, p q 0; a point whose branch "
-	         "does not start (not of brake orbits, or Newton finds none) is counted in a warning.",
+	         "and 2 for the families (parent, type, bp, bq, family, V1, V2 0).  With branches = qmax the two "
+	         "families of orbits that split off each family where `bif mode=.. qmax=..` finds type 4 (-1) "
+	         "or 5 (p:q) follow, each continued as by `branch family=1` and `family=2` and landed on the "
+	         "same E: branch 3, 4, ... in the order found (mode 1's first, each point's family 1 then 2), "
+	         "parent and mode the family it splits off, type and bp:bq those of its point, family as for "
+	         "`branch`, A1 A2 V1 V2 the orbit's start (at rest at (A1, A2), or through phi = psi = 0 with "
+	         "velocities (V1, V2)), period its own (2T, qT), rho against the other family, p q 0; a branch "
+	         "that does not start (Newton finds no orbit off the point) is counted in a warning.  The "
+	         "branches at +1 (bif types 2, 3) are `branch`'s alone.",
 	 .example = "fep E=-1.9:0.3:-1.3"},
 	{.name = "lyapunov", .is_command = 1, DPS_PARAMS(p_lyapunov), .fn = cmd_lyapunov,
 	 .summary = "largest Lyapunov exponent over a grid of (E, psi0)", .columns = "E psi0 phi0 lambda_max dE",

@@ -59,6 +59,9 @@ static int cmd_branch(dps_call *c, value *out)
 		return call_error(c, 1, "point must be a row of bif's table, from 1 (it is %g)", point);
 	if (analysis_energy_end(c, 3, &r, &o.Eend) || analysis_cont_steps(c, 4, &o.ds, &o.maxsteps))
 		return -1;
+	const double family = call_num(c, 6);
+	if (family != 1 && family != 2)
+		return call_error(c, 6, "family must be 1 or 2 (it is %g)", family);
 	/* bif's family, then the branch: each step a Newton solve over a
 	 * period of up to 20 linear ones and its monodromy */
 	if (analysis_work(c, 60.0 * (double)o.maxsteps * dps_tau_max(&r), 25.0 * (double)o.maxsteps))
@@ -81,18 +84,24 @@ static int cmd_branch(dps_call *c, value *out)
 		return call_error(c, 1, "point = %g, but bif mode=%d qmax=%d has %zu rows", point, o.mode, o.qmax, n);
 	}
 	const double type = dps_table_get(b, k, DPS_BIF_TYPE);
-	if (type != DPS_BIF_DOUBLING && type != DPS_BIF_RESONANCE) {
+	if (type == DPS_BIF_FOLD) {
 		dps_table_free(b);
-		return call_error(c, 1, "point %g of bif is of type %g: branches start only at type 4 (-1) and 5 (p:q)",
-		                  point, type);
+		return call_error(c, 1, "point %g of bif is a fold in E (type 1): the family itself turns back there "
+		                        "(nnmcont follows it)", point);
 	}
-	st = dps_branch(&r, &o, b, k, &tol, &ctl, &t);
+	if (family == 2 && type != DPS_BIF_DOUBLING && type != DPS_BIF_RESONANCE) {
+		dps_table_free(b);
+		return call_error(c, 6, "point %g of bif is of type %g (+1): one branch splits off there, family=2 "
+		                        "is for types 4 (-1) and 5 (p:q)", point, type);
+	}
+	st = dps_branch(&r, &o, b, k, (int)family, &tol, &ctl, &t);
 	dps_table_free(b);
 	if (st == DPS_EBRANCH)
-		return call_error(c, 1, "the critical Floquet vector at point %g has no part at rest: its branch is "
-		                        "not of brake orbits", point);
+		return call_error(c, 1, "the critical Floquet vector at point %g is neither at rest nor a velocity "
+		                        "through phi = psi = 0: its branch keeps neither time reversal (not followed)",
+		                  point);
 	if (st == DPS_ESOLVER)
-		return call_error(c, 1, "Newton found no brake orbit off point %g", point);
+		return call_error(c, 1, "Newton found no orbit of the branch off point %g", point);
 	/* the end is warned of (ctl.note) only when it comes before Eend */
 	dps_levels lv;
 	dps_levels_of(&r, &lv);
@@ -122,6 +131,8 @@ static const dps_param p_branch[] = {
 	 .help = "stop at this energy (by default the lower separatrix, Eqs. 11-12)"},
 	{.name = "ds", .type = P_NUM, .def = "0.02", .help = "first arclength step, at most 0.1"},
 	{.name = "maxsteps", .type = P_INT, .def = "2000", .help = "bound on the continuation steps"},
+	{.name = "family", .type = P_INT, .def = "1",
+	 .help = "at -1 and p:q: 1 the brake family, 2 the second family that splits off there"},
 };
 
 const dps_builtin dps_branch_commands[] = {
@@ -143,34 +154,40 @@ const dps_builtin dps_branch_commands[] = {
 	         "for `nnmfolds`; a warning names a point with err over 1e-9.",
 	 .example = "bif mode=2 qmax=4"},
 	{.name = "branch", .is_command = 1, DPS_PARAMS(p_branch), .fn = cmd_branch,
-	 .summary = "the branch of brake orbits that splits off an NNM family at a bifurcation point",
-	 .columns = "A1 A2 omega period E s fold stable re1 im1 re2 im2 z return_err dE apart",
+	 .summary = "a branch of periodic orbits that splits off an NNM family at a bifurcation point",
+	 .columns = "A1 A2 omega period E s fold stable re1 im1 re2 im2 z return_err dE apart V1 V2",
 	 .equations = "Eqs. (6)-(8), (11)",
-	 .help = "At row `point` of `bif`'s table (same mode and qmax, bif's defaults otherwise; type 4, -1, or 5, "
-	         "p:q) the orbits of "
-	         "period m T (m = 2 at -1, q at p:q) that split off the family and keep its time reversal: from "
-	         "rest at (A1, A2), at rest again at half their period (not through phi = psi = 0 at a quarter "
-	         "of it, as the NNMs).  Predicted from the critical Floquet vector, the direction at rest that "
-	         "M^m leaves fixed (M the monodromy matrix), 0.03 from the point and off the family repeated m "
-	         "times; then continued as by `nnmcont` on that condition (same columns; period the branch's own, "
-	         "omega = 2 pi/period), and apart = max |y(period/m) - y(0)| / max(|A1|, |A2|), 0 on the family "
-	         "repeated m times.  The branch ends as a family does: at Eend, at a period over 20 linear "
-	         "periods of the mode, at an amplitude near pi, when the step gets below 1e-7 (a fold it cannot "
-	         "pass), or at maxsteps; or back at the family it splits off: within 0.06 in (A1, A2), after going "
-	         "0.24 away, of a point of bif's table of the same type and p:q, or of its mirror image "
-	         "-(A1, A2) (the same orbit half a period on), at about m times that point's period; a warning "
-	         "says which, unless it reached Eend.  An error when the critical vector has no part at "
-	         "rest (that branch passes phi = psi = 0 instead) or Newton finds no orbit off the point."
-	         "  Which branches are followed: at -1 and p:q the one family of brake orbits whose critical "
-	         "vector has a part at rest.  Not followed: the second family of each such pair, orbits "
-	         "symmetric about a passage through phi = psi = 0 with velocity, which need not come to rest "
-	         "(every orbit of the follower is one from rest, its unknowns A1, A2 and the period: its "
-	         "energy, multipliers, ends and columns are read from them); the branches at +1: at type 1 the "
-	         "family itself turns back in E (nnmcont follows it), at type 2 the orbits without the "
-	         "symmetry S, and at type 3 the orbits that keep S, y(T/2) = S y(0), but not the time "
-	         "reversal, never at rest, which would need a follower of four unknowns (a start on a section "
-	         "and the period).  On the paper's rods the families meet no point of type 1 or 2 below the "
-	         "separatrix energy, and NNM2's last point below it is of type 3.",
+	 .help = "At row `point` of `bif`'s table (same mode and qmax, bif's defaults otherwise) the orbits of "
+	         "period m T (m = 2 at -1, q at p:q, 1 at +1) that split off the family.  Eqs. (6)-(7) are "
+	         "reversible twice: under R (t -> -t), whose fixed points are the states at rest, and under S R "
+	         "((phi, psi, t) -> -(phi, psi, -t)), whose fixed points are the passages through phi = psi = 0; "
+	         "an orbit that meets the fixed set of one of them twice, at 0 and half its period, retraces "
+	         "itself and closes.  The NNMs keep both (at rest at 0 and T/2, through phi = psi = 0 at T/4); "
+	         "a branch keeps one.  At -1 and p:q (types 4, 5) two families split off: family=1 the brake "
+	         "orbits, from rest at (A1, A2) and at rest again at half their period; family=2 the second "
+	         "family, chosen from the critical Floquet vectors: the orbits through phi = psi = 0 with "
+	         "velocities (V1, V2) and through it again at half their period, which never come to rest, "
+	         "where family 1 never passes phi = psi = 0 with a velocity only; else (family 1 keeps both "
+	         "reversals, as at the second 2:5 point of NNM2 of equal rods) the brake orbits on the other "
+	         "side of the point, which keep both too.  At +1 (types 2, 3) one branch: brake orbits where "
+	         "the critical vector is at rest, orbits through phi = psi = 0 where it is a velocity there, "
+	         "and an error where it is neither: that branch keeps only the symmetry S, y(T/2) = S y(0), "
+	         "and is not followed (it needs four unknowns; the type-3 points of NNM2 on the paper's rods "
+	         "are such).  Type 1 is a fold in E of the family itself (nnmcont follows it).  Predicted from "
+	         "the critical Floquet vector, the direction at rest (or the velocity at phi = psi = 0, a "
+	         "quarter period on) that M^m leaves fixed (M the monodromy matrix), 0.03 from the point and "
+	         "off the family repeated m times; then continued as by `nnmcont` on that condition (same "
+	         "columns; A1 A2 V1 V2 the orbit's start, (A1, A2, 0, 0) or (0, 0, V1, V2); period its own, "
+	         "omega = 2 pi/period; from phi = psi = 0, fold and the notes count folds in V1, V2), and apart "
+	         "= max |y(period/m) - y(0)| / max |y(0)|, 0 on the family repeated m times (at +1: the other "
+	         "reversal's condition a quarter period on, |(phi, psi)| from rest, |(dphi, dpsi)| from phi = "
+	         "psi = 0, over the same, 0 on the family).  The branch ends as a family does: at Eend, at a "
+	         "period over 20 linear periods of the mode, at an amplitude near pi (from rest), when the step "
+	         "gets below 1e-7 (a fold it cannot pass), or at maxsteps; or back at the family it splits off: "
+	         "within 0.06 in (A1, A2) (or (V1, V2)), after going 0.24 away, of a point of bif's table of "
+	         "the same type and p:q, or of its mirror image (the same orbit half a period on), at about m "
+	         "times that point's period; a warning says which, unless it reached Eend.  An error at a fold "
+	         "(type 1), for family=2 at +1, or when Newton finds no orbit off the point.",
 	 .example = "branch mode=2 point=2 Eend=-1.7"},
 	{0},
 };

@@ -6,9 +6,12 @@
  * sign, to 1e-6 in A1, and the scan finds no sign change that dps_bif
  * misses.  Every orbit of a branch (dps_branch) returns to its start after
  * its period, by the long-double RK4 of reference.h, and has its new
- * harmonics where the point's p:q says (check_branch). */
+ * harmonics where the point's p:q says, both families of each point
+ * (check_branch); at +1 of type 3 no branch starts (check_plus). */
 #include <math.h>
 #include <stdlib.h>
+#include <stdio.h>
+#include <string.h>
 
 #include "core/branch.h"
 #include "core/family.h"
@@ -60,17 +63,17 @@ static int changes(double a, double b)
 	return (a > 0) != (b > 0);
 }
 
-/* At a point of type 4 or 5 (period m T = 2T, q T) of (A1, A2, T): N = M^m
- * - I, M the monodromy matrix.  Its fixed directions are those of the two
- * families that split off and the time shift f(y0) = (0, 0, phi'', psi'')
- * (Eqs. 6-7 at rest).  *vel: |N (0, 0, v)| over |N| for the worst unit v:
- * 0 when both velocity directions are fixed (the time shift and the
- * second family's, a velocity at (A1, A2) with no part at rest); *rest:
- * the least singular value of N's rest columns over |N| (0 for the brake
- * family's direction, branch's seed). */
-static int fixed_directions(const dps_rods *r, double A1, double A2, double T, int m, double *vel, double *rest)
+/* At a point of type 4 or 5 (period m T = 2T, q T; m = 1 at +1) from y0
+ * over T: N = M^m - I, M the monodromy matrix.  Its fixed directions are
+ * those of the two families that split off and the time shift f(y0) (at
+ * rest (0, 0, phi'', psi''), Eqs. 6-7).  sv[0], sv[1]: the least and the
+ * largest singular value of N's rest columns, sv[2], sv[3] of its
+ * velocity columns, over |N|.  At rest: sv[3] is 0 when both velocity
+ * directions are fixed (the time shift and the second family's, a
+ * velocity at (A1, A2) with no part at rest), sv[0] 0 for the brake
+ * family's direction (branch's seed). */
+static int fixed_directions(const dps_rods *r, const double y0[4], double T, int m, double sv[4])
 {
-	const double y0[4] = {A1, A2, 0, 0};
 	double M[16], N[16], W[16];
 	if (dps_monodromy(r, y0, T, &tol, NULL, M, NULL) != DPS_OK)
 		return -1;
@@ -86,7 +89,7 @@ static int fixed_directions(const dps_rods *r, double A1, double A2, double T, i
 		for (int i = 0; i < 16; i++)
 			N[i] = W[i];
 	}
-	double big = 0, sv[2][2];
+	double big = 0;
 	for (int i = 0; i < 4; i++)
 		N[5 * i] -= 1.0;
 	for (int i = 0; i < 16; i++)
@@ -99,11 +102,9 @@ static int fixed_directions(const dps_rods *r, double A1, double A2, double T, i
 			g11 += N[4 * i + 2 * c + 1] * N[4 * i + 2 * c + 1];
 		}
 		const double h = hypot(0.5 * (g00 - g11), g01);
-		sv[c][0] = sqrt(fmax(0.5 * (g00 + g11) - h, 0));
-		sv[c][1] = sqrt(0.5 * (g00 + g11) + h);
+		sv[2 * c] = sqrt(fmax(0.5 * (g00 + g11) - h, 0)) / big;
+		sv[2 * c + 1] = sqrt(0.5 * (g00 + g11) + h) / big;
 	}
-	*rest = sv[0][0] / big;
-	*vel = sv[1][1] / big;
 	return 0;
 }
 
@@ -127,12 +128,12 @@ static void check_family(double mu, double la, int mode, double A1end, size_t ex
 		const double a = dps_table_get(t, i, DPS_BIF_A1);
 		const int type = (int)dps_table_get(t, i, DPS_BIF_TYPE);
 		const int p = (int)dps_table_get(t, i, DPS_BIF_P), q = (int)dps_table_get(t, i, DPS_BIF_Q);
-		double v, w;
+		double sv[4];
+		const double y0[4] = {a, dps_table_get(t, i, DPS_BIF_A2), 0, 0};
 		if ((type == DPS_BIF_DOUBLING || type == DPS_BIF_RESONANCE)
-		    && fixed_directions(&r, a, dps_table_get(t, i, DPS_BIF_A2),
-		                        2.0 * DPS_PI / dps_table_get(t, i, DPS_BIF_OMEGA), q, &v, &w) == 0) {
-			vel = fmax(vel, v);
-			rest = fmax(rest, w);
+		    && fixed_directions(&r, y0, 2.0 * DPS_PI / dps_table_get(t, i, DPS_BIF_OMEGA), q, sv) == 0) {
+			vel = fmax(vel, sv[3]);
+			rest = fmax(rest, sv[0]);
 			pairs++;
 		}
 		const double k0 = floor(a / FINE) - 2;
@@ -180,19 +181,21 @@ static void check_family(double mu, double la, int mode, double A1end, size_t ex
 	dps_table_free(t);
 }
 
-/* RK4 steps per period of the reference: a step under 6e-4 for the
- * periods here (up to 23), an error ~ h^4 far below the 1e-9 asked. */
+/* RK4 steps per period of the reference: a step under 7e-4 for the
+ * periods here (up to 28), an error ~ h^4 far below the 1e-9 asked. */
 #define REF_STEPS 40000
 /* The harmonics k = 0 .. KMAX of the orbit's own period measured. */
 #define KMAX 16
 
-/* From rest at (A1, A2) over T by the long-double RK4: the largest
- * deviation of y(T) from y(0), the state at T/2, and the power spectrum
+/* From y0 over T by the long-double RK4: the largest deviation of y(T)
+ * from y(0), the state at T/2, the least |(dphi, dpsi)| over the orbit
+ * (*vmin, may be NULL: at each local least of the steps' |v|^2, the
+ * parabola through it and its neighbours), and the power spectrum
  * pw[k] = |Phi_k|^2 + |Psi_k|^2, Phi_k = (1/N) sum_j phi(j h) e^{-2 pi i k
  * j/N} (N = REF_STEPS, h = T/N): the trapezoid rule over a period, exact
  * to round-off for a smooth periodic orbit at k << N (its error is the
  * aliased harmonics k +- N), so pw is the orbit's own, not the grid's. */
-static double ref_orbit(double mu, double la, ld A1, ld A2, ld T, ld half[4], double pw[KMAX + 1])
+static double ref_orbit(double mu, double la, const ld y0[4], ld T, ld half[4], double *vmin, double pw[KMAX + 1])
 {
 	static ld c[REF_STEPS], s[REF_STEPS];
 	static int ready;
@@ -203,9 +206,22 @@ static double ref_orbit(double mu, double la, ld A1, ld A2, ld T, ld half[4], do
 		}
 		ready = 1;
 	}
-	ld y[4] = {A1, A2, 0, 0}, re[2][KMAX + 1] = {{0}}, im[2][KMAX + 1] = {{0}};
+	ld y[4] = {y0[0], y0[1], y0[2], y0[3]}, re[2][KMAX + 1] = {{0}}, im[2][KMAX + 1] = {{0}};
 	const ld h = T / REF_STEPS;
-	for (int j = 0; j < REF_STEPS; j++) {
+	/* |v|^2 at the last three steps: at a local minimum, the parabola
+	 * through them gives the least speed to O(h^3), not O(h) */
+	double v2[3] = {INFINITY, INFINITY, INFINITY};
+	if (vmin)
+		*vmin = INFINITY;
+	for (int j = 0; j <= REF_STEPS; j++) {
+		v2[0] = v2[1];
+		v2[1] = v2[2];
+		v2[2] = (double)(y[2] * y[2] + y[3] * y[3]);
+		const double curv = v2[2] - 2 * v2[1] + v2[0];
+		if (vmin && j >= 2 && v2[1] <= v2[0] && v2[1] <= v2[2] && curv > 0)
+			*vmin = fmin(*vmin, sqrt(fmax(0.0, v2[1] - (v2[2] - v2[0]) * (v2[2] - v2[0]) / (8 * curv))));
+		if (j == REF_STEPS)
+			break;
 		for (int k = 0; k <= KMAX; k++) {
 			const size_t at = (size_t)k * (size_t)j % REF_STEPS;
 			for (int v = 0; v < 2; v++) {
@@ -228,7 +244,7 @@ static double ref_orbit(double mu, double la, ld A1, ld A2, ld T, ld half[4], do
 	}
 	double e = 0;
 	for (int v = 0; v < 4; v++)
-		e = fmax(e, fabs((double)(y[v] - (v == 0 ? A1 : v == 1 ? A2 : 0))));
+		e = fmax(e, fabs((double)(y[v] - y0[v])));
 	return e;
 }
 
@@ -238,14 +254,33 @@ static int in_class(int k, int p, int q)
 	return k % q == p || k % q == q - p;
 }
 
-/* Rows of a branch nearer than this to its point (along it, in A1, A2)
- * are "near the point" for the spectrum's checks. */
+/* Rows of a branch nearer than this to its point (along it, in the
+ * start's plane) are "near the point" for the spectrum's checks. */
 #define NEAR 0.15
 
-/* The branch at row `point` of bif of (mu, la) family `mode`: every row
- * from rest at (A1, A2) back at its start after its period within 1e-9
- * relative, and (but for its first rows, near the point) at rest at T/2
- * away from its start: not the family repeated.
+/* The start (A1, A2, V1, V2) of row i of a branch. */
+static void start_of(const dps_table *t, size_t i, ld y[4])
+{
+	y[0] = dps_table_get(t, i, DPS_FAM_A1);
+	y[1] = dps_table_get(t, i, DPS_FAM_A2);
+	y[2] = dps_table_get(t, i, DPS_BRANCH_V1);
+	y[3] = dps_table_get(t, i, DPS_BRANCH_V2);
+}
+
+/* Family `family` of the branch at row `point` of bif's table b of (mu,
+ * la) family `mode`: every row back at its start after its period within
+ * 1e-9 relative, and (but for its first rows, near the point) half a
+ * period on away from its start: not the family repeated.  From phi = psi
+ * = 0 (V1, V2 set) a family 2 never comes to rest (its least speed over
+ * the orbit at least 1 % of its start's, past the first 3 rows: not family
+ * 1 again, whose orbits are all at rest twice); family 2 from rest must be
+ * `other_T`'s other side: its last period apart from family 1's (given,
+ * both ending at Eend) by 1 %.  The branch passes through the point: the
+ * parabola through its first three starts (in the start's plane, against
+ * the follower's arclength) comes within 1e-3 of the point's start (at
+ * rest at (A1, A2), or through phi = psi = 0 a quarter period on, by the
+ * reference), where its period is within 1e-3 relative of m T.  Its end
+ * is `end`, as ctl->note names it ("... ends at E = ..: end").
  *
  * And its spectrum, the harmonics k of its own period m T (m = q, 2 at
  * -1).  What the label p:q says: the pair exp(+-2 pi i p/q) of the
@@ -265,31 +300,31 @@ static int in_class(int k, int p, int q)
  * q = 2, 3) hold under 1 % of the power of the class +-p (they come in
  * at second order in its amplitude); and the class's amplitude a (root
  * of its power) grows from 0 at the point: against the distance d along
- * the branch from the point (chords in A1, A2), the parabola through the
- * first three rows (d = 0.03, 0.05, 0.08) meets d = 0 within 1 % of a at
- * the first row (the line through the first two: within 3.5 %).  For -1 that is the k = 1 component at half the family's
- * frequency. */
-static void check_branch(double mu, double la, int mode, size_t point, size_t maxsteps)
+ * the branch from the point (chords in the start's plane), the parabola
+ * through the first three rows meets d = 0 within 1 % of a at the first
+ * row.  For -1 that is the k = 1 component at half the family's
+ * frequency.  Returns the last row's period (NAN on failure). */
+static double check_branch(double mu, double la, int mode, const dps_table *b, size_t point, int family,
+                           const char *end, double other_T)
 {
 	const dps_rods r = {mu, la};
 	const dps_cont_opts o = {.mode = mode, .by = DPS_CONT_STEPS, .Eend = NAN, .ds = 0.02,
-	                         .maxsteps = maxsteps, .qmax = 5};
-	dps_table *b = NULL, *t = NULL;
-	dps_status st = dps_bif(&r, &o, &tol, NULL, &b);
-	if (st == DPS_OK)
-		st = dps_branch(&r, &o, b, point, &tol, NULL, &t);
+	                         .maxsteps = 2000, .qmax = 5};
+	dps_table *t = NULL;
+	dps_control ctl = {0};
+	dps_status st = dps_branch(&r, &o, b, point, family, &tol, &ctl, &t);
 	if (st != DPS_OK) {
-		check(0, "mu = %g, lambda = %g, mode %d: the branch at point %zu failed (%s)", mu, la, mode, point + 1,
-		      dps_status_string(st));
-		dps_table_free(b);
-		return;
+		check(0, "mu = %g, lambda = %g, mode %d: family %d of the branch at point %zu failed (%s)", mu, la, mode,
+		      family, point + 1, dps_status_string(st));
+		return NAN;
 	}
 	const int q = (int)dps_table_get(b, point, DPS_BIF_Q), p = (int)dps_table_get(b, point, DPS_BIF_P);
-	const double bA1 = dps_table_get(b, point, DPS_BIF_A1), bA2 = dps_table_get(b, point, DPS_BIF_A2);
+	const ld Tb = 2.0 * DPS_PI / dps_table_get(b, point, DPS_BIF_OMEGA);
+	const ld rest[4] = {dps_table_get(b, point, DPS_BIF_A1), dps_table_get(b, point, DPS_BIF_A2), 0, 0};
 	double pw[KMAX + 1], off0;
 	ld half[4];
 	{
-		ref_orbit(mu, la, bA1, bA2, q * 2.0 * DPS_PI / dps_table_get(b, point, DPS_BIF_OMEGA), half, pw);
+		ref_orbit(mu, la, rest, q * Tb, half, NULL, pw);
 		double tot = 0, off = 0;
 		for (int k = 1; k <= KMAX; k++) {
 			tot += pw[k];
@@ -297,40 +332,61 @@ static void check_branch(double mu, double la, int mode, size_t point, size_t ma
 		}
 		off0 = off / tot;
 	}
-	double worst = 0, apart = INFINITY, d = 0, prev[2] = {bA1, bA2}, dd[3] = {0, 0, 0}, aa[3] = {0, 0, 0};
-	double other = 0;
+	/* the point's start in the branch's plane: at rest, or its passage
+	 * through phi = psi = 0 a quarter period on (the reference's event) */
+	const int origin = t->nrows > 0 && dps_table_get(t, 0, DPS_BRANCH_V1) != 0;
+	ld y0[4] = {rest[0], rest[1], 0, 0}, tq = 0;
+	if (origin && !ref_until_event(mu, la, y0, &tq, 1, Tb / REF_STEPS, Tb))
+		y0[3] = NAN;
+	const ld *P = origin ? y0 + 2 : y0;
+	double worst = 0, apart = INFINITY, d = 0, prev[2] = {(double)P[0], (double)P[1]}, dd[3] = {0, 0, 0};
+	double aa[3] = {0, 0, 0}, other = 0, slow = INFINITY, rests = 0, xs[3][3] = {{0}};
 	size_t wrong_k = 0;
 	int kdom = 0;
 	for (size_t i = 0; i < t->nrows; i++) {
-		const ld A1 = dps_table_get(t, i, DPS_FAM_A1), A2 = dps_table_get(t, i, DPS_FAM_A2);
+		ld y[4];
+		start_of(t, i, y);
 		const ld T = dps_table_get(t, i, DPS_FAM_PERIOD_COL);
-		const double e = ref_orbit(mu, la, A1, A2, T, half, pw);
-		worst = fmax(worst, e / fmax(fabs((double)A1), fabs((double)A2)));
-		if (i >= 3)
-			apart = fmin(apart, hypot((double)(half[0] - A1), (double)(half[1] - A2)));
-		d += hypot((double)A1 - prev[0], (double)A2 - prev[1]);
-		prev[0] = (double)A1;
-		prev[1] = (double)A2;
-		double cls = 0, rest = 0;
-		int big = 0;
+		double vmin;
+		const double e = ref_orbit(mu, la, y, T, half, &vmin, pw);
+		double big = 0, dh = 0;
+		for (int v = 0; v < 4; v++) {
+			big = fmax(big, fabs((double)y[v]));
+			dh = fmax(dh, fabs((double)(half[v] - y[v])));
+		}
+		worst = fmax(worst, e / big);
+		const ld *x = origin ? y + 2 : y;
+		if (i >= 3) {
+			apart = fmin(apart, dh);
+			slow = fmin(slow, vmin / big);
+			rests = fmax(rests, vmin / big);
+		}
+		d += hypot((double)x[0] - prev[0], (double)x[1] - prev[1]);
+		prev[0] = (double)x[0];
+		prev[1] = (double)x[1];
+		double cls = 0, rst = 0;
+		int bigk = 0;
 		for (int k = 1; k <= KMAX; k++) {
 			if (k % q == 0)
 				continue;
 			if (in_class(k, p, q))
 				cls += pw[k];
 			else
-				rest += pw[k];
-			if (!big || pw[k] > pw[big])
-				big = k;
+				rst += pw[k];
+			if (!bigk || pw[k] > pw[bigk])
+				bigk = k;
 		}
 		if (i == 0)
-			kdom = big;
-		wrong_k += big != kdom || !in_class(big, p, q);
+			kdom = bigk;
+		wrong_k += bigk != kdom || !in_class(bigk, p, q);
 		if (d < NEAR)
-			other = fmax(other, rest / cls);
+			other = fmax(other, rst / cls);
 		if (i < 3) {
 			dd[i] = d;
 			aa[i] = sqrt(cls);
+			xs[i][0] = (double)x[0];
+			xs[i][1] = (double)x[1];
+			xs[i][2] = (double)T;
 		}
 	}
 	/* the parabola through the first three rows at d = 0 (Lagrange) */
@@ -342,22 +398,97 @@ static void check_branch(double mu, double la, int mode, size_t point, size_t ma
 				w *= dd[j] / (dd[j] - dd[i]);
 		at0 += w;
 	}
-	check(t->nrows > 3 && worst < 1e-9 && apart > 1e-2,
-	      "mu = %g, lambda = %g, NNM%d: the %zu orbits of the branch at bif point %zu (type %g, period %g T) "
-	      "return to their start after their period within %.1e relative by long-double RK4 (1e-9 asked), "
-	      "and are at rest at T/2 at least %.2g from their start (not the family repeated)",
-	      mu, la, mode, t->nrows, point + 1, dps_table_get(b, point, DPS_BIF_TYPE),
-	      dps_table_get(b, point, DPS_BIF_Q), worst, apart);
-	check(off0 < 1e-20 && wrong_k == 0 && other < 1e-2 && fabs(at0) < 0.01 * aa[0] && aa[0] > 0.1 * dd[0],
-	      "mu = %g, lambda = %g, NNM%d, the branch at %d:%d: the family's orbit over %d T has %.1e of its "
-	      "power off the multiples of %d (1e-20 asked); on all %zu rows the largest harmonic off them is "
-	      "k = %d (%zu rows differ), in the class +-%d mod %d; near the point the other "
-	      "classes hold %.1e of its power (1e-2 asked); its amplitude %.4f, %.4f, %.4f at d = %.4f, %.4f, "
-	      "%.4f along the branch, the parabola through them %.1e at d = 0 (1 %% of the first asked)",
-	      mu, la, mode, p, q, q, off0, q, t->nrows, kdom, wrong_k, p, q, other, aa[0], aa[1], aa[2],
-	      dd[0], dd[1], dd[2], at0);
-	dps_table_free(b);
+	/* the parabola through the first three starts against the arclength
+	 * s, back from the first row: its nearest approach to the point */
+	double miss = INFINITY, dT = INFINITY, sr[3];
+	for (int i = 0; i < 3; i++)
+		sr[i] = dps_table_get(t, i, DPS_FAM_S);
+	for (int k = 0; k <= 2000; k++) {
+		const double sg = sr[0] - 0.1 * k / 2000.0;
+		double xv[3] = {0, 0, 0};
+		for (int i = 0; i < 3; i++) {
+			double w = 1;
+			for (int j = 0; j < 3; j++)
+				if (j != i)
+					w *= (sg - sr[j]) / (sr[i] - sr[j]);
+			for (int c = 0; c < 3; c++)
+				xv[c] += w * xs[i][c];
+		}
+		const double dist = hypot(xv[0] - (double)P[0], xv[1] - (double)P[1]);
+		if (dist < miss) {
+			miss = dist;
+			dT = fabs(xv[2] - (double)(q * Tb)) / (double)(q * Tb);
+		}
+	}
+	const double Tend = t->nrows ? dps_table_get(t, t->nrows - 1, DPS_FAM_PERIOD_COL) : NAN;
+	/* family 1 comes to rest (0 to the parabola's error, ~1e-9 measured
+	 * ...); family 2 from phi = psi = 0 never (3.5e-3 measured at the
+	 * least) */
+	const int distinct = origin ? slow > 1e-3 : family == 1 ? rests < 1e-6 : fabs(Tend - other_T) > 1e-2 * Tend;
+	double psize = 0;
+	for (int c = 0; c < 2; c++)
+		psize = fmax(psize, fabs((double)P[c]));
+	char want[120];
+	snprintf(want, sizeof want, "ends at E = ");
+	const char *at = strstr(ctl.note, want);
+	const int ended = at && strstr(at, end) == strchr(at, ':') + 2;
+	check(t->nrows > 3 && worst < 1e-9 && apart > 1e-2 && distinct && miss < 1e-3 * psize && dT < 1e-3 && ended,
+	      "mu = %g, lambda = %g, NNM%d: the %zu orbits of family %d (from %s) of the branch at bif point %zu "
+	      "(type %g, period %g T) return to their start after their period within %.1e relative by "
+	      "long-double RK4 (1e-9 asked), and half a period on are at least %.2g from their start (not the "
+	      "family repeated); %s %.2g (past the first 3 rows); the parabola through the first three starts passes %.1e from the "
+	      "point's (1e-3 of its size %.2f asked), at period %.1e from m T relative; it ends so: %.60s",
+	      mu, la, mode, t->nrows, family, origin ? "phi = psi = 0" : "rest", point + 1,
+	      dps_table_get(b, point, DPS_BIF_TYPE), dps_table_get(b, point, DPS_BIF_Q), worst, apart,
+	      origin ? "least speed over the orbit over the start's largest |y| (over 1e-3 asked: never at rest)"
+	             : family == 1 ? "least speed over the orbit over the start's (under 1e-6 asked: at rest)"
+	                           : "last period apart from family 1's, relative (1e-2 asked)",
+	      origin ? slow : family == 1 ? rests : fabs(Tend - other_T) / Tend, miss, psize, dT, ctl.note);
+	/* family 2 from phi = psi = 0 has a larger amplitude at the same
+	 * distance along the branch (0.046 against 0.029 at d = 0.03 at 1:5 of
+	 * NNM2): its second-order classes are larger near the point (1.3e-2
+	 * measured at 1:5) and the parabola to d = 0 farther off (1.7 % at
+	 * 1:4, 3.5 % at 1:5) */
+	const double other_max = origin ? 2e-2 : 1e-2, at0_max = origin ? 0.05 : 0.01;
+	check(off0 < 1e-20 && wrong_k == 0 && other < other_max && fabs(at0) < at0_max * aa[0] && aa[0] > 0.1 * dd[0],
+	      "mu = %g, lambda = %g, NNM%d, family %d of the branch at %d:%d: the family's orbit over %d T has "
+	      "%.1e of its power off the multiples of %d (1e-20 asked); on all %zu rows the largest harmonic off "
+	      "them is k = %d (%zu rows differ), in the class +-%d mod %d; near the point the other "
+	      "classes hold %.1e of its power (%g asked); its amplitude %.4f, %.4f, %.4f at d = %.4f, %.4f, "
+	      "%.4f along the branch, the parabola through them %.1e at d = 0 (%g %% of the first asked)",
+	      mu, la, mode, family, p, q, q, off0, q, t->nrows, kdom, wrong_k, p, q, other, other_max, aa[0], aa[1],
+	      aa[2], dd[0], dd[1], dd[2], at0, 100 * at0_max);
 	dps_table_free(t);
+	return Tend;
+}
+
+/* At the type-3 point `point` (+1) of (mu, la) family `mode` the critical
+ * vector keeps neither reversal: dps_branch says DPS_EBRANCH.  Measured
+ * here as M - I's least singular value over the rest columns at rest and
+ * over the velocity columns at phi = psi = 0 (fixed_directions' measure,
+ * at the reference's quarter period), each over 1e-2 of |M - I|. */
+static void check_plus(double mu, double la, int mode, const dps_table *b, size_t point)
+{
+	const dps_rods r = {mu, la};
+	const dps_cont_opts o = {.mode = mode, .by = DPS_CONT_STEPS, .Eend = NAN, .ds = 0.02,
+	                         .maxsteps = 2000, .qmax = 5};
+	const double A1 = dps_table_get(b, point, DPS_BIF_A1), A2 = dps_table_get(b, point, DPS_BIF_A2);
+	const double T = 2.0 * DPS_PI / dps_table_get(b, point, DPS_BIF_OMEGA);
+	double sr[4] = {0, 0, 0, 0}, so[4] = {0, 0, 0, 0};
+	ld y[4] = {A1, A2, 0, 0}, tq = 0;
+	const int found = ref_until_event(mu, la, y, &tq, 1, T / REF_STEPS, T);
+	const double yr[4] = {A1, A2, 0, 0}, yo[4] = {0, 0, (double)y[2], (double)y[3]};
+	const int ok = found && fixed_directions(&r, yr, T, 1, sr) == 0 && fixed_directions(&r, yo, T, 1, so) == 0;
+	const double rest = sr[0], vo = so[2];
+	dps_table *t = NULL;
+	const dps_status st = dps_branch(&r, &o, b, point, 1, &tol, NULL, &t);
+	dps_table_free(t);
+	check(ok && dps_table_get(b, point, DPS_BIF_TYPE) == DPS_BIF_PLUS && rest > 1e-2 && vo > 1e-2
+	      && st == DPS_EBRANCH,
+	      "mu = %g, lambda = %g, NNM%d, point %zu (type 3, +1): M - I's least singular value %.2g over the "
+	      "rest columns at rest and %.2g over the velocity columns at phi = psi = 0 (1e-2 asked): the "
+	      "branch keeps neither reversal, and dps_branch says so (%s)",
+	      mu, la, mode, point + 1, rest, vo, dps_status_string(st));
 }
 
 int main(void)
@@ -368,14 +499,34 @@ int main(void)
 	check_family(1, 1, 1, 1.09, 2);
 	check_family(1, 4.0 / 3.0, 2, 1.2, 7);
 	check_family(1, 4.0 / 3.0, 1, 1.22, 4);
-	/* the branches of NNM2 of equal rods, to the separatrix energy: 2:5,
-	 * period 2T at -1, 1:3, 1:4, 1:5 (points 1, 2, 4, 5, 6) */
-	check_branch(1, 1, 2, 0, 2000);
-	check_branch(1, 1, 2, 1, 2000);
-	check_branch(1, 1, 2, 3, 2000);
-	check_branch(1, 1, 2, 4, 2000);
-	check_branch(1, 1, 2, 5, 2000);
-	/* the orbits of period 3T at 1:3 of NNM1, back to its mirror image */
-	check_branch(1, 1, 1, 0, 2000);
+	/* both families of the branches of NNM2 of equal rods, to the
+	 * separatrix energy: 2:5, period 2T at -1, 2:5, 1:3, 1:4, 1:5 (points
+	 * 1 to 6); at the second 2:5 family 2 is brake orbits too, the others
+	 * pass phi = psi = 0 */
+	const dps_rods eq = {1, 1};
+	const dps_cont_opts o = {.mode = 2, .by = DPS_CONT_STEPS, .Eend = NAN, .ds = 0.02, .maxsteps = 2000,
+	                         .qmax = 5};
+	dps_table *b = NULL;
+	if (dps_bif(&eq, &o, &tol, NULL, &b) == DPS_OK && b->nrows == 7) {
+		for (size_t k = 0; k < 6; k++) {
+			const double T1 = check_branch(1, 1, 2, b, k, 1, "energy reached", NAN);
+			check_branch(1, 1, 2, b, k, 2, "energy reached", T1);
+		}
+		/* the last point below Esep, +1 of type 3 */
+		check_plus(1, 1, 2, b, 6);
+	} else
+		check(0, "mu = 1, lambda = 1, NNM2: dps_bif failed");
+	dps_table_free(b);
+	/* NNM1's 1:3: the orbits of period 3T of both families, back to the
+	 * family's mirror image */
+	const dps_cont_opts o1 = {.mode = 1, .by = DPS_CONT_STEPS, .Eend = NAN, .ds = 0.02, .maxsteps = 2000,
+	                          .qmax = 5};
+	b = NULL;
+	if (dps_bif(&eq, &o1, &tol, NULL, &b) == DPS_OK && b->nrows >= 1) {
+		const double T1 = check_branch(1, 1, 1, b, 0, 1, "back at the family it splits off", NAN);
+		check_branch(1, 1, 1, b, 0, 2, "back at the family it splits off", T1);
+	} else
+		check(0, "mu = 1, lambda = 1, NNM1: dps_bif failed");
+	dps_table_free(b);
 	return check_done();
 }
