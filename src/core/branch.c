@@ -106,11 +106,10 @@ static dps_status branch_apart(const dps_rods *r, int m, int origin, const dps_t
 	dps_table *w = dps_table_new(DPS_BRANCH_NCOLS, branch_cols);
 	dps_status st = w ? dps_integ_new_kind(r, tol, DPS_INTEGRATOR_CVODE, &in) : DPS_ENOMEM;
 	for (size_t i = 0; st == DPS_OK && i < t->nrows; i++) {
-		double row[DPS_BRANCH_NCOLS], y[4], y0[4] = {0, 0, 0, 0};
+		double row[DPS_BRANCH_NCOLS], y[4], y0[4];
 		for (int j = 0; j < DPS_FAM_NCOLS; j++)
 			row[j] = dps_table_get(t, i, (size_t)j);
-		y0[2 * origin] = row[DPS_FAM_A1];
-		y0[2 * origin + 1] = row[DPS_FAM_A2];
+		dps_fam_start(origin, (const double[3]){row[DPS_FAM_A1], row[DPS_FAM_A2], 0}, y0);
 		/* at +1 (m = 1) the distance from the family is the other
 		 * reversal's condition at a quarter period: the NNM is at phi =
 		 * psi = 0 a quarter period after rest, and at rest a quarter
@@ -195,6 +194,12 @@ static void least_pair(const double N[16], int c0, double u[2], double *least)
  * and the first rows' error estimates pass 1e-10 (1e-9 at 1e-3, 1e-10 at
  * 1e-2 on the branch at -1 of NNM2 of equal rods). */
 #define BRANCH_EPS 3e-2
+/* At +1 the seed's distance: the branch of the pitchfork of NNM1 of mu =
+ * 0.3, lambda = 1 folds in A2 0.01 from its point, and a seed at 3e-2
+ * meets it past that turn (the parabola of its first rows passes 2e-2
+ * from the point; from 3e-3 its asymmetry min |(phi, psi)| grows as 0.6
+ * times the distance from the point). */
+#define BRANCH_EPS_PLUS 3e-3
 /* Two rays of the critical plane are the same below this |sin|. */
 #define BRANCH_SAME_RAY 1e-4
 
@@ -389,7 +394,7 @@ dps_status dps_branch(const dps_rods *r, const dps_cont_opts *o, const dps_table
 	dps_fam_seed seed = {.hold = -1};
 	for (int j = 0; j < 3; j++) {
 		seed.t[j] = n[j] / nn;
-		seed.x[j] = (j == 2 ? m * T / Tlin : x0[j]) + BRANCH_EPS * seed.t[j];
+		seed.x[j] = (j == 2 ? m * T / Tlin : x0[j]) + (plus ? BRANCH_EPS_PLUS : BRANCH_EPS) * seed.t[j];
 	}
 	/* where the branch ends: back at a point of the family of the same
 	 * type and p:q, or at its mirror image (the same orbit half a period

@@ -48,7 +48,7 @@ dps_status dps_bif(const dps_rods *r, const dps_cont_opts *o, const dps_tol *tol
  * family's passage through the origin at T/4, the direction u in the rest
  * (velocity) plane with M^m u = u, the least singular vector of those
  * columns of M^m - I (M the monodromy matrix from that start); the seed is
- * 0.03 (in A1, A2 or V1, V2) from the point along u, off the family
+ * 0.03 (0.003 at +1; in A1, A2 or V1, V2) from the point along u, off the family
  * repeated m times (which satisfies the same condition of period m T),
  * and corrected on the hyperplane normal to it.  Then continued as
  * dps_cont_follow does (nnmcont's columns, A1 A2 the start's angles, then

@@ -26,21 +26,12 @@ void dps_brake_free(dps_brake *b)
 	b->sys = NULL;
 }
 
-/* The start of x: at rest at (A1, A2), or through the origin with (V1, V2). */
-static void brake_start(const dps_brake *b, const double x[3], double y0[4])
-{
-	const int v = b->origin ? 2 : 0;
-	y0[0] = y0[1] = y0[2] = y0[3] = 0;
-	y0[v] = x[0];
-	y0[v + 1] = x[1];
-}
-
 /* From x's start to t with the deviations by x[0], x[1]: Y. */
 static dps_status brake_run(dps_brake *b, const double x[3], double t, double Y[BRAKE_DIM])
 {
 	const int v = b->origin ? 2 : 0;
 	double Y0[BRAKE_DIM] = {0}, s[2];
-	brake_start(b, x, Y0);
+	dps_fam_start(b->origin, x, Y0);
 	Y0[DPS_NSTATE + v] = 1;
 	Y0[2 * DPS_NSTATE + v + 1] = 1;
 	dps_fam_scales(x, s);
@@ -82,7 +73,7 @@ static int brake_check(void *ud, const double x[3], dps_fam_orbit *o, dps_status
 	const double T = b->Tlin * x[2];
 	const int g = b->origin ? DPS_PHI : DPS_DPHI;
 	double Y[BRAKE_DIM], y0[4];
-	brake_start(b, x, y0);
+	dps_fam_start(b->origin, x, y0);
 	dps_status s = brake_run(b, x, 0.5 * T, Y);
 	if (s == DPS_OK) {
 		o->G[0] = Y[g];

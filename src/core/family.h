@@ -109,6 +109,10 @@ typedef struct {
 	int (*meets)(void *ud, const double x[3]);
 } dps_fam_residual;
 
+/* The start of x's orbit: (A1, A2, 0, 0) = (x[0], x[1], 0, 0) at rest,
+ * or with origin (an origin hook) (0, 0, V1, V2) = (0, 0, x[0], x[1]). */
+void dps_fam_start(int origin, const double x[3], double y[4]);
+
 /* Where a follower starts: the point x near the family is corrected onto
  * it with x[hold] fixed (hold 0, 1, 2), or on the hyperplane through x
  * normal to t (hold < 0), and the family followed in the direction of t

@@ -96,14 +96,17 @@ typedef struct {
 	double zh;              /* c->halfmap: tr(S P) - 2 (family.h, symmetric); else NAN */
 } cont_point;
 
-/* The start of x's orbit: at rest at (A1, A2) = (x[0], x[1]), or (an
- * origin hook, family.h) through phi = psi = 0 with velocities (x[0], x[1]). */
-static void start_of(const cont *c, const double x[3], double y[4])
+void dps_fam_start(int origin, const double x[3], double y[4])
 {
-	const int v = c->res->origin ? 2 : 0;
+	const int v = origin ? 2 : 0;
 	y[0] = y[1] = y[2] = y[3] = 0;
 	y[v] = x[0];
 	y[v + 1] = x[1];
+}
+
+static void start_of(const cont *c, const double x[3], double y[4])
+{
+	dps_fam_start(c->res->origin, x, y);
 }
 
 /* The energy of x's orbit (Eq. 8), and its gradient in (x[0], x[1]). */

@@ -188,14 +188,16 @@ static void check_family(double mu, double la, int mode, double A1end, size_t ex
 #define KMAX 16
 
 /* From y0 over T by the long-double RK4: the largest deviation of y(T)
- * from y(0), the state at T/2, the least |(dphi, dpsi)| over the orbit
- * (*vmin, may be NULL: at each local least of the steps' |v|^2, the
- * parabola through it and its neighbours), and the power spectrum
+ * from y(0), the state at T/2, the least |(phi, psi)| and |(dphi, dpsi)|
+ * over the orbit (least[0], least[1]; least may be NULL: at each local
+ * least of the steps' squares, the parabola through it and its
+ * neighbours), and the power spectrum
  * pw[k] = |Phi_k|^2 + |Psi_k|^2, Phi_k = (1/N) sum_j phi(j h) e^{-2 pi i k
  * j/N} (N = REF_STEPS, h = T/N): the trapezoid rule over a period, exact
  * to round-off for a smooth periodic orbit at k << N (its error is the
  * aliased harmonics k +- N), so pw is the orbit's own, not the grid's. */
-static double ref_orbit(double mu, double la, const ld y0[4], ld T, ld half[4], double *vmin, double pw[KMAX + 1])
+static double ref_orbit(double mu, double la, const ld y0[4], ld T, ld half[4], double least[2],
+                        double pw[KMAX + 1])
 {
 	static ld c[REF_STEPS], s[REF_STEPS];
 	static int ready;
@@ -208,18 +210,21 @@ static double ref_orbit(double mu, double la, const ld y0[4], ld T, ld half[4], 
 	}
 	ld y[4] = {y0[0], y0[1], y0[2], y0[3]}, re[2][KMAX + 1] = {{0}}, im[2][KMAX + 1] = {{0}};
 	const ld h = T / REF_STEPS;
-	/* |v|^2 at the last three steps: at a local minimum, the parabola
-	 * through them gives the least speed to O(h^3), not O(h) */
-	double v2[3] = {INFINITY, INFINITY, INFINITY};
-	if (vmin)
-		*vmin = INFINITY;
+	/* |q|^2 and |v|^2 at the last three steps: at a local minimum, the
+	 * parabola through them gives the least value to O(h^3), not O(h) */
+	double sq[2][3] = {{INFINITY, INFINITY, INFINITY}, {INFINITY, INFINITY, INFINITY}};
+	if (least)
+		least[0] = least[1] = INFINITY;
 	for (int j = 0; j <= REF_STEPS; j++) {
-		v2[0] = v2[1];
-		v2[1] = v2[2];
-		v2[2] = (double)(y[2] * y[2] + y[3] * y[3]);
-		const double curv = v2[2] - 2 * v2[1] + v2[0];
-		if (vmin && j >= 2 && v2[1] <= v2[0] && v2[1] <= v2[2] && curv > 0)
-			*vmin = fmin(*vmin, sqrt(fmax(0.0, v2[1] - (v2[2] - v2[0]) * (v2[2] - v2[0]) / (8 * curv))));
+		for (int g = 0; least && g < 2; g++) {
+			double *w = sq[g];
+			w[0] = w[1];
+			w[1] = w[2];
+			w[2] = (double)(y[2 * g] * y[2 * g] + y[2 * g + 1] * y[2 * g + 1]);
+			const double curv = w[2] - 2 * w[1] + w[0];
+			if (j >= 2 && w[1] <= w[0] && w[1] <= w[2] && curv > 0)
+				least[g] = fmin(least[g], sqrt(fmax(0.0, w[1] - (w[2] - w[0]) * (w[2] - w[0]) / (8 * curv))));
+		}
 		if (j == REF_STEPS)
 			break;
 		for (int k = 0; k <= KMAX; k++) {
@@ -270,7 +275,8 @@ static void start_of(const dps_table *t, size_t i, ld y[4])
 /* Family `family` of the branch at row `point` of bif's table b of (mu,
  * la) family `mode`: every row back at its start after its period within
  * 1e-9 relative, and (but for its first rows, near the point) half a
- * period on away from its start: not the family repeated.  From phi = psi
+ * period on away from its start: not the family repeated (at +1, where
+ * the family is at -y0 then, never through phi = psi = 0 instead).  From phi = psi
  * = 0 (V1, V2 set) a family 2 never comes to rest (its least speed over
  * the orbit at least 1 % of its start's, past the first 3 rows: not family
  * 1 again, whose orbits are all at rest twice); family 2 from rest must be
@@ -303,7 +309,8 @@ static void start_of(const dps_table *t, size_t i, ld y[4])
  * the branch from the point (chords in the start's plane), the parabola
  * through the first three rows meets d = 0 within 1 % of a at the first
  * row.  For -1 that is the k = 1 component at half the family's
- * frequency.  Returns the last row's period (NAN on failure). */
+ * frequency.  At +1 (q = 1) there is no label to check.  Returns the last
+ * row's period (NAN on failure). */
 static double check_branch(double mu, double la, int mode, const dps_table *b, size_t point, int family,
                            const char *end, double other_T)
 {
@@ -340,15 +347,16 @@ static double check_branch(double mu, double la, int mode, const dps_table *b, s
 		y0[3] = NAN;
 	const ld *P = origin ? y0 + 2 : y0;
 	double worst = 0, apart = INFINITY, d = 0, prev[2] = {(double)P[0], (double)P[1]}, dd[3] = {0, 0, 0};
-	double aa[3] = {0, 0, 0}, other = 0, slow = INFINITY, rests = 0, xs[3][3] = {{0}};
+	double aa[3] = {0, 0, 0}, other = 0, slow = INFINITY, rests = 0, wide = INFINITY, xs[3][3] = {{0}};
 	size_t wrong_k = 0;
 	int kdom = 0;
 	for (size_t i = 0; i < t->nrows; i++) {
 		ld y[4];
 		start_of(t, i, y);
 		const ld T = dps_table_get(t, i, DPS_FAM_PERIOD_COL);
-		double vmin;
-		const double e = ref_orbit(mu, la, y, T, half, &vmin, pw);
+		double lst[2];
+		const double e = ref_orbit(mu, la, y, T, half, lst, pw);
+		const double vmin = lst[1];
 		double big = 0, dh = 0;
 		for (int v = 0; v < 4; v++) {
 			big = fmax(big, fabs((double)y[v]));
@@ -360,6 +368,7 @@ static double check_branch(double mu, double la, int mode, const dps_table *b, s
 			apart = fmin(apart, dh);
 			slow = fmin(slow, vmin / big);
 			rests = fmax(rests, vmin / big);
+			wide = fmin(wide, lst[0] / big);
 		}
 		d += hypot((double)x[0] - prev[0], (double)x[1] - prev[1]);
 		prev[0] = (double)x[0];
@@ -432,14 +441,19 @@ static double check_branch(double mu, double la, int mode, const dps_table *b, s
 	snprintf(want, sizeof want, "ends at E = ");
 	const char *at = strstr(ctl.note, want);
 	const int ended = at && strstr(at, end) == strchr(at, ':') + 2;
-	check(t->nrows > 3 && worst < 1e-9 && apart > 1e-2 && distinct && miss < 1e-3 * psize && dT < 1e-3 && ended,
+	/* at +1 (q = 1) the NNM itself is at -y0 half a period on: the branch
+	 * is told from it by never passing phi = psi = 0 (it breaks S R) */
+	const int off_family = q > 1 ? apart > 1e-2 : wide > 1e-3;
+	check(t->nrows > 3 && worst < 1e-9 && off_family && distinct && miss < 1e-3 * psize && dT < 1e-3 && ended,
 	      "mu = %g, lambda = %g, NNM%d: the %zu orbits of family %d (from %s) of the branch at bif point %zu "
 	      "(type %g, period %g T) return to their start after their period within %.1e relative by "
-	      "long-double RK4 (1e-9 asked), and half a period on are at least %.2g from their start (not the "
-	      "family repeated); %s %.2g (past the first 3 rows); the parabola through the first three starts passes %.1e from the "
+	      "long-double RK4 (1e-9 asked), and %s %.2g (not the family repeated); %s %.2g (past the first 3 rows); the parabola through the first three starts passes %.1e from the "
 	      "point's (1e-3 of its size %.2f asked), at period %.1e from m T relative; it ends so: %.60s",
 	      mu, la, mode, t->nrows, family, origin ? "phi = psi = 0" : "rest", point + 1,
-	      dps_table_get(b, point, DPS_BIF_TYPE), dps_table_get(b, point, DPS_BIF_Q), worst, apart,
+	      dps_table_get(b, point, DPS_BIF_TYPE), dps_table_get(b, point, DPS_BIF_Q), worst,
+	      q > 1 ? "half a period on are at least (1e-2 asked)"
+	            : "pass phi = psi = 0 no nearer, over the start's largest |y|, than (1e-3 asked)",
+	      q > 1 ? apart : wide,
 	      origin ? "least speed over the orbit over the start's largest |y| (over 1e-3 asked: never at rest)"
 	             : family == 1 ? "least speed over the orbit over the start's (under 1e-6 asked: at rest)"
 	                           : "last period apart from family 1's, relative (1e-2 asked)",
@@ -450,14 +464,15 @@ static double check_branch(double mu, double la, int mode, const dps_table *b, s
 	 * measured at 1:5) and the parabola to d = 0 farther off (1.7 % at
 	 * 1:4, 3.5 % at 1:5) */
 	const double other_max = origin ? 2e-2 : 1e-2, at0_max = origin ? 0.05 : 0.01;
-	check(off0 < 1e-20 && wrong_k == 0 && other < other_max && fabs(at0) < at0_max * aa[0] && aa[0] > 0.1 * dd[0],
-	      "mu = %g, lambda = %g, NNM%d, family %d of the branch at %d:%d: the family's orbit over %d T has "
-	      "%.1e of its power off the multiples of %d (1e-20 asked); on all %zu rows the largest harmonic off "
-	      "them is k = %d (%zu rows differ), in the class +-%d mod %d; near the point the other "
-	      "classes hold %.1e of its power (%g asked); its amplitude %.4f, %.4f, %.4f at d = %.4f, %.4f, "
-	      "%.4f along the branch, the parabola through them %.1e at d = 0 (%g %% of the first asked)",
-	      mu, la, mode, family, p, q, q, off0, q, t->nrows, kdom, wrong_k, p, q, other, other_max, aa[0], aa[1],
-	      aa[2], dd[0], dd[1], dd[2], at0, 100 * at0_max);
+	if (q > 1)
+		check(off0 < 1e-20 && wrong_k == 0 && other < other_max && fabs(at0) < at0_max * aa[0] && aa[0] > 0.1 * dd[0],
+		      "mu = %g, lambda = %g, NNM%d, family %d of the branch at %d:%d: the family's orbit over %d T has "
+		      "%.1e of its power off the multiples of %d (1e-20 asked); on all %zu rows the largest harmonic off "
+		      "them is k = %d (%zu rows differ), in the class +-%d mod %d; near the point the other "
+		      "classes hold %.1e of its power (%g asked); its amplitude %.4f, %.4f, %.4f at d = %.4f, %.4f, "
+		      "%.4f along the branch, the parabola through them %.1e at d = 0 (%g %% of the first asked)",
+		      mu, la, mode, family, p, q, q, off0, q, t->nrows, kdom, wrong_k, p, q, other, other_max, aa[0], aa[1],
+		      aa[2], dd[0], dd[1], dd[2], at0, 100 * at0_max);
 	dps_table_free(t);
 	return Tend;
 }
@@ -527,6 +542,16 @@ int main(void)
 		check_branch(1, 1, 1, b, 0, 2, "back at the family it splits off", T1);
 	} else
 		check(0, "mu = 1, lambda = 1, NNM1: dps_bif failed");
+	dps_table_free(b);
+	/* the pitchfork (+1, type 2) of NNM1 of mu = 0.3, lambda = 1: brake
+	 * orbits of period T without S, back at the family's mirror image */
+	const dps_rods pf = {0.3, 1};
+	b = NULL;
+	if (dps_bif(&pf, &o1, &tol, NULL, &b) == DPS_OK && b->nrows >= 1
+	    && dps_table_get(b, 0, DPS_BIF_TYPE) == DPS_BIF_PITCHFORK)
+		check_branch(0.3, 1, 1, b, 0, 1, "back at the family it splits off", NAN);
+	else
+		check(0, "mu = 0.3, lambda = 1, NNM1: dps_bif failed or its first point is not of type 2");
 	dps_table_free(b);
 	return check_done();
 }
