@@ -214,13 +214,6 @@ dps_status dps_atlas(const dps_atlas_cell *cells, size_t n, const dps_atlas_opts
 	const dps_rows_job job = {.n = n, .ncols = DPS_ATLAS_NCOLS, .names = dps_atlas_columns,
 	                          .item = atlas_cell, .done = o->row_done ? atlas_done : NULL,
 	                          .done_ud = &told};
-	dps_table *t;
 	size_t fail;
-	dps_status st = dps_parallel_rows(&job, &j, ctl, &t, NULL, &fail);
-	if (st != DPS_OK && st != DPS_EINTERRUPTED) {
-		dps_table_free(t);
-		return st;
-	}
-	*out = t;
-	return st;
+	return dps_parallel_rows(&job, &j, ctl, out, NULL, &fail);
 }

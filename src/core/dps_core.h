@@ -159,10 +159,11 @@ typedef struct dps_control {
 	 * called from the calling thread only. */
 	int integrator;
 	int threads;
-	/* Set by the caller, NULL for none: an analysis that streams (so far
-	 * dps_simulate) hands its rows to row_sink as computed instead of
-	 * keeping them (table.h's sink, with row_sink_ud), and the table it
-	 * returns has the columns, streamed rows and no data. */
+	/* Set by the caller, NULL for none: an analysis that streams
+	 * (dps_simulate, dps_poincare_seeded) hands its rows to row_sink as
+	 * computed instead of keeping them (table.h's sink, with row_sink_ud),
+	 * and the table it returns has the columns, streamed rows and no
+	 * data. */
 	int (*row_sink)(void *ud, const dps_table *t, const double *row);
 	void *row_sink_ud;
 } dps_control;
@@ -212,7 +213,9 @@ double dps_tau_max(const dps_rods *r);
  * *f = *tau = NAN (status DPS_OK) when no crossing happens before dps_tau_max. */
 dps_status dps_fscan_point(const dps_rods *r, double A1, double A2, const dps_tol *tol,
                            dps_control *ctl, double *f, double *tau);
-/* Columns A2 f tau, one row per A2 (n >= 1). */
+/* Columns A2 f tau, one row per A2 (n >= 1); on DPS_EINTERRUPTED or
+ * DPS_EINTEGRATOR *out holds the rows of the A2 before the one that
+ * failed. */
 dps_status dps_fscan(const dps_rods *r, double A1, const double *A2, size_t n,
                      const dps_tol *tol, dps_control *ctl, dps_table **out);
 
@@ -259,7 +262,11 @@ dps_status dps_nnm_to(const dps_rods *r, int mode, const double *A1, size_t n, d
  * keeps them, and ctl->note says so, as it says which orbits wind past
  * DPS_ANGLE_MAX.  DPS_EINTEGRATOR also keeps the points found;
  * DPS_EINTERRUPTED keeps the orbits finished before the one it stopped
- * (that one's points dropped), and ctl->note says how many. */
+ * (that one's points dropped), and ctl->note says how many.  With
+ * ctl->row_sink the points are streamed (up to DPS_TABLE_MAX_STREAMED of
+ * them), none kept: each orbit's, whole, once it and every orbit before
+ * it are done, so in the table's order, and those of a failing orbit
+ * never; the sink's refusal stops the run with DPS_EINTERRUPTED. */
 dps_status dps_poincare(const dps_rods *r, double E, const double *psi0, size_t n,
                         size_t crossings, int wrap, const dps_tol *tol, dps_control *ctl,
                         dps_table **out);

@@ -94,13 +94,6 @@ dps_status dps_fscan(const dps_rods *r, double A1, const double *A2, size_t n,
 	const dps_rows_job job = {.n = n, .ncols = 3, .names = fscan_cols,
 	                          .worker_new = dps_integ_worker_new,
 	                          .worker_free = dps_integ_worker_free, .item = fscan_point};
-	dps_table *t;
 	size_t fail;
-	dps_status st = dps_parallel_rows(&job, &j, ctl, &t, NULL, &fail);
-	if (st != DPS_OK) {
-		dps_table_free(t);
-		return st;
-	}
-	*out = t;
-	return DPS_OK;
+	return dps_parallel_rows(&job, &j, ctl, out, NULL, &fail);
 }

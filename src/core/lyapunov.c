@@ -105,15 +105,8 @@ dps_status dps_lyapunov(const dps_rods *r, const double *E, size_t nE, const dou
 	                          .worker_new = dps_integ_worker_new,
 	                          .worker_free = dps_integ_worker_free, .item = lyap_cell};
 	/* on interruption, the cells before the first one stopped */
-	dps_table *t;
 	size_t fail;
-	dps_status st = dps_parallel_rows(&job, &j, ctl, &t, NULL, &fail);
-	if (st != DPS_OK && st != DPS_EINTERRUPTED) {
-		dps_table_free(t);
-		return st;
-	}
-	*out = t;
-	return st;
+	return dps_parallel_rows(&job, &j, ctl, out, NULL, &fail);
 }
 
 dps_status dps_lyapunov_orbit(const dps_rods *r, const double y0[4], double tend, const dps_tol *tol,

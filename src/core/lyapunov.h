@@ -13,7 +13,9 @@
  * E psi0 phi0 lambda_max dE; phi0 = lambda_max = nan where no phi0 exists.
  * The cells are spread over ctl->threads threads, each computed alone
  * (CVODE, as the variational system is integrated with all its states in
- * the step control), so the table does not depend on their number. */
+ * the step control), so the table does not depend on their number.  On
+ * DPS_EINTERRUPTED or DPS_EINTEGRATOR *out holds the rows of the cells
+ * before the one that failed. */
 #define DPS_LYAP_RENORM 1.0
 dps_status dps_lyapunov(const dps_rods *r, const double *E, size_t nE, const double *psi0,
                         size_t npsi, double tend, const dps_tol *tol, dps_control *ctl,

@@ -1,10 +1,13 @@
 /* parallel.c: the parallel map (parallel.h) over pthreads, and over the
  * processes of an MPI run (parallel_mpi.h) when there are several.  The
  * queue is a counter under a mutex, so items are taken in order and the
- * first failure stops the handing out with every earlier item done.  Each
- * worker appends its items' rows to a table of its own, and the rows that
- * other ranks send to one more; per item the gathering needs the table,
- * the block's first row and its length. */
+ * first failure stops the handing out with every earlier item done.  A
+ * worker's item appends its rows to the worker's table; once done, the
+ * rows leave in item order (release): the item that is next to leave
+ * leaves from that table at once, one done before its turn has its rows
+ * moved (not copied) into a block of its own until then, as the rows
+ * other ranks send are.  Leaving is the job's release hook, or the table
+ * the map returns: each row is held once, in a block or in that table. */
 #include <math.h>
 #include <pthread.h>
 #include <stdint.h>
@@ -30,31 +33,40 @@ int dps_threads_of(const dps_control *ctl)
 	return n < 1 ? 1 : n > DPS_THREADS_MAX ? DPS_THREADS_MAX : (int)n;
 }
 
+/* What became of an item. */
+enum { ITEM_RUNNING, ITEM_OK, ITEM_FAILED };
+
+/* take's answer when the window is full: ask again once an item left */
+#define TAKE_LATER SIZE_MAX
+
 typedef struct {
 	pthread_mutex_t mu;
+	pthread_cond_t moved;   /* an item left, or the job stopped: take may hand out more */
 	const dps_rows_job *job;
 	const void *ud;
 	dps_control *ctl;
 	size_t next, done;
+	size_t window;          /* items handed out at most past the first not yet left */
+	size_t left;            /* items 0 .. left - 1 have left */
+	int leaving;            /* a thread is releasing them (one at a time, in order) */
 	size_t fail;            /* the smallest failing item so far, n when none */
 	dps_status fail_st;
 	dps_control fail_ctl;   /* its control: t_reached and note */
 	int stop;               /* an item failed: hand out no more */
 	size_t partial;         /* the steps told by the items running now (job->steps > 0) */
 	size_t reported;        /* the last count given to ctl->progress */
-	unsigned char *src;     /* per item: the worker that ran it (nthreads: another rank) ... */
-	size_t *first;          /* ... the first row of its block in that worker's table ... */
-	uint32_t *count;        /* ... and the rows in it */
+	unsigned char *state;   /* per item: ITEM_* ... */
+	double **block;         /* ... its rows, done and waiting for its turn (NULL: none, or in its worker's table) */
+	uint32_t *count;        /* ... and how many */
 	double *info;           /* per item: ninfo numbers */
-	int nthreads;
-	dps_table *remote;      /* the rows other ranks sent, in the order they came */
+	dps_table *out;         /* without job->release: the rows that left, in item order */
 	long remote_evals;      /* the RHS evaluations other ranks spent */
 } queue;
 
 typedef struct {
 	queue *q;
 	int w;
-	dps_table *rows;        /* the rows of this worker's items, in the order run */
+	dps_table *rows;        /* the rows of this worker's running item */
 	void *state;
 	int have_state;
 	dps_control acc;        /* what the worker's state spent, freed into it */
@@ -98,14 +110,11 @@ static void item_progress(void *ud, size_t done, size_t total)
 	report(q, wk, all);
 }
 
-/* Item i on worker wk; its status. */
+/* Item i on worker wk, its rows in wk->rows (empty on entry); its status. */
 static dps_status run_item(worker *wk, size_t i, dps_control *wctl)
 {
 	const dps_rows_job *job = wk->q->job;
 	double *info = wk->q->info ? wk->q->info + i * job->ninfo : NULL;
-	wk->q->src[i] = (unsigned char)wk->w;
-	wk->q->first[i] = wk->rows->nrows;
-	wk->q->count[i] = 0;
 	for (size_t k = 0; info && k < job->ninfo; k++)
 		info[k] = NAN;
 	if (!wk->have_state) {
@@ -117,43 +126,129 @@ static dps_status run_item(worker *wk, size_t i, dps_control *wctl)
 	in_item = 1;
 	dps_status st = job->item(wk->q->ud, wk->state, i, wk->rows, info, wctl);
 	in_item = 0;
-	wk->q->count[i] = (uint32_t)(wk->rows->nrows - wk->q->first[i]);
 	return st;
 }
 
-/* Item i done with status st (its control wctl): counted, told to the
- * done hook, a failure recorded.  Under q->mu.  Its status after the
- * hook. */
-/* Item i's rows in t, whose block starts at row first; NULL for a table
- * of no rows yet (its data NULL: an offset from it, even of 0, is not C). */
-static const double *item_rows(const dps_table *t, size_t first, size_t ncols)
+/* Item i failed with st (its control wctl): no more handed out, the first
+ * failure recorded.  Under q->mu. */
+static void fail_item(queue *q, size_t i, dps_status st, const dps_control *wctl)
 {
-	return t->data ? t->data + first * ncols : NULL;
+	q->stop = 1;
+	if (i < q->fail) {
+		q->fail = i;
+		q->fail_st = st;
+		q->fail_ctl = *wctl;
+	}
+	pthread_cond_broadcast(&q->moved);
 }
 
-static dps_status finish(queue *q, size_t i, dps_status st, const dps_control *wctl, const double *rows)
+/* Item i done with status st (its control wctl) and nrows rows: counted,
+ * told to the done hook, a failure recorded.  Under q->mu.  Its status
+ * after the hook. */
+static dps_status finish(queue *q, size_t i, dps_status st, const dps_control *wctl, const double *rows,
+                         size_t nrows)
 {
 	q->done++;
-	if (st == DPS_OK && q->job->done && q->job->done(q->job->done_ud, i, rows, q->count[i]))
+	q->count[i] = (uint32_t)nrows;
+	if (st == DPS_OK && q->job->done && q->job->done(q->job->done_ud, i, rows, nrows))
 		st = DPS_EINTERRUPTED;
-	if (st != DPS_OK) {
-		q->stop = 1;
-		if (i < q->fail) {
-			q->fail = i;
-			q->fail_st = st;
-			q->fail_ctl = *wctl;
-		}
-	}
+	if (st != DPS_OK)
+		fail_item(q, i, st, wctl);
+	q->state[i] = st == DPS_OK ? ITEM_OK : ITEM_FAILED;
 	return st;
 }
 
-/* The next item to hand out, n when no more. */
-static size_t take(queue *q)
+/* The rows of t moved into a block of their own (t left empty, without
+ * storage), trimmed to their size; NULL for none. */
+static double *detach(dps_table *t)
 {
-	pthread_mutex_lock(&q->mu);
-	size_t i = q->stop ? q->job->n : q->next++;
-	pthread_mutex_unlock(&q->mu);
-	return i;
+	double *d = t->data;
+	const size_t cells = t->nrows * t->ncols;
+	t->data = NULL;
+	t->nrows = t->cap = 0;
+	if (!d || cells == 0) {
+		free(d);
+		return NULL;
+	}
+	double *fit = realloc(d, cells * sizeof *d);
+	return fit ? fit : d;
+}
+
+/* Item i's rows, in from, leave: to the release hook, or appended to
+ * q->out (taking from's storage when q->out has none yet, so that the
+ * rows are not copied, else freeing it); from is left empty.  Outside q->mu, one call at
+ * a time.  0, or the status that fails item i. */
+static dps_status leave(queue *q, size_t i, dps_table *from)
+{
+	const dps_rows_job *job = q->job;
+	dps_status st = DPS_OK;
+	if (job->release) {
+		if (job->release(job->release_ud, i, from->data, from->nrows))
+			st = DPS_EINTERRUPTED;
+	} else if (q->out->nrows == 0) {
+		double *d = q->out->data;
+		const size_t cap = q->out->cap;
+		q->out->data = from->data;
+		q->out->cap = from->cap;
+		q->out->nrows = from->nrows;
+		from->data = d;
+		from->cap = cap;
+	} else {
+		for (size_t r = 0; r < from->nrows && st == DPS_OK; r++)
+			if (dps_table_add_row(q->out, from->data + r * job->ncols) != 0)
+				st = DPS_ENOMEM;
+		/* copied: the worker's room for them goes too, or a long item's
+		 * would stay beside its copy */
+		free(from->data);
+		from->data = NULL;
+		from->cap = 0;
+	}
+	from->nrows = 0;
+	return st;
+}
+
+/* Every item whose turn it is and that is done leaves, in item order, by
+ * the one thread that finds none leaving (the others go back to work):
+ * the item own_i of worker own (NULL: none) from its table, the others
+ * from their blocks.  Only the items before the first failure leave.
+ * Under q->mu, which it lets go while the rows leave. */
+static void release(queue *q, worker *own, size_t own_i)
+{
+	if (q->leaving)
+		return;
+	q->leaving = 1;
+	while (q->left < q->fail && q->state[q->left] == ITEM_OK) {
+		const size_t i = q->left;
+		dps_table view = {.ncols = q->job->ncols, .nrows = q->count[i], .cap = q->count[i], .data = q->block[i]};
+		dps_table *from = own && i == own_i ? own->rows : &view;
+		q->block[i] = NULL;
+		pthread_mutex_unlock(&q->mu);
+		const dps_status st = leave(q, i, from);
+		free(view.data);
+		pthread_mutex_lock(&q->mu);
+		q->left++;
+		if (st != DPS_OK) {
+			fail_item(q, i, st, &(dps_control){0});
+			break;
+		}
+		pthread_cond_broadcast(&q->moved);
+	}
+	q->leaving = 0;
+}
+
+/* The next item to hand out, n when no more, TAKE_LATER (when not wait)
+ * while the window is full.  Under q->mu. */
+static size_t take_locked(queue *q, int wait)
+{
+	for (;;) {
+		if (q->stop || q->next >= q->job->n)
+			return q->job->n;
+		if (q->next - q->left < q->window)
+			return q->next++;
+		if (!wait)
+			return TAKE_LATER;
+		pthread_cond_wait(&q->moved, &q->mu);
+	}
 }
 
 static void *queue_work(void *arg)
@@ -162,7 +257,9 @@ static void *queue_work(void *arg)
 	queue *q = wk->q;
 	const size_t n = q->job->n;
 	for (;;) {
-		size_t i = take(q);
+		pthread_mutex_lock(&q->mu);
+		size_t i = take_locked(q, 1);
+		pthread_mutex_unlock(&q->mu);
 		if (i >= n)
 			break;
 		dps_control wctl = {.interrupt = q->ctl ? q->ctl->interrupt : NULL,
@@ -176,7 +273,14 @@ static void *queue_work(void *arg)
 		pthread_mutex_lock(&q->mu);
 		q->partial -= wk->partial;
 		wk->partial = 0;
-		st = finish(q, i, st, &wctl, item_rows(wk->rows, q->first[i], q->job->ncols));
+		st = finish(q, i, st, &wctl, wk->rows->data, wk->rows->nrows);
+		/* its turn and no one releasing: it leaves from here, else it waits in a block */
+		if (st == DPS_OK && i == q->left && !q->leaving)
+			release(q, wk, i);
+		else {
+			q->block[i] = detach(wk->rows);
+			release(q, NULL, 0);
+		}
 		size_t done = steps_done(q);
 		pthread_mutex_unlock(&q->mu);
 		if (st == DPS_OK)
@@ -187,50 +291,39 @@ static void *queue_work(void *arg)
 	return NULL;
 }
 
-/* The blocks of items 0 .. items - 1 in item order, each from where its
- * worker, or the rank that sent it, left it. */
-static dps_table *gather(const queue *q, const worker *wk, size_t items)
-{
-	const dps_rows_job *job = q->job;
-	dps_table *t = dps_table_new(job->ncols, job->names);
-	for (size_t i = 0; t && i < items; i++) {
-		const dps_table *from = q->src[i] == q->nthreads ? q->remote : wk[q->src[i]].rows;
-		for (uint32_t r = 0; r < q->count[i]; r++)
-			if (dps_table_add_row(t, from->data + (q->first[i] + r) * job->ncols) != 0) {
-				dps_table_free(t);
-				return NULL;
-			}
-	}
-	return t;
-}
-
 #ifdef DPS_MPI
-/* parallel_mpi.h's give: item i from another rank, its block appended to
- * q->remote. */
+/* parallel_mpi.h's give: item i from another rank, its rows copied into
+ * its block. */
 static void remote_give(void *ud, size_t i, dps_status st, const dps_control *wctl, const double *rows,
                         size_t nrows, const double *info)
 {
 	queue *q = ud;
 	const dps_rows_job *job = q->job;
-	pthread_mutex_lock(&q->mu);
-	q->src[i] = (unsigned char)q->nthreads;
-	q->first[i] = q->remote->nrows;
-	for (size_t r = 0; r < nrows; r++)
-		if (dps_table_add_row(q->remote, rows + r * job->ncols) != 0) {
+	double *b = NULL;
+	if (nrows) {
+		b = malloc(nrows * job->ncols * sizeof *b);
+		if (b)
+			memcpy(b, rows, nrows * job->ncols * sizeof *b);
+		else
 			st = DPS_ENOMEM;
-			break;
-		}
-	q->count[i] = (uint32_t)(q->remote->nrows - q->first[i]);
+	}
+	pthread_mutex_lock(&q->mu);
 	for (size_t k = 0; q->info && k < job->ninfo; k++)
 		q->info[i * job->ninfo + k] = info ? info[k] : NAN;
 	q->remote_evals += wctl->rhs_evals;
-	finish(q, i, st, wctl, item_rows(q->remote, q->first[i], job->ncols));
+	q->block[i] = b;
+	finish(q, i, st, wctl, b, b ? nrows : 0);
+	release(q, NULL, 0);
 	pthread_mutex_unlock(&q->mu);
 }
 
 static size_t remote_take(void *ud)
 {
-	return take(ud);
+	queue *q = ud;
+	pthread_mutex_lock(&q->mu);
+	size_t i = take_locked(q, 0);
+	pthread_mutex_unlock(&q->mu);
+	return i == TAKE_LATER ? DPS_PROCS_LATER : i;
 }
 
 static void *serve(void *srv)
@@ -270,6 +363,13 @@ static dps_status other_rank(const dps_rows_job *job, const void *ud, dps_contro
 }
 #endif
 
+/* Whether the table of a map that ended with st is kept: the rows before
+ * a failure that is not the map's own are worth having. */
+static int keeps_rows(dps_status st)
+{
+	return st == DPS_OK || st == DPS_EINTERRUPTED || st == DPS_EINTEGRATOR;
+}
+
 dps_status dps_parallel_rows(const dps_rows_job *job, const void *ud, dps_control *ctl,
                              dps_table **out, double **info, size_t *first_fail)
 {
@@ -285,23 +385,27 @@ dps_status dps_parallel_rows(const dps_rows_job *job, const void *ud, dps_contro
 		return other_rank(job, ud, ctl, out, info, first_fail);
 #endif
 	queue q = {.job = job, .ud = ud, .ctl = ctl, .fail = n, .fail_st = DPS_OK};
-	q.src = malloc(n ? n : 1);
-	q.first = malloc((n ? n : 1) * sizeof *q.first);
+	q.state = calloc(n ? n : 1, 1);
+	q.block = calloc(n ? n : 1, sizeof *q.block);
 	q.count = malloc((n ? n : 1) * sizeof *q.count);
 	q.info = job->ninfo ? malloc((n ? n : 1) * job->ninfo * sizeof *q.info) : NULL;
-	q.remote = procs ? dps_table_new(job->ncols, job->names) : NULL;
+	q.out = dps_table_new(job->ncols, job->names);
 	int threads = procs ? 1 : dps_threads_of(ctl);
 	if ((size_t)threads > n)
 		threads = n ? (int)n : 1;
-	q.nthreads = threads;
+	const size_t workers = procs ? (size_t)dps_procs_size() : (size_t)threads;
+	/* rows that leave as they come are held for at most window items;
+	 * gathered, every row is held until the end anyway */
+	q.window = job->release ? DPS_PARALLEL_WINDOW * workers : n;
 	worker wk[DPS_THREADS_MAX];
-	int ok = q.src && q.first && q.count && (!job->ninfo || q.info) && (!procs || q.remote);
+	int ok = q.state && q.block && q.count && (!job->ninfo || q.info) && q.out;
 	for (int w = 0; w < threads; w++) {
 		wk[w] = (worker){.q = &q, .w = w, .rows = dps_table_new(job->ncols, job->names)};
 		ok = ok && wk[w].rows;
 	}
 	dps_status st = DPS_ENOMEM;
 	pthread_mutex_init(&q.mu, NULL);
+	pthread_cond_init(&q.moved, NULL);
 	q.stop = !ok;   /* the other ranks are told there is nothing */
 #ifdef DPS_MPI
 	dps_procs_server srv = {.job = job, .q = &q, .take = remote_take, .give = remote_give};
@@ -343,15 +447,26 @@ dps_status dps_parallel_rows(const dps_rows_job *job, const void *ud, dps_contro
 		if (ctl && ctl->progress && q.fail == n && n > 0 && q.reported != total)
 			ctl->progress(ctl->ud, total, total);
 		*first_fail = q.fail;
-		*out = gather(&q, wk, q.fail < n ? q.fail + 1 : n);
-		if (!*out)
-			st = DPS_ENOMEM;
+		/* gathered: the failing item's rows after those that left before it */
+		if (!job->release && q.fail < n && q.left == q.fail && q.state[q.fail] == ITEM_FAILED) {
+			dps_table view = {.ncols = job->ncols, .nrows = q.count[q.fail], .cap = q.count[q.fail],
+			                  .data = q.block[q.fail]};
+			q.block[q.fail] = NULL;
+			if (leave(&q, q.fail, &view) != DPS_OK)
+				st = DPS_ENOMEM;
+			free(view.data);
+		}
+		if (keeps_rows(st)) {
+			*out = q.out;
+			q.out = NULL;
+		}
 	}
 #ifdef DPS_MPI
 	else if (served) {
 		pthread_join(server, NULL);
 	}
 #endif
+	pthread_cond_destroy(&q.moved);
 	pthread_mutex_destroy(&q.mu);
 #ifdef DPS_MPI
 	if (procs) {
@@ -368,9 +483,11 @@ dps_status dps_parallel_rows(const dps_rows_job *job, const void *ud, dps_contro
 	}
 	for (int w = 0; w < threads; w++)
 		dps_table_free(wk[w].rows);
-	dps_table_free(q.remote);
-	free(q.src);
-	free(q.first);
+	for (size_t i = 0; q.block && i < n; i++)
+		free(q.block[i]);
+	dps_table_free(q.out);
+	free(q.state);
+	free(q.block);
 	free(q.count);
 	free(q.info);
 	return st;

@@ -52,20 +52,43 @@ typedef struct {
 	 * DPS_EINTERRUPTED. */
 	int (*done)(void *done_ud, size_t i, const double *rows, size_t nrows);
 	void *done_ud;
+	/* May be NULL: the rows leave as they come instead of being gathered
+	 * (a table streamed to its reader).  Told of each item done without
+	 * failure once every item before it has been told, so in item order,
+	 * one call at a time (from any thread; in a backend of processes, on
+	 * the process that gathers), with its rows as done has them; the map
+	 * then drops them, and *out holds none.  Nonzero stops the job as if
+	 * item i had failed with DPS_EINTERRUPTED.  The rows of items done
+	 * before their turn wait, and are bounded so: item k is handed out
+	 * only when every item before k - DPS_PARALLEL_WINDOW x workers has
+	 * been released (workers: the threads, or the processes). */
+	int (*release)(void *release_ud, size_t i, const double *rows, size_t nrows);
+	void *release_ud;
 } dps_rows_job;
+
+/* The items handed out per worker past the first one not yet released
+ * (dps_rows_job.release): enough that a slow item does not idle the
+ * workers at once (orbits differ in cost), few enough that the rows
+ * waiting are a few items' (4 x 2 threads x a 1000-crossing orbit of
+ * 64 KB: 512 KB). */
+#define DPS_PARALLEL_WINDOW 4
 
 /* Run the job's items on the threads ctl asks for (dps_threads_of), handed
  * out in increasing order, the calling thread one of the workers; in a
  * run of several processes (procs.h), every rank calling it with the same
  * job, on the ranks instead, one thread each (parallel_mpi.h), and every
- * rank returns rank 0's result (the done hook and progress on rank 0
- * alone); inside an item, on this process's threads alone.  After
+ * rank returns rank 0's result (the done and release hooks and progress
+ * on rank 0 alone); inside an item, on this process's threads alone.  After
  * an item fails no further items are handed out, so every item before the
- * first failing one is done.  *out (NULL on DPS_ENOMEM) receives the row
- * blocks of the items up to and including the first failing one (all n
- * when none fails), in item order, and *info (when ninfo > 0; NULL on
- * DPS_ENOMEM) their numbers, ninfo per item, as many items.  *first_fail
- * is the first failing item (n when none).  Returns that item's status,
+ * first failing one is done.  *out receives the row blocks of the items
+ * up to and including the first failing one (all n when none fails), in
+ * item order (with release set, none: they left), each item's rows
+ * dropped by the map as they join *out (the first item's moved there, not
+ * copied), so that the map holds one copy of the table and the rows of
+ * the items running; and *info (when ninfo > 0) their numbers, ninfo per
+ * item, as many items; both only on DPS_OK, DPS_EINTERRUPTED and
+ * DPS_EINTEGRATOR (whose rows before the failure are worth keeping), else
+ * NULL.  *first_fail is the first failing item (n when none).  Returns that item's status,
  * its t_reached and note in ctl (DPS_OK when none fails); adds every
  * worker's RHS evaluations to ctl->rhs_evals; calls ctl->progress from the
  * calling thread only, with the steps done of n x steps (items done of n

@@ -2,7 +2,8 @@
  * (parallel_mpi.h).  The protocol, on a communicator of its own: a rank
  * > 0 sends a request (tag ASK: a header, with the result of its last
  * item when it has one, then that item's info numbers, rows and note),
- * rank 0 answers with the next item (tag ITEM: its index, n for none),
+ * rank 0 answers with the next item (tag ITEM: its index, n for none;
+ * while the window of rows waiting to leave is full, later, parallel.h),
  * and a rank told n frees its state and says goodbye (tag BYE, with what
  * the state spent).  A rank takes items in increasing order, as the
  * threads do, and rank 0 records each block where it came from, so the
@@ -40,6 +41,9 @@
 #define WAIT_MAX_NS 100000L
 
 enum { TAG_ASK = 1, TAG_ITEM, TAG_BYE };
+
+/* A rank's request that waits for the window (handed, in dps_procs_serve) */
+#define WAITING UINT64_MAX
 
 static MPI_Comm comm = MPI_COMM_NULL;
 static int rank, size = 1;
@@ -252,10 +256,23 @@ void dps_procs_serve(dps_procs_server *s)
 	size_t cap = 0;
 	waiter w;
 	wait_begin(&w);
-	/* per rank the item it was handed last; without room for that, rank 0
-	 * hands out nothing and computes every item itself */
+	/* per rank the item it was handed last, or WAITING for one; without
+	 * room for that, rank 0 hands out nothing and computes every item
+	 * itself */
 	uint64_t *handed = malloc((size_t)size * sizeof *handed);
+	for (int k = 0; handed && k < size; k++)
+		handed[k] = job->n;
 	for (int left = size - 1; left > 0;) {
+		/* the ranks waiting for the window first, in rank order */
+		for (int k = 1; handed && k < size; k++)
+			if (handed[k] == WAITING) {
+				const size_t next = s->take(s->q);
+				if (next == DPS_PROCS_LATER)
+					break;
+				const uint64_t item = next;
+				handed[k] = item;
+				check(MPI_Send(&item, 1, MPI_UINT64_T, k, TAG_ITEM, comm));
+			}
 		int flag = 0, bytes = 0;
 		MPI_Status ms;
 		check(MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, comm, &flag, &ms));
@@ -298,10 +315,13 @@ void dps_procs_serve(dps_procs_server *s)
 				       h.nnote < sizeof wctl.note ? h.nnote : sizeof wctl.note - 1);
 			s->give(s->q, (size_t)h.item, (dps_status)h.st, &wctl, rows, whole ? (size_t)h.nrows : 0, info);
 		}
-		const uint64_t next = handed ? s->take(s->q) : job->n;
+		const size_t next = handed ? s->take(s->q) : job->n;
 		if (handed)
-			handed[ms.MPI_SOURCE] = next;
-		check(MPI_Send(&next, 1, MPI_UINT64_T, ms.MPI_SOURCE, TAG_ITEM, comm));
+			handed[ms.MPI_SOURCE] = next == DPS_PROCS_LATER ? WAITING : next;
+		if (next != DPS_PROCS_LATER) {
+			const uint64_t item = next;
+			check(MPI_Send(&item, 1, MPI_UINT64_T, ms.MPI_SOURCE, TAG_ITEM, comm));
+		}
 	}
 	free(handed);
 	free(buf);

@@ -7,13 +7,17 @@
 #ifndef DPS_PARALLEL_MPI_H
 #define DPS_PARALLEL_MPI_H
 
+#include <stdint.h>
+
 #include "core/parallel.h"
 
 /* Rank 0's side of one map: what it hands out and takes back. */
 typedef struct {
 	const dps_rows_job *job;
 	void *q;
-	/* the next item to hand out, job->n when no more (a failure stops it) */
+	/* the next item to hand out, job->n when no more (a failure stops it),
+	 * DPS_PROCS_LATER when none may be yet (the window of rows that wait
+	 * to leave is full: parallel.h's release) */
 	size_t (*take)(void *q);
 	/* item i done on another rank: its status, its control (t_reached,
 	 * note, rhs_evals), its rows and its job->ninfo numbers */
@@ -21,9 +25,11 @@ typedef struct {
 	             const double *info);
 	long evals;   /* out: what the other ranks' worker states spent */
 } dps_procs_server;
+#define DPS_PROCS_LATER SIZE_MAX
 
 /* On rank 0, in a thread of its own: serves the other ranks until each
- * has been told there is no more and said goodbye.  The only MPI calls of
+ * has been told there is no more and said goodbye; a rank told LATER has
+ * its request answered when take hands out again.  The only MPI calls of
  * the process while it runs. */
 void dps_procs_serve(dps_procs_server *s);
 

@@ -122,6 +122,18 @@ static dps_status poincare_orbit(const void *ud, void *state, size_t i, dps_tabl
 	return st;
 }
 
+/* parallel.h's release, streaming: orbit i's points, whole and in orbit
+ * order, handed to the caller's sink through the streamed table t. */
+static int poincare_release(void *ud, size_t i, const double *rows, size_t nrows)
+{
+	dps_table *t = ud;
+	(void)i;
+	for (size_t k = 0; k < nrows; k++)
+		if (dps_table_add_row(t, rows + k * POINCARE_NCOLS) != 0)
+			return -1;
+	return 0;
+}
+
 /* Whether y is an equilibrium of Eqs. (6)-(7) to the rounding of its
  * angles: at rest, each angle within 4 ulps of a multiple of pi, where the
  * sines of the forces vanish.  In exact arithmetic nothing moves from
@@ -291,7 +303,9 @@ dps_status dps_poincare_seeded(const dps_rods *r, const dps_seeds *s, dps_sectio
 	if (dps_rods_check(r) != DPS_OK || dps_tol_check(tol) != DPS_OK || dps_section_check(sec) != DPS_OK
 	    || n == 0 || crossings == 0 || (s->kind != DPS_SEED_STATE && !isfinite(s->E)))
 		return DPS_EPARAM;
-	if ((double)n * (double)crossings * POINCARE_NCOLS > (double)DPS_TABLE_MAX_CELLS)
+	const int stream = ctl && ctl->row_sink;
+	if (stream ? (double)n * (double)crossings > DPS_TABLE_MAX_STREAMED
+	           : (double)n * (double)crossings * POINCARE_NCOLS > (double)DPS_TABLE_MAX_CELLS)
 		return DPS_ENOMEM;
 	double *y0 = malloc(n * 4 * sizeof *y0);
 	unsigned char *skip = malloc(n);
@@ -329,15 +343,40 @@ dps_status dps_poincare_seeded(const dps_rods *r, const dps_seeds *s, dps_sectio
 	poincare_job j = {.spec = {.r = r, .tol = tol, .kind = dps_integrator_of(ctl)}, .seeds = s, .sec = sec,
 	                  .y0 = y0, .skip = skip, .crossings = crossings, .wrap = wrap,
 	                  .tmax = walk_tmax(r, crossings)};
+	/* streamed: the points of each orbit leave once it and those before
+	 * it are whole, through sunk, a table of no rows with the sink */
+	dps_table *sunk = stream ? dps_table_new(POINCARE_NCOLS, poincare_cols) : NULL;
+	if (stream && !sunk) {
+		free(y0);
+		free(skip);
+		return DPS_ENOMEM;
+	}
+	if (sunk) {
+		sunk->sink = ctl->row_sink;
+		sunk->sink_ud = ctl->row_sink_ud;
+	}
 	const dps_rows_job job = {.n = n, .ncols = POINCARE_NCOLS, .names = poincare_cols,
 	                          .ninfo = POINCARE_NINFO, .worker_new = dps_integ_worker_new,
 	                          .worker_free = dps_integ_worker_free, .item = poincare_orbit,
-	                          .steps = crossings};
+	                          .steps = crossings, .release = sunk ? poincare_release : NULL,
+	                          .release_ud = sunk};
 	/* the orbits up to the first that failed (its points kept), in order */
 	dps_table *t;
 	double *info;
 	size_t fail;
 	dps_status st = dps_parallel_rows(&job, &j, ctl, &t, &info, &fail);
+	if (sunk && t) {
+		/* the points streamed, counted from the orbits' numbers (which
+		 * every process of a run has, the rows only the one that wrote
+		 * them): those of the orbits before the first that failed */
+		dps_table_free(t);
+		t = sunk;
+		sunk = NULL;
+		t->streamed = 0;
+		for (size_t i = 0; i < fail && i < n; i++)
+			t->streamed += (size_t)info[i * POINCARE_NINFO + POINCARE_INFO_POINTS];
+	}
+	dps_table_free(sunk);
 	if (st == DPS_OK)
 		poincare_note(&j, info, ctl);
 	if (st == DPS_EINTERRUPTED && t && fail < n) {
@@ -352,10 +391,6 @@ dps_status dps_poincare_seeded(const dps_rods *r, const dps_seeds *s, dps_sectio
 	free(info);
 	free(y0);
 	free(skip);
-	if (st != DPS_OK && st != DPS_EINTERRUPTED && st != DPS_EINTEGRATOR) {
-		dps_table_free(t);
-		return st;
-	}
 	*out = t;
 	return st;
 }

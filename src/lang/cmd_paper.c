@@ -145,7 +145,7 @@ static int cmd_simulate(dps_call *c, value *out)
 	dps_table *t = NULL;
 	dps_status st = dps_simulate(&r, y0, tend, dt, (int)project, &tol, &ctl, &t);
 	if (stream)
-		return analysis_finish_streamed(c, st, &ctl, t, out);
+		return analysis_finish_streamed(c, st, &ctl, t, 0, out);
 	return analysis_finish(c, st, &ctl, t, 0, out);
 }
 
@@ -361,30 +361,38 @@ static int cmd_poincare(dps_call *c, value *out)
 	if (poincare_seeds(c, &r, &sec, &s, v))
 		goto done;
 	const size_t n = s.n;
-	if ((double)n * crossings > MAX_ROWS) {
-		call_error(c, PC_CROSSINGS, "%zu orbits x %g crossings is more than the limit %.0f points", n, crossings,
-		           MAX_ROWS);
+	dps_control ctl;
+	analysis_control(c, &ctl);
+	analysis_sink sink;
+	/* streamed points are not kept: their bound is one of time, not memory */
+	const int stream = analysis_stream(c, &ctl, &sink);
+	const double max_rows = stream ? DPS_TABLE_MAX_STREAMED : MAX_ROWS;
+	if ((double)n * crossings > max_rows) {
+		call_error(c, PC_CROSSINGS, "%zu orbits x %g crossings is more than the limit %.0f points%s", n, crossings,
+		           max_rows, stream ? " (streamed)" : "");
 		goto done;
 	}
 	/* about one linear period of mode 1 per crossing */
 	if (analysis_work(c, (double)n * crossings * dps_tau_max(&r) / DPS_TAU_MAX_PERIODS, 8.0 * (double)n * crossings))
 		goto done;
-	dps_control ctl;
-	analysis_control(c, &ctl);
 	dps_table *t = NULL;
 	dps_status st = dps_poincare_seeded(&r, &s, sec, (size_t)crossings, (int)wrap, &tol, &ctl, &t);
-	if (st == DPS_EINTERRUPTED && t && t->nrows > 0) {
+	const size_t points = t ? t->nrows + t->streamed : 0;
+	if (st == DPS_EINTERRUPTED && points > 0 && !(stream && analysis_stream_broken(c))) {
 		/* the whole orbits are worth keeping: p = poincare(...) stopped
-		 * by Ctrl-C still gives p */
-		if (call_warn(c, -1, "interrupted: %s, their %zu points kept", ctl.note, t->nrows)) {
+		 * by Ctrl-C still gives p, and streamed they are written */
+		if (call_warn(c, -1, "interrupted: %s, their %zu points %s", ctl.note, points, stream ? "written" : "kept")) {
 			dps_table_free(t);
 			goto done;
 		}
 		c->partial = 1;
-		rc = analysis_result(c, t, out);
+		rc = stream ? analysis_partial_streamed(c, t) : analysis_result(c, t, out);
 		goto done;
 	}
-	rc = analysis_finish(c, st, &ctl, t, n * (size_t)crossings, out);
+	if (stream)
+		rc = analysis_finish_streamed(c, st, &ctl, t, n * (size_t)crossings, out);
+	else
+		rc = analysis_finish(c, st, &ctl, t, n * (size_t)crossings, out);
 done:
 	for (size_t k = 0; k < 4; k++)
 		free(v[k]);

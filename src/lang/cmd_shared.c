@@ -90,9 +90,8 @@ void analysis_control(dps_call *c, dps_control *ctl)
 
 /* One row of a streamed table, as emit_table would print it in --tsv: a
  * blank line after an earlier table, the header, then each row. */
-static int sink_row(void *ud, const dps_table *t, const double *row)
+static void sink_start(analysis_sink *s, const dps_table *t)
 {
-	analysis_sink *s = ud;
 	FILE *f = s->in->out;
 	if (!s->started) {
 		s->started = 1;
@@ -100,6 +99,13 @@ static int sink_row(void *ud, const dps_table *t, const double *row)
 			fputc('\n', f);
 		table_print_tsv_header(f, t);
 	}
+}
+
+static int sink_row(void *ud, const dps_table *t, const double *row)
+{
+	analysis_sink *s = ud;
+	FILE *f = s->in->out;
+	sink_start(s, t);
 	if (ferror(f))
 		return -1;
 	table_print_tsv_row(f, row, t->ncols, 0);
@@ -117,19 +123,35 @@ int analysis_stream(dps_call *c, dps_control *ctl, analysis_sink *s)
 	return 1;
 }
 
-int analysis_finish_streamed(dps_call *c, dps_status st, const dps_control *ctl, dps_table *t, value *out)
+int analysis_stream_broken(const dps_call *c)
+{
+	return ferror(c->in->out) != 0;
+}
+
+int analysis_finish_streamed(dps_call *c, dps_status st, const dps_control *ctl, dps_table *t, size_t asked,
+                             value *out)
 {
 	/* a refused row is a failed write: the statement's output check
 	 * (eval.c) says so, with the stream's errno */
-	if (t && ferror(c->in->out)) {
+	if (t && analysis_stream_broken(c)) {
 		dps_table_free(t);
 		*out = VNONE;
 		return 0;
 	}
-	if (analysis_finish(c, st, ctl, t, 0, out))
+	if (analysis_finish(c, st, ctl, t, asked, out))
 		return -1;
+	/* a table of no rows is its header, as printed */
+	sink_start(ctl->row_sink_ud, as_table(*out));
 	value_unref(*out);
 	*out = VNONE;
+	c->in->streamed_last = 1;
+	return 0;
+}
+
+int analysis_partial_streamed(dps_call *c, dps_table *t)
+{
+	dps_table_free(t);
+	c->partial = 1;
 	c->in->streamed_last = 1;
 	return 0;
 }

@@ -26,9 +26,17 @@ typedef struct analysis_sink {
 } analysis_sink;
 int analysis_stream(dps_call *c, dps_control *ctl, analysis_sink *s);
 /* The end of a streamed analysis: analysis_finish's warnings and errors
- * alike, the rows being already written; its value is none and the run
- * knows _ was not kept. */
-int analysis_finish_streamed(dps_call *c, dps_status st, const dps_control *ctl, dps_table *t, value *out);
+ * alike (asked as there), the rows being already written (a table of
+ * none: its header); its value is none and the run knows _ was not
+ * kept. */
+int analysis_finish_streamed(dps_call *c, dps_status st, const dps_control *ctl, dps_table *t, size_t asked,
+                             value *out);
+/* Whether a write of the table stream failed (a refused row stops the
+ * analysis as if interrupted: analysis_finish_streamed says why). */
+int analysis_stream_broken(const dps_call *c);
+/* A streamed analysis that kept what it finished before Ctrl-C (call.h's
+ * partial): those rows are written, t is freed, the value is none. */
+int analysis_partial_streamed(dps_call *c, dps_table *t);
 /* A located error for a core status (argument i, or the call when i < 0). */
 int analysis_status_error(dps_call *c, int i, dps_status st, const dps_control *ctl);
 /* Charge the work a command is about to do (see dps_interp.work_limit):

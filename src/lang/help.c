@@ -53,7 +53,8 @@ static const struct {
 	 "load(\"f.tsv\") reads it back, or a CSV file; # lines are comments, ~/ is $HOME.\n"
 	 "digits = 6 prints 6 significant digits.\n"
 	 "With --tsv every printed table goes to stdout as TSV; in a script, a simulate\n"
-	 "statement of its own at top level streams its rows, none kept (not as _ either).\n"},
+	 "or poincare statement of its own at top level streams its rows, none kept (not\n"
+	 "as _ either); poincare writes each orbit once it and those before it are done.\n"},
 	{.name = "limits",
 	 .text = "Each is a located error, checked before the memory is taken:\n"
 	 "  a script or included file: 64 MiB      names: 255 characters\n"

@@ -5,8 +5,8 @@
 # fails the run, limits.sh that memory and work follow what a run does,
 # locale.sh that scripts read alike in every locale, environment.sh that
 # DPS_INTEGRATOR and DPS_THREADS are passed down and bad values said,
-# stream.sh that batch --tsv streams simulate's rows, the same bytes in
-# little memory.
+# stream.sh that batch --tsv streams simulate's and poincare's rows, the
+# same bytes in little memory.
 ERRORS_SH = tests/errors/save-atomic.sh tests/errors/writer.sh tests/errors/output.sh \
 	tests/errors/limits.sh tests/errors/locale.sh tests/errors/environment.sh \
 	tests/errors/stream.sh

@@ -1,13 +1,16 @@
 #!/bin/sh
-# tests/errors/stream.sh: batch --tsv streams the rows of a simulate that
-# is a statement of its own at top level (written as computed, none kept).
-# The reference is the same script with each such statement inside a
-# block (if 1 { ... }), where the table is kept and printed whole: stdout
+# tests/errors/stream.sh: batch --tsv streams the rows of a simulate or a
+# poincare that is a statement of its own at top level (written as
+# computed, a poincare orbit once it and those before it are whole; none
+# kept).  The reference is the same script with each such statement in a
+# block (if 1 { ... }), where the table is kept and printed whole, or the
+# table kept in a variable and printed: stdout
 # must be byte for byte the same, and stderr the same messages (their
 # columns differ by the block's).  Memory: under ulimit -v 30000 KiB, far
 # below the 48 MB a 1000001-row table holds, the streamed run prints all
-# of its rows and the kept one is refused (out of memory).  After a
-# streamed table, _ is an error that says why.
+# of its rows and the kept one is refused (out of memory); so do
+# 450000 points of poincare in 20000 KiB.  After a streamed table, _ is an
+# error that says why.
 set -u
 dps=${DPS:-$(pwd)/src/dps}
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/dps-stream.XXXXXX") || exit 99
@@ -21,7 +24,7 @@ same() {
 	name=$1
 	shift
 	printf '%s\n' "$@" > s.dps
-	sed 's/^\(simulate .*\)$/if 1 { \1 }/' s.dps > k.dps
+	sed 's/^\(simulate .*\|poincare .*\)$/if 1 { \1 }/' s.dps > k.dps
 	"$dps" --plot=none --tsv s.dps > s.out 2> s.err < /dev/null
 	src=$?
 	"$dps" --plot=none --tsv k.dps > k.out 2> k.err < /dev/null
@@ -44,6 +47,21 @@ same "tables, text and a loop between" 'print "start"' \
 	'simulate phi0=0.2 psi0=0.1 tend=3 dt=1 project=0'
 # the rods spin past 1000 rad: a warning after the rows
 same "a warning" 'simulate phi0=1 psi0=1 dphi0=12 dpsi0=-9 tend=200 dt=0.5' 'linear'
+
+# poincare: each orbit's points leave once it and those before it are
+# done (2 threads: out of order), the same bytes
+DPS_THREADS=2
+export DPS_THREADS
+same "poincare, 2 threads" 'poincare E=-1.8 psi0=0.05:0.05:0.9 crossings=300'
+same "poincare, orbits skipped and a table between" 'poincare E=-1.9 psi0=[0.2, 3, 0.4] crossings=40' \
+	'linear' 'poincare E=-1.2 psi0=[0.1, 0.2] dpsi0=[0.3, -0.1] crossings=30'
+# an orbit at rest at the bottom finds no point: the header alone, a warning
+same "poincare, no points" 'linear' 'poincare E=-2 psi0=0 crossings=3' 'linear'
+# and the table kept in a variable prints the same bytes
+printf 'p = poincare(E=-1.8, psi0=0.05:0.05:0.9, crossings=300)\np\n' > v.dps
+"$dps" --plot=none --tsv v.dps > v.out 2> v.err < /dev/null
+"$dps" --plot=none --tsv -e 'poincare E=-1.8 psi0=0.05:0.05:0.9 crossings=300' > s.out 2> s.err < /dev/null
+cmp -s v.out s.out && [ "$(wc -l < s.out)" = 5401 ] || bad "poincare streamed and kept in a variable differ"
 
 # --strict makes that warning an error: the streamed run has printed the
 # rows before it (the kept one none), then the same error and status
@@ -75,6 +93,19 @@ if (ulimit -v $memory; exec "$dps" -e 'x = 1') > /dev/null 2>&1; then
 	[ $rc = 1 ] && grep -q 'out of memory' m.err \
 		|| bad "1000001 rows kept in $memory KiB: status $rc (the limit is not tight enough to test)"
 	[ $fail = 0 ] && echo "ok: 1000001 rows streamed in $memory KiB of address space, refused when kept"
+	# 900 orbits x 500 crossings (rtol 1e-4, a few seconds): 450000 points,
+	# 28.8 MB kept; streamed, a window of 8 orbits of 32 KB waits at most
+	memory=20000
+	pc='rtol = 1e-4; atol = 1e-4; poincare E=-1.8 psi0=0.001:0.001:0.9 crossings=500'
+	(ulimit -v $memory; exec "$dps" --plot=none --tsv -e "$pc") > m.out 2> m.err
+	rc=$?
+	[ $rc = 0 ] && [ "$(wc -l < m.out)" = 450001 ] && [ ! -s m.err ] \
+		|| { bad "450000 points streamed in $memory KiB: status $rc, $(wc -l < m.out) lines"; head -n 3 m.err; }
+	(ulimit -v $memory; exec "$dps" --plot=none --tsv -e "if 1 { $pc }") > m.out 2> m.err
+	rc=$?
+	[ $rc = 1 ] && grep -q 'out of memory' m.err \
+		|| bad "450000 points kept in $memory KiB: status $rc (the limit is not tight enough to test)"
+	[ $fail = 0 ] && echo "ok: 450000 poincare points streamed in $memory KiB of address space, refused when kept"
 else
 	echo "skip: dps does not start under ulimit -v $memory (a sanitizer build): no memory check"
 fi

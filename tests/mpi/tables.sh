@@ -2,7 +2,8 @@
 # tests/mpi/tables.sh: the tables of atlas, poincare, fscan and lyapunov
 # (every user of the parallel map) from mpirun -n 1, -n 2 and -n 3 are
 # byte for byte those of one process without mpirun (the reference, one
-# thread), and so is a file the run saves (written by rank 0 alone).
+# thread), and so is a file the run saves (written by rank 0 alone); a
+# poincare streamed by --tsv is the same as kept.
 set -u
 . "${DPS_SRCDIR:-.}/tests/mpi/mpirun.sh"
 
@@ -24,6 +25,16 @@ check() {
 }
 check atlas 'atlas mu=[0.5, 2] lambda=[0.5, 1, 2] mode=2'
 check poincare 'poincare E=-1.8 psi0=[0.1, 0.3, 0.5, 0.7, 0.9] crossings=30'
+# 24 orbits, the first of them (at phi0 = 2.8) slow, more than the window
+# of 3 ranks (12): streamed (--tsv, a statement of its own), ranks wait
+# for the first to leave (measured: 11 requests told later); kept (in a
+# block), the same bytes
+stream='poincare phi0=[2.8, 0.1, 0.1, 0.1, 0.1, 0.1, 0.1, 0.1, 0.1, 0.1, 0.1, 0.1, 0.1, 0.1, 0.1, 0.1, 0.1,
+	0.1, 0.1, 0.1, 0.1, 0.1, 0.1, 0.1] psi0=-0.5:0.05:0.65 crossings=200'
+check "poincare streamed" "$stream"
+cp "$tmp/ref" "$tmp/streamed"
+check "poincare kept" "if 1 { $stream }"
+cmp -s "$tmp/ref" "$tmp/streamed" || bad "poincare: the streamed reference is not the kept one"
 check fscan 'fscan A1=0.3 A2=-0.6:0.1:0.6'
 check lyapunov 'lyapunov E=[-1.5, -1] psi0=[0.2, 0.6, 1] tend=50'
 

@@ -254,7 +254,9 @@ int main(void)
 	dps_control ictl = {.interrupt = &stop, .integrator = test_integrator()};
 	check(dps_nnm(&eq, 1, &ok1, 1, &tol, &ictl, &t) == DPS_EINTERRUPTED, "a raised interrupt flag stops nnm");
 	dps_table_free(t);
-	check(dps_fscan(&eq, 0.1, A2s, 3, &tol, &ictl, &t) == DPS_EINTERRUPTED, "a raised interrupt flag stops fscan");
+	check(dps_fscan(&eq, 0.1, A2s, 3, &tol, &ictl, &t) == DPS_EINTERRUPTED && t && t->nrows == 0,
+	      "a raised interrupt flag stops fscan (no rows)");
+	dps_table_free(t);
 	check_fold();
 	return check_done();
 }

@@ -4,7 +4,9 @@
  * order.  On 1, 2, 3 and 8 threads the blocks must come back in item
  * order; after a failing item, exactly the blocks up to it (its rows
  * before the failure kept), with its status, t_reached and note; a worker
- * state that cannot be made fails the item that needed it. */
+ * state that cannot be made fails the item that needed it.  With a
+ * release hook, the blocks leave in item order and the items handed out
+ * stay within the window. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -58,6 +60,52 @@ static dps_status item(const void *ud, void *state, size_t i, dps_table *rows, d
 
 static const char *const names[] = {"i", "k"};
 
+/* The release test: item 0 is 50 times as slow as the others, so that
+ * without the window the other workers would run far ahead of it.  Each
+ * item notes whether it started past the window (the items released so
+ * far, plus DPS_PARALLEL_WINDOW per worker). */
+typedef struct {
+	size_t window;       /* DPS_PARALLEL_WINDOW x the workers */
+	size_t refuse_at;    /* release refuses this item, or n */
+	_Atomic size_t released;
+	_Atomic int past_window;
+	int out_of_order;    /* an item released before an earlier one, or with the wrong rows */
+} release_data;
+
+static dps_status slow_head(const void *ud, void *state, size_t i, dps_table *rows, double *info,
+                            dps_control *wctl)
+{
+	release_data *d = (release_data *)ud;
+	(void)state;
+	(void)wctl;
+	if (i >= d->released + d->window)
+		d->past_window = 1;
+	volatile double x = 0;
+	for (size_t k = 0; k < (i == 0 ? 50 : 1) * 100000; k++)
+		x += 1e-9;
+	info[0] = (double)i;
+	info[1] = 2.0 * (double)i;
+	for (size_t k = 0; k < i % 4; k++) {
+		const double row[2] = {(double)i, (double)k};
+		if (dps_table_add_row(rows, row) != 0)
+			return DPS_ENOMEM;
+	}
+	return DPS_OK;
+}
+
+static int release_rows(void *ud, size_t i, const double *rows, size_t nrows)
+{
+	release_data *d = ud;
+	int ok = i == d->released && nrows == i % 4;
+	for (size_t k = 0; ok && k < nrows; k++)
+		ok = rows[2 * k] == (double)i && rows[2 * k + 1] == (double)k;
+	d->out_of_order |= !ok;
+	if (i == d->refuse_at)
+		return -1;
+	d->released++;
+	return 0;
+}
+
 /* The rows items 0 .. last (inclusive) give, the last cut after its first
  * row when cut is set: (i, k) in order. */
 static int rows_are(const dps_table *t, size_t last, int cut)
@@ -110,8 +158,37 @@ int main(void)
 		const job_data nostate = {.fail_at = n, .state_fails = 1};
 		ctl = (dps_control){.threads = threads[m]};
 		st = dps_parallel_rows(&job, &nostate, &ctl, &t, &info, &fail);
-		check(st == DPS_ENOMEM && fail == 0 && t && t->nrows == 0 && info && isnan(info[0]),
-		      "%d threads: a worker state that cannot be made fails item 0 (DPS_ENOMEM, no rows)", threads[m]);
+		check(st == DPS_ENOMEM && fail == 0 && !t && !info,
+		      "%d threads: a worker state that cannot be made fails item 0 (DPS_ENOMEM, no table)", threads[m]);
+		dps_table_free(t);
+		free(info);
+	}
+
+	/* release: the rows leave in item order, none kept, and no item is
+	 * handed out past the window; a refusal stops the job there */
+	for (int m = 0; m < 4; m++) {
+		const size_t nt = (size_t)threads[m];
+		release_data d = {.window = DPS_PARALLEL_WINDOW * nt, .refuse_at = n};
+		dps_rows_job job = {.n = n, .ncols = 2, .names = names, .ninfo = 2, .item = slow_head,
+		                    .release = release_rows, .release_ud = &d};
+		dps_control ctl = {.threads = threads[m]};
+		dps_table *t;
+		double *info;
+		size_t fail;
+		dps_status st = dps_parallel_rows(&job, &d, &ctl, &t, &info, &fail);
+		int ok = st == DPS_OK && fail == n && t && t->nrows == 0 && info && info[2 * (n - 1)] == (double)(n - 1);
+		check(ok && d.released == n && !d.out_of_order && !d.past_window,
+		      "%d threads: %zu items released in order with their rows, none kept, none started past the window "
+		      "of %zu", threads[m], d.released, d.window);
+		dps_table_free(t);
+		free(info);
+
+		d = (release_data){.window = DPS_PARALLEL_WINDOW * nt, .refuse_at = 10};
+		ctl = (dps_control){.threads = threads[m]};
+		st = dps_parallel_rows(&job, &d, &ctl, &t, &info, &fail);
+		check(st == DPS_EINTERRUPTED && fail == 10 && d.released == 10 && !d.out_of_order && t && t->nrows == 0,
+		      "%d threads: release refuses item 10: DPS_EINTERRUPTED there, items 0 .. 9 released (%zu)",
+		      threads[m], d.released);
 		dps_table_free(t);
 		free(info);
 	}
