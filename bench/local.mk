@@ -18,6 +18,8 @@ bench_explore_seed_LDADD = src/ui/libdpsplot.a src/lang/libdpslang.a $(CORE_LIBS
 bench_explore_seed_LDFLAGS = $(AM_LDFLAGS) -pthread
 CLEANFILES += bench/workloads bench/explore_seed
 EXTRA_DIST += bench/repl_latency.sh bench/atlas_cells.sh
+# stream_memory.sh: peak RSS and time of a long poincare, streamed and kept
+EXTRA_DIST += bench/stream_memory.sh
 # the MPI scheduler's cost per item, with many oversubscribed ranks
 if DPS_MPI
 EXTRA_PROGRAMS += bench/mpi_sched
@@ -38,6 +40,7 @@ bench: bench/workloads bench/explore_seed src/dps $(BENCH_MPI)
 	DPS='$(abs_top_builddir)/src/dps' $(SHELL) $(srcdir)/bench/repl_latency.sh
 	DPS='$(abs_top_builddir)/src/dps' DPS_MPIRUN='$(DPS_MPIRUN)' $(SHELL) $(srcdir)/bench/atlas_cells.sh
 	bench/explore_seed
+	DPS='$(abs_top_builddir)/src/dps' $(SHELL) $(srcdir)/bench/stream_memory.sh
 	if [ -n '$(BENCH_MPI)' ]; then \
 	  OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 \
 	    $(DPS_MPIRUN) -n $(MPI_SCHED_RANKS) --oversubscribe bench/mpi_sched && \
