@@ -70,6 +70,11 @@ printf 'simulate phi0=1 psi0=1 dphi0=12 dpsi0=-9 tend=200 dt=0.5\n' > w.dps
 rc=$?
 [ $rc = 1 ] && [ "$(wc -l < w.out)" = 402 ] && grep -q 'error: simulate: phi passes 1000 rad' w.err \
 	|| bad "--strict: status $rc, $(wc -l < w.out) lines"
+# a poincare's skipped seed, a warning after its orbits: the same
+"$dps" --plot=none --tsv --strict -e 'poincare E=-1.9 psi0=[0.2, 3] crossings=3' -e 'print 1' > w.out 2> w.err
+rc=$?
+[ $rc = 1 ] && [ "$(wc -l < w.out)" = 4 ] && grep -q 'error: poincare: 3 of 6 rows: 1 of 2 psi0 skipped' w.err \
+	&& [ "$(grep -c error w.err)" = 1 ] || bad "--strict poincare: status $rc, $(wc -l < w.out) lines"
 
 # _ is not kept
 "$dps" --plot=none --tsv -e 'simulate phi0=0.1 psi0=0.1 tend=2 dt=1' -e 'print len(_)' > u.out 2> u.err
