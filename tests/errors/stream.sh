@@ -85,33 +85,30 @@ rc=$?
 "$dps" --plot=none --tsv -e 'simulate phi0=0.1 psi0=0.1 tend=2 dt=1' -e 'linear' -e 'print len(_)' > u.out 2> u.err \
 	&& [ "$(cat u.err)" = 2 ] || bad "_ set by a later table: '$(cat u.err)'"
 
+# fits WHAT MEMORY LINES STATEMENT: the statement streamed prints its LINES
+# in MEMORY KiB of address space, and kept (in a block) is refused there
+fits() {
+	(ulimit -v $2; exec "$dps" --plot=none --tsv -e "$4") > m.out 2> m.err
+	rc=$?
+	[ $rc = 0 ] && [ "$(wc -l < m.out)" = $3 ] && [ ! -s m.err ] \
+		|| { bad "$1 streamed in $2 KiB: status $rc, $(wc -l < m.out) lines"; head -n 3 m.err; return; }
+	(ulimit -v $2; exec "$dps" --plot=none --tsv -e "if 1 { $4 }") > m.out 2> m.err
+	rc=$?
+	if [ $rc = 1 ] && grep -q 'out of memory' m.err; then
+		echo "ok: $1 streamed in $2 KiB of address space, refused when kept"
+	else
+		bad "$1 kept in $2 KiB: status $rc (the limit is not tight enough to test)"
+	fi
+}
+
 # a sanitizer build cannot start under an address-space limit (limits.sh)
-memory=30000
-if (ulimit -v $memory; exec "$dps" -e 'x = 1') > /dev/null 2>&1; then
-	sim='simulate phi0=0.3 psi0=-0.2 tend=1e4 dt=0.01'
-	(ulimit -v $memory; exec "$dps" --plot=none --tsv -e "$sim") > m.out 2> m.err
-	rc=$?
-	[ $rc = 0 ] && [ "$(wc -l < m.out)" = 1000002 ] && [ ! -s m.err ] \
-		|| { bad "1000001 rows streamed in $memory KiB: status $rc, $(wc -l < m.out) lines"; head -n 3 m.err; }
-	(ulimit -v $memory; exec "$dps" --plot=none --tsv -e "if 1 { $sim }") > m.out 2> m.err
-	rc=$?
-	[ $rc = 1 ] && grep -q 'out of memory' m.err \
-		|| bad "1000001 rows kept in $memory KiB: status $rc (the limit is not tight enough to test)"
-	[ $fail = 0 ] && echo "ok: 1000001 rows streamed in $memory KiB of address space, refused when kept"
+if (ulimit -v 20000; exec "$dps" -e 'x = 1') > /dev/null 2>&1; then
+	fits "1000001 rows" 30000 1000002 'simulate phi0=0.3 psi0=-0.2 tend=1e4 dt=0.01'
 	# 900 orbits x 500 crossings (rtol 1e-4, a few seconds): 450000 points,
 	# 28.8 MB kept; streamed, a window of 8 orbits of 32 KB waits at most
-	memory=20000
-	pc='rtol = 1e-4; atol = 1e-4; poincare E=-1.8 psi0=0.001:0.001:0.9 crossings=500'
-	(ulimit -v $memory; exec "$dps" --plot=none --tsv -e "$pc") > m.out 2> m.err
-	rc=$?
-	[ $rc = 0 ] && [ "$(wc -l < m.out)" = 450001 ] && [ ! -s m.err ] \
-		|| { bad "450000 points streamed in $memory KiB: status $rc, $(wc -l < m.out) lines"; head -n 3 m.err; }
-	(ulimit -v $memory; exec "$dps" --plot=none --tsv -e "if 1 { $pc }") > m.out 2> m.err
-	rc=$?
-	[ $rc = 1 ] && grep -q 'out of memory' m.err \
-		|| bad "450000 points kept in $memory KiB: status $rc (the limit is not tight enough to test)"
-	[ $fail = 0 ] && echo "ok: 450000 poincare points streamed in $memory KiB of address space, refused when kept"
+	fits "450000 poincare points" 20000 450001 \
+		'rtol = 1e-4; atol = 1e-4; poincare E=-1.8 psi0=0.001:0.001:0.9 crossings=500'
 else
-	echo "skip: dps does not start under ulimit -v $memory (a sanitizer build): no memory check"
+	echo "skip: dps does not start under ulimit -v 20000 (a sanitizer build): no memory check"
 fi
 exit $fail
