@@ -6,9 +6,10 @@
  * while the window of rows waiting to leave is full, later, parallel.h),
  * and a rank told n frees its state and says goodbye (tag BYE, with what
  * the state spent).  A rank takes items in increasing order, as the
- * threads do, and rank 0 records each block where it came from, so the
- * gathering in item order does not depend on the schedule.  Messages are
- * bytes: every rank runs the same program on the same kind of machine.
+ * threads do, and rank 0 keeps each block as its item's until its turn
+ * to leave, so the rows leave in item order whatever the schedule.
+ * Messages are bytes: every rank runs the same program on the same kind
+ * of machine.
  *
  * Out of memory, a rank > 0 tells its item failed (DPS_ENOMEM) without
  * rows, and rank 0 drops a message it has no room for and fails the item
