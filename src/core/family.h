@@ -101,6 +101,12 @@ typedef struct {
 	 * (a branch back at the family it split off): it ends there,
 	 * DPS_FAM_MEETS */
 	int (*meets)(void *ud, const double x[3]);
+	/* NULL for orbits from rest at (A1, A2) (E from Eq. 8); else orbits
+	 * that start in motion (the rotations of rotate.h): the start state y
+	 * of x and dy = dy/d(x[0], x[1]) (4 x 2, row-major), from which the
+	 * follower takes E, its gradient and the monodromy's start; x[0], x[1]
+	 * are then not angles (no amplitude end, |x| < DPS_VELOCITY_MAX) */
+	void (*start)(void *ud, const double x[3], double y[4], double dy[8]);
 } dps_fam_residual;
 
 /* Where a follower starts: the point x near the family is corrected onto

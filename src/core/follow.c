@@ -96,10 +96,35 @@ typedef struct {
 	double zh;              /* c->halfmap: tr(S P) - 2 (family.h, symmetric); else NAN */
 } cont_point;
 
-static double rest_energy(const dps_rods *r, const double x[3])
+/* The state x starts from, and its derivative by x[0], x[1] (4 x 2, row-major):
+ * at rest at (A1, A2), or the hook's (family.h, start). */
+static void start_state(const cont *c, const double x[3], double y[4], double dy[8])
 {
-	const double y[4] = {x[0], x[1], 0, 0};
-	return dps_energy(r, y);  /* Eq. (8) */
+	if (c->res->start) {
+		c->res->start(c->res->ud, x, y, dy);
+		return;
+	}
+	const double y0[4] = {x[0], x[1], 0, 0}, d0[8] = {1, 0, 0, 1, 0, 0, 0, 0};
+	memcpy(y, y0, sizeof y0);
+	memcpy(dy, d0, sizeof d0);
+}
+
+/* The energy of x's orbit: Eq. (8) from rest, Eqs. (1)-(2) from the hook's start. */
+static double orbit_energy(const cont *c, const double x[3])
+{
+	double y[4], dy[8];
+	start_state(c, x, y, dy);
+	return dps_energy(c->r, y);
+}
+
+/* grad E by x[0], x[1] */
+static void orbit_energy_gradient(const cont *c, const double x[3], double g2[2])
+{
+	double y[4], dy[8], g[4];
+	start_state(c, x, y, dy);
+	dps_energy_gradient(c->r, y, g);
+	for (int j = 0; j < 2; j++)
+		g2[j] = g[0] * dy[j] + g[1] * dy[2 + j] + g[2] * dy[4 + j] + g[3] * dy[6 + j];
 }
 
 double dps_fam_scale(const double x[3])
@@ -114,10 +139,12 @@ void dps_fam_scales(const double x[3], double s[2])
 		s[k] = fmin(1.0, fmax(fabs(x[k]), least));
 }
 
-static int in_range(const double x[3])
+/* x[0], x[1] angles below pi, or the hook's start's velocities (family.h) */
+static int in_range(const cont *c, const double x[3])
 {
-	return isfinite(x[0]) && isfinite(x[1]) && isfinite(x[2]) && fabs(x[0]) < DPS_PI
-	       && fabs(x[1]) < DPS_PI && x[2] > 0 && x[2] < 2.0 * DPS_CONT_PERIOD_MAX
+	const double top = c->res->start ? DPS_VELOCITY_MAX : DPS_PI;
+	return isfinite(x[0]) && isfinite(x[1]) && isfinite(x[2]) && fabs(x[0]) < top
+	       && fabs(x[1]) < top && x[2] > 0 && x[2] < 2.0 * DPS_CONT_PERIOD_MAX
 	       && dps_fam_scale(x) > 0;
 }
 
@@ -155,11 +182,10 @@ static int newton_correction(const cont *c, const double x[3], const double G[2]
 			A[6 + j] = k->n[j];
 		b[2] = k->v - (k->n[0] * x[0] + k->n[1] * x[1] + k->n[2] * x[2]);
 	} else {
-		const double y[4] = {x[0], x[1], 0, 0};
-		double g[4];
-		dps_energy_gradient(c->r, y, g);
+		double g[2];
+		orbit_energy_gradient(c, x, g);
 		A[6] = g[0], A[7] = g[1], A[8] = 0;
-		b[2] = k->v - rest_energy(c->r, x);
+		b[2] = k->v - orbit_energy(c, x);
 	}
 	return dps_gauss(3, A, b, NULL);
 }
@@ -210,7 +236,7 @@ static int cont_newton(cont *c, cont_point *p, const constraint *k)
 	cont_point best;
 	double best_next = INFINITY, best_DG[6];
 	for (int it = 1; it <= CONT_MAXITER; it++) {
-		if (!in_range(x))
+		if (!in_range(c, x))
 			return -1;
 		if (cont_residual(c, x, G, DG))
 			return -1;
@@ -228,7 +254,7 @@ static int cont_newton(cont *c, cont_point *p, const constraint *k)
 			x[j] += b[j];
 		if (k->kind == CON_LINEAR && k->coord >= 0)
 			x[k->coord] = k->v;
-		if (!(wild < 0.5) || !in_range(x))
+		if (!(wild < 0.5) || !in_range(c, x))
 			return -1;
 		if (step < CONT_NEAR) {
 			if (cont_check(c, x, &p->o))
@@ -288,8 +314,8 @@ static int cont_floquet(cont *c, cont_point *p)
 	p->zh = NAN;
 	if (!c->mono)
 		return 0;
-	const double y0[4] = {p->x[0], p->x[1], 0, 0};
-	double M[16];
+	double y0[4], dy0[8], M[16];
+	start_state(c, p->x, y0, dy0);
 	c->st = dps_tangent_run(c->mono, y0, c->Tlin * p->x[2], c->ctl, M, NULL);
 	if (c->st != DPS_OK)
 		return -1;
@@ -313,7 +339,7 @@ static int cont_emit(cont *c, dps_table *t, const cont_point *p, double folds)
 	const double T = c->Tlin * p->x[2];
 	const dps_floquet *f = &p->f;
 	const int m = c->mono != NULL;
-	double row[DPS_FAM_NCOLS] = {p->x[0], p->x[1], 2.0 * DPS_PI / T, T, rest_energy(c->r, p->x),
+	double row[DPS_FAM_NCOLS] = {p->x[0], p->x[1], 2.0 * DPS_PI / T, T, orbit_energy(c, p->x),
 	                             p->s, folds, m ? f->stable : NAN, m ? f->re[2] : NAN,
 	                             m ? f->im[2] : NAN, m ? f->re[3] : NAN, m ? f->im[3] : NAN,
 	                             m ? f->z : NAN, p->o.return_err, p->o.dE};
@@ -325,22 +351,21 @@ static int cont_emit(cont *c, dps_table *t, const cont_point *p, double folds)
 }
 
 /* The output parameter, and its derivative along the tangent. */
-static double param_of(const dps_rods *r, dps_cont_by by, const double x[3])
+static double param_of(const cont *c, dps_cont_by by, const double x[3])
 {
 	switch (by) {
 	case DPS_CONT_A2: return x[1];
-	case DPS_CONT_E: return rest_energy(r, x);
+	case DPS_CONT_E: return orbit_energy(c, x);
 	default: return x[0];
 	}
 }
 
-static double param_slope(const dps_rods *r, dps_cont_by by, const double x[3], const double t[3])
+static double param_slope(const cont *c, dps_cont_by by, const double x[3], const double t[3])
 {
 	if (by != DPS_CONT_E)
 		return by == DPS_CONT_A2 ? t[1] : t[0];
-	const double y[4] = {x[0], x[1], 0, 0};
-	double g[4];
-	dps_energy_gradient(r, y, g);
+	double g[2];
+	orbit_energy_gradient(c, x, g);
 	return g[0] * t[0] + g[1] * t[1];
 }
 
@@ -351,10 +376,10 @@ static const char *const event_cols[DPS_CONT_EV_NCOLS] = {"kind", "A1", "A2", "E
 static int event_add(cont *c, dps_table *ev, int kind, const double x[3], double err, int p, int q)
 {
 	if (err > DPS_CONT_EVENT_ERR)
-		dps_note_add(c->ctl, "the event at E = %.6g is located to ~%.0e only", rest_energy(c->r, x), err);
+		dps_note_add(c->ctl, "the event at E = %.6g is located to ~%.0e only", orbit_energy(c, x), err);
 	if (!ev)
 		return 0;
-	double row[DPS_CONT_EV_NCOLS] = {kind, x[0], x[1], rest_energy(c->r, x), 2.0 * DPS_PI / (c->Tlin * x[2]),
+	double row[DPS_CONT_EV_NCOLS] = {kind, x[0], x[1], orbit_energy(c, x), 2.0 * DPS_PI / (c->Tlin * x[2]),
 	                                 err, p, q};
 	return dps_table_add_row(ev, row);
 }
@@ -370,8 +395,8 @@ typedef struct {
 static int cont_land(cont *c, const dps_cont_opts *o, const cont_point *a, const double xb[3],
                      double folds, double Eend, dps_table *t)
 {
-	const double pa = param_of(c->r, o->by, a->x);
-	double pb = param_of(c->r, o->by, xb);
+	const double pa = param_of(c, o->by, a->x);
+	double pb = param_of(c, o->by, xb);
 	if (o->by == DPS_CONT_E && !isnan(Eend) && pb > pa)
 		pb = fmax(pb, Eend);
 	landing l[64];
@@ -434,7 +459,7 @@ static double event_value(cont *c, cont_event e, const cont_point *pt)
 	case EV_TARGET: return pt->f.z - c->ztarget;
 	case EV_HALF: return pt->zh;
 	case EV_HARMONIC: return fmin(pt->o.p1[0], pt->o.p1[1]) - CONT_FUNDAMENTAL_MIN;
-	default: return param_slope(c->r, by[e], pt->x, pt->t);
+	default: return param_slope(c, by[e], pt->x, pt->t);
 	}
 }
 
@@ -680,10 +705,10 @@ static int cont_ends(cont *c, const cont_point *p, cont_point *q, double sg, dou
 			if (end_candidate(&have_end, &end, why, &f, i ? DPS_FAM_HARMONIC : DPS_FAM_FOLD_A1))
 				*err = ferr;
 		}
-	if (rest_energy(c->r, q->x) >= Eend) {
+	if (orbit_energy(c, q->x) >= Eend) {
 		/* the point exactly at Eend */
 		const constraint ke = {.kind = CON_ENERGY, .coord = -1, .v = Eend};
-		const double ea = rest_energy(c->r, p->x), eb = rest_energy(c->r, q->x);
+		const double ea = orbit_energy(c, p->x), eb = orbit_energy(c, q->x);
 		const double th = (Eend - ea) / (eb - ea);
 		cont_point en = *q;
 		for (int j = 0; j < 3; j++)
@@ -737,7 +762,7 @@ static int cont_multipliers(cont *c, const cont_point *p, const cont_point *q, d
 			c->st = DPS_ENOMEM;
 			return -1;
 		}
-		dps_note_add(c->ctl, "the pair passes -1 at E = %.6g", rest_energy(c->r, f.x));
+		dps_note_add(c->ctl, "the pair passes -1 at E = %.6g", orbit_energy(c, f.x));
 	}
 	return 0;
 }
@@ -766,10 +791,10 @@ static int cont_events(cont *c, dps_cont_by foldby, const cont_point *p, const c
 			return -1;
 		}
 		if (kp == EV_SLOPE_E)
-			dps_note_add(c->ctl, "fold in E at E = %.6g, A1 = %.6g", rest_energy(c->r, f.x), f.x[0]);
+			dps_note_add(c->ctl, "fold in E at E = %.6g, A1 = %.6g", orbit_energy(c, f.x), f.x[0]);
 		else
 			dps_note_add(c->ctl, "fold in A%d at A%d = %.6g, E = %.6g", kp + 1, kp + 1, f.x[kp],
-			             rest_energy(c->r, f.x));
+			             orbit_energy(c, f.x));
 		if ((dps_cont_by)(kp + 1) == foldby) {
 			fold_here = 1;
 			*fold_at = f;
@@ -788,7 +813,7 @@ static int cont_events(cont *c, dps_cont_by foldby, const cont_point *p, const c
 			return -1;
 		}
 		dps_note_add(c->ctl, q->f.stable ? "stable again at E = %.6g (%+g)" : "unstable from E = %.6g (through %+g)",
-		             rest_energy(c->r, f.x), plus ? 1.0 : -1.0);
+		             orbit_energy(c, f.x), plus ? 1.0 : -1.0);
 	}
 	return cont_multipliers(c, p, q, ev) ? -1 : fold_here;
 }
@@ -885,7 +910,7 @@ static dps_status cont_loop(cont *c, const dps_cont_opts *o, double Eend, cont_p
 			e->why = DPS_FAM_MEETS;
 			break;
 		}
-		if (fabs(p->x[0]) > CONT_AMPLITUDE_MAX || fabs(p->x[1]) > CONT_AMPLITUDE_MAX) {
+		if (!c->res->start && (fabs(p->x[0]) > CONT_AMPLITUDE_MAX || fabs(p->x[1]) > CONT_AMPLITUDE_MAX)) {
 			e->why = DPS_FAM_AMPLITUDE;
 			break;
 		}
@@ -973,7 +998,7 @@ dps_status dps_cont_follow(const dps_rods *r, const dps_cont_opts *o, int shooti
 	if (st == DPS_OK) {
 		for (int j = 0; j < 3; j++)
 			e.x[j] = p.x[j];
-		e.E = rest_energy(r, p.x);
+		e.E = orbit_energy(&c, p.x);
 		e.worst = c.worst;
 		e.worst_A1 = c.worst_A1;
 		if (e.why == DPS_FAM_HARMONIC) {

@@ -12,6 +12,7 @@ const dps_builtin *dps_builtin_groups[DPS_MAX_GROUPS + 1] = {
 	dps_session_commands,
 	dps_atlas_commands,
 	dps_branch_commands,
+	dps_rotate_commands,
 	dps_math_builtins,
 	NULL,
 };

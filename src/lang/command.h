@@ -134,5 +134,6 @@ extern const dps_builtin dps_beyond_commands[];
 extern const dps_builtin dps_session_commands[];
 extern const dps_builtin dps_atlas_commands[];
 extern const dps_builtin dps_branch_commands[];
+extern const dps_builtin dps_rotate_commands[];
 
 #endif

@@ -28,6 +28,7 @@ src_lang_libdpslang_a_SOURCES = \
 	src/lang/cmd_approx.c \
 	src/lang/cmd_beyond.c \
 	src/lang/cmd_branch.c \
+	src/lang/cmd_rotate.c \
 	src/lang/cmd_session.c \
 	src/lang/checkpoint.c src/lang/checkpoint.h \
 	src/lang/cmd_atlas.c

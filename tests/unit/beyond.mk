@@ -1,5 +1,5 @@
 # tests/unit/beyond.mk: the analyses beyond the paper (src/core/floquet.h,
-# continuation.h, frequency_energy.h, lyapunov.h) and the follower (family.h)
+# continuation.h, frequency_energy.h, lyapunov.h, rotate.h) and the follower (family.h)
 check_PROGRAMS += tests/unit/floquet_test
 tests_unit_floquet_test_LDADD = $(CORE_LIBS)
 TESTS += tests/unit/floquet_test
@@ -18,3 +18,6 @@ TESTS += tests/unit/follow_test
 check_PROGRAMS += tests/unit/branch_test
 tests_unit_branch_test_LDADD = $(CORE_LIBS)
 TESTS += tests/unit/branch_test
+check_PROGRAMS += tests/unit/rotate_test
+tests_unit_rotate_test_LDADD = $(CORE_LIBS)
+TESTS += tests/unit/rotate_test

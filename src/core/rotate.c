@@ -1,0 +1,266 @@
+/* rotate.c: the rotations of one rod above its separatrix energy
+ * (rotate.h): the shooting from the upright point to the hanging one at
+ * T/2 as the follower's hook (family.h), seeded from the spinning rod
+ * alone and followed both ways in E. */
+#include <math.h>
+#include <stdio.h>
+
+#include "core/control.h"
+#include "core/rotate.h"
+#include "core/variational.h"
+
+/* The orbit and its deviations by dphi(0) and dpsi(0). */
+#define ROT_DIM (DPS_NSTATE + 8)
+
+/* G's error (radians) at the default rtol: the brake condition's over a
+ * half period (branch_brake.c), taken for this one of the same length. */
+#define ROT_ERR 4e-12
+
+/* Quadrature points of the seed's period. */
+#define ROT_SEED_POINTS 512
+
+typedef struct {
+	const dps_rods *r;
+	int spin;
+	double q0[2];        /* the upright point at t = 0 */
+	double Tlin;         /* x[2] = T / Tlin */
+	dps_integ *sys;      /* the orbit and its deviations (DOP853) */
+	dps_control *ctl;
+} rot;
+
+void dps_rotate_top(const dps_rods *r, int spin, double q[2], double *Etop)
+{
+	q[0] = spin == DPS_SPIN_PHI ? DPS_PI : 0;
+	q[1] = spin == DPS_SPIN_PHI ? 0 : DPS_PI;
+	const double y[4] = {q[0], q[1], 0, 0};
+	*Etop = dps_energy(r, y);
+}
+
+static void rot_start(void *ud, const double x[3], double y[4], double dy[8])
+{
+	const rot *o = ud;
+	y[DPS_PHI] = o->q0[0];
+	y[DPS_PSI] = o->q0[1];
+	y[DPS_DPHI] = x[0];
+	y[DPS_DPSI] = x[1];
+	static const double d[8] = {0, 0, 0, 0, 1, 0, 0, 1};
+	for (int i = 0; i < 8; i++)
+		dy[i] = d[i];
+}
+
+/* From the upright point with velocities (x[0], x[1]) to t: Y. */
+static dps_status rot_run(rot *o, const double x[3], double t, double Y[ROT_DIM])
+{
+	const double Y0[ROT_DIM] = {o->q0[0], o->q0[1], x[0], x[1], 0, 0, 1, 0, 0, 0, 0, 1};
+	dps_status st = dps_integ_start(o->sys, Y0, DPS_EVENT_NONE);
+	return st == DPS_OK ? dps_integ_advance(o->sys, t, t, Y, o->ctl) : st;
+}
+
+/* The hanging point half a turn on: q0 + pi along the spinning rod. */
+static void rot_half(const rot *o, double q[2])
+{
+	q[0] = o->q0[0] + (o->spin == DPS_SPIN_PHI ? DPS_PI : 0);
+	q[1] = o->q0[1] + (o->spin == DPS_SPIN_PSI ? DPS_PI : 0);
+}
+
+/* G = (phi, psi)(T/2) - the hanging point; d/dw1, d/dw2 from the
+ * deviations, d/dx[2] = (Tlin/2) (dphi, dpsi)(T/2). */
+static int rot_residual(void *ud, const double x[3], double G[2], double DG[6], dps_status *st)
+{
+	rot *o = ud;
+	double Y[ROT_DIM], h[2];
+	dps_status s = rot_run(o, x, 0.5 * o->Tlin * x[2], Y);
+	if (s != DPS_OK) {
+		*st = s;
+		return -1;
+	}
+	rot_half(o, h);
+	for (int k = 0; k < 2; k++) {
+		G[k] = Y[DPS_PHI + k] - h[k];
+		DG[3 * k + 0] = Y[DPS_NSTATE + k];
+		DG[3 * k + 1] = Y[2 * DPS_NSTATE + k];
+		DG[3 * k + 2] = 0.5 * o->Tlin * Y[DPS_DPHI + k];
+	}
+	return 0;
+}
+
+/* The residual's run, then on over the whole period: G, return_err, dE. */
+static int rot_check(void *ud, const double x[3], dps_fam_orbit *of, dps_status *st)
+{
+	rot *o = ud;
+	const double T = o->Tlin * x[2];
+	double Y[ROT_DIM], h[2], y0[4], dy[8];
+	rot_start(o, x, y0, dy);
+	rot_half(o, h);
+	dps_status s = rot_run(o, x, 0.5 * T, Y);
+	if (s == DPS_OK) {
+		of->G[0] = Y[DPS_PHI] - h[0];
+		of->G[1] = Y[DPS_PSI] - h[1];
+		s = dps_integ_advance(o->sys, T, T, Y, o->ctl);
+	}
+	if (s != DPS_OK) {
+		*st = s;
+		return -1;
+	}
+	/* one turn of the spinning rod on: 2 (h - q0) */
+	const double shift[4] = {2.0 * (h[0] - o->q0[0]), 2.0 * (h[1] - o->q0[1]), 0, 0};
+	of->p1[0] = of->p1[1] = 1.0;   /* no fundamental to lose: not a normal mode */
+	of->return_err = 0;
+	for (int i = 0; i < DPS_NSTATE; i++)
+		of->return_err = fmax(of->return_err, fabs(Y[i] - y0[i] - shift[i]));
+	of->dE = fabs(dps_energy(o->r, Y) - dps_energy(o->r, y0));
+	return 0;
+}
+
+/* The seed: the spinning rod alone at energy E, the other hanging at 0
+ * (a pendulum over the top: its period by the midpoint rule in the angle,
+ * exact to rounding for the smooth periodic integrand), and the upright
+ * velocity of that rod.  x[0..1] the velocities, x[2] the period / Tlin. */
+static void rot_seed(const rot *o, double E, double Etop, double x[3])
+{
+	const int k = o->spin == DPS_SPIN_PHI ? 0 : 1;
+	double y[4] = {0, 0, 0, 0};
+	y[2 + k] = 1;
+	const double K = dps_energy(o->r, y) - dps_energy(o->r, (const double[4]){0, 0, 0, 0});
+	double T = 0;
+	for (int j = 0; j < ROT_SEED_POINTS; j++) {
+		double q[4] = {0, 0, 0, 0};
+		q[k] = 2.0 * DPS_PI * (j + 0.5) / ROT_SEED_POINTS;
+		T += 1.0 / sqrt((E - dps_energy(o->r, q)) / K);
+	}
+	T *= 2.0 * DPS_PI / ROT_SEED_POINTS;
+	x[0] = x[1] = 0;
+	x[k] = sqrt((E - Etop) / K);
+	x[2] = T / o->Tlin;
+}
+
+/* The seed brought near the family, its period held: Newton on the two
+ * velocities with each step cut to ROT_SEED_STEP (the pendulum's guess is
+ * off by the swing the spinning rod drives in the other, which the
+ * follower's first correction need not reach); 0 once G is below
+ * ROT_SEED_TOL, -1 when not (o->ctl's status in *st when the integration
+ * failed). */
+#define ROT_SEED_STEP 0.25
+#define ROT_SEED_TOL 1e-6
+#define ROT_SEED_ITER 40
+static int rot_seed_near(rot *o, double x[3], dps_status *st)
+{
+	for (int it = 0; it < ROT_SEED_ITER; it++) {
+		double G[2], DG[6];
+		if (rot_residual(o, x, G, DG, st))
+			return -1;
+		if (fmax(fabs(G[0]), fabs(G[1])) < ROT_SEED_TOL)
+			return 0;
+		const double det = DG[0] * DG[4] - DG[1] * DG[3];
+		if (!(fabs(det) > 0))
+			return -1;
+		double d0 = -(DG[4] * G[0] - DG[1] * G[1]) / det, d1 = -(DG[0] * G[1] - DG[3] * G[0]) / det;
+		const double big = fmax(fabs(d0), fabs(d1));
+		if (big > ROT_SEED_STEP)
+			d0 *= ROT_SEED_STEP / big, d1 *= ROT_SEED_STEP / big;
+		x[0] += d0;
+		x[1] += d1;
+	}
+	return -1;
+}
+
+static const char *const rot_cols[DPS_ROT_NCOLS] = {"spin", "E", "omega", "period", "w1", "w2",
+                                                    "fold", "stable", "z", "return_err", "dE"};
+
+/* The follower's rows of one way (reversed for the way down) into out. */
+static int rot_rows(const rot *o, const dps_table *t, int down, dps_table *out)
+{
+	for (size_t i = 0; t && i < t->nrows; i++) {
+		const size_t j = down ? t->nrows - 1 - i : i;
+		const double row[DPS_ROT_NCOLS] = {
+			o->spin, dps_table_get(t, j, DPS_FAM_E), dps_table_get(t, j, DPS_FAM_OMEGA),
+			dps_table_get(t, j, DPS_FAM_PERIOD_COL), dps_table_get(t, j, DPS_FAM_A1),
+			dps_table_get(t, j, DPS_FAM_A2), dps_table_get(t, j, DPS_FAM_FOLD),
+			dps_table_get(t, j, DPS_FAM_STABLE), dps_table_get(t, j, DPS_FAM_Z),
+			dps_table_get(t, j, DPS_FAM_RETURN_ERR), dps_table_get(t, j, DPS_FAM_DE)};
+		if (dps_table_add_row(out, row) != 0)
+			return -1;
+	}
+	return 0;
+}
+
+dps_status dps_rotate(const dps_rods *r, int spin, const double *E, size_t n, const dps_tol *tol,
+                      dps_control *ctl, dps_table **out, dps_table **events, dps_fam_result end[2])
+{
+	*out = NULL;
+	if (events)
+		*events = NULL;
+	if (dps_rods_check(r) != DPS_OK || (spin != DPS_SPIN_PHI && spin != DPS_SPIN_PSI) || n == 0)
+		return DPS_EPARAM;
+	dps_levels lv;
+	dps_levels_of(r, &lv);
+	rot o = {.r = r, .spin = spin, .ctl = ctl};
+	double Etop;
+	dps_rotate_top(r, spin, o.q0, &Etop);
+	for (size_t i = 0; i < n; i++)
+		if (!(E[i] > Etop && E[i] <= lv.Emax))
+			return DPS_EPARAM;
+	dps_linear lm;
+	dps_linear_modes(r, &lm);
+	o.Tlin = 2.0 * DPS_PI / lm.omega[0];
+	dps_status st = dps_integ_new_system(r, tol, DPS_INTEGRATOR_DOP853, ROT_DIM, dps_tangent_rhs, &o.sys);
+	dps_table *t = st == DPS_OK ? dps_table_new(DPS_ROT_NCOLS, rot_cols) : NULL;
+	if (st == DPS_OK && !t)
+		st = DPS_ENOMEM;
+	const dps_fam_residual hook = {.ud = &o, .err = ROT_ERR * (tol ? tol->rtol : DPS_RTOL_DEFAULT) / DPS_RTOL_DEFAULT,
+	                               .symmetric = 0, .residual = rot_residual, .check = rot_check,
+	                               .overtone = NULL, .meets = NULL, .start = rot_start};
+	/* the follower lands on E up to Emax, the end of the way up */
+	const dps_cont_opts oc = {.mode = spin, .by = DPS_CONT_E, .at = E, .nat = n, .Eend = lv.Emax,
+	                          .ds = 0.02, .maxsteps = 2000};
+	dps_fam_result e[2] = {{.why = DPS_FAM_LIMIT}, {.why = DPS_FAM_LIMIT}};
+	dps_fam_seed seed = {.hold = 2};
+	rot_seed(&o, 0.5 * (Etop + lv.Emax), Etop, seed.x);
+	if (st == DPS_OK && rot_seed_near(&o, seed.x, &st))
+		st = st != DPS_OK ? st : DPS_ESOLVER;
+	for (int way = 0; way < 2 && st == DPS_OK; way++) {
+		/* down in E is up in the period */
+		seed.t[0] = seed.t[1] = 0;
+		seed.t[2] = way ? -1 : 1;
+		dps_table *w = NULL, *ev = NULL;
+		st = dps_cont_follow(r, &oc, 0, o.Tlin, &seed, &hook, tol, ctl, &w, events ? &ev : NULL, &e[way]);
+		if (w && rot_rows(&o, w, !way, t) != 0)
+			st = DPS_ENOMEM;
+		if (ev && !*events) {
+			*events = ev;
+			ev = NULL;
+		}
+		for (size_t i = 0; ev && i < ev->nrows && st == DPS_OK; i++) {
+			double row[DPS_CONT_EV_NCOLS];
+			for (size_t j = 0; j < DPS_CONT_EV_NCOLS; j++)
+				row[j] = dps_table_get(ev, i, j);
+			if (dps_table_add_row(*events, row) != 0)
+				st = DPS_ENOMEM;
+		}
+		dps_table_free(w);
+		dps_table_free(ev);
+	}
+	dps_integ_free(o.sys, ctl);
+	if (st != DPS_OK) {
+		dps_table_free(t);
+		if (events) {
+			dps_table_free(*events);
+			*events = NULL;
+		}
+		return st;
+	}
+	if (ctl) {
+		char why[2][100];
+		dps_note_clear(ctl);
+		dps_note_add(ctl, "down: ends at E = %.10g (%s); up: ends at E = %.10g (%s)", e[0].E,
+		             dps_fam_end_string(&e[0], why[0], sizeof why[0]), e[1].E,
+		             dps_fam_end_string(&e[1], why[1], sizeof why[1]));
+		ctl->row_err = fmax(e[0].worst, e[1].worst);
+	}
+	if (end) {
+		end[0] = e[0];
+		end[1] = e[1];
+	}
+	*out = t;
+	return DPS_OK;
+}

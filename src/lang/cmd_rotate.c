@@ -1,0 +1,131 @@
+/* cmd_rotate.c: the rotations of one rod past its separatrix energy
+ * (core/rotate.h): rotate: argument checks, then the core. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "core/rotate.h"
+#include "lang/cmd_shared.h"
+
+static int cmd_rotate(dps_call *c, value *out)
+{
+	dps_rods r;
+	dps_tol tol;
+	if (analysis_rods(c, &r) || analysis_tol(c, &tol))
+		return -1;
+	const char *sp = call_str(c, 0);
+	const int spin = strcmp(sp, "phi") == 0 ? DPS_SPIN_PHI : strcmp(sp, "psi") == 0 ? DPS_SPIN_PSI : 0;
+	if (!spin)
+		return call_error(c, 0, "spin must be \"phi\" or \"psi\" (it is \"%s\")", sp);
+	const double events = call_num(c, 2);
+	if (events != 0 && events != 1)
+		return call_error(c, 2, "events must be 0 or 1 (it is %g)", events);
+	dps_levels lv;
+	dps_levels_of(&r, &lv);
+	double q[2], Etop;
+	dps_rotate_top(&r, spin, q, &Etop);
+	size_t n;
+	double *E = analysis_doubles(c, 1, &n);
+	if (!E)
+		return -1;
+	for (size_t k = 0; k < n; k++)
+		if (!(E[k] > Etop && E[k] <= lv.Emax)) {
+			call_error(c, 1, "E = %g%s is outside (%s, Emax] = (%g, %g] (Eqs. %s, 10): no turn of %s below it",
+			           E[k], n > 1 ? " (an element)" : "", spin == DPS_SPIN_PSI ? "Esep" : "Es", Etop, lv.Emax,
+			           spin == DPS_SPIN_PSI ? "11" : "12", sp);
+			free(E);
+			return -1;
+		}
+	/* two ways of the follower, each step a Newton solve over half a
+	 * period and the monodromy over one (periods up to 20 linear ones) */
+	if (analysis_work(c, 2.0 * 10.0 * 2000.0 * dps_tau_max(&r), 11.0 * 2.0 * (double)n + 8.0 * 20.0)) {
+		free(E);
+		return -1;
+	}
+	dps_control ctl;
+	analysis_control(c, &ctl);
+	dps_table *t = NULL, *ev = NULL;
+	dps_status st = dps_rotate(&r, spin, E, n, &tol, &ctl, &t, &ev, NULL);
+	int bad = 0;
+	if (st == DPS_OK) {
+		/* the energies below the family's lowest orbit (its fold) or above
+		 * its highest: no row there */
+		double lo = INFINITY, hi = -INFINITY;
+		for (size_t i = 0; i < t->nrows; i++) {
+			lo = fmin(lo, dps_table_get(t, i, DPS_ROT_E));
+			hi = fmax(hi, dps_table_get(t, i, DPS_ROT_E));
+		}
+		size_t below = 0, above = 0;
+		for (size_t k = 0; k < n; k++) {
+			const double tk = 1e-8 * fmax(1, fabs(E[k]));
+			below += E[k] < lo - tk;
+			above += E[k] > hi + tk;
+		}
+		double Efold = NAN;
+		for (size_t i = 0; i < ev->nrows; i++)
+			if (dps_table_get(ev, i, DPS_CONT_EV_KIND) == DPS_CONT_EV_FOLD_E
+			    && !(dps_table_get(ev, i, DPS_CONT_EV_E) >= Efold))
+				Efold = dps_table_get(ev, i, DPS_CONT_EV_E);
+		if (below && !isnan(Efold))
+			bad = call_warn(c, 1, "%zu of %zu energies are below the family's fold in E at E = %.10g, "
+			                      "above the separatrix energy %g: no such rotation there", below, n, Efold, Etop);
+		else if (below || above)
+			bad = call_warn(c, 1, "%zu of %zu energies have no row: %s", below + above, n, ctl.note);
+	}
+	free(E);
+	if (bad) {
+		dps_table_free(t);
+		dps_table_free(ev);
+		return -1;
+	}
+	if (st == DPS_OK)
+		ctl.note[0] = '\0';   /* where the two ways end: judged above */
+	if (events) {
+		dps_table_free(t);
+		t = ev;
+	} else
+		dps_table_free(ev);
+	return analysis_finish(c, st, &ctl, t, 0, out);
+}
+
+static const dps_param p_rotate[] = {
+	{.name = "spin", .type = P_STR, .help = "\"psi\": the upper rod turns over the top, \"phi\": the lower"},
+	{.name = "E", .type = P_NUMLIST,
+	 .help = "energies in (Esep, Emax] for psi, (Es, Emax] for phi (Eqs. 10-12)"},
+	{.name = "events", .type = P_INT, .def = "0",
+	 .help = "1: the events of the family instead (nnmfolds' columns: folds, stability changes, ends)"},
+};
+
+const dps_builtin dps_rotate_commands[] = {
+	{.name = "rotate", .is_command = 1, DPS_PARAMS(p_rotate), .fn = cmd_rotate,
+	 .summary = "periodic orbits past the separatrix energy where one rod spins",
+	 .columns = "spin E omega period w1 w2 fold stable z return_err dE",
+	 .equations = "Eqs. (6)-(7), (10)-(12)",
+	 .help = "The family of periodic orbits where rod `spin` turns once per period (psi: the upper rod, "
+	         "spin 2; phi: the lower, spin 1) while the other swings, symmetric under S combined with time "
+	         "reversal, (phi, psi, t) -> (-phi, -psi, -t): through the upright point, (0, pi) for psi (the "
+	         "saddle of Esep, Eq. 11) or (pi, 0) for phi (Es, Eq. 12), at t = 0 with velocities (w1, w2) = "
+	         "(dphi, dpsi), and through the hanging point half a turn on at T/2, so back at the start one "
+	         "turn on at T.  The unknowns (w1, w2, T) with those two conditions at T/2, seeded at "
+	         "E = (Etop + Emax)/2 from the spinning rod alone, are followed as by `nnmcont` both ways in E "
+	         "and landed on each E: rows in order along the family from its high-energy end down and back, "
+	         "fold the number of folds in E passed.  omega = 2 pi/period is the spinning rod's mean rate; "
+	         "stable, z as in `floquet`; return_err = max |y(T) - y(0) - 2 pi e| over the four states (the "
+	         "whole period integrated), dE = |E(T) - E(0)|.  Such a family does not reach its separatrix "
+	         "energy: it folds in E above it (measured: psi at E = -0.91525 for mu = lambda = 1, Esep = -1; "
+	         "-0.63492 for lambda = 4/3, Esep = -0.83333; phi at 1.05353 and 0.87109, Es = 1 and 0.83333), "
+	         "because a rotation through the upright point at an energy just above the saddle's leaves "
+	         "along the saddle's unstable manifold, and that falls through the hanging point only on "
+	         "special rods; the fold comes nearer the separatrix as the other rod feels less of the "
+	         "spinning one (E - Esep = 6.1e-5 at mu = 0.001, 1.1e-5 at lambda = 0.1).  Near the fold, where "
+	         "the orbit passes the upright point slowly, its period follows the saddle's log law "
+	         "T = -(1/lambda_u) ln h + C, h the energy of the saddle mode in (w1, w2) and lambda_u the "
+	         "unstable eigenvalue of the upright equilibrium.  Past the fold the family climbs back in E "
+	         "as the slow, unstable orbits that linger near the upright point.  The NNM families "
+	         "themselves do not end at the separatrix: they pass it as brake orbits (nnmcont with Eend up "
+	         "to Emax), and an orbit at rest twice a period swings back and never turns over.  A warning "
+	         "names the energies below the fold (no rows there).  events = 1 gives the events of both ways "
+	         "instead, with nnmfolds' columns (A1, A2 being w1, w2).",
+	 .example = "rotate spin=\"psi\" E=-0.5:0.5:1.5"},
+	{0},
+};
