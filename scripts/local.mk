@@ -21,6 +21,7 @@ dist_beyond_DATA = \
 	scripts/beyond/atlas-small.dps \
 	scripts/beyond/bif-paper.dps \
 	scripts/beyond/fep-branches-paper.dps \
+	scripts/beyond/fep-beyond-paper.dps \
 	scripts/beyond/fep-paper.dps \
 	scripts/beyond/floquet-paper.dps \
 	scripts/beyond/folds-mu3-lambda05.dps \
