@@ -30,9 +30,9 @@ static int cmd_rotate(dps_call *c, value *out)
 		return -1;
 	for (size_t k = 0; k < n; k++)
 		if (!(E[k] > Etop && E[k] <= lv.Emax)) {
-			call_error(c, 1, "E = %g%s is outside (%s, Emax] = (%g, %g] (Eqs. %s, 10): no turn of %s below it",
+			call_error(c, 1, "E = %g%s is outside (%s, Emax] = (%g, %g] (Eqs. %s, 10)",
 			           E[k], n > 1 ? " (an element)" : "", spin == DPS_SPIN_PSI ? "Esep" : "Es", Etop, lv.Emax,
-			           spin == DPS_SPIN_PSI ? "11" : "12", sp);
+			           spin == DPS_SPIN_PSI ? "11" : "12");
 			free(E);
 			return -1;
 		}
