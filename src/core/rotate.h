@@ -47,7 +47,8 @@ void dps_rotate_top(const dps_rods *r, int spin, double q[2], double *Etop);
  * rows in order along the family: the way down from its far end back to
  * the seed, then the way up; fold counts the folds in E from the seed.  end[0] (the
  * way down) and end[1] (up) say where and why each way ended (end may be
- * NULL), ctl->note both.  *events (events may be NULL) gets the events
+ * NULL), ctl->note both.  An interruption (DPS_EINTERRUPTED) or a
+ * failed integration returns no table.  *events (events may be NULL) gets the events
  * of both ways as the follower finds them (continuation.h: columns kind
  * A1 A2 E omega err p q, A1 A2 being w1 w2 here): the folds in E (kind 3),
  * the stability changes (4 to 7) and each way's end (kind 0).  DPS_EPARAM for bad rods, spin or energies,

@@ -21,7 +21,7 @@ syn keyword dpsConstant     true false none
 " analysis commands (a statement prints the table, a call returns it)
 syn keyword dpsCommand      animate atlas bif branch compare emap energy explore fep
 syn keyword dpsCommand      floquet fscan hb hbhistory levels linear lp lphistory
-syn keyword dpsCommand      lyapunov nnm nnmcont nnmfolds plot poincare replot set
+syn keyword dpsCommand      lyapunov nnm nnmcont nnmfolds plot poincare replot rotate set
 syn keyword dpsCommand      show simulate unset
 
 " built-in functions
