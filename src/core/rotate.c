@@ -190,6 +190,7 @@ dps_status dps_rotate(const dps_rods *r, int spin, const double *E, size_t n, co
 	*out = NULL;
 	if (events)
 		*events = NULL;
+	dps_control_begin(ctl);
 	if (dps_rods_check(r) != DPS_OK || (spin != DPS_SPIN_PHI && spin != DPS_SPIN_PSI) || n == 0)
 		return DPS_EPARAM;
 	dps_levels lv;
@@ -215,9 +216,21 @@ dps_status dps_rotate(const dps_rods *r, int spin, const double *E, size_t n, co
 	                          .ds = 0.02, .maxsteps = 2000};
 	dps_fam_result e[2] = {{.why = DPS_FAM_LIMIT}, {.why = DPS_FAM_LIMIT}};
 	dps_fam_seed seed = {.hold = 2};
-	rot_seed(&o, 0.5 * (Etop + lv.Emax), Etop, seed.x);
-	if (st == DPS_OK && rot_seed_near(&o, seed.x, &st))
-		st = st != DPS_OK ? st : DPS_ESOLVER;
+	/* the seed's energy: half way up to Emax, or nearer Emax, where the
+	 * spinning rod's rotation is faster and its own pendulum nearer the
+	 * orbit, when Newton does not get there from half way */
+	static const double seed_at[3] = {0.5, 0.75, 0.9};
+	int seeded = 0;
+	for (int k = 0; k < 3 && st == DPS_OK && !seeded; k++) {
+		rot_seed(&o, Etop + seed_at[k] * (lv.Emax - Etop), Etop, seed.x);
+		seeded = rot_seed_near(&o, seed.x, &st) == 0;
+	}
+	if (st == DPS_OK && !seeded) {
+		st = DPS_ESOLVER;
+		dps_note_add(ctl, "no rotation found from the spinning rod alone at E = %.6g, %.6g, %.6g",
+		             Etop + seed_at[0] * (lv.Emax - Etop), Etop + seed_at[1] * (lv.Emax - Etop),
+		             Etop + seed_at[2] * (lv.Emax - Etop));
+	}
 	for (int way = 0; way < 2 && st == DPS_OK; way++) {
 		/* down in E is up in the period */
 		seed.t[0] = seed.t[1] = 0;

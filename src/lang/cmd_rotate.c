@@ -46,7 +46,7 @@ static int cmd_rotate(dps_call *c, value *out)
 	analysis_control(c, &ctl);
 	dps_table *t = NULL, *ev = NULL;
 	dps_status st = dps_rotate(&r, spin, E, n, &tol, &ctl, &t, &ev, NULL);
-	int bad = 0;
+	int bad = 0, warned = 0;
 	if (st == DPS_OK) {
 		/* the energies below the family's lowest orbit (its fold) or above
 		 * its highest: no row there */
@@ -66,6 +66,7 @@ static int cmd_rotate(dps_call *c, value *out)
 			if (dps_table_get(ev, i, DPS_CONT_EV_KIND) == DPS_CONT_EV_FOLD_E
 			    && !(dps_table_get(ev, i, DPS_CONT_EV_E) >= Efold))
 				Efold = dps_table_get(ev, i, DPS_CONT_EV_E);
+		warned = below || above;
 		if (below && !isnan(Efold))
 			bad = call_warn(c, 1, "%zu of %zu energies are below the family's fold in E at E = %.10g, "
 			                      "above the separatrix energy %g: no such rotation there", below, n, Efold, Etop);
@@ -85,6 +86,8 @@ static int cmd_rotate(dps_call *c, value *out)
 		t = ev;
 	} else
 		dps_table_free(ev);
+	if (warned && t->nrows == 0)
+		return analysis_result(c, t, out);   /* already said, and better than "no rows" */
 	return analysis_finish(c, st, &ctl, t, 0, out);
 }
 
