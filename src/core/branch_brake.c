@@ -111,9 +111,19 @@ static int brake_meets(void *ud, const double x[3])
 	return near_same < b->radius;
 }
 
+/* The origin condition's start (0, 0, V1, V2) and its derivative by (V1, V2). */
+static void origin_start(void *ud, const double x[3], double y[4], double dy[8])
+{
+	(void)ud;
+	static const double d[8] = {0, 0, 0, 0, 1, 0, 0, 1};
+	dps_fam_start(1, x, y);
+	for (int k = 0; k < 8; k++)
+		dy[k] = d[k];
+}
+
 dps_fam_residual dps_brake_hook(dps_brake *b)
 {
-	return (dps_fam_residual){.ud = b, .err = b->err, .symmetric = 0, .origin = b->origin, .residual = brake_residual,
-	                          .check = brake_check, .overtone = NULL,
-	                          .meets = brake_meets};
+	return (dps_fam_residual){.ud = b, .err = b->err, .symmetric = 0, .residual = brake_residual,
+	                          .check = brake_check, .overtone = NULL, .meets = brake_meets,
+	                          .start = b->origin ? origin_start : NULL};
 }

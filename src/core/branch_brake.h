@@ -36,8 +36,8 @@ typedef struct {
 dps_status dps_brake_new(dps_brake *b, const dps_rods *r, int origin, double Tlin, const dps_tol *tol,
                          dps_control *ctl);
 void dps_brake_free(dps_brake *b);
-/* The condition of b as the follower's hook (.origin as b's).  Its check gives G,
- * return_err and dE; a branch has no fundamental to lose (p1 = 1: a
+/* The condition of b as the follower's hook (for the origin's, with its
+ * start hook).  Its check gives G, return_err and dE; a branch has no fundamental to lose (p1 = 1: a
  * period-doubled orbit has most of its power in harmonic 2 of its own
  * period), so no DPS_FAM_HARMONIC end. */
 dps_fam_residual dps_brake_hook(dps_brake *b);

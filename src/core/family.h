@@ -86,12 +86,6 @@ typedef struct {
 	 * pair at +-i is where M's passes -1 without leaving the unit circle
 	 * (z = tr M - 2 only touches -2 there) */
 	int symmetric;
-	/* 0: x[0], x[1] are the angles (A1, A2) of a start at rest; 1 (an
-	 * origin hook, branch_brake.h): the velocities (V1, V2) of a start
-	 * through phi = psi = 0.  The follower takes the energy (Eq. 8) and
-	 * the multipliers from that start; the columns A1, A2 hold x[0], x[1]
-	 * either way, and there is no amplitude end at pi for velocities */
-	int origin;
 	/* G(x) (2 values) and its Jacobian DG (2 x 3, row-major, by A1, A2
 	 * and x[2]): the family is G = 0, its tangent the null vector of DG */
 	int (*residual)(void *ud, const double x[3], double G[2], double DG[6], dps_status *st);
@@ -107,6 +101,14 @@ typedef struct {
 	 * (a branch back at the family it split off): it ends there,
 	 * DPS_FAM_MEETS */
 	int (*meets)(void *ud, const double x[3]);
+	/* NULL for orbits from rest at (A1, A2) (E from Eq. 8); else orbits
+	 * that start in motion (the origin hook of branch_brake.h: velocities
+	 * (V1, V2) through phi = psi = 0; the rotations of rotate.h): the start
+	 * state y of x and dy = dy/d(x[0], x[1]) (4 x 2, row-major), from which
+	 * the follower takes E, its gradient and the monodromy's start; x[0],
+	 * x[1] are then velocities (no amplitude end, |x| < DPS_VELOCITY_MAX;
+	 * the columns A1, A2 hold them, its notes say V1, V2) */
+	void (*start)(void *ud, const double x[3], double y[4], double dy[8]);
 } dps_fam_residual;
 
 /* The start of x's orbit: (A1, A2, 0, 0) = (x[0], x[1], 0, 0) at rest,

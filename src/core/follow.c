@@ -104,27 +104,35 @@ void dps_fam_start(int origin, const double x[3], double y[4])
 	y[v + 1] = x[1];
 }
 
-static void start_of(const cont *c, const double x[3], double y[4])
+/* The state x starts from, and its derivative by x[0], x[1] (4 x 2, row-major):
+ * at rest at (A1, A2), or the hook's (family.h, start). */
+static void start_state(const cont *c, const double x[3], double y[4], double dy[8])
 {
-	dps_fam_start(c->res->origin, x, y);
+	if (c->res->start) {
+		c->res->start(c->res->ud, x, y, dy);
+		return;
+	}
+	const double y0[4] = {x[0], x[1], 0, 0}, d0[8] = {1, 0, 0, 1, 0, 0, 0, 0};
+	memcpy(y, y0, sizeof y0);
+	memcpy(dy, d0, sizeof d0);
 }
 
-/* The energy of x's orbit (Eq. 8), and its gradient in (x[0], x[1]). */
-static double start_energy(const cont *c, const double x[3])
+/* The energy of x's orbit: Eq. (8) from rest, Eqs. (1)-(2) from the hook's start. */
+static double orbit_energy(const cont *c, const double x[3])
 {
-	double y[4];
-	start_of(c, x, y);
+	double y[4], dy[8];
+	start_state(c, x, y, dy);
 	return dps_energy(c->r, y);
 }
 
-static void start_energy_gradient(const cont *c, const double x[3], double g2[2])
+/* grad E by x[0], x[1] */
+static void orbit_energy_gradient(const cont *c, const double x[3], double g2[2])
 {
-	double y[4], g[4];
-	const int v = c->res->origin ? 2 : 0;
-	start_of(c, x, y);
+	double y[4], dy[8], g[4];
+	start_state(c, x, y, dy);
 	dps_energy_gradient(c->r, y, g);
-	g2[0] = g[v];
-	g2[1] = g[v + 1];
+	for (int j = 0; j < 2; j++)
+		g2[j] = g[0] * dy[j] + g[1] * dy[2 + j] + g[2] * dy[4 + j] + g[3] * dy[6 + j];
 }
 
 double dps_fam_scale(const double x[3])
@@ -139,13 +147,12 @@ void dps_fam_scales(const double x[3], double s[2])
 		s[k] = fmin(1.0, fmax(fabs(x[k]), least));
 }
 
-/* Angles at rest below pi (the upright rod); velocities through the
- * origin are bounded by the energy, Eend or the period's end first. */
+/* x[0], x[1] angles below pi, or the hook's start's velocities (family.h) */
 static int in_range(const cont *c, const double x[3])
 {
-	const double amax = c->res->origin ? INFINITY : DPS_PI;
-	return isfinite(x[0]) && isfinite(x[1]) && isfinite(x[2]) && fabs(x[0]) < amax
-	       && fabs(x[1]) < amax && x[2] > 0 && x[2] < 2.0 * DPS_CONT_PERIOD_MAX
+	const double top = c->res->start ? DPS_VELOCITY_MAX : DPS_PI;
+	return isfinite(x[0]) && isfinite(x[1]) && isfinite(x[2]) && fabs(x[0]) < top
+	       && fabs(x[1]) < top && x[2] > 0 && x[2] < 2.0 * DPS_CONT_PERIOD_MAX
 	       && dps_fam_scale(x) > 0;
 }
 
@@ -184,9 +191,9 @@ static int newton_correction(const cont *c, const double x[3], const double G[2]
 		b[2] = k->v - (k->n[0] * x[0] + k->n[1] * x[1] + k->n[2] * x[2]);
 	} else {
 		double g[2];
-		start_energy_gradient(c, x, g);
+		orbit_energy_gradient(c, x, g);
 		A[6] = g[0], A[7] = g[1], A[8] = 0;
-		b[2] = k->v - start_energy(c, x);
+		b[2] = k->v - orbit_energy(c, x);
 	}
 	return dps_gauss(3, A, b, NULL);
 }
@@ -315,8 +322,8 @@ static int cont_floquet(cont *c, cont_point *p)
 	p->zh = NAN;
 	if (!c->mono)
 		return 0;
-	double y0[4], M[16];
-	start_of(c, p->x, y0);
+	double y0[4], dy0[8], M[16];
+	start_state(c, p->x, y0, dy0);
 	c->st = dps_tangent_run(c->mono, y0, c->Tlin * p->x[2], c->ctl, M, NULL);
 	if (c->st != DPS_OK)
 		return -1;
@@ -340,7 +347,7 @@ static int cont_emit(cont *c, dps_table *t, const cont_point *p, double folds)
 	const double T = c->Tlin * p->x[2];
 	const dps_floquet *f = &p->f;
 	const int m = c->mono != NULL;
-	double row[DPS_FAM_NCOLS] = {p->x[0], p->x[1], 2.0 * DPS_PI / T, T, start_energy(c, p->x),
+	double row[DPS_FAM_NCOLS] = {p->x[0], p->x[1], 2.0 * DPS_PI / T, T, orbit_energy(c, p->x),
 	                             p->s, folds, m ? f->stable : NAN, m ? f->re[2] : NAN,
 	                             m ? f->im[2] : NAN, m ? f->re[3] : NAN, m ? f->im[3] : NAN,
 	                             m ? f->z : NAN, p->o.return_err, p->o.dE};
@@ -356,7 +363,7 @@ static double param_of(const cont *c, dps_cont_by by, const double x[3])
 {
 	switch (by) {
 	case DPS_CONT_A2: return x[1];
-	case DPS_CONT_E: return start_energy(c, x);
+	case DPS_CONT_E: return orbit_energy(c, x);
 	default: return x[0];
 	}
 }
@@ -366,7 +373,7 @@ static double param_slope(const cont *c, dps_cont_by by, const double x[3], cons
 	if (by != DPS_CONT_E)
 		return by == DPS_CONT_A2 ? t[1] : t[0];
 	double g[2];
-	start_energy_gradient(c, x, g);
+	orbit_energy_gradient(c, x, g);
 	return g[0] * t[0] + g[1] * t[1];
 }
 
@@ -377,10 +384,10 @@ static const char *const event_cols[DPS_CONT_EV_NCOLS] = {"kind", "A1", "A2", "E
 static int event_add(cont *c, dps_table *ev, int kind, const double x[3], double err, int p, int q)
 {
 	if (err > DPS_CONT_EVENT_ERR)
-		dps_note_add(c->ctl, "the event at E = %.6g is located to ~%.0e only", start_energy(c, x), err);
+		dps_note_add(c->ctl, "the event at E = %.6g is located to ~%.0e only", orbit_energy(c, x), err);
 	if (!ev)
 		return 0;
-	double row[DPS_CONT_EV_NCOLS] = {kind, x[0], x[1], start_energy(c, x), 2.0 * DPS_PI / (c->Tlin * x[2]),
+	double row[DPS_CONT_EV_NCOLS] = {kind, x[0], x[1], orbit_energy(c, x), 2.0 * DPS_PI / (c->Tlin * x[2]),
 	                                 err, p, q};
 	return dps_table_add_row(ev, row);
 }
@@ -706,10 +713,10 @@ static int cont_ends(cont *c, const cont_point *p, cont_point *q, double sg, dou
 			if (end_candidate(&have_end, &end, why, &f, i ? DPS_FAM_HARMONIC : DPS_FAM_FOLD_A1))
 				*err = ferr;
 		}
-	if (start_energy(c, q->x) >= Eend) {
+	if (orbit_energy(c, q->x) >= Eend) {
 		/* the point exactly at Eend */
 		const constraint ke = {.kind = CON_ENERGY, .coord = -1, .v = Eend};
-		const double ea = start_energy(c, p->x), eb = start_energy(c, q->x);
+		const double ea = orbit_energy(c, p->x), eb = orbit_energy(c, q->x);
 		const double th = (Eend - ea) / (eb - ea);
 		cont_point en = *q;
 		for (int j = 0; j < 3; j++)
@@ -763,7 +770,7 @@ static int cont_multipliers(cont *c, const cont_point *p, const cont_point *q, d
 			c->st = DPS_ENOMEM;
 			return -1;
 		}
-		dps_note_add(c->ctl, "the pair passes -1 at E = %.6g", start_energy(c, f.x));
+		dps_note_add(c->ctl, "the pair passes -1 at E = %.6g", orbit_energy(c, f.x));
 	}
 	return 0;
 }
@@ -792,12 +799,11 @@ static int cont_events(cont *c, dps_cont_by foldby, const cont_point *p, const c
 			return -1;
 		}
 		if (kp == EV_SLOPE_E)
-			dps_note_add(c->ctl, "fold in E at E = %.6g, %s1 = %.6g", start_energy(c, f.x), c->res->origin ? "V" : "A",
+			dps_note_add(c->ctl, "fold in E at E = %.6g, %s1 = %.6g", orbit_energy(c, f.x), c->res->start ? "V" : "A",
 			             f.x[0]);
 		else
-			dps_note_add(c->ctl, "fold in %s%d at %s%d = %.6g, E = %.6g", c->res->origin ? "V" : "A", kp + 1,
-			             c->res->origin ? "V" : "A", kp + 1, f.x[kp],
-			             start_energy(c, f.x));
+			dps_note_add(c->ctl, "fold in %s%d at %s%d = %.6g, E = %.6g", c->res->start ? "V" : "A", kp + 1,
+			             c->res->start ? "V" : "A", kp + 1, f.x[kp], orbit_energy(c, f.x));
 		if ((dps_cont_by)(kp + 1) == foldby) {
 			fold_here = 1;
 			*fold_at = f;
@@ -816,7 +822,7 @@ static int cont_events(cont *c, dps_cont_by foldby, const cont_point *p, const c
 			return -1;
 		}
 		dps_note_add(c->ctl, q->f.stable ? "stable again at E = %.6g (%+g)" : "unstable from E = %.6g (through %+g)",
-		             start_energy(c, f.x), plus ? 1.0 : -1.0);
+		             orbit_energy(c, f.x), plus ? 1.0 : -1.0);
 	}
 	return cont_multipliers(c, p, q, ev) ? -1 : fold_here;
 }
@@ -913,7 +919,7 @@ static dps_status cont_loop(cont *c, const dps_cont_opts *o, double Eend, cont_p
 			e->why = DPS_FAM_MEETS;
 			break;
 		}
-		if (!c->res->origin && (fabs(p->x[0]) > CONT_AMPLITUDE_MAX || fabs(p->x[1]) > CONT_AMPLITUDE_MAX)) {
+		if (!c->res->start && (fabs(p->x[0]) > CONT_AMPLITUDE_MAX || fabs(p->x[1]) > CONT_AMPLITUDE_MAX)) {
 			e->why = DPS_FAM_AMPLITUDE;
 			break;
 		}
@@ -1001,7 +1007,7 @@ dps_status dps_cont_follow(const dps_rods *r, const dps_cont_opts *o, int shooti
 	if (st == DPS_OK) {
 		for (int j = 0; j < 3; j++)
 			e.x[j] = p.x[j];
-		e.E = start_energy(&c, p.x);
+		e.E = orbit_energy(&c, p.x);
 		e.worst = c.worst;
 		e.worst_A1 = c.worst_A1;
 		if (e.why == DPS_FAM_HARMONIC) {
