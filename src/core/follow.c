@@ -775,6 +775,43 @@ static int cont_multipliers(cont *c, const cont_point *p, const cont_point *q, d
 	return 0;
 }
 
+/* Where along the step from p to q the event of row i of ev is: its x
+ * (A1, A2, T/Tlin) projected on the chord from p->x to q->x, 0 at p, 1 at q
+ * (the step is short enough for the family to be near its chord). */
+static double event_along(const cont *c, const dps_table *ev, size_t i, const cont_point *p,
+                          const cont_point *q)
+{
+	const double x[3] = {dps_table_get(ev, i, DPS_CONT_EV_A1), dps_table_get(ev, i, DPS_CONT_EV_A2),
+	                     2.0 * DPS_PI / (c->Tlin * dps_table_get(ev, i, DPS_CONT_EV_OMEGA))};
+	double num = 0, den = 0;
+	for (int j = 0; j < 3; j++) {
+		const double d = q->x[j] - p->x[j];
+		num += (x[j] - p->x[j]) * d;
+		den += d * d;
+	}
+	return den > 0 ? num / den : 0;
+}
+
+/* The rows ev got from n0 on, the events of one step found kind by kind,
+ * in the order the family meets them (bif lists them so: two resonances
+ * in one step came in the order of q). */
+static void events_in_order(const cont *c, dps_table *ev, size_t n0, const cont_point *p, const cont_point *q)
+{
+	double *d = ev->data, row[DPS_CONT_EV_NCOLS];
+	const size_t w = ev->ncols;
+	for (size_t i = n0 + 1; i < ev->nrows; i++) {
+		const double key = event_along(c, ev, i, p, q);
+		size_t j = i;
+		while (j > n0 && event_along(c, ev, j - 1, p, q) > key)
+			j--;
+		if (j == i)
+			continue;
+		memcpy(row, d + i * w, w * sizeof *d);
+		memmove(d + (j + 1) * w, d + j * w, (i - j) * w * sizeof *d);
+		memcpy(d + j * w, row, w * sizeof *d);
+	}
+}
+
 /* The events from p to q into ev (may be NULL) and the note: folds in
  * A1, A2, E (not when shooting) and where the non-trivial Floquet pair
  * leaves or rejoins the unit circle.  1 when the output parameter of
@@ -784,6 +821,7 @@ static int cont_events(cont *c, dps_cont_by foldby, const cont_point *p, const c
                        dps_table *ev, cont_point *fold_at)
 {
 	int fold_here = 0;
+	const size_t n0 = ev ? ev->nrows : 0;
 	*fold_at = *q;
 	for (int kp = EV_SLOPE_A1; kp <= EV_SLOPE_E && !c->shooting; kp++) {
 		if (!changes_sign(event_value(c, kp, p), event_value(c, kp, q)))
@@ -824,7 +862,11 @@ static int cont_events(cont *c, dps_cont_by foldby, const cont_point *p, const c
 		dps_note_add(c->ctl, q->f.stable ? "stable again at E = %.6g (%+g)" : "unstable from E = %.6g (through %+g)",
 		             orbit_energy(c, f.x), plus ? 1.0 : -1.0);
 	}
-	return cont_multipliers(c, p, q, ev) ? -1 : fold_here;
+	if (cont_multipliers(c, p, q, ev))
+		return -1;
+	if (ev)
+		events_in_order(c, ev, n0, p, q);
+	return fold_here;
 }
 
 /* The rows of the step from p to q: every point (DPS_CONT_STEPS), the

@@ -13,6 +13,7 @@ LANG_TESTS = \
 	tests/lang/session.dps \
 	tests/lang/plot_state.dps \
 	tests/lang/atlas.dps \
+	tests/lang/bif_order.dps \
 	tests/lang/err_unknown_name.dps \
 	tests/lang/err_syntax.dps \
 	tests/lang/err_command_arg.dps \
