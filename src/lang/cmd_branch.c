@@ -89,6 +89,12 @@ static int cmd_branch(dps_call *c, value *out)
 		return call_error(c, 1, "point %g of bif is a fold in E (type 1): the family itself turns back there "
 		                        "(nnmcont follows it)", point);
 	}
+	const double Ep = dps_table_get(b, k, DPS_BIF_E);
+	if (!isnan(o.Eend) && !(o.Eend > Ep)) {   /* rows from E up to Eend: none (tester 4 saw two above it) */
+		dps_table_free(b);
+		return call_error(c, 3, "Eend = %.10g is not above point %g's energy E = %.10g, where the branch starts",
+		                  o.Eend, point, Ep);
+	}
 	if (family == 2 && type != DPS_BIF_DOUBLING && type != DPS_BIF_RESONANCE) {
 		dps_table_free(b);
 		return call_error(c, 6, "point %g of bif is of type %g (+1): one branch splits off there, family=2 "
@@ -189,7 +195,8 @@ const dps_builtin dps_branch_commands[] = {
 	         "within 0.06 in (A1, A2) (or (V1, V2)), after going 0.24 away, of a point of bif's table of "
 	         "the same type and p:q, or of its mirror image (the same orbit half a period on), at about m "
 	         "times that point's period; a warning says which, unless it reached Eend.  An error at a fold "
-	         "(type 1), for family=2 at +1, or when Newton finds no orbit off the point.",
+	         "(type 1), for family=2 at +1, for an Eend not above the point's energy, or when Newton finds "
+	         "no orbit off the point.",
 	 .example = "branch mode=2 point=2 Eend=-1.7"},
 	{0},
 };
