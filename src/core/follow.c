@@ -73,6 +73,10 @@ static constraint on_coord(int j, double v)
 	return k;
 }
 
+/* Events one step can add: 3 folds, the unit circle, -1 and the p:q of
+ * 3 <= q <= DPS_CONT_QMAX (22 at 12). */
+#define CONT_STEP_EVENTS 32
+
 typedef struct {
 	const dps_rods *r;
 	const dps_fam_residual *res;  /* the condition followed and the orbit's check */
@@ -86,6 +90,10 @@ typedef struct {
 	int qmax;           /* o->qmax: the multiplier events asked for */
 	int halfmap;        /* qmax and a symmetric residual: each point's zh */
 	double ztarget;     /* the z of the multiplier event being located */
+	/* the arclength of each event the step being looked at has added
+	 * (rows step_n0 on), to list them in the order the family meets them */
+	size_t step_n0;
+	double step_s[CONT_STEP_EVENTS];
 } cont;
 
 typedef struct {
@@ -381,14 +389,18 @@ static const char *const event_cols[DPS_CONT_EV_NCOLS] = {"kind", "A1", "A2", "E
 
 /* An event row, the multiplier exp(2 pi i p/q) (0, 0 for none); one
  * located to worse than DPS_CONT_EVENT_ERR is named in the note. */
-static int event_add(cont *c, dps_table *ev, int kind, const double x[3], double err, int p, int q)
+static int event_add(cont *c, dps_table *ev, int kind, const cont_point *f, double err, int p, int q)
 {
+	const double *x = f->x;
 	if (err > DPS_CONT_EVENT_ERR)
 		dps_note_add(c->ctl, "the event at E = %.6g is located to ~%.0e only", orbit_energy(c, x), err);
 	if (!ev)
 		return 0;
 	double row[DPS_CONT_EV_NCOLS] = {kind, x[0], x[1], orbit_energy(c, x), 2.0 * DPS_PI / (c->Tlin * x[2]),
 	                                 err, p, q};
+	const size_t k = ev->nrows - c->step_n0;
+	if (ev->nrows >= c->step_n0 && k < CONT_STEP_EVENTS)
+		c->step_s[k] = f->s;
 	return dps_table_add_row(ev, row);
 }
 
@@ -756,7 +768,7 @@ static int cont_multipliers(cont *c, const cont_point *p, const cont_point *q, d
 			double err;
 			if (cont_locate(c, EV_TARGET, p, q, q->s - p->s, &f, &err))
 				return -1;
-			if (event_add(c, ev, DPS_CONT_EV_RESONANCE, f.x, err, a, b)) {
+			if (event_add(c, ev, DPS_CONT_EV_RESONANCE, &f, err, a, b)) {
 				c->st = DPS_ENOMEM;
 				return -1;
 			}
@@ -766,7 +778,7 @@ static int cont_multipliers(cont *c, const cont_point *p, const cont_point *q, d
 		double err;
 		if (cont_locate(c, EV_HALF, p, q, q->s - p->s, &f, &err))
 			return -1;
-		if (event_add(c, ev, DPS_CONT_EV_DOUBLING, f.x, err, 1, 2)) {
+		if (event_add(c, ev, DPS_CONT_EV_DOUBLING, &f, err, 1, 2)) {
 			c->st = DPS_ENOMEM;
 			return -1;
 		}
@@ -775,40 +787,29 @@ static int cont_multipliers(cont *c, const cont_point *p, const cont_point *q, d
 	return 0;
 }
 
-/* Where along the step from p to q the event of row i of ev is: its x
- * (A1, A2, T/Tlin) projected on the chord from p->x to q->x, 0 at p, 1 at q
- * (the step is short enough for the family to be near its chord). */
-static double event_along(const cont *c, const dps_table *ev, size_t i, const cont_point *p,
-                          const cont_point *q)
+/* The rows ev got from c->step_n0 on, the events of one step found kind
+ * by kind, in the order the family meets them, by their arclength (bif
+ * lists them so: two resonances in one step came in the order of q).
+ * Events at the same place (a fold in E and its multiplier at +1, both
+ * located to ~1e-11) keep the order of kinds. */
+static void events_in_order(cont *c, dps_table *ev)
 {
-	const double x[3] = {dps_table_get(ev, i, DPS_CONT_EV_A1), dps_table_get(ev, i, DPS_CONT_EV_A2),
-	                     2.0 * DPS_PI / (c->Tlin * dps_table_get(ev, i, DPS_CONT_EV_OMEGA))};
-	double num = 0, den = 0;
-	for (int j = 0; j < 3; j++) {
-		const double d = q->x[j] - p->x[j];
-		num += (x[j] - p->x[j]) * d;
-		den += d * d;
-	}
-	return den > 0 ? num / den : 0;
-}
-
-/* The rows ev got from n0 on, the events of one step found kind by kind,
- * in the order the family meets them (bif lists them so: two resonances
- * in one step came in the order of q). */
-static void events_in_order(const cont *c, dps_table *ev, size_t n0, const cont_point *p, const cont_point *q)
-{
-	double *d = ev->data, row[DPS_CONT_EV_NCOLS];
-	const size_t w = ev->ncols;
-	for (size_t i = n0 + 1; i < ev->nrows; i++) {
-		const double key = event_along(c, ev, i, p, q);
+	const size_t n0 = c->step_n0, n = ev->nrows - n0, w = ev->ncols;
+	if (ev->nrows < n0 || n < 2 || n > CONT_STEP_EVENTS)
+		return;
+	double *d = ev->data + n0 * w, row[DPS_CONT_EV_NCOLS];
+	for (size_t i = 1; i < n; i++) {
+		const double key = c->step_s[i], near = 1e-9 * fmax(1, fabs(key));
 		size_t j = i;
-		while (j > n0 && event_along(c, ev, j - 1, p, q) > key)
+		while (j > 0 && c->step_s[j - 1] > key + near)
 			j--;
 		if (j == i)
 			continue;
 		memcpy(row, d + i * w, w * sizeof *d);
 		memmove(d + (j + 1) * w, d + j * w, (i - j) * w * sizeof *d);
 		memcpy(d + j * w, row, w * sizeof *d);
+		memmove(c->step_s + j + 1, c->step_s + j, (i - j) * sizeof *c->step_s);
+		c->step_s[j] = key;
 	}
 }
 
@@ -821,7 +822,7 @@ static int cont_events(cont *c, dps_cont_by foldby, const cont_point *p, const c
                        dps_table *ev, cont_point *fold_at)
 {
 	int fold_here = 0;
-	const size_t n0 = ev ? ev->nrows : 0;
+	c->step_n0 = ev ? ev->nrows : 0;
 	*fold_at = *q;
 	for (int kp = EV_SLOPE_A1; kp <= EV_SLOPE_E && !c->shooting; kp++) {
 		if (!changes_sign(event_value(c, kp, p), event_value(c, kp, q)))
@@ -832,7 +833,7 @@ static int cont_events(cont *c, dps_cont_by foldby, const cont_point *p, const c
 			return -1;
 		/* EV_SLOPE_A1, A2, E are DPS_CONT_A1, A2, E less one, and
 		 * DPS_CONT_EV_FOLD_A1, A2, E in that order */
-		if (event_add(c, ev, DPS_CONT_EV_FOLD_A1 + kp, f.x, err, 0, 0)) {
+		if (event_add(c, ev, DPS_CONT_EV_FOLD_A1 + kp, &f, err, 0, 0)) {
 			c->st = DPS_ENOMEM;
 			return -1;
 		}
@@ -855,7 +856,7 @@ static int cont_events(cont *c, dps_cont_by foldby, const cont_point *p, const c
 		const int plus = (q->f.stable ? p->f.z : q->f.z) > 0;
 		const int kind = q->f.stable ? (plus ? DPS_CONT_EV_STABLE_PLUS : DPS_CONT_EV_STABLE_MINUS)
 		                             : (plus ? DPS_CONT_EV_UNSTABLE_PLUS : DPS_CONT_EV_UNSTABLE_MINUS);
-		if (event_add(c, ev, kind, f.x, err, !plus, plus ? 1 : 2)) {
+		if (event_add(c, ev, kind, &f, err, !plus, plus ? 1 : 2)) {
 			c->st = DPS_ENOMEM;
 			return -1;
 		}
@@ -865,7 +866,7 @@ static int cont_events(cont *c, dps_cont_by foldby, const cont_point *p, const c
 	if (cont_multipliers(c, p, q, ev))
 		return -1;
 	if (ev)
-		events_in_order(c, ev, n0, p, q);
+		events_in_order(c, ev);
 	return fold_here;
 }
 
@@ -1056,7 +1057,7 @@ dps_status dps_cont_follow(const dps_rods *r, const dps_cont_opts *o, int shooti
 			e.coord = p.o.p1[1] < p.o.p1[0];
 			e.harmonic = res->overtone ? res->overtone(res->ud, &p.o, e.coord) : 0;
 		}
-		if (event_add(&c, ev, DPS_CONT_EV_END, p.x, e.err, 0, 0))
+		if (event_add(&c, ev, DPS_CONT_EV_END, &p, e.err, 0, 0))
 			st = DPS_ENOMEM;
 	}
 	if (st == DPS_OK) {
