@@ -45,7 +45,7 @@ static int lookup(dps_interp *in, const dps_node *n, value *out)
 	value v;
 	if (in->streamed_last && strcmp(n->str, "_") == 0 && dps_var_slot(in, "_") == scope_get(in->globals, "_"))
 		return dps_fail(in, n->loc, "_ is not kept after a table streamed by --tsv: assign the table to a "
-		                "variable (t = simulate ...) to keep it");
+		                "variable (t = simulate ..., t = poincare ...) to keep it");
 	if (dps_get_var(in, n->str, &v) == 0) {
 		*out = value_ref(v);
 		return 0;

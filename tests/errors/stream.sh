@@ -79,7 +79,7 @@ rc=$?
 # _ is not kept
 "$dps" --plot=none --tsv -e 'simulate phi0=0.1 psi0=0.1 tend=2 dt=1' -e 'print len(_)' > u.out 2> u.err
 rc=$?
-[ $rc = 1 ] && [ "$(head -n 1 u.err)" = "<eval>:1:11: error: _ is not kept after a table streamed by --tsv: assign the table to a variable (t = simulate ...) to keep it" ] \
+[ $rc = 1 ] && [ "$(head -n 1 u.err)" = "<eval>:1:11: error: _ is not kept after a table streamed by --tsv: assign the table to a variable (t = simulate ..., t = poincare ...) to keep it" ] \
 	|| { bad "_ after a streamed table: status $rc"; cat u.err; }
 # ... until something sets it again
 "$dps" --plot=none --tsv -e 'simulate phi0=0.1 psi0=0.1 tend=2 dt=1' -e 'linear' -e 'print len(_)' > u.out 2> u.err \
