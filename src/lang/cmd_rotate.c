@@ -92,7 +92,7 @@ static int cmd_rotate(dps_call *c, value *out)
 }
 
 static const dps_param p_rotate[] = {
-	{.name = "spin", .type = P_STR, .help = "\"psi\": the upper rod turns over the top, \"phi\": the lower"},
+	{.name = "spin", .type = P_STR, .help = "\"psi\": the lower rod turns over the top, \"phi\": the upper"},
 	{.name = "E", .type = P_NUMLIST,
 	 .help = "energies in (Esep, Emax] for psi, (Es, Emax] for phi (Eqs. 10-12)"},
 	{.name = "events", .type = P_INT, .def = "0",
@@ -104,8 +104,8 @@ const dps_builtin dps_rotate_commands[] = {
 	 .summary = "periodic orbits past the separatrix energy where one rod spins",
 	 .columns = "spin E omega period w1 w2 fold stable z return_err dE",
 	 .equations = "Eqs. (6)-(7), (10)-(12)",
-	 .help = "The family of periodic orbits where rod `spin` turns once per period (psi: the upper rod, "
-	         "spin 2; phi: the lower, spin 1) while the other swings, symmetric under S combined with time "
+	 .help = "The family of periodic orbits where rod `spin` turns once per period (psi: the lower rod, "
+	         "spin 2; phi: the upper, spin 1) while the other swings, symmetric under S combined with time "
 	         "reversal, (phi, psi, t) -> (-phi, -psi, -t): through the upright point, (0, pi) for psi (the "
 	         "saddle of Esep, Eq. 11) or (pi, 0) for phi (Es, Eq. 12), at t = 0 with velocities (w1, w2) = "
 	         "(dphi, dpsi), and through the hanging point half a turn on at T/2, so back at the start one "
