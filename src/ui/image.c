@@ -30,12 +30,20 @@ extern char **environ;
  * wrapper's message, a different terminal) never replaces a file. */
 static const struct {
 	const char *ext, *terminal, *magic;
-	int near;   /* magic within the first 1024 bytes, not at the start */
+	int near;           /* magic within the first 1024 bytes, not at the start */
+	const char *end;    /* within the last 1024 bytes: the file was written whole */
+	size_t nend;
 } kinds[] = {
-	{".png", "pngcairo size 1600,1000 font ',16' linewidth 2", "\x89PNG\r\n\x1a\n", 0},
-	{".svg", "svg size 1600,1000 dynamic font ',16' linewidth 2", "<svg", 1},
-	{".pdf", "pdfcairo size 16cm,10cm font ',10' linewidth 2", "%PDF-", 0},
+	{".png", "pngcairo size 1600,1000 font ',16' linewidth 2", "\x89PNG\r\n\x1a\n", 0,
+	 "\0\0\0\0IEND\xae\x42\x60\x82", 12},   /* the IEND chunk, its CRC: the last 12 bytes */
+	{".svg", "svg size 1600,1000 dynamic font ',16' linewidth 2", "<svg", 1, "</svg>", 6},
+	{".pdf", "pdfcairo size 16cm,10cm font ',10' linewidth 2", "%PDF-", 0, "%%EOF", 5},
 };
+
+/* The most an image may take (a 1600 x 1000 PNG is tens of kB, an SVG of
+ * a million points some 50 MB): a gnuplot writing without end is stopped
+ * there instead of filling the disk. */
+#define IMAGE_MAX ((off_t)1 << 30)
 
 /* The kind of path's ending, or -1. */
 static int image_kind(const char *path)
@@ -74,18 +82,25 @@ const char *dps_image_misnamed(const char *path)
 	return NULL;
 }
 
-/* Whether the file open on fd begins as kind k's files do. */
-static int looks_like(int fd, int k)
+/* Whether the file open on fd (size bytes) begins and ends as kind k's
+ * files do (a PNG with its IEND chunk last, an SVG closed, a PDF with
+ * %%EOF): not whole proof of an image, but a message, a cut file or a
+ * header alone are told from one. */
+static int looks_like(int fd, off_t size, int k)
 {
-	char head[1025];
-	const ssize_t n = pread(fd, head, sizeof head - 1, 0);
-	if (n <= 0)
+	char head[1024], tail[1024];
+	const ssize_t n = pread(fd, head, sizeof head, 0);
+	const off_t from = size > (off_t)sizeof tail ? size - (off_t)sizeof tail : 0;
+	const ssize_t nt = pread(fd, tail, sizeof tail, from);
+	if (n <= 0 || nt <= 0)
 		return 0;
-	head[n] = 0;
 	const char *m = kinds[k].magic;
-	if (!kinds[k].near)
-		return (size_t)n >= strlen(m) && memcmp(head, m, strlen(m)) == 0;
-	return memmem(head, (size_t)n, m, strlen(m)) != NULL;
+	const int begins = kinds[k].near ? memmem(head, (size_t)n, m, strlen(m)) != NULL
+	                                 : (size_t)n >= strlen(m) && memcmp(head, m, strlen(m)) == 0;
+	const size_t ne = kinds[k].nend;
+	const int ends = k == 0 ? (size_t)nt >= ne && memcmp(tail + nt - (ssize_t)ne, kinds[k].end, ne) == 0
+	                        : memmem(tail, (size_t)nt, kinds[k].end, ne) != NULL;
+	return begins && ends;
 }
 
 /* The gnuplot script of p for terminal, in memory (free it). */
@@ -107,26 +122,32 @@ static char *image_script(const dps_plot *p, const char *terminal, size_t *len)
 /* Wait for gnuplot to end, into *st: 0, or -1 (errno).  Ctrl-C, SIGTERM or
  * SIGHUP meanwhile (the interrupt flag) end it: SIGTERM, then SIGKILL when
  * it is still there 2 s later (a gnuplot that never ends, or a wrapper
- * that ignores SIGTERM, must not hang dps). */
-static int wait_gnuplot(pid_t pid, int *st)
+ * that ignores SIGTERM, must not hang dps); an output past IMAGE_MAX
+ * (fd out) ends it at once, *too_big set.  Polled every 10 ms. */
+static int wait_gnuplot(pid_t pid, int out, int *st, int *too_big)
 {
 	int polls = -1;   /* 10 ms polls since SIGTERM; -1: not sent */
+	*too_big = 0;
 	for (;;) {
-		const pid_t r = waitpid(pid, st, polls >= 0 ? WNOHANG : 0);
+		const pid_t r = waitpid(pid, st, WNOHANG);
 		if (r == pid)
 			return 0;
 		if (r < 0 && errno != EINTR)
 			return -1;
+		struct stat sb;
+		if (!*too_big && fstat(out, &sb) == 0 && S_ISREG(sb.st_mode) && sb.st_size > IMAGE_MAX) {
+			*too_big = 1;
+			kill(pid, SIGKILL);
+			return waitpid(pid, st, 0) == pid ? 0 : -1;
+		}
 		if (dps_interrupt_flag && polls < 0) {
 			kill(pid, SIGTERM);
 			polls = 0;
-		} else if (polls >= 0 && r == 0) {
-			if (++polls == 200) {
-				kill(pid, SIGKILL);
-				return waitpid(pid, st, 0) == pid ? 0 : -1;
-			}
-			nanosleep(&(struct timespec){0, 10000000}, NULL);
+		} else if (polls >= 0 && ++polls == 200) {
+			kill(pid, SIGKILL);
+			return waitpid(pid, st, 0) == pid ? 0 : -1;
 		}
+		nanosleep(&(struct timespec){0, 10000000}, NULL);
 	}
 }
 
@@ -174,7 +195,9 @@ static int run_gnuplot(const char *text, size_t len, int out, FILE *err, char *w
 	sigemptyset(&quiet.sa_mask);
 	sigaction(SIGPIPE, &quiet, &old);
 	size_t done = 0;
-	while (done < len) {
+	/* the flag at every turn: a signal may cut a write short (a partial
+	 * count, not EINTR) and the next one would block again */
+	while (done < len && !dps_interrupt_flag) {
 		const ssize_t k = write(in[1], text + done, len - done);
 		if (k < 0 && errno == EINTR && !dps_interrupt_flag)
 			continue;
@@ -184,9 +207,13 @@ static int run_gnuplot(const char *text, size_t len, int out, FILE *err, char *w
 	}
 	close(in[1]);
 	sigaction(SIGPIPE, &old, NULL);
-	int st;
-	if (wait_gnuplot(pid, &st) != 0) {
+	int st, too_big;
+	if (wait_gnuplot(pid, out, &st, &too_big) != 0) {
 		snprintf(why, nwhy, "%s", strerror(errno));
+		return -1;
+	}
+	if (too_big) {
+		snprintf(why, nwhy, "gnuplot wrote more than %lld bytes (stopped)", (long long)IMAGE_MAX);
 		return -1;
 	}
 	if (dps_interrupt_flag) {
@@ -232,7 +259,7 @@ int dps_plot_write_image(const dps_plot *p, const char *path, char *why, size_t 
 	if (regular && sb.st_size == 0) {
 		snprintf(why, nwhy, "gnuplot wrote nothing");
 		ok = 0;
-	} else if (regular && !looks_like(fileno(o), kind)) {
+	} else if (regular && !looks_like(fileno(o), sb.st_size, kind)) {
 		snprintf(why, nwhy, "gnuplot wrote no %s image", kinds[kind].ext + 1);
 		ok = 0;
 	}

@@ -54,7 +54,12 @@ printf '#!/bin/sh\ncat >/dev/null; echo "not a png at all"; exit 0\n' > empty/gn
 PATH=$work/empty:/usr/bin:/bin "$dps" --plot=none -e "$fig, export=\"f.png\"" 2> err && fail "garbage gnuplot: exit status 0"
 grep -q "cannot write 'f.png': gnuplot wrote no png image" err || fail "garbage gnuplot: $(cat err)"
 cmp -s f.png old.png || fail "garbage gnuplot: the old f.png changed"
-echo "ok: a gnuplot that writes no PNG replaces nothing"
+# a PNG's signature and header alone (cut before its IEND chunk): refused too
+printf '#!/bin/sh\ncat >/dev/null; printf "\\211PNG\\r\\n\\032\\n\\000\\000\\000\\rIHDR"; exit 0\n' > empty/gnuplot
+PATH=$work/empty:/usr/bin:/bin "$dps" --plot=none -e "$fig, export=\"f.png\"" 2> err && fail "cut PNG: exit status 0"
+grep -q "cannot write 'f.png': gnuplot wrote no png image" err || fail "cut PNG: $(cat err)"
+cmp -s f.png old.png || fail "cut PNG: the old f.png changed"
+echo "ok: a gnuplot that writes no PNG, or a PNG cut short, replaces nothing"
 
 # a gnuplot that never ends (and ignores SIGTERM): SIGTERM to dps ends it
 # within the 2 s grace, with an error, the old file kept, nothing left
@@ -74,4 +79,22 @@ grep -q "interrupted" err || fail "hung gnuplot: $(cat err)"
 cmp -s f.png old.png || fail "hung gnuplot: the old f.png changed"
 ls -A | grep -q '^\.dps-' && fail "a temporary was left behind: $(ls -A)"
 echo "ok: SIGTERM ends a gnuplot that never ends ($i tenths of a second)"
+
+# one that never reads a script longer than the pipe holds (100001 points):
+# dps blocked in write(2), a signal cut it short and the write went on
+printf '#!/bin/sh\nexec sleep 1000\n' > empty/gnuplot
+PATH=$work/empty:/usr/bin:/bin "$dps" --plot=none -e "x = 0:0.001:100; plot series(x, x), export=\"f.png\"" 2> err &
+pid=$!
+sleep 1
+kill -TERM $pid
+i=0
+while kill -0 $pid 2>/dev/null; do
+	i=$((i + 1))
+	[ $i -le 100 ] || { kill -9 $pid; fail "dps still writes to gnuplot 10 s after SIGTERM"; }
+	sleep 0.1
+done
+wait $pid && fail "unread script: exit status 0"
+grep -q "interrupted" err || fail "unread script: $(cat err)"
+cmp -s f.png old.png || fail "unread script: the old f.png changed"
+echo "ok: SIGTERM ends an export whose gnuplot reads nothing ($i tenths of a second)"
 exit 0
