@@ -147,7 +147,8 @@ typedef struct dps_control {
 	char note[256];         /* why a branch ended, etc.; "" when nothing to say */
 	/* The NNM family followers (nnm, floquet, nnmcont, fep): the largest
 	 * relative error estimate of a returned row (Newton's last correction,
-	 * relative to the amplitude) and that row's A1; 0 when none. */
+	 * relative to the amplitude) and that row's A1 (NAN where the rows have
+ * no A1: rotate's); 0 when none. */
 	double row_err, row_err_A1;
 	/* Set by the caller (last, so that older initializers keep their
 	 * meaning); 0 means the default.  integrator: a dps_integrator.

@@ -269,6 +269,7 @@ dps_status dps_rotate(const dps_rods *r, int spin, const double *E, size_t n, co
 		             dps_fam_end_string(&e[0], why[0], sizeof why[0]), e[1].E,
 		             dps_fam_end_string(&e[1], why[1], sizeof why[1]));
 		ctl->row_err = fmax(e[0].worst, e[1].worst);
+		ctl->row_err_A1 = NAN;   /* no A1 to name: the rows start at the upright point */
 	}
 	if (end) {
 		end[0] = e[0];

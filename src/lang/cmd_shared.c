@@ -199,7 +199,9 @@ int analysis_finish(dps_call *c, dps_status st, const dps_control *ctl, dps_tabl
 		bad = call_warn(c, -1, "%zu of %zu rows: %s", rows, asked, why);
 	else if (ended || ctl->note[0])
 		bad = call_warn(c, -1, "%s", why);
-	if (!bad && ctl->row_err > DPS_ROW_ERR_WARN)
+	if (!bad && ctl->row_err > DPS_ROW_ERR_WARN && isnan(ctl->row_err_A1))
+		bad = call_warn(c, -1, "some rows are good to ~%.0e (relative) only", ctl->row_err);
+	else if (!bad && ctl->row_err > DPS_ROW_ERR_WARN)
 		bad = call_warn(c, -1, "the rows near A1 = %.8g are good to ~%.0e (relative) only", ctl->row_err_A1,
 		                    ctl->row_err);
 	if (bad) {
