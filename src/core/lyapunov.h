@@ -23,18 +23,24 @@ dps_status dps_lyapunov(const dps_rods *r, const double *E, size_t nE, const dou
                         size_t npsi, double tend, const dps_tol *tol, dps_control *ctl,
                         dps_table **out);
 
-/* Whether lam over tend, computed at relative tolerance rtol, is past the
- * horizon of a chaotic orbit: the integrator's error (~rtol) has grown by
- * exp(lam tend) beyond 1/sqrt(rtol), so the orbit computed has left the
- * true one from y0 and lam is a finite-time estimate along a neighbour,
- * reproducible only in its first digit or two.  Measured at E = -0.8,
- * psi0 = 0, tend = 200 (lam tend = 39): 0.165 to 0.193 for rtol 1e-8 to
- * 1e-13; at E = -1 (lam tend = 23) 0.110 to 0.115 for 1e-11 to 1e-13;
- * regular orbits (lam tend < 6) agree to 7 digits or more over 1e-11 to
- * 1e-13. */
-static inline int dps_lyapunov_past_horizon(double lam, double tend, double rtol)
+/* The relative error of lam over tend, computed at relative tolerance
+ * rtol, as estimated here: the integrator's error (~rtol) grows
+ * with the deviation, by A = exp(lam tend), and lam = ln A / tend moves by
+ * about rtol A / ln A of itself.  Past A ~ 1/rtol (a chaotic orbit
+ * followed past its horizon) the orbit computed has left the true one
+ * from y0 and lam is a finite-time estimate along a neighbour, good to a
+ * digit or two.  Measured at E = -0.8, psi0 = 0, tend = 200 (lam tend =
+ * 39): 0.165 to 0.193 for rtol 1e-8 to 1e-13; at E = -1 (lam tend = 23)
+ * 0.110 to 0.115 for 1e-11 to 1e-13; E = -1.2, psi0 = 2 (lam tend = 14.5):
+ * 2.6e-6 apart between 1e-12 and 1e-13; regular orbits (lam tend < 6, A
+ * the linear growth of their deviation) agree to 7 digits or more over
+ * 1e-11 to 1e-13. */
+static inline double dps_lyapunov_rel_err(double lam, double tend, double rtol)
 {
-	return lam > 0 && rtol > 0 && lam * tend > 0.5 * log(1 / rtol);
+	const double lt = lam * tend;
+	if (!(lam > 0) || !(rtol > 0))
+		return 0;
+	return lt > 700 ? INFINITY : rtol * exp(lt) / lt;
 }
 
 /* The same exponent of one orbit from any state y0 (explore's orbits

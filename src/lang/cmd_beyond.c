@@ -13,6 +13,10 @@
 #include "core/lyapunov.h"
 #include "lang/cmd_shared.h"
 
+/* lyapunov warns of rows whose estimated relative error is over this:
+ * 10 digits are printed */
+#define LYAP_PRINTED_ERR 5e-11
+
 /* Amplitudes inside (-pi, pi), as for nnm (Sect. 2.2). */
 #define AMPLITUDE_LIMIT DPS_PI
 
@@ -305,15 +309,17 @@ static int cmd_lyapunov(dps_call *c, value *out)
 		dps_table_free(t);
 		return -1;
 	}
-	/* chaotic orbits past their horizon: 10 digits printed, one or two real */
+	/* orbits whose error grew past the 10 digits printed (chaotic ones past
+	 * their horizon: one or two real) */
 	size_t past = 0, first = 0;
 	for (size_t i = 0; st == DPS_OK && i < t->nrows; i++)
-		if (dps_lyapunov_past_horizon(dps_table_get(t, i, 3), tend, tol.rtol) && past++ == 0)
+		if (dps_lyapunov_rel_err(dps_table_get(t, i, 3), tend, tol.rtol) > LYAP_PRINTED_ERR && past++ == 0)
 			first = i;
 	if (past && call_warn(c, -1, "lambda_max of %zu of %zu orbits (the first: E = %g, psi0 = %g, %.3g) is "
-	                      "that of a chaotic orbit followed past its horizon (the integrator's error grown "
-	                      "by exp(lambda_max tend) = %.1e): a finite-time estimate, whose digits after the "
-	                      "first one or two change with the tolerance", past, t->nrows,
+	                      "good to fewer digits than printed: the integrator's error grows with the "
+	                      "deviation, by exp(lambda_max tend) = %.1e; once that passes 1/rtol (a chaotic "
+	                      "orbit past its horizon) it is a finite-time estimate good to a digit or two",
+	                      past, t->nrows,
 	                      dps_table_get(t, first, 0), dps_table_get(t, first, 1), dps_table_get(t, first, 3),
 	                      exp(dps_table_get(t, first, 3) * tend))) {
 		dps_table_free(t);
@@ -438,10 +444,11 @@ const dps_builtin dps_beyond_commands[] = {
 	         "removed) and renormalised; lambda_max = the mean log growth per time.  nan where no phi0 "
 	         "exists (a warning when that is every row); dE = |E(tend) - E(0)|.  Regular orbits give a "
 	         "value decaying like log(tend)/tend, chaotic ones a positive limit.  A chaotic orbit's "
-	         "error grows like exp(lambda_max t): past lambda_max tend > ln(1/rtol)/2 the orbit computed "
-	         "is a neighbour of the true one and lambda_max a finite-time estimate good to a digit or two "
-	         "(a warning counts those rows); regular orbits agree to 7 digits or more between rtol = 1e-11 "
-	         "and 1e-13.  The grid times tend is limited to 1e6.",
+	         "error grows like exp(lambda_max t), and lambda_max's by about rtol exp(lambda_max tend) / "
+	         "(lambda_max tend) of itself: a warning counts the rows where that passes 5e-11 (10 digits are "
+	         "printed); past exp(lambda_max tend) ~ 1/rtol the orbit computed is a neighbour of the true one "
+	         "and lambda_max a finite-time estimate good to a digit or two.  Regular orbits agree to 7 "
+	         "digits or more between rtol = 1e-11 and 1e-13.  The grid times tend is limited to 1e6.",
 	 .example = "lyapunov E=[-1.9, -0.8] psi0=0 tend=50"},
 	{0},
 };

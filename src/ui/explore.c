@@ -332,9 +332,9 @@ static void select_orbit(explore *x)
 	if (st != DPS_OK)
 		snprintf(x->message, sizeof x->message, "orbit %zu selected; no lambda_max: %s", best + 1,
 		         dps_status_string(st));
-	else if (dps_lyapunov_past_horizon(o->lyap, LYAP_TEND, x->tol.rtol))
+	else if (dps_lyapunov_rel_err(o->lyap, LYAP_TEND, x->tol.rtol) > 5e-5)   /* fewer than the 4 digits shown */
 		snprintf(x->message, sizeof x->message, "orbit %zu selected: lambda_max ~%.2g (over t = %g: chaotic, "
-		         "a finite-time estimate good to a digit or two); t its history", best + 1, o->lyap, LYAP_TEND);
+		         "a finite-time estimate); t its history", best + 1, o->lyap, LYAP_TEND);
 	else
 		snprintf(x->message, sizeof x->message, "orbit %zu selected: lambda_max %.4g (over t = %g); t its history",
 		         best + 1, o->lyap, LYAP_TEND);
