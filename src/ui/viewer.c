@@ -512,6 +512,16 @@ static void csi_drop(int ch)
 		ch = getch();
 }
 
+/* The rest of a control string (OSC, DCS, APC, PM: a terminal's reply to
+ * a query), read and dropped: up to BEL or ST (ESC \), a pause, or 4096
+ * bytes. */
+static void string_drop(void)
+{
+	int ch, esc = 0;
+	for (int n = 0; n < 4096 && (ch = getch()) != ERR && ch != 7 && !(esc && ch == '\\'); n++)
+		esc = ch == 27;
+}
+
 /* The rest of an SGR mouse report after ESC [ < : "b;x;yM" (a press,
  * 'm' a release), x and y from 1.  A press of the first button, not a
  * motion or the wheel, is VIEW_KEY_CLICK at (x - 1, y - 1); anything else
@@ -564,12 +574,17 @@ int dps_screen_key(int ms, int *mx, int *my)
 	if (ch == 27) {   /* Esc, or the start of an SGR mouse report */
 		timeout(10);
 		int c1 = getch();
-		if (c1 == ERR)
-			return 27;
-		if (c1 != '[') {
-			ungetch(c1);
+		if (c1 == ERR || c1 == 27) {
+			if (c1 == 27)
+				ungetch(c1);
 			return 27;
 		}
+		if (c1 == ']' || c1 == 'P' || c1 == '_' || c1 == '^') {
+			string_drop();   /* a terminal's reply (OSC, DCS ...): not Esc */
+			return DPS_SCREEN_TICK;
+		}
+		if (c1 != '[')
+			return DPS_SCREEN_TICK;   /* Alt+key: neither Esc (which leaves) nor the key */
 		int c2 = getch();
 		if (c2 == '<') {
 			int k = sgr_mouse(mx, my);

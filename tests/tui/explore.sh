@@ -60,6 +60,9 @@ keys m
 wait_for 'E -1.5 (Emin -2 Esep -1) mu 1 lambda 1 '
 # a focus report is not Esc, a malformed mouse report not the keys - and M
 tm send-keys -t dps -l "$(printf '\033[I\033[O\033[<0;-5;-5M')"
+# nor a terminal's colour reply (OSC, ended by BEL or ST), a DCS reply, Alt+x
+tm send-keys -t dps -l "$(printf '\033]11;rgb:0000/0000/0000\007\033]10;rgb:ffff/ffff/ffff\033\\\033P1$r0m\033\\')"
+tm send-keys -t dps -l "$(printf '\033x')"
 keys C
 wait_for '400 crossings an orbit'
 keys c
