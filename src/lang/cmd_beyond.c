@@ -449,6 +449,6 @@ const dps_builtin dps_beyond_commands[] = {
 	         "printed); past exp(lambda_max tend) ~ 1/rtol the orbit computed is a neighbour of the true one "
 	         "and lambda_max a finite-time estimate good to a digit or two.  Regular orbits agree to 7 "
 	         "digits or more between rtol = 1e-11 and 1e-13.  The grid times tend is limited to 1e6.",
-	 .example = "lyapunov E=[-1.9, -0.8] psi0=0 tend=50"},
+	 .example = "lyapunov E=[-1.9, -0.8] psi0=0 tend=20"},
 	{0},
 };
