@@ -61,40 +61,36 @@ grep -q "cannot write 'f.png': gnuplot wrote no png image" err || fail "cut PNG:
 cmp -s f.png old.png || fail "cut PNG: the old f.png changed"
 echo "ok: a gnuplot that writes no PNG, or a PNG cut short, replaces nothing"
 
+# sigterm_export WHAT SCRIPT: dps draws SCRIPT's plot into f.png with the
+# gnuplot of empty/, gets SIGTERM after 1 s and must be gone within 10 s,
+# with an error saying interrupted and the old f.png kept; $i: the tenths
+# of a second it took
+sigterm_export() {
+	PATH=$work/empty:/usr/bin:/bin "$dps" --plot=none -e "$2, export=\"f.png\"" 2> err &
+	pid=$!
+	sleep 1
+	kill -TERM $pid
+	i=0
+	while kill -0 $pid 2>/dev/null; do
+		i=$((i + 1))
+		[ $i -le 100 ] || { kill -9 $pid; fail "$1: dps still there 10 s after SIGTERM"; }
+		sleep 0.1
+	done
+	wait $pid && fail "$1: exit status 0"
+	grep -q "interrupted" err || fail "$1: $(cat err)"
+	cmp -s f.png old.png || fail "$1: the old f.png changed"
+}
+
 # a gnuplot that never ends (and ignores SIGTERM): SIGTERM to dps ends it
 # within the 2 s grace, with an error, the old file kept, nothing left
 printf '#!/bin/sh\ntrap "" TERM\ncat >/dev/null\nwhile :; do sleep 1; done\n' > empty/gnuplot
-PATH=$work/empty:/usr/bin:/bin "$dps" --plot=none -e "$fig, export=\"f.png\"" 2> err &
-pid=$!
-sleep 1
-kill -TERM $pid
-i=0
-while kill -0 $pid 2>/dev/null; do
-	i=$((i + 1))
-	[ $i -le 100 ] || { kill -9 $pid; fail "dps still waits for gnuplot 10 s after SIGTERM"; }
-	sleep 0.1
-done
-wait $pid && fail "hung gnuplot: exit status 0"
-grep -q "interrupted" err || fail "hung gnuplot: $(cat err)"
-cmp -s f.png old.png || fail "hung gnuplot: the old f.png changed"
+sigterm_export "hung gnuplot" "$fig"
 ls -A | grep -q '^\.dps-' && fail "a temporary was left behind: $(ls -A)"
 echo "ok: SIGTERM ends a gnuplot that never ends ($i tenths of a second)"
 
 # one that never reads a script longer than the pipe holds (100001 points):
 # dps blocked in write(2), a signal cut it short and the write went on
 printf '#!/bin/sh\nexec sleep 1000\n' > empty/gnuplot
-PATH=$work/empty:/usr/bin:/bin "$dps" --plot=none -e "x = 0:0.001:100; plot series(x, x), export=\"f.png\"" 2> err &
-pid=$!
-sleep 1
-kill -TERM $pid
-i=0
-while kill -0 $pid 2>/dev/null; do
-	i=$((i + 1))
-	[ $i -le 100 ] || { kill -9 $pid; fail "dps still writes to gnuplot 10 s after SIGTERM"; }
-	sleep 0.1
-done
-wait $pid && fail "unread script: exit status 0"
-grep -q "interrupted" err || fail "unread script: $(cat err)"
-cmp -s f.png old.png || fail "unread script: the old f.png changed"
+sigterm_export "unread script" "x = 0:0.001:100; plot series(x, x)"
 echo "ok: SIGTERM ends an export whose gnuplot reads nothing ($i tenths of a second)"
 exit 0
