@@ -121,11 +121,14 @@ static int yticks_fit(const geometry *G, const ticks *t)
 
 /* The most ticks up to `want` that fit; if those are fewer than two, the
  * fewest beyond `want` that give two and still fit (a narrow range).
- * Beyond TICKS_MAX every count gives the same ticks. */
+ * Beyond TICKS_MAX every count gives the same ticks.  None when `most` is
+ * below two (an area a column or two wide): t is emptied first, since
+ * then no loop below writes it (CI's fuzzing drew a garbage count). */
 static void fit_ticks(const geometry *G, double lo, double hi, int log, int want, int most,
                       int (*fits)(const geometry *, const ticks *), ticks *t)
 {
 	void (*make)(double, double, int, ticks *) = log ? ticks_log : ticks_nice;
+	t->n = 0, t->width = 0, t->step = 0;
 	want = want < TICKS_MAX ? want : TICKS_MAX;
 	most = most < TICKS_MAX ? most : TICKS_MAX;
 	ticks best;

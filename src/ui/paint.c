@@ -288,15 +288,13 @@ static void draw_box(dps_grid *g, const geometry *G, int utf8)
 	grid_put(g, G->right, G->top, utf8 ? L'┐' : L'+', 0, 0);
 	grid_put(g, G->left, G->bottom, utf8 ? L'└' : L'+', 0, 0);
 	grid_put(g, G->right, G->bottom, utf8 ? L'┘' : L'+', 0, 0);
-	/* at most TICKS_MAX: CI's fuzzing met an x axis of 33 (UBSan, not yet
-	 * understood) */
-	for (int i = 0; i < G->yt.n && i < TICKS_MAX; i++) {
+	for (int i = 0; i < G->yt.n; i++) {
 		int r = G->top + 1 + (int)lround(geometry_row(G, G->yt.value[i]));
 		grid_put(g, G->left, r, utf8 ? L'┤' : L'+', 0, 0);
 		const char *s = G->yt.label[i];
 		grid_text(g, G->left - 1 - (int)strlen(s), r, s, utf8, 0, 0);
 	}
-	for (int i = 0; i < G->xt.n && i < TICKS_MAX; i++) {
+	for (int i = 0; i < G->xt.n; i++) {
 		int c = G->left + 1 + (int)lround(geometry_col(G, G->xt.value[i]));
 		grid_put(g, c, G->bottom, utf8 ? L'┬' : L'+', 0, 0);
 		const char *s = G->xt.label[i];

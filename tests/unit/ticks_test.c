@@ -14,6 +14,7 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "ui/geometry.h"
 #include "ui/plot.h"
 #include "ui/scale.h"
 #include "ui/ticks.h"
@@ -398,6 +399,27 @@ static void test_log_ticks(void)
 }
 
 
+/* An area one or two cells across leaves no room for a tick: the counts
+ * must then be 0, not what the memory held (CI's fuzzing: a viewer
+ * resized to 20 columns beside wide y labels drew 4e8 x ticks from an
+ * unset count).  The geometry is filled with garbage first. */
+static void test_tiny_areas(void)
+{
+	static const double x[3] = {0, 1, 2}, y[3] = {0, 1.23456789e-7, 4e-7};
+	dps_series s = {x, y, 3, 0, "y", DPS_STYLE_LINES, DPS_COLOUR_DEFAULT, 0};
+	dps_plot p;
+	dps_plot_init(&p);
+	p.series = &s, p.nseries = 1;
+	for (int w = 1; w <= 40; w++)
+		for (int h = 1; h <= 12; h++) {
+			geometry G;
+			memset(&G, 0x7f, sizeof G);
+			geometry_compute(&p, w, h, 0, &G);
+			CHECK(G.xt.n >= 0 && G.xt.n <= TICKS_MAX && G.yt.n >= 0 && G.yt.n <= TICKS_MAX,
+			      "%dx%d: %d x ticks, %d y ticks", w, h, G.xt.n, G.yt.n);
+		}
+}
+
 int main(void)
 {
 	alarm(120);   /* a tick search that loops ends the test (SIGALRM) */
@@ -409,5 +431,6 @@ int main(void)
 	test_degenerate_plots();
 	test_aspect();
 	test_log_ticks();
+	test_tiny_areas();
 	return check_done();
 }
