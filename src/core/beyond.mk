@@ -9,6 +9,6 @@ src_core_libdpscore_a_SOURCES += \
 	src/core/frequency_energy.h src/core/frequency_energy.c \
 	src/core/lyapunov.h src/core/lyapunov.c \
 	src/core/atlas.h src/core/atlas.c \
-	src/core/branch.h src/core/branch.c src/core/branch_brake.h src/core/branch_brake.c
+	src/core/branch.h src/core/branch.c src/core/branch_brake.h src/core/branch_brake.c src/core/branch_twin.c
 # the rotations of one rod above its separatrix energy (rotate.h)
 src_core_libdpscore_a_SOURCES += src/core/rotate.h src/core/rotate.c

@@ -63,6 +63,19 @@ dps_status dps_bif(const dps_rods *r, const dps_cont_opts *o, const dps_tol *tol
 dps_status dps_branch(const dps_rods *r, const dps_cont_opts *o, const dps_table *bif, size_t row, int family,
                       const dps_tol *tol, dps_control *ctl, dps_table **out);
 
+/* Whether row i of `second` (a dps_branch table) is an orbit of `first`
+ * started from its other rest point: a row of first at the same E with
+ * the same period and the start -(A1, A2, V1, V2), to 1e-7 relative.
+ * dps_branch_twin_far: whether row i starts more than 0.12 in (A1, A2)
+ * from the bifurcation point (A1, A2) = point[] and from its mirror image
+ * (nearer, the first family may have stopped short of its twin).
+ * dps_branch_twin: whether every far row of second is, and there is one:
+ * the second family of the point is then the first one again, the same
+ * loop traversed the other way (branch_twin.c). */
+int dps_branch_twin_row(const dps_table *first, const dps_table *second, size_t i);
+int dps_branch_twin_far(const double point[2], const dps_table *t, size_t i);
+int dps_branch_twin(const dps_table *first, const dps_table *second, const double point[2]);
+
 /* The columns of dps_branch's table past nnmcont's (family.h's DPS_FAM_NCOLS = 15). */
 enum { DPS_BRANCH_APART = 15, DPS_BRANCH_V1, DPS_BRANCH_V2, DPS_BRANCH_NCOLS };
 

@@ -57,14 +57,16 @@ static double omega_at(const dps_table *t, double e)
 /* The branches of family `mode` at its bifurcation points of type 4 and
  * 5 up to q = qmax (branch.h), both families of each, landed on E[0..n):
  * rows into t, numbered from *id on; other[] the other family's rows, for
- * rho.  A branch that cannot start is named in *skipped (counted). */
+ * rho.  A branch that cannot start is counted in *skipped; a family 2
+ * that is family 1 again (the same orbits, from their other rest point)
+ * in *twins, and left out. */
 static dps_status fep_branches(const dps_rods *r, int mode, int qmax, const double *E, size_t n,
                                const dps_table *other, const dps_tol *tol, dps_control *ctl, dps_table *t,
-                               int *id, int *skipped)
+                               int *id, int *skipped, int *twins)
 {
 	const dps_cont_opts ob = {.mode = mode, .by = DPS_CONT_STEPS, .Eend = NAN, .ds = 0.02,
 	                          .maxsteps = 2000, .qmax = qmax};
-	dps_table *b = NULL;
+	dps_table *b = NULL, *first = NULL;   /* first: the point's family 1, for family 2 */
 	dps_status st = dps_bif(r, &ob, tol, ctl, &b);
 	for (size_t kf = 0; st == DPS_OK && kf < 2 * b->nrows; kf++) {
 		const size_t k = kf / 2;
@@ -75,10 +77,20 @@ static dps_status fep_branches(const dps_rods *r, int mode, int qmax, const doub
 		const dps_cont_opts oe = {.mode = mode, .by = DPS_CONT_E, .at = E, .nat = n, .Eend = NAN,
 		                          .ds = 0.02, .maxsteps = 2000};
 		dps_table *br = NULL;
+		if (family == 1) {
+			dps_table_free(first);
+			first = NULL;
+		}
 		st = dps_branch(r, &oe, b, k, family, tol, ctl, &br);
 		if (st == DPS_EBRANCH || st == DPS_ESOLVER) {
 			++*skipped;
 			st = DPS_OK;
+			continue;
+		}
+		const double point[2] = {dps_table_get(b, k, DPS_BIF_A1), dps_table_get(b, k, DPS_BIF_A2)};
+		if (family == 2 && st == DPS_OK && dps_branch_twin(first, br, point)) {
+			++*twins;
+			dps_table_free(br);
 			continue;
 		}
 		++*id;
@@ -94,14 +106,18 @@ static dps_status fep_branches(const dps_rods *r, int mode, int qmax, const doub
 			if (dps_table_add_row(t, row) != 0)
 				st = DPS_ENOMEM;
 		}
-		dps_table_free(br);
+		if (family == 1)
+			first = br;
+		else
+			dps_table_free(br);
 	}
+	dps_table_free(first);
 	dps_table_free(b);
 	return st;
 }
 
 dps_status dps_fep(const dps_rods *r, const double *E, size_t n, int branches, const dps_tol *tol,
-                   dps_control *ctl, dps_table **out, int *skipped)
+                   dps_control *ctl, dps_table **out, int *skipped, int *twins)
 {
 	*out = NULL;
 	if (dps_rods_check(r) != DPS_OK || n == 0 || (branches != 0 && (branches < 2 || branches > DPS_CONT_QMAX)))
@@ -150,13 +166,13 @@ dps_status dps_fep(const dps_rods *r, const double *E, size_t n, int branches, c
 	}
 	/* the branches after the backbones (ids 1 and 2), each family's in
 	 * turn; their followers reset the note, which keeps the backbones' ends */
-	int id = 2, skip = 0;
+	int id = 2, skip = 0, twin = 0;
 	char note[sizeof ctl->note] = "";
 	if (ctl)
 		snprintf(note, sizeof note, "%s", ctl->note);
 	const double row_err = ctl ? ctl->row_err : 0, row_err_A1 = ctl ? ctl->row_err_A1 : 0;
 	for (int mode = 1; branches && mode <= 2 && st == DPS_OK; mode++)
-		st = fep_branches(r, mode, branches, E, n, c[2 - mode], tol, ctl, t, &id, &skip);
+		st = fep_branches(r, mode, branches, E, n, c[2 - mode], tol, ctl, t, &id, &skip, &twin);
 	if (ctl && branches) {
 		dps_note_clear(ctl);
 		dps_note_add(ctl, "%s", note);
@@ -165,6 +181,8 @@ dps_status dps_fep(const dps_rods *r, const double *E, size_t n, int branches, c
 	}
 	if (skipped)
 		*skipped = skip;
+	if (twins)
+		*twins = twin;
 	dps_table_free(c[0]);
 	dps_table_free(c[1]);
 	if (st != DPS_OK && st != DPS_EINTERRUPTED) {

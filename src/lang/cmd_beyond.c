@@ -230,8 +230,8 @@ static int cmd_fep(dps_call *c, value *out)
 		free(E);
 		return -1;
 	}
-	int skipped = 0;
-	dps_status st = dps_fep(&r, E, n, (int)branches, &tol, &ctl, &t, &skipped);
+	int skipped = 0, twins = 0;
+	dps_status st = dps_fep(&r, E, n, (int)branches, &tol, &ctl, &t, &skipped, &twins);
 	/* every family at every E, or a warning naming the first gap: below
 	 * the family's first point (the linear mode at amplitude DPS_CONT_START,
 	 * Eq. 16) or past its end (ctl.note) */
@@ -263,6 +263,12 @@ static int cmd_fep(dps_call *c, value *out)
 	if (!bad && skipped)
 		bad = call_warn(c, 1, "%d of the branches at the bifurcation points do not start (see branch)",
 		                skipped);
+	/* not a defect of the rows, but a figure of "both families" would
+	 * otherwise draw one family twice: said, as the ids skip nothing */
+	if (!bad && twins)
+		bad = call_warn(c, 1, "%d of the family-2 branches left out: each is family 1 of its point again "
+		                      "(its orbits from their other rest point, the same loop traversed the other way)",
+		                twins);
 	if (bad) {
 		dps_table_free(t);
 		return -1;
@@ -432,7 +438,10 @@ const dps_builtin dps_beyond_commands[] = {
 	         "parent and mode the family it splits off, type and bp:bq those of its point, family as for "
 	         "`branch`, A1 A2 V1 V2 the orbit's start (at rest at (A1, A2), or through phi = psi = 0 with "
 	         "velocities (V1, V2)), period its own (2T, qT), rho against the other family, p q 0; a branch "
-	         "that does not start (Newton finds no orbit off the point) is counted in a warning.  The "
+	         "that does not start (Newton finds no orbit off the point) is counted in a warning, and so "
+	         "is a family 2 left out because it is its point's family 1 again (as `branch family=2` tells: "
+	         "every row more than 0.12 from the point and its mirror image is a row of family 1 at the "
+	         "same E with the start -(A1, A2, V1, V2) and the period to 1e-7).  The "
 	         "branches at +1 (bif types 2, 3) are `branch`'s alone.",
 	 .example = "fep E=-1.9:0.3:-1.3"},
 	{.name = "lyapunov", .is_command = 1, DPS_PARAMS(p_lyapunov), .fn = cmd_lyapunov,

@@ -1,6 +1,7 @@
 /* cmd_branch.c: the commands on the bifurcations of the NNM families
  * (core/branch.h): bif: argument checks, then the core. */
 #include <math.h>
+#include <stdio.h>
 
 #include "core/branch.h"
 #include "lang/cmd_shared.h"
@@ -42,6 +43,63 @@ static int cmd_bif(dps_call *c, value *out)
 	if (st == DPS_OK && t->nrows == 0)
 		return analysis_result(c, t, out);   /* a family without such points: a result */
 	return analysis_finish(c, st, &ctl, t, 0, out);
+}
+
+/* Whether family 2's rows `t` at point k are family 1's orbits again
+ * (dps_branch_twin_row): family 1 landed by Newton on the energies of up
+ * to 8 rows spread along t's far rows (dps_branch_twin_far), each of
+ * those rows found there.  Only for brake orbits (family 1's kind); the
+ * check costs a second branch. */
+static dps_status family_two_twin(const dps_rods *r, const dps_cont_opts *o, const dps_table *b, size_t k,
+                                  const dps_table *t, const dps_tol *tol, dps_control *ctl, int *twin)
+{
+	enum { SAMPLES = 8 };
+	*twin = 0;
+	const size_t n = t->nrows;
+	if (n == 0 || dps_table_get(t, 0, DPS_BRANCH_V1) != 0 || dps_table_get(t, 0, DPS_BRANCH_V2) != 0)
+		return DPS_OK;
+	const double point[2] = {dps_table_get(b, k, DPS_BIF_A1), dps_table_get(b, k, DPS_BIF_A2)};
+	size_t nfar = 0;
+	for (size_t j = 0; j < n; j++)
+		nfar += (size_t)dps_branch_twin_far(point, t, j);
+	if (nfar == 0)
+		return DPS_OK;
+	size_t idx[SAMPLES];
+	double E[SAMPLES];
+	int ns = 0;
+	/* the i-th sample: far row number i (nfar - 1) / (SAMPLES - 1) */
+	for (size_t j = 0, f = 0; j < n && ns < SAMPLES; j++) {
+		if (!dps_branch_twin_far(point, t, j))
+			continue;
+		const size_t want = nfar <= SAMPLES ? (size_t)ns : (size_t)ns * (nfar - 1) / (SAMPLES - 1);
+		if (f++ == want) {
+			idx[ns] = j;
+			E[ns++] = dps_table_get(t, j, FAMILY_E);
+		}
+	}
+	/* ascending, as the family meets them on its way up from the point */
+	for (int i = 1; i < ns; i++)
+		for (int j = i; j > 0 && E[j - 1] > E[j]; j--) {
+			const double e = E[j];
+			E[j] = E[j - 1], E[j - 1] = e;
+		}
+	dps_cont_opts oe = *o;
+	oe.by = DPS_CONT_E, oe.at = E, oe.nat = (size_t)ns, oe.Eend = NAN;
+	char note[sizeof ctl->note];
+	snprintf(note, sizeof note, "%s", ctl->note);   /* family 2's end, which the warning gives */
+	const double row_err = ctl->row_err, row_err_A1 = ctl->row_err_A1;
+	dps_table *first = NULL;
+	dps_status st = dps_branch(r, &oe, b, k, 1, tol, ctl, &first);
+	snprintf(ctl->note, sizeof ctl->note, "%s", note);
+	ctl->row_err = row_err, ctl->row_err_A1 = row_err_A1;
+	if (st == DPS_OK) {
+		*twin = 1;
+		for (int i = 0; i < ns && *twin; i++)
+			*twin = dps_branch_twin_row(first, t, idx[i]);
+	}
+	dps_table_free(first);
+	/* family 1 not starting says nothing about family 2's rows */
+	return st == DPS_EBRANCH || st == DPS_ESOLVER ? DPS_OK : st;
 }
 
 static int cmd_branch(dps_call *c, value *out)
@@ -101,7 +159,16 @@ static int cmd_branch(dps_call *c, value *out)
 		                        "is for types 4 (-1) and 5 (p:q)", point, type);
 	}
 	st = dps_branch(&r, &o, b, k, (int)family, &tol, &ctl, &t);
+	int twin = 0;
+	if (st == DPS_OK && family == 2)
+		st = family_two_twin(&r, &o, b, k, t, &tol, &ctl, &twin);
 	dps_table_free(b);
+	if (twin && call_warn(c, 6, "family 2 at point %g is family 1 again: each of its orbits is one of family=1's "
+	                            "from its other rest point, -(A1, A2), with the same period (the same loop "
+	                            "traversed the other way)", point)) {
+		dps_table_free(t);
+		return -1;
+	}
 	if (st == DPS_EBRANCH)
 		return call_error(c, 1, "the critical Floquet vector at point %g is neither at rest nor a velocity "
 		                        "through phi = psi = 0: its branch keeps neither time reversal (not followed)",
@@ -176,8 +243,10 @@ const dps_builtin dps_branch_commands[] = {
 	         "where family 1 never passes phi = psi = 0 with a velocity only; else (family 1 keeps both "
 	         "reversals, as at the second 2:5 point of NNM2 of equal rods) the brake orbits on the other "
 	         "side of the point, which keep both too; where family 1 itself passes through the point, "
-	         "those are family 1 traversed the other way (NNM1's 2:5 of equal rods: the same orbits, "
-	         "mirrored, with the same periods), which is not told apart (compare with family=1).  At +1 (types 2, 3) one branch: brake orbits where "
+	         "those are family 1 traversed the other way (NNM1's 2:5 of equal rods: the same orbits from "
+	         "their other rest point, -(A1, A2), with the same periods), and a warning says so: family 1 "
+	         "landed on the energies of up to 8 of family 2's rows more than 0.12 from the point and its "
+	         "mirror image holds each with the start -(A1, A2) and the period to 1e-7.  At +1 (types 2, 3) one branch: brake orbits where "
 	         "the critical vector is at rest (as at the pitchfork of NNM1 of mu = 0.3, lambda = 1, whose "
 	         "branch comes back to the point's mirror image), orbits through phi = psi = 0 where it is a "
 	         "velocity there, and an error where it is neither: that branch keeps only the symmetry S, y(T/2) = S y(0), "

@@ -14,7 +14,7 @@ static void *nnm_thread(void *arg)
 {
 	explore_nnm_job *j = arg;
 	dps_control ctl = {.interrupt = &j->stop, .integrator = j->integrator, .threads = 1};
-	j->st = dps_fep(&j->r, &j->E, 1, 0, &j->tol, &ctl, &j->t, NULL);
+	j->st = dps_fep(&j->r, &j->E, 1, 0, &j->tol, &ctl, &j->t, NULL, NULL);
 	memcpy(j->note, ctl.note, sizeof j->note);
 	j->note[sizeof j->note - 1] = '\0';
 	atomic_store_explicit(&j->done, 1, memory_order_release);

@@ -506,6 +506,33 @@ static void check_plus(double mu, double la, int mode, const dps_table *b, size_
 	      mu, la, mode, point + 1, rest, vo, dps_status_string(st));
 }
 
+/* Both families of the branch at row `point` of bif's table b landed on
+ * E[0..n): whether family 2 is family 1 again (dps_branch_twin), as at
+ * NNM1's 2:5 of equal rods (tester 5: the same orbits from their other
+ * rest point, to 1e-12), and not at NNM2's second 2:5, where family 2 is
+ * brake orbits too, other ones (other periods at one E). */
+static void check_twin(const dps_rods *r, int mode, const dps_table *b, size_t point, const double *E, size_t n,
+                       int expect)
+{
+	const dps_cont_opts o = {.mode = mode, .by = DPS_CONT_E, .at = E, .nat = n, .Eend = NAN, .ds = 0.02,
+	                         .maxsteps = 2000};
+	dps_table *t[2] = {NULL, NULL};
+	dps_status st = DPS_OK;
+	for (int f = 0; f < 2 && st == DPS_OK; f++)
+		st = dps_branch(r, &o, b, point, f + 1, &tol, NULL, &t[f]);
+	const double at[2] = {dps_table_get(b, point, DPS_BIF_A1), dps_table_get(b, point, DPS_BIF_A2)};
+	size_t far = 0;
+	for (size_t i = 0; st == DPS_OK && i < t[1]->nrows; i++)
+		far += (size_t)dps_branch_twin_far(at, t[1], i);
+	const int twin = st == DPS_OK && dps_branch_twin(t[0], t[1], at);
+	check(st == DPS_OK && twin == expect && far >= 2,
+	      "mu = %g, lambda = %g, NNM%d, bif point %zu: family 2 is%s family 1 again (%s expected; %s; %zu far rows)",
+	      r->mu, r->lambda, mode, point + 1, twin ? "" : " not", expect ? "twin" : "distinct",
+	      dps_status_string(st), far);
+	dps_table_free(t[0]);
+	dps_table_free(t[1]);
+}
+
 int main(void)
 {
 	/* equal rods: NNM2 meets 2:5 twice, -1, 1:3, 1:4, 1:5, then +1
@@ -529,6 +556,8 @@ int main(void)
 		}
 		/* the last point below Esep, +1 of type 3 */
 		check_plus(1, 1, 2, b, 6);
+		static const double E2[3] = {-1.5, -1.3, -1.1};
+		check_twin(&eq, 2, b, 2, E2, 3, 0);
 	} else
 		check(0, "mu = 1, lambda = 1, NNM2: dps_bif failed");
 	dps_table_free(b);
@@ -540,6 +569,11 @@ int main(void)
 	if (dps_bif(&eq, &o1, &tol, NULL, &b) == DPS_OK && b->nrows >= 1) {
 		const double T1 = check_branch(1, 1, 1, b, 0, 1, "back at the family it splits off", NAN);
 		check_branch(1, 1, 1, b, 0, 2, "back at the family it splits off", T1);
+		static const double E1[3] = {-1.8, -1.5, -1.3};
+		if (b->nrows >= 2)
+			check_twin(&eq, 1, b, 1, E1, 3, 1);
+		else
+			check(0, "mu = 1, lambda = 1, NNM1: no second point (2:5) in bif's table");
 	} else
 		check(0, "mu = 1, lambda = 1, NNM1: dps_bif failed");
 	dps_table_free(b);

@@ -165,7 +165,7 @@ static void check_fep_resonance(void)
 		E[i] = -3.245 + 0.01 * i;
 	dps_control ctl = {0};
 	dps_table *t = NULL;
-	dps_status st = dps_fep(&r, E, 8, 0, &tol, &ctl, &t, NULL);
+	dps_status st = dps_fep(&r, E, 8, 0, &tol, &ctl, &t, NULL, NULL);
 	int lab[2] = {-1, -1}, nlab = 0, rows = st == DPS_OK && t->nrows == 16;
 	for (size_t i = 0; rows && i < 16; i++)
 		if (dps_table_get(t, i, 5) != 0) {

@@ -60,7 +60,7 @@ int main(void)
 			E[i] = -1.99 + 0.05 * i;
 		dps_control ctl = {0};
 		dps_table *t;
-		dps_status st = dps_fep(&r, E, 10, 0, &tol, &ctl, &t, NULL);
+		dps_status st = dps_fep(&r, E, 10, 0, &tol, &ctl, &t, NULL, NULL);
 		int ok = st == DPS_OK && t->nrows == 20, labels = 0, mono = 1;
 		double w0 = ok ? dps_table_get(t, 0, 2) : NAN, inv = 0;
 		for (size_t i = 0; ok && i < 20; i++) {
