@@ -12,9 +12,15 @@
 /* The orbit and its deviations by dphi(0) and dpsi(0). */
 #define ROT_DIM (DPS_NSTATE + 8)
 
-/* G's error (radians) at the default rtol: the brake condition's over a
- * half period (branch_brake.c), taken for this one of the same length. */
-#define ROT_ERR 4e-12
+/* G's error (radians) at the default rtol.  Measured through the rows it
+ * bounds: with 4e-12 (the brake condition's, branch_brake.c) the rows'
+ * estimated error over their error against rtol = 1e-15 (rows of w1, w2,
+ * omega, period relative to max(1, |x|), rtol 1e-10, where both are
+ * large) was 56 to 3200 on psi and phi of mu = 1, lambda = 1, 4/3, 0.1
+ * and mu = 3, lambda = 1/2 (the actual errors scale with rtol: 1.0e-10,
+ * 9.9e-12, 1.1e-12, 1.2e-13 at 1e-10 .. 1e-13 for psi, equal rods).  A
+ * tenth of it keeps the estimate above the error by 5.6 or more. */
+#define ROT_ERR 4e-13
 
 /* Quadrature points of the seed's period. */
 #define ROT_SEED_POINTS 512
