@@ -38,6 +38,9 @@ typedef struct {
 	 * half a period on (the NNMs), where they pass -1 on the unit circle
 	 * (kind DPS_CONT_EV_DOUBLING); at most DPS_CONT_QMAX */
 	int qmax;
+	/* 0: Eend at most Emax (Eq. 10); 1: any finite Eend above Emin (the
+	 * rotations of both rods, which live above Emax) */
+	int above_emax;
 } dps_cont_opts;
 
 #define DPS_CONT_QMAX 12

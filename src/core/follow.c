@@ -986,7 +986,7 @@ dps_status dps_cont_begin(const dps_rods *r, const dps_cont_opts *o, int shootin
 	dps_levels lv;
 	dps_levels_of(r, &lv);
 	*Eend = isnan(o->Eend) ? dps_levels_saddle(&lv) : o->Eend;
-	if (!(*Eend > lv.Emin && *Eend <= lv.Emax))
+	if (!(*Eend > lv.Emin && (*Eend <= lv.Emax || (o->above_emax && isfinite(*Eend)))))
 		return DPS_EPARAM;
 	for (size_t i = 0; o->by != DPS_CONT_STEPS && i < o->nat; i++)
 		if (!isfinite(o->at[i]) || (shooting && (!(o->at[i] > 0) || (i > 0 && !(o->at[i] > o->at[i - 1])))))

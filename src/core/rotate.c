@@ -34,10 +34,23 @@ typedef struct {
 	dps_control *ctl;
 } rot;
 
+/* Whether rod k (0 phi, 1 psi) turns in the rotations of `spin`. */
+static int spins(int spin, int k)
+{
+	return spin == DPS_SPIN_BOTH || spin == (k == 0 ? DPS_SPIN_PHI : DPS_SPIN_PSI);
+}
+
+double dps_rotate_top_energy(const dps_rods *r, int spin)
+{
+	dps_levels lv;
+	dps_levels_of(r, &lv);
+	return spin == DPS_SPIN_BOTH ? lv.Emax + DPS_ROT_BOTH_SPAN * (lv.Emax - lv.Emin) : lv.Emax;
+}
+
 void dps_rotate_top(const dps_rods *r, int spin, double q[2], double *Etop)
 {
-	q[0] = spin == DPS_SPIN_PHI ? DPS_PI : 0;
-	q[1] = spin == DPS_SPIN_PHI ? 0 : DPS_PI;
+	q[0] = spins(spin, 0) ? DPS_PI : 0;
+	q[1] = spins(spin, 1) ? DPS_PI : 0;
 	const double y[4] = {q[0], q[1], 0, 0};
 	*Etop = dps_energy(r, y);
 }
@@ -62,11 +75,11 @@ static dps_status rot_run(rot *o, const double x[3], double t, double Y[ROT_DIM]
 	return st == DPS_OK ? dps_integ_advance(o->sys, t, t, Y, o->ctl) : st;
 }
 
-/* The hanging point half a turn on: q0 + pi along the spinning rod. */
+/* The hanging point half a turn on: q0 + pi along each spinning rod. */
 static void rot_half(const rot *o, double q[2])
 {
-	q[0] = o->q0[0] + (o->spin == DPS_SPIN_PHI ? DPS_PI : 0);
-	q[1] = o->q0[1] + (o->spin == DPS_SPIN_PSI ? DPS_PI : 0);
+	q[0] = o->q0[0] + (spins(o->spin, 0) ? DPS_PI : 0);
+	q[1] = o->q0[1] + (spins(o->spin, 1) ? DPS_PI : 0);
 }
 
 /* G = (phi, psi)(T/2) - the hanging point; d/dw1, d/dw2 from the
@@ -118,25 +131,26 @@ static int rot_check(void *ud, const double x[3], dps_fam_orbit *of, dps_status 
 	return 0;
 }
 
-/* The seed: the spinning rod alone at energy E, the other hanging at 0
- * (a pendulum over the top: its period by the midpoint rule in the angle,
- * exact to rounding for the smooth periodic integrand), and the upright
- * velocity of that rod.  x[0..1] the velocities, x[2] the period / Tlin. */
+/* The seed: the spinning rod alone at energy E, the other hanging at 0,
+ * or both rods as one rigid rod (phi = psi, where the coupling of Eqs.
+ * (6)-(7) through phi - psi is constant): a pendulum over the top, its
+ * period by the midpoint rule in the angle (exact to rounding for the
+ * smooth periodic integrand), and its upright velocity.  x[0..1] the
+ * velocities, x[2] the period / Tlin. */
 static void rot_seed(const rot *o, double E, double Etop, double x[3])
 {
-	const int k = o->spin == DPS_SPIN_PHI ? 0 : 1;
-	double y[4] = {0, 0, 0, 0};
-	y[2 + k] = 1;
+	double y[4] = {0, 0, spins(o->spin, 0), spins(o->spin, 1)};
 	const double K = dps_energy(o->r, y) - dps_energy(o->r, (const double[4]){0, 0, 0, 0});
 	double T = 0;
 	for (int j = 0; j < ROT_SEED_POINTS; j++) {
-		double q[4] = {0, 0, 0, 0};
-		q[k] = 2.0 * DPS_PI * (j + 0.5) / ROT_SEED_POINTS;
+		const double a = 2.0 * DPS_PI * (j + 0.5) / ROT_SEED_POINTS;
+		const double q[4] = {spins(o->spin, 0) ? a : 0, spins(o->spin, 1) ? a : 0, 0, 0};
 		T += 1.0 / sqrt((E - dps_energy(o->r, q)) / K);
 	}
 	T *= 2.0 * DPS_PI / ROT_SEED_POINTS;
-	x[0] = x[1] = 0;
-	x[k] = sqrt((E - Etop) / K);
+	const double w = sqrt((E - Etop) / K);
+	x[0] = spins(o->spin, 0) ? w : 0;
+	x[1] = spins(o->spin, 1) ? w : 0;
 	x[2] = T / o->Tlin;
 }
 
@@ -197,16 +211,21 @@ dps_status dps_rotate(const dps_rods *r, int spin, const double *E, size_t n, co
 	if (events)
 		*events = NULL;
 	dps_control_begin(ctl);
-	if (dps_rods_check(r) != DPS_OK || (spin != DPS_SPIN_PHI && spin != DPS_SPIN_PSI) || n == 0)
+	if (dps_rods_check(r) != DPS_OK || (spin != DPS_SPIN_PHI && spin != DPS_SPIN_PSI && spin != DPS_SPIN_BOTH)
+	    || n == 0)
 		return DPS_EPARAM;
 	dps_levels lv;
 	dps_levels_of(r, &lv);
 	rot o = {.r = r, .spin = spin, .ctl = ctl};
 	double Etop;
 	dps_rotate_top(r, spin, o.q0, &Etop);
-	for (size_t i = 0; i < n; i++)
-		if (!(E[i] > Etop && E[i] <= lv.Emax))
+	const double Ehigh = dps_rotate_top_energy(r, spin);
+	double Easked = -INFINITY;
+	for (size_t i = 0; i < n; i++) {
+		if (!(E[i] > Etop && E[i] <= Ehigh))
 			return DPS_EPARAM;
+		Easked = fmax(Easked, E[i]);
+	}
 	dps_linear lm;
 	dps_linear_modes(r, &lm);
 	o.Tlin = 2.0 * DPS_PI / lm.omega[0];
@@ -217,25 +236,35 @@ dps_status dps_rotate(const dps_rods *r, int spin, const double *E, size_t n, co
 	const dps_fam_residual hook = {.ud = &o, .err = ROT_ERR * (tol ? tol->rtol : DPS_RTOL_DEFAULT) / DPS_RTOL_DEFAULT,
 	                               .symmetric = 0, .residual = rot_residual, .check = rot_check,
 	                               .overtone = NULL, .meets = NULL, .start = rot_start};
-	/* the follower lands on E up to Emax, the end of the way up */
-	const dps_cont_opts oc = {.mode = spin, .by = DPS_CONT_E, .at = E, .nat = n, .Eend = lv.Emax,
-	                          .ds = 0.02, .maxsteps = 2000};
+	/* the follower lands on E up to Emax, the end of the way up; for both
+	 * rods (no such end) up to the highest E asked for or the seed's */
+	dps_cont_opts oc = {.mode = spin == DPS_SPIN_PHI ? 1 : 2, .by = DPS_CONT_E, .at = E, .nat = n,
+	                    .Eend = lv.Emax, .ds = 0.02, .maxsteps = 2000, .above_emax = spin == DPS_SPIN_BOTH};
 	dps_fam_result e[2] = {{.why = DPS_FAM_LIMIT}, {.why = DPS_FAM_LIMIT}};
 	dps_fam_seed seed = {.hold = 2};
 	/* the seed's energy: half way up to Emax, or nearer Emax, where the
 	 * spinning rod's rotation is faster and its own pendulum nearer the
 	 * orbit, when Newton does not get there from half way */
 	static const double seed_at[3] = {0.5, 0.75, 0.9};
+	/* both rods: from Emax up by (Emax - Emin) times these, where the
+	 * rigid rotation is nearer the orbit the faster it turns */
+	static const double both_at[3] = {1, 2, 4};
+	double Eseed[3];
+	for (int k = 0; k < 3; k++)
+		Eseed[k] = spin == DPS_SPIN_BOTH ? lv.Emax + both_at[k] * (lv.Emax - lv.Emin)
+		                                 : Etop + seed_at[k] * (lv.Emax - Etop);
 	int seeded = 0;
 	for (int k = 0; k < 3 && st == DPS_OK && !seeded; k++) {
-		rot_seed(&o, Etop + seed_at[k] * (lv.Emax - Etop), Etop, seed.x);
+		rot_seed(&o, Eseed[k], Etop, seed.x);
 		seeded = rot_seed_near(&o, seed.x, &st) == 0;
+		if (seeded && spin == DPS_SPIN_BOTH)
+			oc.Eend = fmax(Easked, Eseed[k]);
 	}
 	if (st == DPS_OK && !seeded) {
 		st = DPS_ESOLVER;
-		dps_note_add(ctl, "no rotation found from the spinning rod alone at E = %.6g, %.6g, %.6g",
-		             Etop + seed_at[0] * (lv.Emax - Etop), Etop + seed_at[1] * (lv.Emax - Etop),
-		             Etop + seed_at[2] * (lv.Emax - Etop));
+		dps_note_add(ctl, "no rotation found from %s at E = %.6g, %.6g, %.6g",
+		             spin == DPS_SPIN_BOTH ? "the rods as one rigid rod" : "the spinning rod alone", Eseed[0],
+		             Eseed[1], Eseed[2]);
 	}
 	for (int way = 0; way < 2 && st == DPS_OK; way++) {
 		/* down in E is up in the period */

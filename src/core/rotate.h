@@ -22,7 +22,16 @@
 #include "core/family.h"
 
 /* Which rod spins (the column spin). */
-enum { DPS_SPIN_PHI = 1, DPS_SPIN_PSI = 2 };
+enum { DPS_SPIN_PHI = 1, DPS_SPIN_PSI = 2, DPS_SPIN_BOTH = 3 };
+
+/* Both rods spin only above Emax (through the upright (pi, pi)); their
+ * rotations are followed up to Emax + this many (Emax - Emin), where
+ * gravity is a percent of the motion's energy: beyond, free rotation. */
+#define DPS_ROT_BOTH_SPAN 100.0
+
+/* The highest energy of rod(s) `spin`'s rotations: Emax (Eq. 10), or for
+ * both rods Emax + DPS_ROT_BOTH_SPAN (Emax - Emin). */
+double dps_rotate_top_energy(const dps_rods *r, int spin);
 
 /* The columns of dps_rotate: spin E omega period (omega = 2 pi / period,
  * the spinning rod's mean angular velocity), w1 w2 (dphi, dpsi at the
@@ -34,13 +43,17 @@ enum { DPS_ROT_SPIN, DPS_ROT_E, DPS_ROT_OMEGA, DPS_ROT_PERIOD, DPS_ROT_W1, DPS_R
        DPS_ROT_STABLE, DPS_ROT_Z, DPS_ROT_RETURN_ERR, DPS_ROT_DE, DPS_ROT_NCOLS };
 
 /* The configuration the rotation of rod `spin` passes upright at t = 0:
- * (0, pi) for psi, (pi, 0) for phi; and the energy there at rest, the
- * least a rotation of that rod needs (Esep of Eq. 11, Es of Eq. 12). */
+ * (0, pi) for psi, (pi, 0) for phi, (pi, pi) for both; and the energy
+ * there at rest, the least a rotation of that rod needs (Esep of Eq. 11,
+ * Es of Eq. 12, Emax of Eq. 10 for both). */
 void dps_rotate_top(const dps_rods *r, int spin, double q[2], double *Etop);
 
 /* The family of rod `spin` (DPS_SPIN_PHI or DPS_SPIN_PSI) landed on
  * E[0..n) (each in (Etop, Emax], Eq. 10): seeded at the period of the
  * spinning rod alone at E = (Etop + Emax)/2 (the other held hanging),
+ * or for DPS_SPIN_BOTH (E in (Emax, dps_rotate_top_energy]) at the rigid
+ * rotation's (phi = psi) at E = Emax + (Emax - Emin) and followed up to
+ * the highest E asked for (or the seed's),
  * corrected there with that period held, and followed both ways: up to
  * Emax, and down (the period growing), through the fold in E above Etop
  * where the family turns back and up again as slow unstable orbits.  The

@@ -14,9 +14,12 @@ static int cmd_rotate(dps_call *c, value *out)
 	if (analysis_rods(c, &r) || analysis_tol(c, &tol))
 		return -1;
 	const char *sp = call_str(c, 0);
-	const int spin = strcmp(sp, "phi") == 0 ? DPS_SPIN_PHI : strcmp(sp, "psi") == 0 ? DPS_SPIN_PSI : 0;
+	const int spin = strcmp(sp, "phi") == 0   ? DPS_SPIN_PHI
+	                 : strcmp(sp, "psi") == 0  ? DPS_SPIN_PSI
+	                 : strcmp(sp, "both") == 0 ? DPS_SPIN_BOTH
+	                                           : 0;
 	if (!spin)
-		return call_error(c, 0, "spin must be \"phi\" or \"psi\" (it is \"%s\")", sp);
+		return call_error(c, 0, "spin must be \"phi\", \"psi\" or \"both\" (it is \"%s\")", sp);
 	const double events = call_num(c, 2);
 	if (events != 0 && events != 1)
 		return call_error(c, 2, "events must be 0 or 1 (it is %g)", events);
@@ -28,11 +31,16 @@ static int cmd_rotate(dps_call *c, value *out)
 	double *E = analysis_doubles(c, 1, &n);
 	if (!E)
 		return -1;
+	const double Ehigh = dps_rotate_top_energy(&r, spin);
 	for (size_t k = 0; k < n; k++)
-		if (!(E[k] > Etop && E[k] <= lv.Emax)) {
-			call_error(c, 1, "E = %g%s is outside (%s, Emax] = (%g, %g] (Eqs. %s, 10)",
-			           E[k], n > 1 ? " (an element)" : "", spin == DPS_SPIN_PSI ? "Esep" : "Es", Etop, lv.Emax,
-			           spin == DPS_SPIN_PSI ? "11" : "12");
+		if (!(E[k] > Etop && E[k] <= Ehigh)) {
+			if (spin == DPS_SPIN_BOTH)
+				call_error(c, 1, "E = %g%s is outside (Emax, Emax + %g (Emax - Emin)] = (%g, %g] (Eq. 10)",
+				           E[k], n > 1 ? " (an element)" : "", DPS_ROT_BOTH_SPAN, Etop, Ehigh);
+			else
+				call_error(c, 1, "E = %g%s is outside (%s, Emax] = (%g, %g] (Eqs. %s, 10)", E[k],
+				           n > 1 ? " (an element)" : "", spin == DPS_SPIN_PSI ? "Esep" : "Es", Etop, Ehigh,
+				           spin == DPS_SPIN_PSI ? "11" : "12");
 			free(E);
 			return -1;
 		}
@@ -69,7 +77,8 @@ static int cmd_rotate(dps_call *c, value *out)
 		warned = below || above;
 		if (below && !isnan(Efold))
 			bad = call_warn(c, 1, "%zu of %zu energies are below the family's fold in E at E = %.10g, "
-			                      "above the separatrix energy %g: no such rotation there", below, n, Efold, Etop);
+			                      "above %s %g: no such rotation there", below, n, Efold,
+			                spin == DPS_SPIN_BOTH ? "Emax" : "the separatrix energy", Etop);
 		else if (below || above)
 			bad = call_warn(c, 1, "%zu of %zu energies have no row: %s", below + above, n, ctl.note);
 	}
@@ -92,43 +101,48 @@ static int cmd_rotate(dps_call *c, value *out)
 }
 
 static const dps_param p_rotate[] = {
-	{.name = "spin", .type = P_STR, .help = "\"psi\": the lower rod turns over the top, \"phi\": the upper"},
+	{.name = "spin", .type = P_STR, .help = "\"psi\": the lower rod turns over the top, \"phi\": the upper, \"both\": both"},
 	{.name = "E", .type = P_NUMLIST,
-	 .help = "energies in (Esep, Emax] for psi, (Es, Emax] for phi (Eqs. 10-12)"},
+	 .help = "energies in (Esep, Emax] for psi, (Es, Emax] for phi (Eqs. 10-12), (Emax, Emax + 100 (Emax - Emin)] for both"},
 	{.name = "events", .type = P_INT, .def = "0",
 	 .help = "1: the events of the family instead (nnmfolds' columns: folds, stability changes, ends)"},
 };
 
 const dps_builtin dps_rotate_commands[] = {
 	{.name = "rotate", .is_command = 1, DPS_PARAMS(p_rotate), .fn = cmd_rotate,
-	 .summary = "periodic orbits past the separatrix energy where one rod spins",
+	 .summary = "periodic orbits past the separatrix energy where a rod spins",
 	 .columns = "spin E omega period w1 w2 fold stable z return_err dE",
 	 .equations = "Eqs. (6)-(7), (10)-(12)",
-	 .help = "The family of periodic orbits where rod `spin` turns once per period (psi: the lower rod, "
-	         "spin 2; phi: the upper, spin 1) while the other swings, symmetric under S combined with time "
-	         "reversal, (phi, psi, t) -> (-phi, -psi, -t): through the upright point, (0, pi) for psi (the "
-	         "saddle of Esep, Eq. 11) or (pi, 0) for phi (Es, Eq. 12), at t = 0 with velocities (w1, w2) = "
-	         "(dphi, dpsi), and through the hanging point half a turn on at T/2, so back at the start one "
-	         "turn on at T.  The unknowns (w1, w2, T) with those two conditions at T/2, seeded at "
-	         "E = (Etop + Emax)/2 from the spinning rod alone, are followed as by `nnmcont` both ways in E "
-	         "and landed on each E: rows in order along the family, the way down from its far end back to the "
-	         "seed, then the way up; "
-	         "fold the number of folds in E passed.  omega = 2 pi/period is the spinning rod's mean rate; "
-	         "stable, z as in `floquet`; return_err = max |y(T) - y(0) - 2 pi e| over the four states (the "
-	         "whole period integrated), dE = |E(T) - E(0)|.  Such a family does not reach its separatrix "
-	         "energy: it folds in E above it (measured: psi at E = -0.91525 for mu = lambda = 1, Esep = -1; "
-	         "-0.63492 for lambda = 4/3, Esep = -0.83333; phi at 1.05353 and 0.87109, Es = 1 and 0.83333), "
-	         "because a rotation through the upright point at an energy just above the saddle's leaves "
-	         "along the saddle's unstable manifold, and that falls through the hanging point only on "
-	         "special rods; the fold comes nearer the separatrix as the other rod feels less of the "
-	         "spinning one (E - Esep = 6.1e-5 at mu = 0.001, 1.1e-5 at lambda = 0.1).  Near the fold, where "
-	         "the orbit passes the upright point slowly, its period follows the saddle's log law "
-	         "T = -(1/lambda_u) ln h + C, h the energy of the saddle mode in (w1, w2) and lambda_u the "
-	         "unstable eigenvalue of the upright equilibrium (fitted to 1e-4 at lambda = 0.1).  Past the "
-	         "fold the family climbs back in E as slower, unstable orbits (on the paper's rods up to "
-	         "Emax, the other rod swinging ever wider).  The NNM families "
-	         "themselves do not end at the separatrix: they pass it as brake orbits (nnmcont with Eend up "
-	         "to Emax), and an orbit at rest twice a period swings back and never turns over.  A warning "
+	 .help = "The family of periodic orbits where rod `spin` turns once per period (psi: the lower rod, spin "
+	         "2; phi: the upper, spin 1; both: both rods, spin 3, above Emax) while the other swings, "
+	         "symmetric under S combined with time reversal, (phi, psi, t) -> (-phi, -psi, -t): through the "
+	         "upright point, (0, pi) for psi (the saddle of Esep, Eq. 11) or (pi, 0) for phi (Es, Eq. 12), or "
+	         "(pi, pi) for both (Emax, Eq. 10), at t = 0 with velocities (w1, w2) = (dphi, dpsi), and through "
+	         "the hanging point half a turn on at T/2, so back at the start one turn on at T.  The unknowns "
+	         "(w1, w2, T) with those two conditions at T/2, seeded at E = (Etop + Emax)/2 from the spinning "
+	         "rod alone (for both: at E = Emax + (Emax - Emin) from the rods turning as one rigid rod, "
+	         "followed up to the highest E asked for), are followed as by `nnmcont` both ways in E and landed "
+	         "on each E: rows in order along the family, the way down from its far end back to the seed, then "
+	         "the way up; fold the number of folds in E passed.  omega = 2 pi/period is the spinning rod's "
+	         "mean rate; stable, z as in `floquet`; return_err = max |y(T) - y(0) - 2 pi e| over the four "
+	         "states (the whole period integrated), dE = |E(T) - E(0)|.  Such a family does not reach its "
+	         "separatrix energy: it folds in E above it (measured: psi at E = -0.91525 for mu = lambda = 1, "
+	         "Esep = -1; -0.63492 for lambda = 4/3, Esep = -0.83333; phi at 1.05353 and 0.87109, Es = 1 and "
+	         "0.83333), because a rotation through the upright point at an energy just above the saddle's "
+	         "leaves along the saddle's unstable manifold, and that falls through the hanging point only on "
+	         "special rods; the fold comes nearer the separatrix as the other rod feels less of the spinning "
+	         "one (E - Esep = 6.1e-5 at mu = 0.001, 1.1e-5 at lambda = 0.1).  Near the fold, where the orbit "
+	         "passes the upright point slowly, its period follows the saddle's log law T = -(1/lambda_u) ln h "
+	         "+ C, h the energy of the saddle mode in (w1, w2) and lambda_u the unstable eigenvalue of the "
+	         "upright equilibrium (fitted to 1e-4 at lambda = 0.1).  Past the fold the family climbs back in E "
+	         "as slower, unstable orbits (on the paper's rods up to Emax, the other rod swinging ever wider).  "
+	         "The NNM families themselves do not end at the separatrix: they pass it as brake orbits (nnmcont "
+	         "with Eend up to Emax), and an orbit at rest twice a period swings back and never turns over.  "
+	         "Both rods spin only above Emax, through the upright (pi, pi): that family folds in E above Emax "
+	         "too (E = 2.7822219 for equal rods, Emax = 2; 3.4831992 for lambda = 4/3, Emax = 2.1666667): "
+	         "the side of the rigid rotation (w1 near w2) stable, the side past the fold unstable, its lower "
+	         "rod passing the top backwards (w2 < 0 on the five rod pairs tried); E is at most Emax + 100 "
+	         "(Emax - Emin), past which gravity is a percent of the energy and the rods turn freely.  A warning "
 	         "names the energies below the fold (no rows there).  events = 1 gives the events of both ways "
 	         "instead, with nnmfolds' columns (A1, A2 being w1, w2).",
 	 .example = "rotate spin=\"psi\" E=-0.5:0.5:1.5"},

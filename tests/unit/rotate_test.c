@@ -59,7 +59,9 @@ static void check_rows(double mu, double la, int spin, const double *E, size_t n
 		energy = fmax(energy, (double)fabsl(E0 - dps_table_get(t, i, DPS_ROT_E)));
 		ref_run(mu, la, y, 0.5L * T);
 		/* the hanging point half a turn on */
-		const ld h0 = q[0] + (spin == DPS_SPIN_PHI ? DPS_PI : 0), h1 = q[1] + (spin == DPS_SPIN_PSI ? DPS_PI : 0);
+		const int both = spin == DPS_SPIN_BOTH;
+		const ld h0 = q[0] + (spin == DPS_SPIN_PHI || both ? DPS_PI : 0);
+		const ld h1 = q[1] + (spin == DPS_SPIN_PSI || both ? DPS_PI : 0);
 		half = fmax(half, (double)fmaxl(fabsl(y[0] - h0), fabsl(y[1] - h1)));
 		ref_run(mu, la, y, 0.5L * T);
 		energy = fmax(energy, (double)fabsl(ref_energy(mu, la, y) - E0));
@@ -177,6 +179,18 @@ int main(void)
 				E[k] = Etop + (lv.Emax - Etop) * (0.1 + 0.9 * k / 12.0);
 			check_rows(1, la[p], spin, E, 12);
 		}
+	/* both rods, above Emax: through (pi, pi) and (2 pi, 2 pi) at T/2;
+	 * from Emax up to Emax + 3 (Emax - Emin), past the fold both ways */
+	static const double rods_both[3][2] = {{1, 1}, {1, 4.0 / 3}, {3, 0.5}};
+	for (int p = 0; p < 3; p++) {
+		const dps_rods r = {rods_both[p][0], rods_both[p][1]};
+		dps_levels lv;
+		dps_levels_of(&r, &lv);
+		double E[12];
+		for (int k = 0; k < 12; k++)
+			E[k] = lv.Emax + 3 * (lv.Emax - lv.Emin) * (k + 1) / 12.0;
+		check_rows(r.mu, r.lambda, DPS_SPIN_BOTH, E, 12);
+	}
 	/* a short upper rod: the fold within 1.1e-5 of Esep, where the modes of
 	 * the upright point are the orbit's (at mu = 0.001, lambda = 1 the fold
 	 * is 6e-5 above Esep but h there is 5-10 % of the upper rod's barrier
@@ -188,6 +202,10 @@ int main(void)
 	const double Ebad = -1.5;
 	check(dps_rotate(&r, DPS_SPIN_PSI, &Ebad, 1, &tol, NULL, &t, NULL, NULL) == DPS_EPARAM && !t,
 	      "E below Esep: DPS_EPARAM");
-	check(dps_rotate(&r, 3, &Ebad, 1, &tol, NULL, &t, NULL, NULL) == DPS_EPARAM, "spin 3: DPS_EPARAM");
+	check(dps_rotate(&r, 4, &Ebad, 1, &tol, NULL, &t, NULL, NULL) == DPS_EPARAM, "spin 4: DPS_EPARAM");
+	const double Ebelow = 1.999, Eabove = 2 + 100.0 * 4 + 1e-9;   /* Emax = 2, Emin = -2 */
+	check(dps_rotate(&r, DPS_SPIN_BOTH, &Ebelow, 1, &tol, NULL, &t, NULL, NULL) == DPS_EPARAM
+	              && dps_rotate(&r, DPS_SPIN_BOTH, &Eabove, 1, &tol, NULL, &t, NULL, NULL) == DPS_EPARAM,
+	      "both rods below Emax or past Emax + 100 (Emax - Emin): DPS_EPARAM");
 	return check_done();
 }
