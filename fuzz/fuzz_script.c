@@ -5,9 +5,11 @@
  * a `#keys` line, in the headless viewer driven by those keys; export= and
  * save= produce their file's text without writing a file. */
 #include <locale.h>
+#include <signal.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <string.h>
+#include <sys/time.h>
 
 #include "fuzz/headless_viewer.h"
 #include "lang/interp.h"
@@ -17,6 +19,26 @@
 
 /* About 0.1 s of the slowest work per input under the sanitizers. */
 #define FUZZ_WORK_LIMIT 1e5
+/* The work cap counts time in tau, not the steps a fast orbit needs per
+ * unit of it (a poincare from dphi0 = 51, far above Emax, ran 13 s under
+ * the sanitizers): past this much CPU an input is interrupted as Ctrl-C
+ * does, well inside libFuzzer's -timeout=10.  A loop that does not heed
+ * the interrupt still meets that timeout: a bug the fuzzer should see. */
+#define FUZZ_CPU_SECONDS 2
+
+static void on_cpu_budget(int sig)
+{
+	(void)sig;
+	dps_interrupt_flag = 1;
+}
+
+/* From `seconds` of CPU on, again every quarter second: a script that
+ * goes on after an interrupted command is stopped in its next one. */
+static void cpu_budget(int seconds)
+{
+	const struct itimerval v = {.it_interval = {0, seconds ? 250000 : 0}, .it_value = {seconds, 0}};
+	setitimer(ITIMER_PROF, &v, NULL);
+}
 
 int LLVMFuzzerInitialize(int *argc, char ***argv);
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
@@ -54,6 +76,13 @@ int LLVMFuzzerInitialize(int *argc, char ***argv)
 	sink = fopen("/dev/null", "w");
 	dps_file_access = 0;      /* inputs may name any path: read or write none */
 	setlocale(LC_CTYPE, "C.UTF-8");   /* text plots in UTF-8 (the viewer does ASCII too) */
+	struct sigaction sa;
+	memset(&sa, 0, sizeof sa);
+	sa.sa_handler = on_cpu_budget;
+	sigemptyset(&sa.sa_mask);
+	sa.sa_flags = SA_RESTART;
+	if (sigaction(SIGPROF, &sa, NULL) != 0)
+		return -1;
 	if (dps_builtins_register(dps_plot_commands) != 0)
 		return -1;
 	return sink ? 0 : -1;
@@ -81,6 +110,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 	dps_interp *in = dps_interp_new(0, NULL);
 	if (!in)
 		return 0;
+	cpu_budget(FUZZ_CPU_SECONDS);
 	size_t nkeys;
 	const uint8_t *keys = find_keys(data, size, &nkeys);
 	headless_viewer_start(sink, keys, nkeys);
@@ -94,6 +124,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 	dps_source_unref(src);
 	dps_interp_free(in);
 	dps_sources_collect();
+	cpu_budget(0);
 	dps_interrupt_flag = 0;
 	return 0;
 }
