@@ -6,6 +6,7 @@
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 #include <unistd.h>
 
 #include "lang/cmd_shared.h"
@@ -42,8 +43,9 @@ int cmd_explore(dps_call *c, value *out)
 	if (plot_ascii(c, &ascii))
 		return -1;
 	if (plot_mode(c->in) != PLOT_TUI)
-		return call_error(c, -1, "needs a terminal (it is interactive): run it in dps on a terminal, and poincare "
-		                  "in scripts");
+		return call_error(c, -1, "needs the interactive viewer, and plots are text here (--plot=text or none, "
+		                  "or stdin or stdout not a terminal): run it in dps on a terminal, and poincare in "
+		                  "scripts");
 	explore *x = malloc(sizeof *x);
 	if (!x)
 		return call_error(c, -1, "out of memory");
@@ -60,9 +62,13 @@ int cmd_explore(dps_call *c, value *out)
 	dps_table *t = st == DPS_VIEW_OK ? explore_seeds_table(x) : NULL;
 	explore_free(x);
 	free(x);
-	if (st == DPS_VIEW_NOTERM)
-		return call_error(c, -1, "needs a terminal (it is interactive): run it in dps on a terminal, and poincare "
-		                  "in scripts");
+	if (st == DPS_VIEW_NOTERM) {
+		/* TERM itself is untrusted text for the terminal: only its length said */
+		const char *term = getenv("TERM");
+		return call_error(c, -1, "needs a terminal that can move its cursor, and this one cannot (TERM %s): "
+		                  "set TERM to the terminal's type, or use poincare", !term || !*term ? "unset"
+		                  : strcmp(term, "dumb") == 0 ? "is dumb" : "has no cursor addressing");
+	}
 	if (!t)
 		return call_error(c, -1, "out of memory");
 	if (dps_interrupt_flag) {

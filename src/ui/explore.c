@@ -199,9 +199,13 @@ static void explore_restart(explore *x, const char *what)
 		}
 	}
 	x->norb = k;
-	if (dropped)
+	if (dropped) {
 		snprintf(x->message, sizeof x->message, "%s: %zu seed%s dropped, %s", what, dropped, dropped > 1 ? "s" : "",
 		         seed_why(why));
+		x->dropped += dropped;
+		x->dropped_last = dropped;
+		x->dropped_drawn = 0;
+	}
 	if (x->nnm)
 		nnm_find(x);
 }
@@ -371,8 +375,11 @@ static void history_toggle(explore *x)
 
 explore_action explore_key(explore *x, int key, int mx, int my)
 {
-	if (key != VIEW_KEY_RESIZE)
+	if (key != VIEW_KEY_RESIZE) {
 		x->message[0] = 0;
+		if (x->dropped_drawn)
+			x->dropped = 0;
+	}
 	double psi, dpsi;
 	const double span = x->lv.Emax - x->lv.Emin;
 	/* the history is a view of one orbit: what would change the section waits for the section */
@@ -712,10 +719,17 @@ int explore_render(explore *x, dps_grid *g)
 	if (x->help)
 		paint_help(g);
 	/* what the last key did, over the title (the status line holds the values) */
-	if (x->message[0] && g->h > 0) {
+	char line[sizeof x->message + 64];
+	if (x->dropped > (strstr(x->message, "dropped") ? x->dropped_last : 0))
+		snprintf(line, sizeof line, "%s%s%zu seed%s dropped since the last screen", x->message,
+		         x->message[0] ? "; " : "", x->dropped, x->dropped > 1 ? "s" : "");
+	else
+		snprintf(line, sizeof line, "%s", x->message);
+	if (line[0] && g->h > 0) {
 		for (int c = 0; c < g->w; c++)
 			g->cells[c] = (dps_cell){L' ', 0, 0, 0};
-		paint_text(g, 1, 0, x->message);
+		paint_text(g, 1, 0, line);
+		x->dropped_drawn = x->dropped > 0;
 	}
 	return 0;
 }

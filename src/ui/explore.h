@@ -84,6 +84,11 @@ typedef struct {
 	int help;
 	dps_plot_map map;           /* where the last render put the data */
 	char message[300];
+	/* orbits dropped by a change of E, the rods or the crossings: said
+	 * beside the message until a key comes after it was drawn (a burst of
+	 * keys would otherwise overwrite it unseen; tester 4's F17) */
+	size_t dropped, dropped_last;   /* since the last screen; by the last change */
+	int dropped_drawn;
 	const volatile sig_atomic_t *interrupt;
 } explore;
 

@@ -70,6 +70,19 @@ int main(void)
 	      "- lowers E by 0.1 and drops the seed with no orbit there: %s", x->message);
 	explore_key(x, ']', 0, 0);
 	check(fabs(x->E - -1.59) < 1e-12, "] raises E by 0.01");
+	{
+		/* ] came before a screen showed the drop: the screen still says it */
+		dps_grid g;
+		char top[200] = "";
+		if (explore_render(x, &g) == 0) {
+			for (int c = 0; c < g.w && c < (int)sizeof top - 1; c++)
+				top[c] = g.cells[c].ch < 128 ? (char)g.cells[c].ch : '?';
+			top[g.w < (int)sizeof top - 1 ? g.w : (int)sizeof top - 1] = 0;
+			dps_grid_free(&g);
+		}
+		check(strstr(top, "1 seed dropped since the last screen") != NULL,
+		      "a drop not yet drawn is said on the next screen: %s", top);
+	}
 	explore_key(x, 'C', 0, 0);
 	check(x->crossings == 100, "C doubles the crossings");
 	finish(x);
