@@ -9,7 +9,13 @@
 #define BRAKE_DIM (DPS_NSTATE + 8)
 
 /* G's error relative to the amplitude at the default rtol: CVODE's, as
- * for the quarter-period condition (quarter.c), the run twice as long. */
+ * for the quarter-period condition (quarter.c), the run twice as long.
+ * Measured through the rows it bounds (landed on E, against rtol 1e-15;
+ * A1 A2 V1 V2 omega period relative to max(1, |x|)): at the default rtol
+ * the rows' estimated error was 2.0 to 256 times their error on five
+ * branches of equal rods and lambda = 4/3 (-1 both families, 1:3 of
+ * NNM1 and NNM2; errors 1.7e-12 to 5.2e-12, a floor that does not scale
+ * with rtol), 3.6 to 860 at rtol 1e-10.  branch_test keeps the thinnest. */
 #define BRAKE_ERR 4e-12
 
 dps_status dps_brake_new(dps_brake *b, const dps_rods *r, int origin, double Tlin, const dps_tol *tol,

@@ -533,6 +533,43 @@ static void check_twin(const dps_rods *r, int mode, const dps_table *b, size_t p
 	dps_table_free(t[1]);
 }
 
+/* The rows' error estimate (ctl.row_err) against the rows' error: the
+ * branch landed on E at the default rtol and at 1e-15 (an independent
+ * tolerance); NNM2's 1:3 of equal rods family 1, where the estimate was
+ * measured nearest the error (2.0 times). */
+static void check_estimate(const dps_table *b, size_t point)
+{
+	const dps_rods r = {1, 1};
+	static const double E[7] = {-1.5, -1.44, -1.38, -1.32, -1.26, -1.2, -1.14};
+	const dps_cont_opts o = {.mode = 2, .by = DPS_CONT_E, .at = E, .nat = 7, .Eend = NAN, .ds = 0.02,
+	                         .maxsteps = 2000};
+	const dps_tol fine = {1e-15, DPS_ATOL_DEFAULT * 1e-2};
+	dps_table *t[2] = {NULL, NULL};
+	dps_control ctl = {0}, ctl_fine = {0};
+	dps_status st = dps_branch(&r, &o, b, point, 1, &tol, &ctl, &t[0]);
+	if (st == DPS_OK)
+		st = dps_branch(&r, &o, b, point, 1, &fine, &ctl_fine, &t[1]);
+	double worst = 0;
+	size_t m = 0;
+	static const int cols[6] = {DPS_FAM_A1, DPS_FAM_A2, DPS_FAM_OMEGA, DPS_FAM_PERIOD_COL, DPS_BRANCH_V1,
+	                            DPS_BRANCH_V2};
+	for (size_t i = 0; st == DPS_OK && i < t[0]->nrows && i < t[1]->nrows; i++) {
+		if (fabs(dps_table_get(t[0], i, DPS_FAM_E) - dps_table_get(t[1], i, DPS_FAM_E)) > 1e-8)
+			continue;
+		m++;
+		for (int c = 0; c < 6; c++) {
+			const double a = dps_table_get(t[0], i, cols[c]), ref = dps_table_get(t[1], i, cols[c]);
+			worst = fmax(worst, fabs(a - ref) / fmax(1, fabs(ref)));
+		}
+	}
+	check(st == DPS_OK && m == 7 && worst <= ctl.row_err && worst < 1e-10,
+	      "NNM2 of equal rods, bif point %zu, family 1 at 7 energies (%zu rows matched): error against rtol "
+	      "1e-15 %.2e, under the estimate %.2e and 1e-10 (%s)", point + 1, m, worst, ctl.row_err,
+	      dps_status_string(st));
+	dps_table_free(t[0]);
+	dps_table_free(t[1]);
+}
+
 int main(void)
 {
 	/* equal rods: NNM2 meets 2:5 twice, -1, 1:3, 1:4, 1:5, then +1
@@ -558,6 +595,7 @@ int main(void)
 		check_plus(1, 1, 2, b, 6);
 		static const double E2[3] = {-1.5, -1.3, -1.1};
 		check_twin(&eq, 2, b, 2, E2, 3, 0);
+		check_estimate(b, 3);
 	} else
 		check(0, "mu = 1, lambda = 1, NNM2: dps_bif failed");
 	dps_table_free(b);
