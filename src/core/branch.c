@@ -401,8 +401,12 @@ dps_status dps_branch(const dps_rods *r, const dps_cont_opts *o, const dps_table
 	 * on: -(A1, A2) at rest, -(V1, V2) through the origin), each at m times
 	 * its period */
 	double *meet = malloc(2 * bif->nrows * 3 * sizeof *meet);
-	if (!meet)
+	unsigned char *left = calloc(2 * bif->nrows, 1);
+	if (!meet || !left) {
+		free(meet);
+		free(left);
 		return DPS_ENOMEM;
+	}
 	size_t nmeet = 0;
 	for (size_t i = 0; st == DPS_OK && i < bif->nrows; i++) {
 		if (dps_table_get(bif, i, DPS_BIF_TYPE) != type || dps_table_get(bif, i, DPS_BIF_Q) != m
@@ -428,6 +432,7 @@ dps_status dps_branch(const dps_rods *r, const dps_cont_opts *o, const dps_table
 		st = dps_brake_new(&b, r, origin, Tlin, tol, ctl);
 	b.at = meet;
 	b.nat = nmeet;
+	b.left = left;
 	b.radius = 2.0 * BRANCH_EPS;
 	if (st == DPS_OK) {
 		const dps_fam_residual hook = dps_brake_hook(&b);
@@ -437,6 +442,7 @@ dps_status dps_branch(const dps_rods *r, const dps_cont_opts *o, const dps_table
 	}
 	dps_brake_free(&b);
 	free(meet);
+	free(left);
 	if (st == DPS_OK)
 		st = branch_apart(r, m, origin, tol, ctl, t, out);
 	else if (st == DPS_EINTERRUPTED)

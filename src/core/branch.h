@@ -63,18 +63,27 @@ dps_status dps_bif(const dps_rods *r, const dps_cont_opts *o, const dps_tol *tol
 dps_status dps_branch(const dps_rods *r, const dps_cont_opts *o, const dps_table *bif, size_t row, int family,
                       const dps_tol *tol, dps_control *ctl, dps_table **out);
 
-/* Whether row i of `second` (a dps_branch table) is an orbit of `first`
- * started from its other rest point: a row of first at the same E with
- * the same period and the start -(A1, A2, V1, V2), to 1e-7 relative.
- * dps_branch_twin_far: whether row i starts more than 0.12 in (A1, A2)
- * from the bifurcation point (A1, A2) = point[] and from its mirror image
- * (nearer, the first family may have stopped short of its twin).
- * dps_branch_twin: whether every far row of second is, and there is one:
- * the second family of the point is then the first one again, the same
- * loop traversed the other way (branch_twin.c). */
-int dps_branch_twin_row(const dps_table *first, const dps_table *second, size_t i);
-int dps_branch_twin_far(const double point[2], const dps_table *t, size_t i);
-int dps_branch_twin(const dps_table *first, const dps_table *second, const double point[2]);
+/* One orbit as a branch lists it (branch_twin.c): E, period, then its
+ * start (A1, A2, V1, V2); after them the same with its state half a
+ * period on, the orbit's other end (at rest again, or through phi = psi
+ * = 0 again).  dps_branch_keys: those 2 DPS_ORBIT_KEY numbers for each
+ * row of a dps_branch table t into keys[] (CVODE over half a period). */
+#define DPS_ORBIT_KEY 6
+dps_status dps_branch_keys(const dps_rods *r, const dps_tol *tol, dps_control *ctl, const dps_table *t,
+                           double *keys);
+/* Whether b's row is a's orbit: at one E (to 1e-8) with one period, b's
+ * start a's start or a's other end, to 1e-7 relative. */
+int dps_branch_same_orbit(const double a[2 * DPS_ORBIT_KEY], const double b[2 * DPS_ORBIT_KEY]);
+/* Whether b's row is the orbit of one of n keys (2 DPS_ORBIT_KEY each). */
+int dps_branch_listed(const double *keys, size_t n, const double b[2 * DPS_ORBIT_KEY]);
+/* Whether (A1, A2) is more than 0.12 from each of the points (A1, A2
+ * pairs, points[2 i], points[2 i + 1]) and from their mirror images:
+ * nearer, a branch may have stopped short of another's rows. */
+int dps_branch_far(const double *points, size_t npoints, double A1, double A2);
+/* The points (A1, A2 pairs into points[], room for 2 bif->nrows) of the
+ * rows of dps_bif's table of row's type and p:q, row's own with them:
+ * those a branch from row may join; their count. */
+size_t dps_bif_points_like(const dps_table *bif, size_t row, double *points);
 
 /* The columns of dps_branch's table past nnmcont's (family.h's DPS_FAM_NCOLS = 15). */
 enum { DPS_BRANCH_APART = 15, DPS_BRANCH_V1, DPS_BRANCH_V2, DPS_BRANCH_NCOLS };

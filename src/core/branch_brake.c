@@ -98,23 +98,20 @@ static int brake_check(void *ud, const double x[3], dps_fam_orbit *o, dps_status
 	return 0;
 }
 
-/* Back within radius of a point of at[] (of about its period), after
- * having been 4 radius from all of them. */
+/* Within radius of a point of at[] (of about its period) after having
+ * been 4 radius from that point. */
 static int brake_meets(void *ud, const double x[3])
 {
 	dps_brake *b = ud;
-	double nearest = INFINITY, near_same = INFINITY;
+	int met = 0;
 	for (size_t i = 0; i < b->nat; i++) {
 		const double *a = b->at + 3 * i, d = hypot(x[0] - a[0], x[1] - a[1]);
-		nearest = fmin(nearest, d);
-		if (fabs(x[2] - a[2]) < 0.05 * a[2])
-			near_same = fmin(near_same, d);
+		if (d > 4.0 * b->radius)
+			b->left[i] = 1;
+		else if (b->left[i] && d < b->radius && fabs(x[2] - a[2]) < 0.05 * a[2])
+			met = 1;
 	}
-	if (!b->left) {
-		b->left = nearest > 4.0 * b->radius;
-		return 0;
-	}
-	return near_same < b->radius;
+	return met;
 }
 
 /* The origin condition's start (0, 0, V1, V2) and its derivative by (V1, V2). */

@@ -23,14 +23,17 @@ typedef struct {
 	dps_integ *sys;     /* the orbit with d/dA1, d/dA2 (12 states, CVODE) */
 	dps_control *ctl;
 	double err;         /* the hook's err */
-	/* where a branch ends (the hook's meets): back within radius (in A1,
-	 * A2) of one of the points at[0..nat) (A1, A2, T/Tlin each, T/Tlin
-	 * within 5 %; V1, V2 for the origin's), after it has been 4 radius
-	 * from all of them */
+	/* where a branch ends (the hook's meets): within radius (in A1, A2)
+	 * of one of the points at[0..nat) (A1, A2, T/Tlin each, T/Tlin within
+	 * 5 %; V1, V2 for the origin's) after it has been 4 radius from that
+	 * one: left[i] (nat of them, zeroed by the caller) says it has.  Per
+	 * point, since two points 0.39 apart (lambda = 0.9, NNM1's 1:4) joined
+	 * by the branch were never both 4 radius away (tester 6: it went round
+	 * its loop 6 times, then along the family) */
 	const double *at;
 	size_t nat;
 	double radius;
-	int left;
+	unsigned char *left;
 } dps_brake;
 
 dps_status dps_brake_new(dps_brake *b, const dps_rods *r, int origin, double Tlin, const dps_tol *tol,

@@ -1,64 +1,98 @@
-/* branch_twin.c: is a second family of a bifurcation point the first one
- * again?  Where the first family (brake orbits) keeps both reversals and
- * is a loop through the point and its mirror image, the brake orbits on
- * the other side of the point are its orbits started from their other
- * rest point, -(A1, A2), with the same period (tester 5's R2: NNM1's 2:5
- * of equal rods, agreeing to 1e-12).  Told apart here by the rows at one
- * energy, both landed there by Newton. */
+/* branch_twin.c: is an orbit of a branch one already listed?  A branch's
+ * orbits keep one time reversal, so each meets its fixed set twice a
+ * period: at rest at its start and half a period on (brake orbits), or
+ * through phi = psi = 0 then and half a period on.  A family of them can
+ * list an orbit from either end: where family 1 of a point is a loop
+ * through the point and its mirror image, family 2 on the other side is
+ * its orbits from their other end (tester 5: NNM1's 2:5 of equal rods);
+ * a branch joining two points of one type is found from both, and a loop
+ * meets each of its orbits twice (tester 6: lambda = 0.9, NNM1's 1:4 and
+ * 1:3).  Told apart by the rows at one energy, each landed there by
+ * Newton: the same period, and a start equal to the other's start or to
+ * its state half a period on (integrated here). */
 #include <math.h>
+#include <stdlib.h>
 
 #include "core/branch.h"
 #include "core/family.h"
+#include "core/integrate.h"
 
 /* Rows landed on one requested E (each to the Newton tolerance) match to
- * this, relative; a twin's start and period agree to ~1e-12, another
- * family's differ in the first digits or more. */
+ * this, relative; one orbit's rows agree to ~1e-11, other orbits' differ
+ * in the first digits or more. */
 #define TWIN_SAME_E 1e-8
 #define TWIN_SAME 1e-7
-/* Rows this near the point or its mirror image (in A1, A2) are not
- * compared: the follower stops a family within 0.06 of them ("back at
- * the family"), so the other family's rows there may have no twin. */
+/* Rows this near a point or its mirror image (in A1, A2) are not
+ * compared: the follower stops a branch within 0.06 of them ("back at
+ * the family"), so the other branch's rows there may have no twin. */
 #define TWIN_NEAR 0.12
 
-int dps_branch_twin_far(const double point[2], const dps_table *t, size_t i)
+dps_status dps_branch_keys(const dps_rods *r, const dps_tol *tol, dps_control *ctl, const dps_table *t,
+                           double *keys)
 {
-	const double a = dps_table_get(t, i, DPS_FAM_A1), b = dps_table_get(t, i, DPS_FAM_A2);
-	for (int s = 1; s >= -1; s -= 2)
-		if (hypot(a - s * point[0], b - s * point[1]) <= TWIN_NEAR)
-			return 0;
+	dps_integ *in = NULL;
+	dps_status st = dps_integ_new_kind(r, tol, DPS_INTEGRATOR_CVODE, &in);
+	for (size_t i = 0; st == DPS_OK && i < t->nrows; i++) {
+		double *k = keys + 2 * DPS_ORBIT_KEY * i, *h = k + DPS_ORBIT_KEY;
+		const double y0[4] = {dps_table_get(t, i, DPS_FAM_A1), dps_table_get(t, i, DPS_FAM_A2),
+		                      dps_table_get(t, i, DPS_BRANCH_V1), dps_table_get(t, i, DPS_BRANCH_V2)};
+		const double P = dps_table_get(t, i, DPS_FAM_PERIOD_COL), half = 0.5 * P;
+		k[0] = h[0] = dps_table_get(t, i, DPS_FAM_E);
+		k[1] = h[1] = P;
+		for (int j = 0; j < 4; j++)
+			k[2 + j] = y0[j];
+		st = dps_integ_start(in, y0, DPS_EVENT_NONE);
+		if (st == DPS_OK)
+			st = dps_integ_advance(in, half, half, h + 2, ctl);
+	}
+	dps_integ_free(in, ctl);
+	return st;
+}
+
+static int same_start(const double *a, const double *b)
+{
+	double size = 0, d = 0;
+	for (int k = 2; k < DPS_ORBIT_KEY; k++) {
+		size = fmax(size, fabs(a[k]));
+		d = fmax(d, fabs(a[k] - b[k]));
+	}
+	return d <= TWIN_SAME * fmax(1.0, size);
+}
+
+int dps_branch_same_orbit(const double a[2 * DPS_ORBIT_KEY], const double b[2 * DPS_ORBIT_KEY])
+{
+	if (!(fabs(a[0] - b[0]) <= TWIN_SAME_E * fmax(1.0, fabs(a[0]))) || !(fabs(a[1] - b[1]) <= TWIN_SAME * a[1]))
+		return 0;
+	return same_start(a, b) || same_start(a + DPS_ORBIT_KEY, b);
+}
+
+int dps_branch_far(const double *points, size_t npoints, double A1, double A2)
+{
+	for (size_t i = 0; i < npoints; i++)
+		for (int s = 1; s >= -1; s -= 2)
+			if (hypot(A1 - s * points[2 * i], A2 - s * points[2 * i + 1]) <= TWIN_NEAR)
+				return 0;
 	return 1;
 }
 
-int dps_branch_twin_row(const dps_table *first, const dps_table *second, size_t i)
+int dps_branch_listed(const double *keys, size_t n, const double b[2 * DPS_ORBIT_KEY])
 {
-	static const int start[4] = {DPS_FAM_A1, DPS_FAM_A2, DPS_BRANCH_V1, DPS_BRANCH_V2};
-	const double e = dps_table_get(second, i, DPS_FAM_E), p = dps_table_get(second, i, DPS_FAM_PERIOD_COL);
-	double s[4], size = 0;
-	for (int k = 0; k < 4; k++)
-		s[k] = dps_table_get(second, i, start[k]), size = fmax(size, fabs(s[k]));
-	for (size_t j = 0; first && j < first->nrows; j++) {
-		if (!(fabs(dps_table_get(first, j, DPS_FAM_E) - e) <= TWIN_SAME_E * fmax(1.0, fabs(e))))
-			continue;
-		if (!(fabs(dps_table_get(first, j, DPS_FAM_PERIOD_COL) - p) <= TWIN_SAME * p))
-			continue;
-		double d = 0;
-		for (int k = 0; k < 4; k++)
-			d = fmax(d, fabs(dps_table_get(first, j, start[k]) + s[k]));
-		if (d <= TWIN_SAME * fmax(1.0, size))
+	for (size_t j = 0; j < n; j++)
+		if (dps_branch_same_orbit(keys + 2 * DPS_ORBIT_KEY * j, b))
 			return 1;
-	}
 	return 0;
 }
 
-int dps_branch_twin(const dps_table *first, const dps_table *second, const double point[2])
+size_t dps_bif_points_like(const dps_table *bif, size_t row, double *points)
 {
-	size_t compared = 0;
-	for (size_t i = 0; first && second && i < second->nrows; i++) {
-		if (!dps_branch_twin_far(point, second, i))
-			continue;
-		if (!dps_branch_twin_row(first, second, i))
-			return 0;
-		compared++;
-	}
-	return compared > 0;
+	size_t n = 0;
+	for (size_t i = 0; i < bif->nrows; i++)
+		if (dps_table_get(bif, i, DPS_BIF_TYPE) == dps_table_get(bif, row, DPS_BIF_TYPE)
+		    && dps_table_get(bif, i, DPS_BIF_P) == dps_table_get(bif, row, DPS_BIF_P)
+		    && dps_table_get(bif, i, DPS_BIF_Q) == dps_table_get(bif, row, DPS_BIF_Q)) {
+			points[2 * n] = dps_table_get(bif, i, DPS_BIF_A1);
+			points[2 * n + 1] = dps_table_get(bif, i, DPS_BIF_A2);
+			n++;
+		}
+	return n;
 }

@@ -5,6 +5,7 @@
  * ratio q:p. */
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 
 #include "core/branch.h"
 #include "core/control.h"
@@ -54,20 +55,49 @@ static double omega_at(const dps_table *t, double e)
 	return NAN;
 }
 
+/* The orbits the branches have listed: 2 DPS_ORBIT_KEY numbers each
+ * (branch.h). */
+typedef struct {
+	double *k;
+	size_t n, cap;
+} listed_orbits;
+
+static int listed_add(listed_orbits *l, const double *key)
+{
+	if (l->n == l->cap) {
+		const size_t cap = l->cap ? 2 * l->cap : 64;
+		double *k = realloc(l->k, cap * 2 * DPS_ORBIT_KEY * sizeof *k);
+		if (!k)
+			return -1;
+		l->k = k, l->cap = cap;
+	}
+	for (int j = 0; j < 2 * DPS_ORBIT_KEY; j++)
+		l->k[2 * DPS_ORBIT_KEY * l->n + (size_t)j] = key[j];
+	l->n++;
+	return 0;
+}
+
 /* The branches of family `mode` at its bifurcation points of type 4 and
  * 5 up to q = qmax (branch.h), both families of each, landed on E[0..n):
  * rows into t, numbered from *id on; other[] the other family's rows, for
- * rho.  A branch that cannot start is counted in *skipped; a family 2
- * that is family 1 again (the same orbits, from their other rest point)
- * in *twins, and left out. */
+ * rho.  A branch that cannot start is counted in *skipped.  An orbit is
+ * listed once: a row that is an orbit already listed (by a branch of the
+ * same type and p:q, or earlier in its own, from either rest point:
+ * dps_branch_same_orbit) is left out, and a branch whose every row away
+ * from the points (dps_branch_far) is left out is counted in *twins and
+ * takes no id (family 2 as family 1 traversed the other way; a branch
+ * joining two points, found from both). */
 static dps_status fep_branches(const dps_rods *r, int mode, int qmax, const double *E, size_t n,
                                const dps_table *other, const dps_tol *tol, dps_control *ctl, dps_table *t,
-                               int *id, int *skipped, int *twins)
+                               listed_orbits *seen, int *id, int *skipped, int *twins)
 {
 	const dps_cont_opts ob = {.mode = mode, .by = DPS_CONT_STEPS, .Eend = NAN, .ds = 0.02,
 	                          .maxsteps = 2000, .qmax = qmax};
-	dps_table *b = NULL, *first = NULL;   /* first: the point's family 1, for family 2 */
+	dps_table *b = NULL;
 	dps_status st = dps_bif(r, &ob, tol, ctl, &b);
+	double *points = st == DPS_OK ? malloc(2 * (b->nrows + 1) * sizeof *points) : NULL;
+	if (st == DPS_OK && !points)
+		st = DPS_ENOMEM;
 	for (size_t kf = 0; st == DPS_OK && kf < 2 * b->nrows; kf++) {
 		const size_t k = kf / 2;
 		const int family = 1 + (int)(kf % 2);
@@ -77,24 +107,51 @@ static dps_status fep_branches(const dps_rods *r, int mode, int qmax, const doub
 		const dps_cont_opts oe = {.mode = mode, .by = DPS_CONT_E, .at = E, .nat = n, .Eend = NAN,
 		                          .ds = 0.02, .maxsteps = 2000};
 		dps_table *br = NULL;
-		if (family == 1) {
-			dps_table_free(first);
-			first = NULL;
-		}
 		st = dps_branch(r, &oe, b, k, family, tol, ctl, &br);
 		if (st == DPS_EBRANCH || st == DPS_ESOLVER) {
 			++*skipped;
 			st = DPS_OK;
 			continue;
 		}
-		const double point[2] = {dps_table_get(b, k, DPS_BIF_A1), dps_table_get(b, k, DPS_BIF_A2)};
-		if (family == 2 && st == DPS_OK && dps_branch_twin(first, br, point)) {
-			++*twins;
+		if (!br)
+			continue;
+		const size_t np = dps_bif_points_like(b, k, points);
+		/* which rows are orbits listed before (by a branch, or by this one
+		 * from the other end); and is the branch, away from the points,
+		 * all such */
+		unsigned char *listed = calloc(br->nrows + 1, 1);
+		double *keys = malloc((br->nrows + 1) * 2 * DPS_ORBIT_KEY * sizeof *keys);
+		if (!listed || !keys)
+			st = DPS_ENOMEM;
+		if (st == DPS_OK)
+			st = dps_branch_keys(r, tol, ctl, br, keys);
+		size_t far = 0, far_listed = 0;
+		for (size_t i = 0; st == DPS_OK && i < br->nrows; i++) {
+			const double *key = keys + 2 * DPS_ORBIT_KEY * i;
+			int before = dps_branch_listed(seen->k, seen->n, key);
+			for (size_t j = 0; j < i && !before; j++)
+				before = !listed[j] && dps_branch_same_orbit(keys + 2 * DPS_ORBIT_KEY * j, key);
+			listed[i] = (unsigned char)before;
+			if (dps_branch_far(points, np, dps_table_get(br, i, DPS_FAM_A1), dps_table_get(br, i, DPS_FAM_A2))) {
+				far++;
+				far_listed += listed[i];
+			}
+		}
+		if (st != DPS_OK || (far > 0 && far_listed == far)) {
+			*twins += st == DPS_OK;
+			free(listed);
+			free(keys);
 			dps_table_free(br);
 			continue;
 		}
 		++*id;
-		for (size_t i = 0; br && i < br->nrows && st == DPS_OK; i++) {
+		for (size_t i = 0; i < br->nrows && st == DPS_OK; i++) {
+			if (listed[i])
+				continue;
+			if (listed_add(seen, keys + 2 * DPS_ORBIT_KEY * i) != 0) {
+				st = DPS_ENOMEM;
+				break;
+			}
 			const double e = dps_table_get(br, i, DPS_FAM_E), om = dps_table_get(br, i, DPS_FAM_OMEGA);
 			const double row[FEP_NCOLS] = {mode, e, om, dps_table_get(br, i, DPS_FAM_STABLE),
 			                               omega_at(other, e) / om, 0, 0, dps_table_get(br, i, DPS_FAM_A1),
@@ -106,12 +163,11 @@ static dps_status fep_branches(const dps_rods *r, int mode, int qmax, const doub
 			if (dps_table_add_row(t, row) != 0)
 				st = DPS_ENOMEM;
 		}
-		if (family == 1)
-			first = br;
-		else
-			dps_table_free(br);
+		free(listed);
+		free(keys);
+		dps_table_free(br);
 	}
-	dps_table_free(first);
+	free(points);
 	dps_table_free(b);
 	return st;
 }
@@ -167,12 +223,14 @@ dps_status dps_fep(const dps_rods *r, const double *E, size_t n, int branches, c
 	/* the branches after the backbones (ids 1 and 2), each family's in
 	 * turn; their followers reset the note, which keeps the backbones' ends */
 	int id = 2, skip = 0, twin = 0;
+	listed_orbits seen = {NULL, 0, 0};
 	char note[sizeof ctl->note] = "";
 	if (ctl)
 		snprintf(note, sizeof note, "%s", ctl->note);
 	const double row_err = ctl ? ctl->row_err : 0, row_err_A1 = ctl ? ctl->row_err_A1 : 0;
 	for (int mode = 1; branches && mode <= 2 && st == DPS_OK; mode++)
-		st = fep_branches(r, mode, branches, E, n, c[2 - mode], tol, ctl, t, &id, &skip, &twin);
+		st = fep_branches(r, mode, branches, E, n, c[2 - mode], tol, ctl, t, &seen, &id, &skip, &twin);
+	free(seen.k);
 	if (ctl && branches) {
 		dps_note_clear(ctl);
 		dps_note_add(ctl, "%s", note);

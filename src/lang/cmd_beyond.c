@@ -266,9 +266,9 @@ static int cmd_fep(dps_call *c, value *out)
 	/* not a defect of the rows, but a figure of "both families" would
 	 * otherwise draw one family twice: said, as the ids skip nothing */
 	if (!bad && twins)
-		bad = call_warn(c, 1, "%d of the family-2 branches left out: each is family 1 of its point again "
-		                      "(its orbits from their other rest point, the same loop traversed the other way)",
-		                twins);
+		bad = call_warn(c, 1, "%d branch%s left out: each is one listed before, its orbits from either end (a "
+		                      "family 2 that is family 1 traversed the other way, or a branch joining two "
+		                      "points, found from both)", twins, twins > 1 ? "es" : "");
 	if (bad) {
 		dps_table_free(t);
 		return -1;
@@ -439,9 +439,13 @@ const dps_builtin dps_beyond_commands[] = {
 	         "`branch`, A1 A2 V1 V2 the orbit's start (at rest at (A1, A2), or through phi = psi = 0 with "
 	         "velocities (V1, V2)), period its own (2T, qT), rho against the other family, p q 0; a branch "
 	         "that does not start (Newton finds no orbit off the point) is counted in a warning, and so "
-	         "is a family 2 left out because it is its point's family 1 again (as `branch family=2` tells: "
-	         "every row more than 0.12 from the point and its mirror image is a row of family 1 at the "
-	         "same E with the start -(A1, A2, V1, V2) and the period to 1e-7).  The "
+	         "is a branch left out as one listed before.  Each orbit is listed once: a branch's orbit meets "
+	         "its reversal's fixed set twice a period (at rest, or through phi = psi = 0, at its start and "
+	         "half a period on), and a row whose orbit a branch listed before, from either end, is left "
+	         "out (the same E to 1e-8, the same period and a start equal to the other's start or to its "
+	         "state half a period on, to 1e-7); a branch whose every row more than 0.12 from the points of "
+	         "its type and p:q (and their mirror images) is such is left out whole (a family 2 that is "
+	         "family 1 traversed the other way; a branch joining two points, found from both).  The "
 	         "branches at +1 (bif types 2, 3) are `branch`'s alone.",
 	 .example = "fep E=-1.9:0.3:-1.3"},
 	{.name = "lyapunov", .is_command = 1, DPS_PARAMS(p_lyapunov), .fn = cmd_lyapunov,

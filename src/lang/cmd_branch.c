@@ -2,8 +2,10 @@
  * (core/branch.h): bif: argument checks, then the core. */
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 
 #include "core/branch.h"
+#include "core/family.h"
 #include "lang/cmd_shared.h"
 
 /* The column E of a family's table (nnmcont's columns). */
@@ -46,8 +48,8 @@ static int cmd_bif(dps_call *c, value *out)
 }
 
 /* Whether family 2's rows `t` at point k are family 1's orbits again
- * (dps_branch_twin_row): family 1 landed by Newton on the energies of up
- * to 8 rows spread along t's far rows (dps_branch_twin_far), each of
+ * (dps_branch_listed): family 1 landed by Newton on the energies of up
+ * to 8 rows spread along t's far rows (dps_branch_far), each of
  * those rows found there.  Only for brake orbits (family 1's kind); the
  * check costs a second branch. */
 static dps_status family_two_twin(const dps_rods *r, const dps_cont_opts *o, const dps_table *b, size_t k,
@@ -58,18 +60,23 @@ static dps_status family_two_twin(const dps_rods *r, const dps_cont_opts *o, con
 	const size_t n = t->nrows;
 	if (n == 0 || dps_table_get(t, 0, DPS_BRANCH_V1) != 0 || dps_table_get(t, 0, DPS_BRANCH_V2) != 0)
 		return DPS_OK;
-	const double point[2] = {dps_table_get(b, k, DPS_BIF_A1), dps_table_get(b, k, DPS_BIF_A2)};
+	double *points = malloc(2 * b->nrows * sizeof *points);
+	if (!points)
+		return DPS_ENOMEM;
+	const size_t np = dps_bif_points_like(b, k, points);
 	size_t nfar = 0;
 	for (size_t j = 0; j < n; j++)
-		nfar += (size_t)dps_branch_twin_far(point, t, j);
-	if (nfar == 0)
+		nfar += (size_t)dps_branch_far(points, np, dps_table_get(t, j, DPS_FAM_A1), dps_table_get(t, j, DPS_FAM_A2));
+	if (nfar == 0) {
+		free(points);
 		return DPS_OK;
+	}
 	size_t idx[SAMPLES];
 	double E[SAMPLES];
 	int ns = 0;
 	/* the i-th sample: far row number i (nfar - 1) / (SAMPLES - 1) */
 	for (size_t j = 0, f = 0; j < n && ns < SAMPLES; j++) {
-		if (!dps_branch_twin_far(point, t, j))
+		if (!dps_branch_far(points, np, dps_table_get(t, j, DPS_FAM_A1), dps_table_get(t, j, DPS_FAM_A2)))
 			continue;
 		const size_t want = nfar <= SAMPLES ? (size_t)ns : (size_t)ns * (nfar - 1) / (SAMPLES - 1);
 		if (f++ == want) {
@@ -90,14 +97,26 @@ static dps_status family_two_twin(const dps_rods *r, const dps_cont_opts *o, con
 	const double row_err = ctl->row_err, row_err_A1 = ctl->row_err_A1;
 	dps_table *first = NULL;
 	dps_status st = dps_branch(r, &oe, b, k, 1, tol, ctl, &first);
+	/* each orbit's two ends, family 1's and family 2's (branch.h) */
+	double *k1 = st == DPS_OK ? malloc((first->nrows + 1) * 2 * DPS_ORBIT_KEY * sizeof *k1) : NULL;
+	double *k2 = st == DPS_OK ? malloc((n + 1) * 2 * DPS_ORBIT_KEY * sizeof *k2) : NULL;
+	if (st == DPS_OK && (!k1 || !k2))
+		st = DPS_ENOMEM;
+	if (st == DPS_OK)
+		st = dps_branch_keys(r, tol, ctl, first, k1);
+	if (st == DPS_OK)
+		st = dps_branch_keys(r, tol, ctl, t, k2);
 	snprintf(ctl->note, sizeof ctl->note, "%s", note);
 	ctl->row_err = row_err, ctl->row_err_A1 = row_err_A1;
 	if (st == DPS_OK) {
 		*twin = 1;
 		for (int i = 0; i < ns && *twin; i++)
-			*twin = dps_branch_twin_row(first, t, idx[i]);
+			*twin = dps_branch_listed(k1, first->nrows, k2 + 2 * DPS_ORBIT_KEY * idx[i]);
 	}
+	free(k1);
+	free(k2);
 	dps_table_free(first);
+	free(points);
 	/* family 1 not starting says nothing about family 2's rows */
 	return st == DPS_EBRANCH || st == DPS_ESOLVER ? DPS_OK : st;
 }
@@ -245,8 +264,9 @@ const dps_builtin dps_branch_commands[] = {
 	         "side of the point, which keep both too; where family 1 itself passes through the point, "
 	         "those are family 1 traversed the other way (NNM1's 2:5 of equal rods: the same orbits from "
 	         "their other rest point, -(A1, A2), with the same periods), and a warning says so: family 1 "
-	         "landed on the energies of up to 8 of family 2's rows more than 0.12 from the point and its "
-	         "mirror image holds each with the start -(A1, A2) and the period to 1e-7.  At +1 (types 2, 3) one branch: brake orbits where "
+	         "landed on the energies of up to 8 of family 2's rows more than 0.12 from the points of its "
+	         "type and p:q and their mirror images holds each, with the same period, from its start or "
+	         "from its other end half a period on, to 1e-7.  At +1 (types 2, 3) one branch: brake orbits where "
 	         "the critical vector is at rest (as at the pitchfork of NNM1 of mu = 0.3, lambda = 1, whose "
 	         "branch comes back to the point's mirror image), orbits through phi = psi = 0 where it is a "
 	         "velocity there, and an error where it is neither: that branch keeps only the symmetry S, y(T/2) = S y(0), "
@@ -263,8 +283,8 @@ const dps_builtin dps_branch_commands[] = {
 	         "psi = 0, over the same, 0 on the family).  The branch ends as a family does: at Eend, at a "
 	         "period over 20 linear periods of the mode, at an amplitude near pi (from rest), when the step "
 	         "gets below 1e-7 (a fold it cannot pass), or at maxsteps; or back at the family it splits off: "
-	         "within 0.06 in (A1, A2) (or (V1, V2)), after going 0.24 away, of a point of bif's table of "
-	         "the same type and p:q, or of its mirror image (the same orbit half a period on), at about m "
+	         "within 0.06 in (A1, A2) (or (V1, V2)) of a point of bif's table of the same type and p:q, or "
+	         "of its mirror image (the same orbit half a period on), after going 0.24 away from it, at about m "
 	         "times that point's period; a warning says which, unless it reached Eend.  An error at a fold "
 	         "(type 1), for family=2 at +1, for an Eend not above the point's energy, or when Newton finds "
 	         "no orbit off the point.",

@@ -507,10 +507,13 @@ static void check_plus(double mu, double la, int mode, const dps_table *b, size_
 }
 
 /* Both families of the branch at row `point` of bif's table b landed on
- * E[0..n): whether family 2 is family 1 again (dps_branch_twin), as at
- * NNM1's 2:5 of equal rods (tester 5: the same orbits from their other
- * rest point, to 1e-12), and not at NNM2's second 2:5, where family 2 is
- * brake orbits too, other ones (other periods at one E). */
+ * E[0..n): whether every row of family 2 away from the points is an orbit
+ * of family 1 (dps_branch_listed: the same period, its start family 1's
+ * start or other end), as at NNM1's 2:5 of equal rods (tester 5: the same
+ * orbits from their other rest point, to 1e-12), and not at NNM2's second
+ * 2:5, where family 2 is brake orbits too, other ones (other periods at
+ * one E).  The other end is checked by the long-double RK4: at rest half
+ * a period on, where dps_branch_keys puts it. */
 static void check_twin(const dps_rods *r, int mode, const dps_table *b, size_t point, const double *E, size_t n,
                        int expect)
 {
@@ -520,15 +523,37 @@ static void check_twin(const dps_rods *r, int mode, const dps_table *b, size_t p
 	dps_status st = DPS_OK;
 	for (int f = 0; f < 2 && st == DPS_OK; f++)
 		st = dps_branch(r, &o, b, point, f + 1, &tol, NULL, &t[f]);
-	const double at[2] = {dps_table_get(b, point, DPS_BIF_A1), dps_table_get(b, point, DPS_BIF_A2)};
-	size_t far = 0;
-	for (size_t i = 0; st == DPS_OK && i < t[1]->nrows; i++)
-		far += (size_t)dps_branch_twin_far(at, t[1], i);
-	const int twin = st == DPS_OK && dps_branch_twin(t[0], t[1], at);
-	check(st == DPS_OK && twin == expect && far >= 2,
-	      "mu = %g, lambda = %g, NNM%d, bif point %zu: family 2 is%s family 1 again (%s expected; %s; %zu far rows)",
-	      r->mu, r->lambda, mode, point + 1, twin ? "" : " not", expect ? "twin" : "distinct",
-	      dps_status_string(st), far);
+	double at[2 * 16];
+	const size_t np = b->nrows <= 16 ? dps_bif_points_like(b, point, at) : 0;
+	double *k[2] = {NULL, NULL};
+	for (int f = 0; f < 2 && st == DPS_OK; f++) {
+		k[f] = malloc((t[f]->nrows + 1) * 2 * DPS_ORBIT_KEY * sizeof *k[f]);
+		st = k[f] ? dps_branch_keys(r, &tol, NULL, t[f], k[f]) : DPS_ENOMEM;
+	}
+	size_t far = 0, listed = 0;
+	double rest = 0;
+	for (size_t i = 0; st == DPS_OK && i < t[1]->nrows; i++) {
+		const double *key = k[1] + 2 * DPS_ORBIT_KEY * i;
+		if (i < 3) {
+			/* the other end: at rest by the reference at half the period */
+			ld y[4] = {key[2], key[3], key[4], key[5]}, half[4];
+			double pw[KMAX + 1];
+			ref_orbit(r->mu, r->lambda, y, (ld)key[1], half, NULL, pw);
+			for (int j = 0; j < 4; j++)
+				rest = fmax(rest, fabs((double)half[j] - key[DPS_ORBIT_KEY + 2 + j]));
+		}
+		if (!dps_branch_far(at, np, dps_table_get(t[1], i, DPS_FAM_A1), dps_table_get(t[1], i, DPS_FAM_A2)))
+			continue;
+		far++;
+		listed += (size_t)dps_branch_listed(k[0], t[0]->nrows, key);
+	}
+	const int twin = far > 0 && listed == far;
+	check(st == DPS_OK && twin == expect && far >= 2 && (expect ? 1 : listed == 0) && rest < 1e-9,
+	      "mu = %g, lambda = %g, NNM%d, bif point %zu: %zu of family 2's %zu far rows are orbits of family 1 "
+	      "(%s expected); their other ends agree with the long-double RK4's to %.1e (%s)",
+	      r->mu, r->lambda, mode, point + 1, listed, far, expect ? "all" : "none", rest, dps_status_string(st));
+	free(k[0]);
+	free(k[1]);
 	dps_table_free(t[0]);
 	dps_table_free(t[1]);
 }
