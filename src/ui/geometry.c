@@ -162,8 +162,30 @@ static void fit_ticks(const geometry *G, double lo, double hi, int log, int want
 					best = th;
 			}
 	}
-	if (best.n > 0)
+	if (best.n > 0) {
 		*t = best;
+		return;
+	}
+	/* none fits (labels wider than the gaps, or rows too few): one tick,
+	 * the one nearest the middle, not the last set tried, whose labels
+	 * overprinted each other into other numbers (tester 6: "0" over the
+	 * end of "-1e308" read "-1e300") */
+	if (most < 2) {
+		t->n = 0, t->width = 0, t->step = 0;
+		return;
+	}
+	make(lo, hi, 2, t);
+	if (t->n > 1) {
+		const double mid = 0.5 * lo + 0.5 * hi;
+		int k = 0;
+		for (int i = 1; i < t->n; i++)
+			if (fabs(t->value[i] - mid) < fabs(t->value[k] - mid))
+				k = i;
+		t->value[0] = t->value[k];
+		memmove(t->label[0], t->label[k], TICKS_LABEL);
+		t->width = (int)strlen(t->label[0]);
+		t->n = 1;
+	}
 }
 
 static void z_bounds(const dps_heatmap *h, double *lo, double *hi)

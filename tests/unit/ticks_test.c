@@ -420,6 +420,52 @@ static void test_tiny_areas(void)
 		}
 }
 
+/* Where no set of ticks fits, the labels drawn must not overprint each
+ * other (tester 6: "0" over the end of "-1e308" read "-1e300"; x labels
+ * "5e1e300"): at small sizes, the x labels (centred under their ticks)
+ * keep a blank between them and the y labels are on distinct rows. */
+static void test_no_overprint(void)
+{
+	static const double x01[2] = {0, 1}, ybig[2] = {-1e308, 1e308}, xbig[2] = {0, 1e300},
+	                    xlong[2] = {0, 123456789};
+	const struct {
+		const double *x, *y;
+		double xmin, xmax;
+	} cases[4] = {{x01, ybig, NAN, NAN}, {xbig, x01, NAN, NAN}, {xlong, x01, NAN, NAN},
+	              {x01, x01, 0.123456, 0.123457}};
+	int bad = 0;
+	for (int k = 0; k < 4; k++) {
+		dps_series s = {cases[k].x, cases[k].y, 2, 0, "y", DPS_STYLE_LINES, DPS_COLOUR_DEFAULT, 0};
+		dps_plot p;
+		dps_plot_init(&p);
+		p.series = &s, p.nseries = 1, p.ylabel = "yy";
+		p.xmin = cases[k].xmin, p.xmax = cases[k].xmax;
+		for (int w = 10; w <= 40; w++)
+			for (int h = 5; h <= 12; h++) {
+				geometry G;
+				geometry_compute(&p, w, h, 0, &G);
+				for (int i = 1; i < G.xt.n && !bad; i++) {
+					const int a = (int)lround(geometry_col(&G, G.xt.value[i - 1]));
+					const int b = (int)lround(geometry_col(&G, G.xt.value[i]));
+					const int la = (int)strlen(G.xt.label[i - 1]), lb = (int)strlen(G.xt.label[i]);
+					/* label j spans [c - len/2, c - len/2 + len) */
+					if (b - lb / 2 <= a - la / 2 + la) {
+						bad = 1;
+						check(0, "case %d at %dx%d: x labels %s and %s overprint", k, w, h, G.xt.label[i - 1],
+						      G.xt.label[i]);
+					}
+				}
+				for (int i = 1; i < G.yt.n && !bad; i++)
+					if (lround(geometry_row(&G, G.yt.value[i - 1])) == lround(geometry_row(&G, G.yt.value[i]))) {
+						bad = 1;
+						check(0, "case %d at %dx%d: y labels %s and %s on one row", k, w, h, G.yt.label[i - 1],
+						      G.yt.label[i]);
+					}
+			}
+	}
+	check(!bad, "no tick labels overprint at 10..40 x 5..12 on huge, long and narrow ranges");
+}
+
 int main(void)
 {
 	alarm(120);   /* a tick search that loops ends the test (SIGALRM) */
@@ -432,5 +478,6 @@ int main(void)
 	test_aspect();
 	test_log_ticks();
 	test_tiny_areas();
+	test_no_overprint();
 	return check_done();
 }
