@@ -38,6 +38,10 @@ typedef struct {
 	                     * may be from x (arclength in x); 0 for the others */
 	double worst;       /* the largest error estimate of a row (relative, as Newton's test) */
 	double worst_A1;    /* and its A1 */
+	/* the largest |z_trivial - 2| / max(1, |z|) of a row's monodromy
+	 * (floquet's trivial_err, relative): the error of its z is about
+	 * that or more (0 without M) */
+	double worst_trivial;
 } dps_fam_result;
 
 /* The phrase for an end ("energy reached", ...): into buf, which it returns. */

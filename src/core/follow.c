@@ -87,6 +87,7 @@ typedef struct {
 	dps_status st;      /* an integrator failure or interruption, else DPS_OK */
 	double worst;       /* the largest error estimate of a row, and its A1 */
 	double worst_A1;
+	double worst_trivial;   /* the largest |z_trivial - 2| / max(1, |z|) of a row */
 	int qmax;           /* o->qmax: the multiplier events asked for */
 	int halfmap;        /* qmax and a symmetric residual: each point's zh */
 	double ztarget;     /* the z of the multiplier event being located */
@@ -359,6 +360,8 @@ static int cont_emit(cont *c, dps_table *t, const cont_point *p, double folds)
 	                             p->s, folds, m ? f->stable : NAN, m ? f->re[2] : NAN,
 	                             m ? f->im[2] : NAN, m ? f->re[3] : NAN, m ? f->im[3] : NAN,
 	                             m ? f->z : NAN, p->o.return_err, p->o.dE};
+	if (m && fabs(f->z_trivial - 2.0) / fmax(1.0, fabs(f->z)) > c->worst_trivial)
+		c->worst_trivial = fabs(f->z_trivial - 2.0) / fmax(1.0, fabs(f->z));
 	if (p->err > c->worst) {
 		c->worst = p->err;
 		c->worst_A1 = p->x[0];
@@ -1053,6 +1056,7 @@ dps_status dps_cont_follow(const dps_rods *r, const dps_cont_opts *o, int shooti
 		e.E = orbit_energy(&c, p.x);
 		e.worst = c.worst;
 		e.worst_A1 = c.worst_A1;
+		e.worst_trivial = c.worst_trivial;
 		if (e.why == DPS_FAM_HARMONIC) {
 			e.coord = p.o.p1[1] < p.o.p1[0];
 			e.harmonic = res->overtone ? res->overtone(res->ud, &p.o, e.coord) : 0;

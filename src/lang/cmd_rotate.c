@@ -4,6 +4,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "core/floquet.h"
 #include "core/rotate.h"
 #include "lang/cmd_shared.h"
 
@@ -53,7 +54,8 @@ static int cmd_rotate(dps_call *c, value *out)
 	dps_control ctl;
 	analysis_control(c, &ctl);
 	dps_table *t = NULL, *ev = NULL;
-	dps_status st = dps_rotate(&r, spin, E, n, &tol, &ctl, &t, &ev, NULL);
+	dps_fam_result end[2] = {{.worst = 0}, {.worst = 0}};
+	dps_status st = dps_rotate(&r, spin, E, n, &tol, &ctl, &t, &ev, end);
 	int bad = 0, warned = 0;
 	if (st == DPS_OK) {
 		/* the energies below the family's lowest orbit (its fold) or above
@@ -81,6 +83,14 @@ static int cmd_rotate(dps_call *c, value *out)
 			                spin == DPS_SPIN_BOTH ? "Emax" : "the separatrix energy", Etop);
 		else if (below || above)
 			bad = call_warn(c, 1, "%zu of %zu energies have no row: %s", below + above, n, ctl.note);
+		/* z from the monodromy: its trivial pair's distance from 2 is about
+		 * its error or less (tester 6: z = -4202.98 at lambda = 3 was 3e-7
+		 * off, |z_trivial - 2| 1.6e-5 = 3.9e-9 of |z|), warned as floquet
+		 * warns, relative to max(1, |z|) */
+		const double trivial = fmax(end[0].worst_trivial, end[1].worst_trivial);
+		if (!bad && trivial > DPS_FLOQUET_ERR)
+			bad = call_warn(c, -1, "z of some rows is good to ~%.0e (relative) or less: their monodromy's trivial "
+			                       "pair is that far from 2", trivial);
 	}
 	free(E);
 	if (bad) {
@@ -143,7 +153,10 @@ const dps_builtin dps_rotate_commands[] = {
 	         "the side of the rigid rotation (w1 near w2) stable, the side past the fold unstable, its lower "
 	         "rod passing the top backwards (w2 < 0 on the five rod pairs tried); E is at most Emax + 100 "
 	         "(Emax - Emin), past which gravity is a percent of the energy and the rods turn freely.  A warning "
-	         "names the energies below the fold (no rows there).  events = 1 gives the events of both ways "
+	         "names the energies below the fold (no rows there), and another rows whose z is good to fewer "
+	         "than 9 digits (relative to max(1, |z|)): where the monodromy's trivial pair is that far from 2, "
+	         "a floor on z's error (strongly unstable orbits; as floquet's trivial_err).  events = 1 gives "
+	         "the events of both ways "
 	         "instead, with nnmfolds' columns (A1, A2 being w1, w2).",
 	 .example = "rotate spin=\"psi\" E=-0.5:0.5:1.5"},
 	{0},
