@@ -27,6 +27,12 @@ static void text_size(int fd, double w_opt, double h_opt, int *w, int *h)
 		const char *c = getenv("COLUMNS"), *l = getenv("LINES");
 		cols = c ? strtol(c, NULL, 10) : 0;
 		rows = l ? strtol(l, NULL, 10) : 0;
+		/* set, but under the least size width= and height= take: that
+		 * least (COLUMNS=3 drew a broken frame; tester 6) */
+		if (cols > 0 && cols < DPS_TEXT_MIN_WIDTH)
+			cols = DPS_TEXT_MIN_WIDTH;
+		if (rows > 0 && rows < DPS_TEXT_MIN_HEIGHT)
+			rows = DPS_TEXT_MIN_HEIGHT;
 	}
 	if (w_opt > 0)   /* set, and checked by plot_opts_read */
 		cols = (long)w_opt;

@@ -43,5 +43,10 @@ home=$(mktemp -d "${TMPDIR:-/tmp}/dps-home.XXXXXX") || exit 99
 got=$(HOME=$home "$dps" -e 't = table(x=[0.1, 1/3]); save t "~/t.tsv"; print all(load("~/t.tsv").x == t.x)' 2>&1)
 [ "$got" = 1 ] && [ -f "$home/t.tsv" ] || bad "save and load of ~/t.tsv with HOME=$home: '$got'"
 rm -rf "$home"
-[ $fail = 0 ] && echo "ok: DPS_INTEGRATOR and DPS_THREADS reach the core; bad values are said once; ~/ is HOME"
+# COLUMNS, LINES under the least size width= and height= take: that least
+# (tester 6: COLUMNS=3 LINES=2 drew a broken frame), the same as width=10 height=5
+small=$(COLUMNS=3 LINES=2 "$dps" --plot=text -e 'plot series([0, 1], [0, 1])' 2>&1)
+least=$("$dps" --plot=text -e 'plot series([0, 1], [0, 1]) width=10 height=5' 2>&1)
+[ "$small" = "$least" ] || bad "COLUMNS=3 LINES=2 is not the least size: '$small' / '$least'"
+[ $fail = 0 ] && echo "ok: DPS_INTEGRATOR and DPS_THREADS reach the core; bad values are said once; ~/ is HOME; COLUMNS, LINES at least 10 x 5"
 exit $fail
