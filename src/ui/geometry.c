@@ -119,6 +119,26 @@ static int yticks_fit(const geometry *G, const ticks *t)
 	return 1;
 }
 
+/* Labels that do not overprint, the least a set drawn must keep: x
+ * labels a blank apart, y labels on distinct rows. */
+static int xticks_apart(const geometry *G, const ticks *t)
+{
+	for (int i = 1; i < t->n; i++) {
+		int gap = tick_col(G, t->value[i]) - tick_col(G, t->value[i - 1]);
+		if (gap < ((int)strlen(t->label[i]) + (int)strlen(t->label[i - 1]) + 1) / 2 + 1)
+			return 0;
+	}
+	return 1;
+}
+
+static int yticks_apart(const geometry *G, const ticks *t)
+{
+	for (int i = 1; i < t->n; i++)
+		if (tick_row(G, t->value[i - 1]) == tick_row(G, t->value[i]))
+			return 0;
+	return 1;
+}
+
 /* The most ticks up to `want` that fit; if those are fewer than two, the
  * fewest beyond `want` that give two and still fit (a narrow range).
  * Beyond TICKS_MAX every count gives the same ticks.  None when `most` is
@@ -166,13 +186,20 @@ static void fit_ticks(const geometry *G, double lo, double hi, int log, int want
 		*t = best;
 		return;
 	}
-	/* none fits (labels wider than the gaps, or rows too few): one tick,
-	 * the one nearest the middle, not the last set tried, whose labels
+	/* none fits (labels wider than the gaps, or rows too few): the most
+	 * ticks whose labels at least do not overprint, else one tick, the
+	 * one nearest the middle; not the last set tried, whose labels
 	 * overprinted each other into other numbers (tester 6: "0" over the
 	 * end of "-1e308" read "-1e300") */
 	if (most < 2) {
 		t->n = 0, t->width = 0, t->step = 0;
 		return;
+	}
+	int (*apart)(const geometry *, const ticks *) = fits == xticks_fit ? xticks_apart : yticks_apart;
+	for (int maxn = want; maxn >= 2; maxn--) {
+		make(lo, hi, maxn, t);
+		if (t->n >= 2 && apart(G, t))
+			return;
 	}
 	make(lo, hi, 2, t);
 	if (t->n > 1) {
