@@ -99,44 +99,48 @@ static int tick_row(const geometry *G, double v)
 	return (int)lround(geometry_row(G, v));
 }
 
-/* x labels, centred under their ticks, keep two blanks between them. */
-static int xticks_fit(const geometry *G, const ticks *t)
+/* x labels, centred under their ticks, about pad blanks apart (their
+ * ticks half their widths and pad columns apart), and y labels at least
+ * `rows` rows apart. */
+static int x_labels_apart(const geometry *G, const ticks *t, int pad)
 {
 	for (int i = 1; i < t->n; i++) {
 		int gap = tick_col(G, t->value[i]) - tick_col(G, t->value[i - 1]);
-		if (gap < ((int)strlen(t->label[i]) + (int)strlen(t->label[i - 1]) + 1) / 2 + 2)
+		if (gap < ((int)strlen(t->label[i]) + (int)strlen(t->label[i - 1]) + 1) / 2 + pad)
 			return 0;
 	}
 	return 1;
 }
 
-/* y labels on distinct rows with a blank row between them. */
-static int yticks_fit(const geometry *G, const ticks *t)
+static int y_labels_apart(const geometry *G, const ticks *t, int rows)
 {
 	for (int i = 1; i < t->n; i++)
-		if (tick_row(G, t->value[i - 1]) - tick_row(G, t->value[i]) < 2)
+		if (tick_row(G, t->value[i - 1]) - tick_row(G, t->value[i]) < rows)
 			return 0;
 	return 1;
+}
+
+/* A fit: x labels two blanks apart, y labels a blank row apart. */
+static int xticks_fit(const geometry *G, const ticks *t)
+{
+	return x_labels_apart(G, t, 2);
+}
+
+static int yticks_fit(const geometry *G, const ticks *t)
+{
+	return y_labels_apart(G, t, 2);
 }
 
 /* Labels that do not overprint, the least a set drawn must keep: x
  * labels a blank apart, y labels on distinct rows. */
 static int xticks_apart(const geometry *G, const ticks *t)
 {
-	for (int i = 1; i < t->n; i++) {
-		int gap = tick_col(G, t->value[i]) - tick_col(G, t->value[i - 1]);
-		if (gap < ((int)strlen(t->label[i]) + (int)strlen(t->label[i - 1]) + 1) / 2 + 1)
-			return 0;
-	}
-	return 1;
+	return x_labels_apart(G, t, 1);
 }
 
 static int yticks_apart(const geometry *G, const ticks *t)
 {
-	for (int i = 1; i < t->n; i++)
-		if (tick_row(G, t->value[i - 1]) == tick_row(G, t->value[i]))
-			return 0;
-	return 1;
+	return y_labels_apart(G, t, 1);
 }
 
 /* The most ticks up to `want` that fit; if those are fewer than two, the
