@@ -47,6 +47,10 @@ typedef struct {
 /* The phrase for an end ("energy reached", ...): into buf, which it returns. */
 const char *dps_fam_end_string(const dps_fam_result *e, char *buf, size_t n);
 
+/* ctl->note (ctl may be NULL) made "NAME0 ends at E = .. (why); NAME1 ends
+ * at E = .. (why)" of two ends, E to `digits` significant digits. */
+void dps_fam_note_ends(dps_control *ctl, const char *const name[2], int digits, const dps_fam_result e[2]);
+
 /* The amplitude of x: max(|A1|, |A2|), at most 1 (larger orbits keep
  * the tolerances asked). */
 double dps_fam_scale(const double x[3]);

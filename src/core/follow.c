@@ -638,6 +638,17 @@ const char *dps_fam_end_string(const dps_fam_result *e, char *buf, size_t n)
 	return buf;
 }
 
+void dps_fam_note_ends(dps_control *ctl, const char *const name[2], int digits, const dps_fam_result e[2])
+{
+	if (!ctl)
+		return;
+	char why[2][100];
+	dps_note_clear(ctl);
+	dps_note_add(ctl, "%s ends at E = %.*g (%s); %s ends at E = %.*g (%s)", name[0], digits, e[0].E,
+	             dps_fam_end_string(&e[0], why[0], sizeof why[0]), name[1], digits, e[1].E,
+	             dps_fam_end_string(&e[1], why[1], sizeof why[1]));
+}
+
 /* Progress once per row found, for shooting. */
 static void report_rows(dps_control *ctl, const dps_table *t, size_t n, size_t *reported)
 {

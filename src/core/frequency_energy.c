@@ -192,11 +192,8 @@ dps_status dps_fep(const dps_rods *r, const double *E, size_t n, int branches, c
 	}
 	/* the note: where each family ends (an energy past it has no row) */
 	if (ctl) {
-		char why[2][100];
-		dps_note_clear(ctl);
-		dps_note_add(ctl, "mode 1 ends at E = %.6g (%s); mode 2 ends at E = %.6g (%s)", end[0].E,
-		             dps_fam_end_string(&end[0], why[0], sizeof why[0]), end[1].E,
-		             dps_fam_end_string(&end[1], why[1], sizeof why[1]));
+		static const char *const mode[2] = {"mode 1", "mode 2"};
+		dps_fam_note_ends(ctl, mode, 6, end);
 		const int m = end[1].worst > end[0].worst;
 		ctl->row_err = end[m].worst;
 		ctl->row_err_A1 = end[m].worst_A1;

@@ -298,11 +298,8 @@ dps_status dps_rotate(const dps_rods *r, int spin, const double *E, size_t n, co
 		return st;
 	}
 	if (ctl) {
-		char why[2][100];
-		dps_note_clear(ctl);
-		dps_note_add(ctl, "down: ends at E = %.10g (%s); up: ends at E = %.10g (%s)", e[0].E,
-		             dps_fam_end_string(&e[0], why[0], sizeof why[0]), e[1].E,
-		             dps_fam_end_string(&e[1], why[1], sizeof why[1]));
+		static const char *const way[2] = {"down:", "up:"};
+		dps_fam_note_ends(ctl, way, 10, e);
 		ctl->row_err = fmax(e[0].worst, e[1].worst);
 		ctl->row_err_A1 = NAN;   /* no A1 to name: the rows start at the upright point */
 	}
