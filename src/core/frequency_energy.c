@@ -81,9 +81,9 @@ static int listed_add(listed_orbits *l, const double *key)
  * 5 up to q = qmax (branch.h), both families of each, landed on E[0..n):
  * rows into t, numbered from *id on; other[] the other family's rows, for
  * rho.  A branch that cannot start is counted in *skipped.  An orbit is
- * listed once: a row that is an orbit already listed (by a branch of the
- * same type and p:q, or earlier in its own, from either rest point:
- * dps_branch_same_orbit) is left out, and a branch whose every row away
+ * listed once: a row that is an orbit already listed (by any branch of
+ * *seen, or earlier in its own, from either end: dps_branch_same_orbit;
+ * other types have other periods) is left out, and a branch whose every row away
  * from the points (dps_branch_far) is left out is counted in *twins and
  * takes no id (family 2 as family 1 traversed the other way; a branch
  * joining two points, found from both). */
