@@ -66,11 +66,12 @@ dps_status dps_branch(const dps_rods *r, const dps_cont_opts *o, const dps_table
 /* One orbit as a branch lists it (branch_twin.c): E, period, then its
  * start (A1, A2, V1, V2); after them the same with its state half a
  * period on, the orbit's other end (at rest again, or through phi = psi
- * = 0 again).  dps_branch_keys: those 2 DPS_ORBIT_KEY numbers for each
- * row of a dps_branch table t into keys[] (CVODE over half a period). */
+ * = 0 again).  dps_branch_keys: those 2 DPS_ORBIT_KEY numbers for rows
+ * rows[0..n) of a dps_branch table t (rows NULL: rows 0 .. n - 1) into
+ * keys[], in that order (CVODE over half a period each). */
 #define DPS_ORBIT_KEY 6
 dps_status dps_branch_keys(const dps_rods *r, const dps_tol *tol, dps_control *ctl, const dps_table *t,
-                           double *keys);
+                           const size_t *rows, size_t n, double *keys);
 /* Whether b's row is a's orbit: at one E (to 1e-8) with one period, b's
  * start a's start or a's other end, to 1e-7 relative. */
 int dps_branch_same_orbit(const double a[2 * DPS_ORBIT_KEY], const double b[2 * DPS_ORBIT_KEY]);

@@ -28,16 +28,17 @@
 #define TWIN_NEAR 0.12
 
 dps_status dps_branch_keys(const dps_rods *r, const dps_tol *tol, dps_control *ctl, const dps_table *t,
-                           double *keys)
+                           const size_t *rows, size_t n, double *keys)
 {
 	dps_integ *in = NULL;
 	dps_status st = dps_integ_new_kind(r, tol, DPS_INTEGRATOR_CVODE, &in);
-	for (size_t i = 0; st == DPS_OK && i < t->nrows; i++) {
+	for (size_t i = 0; st == DPS_OK && i < n; i++) {
+		const size_t row = rows ? rows[i] : i;
 		double *k = keys + 2 * DPS_ORBIT_KEY * i, *h = k + DPS_ORBIT_KEY;
-		const double y0[4] = {dps_table_get(t, i, DPS_FAM_A1), dps_table_get(t, i, DPS_FAM_A2),
-		                      dps_table_get(t, i, DPS_BRANCH_V1), dps_table_get(t, i, DPS_BRANCH_V2)};
-		const double P = dps_table_get(t, i, DPS_FAM_PERIOD_COL), half = 0.5 * P;
-		k[0] = h[0] = dps_table_get(t, i, DPS_FAM_E);
+		const double y0[4] = {dps_table_get(t, row, DPS_FAM_A1), dps_table_get(t, row, DPS_FAM_A2),
+		                      dps_table_get(t, row, DPS_BRANCH_V1), dps_table_get(t, row, DPS_BRANCH_V2)};
+		const double P = dps_table_get(t, row, DPS_FAM_PERIOD_COL), half = 0.5 * P;
+		k[0] = h[0] = dps_table_get(t, row, DPS_FAM_E);
 		k[1] = h[1] = P;
 		for (int j = 0; j < 4; j++)
 			k[2 + j] = y0[j];

@@ -124,7 +124,7 @@ static dps_status fep_branches(const dps_rods *r, int mode, int qmax, const doub
 		if (!listed || !keys)
 			st = DPS_ENOMEM;
 		if (st == DPS_OK)
-			st = dps_branch_keys(r, tol, ctl, br, keys);
+			st = dps_branch_keys(r, tol, ctl, br, NULL, br->nrows, keys);
 		size_t far = 0, far_listed = 0;
 		for (size_t i = 0; st == DPS_OK && i < br->nrows; i++) {
 			const double *key = keys + 2 * DPS_ORBIT_KEY * i;

@@ -50,8 +50,8 @@ static int cmd_bif(dps_call *c, value *out)
 /* Whether family 2's rows `t` at point k are family 1's orbits again
  * (dps_branch_listed): family 1 landed by Newton on the energies of up
  * to 8 rows spread along t's far rows (dps_branch_far), each of
- * those rows found there.  Only for brake orbits (family 1's kind); the
- * check costs a second branch. */
+ * those rows found there (their keys only).  Only for brake orbits
+ * (family 1's kind); the check costs a second branch. */
 static dps_status family_two_twin(const dps_rods *r, const dps_cont_opts *o, const dps_table *b, size_t k,
                                   const dps_table *t, const dps_tol *tol, dps_control *ctl, int *twin)
 {
@@ -99,19 +99,19 @@ static dps_status family_two_twin(const dps_rods *r, const dps_cont_opts *o, con
 	dps_status st = dps_branch(r, &oe, b, k, 1, tol, ctl, &first);
 	/* each orbit's two ends, family 1's and family 2's (branch.h) */
 	double *k1 = st == DPS_OK ? malloc((first->nrows + 1) * 2 * DPS_ORBIT_KEY * sizeof *k1) : NULL;
-	double *k2 = st == DPS_OK ? malloc((n + 1) * 2 * DPS_ORBIT_KEY * sizeof *k2) : NULL;
+	double *k2 = st == DPS_OK ? malloc(SAMPLES * 2 * DPS_ORBIT_KEY * sizeof *k2) : NULL;
 	if (st == DPS_OK && (!k1 || !k2))
 		st = DPS_ENOMEM;
 	if (st == DPS_OK)
-		st = dps_branch_keys(r, tol, ctl, first, k1);
+		st = dps_branch_keys(r, tol, ctl, first, NULL, first->nrows, k1);
 	if (st == DPS_OK)
-		st = dps_branch_keys(r, tol, ctl, t, k2);
+		st = dps_branch_keys(r, tol, ctl, t, idx, (size_t)ns, k2);
 	snprintf(ctl->note, sizeof ctl->note, "%s", note);
 	ctl->row_err = row_err, ctl->row_err_A1 = row_err_A1;
 	if (st == DPS_OK) {
 		*twin = 1;
 		for (int i = 0; i < ns && *twin; i++)
-			*twin = dps_branch_listed(k1, first->nrows, k2 + 2 * DPS_ORBIT_KEY * idx[i]);
+			*twin = dps_branch_listed(k1, first->nrows, k2 + 2 * DPS_ORBIT_KEY * i);
 	}
 	free(k1);
 	free(k2);

@@ -15,6 +15,7 @@ LANG_TESTS = \
 	tests/lang/atlas.dps \
 	tests/lang/bif_order.dps \
 	tests/lang/rotate_z.dps \
+	tests/lang/branch_twin.dps \
 	tests/lang/err_unknown_name.dps \
 	tests/lang/err_syntax.dps \
 	tests/lang/err_command_arg.dps \

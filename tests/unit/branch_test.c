@@ -528,7 +528,7 @@ static void check_twin(const dps_rods *r, int mode, const dps_table *b, size_t p
 	double *k[2] = {NULL, NULL};
 	for (int f = 0; f < 2 && st == DPS_OK; f++) {
 		k[f] = malloc((t[f]->nrows + 1) * 2 * DPS_ORBIT_KEY * sizeof *k[f]);
-		st = k[f] ? dps_branch_keys(r, &tol, NULL, t[f], k[f]) : DPS_ENOMEM;
+		st = k[f] ? dps_branch_keys(r, &tol, NULL, t[f], NULL, t[f]->nrows, k[f]) : DPS_ENOMEM;
 	}
 	size_t far = 0, listed = 0;
 	double rest = 0;
