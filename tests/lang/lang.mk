@@ -15,7 +15,6 @@ LANG_TESTS = \
 	tests/lang/atlas.dps \
 	tests/lang/bif_order.dps \
 	tests/lang/rotate_z.dps \
-	tests/lang/branch_twin.dps \
 	tests/lang/err_unknown_name.dps \
 	tests/lang/err_syntax.dps \
 	tests/lang/err_command_arg.dps \
@@ -26,7 +25,11 @@ LANG_TESTS = \
 	tests/lang/err_mu.dps \
 	tests/lang/err_recursion.dps \
 	tests/lang/err_include_cycle.dps
-TESTS += $(LANG_TESTS)
+# Run by make check and the sanitizer build, not under valgrind
+# (check-valgrind takes LANG_TESTS): 20 s natively, a branch that is a
+# whole loop followed twice (family 2, then family 1 landed on its energies).
+LANG_SLOW_TESTS = tests/lang/branch_twin.dps
+TESTS += $(LANG_TESTS) $(LANG_SLOW_TESTS)
 EXTRA_DIST += tests/lang
 
 # The one binder of arguments and the table's key=value options, tested on
