@@ -23,8 +23,14 @@ type_text 'q = 2'
 keys Enter
 type_text 'print 1'
 keys Enter
+# the second 'print 1' may not have run yet when the screen shows a prompt
+i=0
+until [ "$(grep -cx 'print 1' "$hist")" = 2 ]; do
+	i=$((i + 1))
+	[ "$i" -gt 100 ] && fail "each statement is not appended at once"
+	sleep 0.05
+done
 wait_line 'dps>'
-[ "$(grep -cx 'print 1' "$hist")" = 2 ] || fail "each statement is not appended at once"
 tm kill-session -t dps   # the pane's terminal closes: SIGHUP
 wait_gone SIGHUP
 [ "$(grep -cx 'print 1' "$hist")" = 1 ] || fail "after SIGHUP the history was not rewritten"

@@ -18,8 +18,7 @@ widest() { tm capture-pane -p -t dps | sed 's/ *$//' | LC_ALL=C.UTF-8 wc -L; }
 
 session ''
 # a help that fits on one screen (no pager) and has lines to wrap
-type_text 'help fscan'
-keys Enter
+enter 'help fscan'
 wait_line 'dps>'
 "$dps" -e 'help fscan' | tr -s ' \n' '\n\n' | sed '/^$/d' >"$tmp/want"
 words_after 'help fscan' >"$tmp/got"
@@ -54,8 +53,7 @@ wait_line '42'
 
 # $PAGER is used when set: it gets the text wrapped to the width
 session "PAGER='cat >\"$tmp/paged\"'"
-type_text 'help'
-keys Enter
+enter 'help'
 wait_line 'dps>'
 grep -qF 'Analysis commands' "$tmp/paged" || fail "PAGER did not get the help"
 [ "$(LC_ALL=C.UTF-8 wc -L <"$tmp/paged")" -le 80 ] || fail "the text given to PAGER is not wrapped"

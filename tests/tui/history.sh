@@ -39,8 +39,7 @@ wait_for '[dps exited 0]'
 start
 tm new-session -d -s two -x 100 -y 30 -c "$tmp/work" "sh '$tmp/run.sh'" || fail "cannot start tmux"
 tm send-keys -t two -l 'from_two = 2' && tm send-keys -t two Enter
-type_text 'from_one = 1'
-keys Enter
+enter 'from_one = 1'
 wait_line 'dps>'
 i=0
 until grep -qx 'from_two = 2' "$hist"; do

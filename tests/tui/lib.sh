@@ -103,6 +103,16 @@ keys() { tm send-keys -t dps "$@" || fail "send-keys $*"; }
 # type TEXT: literal text, no key names
 type_text() { tm send-keys -t dps -l -- "$1" || fail "send-keys -l $1"; }
 
+# enter TEXT: type TEXT at the prompt "dps>", wait until the screen shows
+# it there, then Enter.  Waiting for the next prompt straight after typing
+# can meet the old prompt's line before the echo replaces it (CI, two jobs
+# on a loaded machine: help.sh read the PAGER's file before help ran).
+enter() {
+	type_text "$1"
+	wait_line "dps> $1"
+	keys Enter
+}
+
 # wait_line LINE [SECONDS]: poll until a whole line of the screen is LINE
 wait_line() {
 	_limit=$(( ${2:-5} * 20 ))
