@@ -1,6 +1,7 @@
 /* cmd_rotate.c: the rotations of one rod past its separatrix energy
  * (core/rotate.h): rotate: argument checks, then the core. */
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -35,12 +36,19 @@ static int cmd_rotate(dps_call *c, value *out)
 	const double Ehigh = dps_rotate_top_energy(&r, spin);
 	for (size_t k = 0; k < n; k++)
 		if (!(E[k] > Etop && E[k] <= Ehigh)) {
+			/* E and the limit it passes in digits that tell them apart
+			 * (tester 7: 402.000001 read "E = 402 is outside (2, 402]") */
+			const int low = !(E[k] > Etop);
+			char v[DPS_NUM_CHARS], lim[DPS_NUM_CHARS], other[DPS_NUM_CHARS];
+			dps_num_pair(E[k], low ? Etop : Ehigh, 6, v, lim);
+			snprintf(other, sizeof other, "%g", low ? Ehigh : Etop);
+			const char *lo = low ? lim : other, *hi = low ? other : lim;
 			if (spin == DPS_SPIN_BOTH)
-				call_error(c, 1, "E = %g%s is outside (Emax, Emax + %g (Emax - Emin)] = (%g, %g] (Eq. 10)",
-				           E[k], n > 1 ? " (an element)" : "", DPS_ROT_BOTH_SPAN, Etop, Ehigh);
+				call_error(c, 1, "E = %s%s is outside (Emax, Emax + %g (Emax - Emin)] = (%s, %s] (Eq. 10)", v,
+				           n > 1 ? " (an element)" : "", DPS_ROT_BOTH_SPAN, lo, hi);
 			else
-				call_error(c, 1, "E = %g%s is outside (%s, Emax] = (%g, %g] (Eqs. %s, 10)", E[k],
-				           n > 1 ? " (an element)" : "", spin == DPS_SPIN_PSI ? "Esep" : "Es", Etop, Ehigh,
+				call_error(c, 1, "E = %s%s is outside (%s, Emax] = (%s, %s] (Eqs. %s, 10)", v,
+				           n > 1 ? " (an element)" : "", spin == DPS_SPIN_PSI ? "Esep" : "Es", lo, hi,
 				           spin == DPS_SPIN_PSI ? "11" : "12");
 			free(E);
 			return -1;
@@ -83,14 +91,15 @@ static int cmd_rotate(dps_call *c, value *out)
 			                spin == DPS_SPIN_BOTH ? "Emax" : "the separatrix energy", Etop);
 		else if (below || above)
 			bad = call_warn(c, 1, "%zu of %zu energies have no row: %s", below + above, n, ctl.note);
-		/* z from the monodromy: its trivial pair's distance from 2 is about
-		 * its error or less (tester 6: z = -4202.98 at lambda = 3 was 3e-7
-		 * off, |z_trivial - 2| 1.6e-5 = 3.9e-9 of |z|), warned as floquet
-		 * warns, relative to max(1, |z|) */
+		/* z from the monodromy: its trivial pair's distance from 2 is a
+		 * floor on z's error, relative to max(1, |z|), warned as floquet
+		 * warns (tester 6, 7: z = -4202.98 at lambda = 3 is off by 3.2e-7
+		 * of itself, 80 times the pair's 3.9e-9; at rtol 1e-15 still 5e-8,
+		 * the pair then under 1e-9) */
 		const double trivial = fmax(end[0].worst_trivial, end[1].worst_trivial);
 		if (!bad && trivial > DPS_FLOQUET_ERR)
-			bad = call_warn(c, -1, "z of some rows is good to ~%.0e (relative) or less: their monodromy's trivial "
-			                       "pair is that far from 2", trivial);
+			bad = call_warn(c, -1, "z of some rows is off by ~%.0e (relative) or more, maybe 100 times more: "
+			                       "their monodromy's trivial pair is that far from 2", trivial);
 	}
 	free(E);
 	if (bad) {
@@ -145,17 +154,24 @@ const dps_builtin dps_rotate_commands[] = {
 	         "passes the upright point slowly, its period follows the saddle's log law T = -(1/lambda_u) ln h "
 	         "+ C, h the energy of the saddle mode in (w1, w2) and lambda_u the unstable eigenvalue of the "
 	         "upright equilibrium (fitted to 1e-4 at lambda = 0.1).  Past the fold the family climbs back in E "
-	         "as slower, unstable orbits (on the paper's rods up to Emax, the other rod swinging ever wider).  "
+	         "as slower orbits, unstable (but for phi of equal rods just above its fold: stable at E = 1.0536, "
+	         "3e-4 above it, unstable from 1.06; on the paper's rods up to Emax, the other rod swinging ever "
+	         "wider).  "
 	         "The NNM families themselves do not end at the separatrix: they pass it as brake orbits (nnmcont "
 	         "with Eend up to Emax), and an orbit at rest twice a period swings back and never turns over.  "
 	         "Both rods spin only above Emax, through the upright (pi, pi): that family folds in E above Emax "
-	         "too (E = 2.7822219 for equal rods, Emax = 2; 3.4831992 for lambda = 4/3, Emax = 2.1666667): "
-	         "the side of the rigid rotation (w1 near w2) stable, the side past the fold unstable, its lower "
-	         "rod passing the top backwards (w2 < 0 on the five rod pairs tried); E is at most Emax + 100 "
+	         "too (E = 2.7822219 for equal rods, Emax = 2; 3.4831992 for lambda = 4/3, Emax = 2.1666667), "
+	         "and its stability changes with E on both sides (equal rods: the side of the rigid rotation, w1 "
+	         "near w2, unstable at E = 2.79, 2.85 and 4.4, stable at 3, 3.5, 10 and 50; the side past the fold "
+	         "stable up to 3.5, unstable at 4.4, 10 and 50; lambda = 4/3: the rigid side stable from 3.49 to "
+	         "10, the other unstable there but at 3.6); far past the fold the lower rod passes the top "
+	         "backwards (w2 < 0 from E = 3.5 for equal rods, from 5 for lambda = 4/3; on the five rod pairs "
+	         "tried).  E is at most Emax + 100 "
 	         "(Emax - Emin), past which gravity is a percent of the energy and the rods turn freely.  A warning "
 	         "names the energies below the fold (no rows there), and another rows whose z is good to fewer "
 	         "than 9 digits (relative to max(1, |z|)): where the monodromy's trivial pair is that far from 2, "
-	         "a floor on z's error (strongly unstable orbits; as floquet's trivial_err).  events = 1 gives "
+	         "a floor on z's error, which can be 100 times more (strongly unstable orbits: z = -4202.98 at "
+	         "lambda = 3 off by 3.2e-7 of itself, the pair at 3.9e-9; as floquet's trivial_err).  events = 1 gives "
 	         "the events of both ways "
 	         "instead, with nnmfolds' columns (A1, A2 being w1, w2).",
 	 .example = "rotate spin=\"psi\" E=-0.5:0.5:1.5"},

@@ -37,3 +37,7 @@ CLEANFILES += tests/unit/cvode-*.out
 check_PROGRAMS += tests/unit/parallel_test
 tests_unit_parallel_test_LDADD = $(CORE_LIBS)
 TESTS += tests/unit/parallel_test
+# The notes of dps_control keep whole clauses (control.c).
+check_PROGRAMS += tests/unit/note_test
+tests_unit_note_test_LDADD = $(CORE_LIBS)
+TESTS += tests/unit/note_test
