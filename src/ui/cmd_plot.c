@@ -99,6 +99,21 @@ static int log_axis_check(dps_call *c, const dps_plot *p, int k)
 	return 0;
 }
 
+/* Points whose x or y is nan or infinite are not drawn (a line has a gap
+ * there): counted and warned of, as a log axis warns of those at or below
+ * 0 (tester 7: they were left out silently). */
+static int finite_check(dps_call *c, const dps_plot *p)
+{
+	size_t out = 0;
+	for (size_t j = 0; j < p->nseries; j++)
+		for (size_t i = 0; i < p->series[j].n; i++)
+			out += !isfinite(series_x(&p->series[j], i)) || !isfinite(series_y(&p->series[j], i));
+	if (out)
+		return call_warn(c, -1, "%zu point%s with x or y nan or infinite %s not drawn", out, out == 1 ? "" : "s",
+		                 out == 1 ? "is" : "are");
+	return 0;
+}
+
 int cmd_plot(dps_call *c, value *out)
 {
 	(void)out;
@@ -144,7 +159,8 @@ int cmd_plot(dps_call *c, value *out)
 		p.heatmap = hm;
 	}
 	plot_opts_apply(&p, &o);
-	if ((p.xlog && log_axis_check(c, &p, PLOT_XLOG)) || (p.ylog && log_axis_check(c, &p, PLOT_YLOG)))
+	if ((p.xlog && log_axis_check(c, &p, PLOT_XLOG)) || (p.ylog && log_axis_check(c, &p, PLOT_YLOG))
+	    || finite_check(c, &p))
 		goto done;
 	if (write_export(c, &p) || write_file(c, &p, PLOT_SAVE, dps_plot_write_tsv) || plot_state_figure(c, &p))
 		goto done;
