@@ -1,7 +1,9 @@
 /* family.h: the one follower of the NNM families (internal to the core).
  * Pseudo-arclength continuation of a condition G(x) = 0 on x = (A1, A2,
- * T/T_lin) -- an orbit from rest at (A1, A2) of period T -- given as a hook
- * (dps_fam_residual), from a seed point and direction (follow.c); and the
+ * T/T_lin) -- an orbit from rest at (A1, A2) of period T -- or on the
+ * four unknowns (A1, A2, V2, T/T_lin) of the half-turn hook (extra),
+ * given as a hook (dps_fam_residual), from a seed point and direction
+ * (follow.c); and the
  * NNM families themselves, the quarter-period condition of quarter.h
  * followed from the linear mode (Eq. 16) (family.c).  dps_nnm_continue
  * (nnmcont, nnmfolds, fep) and dps_nnm (nnm, floquet, compare) are both
@@ -12,6 +14,10 @@
 #define DPS_FAMILY_H
 
 #include "core/continuation.h"
+
+/* The most unknowns of a follower: x = (x[0] .. x[n - 1]), n = 3 or 4,
+ * the last T/T_lin. */
+#define DPS_FAM_NMAX 4
 
 /* Why a family ended. */
 typedef enum {
@@ -29,7 +35,7 @@ typedef enum {
 /* Where and why it ended. */
 typedef struct {
 	dps_fam_end why;
-	double x[3];        /* the last point: A1, A2, T/T_lin */
+	double x[DPS_FAM_NMAX];  /* the last point: A1, A2, (V2,) T/T_lin */
 	double E;           /* its energy (Eq. 8) */
 	int coord;          /* DPS_FAM_HARMONIC: 0 phi, 1 psi ... */
 	int harmonic;       /* ... and the harmonic above the fundamental that carries most */
@@ -71,7 +77,7 @@ void dps_fam_scales(const double x[3], double s[2]);
 
 /* The orbit of a point checked alone, over its period (run to T/2). */
 typedef struct {
-	double G[2];          /* the residual again, from the run that gives the row */
+	double G[DPS_FAM_NMAX - 1];   /* the residual again (n - 1 values), from the run that gives the row */
 	double p1[2];         /* of phi and psi: the fraction of the mean square in the fundamental */
 	double q[2][DPS_FAM_SAMPLES + 1];  /* phi, psi at t_j = j T / (4 N), j = 0 .. N */
 	double return_err;    /* max |y(T/2) + y(0)| of the four states (at rest at -y(0) at T/2) */
@@ -94,13 +100,19 @@ typedef struct {
 	 * pair at +-i is where M's passes -1 without leaving the unit circle
 	 * (z = tr M - 2 only touches -2 there) */
 	int symmetric;
-	/* G(x) (2 values) and its Jacobian DG (2 x 3, row-major, by A1, A2
-	 * and x[2]): the family is G = 0, its tangent the null vector of DG */
-	int (*residual)(void *ud, const double x[3], double G[2], double DG[6], dps_status *st);
+	/* 0: x = (x[0], x[1], T/T_lin); 1: a fourth unknown, x = (A1, A2,
+	 * V2, T/T_lin), the orbits from (A1, A2, 0, V2) (the half-turn hook
+	 * of branch_brake.h, which has a start; the follower's table then has
+	 * a 16th column, V2 = x[2]).  n = 3 + extra unknowns in all */
+	int extra;
+	/* G(x) (n - 1 values) and its Jacobian DG ((n - 1) x n, row-major, by
+	 * x[0] .. x[n - 1]): the family is G = 0, its tangent the null vector
+	 * of DG */
+	int (*residual)(void *ud, const double *x, double *G, double *DG, dps_status *st);
 	/* x's orbit checked alone: o->G from the run that gives the row (its
 	 * correction is Newton's last), the fundamental's share p1 of phi and
 	 * psi, the samples q, return_err and dE */
-	int (*check)(void *ud, const double x[3], dps_fam_orbit *o, dps_status *st);
+	int (*check)(void *ud, const double *x, dps_fam_orbit *o, dps_status *st);
 	/* the harmonic above the fundamental that carries most of coordinate
 	 * c's mean square in o (for the note of a DPS_FAM_HARMONIC end); NULL
 	 * when check keeps p1 at 1, so that there is no such end */
@@ -108,15 +120,17 @@ typedef struct {
 	/* NULL, or 1 when the family at the accepted point x has met another
 	 * (a branch back at the family it split off): it ends there,
 	 * DPS_FAM_MEETS */
-	int (*meets)(void *ud, const double x[3]);
+	int (*meets)(void *ud, const double *x);
 	/* NULL for orbits from rest at (A1, A2) (E from Eq. 8); else orbits
 	 * that start in motion (the origin hook of branch_brake.h: velocities
 	 * (V1, V2) through phi = psi = 0; the rotations of rotate.h): the start
-	 * state y of x and dy = dy/d(x[0], x[1]) (4 x 2, row-major), from which
-	 * the follower takes E, its gradient and the monodromy's start; x[0],
-	 * x[1] are then velocities (no amplitude end, |x| < DPS_VELOCITY_MAX;
-	 * the columns A1, A2 hold them, its notes say V1, V2) */
-	void (*start)(void *ud, const double x[3], double y[4], double dy[8]);
+	 * state y of x and dy = dy/d(x[0] .. x[n - 2]) (4 x (n - 1),
+	 * row-major), from which the follower takes E, its gradient and the
+	 * monodromy's start; with n = 3, x[0], x[1] are then velocities (no
+	 * amplitude end, |x| < DPS_VELOCITY_MAX; the columns A1, A2 hold them,
+	 * its notes say V1, V2); with n = 4 they are angles and x[2] the
+	 * velocity */
+	void (*start)(void *ud, const double *x, double y[4], double *dy);
 } dps_fam_residual;
 
 /* The start of x's orbit: (A1, A2, 0, 0) = (x[0], x[1], 0, 0) at rest,
@@ -128,9 +142,9 @@ void dps_fam_start(int origin, const double x[3], double y[4]);
  * normal to t (hold < 0), and the family followed in the direction of t
  * (any length); below an amplitude of 1e-6, t is also taken as the
  * tangent there (the one from the Jacobian being noise at such sizes), as
- * it is for the linear mode (Eq. 16). */
+ * it is for the linear mode (Eq. 16).  hold < n. */
 typedef struct {
-	double x[3], t[3];
+	double x[DPS_FAM_NMAX], t[DPS_FAM_NMAX];   /* n of each (the hook's) */
 	int hold;
 } dps_fam_seed;
 
@@ -145,10 +159,11 @@ dps_status dps_cont_begin(const dps_rods *r, const dps_cont_opts *o, int shootin
 
 /* Follow the family of res from seed as dps_nnm_continue documents (same
  * columns, events table and ctl->note; o->mode only names it), the period
- * of a point being x[2] Tlin, with *end filled (end may be NULL) and the
- * rules of dps_family_follow when shooting.  DPS_ESOLVER (and no note)
+ * of a point being x[n - 1] Tlin, with *end filled (end may be NULL) and
+ * the rules of dps_family_follow when shooting.  DPS_ESOLVER (and no note)
  * when the seed cannot be corrected onto the family; nothing else returns
- * it. */
+ * it.  DPS_EPARAM for an extra other than 0 or 1, or 1 without a start
+ * or shooting. */
 dps_status dps_cont_follow(const dps_rods *r, const dps_cont_opts *o, int shooting, double Tlin,
                            const dps_fam_seed *seed, const dps_fam_residual *res, const dps_tol *tol,
                            dps_control *ctl, dps_table **out, dps_table **events, dps_fam_result *end);

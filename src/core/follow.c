@@ -56,12 +56,13 @@
  * coordinate driven by the other's harmonics). */
 #define CONT_FUNDAMENTAL_MIN 0.5
 
-/* x = (A1, A2, T/T_lin); the third equation of Newton's system: a
- * hyperplane n . x = v (coord >= 0 when it is x[coord] = v) or the energy. */
+/* x = (A1, A2, T/T_lin), or the half-turn hook's (A1, A2, V2, T/T_lin)
+ * (family.h, extra); the last equation of Newton's system: a hyperplane
+ * n . x = v (coord >= 0 when it is x[coord] = v) or the energy. */
 typedef enum { CON_LINEAR, CON_ENERGY } con_kind;
 typedef struct {
 	con_kind kind;
-	double n[3];
+	double n[DPS_FAM_NMAX];
 	int coord;
 	double v;      /* CON_ENERGY: E(A1, A2) at rest (Eq. 8) = v */
 } constraint;
@@ -80,9 +81,10 @@ static constraint on_coord(int j, double v)
 typedef struct {
 	const dps_rods *r;
 	const dps_fam_residual *res;  /* the condition followed and the orbit's check */
+	int n;              /* its unknowns, 3 + res->extra: x[n - 1] = T / Tlin */
 	dps_integ *mono;    /* DPS_TANGENT_DIM, for the multipliers; NULL when shooting */
 	dps_control *ctl;
-	double Tlin;        /* x[2] = T / Tlin */
+	double Tlin;        /* x[n - 1] = T / Tlin */
 	int shooting;       /* dps_nnm's rules (family.h) */
 	dps_status st;      /* an integrator failure or interruption, else DPS_OK */
 	double worst;       /* the largest error estimate of a row, and its A1 */
@@ -98,7 +100,7 @@ typedef struct {
 } cont;
 
 typedef struct {
-	double x[3], t[3], s;
+	double x[DPS_FAM_NMAX], t[DPS_FAM_NMAX], s;
 	double err;             /* the error Newton leaves, in the norm of CONT_XTOL */
 	dps_fam_orbit o;
 	dps_floquet f;
@@ -113,9 +115,10 @@ void dps_fam_start(int origin, const double x[3], double y[4])
 	y[v + 1] = x[1];
 }
 
-/* The state x starts from, and its derivative by x[0], x[1] (4 x 2, row-major):
- * at rest at (A1, A2), or the hook's (family.h, start). */
-static void start_state(const cont *c, const double x[3], double y[4], double dy[8])
+/* The state x starts from, and its derivative by x[0] .. x[n - 2] (4 x (n
+ * - 1), row-major): at rest at (A1, A2), or the hook's (family.h, start). */
+#define CONT_DY (4 * (DPS_FAM_NMAX - 1))
+static void start_state(const cont *c, const double x[], double y[4], double dy[CONT_DY])
 {
 	if (c->res->start) {
 		c->res->start(c->res->ud, x, y, dy);
@@ -127,21 +130,28 @@ static void start_state(const cont *c, const double x[3], double y[4], double dy
 }
 
 /* The energy of x's orbit: Eq. (8) from rest, Eqs. (1)-(2) from the hook's start. */
-static double orbit_energy(const cont *c, const double x[3])
+static double orbit_energy(const cont *c, const double x[])
 {
-	double y[4], dy[8];
+	double y[4], dy[CONT_DY];
 	start_state(c, x, y, dy);
 	return dps_energy(c->r, y);
 }
 
-/* grad E by x[0], x[1] */
-static void orbit_energy_gradient(const cont *c, const double x[3], double g2[2])
+/* grad E by x[0] .. x[n - 2] */
+static void orbit_energy_gradient(const cont *c, const double x[], double g2[DPS_FAM_NMAX - 1])
 {
-	double y[4], dy[8], g[4];
+	double y[4], dy[CONT_DY], g[4];
+	const int w = c->n - 1;
 	start_state(c, x, y, dy);
 	dps_energy_gradient(c->r, y, g);
-	for (int j = 0; j < 2; j++)
-		g2[j] = g[0] * dy[j] + g[1] * dy[2 + j] + g[2] * dy[4 + j] + g[3] * dy[6 + j];
+	for (int j = 0; j < w; j++)
+		g2[j] = g[0] * dy[j] + g[1] * dy[w + j] + g[2] * dy[2 * w + j] + g[3] * dy[3 * w + j];
+}
+
+/* x[0], x[1] are the start's velocities (an origin or rotation hook), not angles */
+static int velocities(const cont *c)
+{
+	return c->res->start && c->n == 3;
 }
 
 double dps_fam_scale(const double x[3])
@@ -156,63 +166,104 @@ void dps_fam_scales(const double x[3], double s[2])
 		s[k] = fmin(1.0, fmax(fabs(x[k]), least));
 }
 
-/* x[0], x[1] angles below pi, or the hook's start's velocities (family.h) */
-static int in_range(const cont *c, const double x[3])
+/* x[0], x[1] angles below pi, or the hook's start's velocities, the
+ * half-turn hook's x[2] a velocity too (family.h) */
+static int in_range(const cont *c, const double x[])
 {
-	const double top = c->res->start ? DPS_VELOCITY_MAX : DPS_PI;
-	return isfinite(x[0]) && isfinite(x[1]) && isfinite(x[2]) && fabs(x[0]) < top
-	       && fabs(x[1]) < top && x[2] > 0 && x[2] < 2.0 * DPS_CONT_PERIOD_MAX
+	const double top = velocities(c) ? DPS_VELOCITY_MAX : DPS_PI, T = x[c->n - 1];
+	for (int j = 0; j < c->n; j++)
+		if (!isfinite(x[j]))
+			return 0;
+	if (c->n == 4 && !(fabs(x[2]) < DPS_VELOCITY_MAX))
+		return 0;
+	return fabs(x[0]) < top && fabs(x[1]) < top && T > 0 && T < 2.0 * DPS_CONT_PERIOD_MAX
 	       && dps_fam_scale(x) > 0;
 }
 
+/* The sizes of G and DG: n - 1 values, (n - 1) x n */
+#define CONT_NG (DPS_FAM_NMAX - 1)
+#define CONT_NDG (CONT_NG * DPS_FAM_NMAX)
+
 /* The hook's residual and check, c->st set when they fail. */
-static int cont_residual(cont *c, const double x[3], double G[2], double DG[6])
+static int cont_residual(cont *c, const double x[], double G[CONT_NG], double DG[CONT_NDG])
 {
 	return c->res->residual(c->res->ud, x, G, DG, &c->st);
 }
 
-static int cont_check(cont *c, const double x[3], dps_fam_orbit *o)
+static int cont_check(cont *c, const double x[], dps_fam_orbit *o)
 {
 	return c->res->check(c->res->ud, x, o, &c->st);
 }
 
-static void cross_tangent(const double DG[6], double t[3])
+/* The null vector of the (n - 1) x n DG, unit: for n = 3 the cross
+ * product of its rows, for n = 4 their generalised cross product (the
+ * cofactors: t_j = (-1)^j det of DG without column j). */
+static void null_tangent(int n, const double DG[CONT_NDG], double t[DPS_FAM_NMAX])
 {
-	t[0] = DG[1] * DG[5] - DG[2] * DG[4];
-	t[1] = DG[2] * DG[3] - DG[0] * DG[5];
-	t[2] = DG[0] * DG[4] - DG[1] * DG[3];
-	double n = sqrt(t[0] * t[0] + t[1] * t[1] + t[2] * t[2]);
-	for (int i = 0; i < 3; i++)
-		t[i] /= n;
+	if (n == 3) {
+		t[0] = DG[1] * DG[5] - DG[2] * DG[4];
+		t[1] = DG[2] * DG[3] - DG[0] * DG[5];
+		t[2] = DG[0] * DG[4] - DG[1] * DG[3];
+	} else
+		for (int j = 0; j < 4; j++) {
+			int c[3], k = 0;
+			for (int i = 0; i < 4; i++)
+				if (i != j)
+					c[k++] = i;
+			const double *r0 = DG, *r1 = DG + 4, *r2 = DG + 8;
+			const double d = r0[c[0]] * (r1[c[1]] * r2[c[2]] - r1[c[2]] * r2[c[1]])
+			                 - r0[c[1]] * (r1[c[0]] * r2[c[2]] - r1[c[2]] * r2[c[0]])
+			                 + r0[c[2]] * (r1[c[0]] * r2[c[1]] - r1[c[1]] * r2[c[0]]);
+			t[j] = j % 2 ? -d : d;
+		}
+	double s = 0;
+	for (int i = 0; i < n; i++)
+		s += t[i] * t[i];
+	s = sqrt(s);
+	for (int i = 0; i < n; i++)
+		t[i] /= s;
 }
 
 /* The Newton correction b at x from the residual G, its Jacobian DG and
- * the constraint; -1 when the system is singular. */
-static int newton_correction(const cont *c, const double x[3], const double G[2],
-                             const double DG[6], const constraint *k, double b[3])
+ * the constraint (the last row); -1 when the system is singular. */
+static int newton_correction(const cont *c, const double x[], const double *G,
+                             const double DG[CONT_NDG], const constraint *k, double b[DPS_FAM_NMAX])
 {
-	double A[9] = {DG[0], DG[1], DG[2], DG[3], DG[4], DG[5]};
-	b[0] = -G[0];
-	b[1] = -G[1];
+	const int n = c->n;
+	double A[DPS_FAM_NMAX * DPS_FAM_NMAX];
+	for (int i = 0; i < (n - 1) * n; i++)
+		A[i] = DG[i];
+	for (int i = 0; i < n - 1; i++)
+		b[i] = -G[i];
+	double *last = A + (n - 1) * n;
 	if (k->kind == CON_LINEAR) {
-		for (int j = 0; j < 3; j++)
-			A[6 + j] = k->n[j];
-		b[2] = k->v - (k->n[0] * x[0] + k->n[1] * x[1] + k->n[2] * x[2]);
+		double v = 0;
+		for (int j = 0; j < n; j++) {
+			last[j] = k->n[j];
+			v += k->n[j] * x[j];
+		}
+		b[n - 1] = k->v - v;
 	} else {
-		double g[2];
+		double g[DPS_FAM_NMAX - 1];
 		orbit_energy_gradient(c, x, g);
-		A[6] = g[0], A[7] = g[1], A[8] = 0;
-		b[2] = k->v - orbit_energy(c, x);
+		for (int j = 0; j < n - 1; j++)
+			last[j] = g[j];
+		last[n - 1] = 0;
+		b[n - 1] = k->v - orbit_energy(c, x);
 	}
-	return dps_gauss(3, A, b, NULL);
+	return dps_gauss(n, A, b, NULL);
 }
 
-/* |b| with A1 and A2 each relative to its own size (dps_fam_scales). */
-static double scaled_norm(const double x[3], const double b[3])
+/* |b| with A1 and A2 each relative to its own size (dps_fam_scales), the
+ * rest absolute. */
+static double scaled_norm(const cont *c, const double x[], const double b[])
 {
 	double s[2];
 	dps_fam_scales(x, s);
-	return fmax(fmax(fabs(b[0]) / s[0], fabs(b[1]) / s[1]), fabs(b[2]));
+	double r = fmax(fmax(fabs(b[0]) / s[0], fabs(b[1]) / s[1]), fabs(b[2]));
+	for (int j = 3; j < c->n; j++)
+		r = fmax(r, fabs(b[j]));
+	return r;
 }
 
 /* How far the point may be from the family when the residual is off by
@@ -222,16 +273,17 @@ static double scaled_norm(const double x[3], const double b[3])
  * before the fold in A1 of mode 2 of mu = 3, lambda = 0.5, where Newton
  * converges to 1e-12 and yet A2 is off by 1.6e-10; 1 to 10 elsewhere);
  * the error estimate of a row is at least this. */
-static double conditioned_err(const cont *c, const double x[3], const double DG[6], const constraint *k)
+static double conditioned_err(const cont *c, const double x[], const double DG[CONT_NDG], const constraint *k)
 {
 	double s[2], kappa = 0;
 	dps_fam_scales(x, s);
-	for (int m = 0; m < 2; m++) {
-		double G[2] = {0, 0}, d[3];
-		G[m] = s[m];
+	for (int m = 0; m < c->n - 1; m++) {
+		/* the half-turn hook's third residual, a velocity, of the amplitude's size */
+		double G[CONT_NG] = {0}, d[DPS_FAM_NMAX];
+		G[m] = m < 2 ? s[m] : dps_fam_scale(x);
 		if (newton_correction(c, x, G, DG, k, d) != 0)
 			return INFINITY;
-		kappa = fmax(kappa, scaled_norm(x, d));
+		kappa = fmax(kappa, scaled_norm(c, x, d));
 	}
 	return kappa * c->res->err;
 }
@@ -244,14 +296,14 @@ static double conditioned_err(const cont *c, const double x[3], const double DG[
  * the integrator failed). */
 static int cont_newton(cont *c, cont_point *p, const constraint *k)
 {
-	double G[2], DG[6], b[3];
+	double G[CONT_NG], DG[CONT_NDG], b[DPS_FAM_NMAX];
 	double *x = p->x, last = INFINITY;
 	/* the checked iterate whose check asked for the least correction: where
 	 * the residual's noise makes Newton wander (mode 1 of mu = 0.3, lambda =
 	 * 1e3 at A1 = 1e-4: its steps stay at 4e-10 while every other iterate's
 	 * check asks for 4e-11), it is the point */
 	cont_point best;
-	double best_next = INFINITY, best_DG[6];
+	double best_next = INFINITY, best_DG[CONT_NDG];
 	for (int it = 1; it <= CONT_MAXITER; it++) {
 		if (!in_range(c, x))
 			return -1;
@@ -262,12 +314,14 @@ static int cont_newton(cont *c, cont_point *p, const constraint *k)
 		/* the convergence test relative to the amplitude, the guard
 		 * against a wild step absolute (the landing on an energy near Emin
 		 * may double a small amplitude) */
-		const double step = scaled_norm(x, b);
-		const double wild = fmax(fabs(b[0]), fmax(fabs(b[1]), fabs(b[2])));
+		const double step = scaled_norm(c, x, b);
+		double wild = fmax(fabs(b[0]), fmax(fabs(b[1]), fabs(b[2])));
+		for (int j = 3; j < c->n; j++)
+			wild = fmax(wild, fabs(b[j]));
 		/* Newton's steps no longer shrink: the noise; take the best iterate */
 		if (best_next < CONT_XTOL_NOISE && step > 0.5 * last)
 			break;
-		for (int j = 0; j < 3; j++)
+		for (int j = 0; j < c->n; j++)
 			x[j] += b[j];
 		if (k->kind == CON_LINEAR && k->coord >= 0)
 			x[k->coord] = k->v;
@@ -279,12 +333,12 @@ static int cont_newton(cont *c, cont_point *p, const constraint *k)
 			/* the simplified Newton correction the check's residual asks for */
 			if (newton_correction(c, x, p->o.G, DG, k, b))
 				return -1;
-			const double next = scaled_norm(x, b);
+			const double next = scaled_norm(c, x, b);
 			/* converged, or no longer converging at the noise */
 			if (next < CONT_XTOL || (next < CONT_XTOL_NOISE && next > 0.5 * fmin(step, last))) {
 				p->err = fmax(next < CONT_XTOL ? CONT_XTOL : CONT_NOISE_ERR * next,
 				              conditioned_err(c, x, DG, k));
-				cross_tangent(DG, p->t);
+				null_tangent(c->n, DG, p->t);
 				return it;
 			}
 			if (next < best_next) {
@@ -299,31 +353,37 @@ static int cont_newton(cont *c, cont_point *p, const constraint *k)
 		return -1;
 	*p = best;
 	p->err = fmax(CONT_NOISE_ERR * best_next, conditioned_err(c, p->x, best_DG, k));
-	cross_tangent(best_DG, p->t);
+	null_tangent(c->n, best_DG, p->t);
 	return CONT_MAXITER;
 }
 
 /* The tangent at p from DG at p itself (cont_newton's is from the last
  * iterate): for locating events on it.  -1 when the integrator failed. */
-static int exact_tangent(cont *c, cont_point *p)
+static double dot(int n, const double a[], const double b[])
 {
-	double G[2], DG[6], t[3];
-	if (cont_residual(c, p->x, G, DG))
-		return -1;
-	cross_tangent(DG, t);
-	if (t[0] * p->t[0] + t[1] * p->t[1] + t[2] * p->t[2] < 0)
-		for (int j = 0; j < 3; j++)
-			t[j] = -t[j];
-	for (int j = 0; j < 3; j++)
-		p->t[j] = t[j];
-	return 0;
+	double s = 0;
+	for (int j = 0; j < n; j++)
+		s += a[j] * b[j];
+	return s;
 }
 
-static void orient(double t[3], const double ref[3])
+static void orient(int n, double t[], const double ref[])
 {
-	if (t[0] * ref[0] + t[1] * ref[1] + t[2] * ref[2] < 0)
-		for (int j = 0; j < 3; j++)
+	if (dot(n, t, ref) < 0)
+		for (int j = 0; j < n; j++)
 			t[j] = -t[j];
+}
+
+static int exact_tangent(cont *c, cont_point *p)
+{
+	double G[CONT_NG], DG[CONT_NDG], t[DPS_FAM_NMAX];
+	if (cont_residual(c, p->x, G, DG))
+		return -1;
+	null_tangent(c->n, DG, t);
+	orient(c->n, t, p->t);
+	for (int j = 0; j < c->n; j++)
+		p->t[j] = t[j];
+	return 0;
 }
 
 static int cont_floquet(cont *c, cont_point *p)
@@ -331,15 +391,15 @@ static int cont_floquet(cont *c, cont_point *p)
 	p->zh = NAN;
 	if (!c->mono)
 		return 0;
-	double y0[4], dy0[8], M[16];
+	double y0[4], dy0[CONT_DY], M[16];
 	start_state(c, p->x, y0, dy0);
-	c->st = dps_tangent_run(c->mono, y0, c->Tlin * p->x[2], c->ctl, M, NULL);
+	c->st = dps_tangent_run(c->mono, y0, c->Tlin * p->x[c->n - 1], c->ctl, M, NULL);
 	if (c->st != DPS_OK)
 		return -1;
 	dps_floquet_of(M, &p->f);
 	if (c->halfmap) {
 		/* S = -I on (phi, psi, dphi, dpsi): tr(S P) = -tr P */
-		c->st = dps_tangent_run(c->mono, y0, 0.5 * c->Tlin * p->x[2], c->ctl, M, NULL);
+		c->st = dps_tangent_run(c->mono, y0, 0.5 * c->Tlin * p->x[c->n - 1], c->ctl, M, NULL);
 		if (c->st != DPS_OK)
 			return -1;
 		p->zh = -(M[0] + M[5] + M[10] + M[15]) - 2.0;
@@ -347,19 +407,20 @@ static int cont_floquet(cont *c, cont_point *p)
 	return 0;
 }
 
-static const char *const cont_cols[DPS_FAM_NCOLS] = {
+/* and the half-turn hook's x[2] (family.h, extra) */
+static const char *const cont_cols[DPS_FAM_NCOLS + 1] = {
 	"A1", "A2", "omega", "period", "E", "s", "fold", "stable", "re1", "im1", "re2", "im2", "z",
-	"return_err", "dE"};
+	"return_err", "dE", "V2"};
 
 static int cont_emit(cont *c, dps_table *t, const cont_point *p, double folds)
 {
-	const double T = c->Tlin * p->x[2];
+	const double T = c->Tlin * p->x[c->n - 1];
 	const dps_floquet *f = &p->f;
 	const int m = c->mono != NULL;
-	double row[DPS_FAM_NCOLS] = {p->x[0], p->x[1], 2.0 * DPS_PI / T, T, orbit_energy(c, p->x),
-	                             p->s, folds, m ? f->stable : NAN, m ? f->re[2] : NAN,
-	                             m ? f->im[2] : NAN, m ? f->re[3] : NAN, m ? f->im[3] : NAN,
-	                             m ? f->z : NAN, p->o.return_err, p->o.dE};
+	double row[DPS_FAM_NCOLS + 1] = {p->x[0], p->x[1], 2.0 * DPS_PI / T, T, orbit_energy(c, p->x),
+	                                 p->s, folds, m ? f->stable : NAN, m ? f->re[2] : NAN,
+	                                 m ? f->im[2] : NAN, m ? f->re[3] : NAN, m ? f->im[3] : NAN,
+	                                 m ? f->z : NAN, p->o.return_err, p->o.dE, p->x[2]};
 	if (m && fabs(f->z_trivial - 2.0) / fmax(1.0, fabs(f->z)) > c->worst_trivial)
 		c->worst_trivial = fabs(f->z_trivial - 2.0) / fmax(1.0, fabs(f->z));
 	if (p->err > c->worst) {
@@ -370,7 +431,7 @@ static int cont_emit(cont *c, dps_table *t, const cont_point *p, double folds)
 }
 
 /* The output parameter, and its derivative along the tangent. */
-static double param_of(const cont *c, dps_cont_by by, const double x[3])
+static double param_of(const cont *c, dps_cont_by by, const double x[])
 {
 	switch (by) {
 	case DPS_CONT_A2: return x[1];
@@ -379,13 +440,13 @@ static double param_of(const cont *c, dps_cont_by by, const double x[3])
 	}
 }
 
-static double param_slope(const cont *c, dps_cont_by by, const double x[3], const double t[3])
+static double param_slope(const cont *c, dps_cont_by by, const double x[], const double t[])
 {
 	if (by != DPS_CONT_E)
 		return by == DPS_CONT_A2 ? t[1] : t[0];
-	double g[2];
+	double g[DPS_FAM_NMAX - 1];
 	orbit_energy_gradient(c, x, g);
-	return g[0] * t[0] + g[1] * t[1];
+	return dot(c->n - 1, g, t);
 }
 
 static const char *const event_cols[DPS_CONT_EV_NCOLS] = {"kind", "A1", "A2", "E", "omega", "err", "p", "q"};
@@ -399,7 +460,7 @@ static int event_add(cont *c, dps_table *ev, int kind, const cont_point *f, doub
 		dps_note_add(c->ctl, "the event at E = %.6g is located to ~%.0e only", orbit_energy(c, x), err);
 	if (!ev)
 		return 0;
-	double row[DPS_CONT_EV_NCOLS] = {kind, x[0], x[1], orbit_energy(c, x), 2.0 * DPS_PI / (c->Tlin * x[2]),
+	double row[DPS_CONT_EV_NCOLS] = {kind, x[0], x[1], orbit_energy(c, x), 2.0 * DPS_PI / (c->Tlin * x[c->n - 1]),
 	                                 err, p, q};
 	const size_t k = ev->nrows - c->step_n0;
 	if (ev->nrows >= c->step_n0 && k < CONT_STEP_EVENTS)
@@ -415,7 +476,7 @@ typedef struct {
  * (p(a), p(b)]), in the order met, numbering the rows with `folds`.  On
  * the last step, b is the point landed on E = Eend, whose E may miss Eend
  * by a rounding error: Eend itself (not NAN) still counts as reached. */
-static int cont_land(cont *c, const dps_cont_opts *o, const cont_point *a, const double xb[3],
+static int cont_land(cont *c, const dps_cont_opts *o, const cont_point *a, const double xb[],
                      double folds, double Eend, dps_table *t)
 {
 	const double pa = param_of(c, o->by, a->x);
@@ -442,7 +503,7 @@ static int cont_land(cont *c, const dps_cont_opts *o, const cont_point *a, const
 	}
 	for (size_t i = 0; i < nl; i++) {
 		cont_point p = *a;
-		for (int j = 0; j < 3; j++)
+		for (int j = 0; j < c->n; j++)
 			p.x[j] = a->x[j] + l[i].theta * (xb[j] - a->x[j]);
 		constraint k = o->by == DPS_CONT_E ? (constraint){.kind = CON_ENERGY, .coord = -1, .v = l[i].v}
 		                                   : on_coord(o->by == DPS_CONT_A2 ? 1 : 0, l[i].v);
@@ -454,11 +515,11 @@ static int cont_land(cont *c, const dps_cont_opts *o, const cont_point *a, const
 		}
 		/* shooting lands only before the fold in A1 that ends it: A1 = v
 		 * also cuts the family past the fold */
-		orient(p.t, a->t);
+		orient(c->n, p.t, a->t);
 		if (c->shooting && !(p.t[0] > 0))
 			continue;
 		double dx = 0;
-		for (int j = 0; j < 3; j++)
+		for (int j = 0; j < c->n; j++)
 			dx += (p.x[j] - a->x[j]) * (p.x[j] - a->x[j]);
 		p.s = a->s + sqrt(dx);
 		if (cont_floquet(c, &p) || cont_emit(c, t, &p, folds))
@@ -520,17 +581,19 @@ static int cont_locate(cont *c, cont_event e, const cont_point *a0, const cont_p
 	for (int it = 0; it < CONT_LOCATE_ITER; it++) {
 		const double sg = dps_illinois_next(&br);
 		cont_point q = a;
-		constraint k = {.kind = CON_LINEAR, .n = {a.t[0], a.t[1], a.t[2]}, .coord = -1};
-		for (int j = 0; j < 3; j++)
+		constraint k = {.kind = CON_LINEAR, .coord = -1};
+		for (int j = 0; j < c->n; j++) {
+			k.n[j] = a.t[j];
 			q.x[j] = a.x[j] + sg * a.t[j];
-		k.v = a.t[0] * q.x[0] + a.t[1] * q.x[1] + a.t[2] * q.x[2];
+		}
+		k.v = dot(c->n, a.t, q.x);
 		const double sec = sg / ds;
-		for (int j = 0; j < 3; j++)
+		for (int j = 0; j < c->n; j++)
 			at->x[j] = a.x[j] + sec * (b.x[j] - a.x[j]);
 		at->s = a.s + sg;
 		if (cont_newton(c, &q, &k) < 0)
 			return c->st != DPS_OK ? -1 : 0;
-		orient(q.t, a.t);
+		orient(c->n, q.t, a.t);
 		if ((slope && exact_tangent(c, &q)) || (multiplier && cont_floquet(c, &q)))
 			return -1;
 		q.s = a.s + sg;
@@ -539,12 +602,12 @@ static int cont_locate(cont *c, cont_event e, const cont_point *a0, const cont_p
 		const double width = dps_illinois_width(&br);
 		if (fg == 0 || width < CONT_XTOL || it + 1 == CONT_LOCATE_ITER) {
 			cont_point r = q;
-			for (int j = 0; j < 3; j++)
+			for (int j = 0; j < c->n; j++)
 				r.x[j] = q.x[j] * (1 + 1e-7 * (j + 1));
 			const double slp = fabs(br.fb - br.fa) / width;
 			*err = width;
 			if (cont_newton(c, &r, &k) > 0) {
-				orient(r.t, a.t);
+				orient(c->n, r.t, a.t);
 				if ((slope && exact_tangent(c, &r)) || (multiplier && cont_floquet(c, &r)))
 					return -1;
 				*err = fmax(*err, (fabs(event_value(c, e, &r) - fg) + fabs(fg)) / slp);
@@ -561,22 +624,24 @@ static int cont_locate(cont *c, cont_event e, const cont_point *a0, const cont_p
  * curvature the previous point r shows (the quadratic through r with p's
  * tangent at p), or the tangent alone without r. */
 typedef struct {
-	double x[3], t[3], c2[3];
+	int n;
+	double x[DPS_FAM_NMAX], t[DPS_FAM_NMAX], c2[DPS_FAM_NMAX];
 } predictor;
 
-static void predictor_of(const cont_point *p, const cont_point *r, predictor *pr)
+static void predictor_of(int n, const cont_point *p, const cont_point *r, predictor *pr)
 {
 	const double sr = r ? r->s - p->s : 0;
-	for (int j = 0; j < 3; j++) {
+	pr->n = n;
+	for (int j = 0; j < n; j++) {
 		pr->x[j] = p->x[j];
 		pr->t[j] = p->t[j];
 		pr->c2[j] = sr < 0 ? (r->x[j] - p->x[j] - sr * p->t[j]) / (sr * sr) : 0;
 	}
 }
 
-static void predict(const predictor *pr, double sigma, double x[3])
+static void predict(const predictor *pr, double sigma, double x[])
 {
-	for (int j = 0; j < 3; j++)
+	for (int j = 0; j < pr->n; j++)
 		x[j] = pr->x[j] + sigma * (pr->t[j] + sigma * pr->c2[j]);
 }
 
@@ -603,12 +668,12 @@ static double predict_landing(const predictor *pr, double a, double dsmax)
  * h the step in A1 (the quadratic in the arclength only to O(h^3)): a
  * landing then needs one Newton correction, not two.  0 when not so. */
 #define CONT_HERMITE_T0 0.2
-static int predict_hermite(const cont_point *p, const cont_point *r, double a, double x[3])
+static int predict_hermite(int n, const cont_point *p, const cont_point *r, double a, double x[])
 {
 	const double h = p->x[0] - r->x[0], xi = a - p->x[0];
 	if (!(p->t[0] >= CONT_HERMITE_T0 && r->t[0] >= CONT_HERMITE_T0 && h > 0 && xi > 0))
 		return 0;
-	for (int j = 0; j < 3; j++) {
+	for (int j = 0; j < n; j++) {
 		const double mp = p->t[j] / p->t[0], mr = r->t[j] / r->t[0];
 		/* x(xi) = p + xi mp + al xi^2 + be xi^3 through r at xi = -h */
 		const double D = r->x[j] - p->x[j] + h * mp, E = mr - mp;
@@ -680,14 +745,16 @@ static int cont_step(cont *c, const dps_cont_opts *o, size_t nrows, const cont_p
                      const cont_point *prev, double ds, cont_point *q, double *sg, int *landed)
 {
 	predictor pr;
-	predictor_of(p, prev, &pr);
+	predictor_of(c->n, p, prev, &pr);
 	*q = *p;
 	double sg_land = 0;
 	if (c->shooting && nrows < o->nat) {
 		const double a = o->at[nrows];
-		if (prev && predict_hermite(p, prev, a, q->x)) {
-			sg_land = sqrt((q->x[0] - p->x[0]) * (q->x[0] - p->x[0]) + (q->x[1] - p->x[1]) * (q->x[1] - p->x[1])
-			               + (q->x[2] - p->x[2]) * (q->x[2] - p->x[2]));
+		if (prev && predict_hermite(c->n, p, prev, a, q->x)) {
+			double d2 = 0;
+			for (int j = 0; j < c->n; j++)
+				d2 += (q->x[j] - p->x[j]) * (q->x[j] - p->x[j]);
+			sg_land = sqrt(d2);
 			if (!(sg_land <= ds))
 				sg_land = 0;
 		} else if ((sg_land = predict_landing(&pr, a, ds)) > 0)
@@ -697,18 +764,23 @@ static int cont_step(cont *c, const dps_cont_opts *o, size_t nrows, const cont_p
 	*sg = *landed ? sg_land : ds;
 	if (!*landed)
 		predict(&pr, *sg, q->x);
-	constraint k = *landed ? on_coord(0, o->at[nrows])
-	                       : (constraint){.kind = CON_LINEAR, .n = {p->t[0], p->t[1], p->t[2]}, .coord = -1};
-	if (!*landed)
-		k.v = p->t[0] * q->x[0] + p->t[1] * q->x[1] + p->t[2] * q->x[2];
-	const double xp[3] = {q->x[0], q->x[1], q->x[2]};
+	constraint k = {.kind = CON_LINEAR, .coord = -1};
+	if (*landed)
+		k = on_coord(0, o->at[nrows]);
+	else {
+		for (int j = 0; j < c->n; j++)
+			k.n[j] = p->t[j];
+		k.v = dot(c->n, p->t, q->x);
+	}
+	double xp[DPS_FAM_NMAX];
+	memcpy(xp, q->x, sizeof xp);
 	const int it = cont_newton(c, q, &k);
 	if (it < 0 && c->st != DPS_OK)
 		return -1;
 	double cosang = 0, moved = 0;
 	if (it > 0) {
-		orient(q->t, p->t);
-		for (int j = 0; j < 3; j++) {
+		orient(c->n, q->t, p->t);
+		for (int j = 0; j < c->n; j++) {
 			cosang += q->t[j] * p->t[j];
 			moved += (q->x[j] - xp[j]) * (q->x[j] - xp[j]);
 		}
@@ -745,10 +817,10 @@ static int cont_ends(cont *c, const cont_point *p, cont_point *q, double sg, dou
 		const double ea = orbit_energy(c, p->x), eb = orbit_energy(c, q->x);
 		const double th = (Eend - ea) / (eb - ea);
 		cont_point en = *q;
-		for (int j = 0; j < 3; j++)
+		for (int j = 0; j < c->n; j++)
 			en.x[j] = p->x[j] + th * (q->x[j] - p->x[j]);
 		if (cont_newton(c, &en, &ke) > 0 && cont_floquet(c, &en) == 0) {
-			orient(en.t, p->t);
+			orient(c->n, en.t, p->t);
 			en.s = p->s + th * sg;
 		} else if (c->st != DPS_OK)
 			return -1;
@@ -852,11 +924,11 @@ static int cont_events(cont *c, dps_cont_by foldby, const cont_point *p, const c
 			return -1;
 		}
 		if (kp == EV_SLOPE_E)
-			dps_note_add(c->ctl, "fold in E at E = %.6g, %s1 = %.6g", orbit_energy(c, f.x), c->res->start ? "V" : "A",
+			dps_note_add(c->ctl, "fold in E at E = %.6g, %s1 = %.6g", orbit_energy(c, f.x), velocities(c) ? "V" : "A",
 			             f.x[0]);
 		else
-			dps_note_add(c->ctl, "fold in %s%d at %s%d = %.6g, E = %.6g", c->res->start ? "V" : "A", kp + 1,
-			             c->res->start ? "V" : "A", kp + 1, f.x[kp], orbit_energy(c, f.x));
+			dps_note_add(c->ctl, "fold in %s%d at %s%d = %.6g, E = %.6g", velocities(c) ? "V" : "A", kp + 1,
+			             velocities(c) ? "V" : "A", kp + 1, f.x[kp], orbit_energy(c, f.x));
 		if ((dps_cont_by)(kp + 1) == foldby) {
 			fold_here = 1;
 			*fold_at = f;
@@ -968,7 +1040,7 @@ static dps_status cont_loop(cont *c, const dps_cont_opts *o, double Eend, cont_p
 			e->err = end_err;
 			break;
 		}
-		if (p->x[2] > DPS_CONT_PERIOD_MAX) {
+		if (p->x[c->n - 1] > DPS_CONT_PERIOD_MAX) {
 			e->why = DPS_FAM_PERIOD;
 			break;
 		}
@@ -976,7 +1048,7 @@ static dps_status cont_loop(cont *c, const dps_cont_opts *o, double Eend, cont_p
 			e->why = DPS_FAM_MEETS;
 			break;
 		}
-		if (!c->res->start && (fabs(p->x[0]) > CONT_AMPLITUDE_MAX || fabs(p->x[1]) > CONT_AMPLITUDE_MAX)) {
+		if (!velocities(c) && (fabs(p->x[0]) > CONT_AMPLITUDE_MAX || fabs(p->x[1]) > CONT_AMPLITUDE_MAX)) {
 			e->why = DPS_FAM_AMPLITUDE;
 			break;
 		}
@@ -1012,14 +1084,17 @@ dps_status dps_cont_begin(const dps_rods *r, const dps_cont_opts *o, int shootin
  * -1 when Newton fails there (c->st says if the integrator failed). */
 static int cont_seed(cont *c, const dps_fam_seed *seed, cont_point *p)
 {
-	*p = (cont_point){.x = {seed->x[0], seed->x[1], seed->x[2]}};
-	constraint k = {.kind = CON_LINEAR, .n = {seed->t[0], seed->t[1], seed->t[2]}, .coord = -1,
-	                .v = seed->t[0] * seed->x[0] + seed->t[1] * seed->x[1] + seed->t[2] * seed->x[2]};
+	*p = (cont_point){.s = 0};
+	constraint k = {.kind = CON_LINEAR, .coord = -1, .v = dot(c->n, seed->t, seed->x)};
+	for (int j = 0; j < c->n; j++) {
+		p->x[j] = seed->x[j];
+		k.n[j] = seed->t[j];
+	}
 	if (seed->hold >= 0)
 		k = on_coord(seed->hold, seed->x[seed->hold]);
 	if (cont_newton(c, p, &k) < 0 || cont_floquet(c, p))
 		return -1;
-	orient(p->t, seed->t);
+	orient(c->n, p->t, seed->t);
 	/* At a tiny amplitude A the period column of DG is O(A), below the
 	 * integration's noise in the other two (~1e-13): the tangent from DG
 	 * points anywhere (at A1 = 1e-14 the first step missed the family at
@@ -1027,8 +1102,8 @@ static int cont_seed(cont *c, const dps_fam_seed *seed, cont_point *p)
 	 * There the seed's own direction is the tangent, as exact as the
 	 * linear mode of Eq. (16) it is there (to O(A)). */
 	if (dps_fam_scale(p->x) < CONT_SEED_TANGENT_AMP) {
-		const double n = sqrt(seed->t[0] * seed->t[0] + seed->t[1] * seed->t[1] + seed->t[2] * seed->t[2]);
-		for (int j = 0; j < 3; j++)
+		const double n = sqrt(dot(c->n, seed->t, seed->t));
+		for (int j = 0; j < c->n; j++)
 			p->t[j] = seed->t[j] / n;
 	}
 	return 0;
@@ -1042,12 +1117,16 @@ dps_status dps_cont_follow(const dps_rods *r, const dps_cont_opts *o, int shooti
 	dps_status st = dps_cont_begin(r, o, shooting, ctl, out, fold_out, &Eend);
 	if (st != DPS_OK)
 		return st;
-	cont c = {.r = r, .res = res, .ctl = ctl, .Tlin = Tlin, .shooting = shooting, .st = DPS_OK,
-	          .qmax = shooting ? 0 : o->qmax, .halfmap = !shooting && o->qmax > 0 && res->symmetric};
+	cont c = {.r = r, .res = res, .n = 3 + res->extra, .ctl = ctl, .Tlin = Tlin, .shooting = shooting,
+	          .st = DPS_OK, .qmax = shooting ? 0 : o->qmax,
+	          .halfmap = !shooting && o->qmax > 0 && res->symmetric};
+	/* the half-turn hook's V2 (extra) needs its start (family.h) */
+	if (res->extra < 0 || res->extra > 1 || (res->extra && (!res->start || shooting)))
+		return DPS_EPARAM;
 	if (!shooting)
 		st = dps_integ_new_system(r, tol, DPS_INTEGRATOR_CVODE, DPS_TANGENT_DIM, dps_tangent_rhs,
 		                          &c.mono);
-	dps_table *t = st == DPS_OK ? dps_table_new(DPS_FAM_NCOLS, cont_cols) : NULL;
+	dps_table *t = st == DPS_OK ? dps_table_new(DPS_FAM_NCOLS + (size_t)res->extra, cont_cols) : NULL;
 	dps_table *ev = fold_out && t ? dps_table_new(DPS_CONT_EV_NCOLS, event_cols) : NULL;
 	if (st == DPS_OK && (!t || (fold_out && !ev)))
 		st = DPS_ENOMEM;
@@ -1062,7 +1141,7 @@ dps_status dps_cont_follow(const dps_rods *r, const dps_cont_opts *o, int shooti
 	if (st == DPS_OK)
 		st = cont_loop(&c, o, Eend, &p, t, ev, &e);
 	if (st == DPS_OK) {
-		for (int j = 0; j < 3; j++)
+		for (int j = 0; j < c.n; j++)
 			e.x[j] = p.x[j];
 		e.E = orbit_energy(&c, p.x);
 		e.worst = c.worst;
