@@ -94,14 +94,17 @@ static const char *const branch_cols[DPS_BRANCH_NCOLS] = {
 	"return_err", "dE", "apart", "V1", "V2"};
 
 /* The follower's table t (freed) with the columns apart, V1, V2 into
- * *out: for an origin hook the follower's A1, A2 are V1, V2 (the start
- * (0, 0, V1, V2)), else the start is (A1, A2, 0, 0); apart is max
- * |y(T/m) - y(0)| over the largest |y(0)|, 0 on the family repeated m
- * times; for m = 1, max |(phi, psi)(T/4)| from rest, |(dphi, dpsi)(T/4)|
- * from the origin, over the same, 0 on the family. */
-static dps_status branch_apart(const dps_rods *r, int m, int origin, const dps_tol *tol, dps_control *ctl,
+ * *out: for an origin hook (cond DPS_BRAKE_ORIGIN) the follower's A1, A2
+ * are V1, V2 (the start (0, 0, V1, V2)), for the half-turn's the start is
+ * (A1, A2, 0, V2) (V2 the follower's 16th column), else (A1, A2, 0, 0);
+ * apart is max |y(T/m) - y(0)| over the largest |y(0)|, 0 on the family
+ * repeated m times; for m = 1, max |(phi, psi)(T/4)| from rest (and from
+ * the half-turn's start), |(dphi, dpsi)(T/4)| from the origin, over the
+ * same, 0 on the family. */
+static dps_status branch_apart(const dps_rods *r, int m, int cond, const dps_tol *tol, dps_control *ctl,
                                dps_table *t, dps_table **out)
 {
+	const int origin = cond == DPS_BRAKE_ORIGIN;
 	dps_integ *in = NULL;
 	dps_table *w = dps_table_new(DPS_BRANCH_NCOLS, branch_cols);
 	dps_status st = w ? dps_integ_new_kind(r, tol, DPS_INTEGRATOR_CVODE, &in) : DPS_ENOMEM;
@@ -110,6 +113,8 @@ static dps_status branch_apart(const dps_rods *r, int m, int origin, const dps_t
 		for (int j = 0; j < DPS_FAM_NCOLS; j++)
 			row[j] = dps_table_get(t, i, (size_t)j);
 		dps_fam_start(origin, (const double[3]){row[DPS_FAM_A1], row[DPS_FAM_A2], 0}, y0);
+		if (cond == DPS_BRAKE_HALF)
+			y0[3] = dps_table_get(t, i, DPS_FAM_V2);
 		/* at +1 (m = 1) the distance from the family is the other
 		 * reversal's condition at a quarter period: the NNM is at phi =
 		 * psi = 0 a quarter period after rest, and at rest a quarter
@@ -304,6 +309,62 @@ static dps_status brake_meets_origin(const dps_rods *r, const double y0[4], doub
 	return DPS_OK;
 }
 
+/* The half-turn branch's direction at the family's point xs = (A1, A2,
+ * 0, T/Tlin), where the half-turn condition's Jacobian DG (3 x 4) has the
+ * family's tangent tf (V2 part 0: the NNMs are half-turn orbits from
+ * rest) and the branch's in its null space: v = (a0, a1, 1, a3) with DG v
+ * = 0 and tf . v = 0, in the least squares over DG's rows (over DG's
+ * largest entry; at the point of equal rods the first row, psi's, is 0 to
+ * 1e-9) and tf's (unit), into v (unit).  *null: the largest |DG v| of the
+ * scaled rows over |v|, the singular value of the critical direction (as
+ * critical's). */
+static dps_status half_direction(dps_brake *b, const double xs[4], const double tf[4], double v[4], double *null)
+{
+	const dps_fam_residual hook = dps_brake_hook(b);
+	double G[3], DG[12], A[16], rhs[4], N[9] = {0}, c[3] = {0};
+	dps_status st = DPS_OK;
+	if (hook.residual(hook.ud, xs, G, DG, &st) != 0)
+		return st;
+	static const int col[3] = {0, 1, 3};
+	double big = 0;
+	for (int i = 0; i < 12; i++)
+		big = fmax(big, fabs(DG[i]));
+	if (!(big > 0))
+		return DPS_ESOLVER;
+	for (int k = 0; k < 3; k++) {
+		for (int j = 0; j < 3; j++)
+			A[4 * k + j] = DG[4 * k + col[j]] / big;
+		rhs[k] = -DG[4 * k + 2] / big;
+	}
+	for (int j = 0; j < 3; j++)
+		A[12 + j] = tf[col[j]];
+	rhs[3] = -tf[2];
+	for (int i = 0; i < 3; i++) {
+		for (int j = 0; j < 3; j++)
+			for (int k = 0; k < 4; k++)
+				N[3 * i + j] += A[4 * k + i] * A[4 * k + j];
+		for (int k = 0; k < 4; k++)
+			c[i] += A[4 * k + i] * rhs[k];
+	}
+	if (dps_gauss(3, N, c, NULL) != 0)
+		return DPS_ESOLVER;
+	v[0] = c[0], v[1] = c[1], v[2] = 1, v[3] = c[2];
+	double nv = 0, res = 0;
+	for (int j = 0; j < 4; j++)
+		nv += v[j] * v[j];
+	nv = sqrt(nv);
+	for (int k = 0; k < 3; k++) {
+		double e = -rhs[k];
+		for (int j = 0; j < 3; j++)
+			e += A[4 * k + j] * c[j];
+		res = fmax(res, fabs(e));
+	}
+	for (int j = 0; j < 4; j++)
+		v[j] /= nv;
+	*null = res / nv;
+	return DPS_OK;
+}
+
 dps_status dps_branch(const dps_rods *r, const dps_cont_opts *o, const dps_table *bif, size_t row, int family,
                       const dps_tol *tol, dps_control *ctl, dps_table **out)
 {
@@ -355,8 +416,13 @@ dps_status dps_branch(const dps_rods *r, const dps_cont_opts *o, const dps_table
 	}
 	u[0] *= side;
 	u[1] *= side;
-	if (!(null <= BRANCH_NULL))
+	/* at +1 with neither: the half-turn orbits, S alone (branch_brake.h) */
+	const int half = type == DPS_BIF_PLUS && !(null <= BRANCH_NULL);
+	if (!(null <= BRANCH_NULL) && !half)
 		return DPS_EBRANCH;
+	if (half)
+		origin = 0;
+	const int cond = half ? DPS_BRAKE_HALF : origin ? DPS_BRAKE_ORIGIN : DPS_BRAKE_REST;
 	/* the family's own direction there (the quarter condition's tangent,
 	 * its period m times over; at the origin, its velocities carried to
 	 * T/4 by Q, the acceleration being 0 at phi = psi = 0), and the seed
@@ -396,6 +462,25 @@ dps_status dps_branch(const dps_rods *r, const dps_cont_opts *o, const dps_table
 		seed.t[j] = n[j] / nn;
 		seed.x[j] = (j == 2 ? m * T / Tlin : x0[j]) + (plus ? BRANCH_EPS_PLUS : BRANCH_EPS) * seed.t[j];
 	}
+	dps_brake b = {.ctl = ctl};
+	st = dps_brake_new(&b, r, cond, Tlin, tol, ctl);
+	if (st == DPS_OK && half) {
+		/* the seed off the family along the branch's direction (V2 > 0),
+		 * BRANCH_EPS away: at BRANCH_EPS_PLUS the first row's error
+		 * estimate was 8e-10 (NNM2 of equal rods), the Jacobian nearly
+		 * singular there; the pitchfork's fold that asks for it is not
+		 * on this branch (V2 grows from the point) */
+		const double xs[4] = {A1, A2, 0, T / Tlin}, tf[4] = {told[0] / tn, told[1] / tn, 0, told[2] / tn};
+		st = half_direction(&b, xs, tf, seed.t, &null);
+		if (st == DPS_OK && !(null <= BRANCH_NULL))
+			st = DPS_EBRANCH;
+		for (int j = 0; j < 4; j++)
+			seed.x[j] = xs[j] + BRANCH_EPS * seed.t[j];
+	}
+	if (st != DPS_OK) {
+		dps_brake_free(&b);
+		return st;
+	}
 	/* where the branch ends: back at a point of the family of the same
 	 * type and p:q, or at its mirror image (the same orbit half a period
 	 * on: -(A1, A2) at rest, -(V1, V2) through the origin), each at m times
@@ -405,6 +490,7 @@ dps_status dps_branch(const dps_rods *r, const dps_cont_opts *o, const dps_table
 	if (!meet || !left) {
 		free(meet);
 		free(left);
+		dps_brake_free(&b);
 		return DPS_ENOMEM;
 	}
 	size_t nmeet = 0;
@@ -426,10 +512,7 @@ dps_status dps_branch(const dps_rods *r, const dps_cont_opts *o, const dps_table
 			nmeet++;
 		}
 	}
-	dps_brake b = {.ctl = ctl};
 	dps_table *t = NULL;
-	if (st == DPS_OK)
-		st = dps_brake_new(&b, r, origin, Tlin, tol, ctl);
 	b.at = meet;
 	b.nat = nmeet;
 	b.left = left;
@@ -444,7 +527,7 @@ dps_status dps_branch(const dps_rods *r, const dps_cont_opts *o, const dps_table
 	free(meet);
 	free(left);
 	if (st == DPS_OK)
-		st = branch_apart(r, m, origin, tol, ctl, t, out);
+		st = branch_apart(r, m, cond, tol, ctl, t, out);
 	else if (st == DPS_EINTERRUPTED)
 		*out = t;
 	else

@@ -43,7 +43,11 @@ dps_status dps_bif(const dps_rods *r, const dps_cont_opts *o, const dps_tol *tol
  * rods) the brake orbits along -u, which keep both too.  At
  * +1 (family 1 only) the one branch is the brake orbits where the critical
  * vector is at rest, else the origin's where it is a velocity there, else
- * DPS_EBRANCH (it keeps neither: a follower of four unknowns).  Predicted
+ * at type 3 the half-turn orbits (branch_brake.h: S alone, from (A1, A2,
+ * 0, V2), x = (A1, A2, V2, T/Tlin)) along the null direction of their
+ * condition's Jacobian at the point with V2 = 1 and no part along the
+ * family (a velocity dpsi at rest on the paper's rods), 0.03 from the
+ * point; else DPS_EBRANCH.  Predicted
  * from the critical Floquet vector: at rest at (A1, A2), or at the
  * family's passage through the origin at T/4, the direction u in the rest
  * (velocity) plane with M^m u = u, the least singular vector of those

@@ -5,8 +5,14 @@
 #include "core/branch_brake.h"
 #include "core/variational.h"
 
-/* The orbit and its deviations by x[0] and x[1]. */
-#define BRAKE_DIM (DPS_NSTATE + 8)
+/* The orbit and its deviations by x[0] .. x[n - 2]: 2 of them, 3 for the
+ * half-turn (dims 12, 16). */
+#define BRAKE_DIM (DPS_NSTATE + 12)
+
+static int brake_devs(const dps_brake *b)
+{
+	return b->origin == DPS_BRAKE_HALF ? 3 : 2;
+}
 
 /* G's error relative to the amplitude at the default rtol: CVODE's, as
  * for the quarter-period condition (quarter.c), the run twice as long.
@@ -21,9 +27,12 @@
 dps_status dps_brake_new(dps_brake *b, const dps_rods *r, int origin, double Tlin, const dps_tol *tol,
                          dps_control *ctl)
 {
-	*b = (dps_brake){.r = r, .origin = origin != 0, .Tlin = Tlin, .ctl = ctl,
+	*b = (dps_brake){.r = r, .origin = origin, .Tlin = Tlin, .ctl = ctl,
 	                 .err = BRAKE_ERR * (tol ? tol->rtol : DPS_RTOL_DEFAULT) / DPS_RTOL_DEFAULT};
-	return dps_integ_new_system(r, tol, DPS_INTEGRATOR_CVODE, BRAKE_DIM, dps_tangent_rhs, &b->sys);
+	if (origin != DPS_BRAKE_REST && origin != DPS_BRAKE_ORIGIN && origin != DPS_BRAKE_HALF)
+		return DPS_EPARAM;
+	return dps_integ_new_system(r, tol, DPS_INTEGRATOR_CVODE, DPS_NSTATE * (1 + (size_t)brake_devs(b)),
+	                            dps_tangent_rhs, &b->sys);
 }
 
 void dps_brake_free(dps_brake *b)
@@ -32,14 +41,25 @@ void dps_brake_free(dps_brake *b)
 	b->sys = NULL;
 }
 
-/* From x's start to t with the deviations by x[0], x[1]: Y. */
-static dps_status brake_run(dps_brake *b, const double x[3], double t, double Y[BRAKE_DIM])
+/* x's start: (A1, A2, 0, 0), (0, 0, V1, V2), (A1, A2, 0, V2) */
+static void brake_start(const dps_brake *b, const double *x, double y[4])
 {
-	const int v = b->origin ? 2 : 0;
+	dps_fam_start(b->origin == DPS_BRAKE_ORIGIN, x, y);
+	if (b->origin == DPS_BRAKE_HALF)
+		y[DPS_DPSI] = x[2];
+}
+
+/* The states the deviations start along: by x[0] .. x[n - 2]. */
+static const int brake_along[3][3] = {{DPS_PHI, DPS_PSI, -1}, {DPS_DPHI, DPS_DPSI, -1},
+                                      {DPS_PHI, DPS_PSI, DPS_DPSI}};
+
+/* From x's start to t with the deviations by x[0] .. x[n - 2]: Y. */
+static dps_status brake_run(dps_brake *b, const double *x, double t, double Y[BRAKE_DIM])
+{
 	double Y0[BRAKE_DIM] = {0}, s[2];
-	dps_fam_start(b->origin, x, Y0);
-	Y0[DPS_NSTATE + v] = 1;
-	Y0[2 * DPS_NSTATE + v + 1] = 1;
+	brake_start(b, x, Y0);
+	for (int k = 0; k < brake_devs(b); k++)
+		Y0[(k + 1) * DPS_NSTATE + brake_along[b->origin][k]] = 1;
 	dps_fam_scales(x, s);
 	dps_status st = s[0] > 0 && s[1] > 0 ? dps_integ_scale_atol(b->sys, s[0], s[1]) : DPS_EPARAM;
 	if (st == DPS_OK)
@@ -49,41 +69,56 @@ static dps_status brake_run(dps_brake *b, const double x[3], double t, double Y[
 	return st;
 }
 
-/* G = (dphi, dpsi)(T/2) (brake), (phi, psi)(T/2) (origin); d/dx[0],
- * d/dx[1] from the deviations, d/dx[2] = (Tlin/2) times G's rate at T/2
- * (Eqs. 6-7). */
-static int brake_residual(void *ud, const double x[3], double G[2], double DG[6], dps_status *st)
+/* The states G is of at T/2: (dphi, dpsi) (brake), (phi, psi)
+ * (origin), (psi, dphi, dpsi) (half-turn: G = those of y(T/2) + y(0)). */
+static const int brake_at[3][3] = {{DPS_DPHI, DPS_DPSI, -1}, {DPS_PHI, DPS_PSI, -1},
+                                   {DPS_PSI, DPS_DPHI, DPS_DPSI}};
+
+/* G from Y at T/2 (of x's start y0) */
+static void brake_G(const dps_brake *b, const double Y[BRAKE_DIM], const double y0[4], double *G)
+{
+	for (int k = 0; k < brake_devs(b); k++) {
+		const int i = brake_at[b->origin][k];
+		G[k] = Y[i] + (b->origin == DPS_BRAKE_HALF ? y0[i] : 0);
+	}
+}
+
+/* G (above); d/dx[j], j < n - 1, from the deviations (and the start's
+ * own part, for the half-turn), d/dx[n - 1] = (Tlin/2) times G's rate at
+ * T/2 (Eqs. 6-7). */
+static int brake_residual(void *ud, const double *x, double *G, double *DG, dps_status *st)
 {
 	dps_brake *b = ud;
-	const int g = b->origin ? DPS_PHI : DPS_DPHI;
-	double Y[BRAKE_DIM], f[4];
-	dps_status s = brake_run(b, x, 0.5 * b->Tlin * x[2], Y);
+	const int w = brake_devs(b), n = w + 1;
+	double Y[BRAKE_DIM], f[4], y0[4];
+	brake_start(b, x, y0);
+	dps_status s = brake_run(b, x, 0.5 * b->Tlin * x[w], Y);
 	if (s != DPS_OK) {
 		*st = s;
 		return -1;
 	}
 	dps_rhs(b->r, Y, f);
-	for (int k = 0; k < 2; k++) {
-		G[k] = Y[g + k];
-		DG[3 * k + 0] = Y[DPS_NSTATE + g + k];
-		DG[3 * k + 1] = Y[2 * DPS_NSTATE + g + k];
-		DG[3 * k + 2] = 0.5 * b->Tlin * f[g + k];
+	brake_G(b, Y, y0, G);
+	for (int k = 0; k < w; k++) {
+		const int i = brake_at[b->origin][k];
+		for (int j = 0; j < w; j++)
+			DG[n * k + j] = Y[(j + 1) * DPS_NSTATE + i]
+			                + (b->origin == DPS_BRAKE_HALF && brake_along[b->origin][j] == i);
+		DG[n * k + w] = 0.5 * b->Tlin * f[i];
 	}
 	return 0;
 }
 
 /* The residual's run, then on to T: G, return_err, dE. */
-static int brake_check(void *ud, const double x[3], dps_fam_orbit *o, dps_status *st)
+static int brake_check(void *ud, const double *x, dps_fam_orbit *o, dps_status *st)
 {
 	dps_brake *b = ud;
-	const double T = b->Tlin * x[2];
-	const int g = b->origin ? DPS_PHI : DPS_DPHI;
+	const double T = b->Tlin * x[brake_devs(b)];
 	double Y[BRAKE_DIM], y0[4];
-	dps_fam_start(b->origin, x, y0);
+	brake_start(b, x, y0);
 	dps_status s = brake_run(b, x, 0.5 * T, Y);
 	if (s == DPS_OK) {
-		o->G[0] = Y[g];
-		o->G[1] = Y[g + 1];
+		brake_G(b, Y, y0, o->G);
 		s = dps_integ_advance(b->sys, T, T, Y, b->ctl);
 	}
 	if (s != DPS_OK) {
@@ -100,33 +135,39 @@ static int brake_check(void *ud, const double x[3], dps_fam_orbit *o, dps_status
 
 /* Within radius of a point of at[] (of about its period) after having
  * been 4 radius from that point. */
-static int brake_meets(void *ud, const double x[3])
+static int brake_meets(void *ud, const double *x)
 {
 	dps_brake *b = ud;
+	const double T = x[brake_devs(b)];
 	int met = 0;
 	for (size_t i = 0; i < b->nat; i++) {
 		const double *a = b->at + 3 * i, d = hypot(x[0] - a[0], x[1] - a[1]);
 		if (d > 4.0 * b->radius)
 			b->left[i] = 1;
-		else if (b->left[i] && d < b->radius && fabs(x[2] - a[2]) < 0.05 * a[2])
+		else if (b->left[i] && d < b->radius && fabs(T - a[2]) < 0.05 * a[2])
 			met = 1;
 	}
 	return met;
 }
 
-/* The origin condition's start (0, 0, V1, V2) and its derivative by (V1, V2). */
-static void origin_start(void *ud, const double x[3], double y[4], double dy[8])
+/* The start of the origin (half-turn) condition and its derivative by
+ * x[0] .. x[n - 2] (4 x 2, 4 x 3). */
+static void brake_start_hook(void *ud, const double *x, double y[4], double *dy)
 {
-	(void)ud;
-	static const double d[8] = {0, 0, 0, 0, 1, 0, 0, 1};
-	dps_fam_start(1, x, y);
-	for (int k = 0; k < 8; k++)
-		dy[k] = d[k];
+	const dps_brake *b = ud;
+	const int w = brake_devs(b);
+	brake_start(b, x, y);
+	for (int i = 0; i < 4 * w; i++)
+		dy[i] = 0;
+	for (int j = 0; j < w; j++)
+		dy[w * brake_along[b->origin][j] + j] = 1;
 }
 
 dps_fam_residual dps_brake_hook(dps_brake *b)
 {
-	return (dps_fam_residual){.ud = b, .err = b->err, .symmetric = 0, .residual = brake_residual,
-	                          .check = brake_check, .overtone = NULL, .meets = brake_meets,
-	                          .start = b->origin ? origin_start : NULL};
+	return (dps_fam_residual){.ud = b, .err = b->err, .symmetric = b->origin == DPS_BRAKE_HALF,
+	                          .extra = b->origin == DPS_BRAKE_HALF,
+	                          .residual = brake_residual, .check = brake_check, .overtone = NULL,
+	                          .meets = brake_meets,
+	                          .start = b->origin != DPS_BRAKE_REST ? brake_start_hook : NULL};
 }

@@ -9,17 +9,33 @@
  * at T/2, dphi = dpsi = 0 there.  The origin condition (origin = 1): from
  * phi = psi = 0 with velocities (V1, V2), through phi = psi = 0 again at
  * T/2.  The NNMs keep both; the branches that split off them (branch.h)
- * keep one, and need not meet the other's fixed set. */
+ * keep one, and need not meet the other's fixed set -- or neither: the
+ * half-turn condition (origin = DPS_BRAKE_HALF) keeps only S, y(T/2) = S
+ * y(0) = -y(0), of the orbits from (A1, A2, 0, V2) (dphi = 0 there, which
+ * fixes the phase: a turning point of phi), x = (A1, A2, V2, T/Tlin), the
+ * follower's four unknowns (family.h, extra).  Its three conditions at
+ * T/2: psi + A2, dphi, dpsi + V2; the fourth, phi + A1, follows from the
+ * energy (Eq. 8 at -y(0) is E(y(0))) where dE/dphi = 0 has no root
+ * between (the potential's slope at A1, not 0 for 0 < |A1| < pi).  Not
+ * phi and psi both with dpsi: from rest (V2 = 0, the NNMs) the energy
+ * ties phi's and psi's conditions together, and the Jacobian of those
+ * three is singular on the whole family. */
 #ifndef DPS_BRANCH_BRAKE_H
 #define DPS_BRANCH_BRAKE_H
 
 #include "core/family.h"
 #include "core/integrate.h"
 
+/* The conditions: at rest again, through phi = psi = 0 again, at -y(0). */
+enum { DPS_BRAKE_REST = 0, DPS_BRAKE_ORIGIN = 1, DPS_BRAKE_HALF = 2 };
+
 typedef struct {
 	const dps_rods *r;
-	int origin;         /* 0 the brake condition, x = (A1, A2, T/Tlin); 1 the origin's, (V1, V2, T/Tlin) */
-	double Tlin;        /* x[2] = T / Tlin */
+	/* DPS_BRAKE_REST the brake condition, x = (A1, A2, T/Tlin);
+	 * DPS_BRAKE_ORIGIN the origin's, (V1, V2, T/Tlin); DPS_BRAKE_HALF the
+	 * half-turn, (A1, A2, V2, T/Tlin) */
+	int origin;
+	double Tlin;        /* x[n - 1] = T / Tlin */
 	dps_integ *sys;     /* the orbit with d/dA1, d/dA2 (12 states, CVODE) */
 	dps_control *ctl;
 	double err;         /* the hook's err */
@@ -39,10 +55,12 @@ typedef struct {
 dps_status dps_brake_new(dps_brake *b, const dps_rods *r, int origin, double Tlin, const dps_tol *tol,
                          dps_control *ctl);
 void dps_brake_free(dps_brake *b);
-/* The condition of b as the follower's hook (for the origin's, with its
- * start hook).  Its check gives G, return_err and dE; a branch has no fundamental to lose (p1 = 1: a
- * period-doubled orbit has most of its power in harmonic 2 of its own
- * period), so no DPS_FAM_HARMONIC end. */
+/* The condition of b as the follower's hook (for the origin's and the
+ * half-turn's, with its start hook).  Its check gives G, return_err (over
+ * the whole period, against the start) and dE; a branch has no
+ * fundamental to lose (p1 = 1: a period-doubled orbit has most of its
+ * power in harmonic 2 of its own period), so no DPS_FAM_HARMONIC end.
+ * The half-turn's hook is symmetric (S holds: M = (S P)^2). */
 dps_fam_residual dps_brake_hook(dps_brake *b);
 
 #endif

@@ -187,5 +187,7 @@ enum {
 	DPS_FAM_STABLE, DPS_FAM_RE1, DPS_FAM_IM1, DPS_FAM_RE2, DPS_FAM_IM2, DPS_FAM_Z,
 	DPS_FAM_RETURN_ERR, DPS_FAM_DE, DPS_FAM_NCOLS
 };
+/* and, for a hook with extra = 1, its x[2] (V2) */
+#define DPS_FAM_V2 DPS_FAM_NCOLS
 
 #endif

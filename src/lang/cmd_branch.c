@@ -190,8 +190,8 @@ static int cmd_branch(dps_call *c, value *out)
 	}
 	if (st == DPS_EBRANCH)
 		return call_error(c, 1, "the critical Floquet vector at point %g is neither at rest nor a velocity "
-		                        "through phi = psi = 0: its branch keeps neither time reversal (not followed)",
-		                  point);
+		                        "through phi = psi = 0, nor (type 3) a half-turn orbit's direction: its "
+		                        "branch is not followed", point);
 	if (st == DPS_ESOLVER)
 		return call_error(c, 1, "Newton found no orbit of the branch off point %g", point);
 	/* the end is warned of (ctl.note) only when it comes before Eend */
@@ -269,18 +269,24 @@ const dps_builtin dps_branch_commands[] = {
 	         "from its other end half a period on, to 1e-7.  At +1 (types 2, 3) one branch: brake orbits where "
 	         "the critical vector is at rest (as at the pitchfork of NNM1 of mu = 0.3, lambda = 1, whose "
 	         "branch comes back to the point's mirror image), orbits through phi = psi = 0 where it is a "
-	         "velocity there, and an error where it is neither: that branch keeps only the symmetry S, y(T/2) = S y(0), "
-	         "and is not followed (it needs four unknowns; the type-3 points of NNM2 on the paper's rods "
-	         "are such).  Type 1 is a fold in E of the family itself (nnmcont follows it).  Predicted from "
+	         "velocity there, and at type 3 where it is neither (the last points of NNM2 on the paper's rods) "
+	         "the half-turn orbits, which keep only the symmetry S, y(T/2) = S y(0) = -y(0), and neither "
+	         "reversal: from (A1, A2, 0, V2) (a turning point of phi) to -(A1, A2, 0, V2) at half their period, "
+	         "never at rest and never through phi = psi = 0, followed on four unknowns (A1, A2, V2, period) "
+	         "from the critical direction there, a velocity dpsi at rest (the conditions at half the period: "
+	         "psi = -A2, dphi = 0, dpsi = -V2; phi = -A1 then follows from the energy); an error where neither "
+	         "exists.  Type 1 is a fold in E of the family itself (nnmcont follows it).  Predicted from "
 	         "the critical Floquet vector, the direction at rest (or the velocity at phi = psi = 0, a "
-	         "quarter period on) that M^m leaves fixed (M the monodromy matrix), 0.03 (0.003 at +1) from "
-	         "the point and "
+	         "quarter period on) that M^m leaves fixed (M the monodromy matrix), 0.03 (0.003 at +1 but for "
+	         "the half-turn orbits) from the point and "
 	         "off the family repeated m times; then continued as by `nnmcont` on that condition (same "
-	         "columns; A1 A2 V1 V2 the orbit's start, (A1, A2, 0, 0) or (0, 0, V1, V2); period its own, "
+	         "columns; A1 A2 V1 V2 the orbit's start, (A1, A2, 0, 0), (0, 0, V1, V2) or (A1, A2, 0, V2); "
+	         "period its own, "
 	         "omega = 2 pi/period; from phi = psi = 0, fold and the notes count folds in V1, V2), and apart "
 	         "= max |y(period/m) - y(0)| / max |y(0)|, 0 on the family repeated m times (at +1: the other "
-	         "reversal's condition a quarter period on, |(phi, psi)| from rest, |(dphi, dpsi)| from phi = "
-	         "psi = 0, over the same, 0 on the family).  The branch ends as a family does: at Eend, at a "
+	         "reversal's condition a quarter period on, |(phi, psi)| from rest and from (A1, A2, 0, V2), "
+	         "|(dphi, dpsi)| from phi = psi = 0, over the same, 0 on the family).  The branch ends as a family "
+	         "does: at Eend, at a "
 	         "period over 20 linear periods of the mode, at an amplitude near pi (from rest), when the step "
 	         "gets below 1e-7 (a fold it cannot pass), or at maxsteps; or back at the family it splits off: "
 	         "within 0.06 in (A1, A2) (or (V1, V2)) of a point of bif's table of the same type and p:q, or "

@@ -14,6 +14,7 @@ LANG_TESTS = \
 	tests/lang/plot_state.dps \
 	tests/lang/atlas.dps \
 	tests/lang/bif_order.dps \
+	tests/lang/branch_half.dps \
 	tests/lang/rotate_z.dps \
 	tests/lang/err_unknown_name.dps \
 	tests/lang/err_syntax.dps \

@@ -7,7 +7,8 @@
  * misses.  Every orbit of a branch (dps_branch) returns to its start after
  * its period, by the long-double RK4 of reference.h, and has its new
  * harmonics where the point's p:q says, both families of each point
- * (check_branch); at +1 of type 3 no branch starts (check_plus). */
+ * (check_branch); at +1 of type 3 the half-turn orbits, S-symmetric, and
+ * their multipliers against the reference's monodromy (check_half). */
 #include <math.h>
 #include <stdlib.h>
 #include <stdio.h>
@@ -477,33 +478,167 @@ static double check_branch(double mu, double la, int mode, const dps_table *b, s
 	return Tend;
 }
 
-/* At the type-3 point `point` (+1) of (mu, la) family `mode` the critical
- * vector keeps neither reversal: dps_branch says DPS_EBRANCH.  Measured
- * here as M - I's least singular value over the rest columns at rest and
- * over the velocity columns at phi = psi = 0 (fixed_directions' measure,
- * at the reference's quarter period), each over 1e-2 of |M - I|. */
-static void check_plus(double mu, double la, int mode, const dps_table *b, size_t point)
+/* From y0 over n RK4 steps of T/n: y (the reference's flow). */
+static void ref_flow(double mu, double la, const ld y0[4], ld T, int n, ld y[4])
+{
+	for (int v = 0; v < 4; v++)
+		y[v] = y0[v];
+	for (int j = 0; j < n; j++) {
+		ld w[4];
+		ref_step(mu, la, y, T / n, w);
+		for (int v = 0; v < 4; v++)
+			y[v] = w[v];
+	}
+}
+
+/* The monodromy matrix of the reference from y0 over T by central
+ * differences of its flow (step 1e-6: truncation ~1e-12, long double's
+ * rounding over it ~1e-13): z = tr M - 2, and |(M - I) f(y0)| / |f(y0)|,
+ * the flow's direction kept by M on a periodic orbit (the trivial pair at
+ * +1). */
+static void ref_monodromy(double mu, double la, const ld y0[4], ld T, double *z, double *trivial)
+{
+	const ld h = 1e-6L;
+	ld M[16], f[4];
+	for (int j = 0; j < 4; j++) {
+		ld yp[4], ym[4], a[4], b[4];
+		for (int v = 0; v < 4; v++)
+			yp[v] = ym[v] = y0[v];
+		yp[j] += h;
+		ym[j] -= h;
+		ref_flow(mu, la, yp, T, REF_STEPS, a);
+		ref_flow(mu, la, ym, T, REF_STEPS, b);
+		for (int i = 0; i < 4; i++)
+			M[4 * i + j] = (a[i] - b[i]) / (2 * h);
+	}
+	ref_rhs(mu, la, y0, f);
+	ld tr = 0, e = 0, nf = 0;
+	for (int i = 0; i < 4; i++) {
+		ld d = -f[i];
+		for (int j = 0; j < 4; j++)
+			d += M[4 * i + j] * f[j];
+		tr += M[5 * i];
+		e += d * d;
+		nf += f[i] * f[i];
+	}
+	*z = (double)(tr - 2);
+	*trivial = (double)sqrtl(e / nf);
+}
+
+/* The branch at the type-3 point `point` (+1, S P at +1, no fold) of
+ * (mu, la) family `mode`, where the critical vector is neither at rest nor
+ * a velocity through phi = psi = 0 (M - I's least singular value over the
+ * rest columns at rest and over the velocity columns at phi = psi = 0,
+ * fixed_directions' measure, each over 1e-2 of |M - I|): the half-turn
+ * orbits from (A1, A2, 0, V2).  By the long-double RK4, every row is back
+ * at its start after its period and at -(its start) half a period on (S),
+ * each within 1e-9 relative; past its first 3 rows none comes to rest or
+ * passes phi = psi = 0 (the least |(dphi, dpsi)| and |(phi, psi)| over the
+ * orbit, over the start's largest |y|, above 1e-3: it keeps neither time
+ * reversal); it splits off the family at the point (the parabola through
+ * its first three starts (A1, A2, V2), against the arclength, passes within
+ * 1e-3 of the point's (A1, A2, 0), at a period within 1e-3 relative of the
+ * point's); z of the rows i = 0 mod 3 and the last within 1e-9 of the
+ * reference monodromy's (central differences; 7.8e-11 measured on equal
+ * rods), whose trivial pair is at +1 ((M - I) f within 1e-9 of |f|), and
+ * stable where |z| < 2; it ends at
+ * the separatrix energy ("energy reached"). */
+static void check_half(double mu, double la, int mode, const dps_table *b, size_t point)
 {
 	const dps_rods r = {mu, la};
 	const dps_cont_opts o = {.mode = mode, .by = DPS_CONT_STEPS, .Eend = NAN, .ds = 0.02,
 	                         .maxsteps = 2000, .qmax = 5};
 	const double A1 = dps_table_get(b, point, DPS_BIF_A1), A2 = dps_table_get(b, point, DPS_BIF_A2);
-	const double T = 2.0 * DPS_PI / dps_table_get(b, point, DPS_BIF_OMEGA);
+	const double Tb = 2.0 * DPS_PI / dps_table_get(b, point, DPS_BIF_OMEGA);
 	double sr[4] = {0, 0, 0, 0}, so[4] = {0, 0, 0, 0};
-	ld y[4] = {A1, A2, 0, 0}, tq = 0;
-	const int found = ref_until_event(mu, la, y, &tq, 1, T / REF_STEPS, T);
-	const double yr[4] = {A1, A2, 0, 0}, yo[4] = {0, 0, (double)y[2], (double)y[3]};
-	const int ok = found && fixed_directions(&r, yr, T, 1, sr) == 0 && fixed_directions(&r, yo, T, 1, so) == 0;
-	const double rest = sr[0], vo = so[2];
+	ld yq[4] = {A1, A2, 0, 0}, tq = 0;
+	const int found = ref_until_event(mu, la, yq, &tq, 1, Tb / REF_STEPS, Tb);
+	const double yr[4] = {A1, A2, 0, 0}, yo[4] = {0, 0, (double)yq[2], (double)yq[3]};
+	const int ok = found && fixed_directions(&r, yr, Tb, 1, sr) == 0 && fixed_directions(&r, yo, Tb, 1, so) == 0;
 	dps_table *t = NULL;
-	const dps_status st = dps_branch(&r, &o, b, point, 1, &tol, NULL, &t);
+	dps_control ctl = {0};
+	const dps_status st = dps_branch(&r, &o, b, point, 1, &tol, &ctl, &t);
+	if (st != DPS_OK || !t || t->nrows < 4) {
+		check(0, "mu = %g, lambda = %g, NNM%d, point %zu (type 3): the branch failed (%s, %zu rows)", mu, la,
+		      mode, point + 1, dps_status_string(st), t ? t->nrows : 0);
+		dps_table_free(t);
+		return;
+	}
+	double worst = 0, sym = 0, slow = INFINITY, wide = INFINITY, zerr = 0, triv = 0, v1 = 0, xs[3][4];
+	size_t nz = 0, wrong_stable = 0;
+	for (size_t i = 0; i < t->nrows; i++) {
+		ld y[4], half[4];
+		start_of(t, i, y);
+		const ld T = dps_table_get(t, i, DPS_FAM_PERIOD_COL);
+		double lst[2], pw[KMAX + 1];
+		const double e = ref_orbit(mu, la, y, T, half, lst, pw);
+		double big = 0, dh = 0;
+		for (int v = 0; v < 4; v++) {
+			big = fmax(big, fabs((double)y[v]));
+			dh = fmax(dh, fabs((double)(half[v] + y[v])));
+		}
+		worst = fmax(worst, e / big);
+		sym = fmax(sym, dh / big);
+		v1 = fmax(v1, fabs((double)y[2]));
+		if (i >= 3) {
+			slow = fmin(slow, lst[1] / big);
+			wide = fmin(wide, lst[0] / big);
+		}
+		if (i < 3) {
+			for (int c = 0; c < 2; c++)
+				xs[i][c] = (double)y[c];
+			xs[i][2] = (double)y[3];
+			xs[i][3] = (double)T;
+		}
+		if (i % 3 == 0 || i + 1 == t->nrows) {
+			double z, tr;
+			ref_monodromy(mu, la, y, T, &z, &tr);
+			const double zt = dps_table_get(t, i, DPS_FAM_Z);
+			zerr = fmax(zerr, fabs(zt - z));
+			triv = fmax(triv, tr);
+			wrong_stable += (dps_table_get(t, i, DPS_FAM_STABLE) != 0) != (fabs(z) < 2);
+			nz++;
+		}
+	}
+	/* the parabola through the first three starts against the arclength,
+	 * back from the first row: its nearest approach to (A1, A2, 0) */
+	double miss = INFINITY, dT = INFINITY, s3[3];
+	for (int i = 0; i < 3; i++)
+		s3[i] = dps_table_get(t, i, DPS_FAM_S);
+	for (int k = 0; k <= 2000; k++) {
+		const double sg = s3[0] - 0.1 * k / 2000.0;
+		double xv[4] = {0, 0, 0, 0};
+		for (int i = 0; i < 3; i++) {
+			double w = 1;
+			for (int j = 0; j < 3; j++)
+				if (j != i)
+					w *= (sg - s3[j]) / (s3[i] - s3[j]);
+			for (int c = 0; c < 4; c++)
+				xv[c] += w * xs[i][c];
+		}
+		const double dist = sqrt((xv[0] - A1) * (xv[0] - A1) + (xv[1] - A2) * (xv[1] - A2) + xv[2] * xv[2]);
+		if (dist < miss) {
+			miss = dist;
+			dT = fabs(xv[3] - Tb) / Tb;
+		}
+	}
+	const char *at = strstr(ctl.note, "ends at E = ");
+	const int ended = at && strstr(at, "energy reached") == strchr(at, ':') + 2;
+	const double psize = fmax(fabs(A1), fabs(A2));
+	check(ok && sr[0] > 1e-2 && so[2] > 1e-2 && worst < 1e-9 && sym < 1e-9 && v1 == 0 && slow > 1e-3
+	      && wide > 1e-3 && miss < 1e-3 * psize && dT < 1e-3 && zerr < 1e-9 && triv < 1e-9 && wrong_stable == 0
+	      && ended,
+	      "mu = %g, lambda = %g, NNM%d, point %zu (type 3, +1; M - I's least singular value %.2g over the rest "
+	      "columns at rest, %.2g over the velocity columns at phi = psi = 0, 1e-2 asked): the %zu half-turn "
+	      "orbits return to their start after their period within %.1e relative and are at -(their start) "
+	      "half a period on within %.1e (1e-9 asked) by long-double RK4, V1 %g (0 asked); past the first 3 "
+	      "rows their least speed %.2g and least |(phi, psi)| %.2g over the start's size (1e-3 asked); the "
+	      "parabola through the first three starts passes %.1e from the point's (1e-3 of %.2f asked), at "
+	      "period %.1e relative; z of %zu rows within %.1e of the reference monodromy's (1e-9 asked), its "
+	      "trivial pair at +1 to %.1e (1e-9), %zu stable columns wrong; it ends so: %.60s",
+	      mu, la, mode, point + 1, sr[0], so[2], t->nrows, worst, sym, v1, slow, wide, miss, psize, dT, nz, zerr,
+	      triv, wrong_stable, ctl.note);
 	dps_table_free(t);
-	check(ok && dps_table_get(b, point, DPS_BIF_TYPE) == DPS_BIF_PLUS && rest > 1e-2 && vo > 1e-2
-	      && st == DPS_EBRANCH,
-	      "mu = %g, lambda = %g, NNM%d, point %zu (type 3, +1): M - I's least singular value %.2g over the "
-	      "rest columns at rest and %.2g over the velocity columns at phi = psi = 0 (1e-2 asked): the "
-	      "branch keeps neither reversal, and dps_branch says so (%s)",
-	      mu, la, mode, point + 1, rest, vo, dps_status_string(st));
 }
 
 /* Both families of the branch at row `point` of bif's table b landed on
@@ -616,13 +751,21 @@ int main(void)
 			const double T1 = check_branch(1, 1, 2, b, k, 1, "energy reached", NAN);
 			check_branch(1, 1, 2, b, k, 2, "energy reached", T1);
 		}
-		/* the last point below Esep, +1 of type 3 */
-		check_plus(1, 1, 2, b, 6);
+		/* the last point below Esep, +1 of type 3: the half-turn orbits */
+		check_half(1, 1, 2, b, 6);
 		static const double E2[3] = {-1.5, -1.3, -1.1};
 		check_twin(&eq, 2, b, 2, E2, 3, 0);
 		check_estimate(b, 3);
 	} else
 		check(0, "mu = 1, lambda = 1, NNM2: dps_bif failed");
+	dps_table_free(b);
+	/* the paper's second pair, lambda = 4/3: NNM2's last point, +1 of type 3 */
+	const dps_rods p2 = {1, 4.0 / 3.0};
+	b = NULL;
+	if (dps_bif(&p2, &o, &tol, NULL, &b) == DPS_OK && b->nrows == 7 && dps_table_get(b, 6, DPS_BIF_TYPE) == DPS_BIF_PLUS)
+		check_half(1, 4.0 / 3.0, 2, b, 6);
+	else
+		check(0, "mu = 1, lambda = 4/3, NNM2: dps_bif failed or its 7th point is not of type 3");
 	dps_table_free(b);
 	/* NNM1's 1:3: the orbits of period 3T of both families, back to the
 	 * family's mirror image */
