@@ -694,13 +694,13 @@ static void check_twin(const dps_rods *r, int mode, const dps_table *b, size_t p
 }
 
 /* The rows' error estimate (ctl.row_err) against the rows' error: the
- * branch landed on E at the default rtol and at 1e-15 (an independent
- * tolerance); NNM2's 1:3 of equal rods family 1, where the estimate was
- * measured nearest the error (2.0 times). */
-static void check_estimate(const dps_table *b, size_t point)
+ * branch landed on E[0..7) at the default rtol and at 1e-15 (an
+ * independent tolerance); NNM2's 1:3 of equal rods family 1, where the
+ * estimate was measured nearest the error (2.0 times), and the half-turn
+ * orbits of its type-3 point (6 times: error 7.3e-11, estimate 4.4e-10). */
+static void check_estimate(const dps_table *b, size_t point, const double E[7])
 {
 	const dps_rods r = {1, 1};
-	static const double E[7] = {-1.5, -1.44, -1.38, -1.32, -1.26, -1.2, -1.14};
 	const dps_cont_opts o = {.mode = 2, .by = DPS_CONT_E, .at = E, .nat = 7, .Eend = NAN, .ds = 0.02,
 	                         .maxsteps = 2000};
 	const dps_tol fine = {1e-15, DPS_ATOL_DEFAULT * 1e-2};
@@ -755,7 +755,10 @@ int main(void)
 		check_half(1, 1, 2, b, 6);
 		static const double E2[3] = {-1.5, -1.3, -1.1};
 		check_twin(&eq, 2, b, 2, E2, 3, 0);
-		check_estimate(b, 3);
+		static const double E13[7] = {-1.5, -1.44, -1.38, -1.32, -1.26, -1.2, -1.14};
+		static const double Ehalf[7] = {-1.18, -1.15, -1.12, -1.09, -1.06, -1.03, -1.0};
+		check_estimate(b, 3, E13);
+		check_estimate(b, 6, Ehalf);
 	} else
 		check(0, "mu = 1, lambda = 1, NNM2: dps_bif failed");
 	dps_table_free(b);
