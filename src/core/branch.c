@@ -1,7 +1,9 @@
 /* branch.c: the bifurcation points of the NNM families (branch.h): the
  * multiplier events of the follower (follow.c), each typed. */
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "core/branch.h"
 #include "core/family.h"
@@ -100,7 +102,15 @@ static const char *const branch_cols[DPS_BRANCH_NCOLS] = {
  * apart is max |y(T/m) - y(0)| over the largest |y(0)|, 0 on the family
  * repeated m times; for m = 1, max |(phi, psi)(T/4)| from rest (and from
  * the half-turn's start), |(dphi, dpsi)(T/4)| from the origin, over the
- * same, 0 on the family. */
+ * same, 0 on the family.  A row with apart under BRANCH_ON_FAMILY is the
+ * family itself and is left out (ctl->note counts them): a step of the
+ * follower can pass a point of the family and land on the family repeated
+ * m times, which keeps the branch's condition (tester 7: lambda = 0.9,
+ * NNM1's 1:4 from point 2 ended on NNM1 at E = -1.84868, apart 2.3e-12,
+ * and fep landed three energies on that last step).  A branch's own rows
+ * are at least as far from the family as their distance from a point,
+ * which the follower keeps above its radius 0.06 but for the last. */
+#define BRANCH_ON_FAMILY 1e-8
 static dps_status branch_apart(const dps_rods *r, int m, int cond, const dps_tol *tol, dps_control *ctl,
                                dps_table *t, dps_table **out)
 {
@@ -108,6 +118,7 @@ static dps_status branch_apart(const dps_rods *r, int m, int cond, const dps_tol
 	dps_integ *in = NULL;
 	dps_table *w = dps_table_new(DPS_BRANCH_NCOLS, branch_cols);
 	dps_status st = w ? dps_integ_new_kind(r, tol, DPS_INTEGRATOR_CVODE, &in) : DPS_ENOMEM;
+	size_t on_family = 0;
 	for (size_t i = 0; st == DPS_OK && i < t->nrows; i++) {
 		double row[DPS_BRANCH_NCOLS], y[4], y0[4];
 		for (int j = 0; j < DPS_FAM_NCOLS; j++)
@@ -134,6 +145,10 @@ static dps_status branch_apart(const dps_rods *r, int m, int cond, const dps_tol
 			big = fmax(big, fabs(y0[j]));
 		}
 		row[DPS_BRANCH_APART] = d / big;
+		if (row[DPS_BRANCH_APART] < BRANCH_ON_FAMILY) {
+			on_family++;
+			continue;
+		}
 		row[DPS_FAM_A1] = y0[0];
 		row[DPS_FAM_A2] = y0[1];
 		row[DPS_BRANCH_V1] = y0[2];
@@ -146,6 +161,20 @@ static dps_status branch_apart(const dps_rods *r, int m, int cond, const dps_tol
 	if (st != DPS_OK && st != DPS_EINTERRUPTED) {
 		dps_table_free(w);
 		return st;
+	}
+	if (on_family && ctl) {
+		/* said next to the end, before the events that may not fit */
+		char rest[sizeof ctl->note];
+		snprintf(rest, sizeof rest, "%s", ctl->note);
+		char *events = strstr(rest, "; ");
+		if (events)
+			*events = '\0';
+		dps_note_clear(ctl);
+		dps_note_add(ctl, "%s", rest);
+		dps_note_add(ctl, "%zu row%s on the family itself%s left out", on_family, on_family == 1 ? "" : "s",
+		             m > 1 ? " (repeated)" : "");
+		if (events)
+			dps_note_add(ctl, "%s", events + 2);
 	}
 	*out = w;
 	return st;

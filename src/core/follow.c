@@ -1164,8 +1164,8 @@ dps_status dps_cont_follow(const dps_rods *r, const dps_cont_opts *o, int shooti
 			char rest[sizeof ctl->note], why[100];
 			snprintf(rest, sizeof rest, "%s", ctl->note);
 			dps_note_clear(ctl);
-			dps_note_add(ctl, "mode %d ends at E = %.6g: %s after %zu steps", o->mode, e.E,
-			             dps_fam_end_string(&e, why, sizeof why), e.steps);
+			dps_note_add(ctl, "mode %d ends at E = %.6g: %s after %zu step%s", o->mode, e.E,
+			             dps_fam_end_string(&e, why, sizeof why), e.steps, e.steps == 1 ? "" : "s");
 			if (rest[0])
 				dps_note_add(ctl, "%s", rest);
 		}

@@ -291,7 +291,9 @@ const dps_builtin dps_branch_commands[] = {
 	         "gets below 1e-7 (a fold it cannot pass), or at maxsteps; or back at the family it splits off: "
 	         "within 0.06 in (A1, A2) (or (V1, V2)) of a point of bif's table of the same type and p:q, or "
 	         "of its mirror image (the same orbit half a period on), after going 0.24 away from it, at about m "
-	         "times that point's period; a warning says which, unless it reached Eend.  An error at a fold "
+	         "times that point's period; a warning says which, unless it reached Eend.  A row with apart "
+	         "under 1e-8 is the family itself (a last step that passed a point and landed on the family "
+	         "repeated): it is left out, and the warning counts it.  An error at a fold "
 	         "(type 1), for family=2 at +1, for an Eend not above the point's energy, or when Newton finds "
 	         "no orbit off the point.",
 	 .example = "branch mode=2 point=2 Eend=-1.7"},
