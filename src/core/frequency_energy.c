@@ -102,7 +102,9 @@ static dps_status fep_branches(const dps_rods *r, int mode, int qmax, const doub
 		const size_t k = kf / 2;
 		const int family = 1 + (int)(kf % 2);
 		const double type = dps_table_get(b, k, DPS_BIF_TYPE);
-		if (type != DPS_BIF_DOUBLING && type != DPS_BIF_RESONANCE)
+		/* at +1 (a pitchfork, or +1 keeping S) one branch splits off: family 1 */
+		const int plus = type == DPS_BIF_PITCHFORK || type == DPS_BIF_PLUS;
+		if (!(type == DPS_BIF_DOUBLING || type == DPS_BIF_RESONANCE || (plus && family == 1)))
 			continue;
 		const dps_cont_opts oe = {.mode = mode, .by = DPS_CONT_E, .at = E, .nat = n, .Eend = NAN,
 		                          .ds = 0.02, .maxsteps = 2000};

@@ -434,19 +434,19 @@ const dps_builtin dps_beyond_commands[] = {
 	         "and 2 for the families (parent, type, bp, bq, family, V1, V2 0).  With branches = qmax the two "
 	         "families of orbits that split off each family where `bif mode=.. qmax=..` finds type 4 (-1) "
 	         "or 5 (p:q) follow, each continued as by `branch family=1` and `family=2` and landed on the "
-	         "same E: branch 3, 4, ... in the order found (mode 1's first, each point's family 1 then 2), "
+	         "same E, and the one branch of each point of type 2 or 3 (+1), as by `branch`: branch 3, 4, "
+	         "... in the order found (mode 1's first, each point's family 1 then 2), "
 	         "parent and mode the family it splits off, type and bp:bq those of its point, family as for "
-	         "`branch`, A1 A2 V1 V2 the orbit's start (at rest at (A1, A2), or through phi = psi = 0 with "
-	         "velocities (V1, V2)), period its own (2T, qT), rho against the other family, p q 0; a branch "
+	         "`branch`, A1 A2 V1 V2 the orbit's start (at rest at (A1, A2), through phi = psi = 0 with "
+	         "velocities (V1, V2), or at (A1, A2, 0, V2) for type 3), period its own (2T, qT, T at +1), rho against the other family, p q 0; a branch "
 	         "that does not start (Newton finds no orbit off the point) is counted in a warning, and so "
 	         "is a branch left out as one listed before.  Each orbit is listed once: a branch's orbit meets "
 	         "its reversal's fixed set twice a period (at rest, or through phi = psi = 0, at its start and "
-	         "half a period on), and a row whose orbit a branch listed before, from either end, is left "
+	         "half a period on; a half-turn orbit is at minus its start then), and a row whose orbit a branch listed before, from either end, is left "
 	         "out (the same E to 1e-8, the same period and a start equal to the other's start or to its "
 	         "state half a period on, to 1e-7); a branch whose every row more than 0.12 from the points of "
 	         "its type and p:q (and their mirror images) is such is left out whole (a family 2 that is "
-	         "family 1 traversed the other way; a branch joining two points, found from both).  The "
-	         "branches at +1 (bif types 2, 3) are `branch`'s alone.",
+	         "family 1 traversed the other way; a branch joining two points, found from both).",
 	 .example = "fep E=-1.9:0.3:-1.3"},
 	{.name = "lyapunov", .is_command = 1, DPS_PARAMS(p_lyapunov), .fn = cmd_lyapunov,
 	 .summary = "largest Lyapunov exponent over a grid of (E, psi0)", .columns = "E psi0 phi0 lambda_max dE",
