@@ -44,10 +44,14 @@ typedef struct {
 	                     * may be from x (arclength in x); 0 for the others */
 	double worst;       /* the largest error estimate of a row (relative, as Newton's test) */
 	double worst_A1;    /* and its A1 */
-	/* the largest |z_trivial - 2| / max(1, |z|) of a row's monodromy
-	 * (floquet's trivial_err, relative): the error of its z is about
+	/* the largest residual of a row's characteristic polynomial at the
+	 * trivial root, |z_trivial - 2| |z_2 - 2| / max(1, |z|)^2, z_2 the
+	 * polynomial's other root (floquet.h): the error of its z is about
 	 * that or more (0 without M) */
 	double worst_trivial;
+	/* requested values whose landing Newton did not converge (the note
+	 * names them): an orbit at such a value may be missing */
+	size_t missed;
 } dps_fam_result;
 
 /* The phrase for an end ("energy reached", ...): into buf, which it returns. */

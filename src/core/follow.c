@@ -89,7 +89,8 @@ typedef struct {
 	dps_status st;      /* an integrator failure or interruption, else DPS_OK */
 	double worst;       /* the largest error estimate of a row, and its A1 */
 	double worst_A1;
-	double worst_trivial;   /* the largest |z_trivial - 2| / max(1, |z|) of a row */
+	double worst_trivial;   /* the largest trivial-pair residual of a row (family.h) */
+	size_t missed;          /* landings that failed */
 	int qmax;           /* o->qmax: the multiplier events asked for */
 	int halfmap;        /* qmax and a symmetric residual: each point's zh */
 	double ztarget;     /* the z of the multiplier event being located */
@@ -421,8 +422,15 @@ static int cont_emit(cont *c, dps_table *t, const cont_point *p, double folds)
 	                                 p->s, folds, m ? f->stable : NAN, m ? f->re[2] : NAN,
 	                                 m ? f->im[2] : NAN, m ? f->re[3] : NAN, m ? f->im[3] : NAN,
 	                                 m ? f->z : NAN, p->o.return_err, p->o.dE, p->x[2]};
-	if (m && fabs(f->z_trivial - 2.0) / fmax(1.0, fabs(f->z)) > c->worst_trivial)
-		c->worst_trivial = fabs(f->z_trivial - 2.0) / fmax(1.0, fabs(f->z));
+	/* the characteristic polynomial at the trivial root 2, |z_t - 2| |z_2 - 2|
+	 * with z_2 = z + 2 - z_t its other root, over max(1, |z|)^2: |z_t - 2|
+	 * / max(1, |z|) where z is far from 2, but not its square root where
+	 * the pair is near +1 too (z near 2: 3.8e-6 on a branch whose z was
+	 * good to 5e-11) */
+	const double zs = fmax(1.0, fabs(f->z));
+	const double trivial = m ? fabs(f->z_trivial - 2.0) * fabs(f->z - f->z_trivial) / (zs * zs) : 0;
+	if (trivial > c->worst_trivial)
+		c->worst_trivial = trivial;
 	if (p->err > c->worst) {
 		c->worst = p->err;
 		c->worst_A1 = p->x[0];
@@ -475,9 +483,14 @@ typedef struct {
 /* Land on every requested value passed on the way from a to b (half-open:
  * (p(a), p(b)]), in the order met, numbering the rows with `folds`.  On
  * the last step, b is the point landed on E = Eend, whose E may miss Eend
- * by a rounding error: Eend itself (not NAN) still counts as reached. */
+ * by a rounding error: Eend itself (not NAN) still counts as reached.
+ * fold_end 1 (2) when a (b) is a fold of the parameter: it is quadratic
+ * in the arclength there, so a value near the fold's is predicted at the
+ * square root of its share of the way from the fold, not in proportion
+ * (tester 7: rotate spin="both" at E 1.1e-6 above its fold had one row of
+ * two; both predictions sat at the fold, where Newton on E is singular). */
 static int cont_land(cont *c, const dps_cont_opts *o, const cont_point *a, const double xb[],
-                     double folds, double Eend, dps_table *t)
+                     double folds, double Eend, int fold_end, dps_table *t)
 {
 	const double pa = param_of(c, o->by, a->x);
 	double pb = param_of(c, o->by, xb);
@@ -494,7 +507,11 @@ static int cont_land(cont *c, const dps_cont_opts *o, const cont_point *a, const
 		if (nl == sizeof l / sizeof l[0])
 			break;
 		size_t j = nl++;
-		const double th = (v - pa) / (pb - pa);
+		double th = (v - pa) / (pb - pa);
+		if (fold_end == 1)
+			th = sqrt(th);
+		else if (fold_end == 2)
+			th = 1.0 - sqrt(1.0 - th);
 		while (j > 0 && l[j - 1].theta > th) {
 			l[j] = l[j - 1];
 			j--;
@@ -511,6 +528,7 @@ static int cont_land(cont *c, const dps_cont_opts *o, const cont_point *a, const
 			if (c->st != DPS_OK)
 				return -1;
 			dps_note_add(c->ctl, "Newton failed landing on %g", l[i].v);
+			c->missed++;
 			continue;
 		}
 		/* shooting lands only before the fold in A1 that ends it: A1 = v
@@ -973,12 +991,12 @@ static int cont_output(cont *c, const dps_cont_opts *o, const cont_point *p, con
 		return cont_emit(c, t, q, 0);
 	if (fold_here) {
 		/* the parameter turns inside the step: land on each side */
-		const int fail = cont_land(c, o, p, fold_at->x, *folds, NAN, t)
-		                 || cont_land(c, o, fold_at, q->x, *folds + 1, Elast, t);
+		const int fail = cont_land(c, o, p, fold_at->x, *folds, NAN, 2, t)
+		                 || cont_land(c, o, fold_at, q->x, *folds + 1, Elast, 1, t);
 		++*folds;
 		return fail ? -1 : 0;
 	}
-	return cont_land(c, o, p, q->x, *folds, Elast, t);
+	return cont_land(c, o, p, q->x, *folds, Elast, 0, t);
 }
 
 /* Follow from p (on the family, its tangent oriented) until an end:
@@ -1147,6 +1165,7 @@ dps_status dps_cont_follow(const dps_rods *r, const dps_cont_opts *o, int shooti
 		e.worst = c.worst;
 		e.worst_A1 = c.worst_A1;
 		e.worst_trivial = c.worst_trivial;
+		e.missed = c.missed;
 		if (e.why == DPS_FAM_HARMONIC) {
 			e.coord = p.o.p1[1] < p.o.p1[0];
 			e.harmonic = res->overtone ? res->overtone(res->ud, &p.o, e.coord) : 0;

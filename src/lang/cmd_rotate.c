@@ -96,10 +96,15 @@ static int cmd_rotate(dps_call *c, value *out)
 		 * warns (tester 6, 7: z = -4202.98 at lambda = 3 is off by 3.2e-7
 		 * of itself, 80 times the pair's 3.9e-9; at rtol 1e-15 still 5e-8,
 		 * the pair then under 1e-9) */
+		const size_t missed = end[0].missed + end[1].missed;
+		if (!bad && missed)
+			bad = call_warn(c, 1, "%zu landing%s on E failed (Newton did not converge): an orbit there may be "
+			                      "missing", missed, missed == 1 ? "" : "s");
 		const double trivial = fmax(end[0].worst_trivial, end[1].worst_trivial);
 		if (!bad && trivial > DPS_FLOQUET_ERR)
 			bad = call_warn(c, -1, "z of some rows is off by ~%.0e (relative) or more, maybe 100 times more: "
-			                       "their monodromy's trivial pair is that far from 2", trivial);
+			                       "their monodromy's characteristic polynomial misses its trivial root by that",
+			                trivial);
 	}
 	free(E);
 	if (bad) {
@@ -170,10 +175,14 @@ const dps_builtin dps_rotate_commands[] = {
 	         "backwards (w2 < 0 from E = 3.5 for equal rods, from 5 for lambda = 4/3; on the five rod pairs "
 	         "tried).  E is at most Emax + 100 "
 	         "(Emax - Emin), past which gravity is a percent of the energy and the rods turn freely.  A warning "
-	         "names the energies below the fold (no rows there), and another rows whose z is good to fewer "
-	         "than 9 digits (relative to max(1, |z|)): where the monodromy's trivial pair is that far from 2, "
-	         "a floor on z's error, which can be 100 times more (strongly unstable orbits: z = -4202.98 at "
-	         "lambda = 3 off by 3.2e-7 of itself, the pair at 3.9e-9; as floquet's trivial_err).  events = 1 gives "
+	         "names the energies below the fold (no rows there), another energies where Newton did not "
+	         "converge landing on them (an orbit there may be missing), and another rows whose z is good to "
+	         "fewer than 9 digits (relative to max(1, |z|)): where the characteristic polynomial of the "
+	         "monodromy misses its trivial root 2 by that, |z_trivial - 2| |z_2 - 2| / max(1, |z|)^2 (z_2 its "
+	         "other root; |z_trivial - 2| / |z| for a large z, without the square root of the error that "
+	         "|z_trivial - 2| has near z = 2), a floor on z's error, which can be 100 times more (strongly "
+	         "unstable orbits: z = -4202.98 at lambda = 3 off by 3.2e-7 of itself, the floor 3.9e-9; as "
+	         "floquet's trivial_err).  events = 1 gives "
 	         "the events of both ways "
 	         "instead, with nnmfolds' columns (A1, A2 being w1, w2).",
 	 .example = "rotate spin=\"psi\" E=-0.5:0.5:1.5"},
