@@ -12,6 +12,7 @@ void dps_control_begin(dps_control *ctl)
 	ctl->t_reached = 0;
 	ctl->note[0] = '\0';
 	ctl->row_err = ctl->row_err_A1 = 0;
+	ctl->z_err = 0;
 }
 
 int dps_interrupted(const dps_control *ctl)

@@ -150,6 +150,9 @@ typedef struct dps_control {
 	 * relative to the amplitude) and that row's A1 (NAN where the rows have
  * no A1: rotate's); 0 when none. */
 	double row_err, row_err_A1;
+	/* and the largest floor on the error of a returned row's z (family.h's
+	 * worst_trivial, relative to max(1, |z|)); 0 when none */
+	double z_err;
 	/* Set by the caller (last, so that older initializers keep their
 	 * meaning); 0 means the default.  integrator: a dps_integrator.
 	 * threads: how many threads poincare, fscan and lyapunov spread their

@@ -1180,6 +1180,7 @@ dps_status dps_cont_follow(const dps_rods *r, const dps_cont_opts *o, int shooti
 		if (ctl) {
 			ctl->row_err = e.worst;
 			ctl->row_err_A1 = e.worst_A1;
+			ctl->z_err = e.worst_trivial;
 			char rest[sizeof ctl->note], why[100];
 			snprintf(rest, sizeof rest, "%s", ctl->note);
 			dps_note_clear(ctl);

@@ -302,6 +302,7 @@ dps_status dps_rotate(const dps_rods *r, int spin, const double *E, size_t n, co
 		dps_fam_note_ends(ctl, way, 10, e);
 		ctl->row_err = fmax(e[0].worst, e[1].worst);
 		ctl->row_err_A1 = NAN;   /* no A1 to name: the rows start at the upright point */
+		ctl->z_err = fmax(e[0].worst_trivial, e[1].worst_trivial);
 	}
 	if (end) {
 		end[0] = e[0];

@@ -402,7 +402,9 @@ const dps_builtin dps_beyond_commands[] = {
 	         "fundamental (no longer a normal mode: an internal resonance), at a period over 20 linear periods "
 	         "(a separatrix), at an amplitude near pi, or when the step gets below 1e-7; a warning names "
 	         "the end, with the folds and stability changes met (see nnmfolds for all the events), when the "
-	         "family ends before Eend or a value of `at` has no row, and rows good to fewer than 10 digits.",
+	         "family ends before Eend or a value of `at` has no row, rows good to fewer than 10 digits, and "
+	         "rows whose z is good to fewer than 9 (relative to max(1, |z|)), from the floor rotate names "
+	         "(at mu = 10, lambda = 0.1 NNM2's z near its end is off by 1.2e-9, the floor 2e-9).",
 	 .example = "nnmcont mode=2 by=\"A1\" at=0.1:0.1:0.3"},
 	{.name = "nnmfolds", .is_command = 1, DPS_PARAMS(p_nnmfolds), .fn = cmd_nnmfolds,
 	 .summary = "folds, bifurcations and the end of an NNM family", .columns = "kind A1 A2 E omega err p q",

@@ -94,7 +94,7 @@ static dps_status family_two_twin(const dps_rods *r, const dps_cont_opts *o, con
 	oe.by = DPS_CONT_E, oe.at = E, oe.nat = (size_t)ns, oe.Eend = NAN;
 	char note[sizeof ctl->note];
 	snprintf(note, sizeof note, "%s", ctl->note);   /* family 2's end, which the warning gives */
-	const double row_err = ctl->row_err, row_err_A1 = ctl->row_err_A1;
+	const double row_err = ctl->row_err, row_err_A1 = ctl->row_err_A1, z_err = ctl->z_err;
 	dps_table *first = NULL;
 	dps_status st = dps_branch(r, &oe, b, k, 1, tol, ctl, &first);
 	/* each orbit's two ends, family 1's and family 2's (branch.h) */
@@ -107,7 +107,7 @@ static dps_status family_two_twin(const dps_rods *r, const dps_cont_opts *o, con
 	if (st == DPS_OK)
 		st = dps_branch_keys(r, tol, ctl, t, idx, (size_t)ns, k2);
 	snprintf(ctl->note, sizeof ctl->note, "%s", note);
-	ctl->row_err = row_err, ctl->row_err_A1 = row_err_A1;
+	ctl->row_err = row_err, ctl->row_err_A1 = row_err_A1, ctl->z_err = z_err;
 	if (st == DPS_OK) {
 		*twin = 1;
 		for (int i = 0; i < ns && *twin; i++)
@@ -293,7 +293,8 @@ const dps_builtin dps_branch_commands[] = {
 	         "of its mirror image (the same orbit half a period on), after going 0.24 away from it, at about m "
 	         "times that point's period; a warning says which, unless it reached Eend.  A row with apart "
 	         "under 1e-8 is the family itself (a last step that passed a point and landed on the family "
-	         "repeated): it is left out, and the warning counts it.  An error at a fold "
+	         "repeated): it is left out, and the warning counts it.  Rows good to fewer than 10 digits, or "
+	         "whose z is good to fewer than 9, are warned of as by nnmcont.  An error at a fold "
 	         "(type 1), for family=2 at +1, for an Eend not above the point's energy, or when Newton finds "
 	         "no orbit off the point.",
 	 .example = "branch mode=2 point=2 Eend=-1.7"},

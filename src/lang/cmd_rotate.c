@@ -5,7 +5,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "core/floquet.h"
 #include "core/rotate.h"
 #include "lang/cmd_shared.h"
 
@@ -91,20 +90,12 @@ static int cmd_rotate(dps_call *c, value *out)
 			                spin == DPS_SPIN_BOTH ? "Emax" : "the separatrix energy", Etop);
 		else if (below || above)
 			bad = call_warn(c, 1, "%zu of %zu energies have no row: %s", below + above, n, ctl.note);
-		/* z from the monodromy: its trivial pair's distance from 2 is a
-		 * floor on z's error, relative to max(1, |z|), warned as floquet
-		 * warns (tester 6, 7: z = -4202.98 at lambda = 3 is off by 3.2e-7
-		 * of itself, 80 times the pair's 3.9e-9; at rtol 1e-15 still 5e-8,
-		 * the pair then under 1e-9) */
+		/* a landing that Newton did not finish: an orbit there may be
+		 * missing (z's floor is analysis_finish's to warn of) */
 		const size_t missed = end[0].missed + end[1].missed;
 		if (!bad && missed)
 			bad = call_warn(c, 1, "%zu landing%s on E failed (Newton did not converge): an orbit there may be "
 			                      "missing", missed, missed == 1 ? "" : "s");
-		const double trivial = fmax(end[0].worst_trivial, end[1].worst_trivial);
-		if (!bad && trivial > DPS_FLOQUET_ERR)
-			bad = call_warn(c, -1, "z of some rows is off by ~%.0e (relative) or more, maybe 100 times more: "
-			                       "their monodromy's characteristic polynomial misses its trivial root by that",
-			                trivial);
 	}
 	free(E);
 	if (bad) {

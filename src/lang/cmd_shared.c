@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "core/continuation.h"
+#include "core/floquet.h"
 #include "lang/cmd_shared.h"
 #include "lang/interp.h"
 #include "lang/print.h"
@@ -204,6 +205,15 @@ int analysis_finish(dps_call *c, dps_status st, const dps_control *ctl, dps_tabl
 	else if (!bad && ctl->row_err > DPS_ROW_ERR_WARN)
 		bad = call_warn(c, -1, "the rows near A1 = %.8g are good to ~%.0e (relative) only", ctl->row_err_A1,
 		                    ctl->row_err);
+	/* z from the monodromy (nnmcont, branch, rotate), where the table shows
+	 * it: the characteristic polynomial's residual at the trivial root is
+	 * a floor on its error (family.h), warned as floquet warns (tester 6,
+	 * 7: z = -4202.98 of a rotation at lambda = 3 is off by 3.2e-7 of
+	 * itself, 80 times the floor 3.9e-9) */
+	if (!bad && ctl->z_err > DPS_FLOQUET_ERR && dps_table_col(t, "z") >= 0)
+		bad = call_warn(c, -1, "z of some rows is off by ~%.0e (relative) or more, maybe 100 times more: "
+		                       "their monodromy's characteristic polynomial misses its trivial root by that",
+		                ctl->z_err);
 	if (bad) {
 		dps_table_free(t);
 		return -1;

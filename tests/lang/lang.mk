@@ -16,6 +16,7 @@ LANG_TESTS = \
 	tests/lang/bif_order.dps \
 	tests/lang/branch_half.dps \
 	tests/lang/rotate_z.dps \
+	tests/lang/nnmcont_z.dps \
 	tests/lang/err_unknown_name.dps \
 	tests/lang/err_syntax.dps \
 	tests/lang/err_command_arg.dps \
