@@ -119,6 +119,7 @@ static dps_status branch_apart(const dps_rods *r, int m, int cond, const dps_tol
 	dps_table *w = dps_table_new(DPS_BRANCH_NCOLS, branch_cols);
 	dps_status st = w ? dps_integ_new_kind(r, tol, DPS_INTEGRATOR_CVODE, &in) : DPS_ENOMEM;
 	size_t on_family = 0;
+	double E_on = NAN;
 	for (size_t i = 0; st == DPS_OK && i < t->nrows; i++) {
 		double row[DPS_BRANCH_NCOLS], y[4], y0[4];
 		for (int j = 0; j < DPS_FAM_NCOLS; j++)
@@ -146,7 +147,8 @@ static dps_status branch_apart(const dps_rods *r, int m, int cond, const dps_tol
 		}
 		row[DPS_BRANCH_APART] = d / big;
 		if (row[DPS_BRANCH_APART] < BRANCH_ON_FAMILY) {
-			on_family++;
+			if (on_family++ == 0)
+				E_on = row[DPS_FAM_E];
 			continue;
 		}
 		row[DPS_FAM_A1] = y0[0];
@@ -171,8 +173,14 @@ static dps_status branch_apart(const dps_rods *r, int m, int cond, const dps_tol
 			*events = '\0';
 		dps_note_clear(ctl);
 		dps_note_add(ctl, "%s", rest);
-		dps_note_add(ctl, "%zu row%s on the family itself%s left out", on_family, on_family == 1 ? "" : "s",
-		             m > 1 ? " (repeated)" : "");
+		/* the end above is the follower's last point, one of them */
+		if (w->nrows > 0)
+			dps_note_add(ctl, "%zu row%s on the family itself%s from E = %.6g left out, the last row kept at "
+			             "E = %.6g", on_family, on_family == 1 ? "" : "s", m > 1 ? " (repeated)" : "", E_on,
+			             dps_table_get(w, w->nrows - 1, DPS_FAM_E));
+		else
+			dps_note_add(ctl, "%zu row%s on the family itself%s left out: none kept", on_family,
+			             on_family == 1 ? "" : "s", m > 1 ? " (repeated)" : "");
 		if (events)
 			dps_note_add(ctl, "%s", events + 2);
 	}

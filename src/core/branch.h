@@ -77,10 +77,15 @@ dps_status dps_branch(const dps_rods *r, const dps_cont_opts *o, const dps_table
 dps_status dps_branch_keys(const dps_rods *r, const dps_tol *tol, dps_control *ctl, const dps_table *t,
                            const size_t *rows, size_t n, double *keys);
 /* Whether b's row is a's orbit: at one E (to 1e-8) with one period, b's
- * start a's start or a's other end, to 1e-7 relative. */
-int dps_branch_same_orbit(const double a[2 * DPS_ORBIT_KEY], const double b[2 * DPS_ORBIT_KEY]);
-/* Whether b's row is the orbit of one of n keys (2 DPS_ORBIT_KEY each). */
-int dps_branch_listed(const double *keys, size_t n, const double b[2 * DPS_ORBIT_KEY]);
+ * start a's start or a's other end, to 1e-7 relative; with mirror, also
+ * minus either (the mirror image S a, (phi, psi) -> -(phi, psi): another
+ * orbit of the same E and period, one curve in a frequency-energy plot;
+ * a branch that loops from its point to the point's mirror image traces
+ * both, tester 8). */
+int dps_branch_same_orbit(const double a[2 * DPS_ORBIT_KEY], const double b[2 * DPS_ORBIT_KEY], int mirror);
+/* Whether b's row is the orbit of one of n keys (2 DPS_ORBIT_KEY each),
+ * mirror as for dps_branch_same_orbit. */
+int dps_branch_listed(const double *keys, size_t n, const double b[2 * DPS_ORBIT_KEY], int mirror);
 /* Whether (A1, A2) is more than 0.12 from each of the points (A1, A2
  * pairs, points[2 i], points[2 i + 1]) and from their mirror images:
  * nearer, a branch may have stopped short of another's rows. */

@@ -50,21 +50,25 @@ dps_status dps_branch_keys(const dps_rods *r, const dps_tol *tol, dps_control *c
 	return st;
 }
 
-static int same_start(const double *a, const double *b)
+/* Whether b's start is s times a's (s = 1, or -1 for the mirror image). */
+static int same_start(const double *a, const double *b, double s)
 {
 	double size = 0, d = 0;
 	for (int k = 2; k < DPS_ORBIT_KEY; k++) {
 		size = fmax(size, fabs(a[k]));
-		d = fmax(d, fabs(a[k] - b[k]));
+		d = fmax(d, fabs(s * a[k] - b[k]));
 	}
 	return d <= TWIN_SAME * fmax(1.0, size);
 }
 
-int dps_branch_same_orbit(const double a[2 * DPS_ORBIT_KEY], const double b[2 * DPS_ORBIT_KEY])
+int dps_branch_same_orbit(const double a[2 * DPS_ORBIT_KEY], const double b[2 * DPS_ORBIT_KEY], int mirror)
 {
 	if (!(fabs(a[0] - b[0]) <= TWIN_SAME_E * fmax(1.0, fabs(a[0]))) || !(fabs(a[1] - b[1]) <= TWIN_SAME * a[1]))
 		return 0;
-	return same_start(a, b) || same_start(a + DPS_ORBIT_KEY, b);
+	for (double s = 1; s >= (mirror ? -1 : 1); s -= 2)
+		if (same_start(a, b, s) || same_start(a + DPS_ORBIT_KEY, b, s))
+			return 1;
+	return 0;
 }
 
 int dps_branch_far(const double *points, size_t npoints, double A1, double A2)
@@ -76,10 +80,10 @@ int dps_branch_far(const double *points, size_t npoints, double A1, double A2)
 	return 1;
 }
 
-int dps_branch_listed(const double *keys, size_t n, const double b[2 * DPS_ORBIT_KEY])
+int dps_branch_listed(const double *keys, size_t n, const double b[2 * DPS_ORBIT_KEY], int mirror)
 {
 	for (size_t j = 0; j < n; j++)
-		if (dps_branch_same_orbit(keys + 2 * DPS_ORBIT_KEY * j, b))
+		if (dps_branch_same_orbit(keys + 2 * DPS_ORBIT_KEY * j, b, mirror))
 			return 1;
 	return 0;
 }

@@ -1179,7 +1179,9 @@ dps_status dps_cont_follow(const dps_rods *r, const dps_cont_opts *o, int shooti
 		/* the end goes first so that a long list of folds cannot crowd it out */
 		if (ctl) {
 			ctl->row_err = e.worst;
-			ctl->row_err_A1 = e.worst_A1;
+			/* no A1 to name where the rows start in motion (their A1
+			 * column holds V1: tester 8) */
+			ctl->row_err_A1 = velocities(&c) ? NAN : e.worst_A1;
 			ctl->z_err = e.worst_trivial;
 			char rest[sizeof ctl->note], why[100];
 			snprintf(rest, sizeof rest, "%s", ctl->note);

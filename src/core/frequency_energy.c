@@ -82,7 +82,8 @@ static int listed_add(listed_orbits *l, const double *key)
  * rows into t, numbered from *id on; other[] the other family's rows, for
  * rho.  A branch that cannot start is counted in *skipped.  An orbit is
  * listed once: a row that is an orbit already listed (by any branch of
- * *seen, or earlier in its own, from either end: dps_branch_same_orbit;
+ * *seen, or earlier in its own, from either end, or its mirror image:
+ * dps_branch_same_orbit;
  * other types have other periods) is left out, and a branch whose every row away
  * from the points (dps_branch_far) is left out is counted in *twins and
  * takes no id (family 2 as family 1 traversed the other way; a branch
@@ -130,9 +131,9 @@ static dps_status fep_branches(const dps_rods *r, int mode, int qmax, const doub
 		size_t far = 0, far_listed = 0;
 		for (size_t i = 0; st == DPS_OK && i < br->nrows; i++) {
 			const double *key = keys + 2 * DPS_ORBIT_KEY * i;
-			int before = dps_branch_listed(seen->k, seen->n, key);
+			int before = dps_branch_listed(seen->k, seen->n, key, 1);
 			for (size_t j = 0; j < i && !before; j++)
-				before = !listed[j] && dps_branch_same_orbit(keys + 2 * DPS_ORBIT_KEY * j, key);
+				before = !listed[j] && dps_branch_same_orbit(keys + 2 * DPS_ORBIT_KEY * j, key, 1);
 			listed[i] = (unsigned char)before;
 			if (dps_branch_far(points, np, dps_table_get(br, i, DPS_FAM_A1), dps_table_get(br, i, DPS_FAM_A2))) {
 				far++;

@@ -28,8 +28,8 @@
  * V1 V2 the orbit's start, rho against the other family, p q 0; *skipped
  * (may be NULL) the branches that did not start (DPS_EBRANCH or
  * DPS_ESOLVER of dps_branch).  An orbit is listed once: a branch row whose
- * orbit an earlier row listed, from either end (dps_branch_same_orbit),
- * is left out; *twins (may be NULL) the branches left out whole, every
+ * orbit an earlier row listed, from either end, or its mirror image
+ * (dps_branch_same_orbit), is left out; *twins (may be NULL) the branches left out whole, every
  * row away from the points being such, which take no id. */
 dps_status dps_fep(const dps_rods *r, const double *E, size_t n, int branches, const dps_tol *tol,
                    dps_control *ctl, dps_table **out, int *skipped, int *twins);

@@ -266,9 +266,9 @@ static int cmd_fep(dps_call *c, value *out)
 	/* not a defect of the rows, but a figure of "both families" would
 	 * otherwise draw one family twice: said, as the ids skip nothing */
 	if (!bad && twins)
-		bad = call_warn(c, 1, "%d branch%s left out: each is one listed before, its orbits from either end (a "
-		                      "family 2 that is family 1 traversed the other way, or a branch joining two "
-		                      "points, found from both)", twins, twins > 1 ? "es" : "");
+		bad = call_warn(c, 1, "%d branch%s left out: each is one listed before, its orbits from either end or "
+		                      "their mirror images (a family 2 that is family 1 traversed the other way, or a "
+		                      "branch joining two points, found from both)", twins, twins > 1 ? "es" : "");
 	if (bad) {
 		dps_table_free(t);
 		return -1;
@@ -446,7 +446,8 @@ const dps_builtin dps_beyond_commands[] = {
 	         "its reversal's fixed set twice a period (at rest, or through phi = psi = 0, at its start and "
 	         "half a period on; a half-turn orbit is at minus its start then), and a row whose orbit a branch listed before, from either end, is left "
 	         "out (the same E to 1e-8, the same period and a start equal to the other's start or to its "
-	         "state half a period on, to 1e-7); a branch whose every row more than 0.12 from the points of "
+	         "state half a period on, or to minus either, its mirror image (phi, psi) -> -(phi, psi): "
+	         "another orbit on the same curve of the plot, to 1e-7); a branch whose every row more than 0.12 from the points of "
 	         "its type and p:q (and their mirror images) is such is left out whole (a family 2 that is "
 	         "family 1 traversed the other way; a branch joining two points, found from both).",
 	 .example = "fep E=-1.9:0.3:-1.3"},

@@ -111,7 +111,7 @@ static dps_status family_two_twin(const dps_rods *r, const dps_cont_opts *o, con
 	if (st == DPS_OK) {
 		*twin = 1;
 		for (int i = 0; i < ns && *twin; i++)
-			*twin = dps_branch_listed(k1, first->nrows, k2 + 2 * DPS_ORBIT_KEY * i);
+			*twin = dps_branch_listed(k1, first->nrows, k2 + 2 * DPS_ORBIT_KEY * i, 0);
 	}
 	free(k1);
 	free(k2);

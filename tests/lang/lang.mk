@@ -28,10 +28,11 @@ LANG_TESTS = \
 	tests/lang/err_recursion.dps \
 	tests/lang/err_include_cycle.dps
 # Run by make check and the sanitizer build, not under valgrind
-# (check-valgrind takes LANG_TESTS): 20, 4 and 5 s natively, branches
+# (check-valgrind takes LANG_TESTS): 20, 4, 5 and 3 s natively, branches
 # that are whole loops (branch_twin follows its loop twice: family 2, then
 # family 1 landed on its energies) and rotations followed to their folds.
-LANG_SLOW_TESTS = tests/lang/branch_twin.dps tests/lang/branch_on_family.dps tests/lang/rotate_fold.dps
+LANG_SLOW_TESTS = tests/lang/branch_twin.dps tests/lang/branch_on_family.dps tests/lang/rotate_fold.dps \
+	tests/lang/fep_mirror.dps
 TESTS += $(LANG_TESTS) $(LANG_SLOW_TESTS)
 EXTRA_DIST += tests/lang
 

@@ -680,7 +680,7 @@ static void check_twin(const dps_rods *r, int mode, const dps_table *b, size_t p
 		if (!dps_branch_far(at, np, dps_table_get(t[1], i, DPS_FAM_A1), dps_table_get(t[1], i, DPS_FAM_A2)))
 			continue;
 		far++;
-		listed += (size_t)dps_branch_listed(k[0], t[0]->nrows, key);
+		listed += (size_t)dps_branch_listed(k[0], t[0]->nrows, key, 0);
 	}
 	const int twin = far > 0 && listed == far;
 	check(st == DPS_OK && twin == expect && far >= 2 && (expect ? 1 : listed == 0) && rest < 1e-9,
