@@ -22,9 +22,11 @@
 /* The work cap counts time in tau, not the steps a fast orbit needs per
  * unit of it (a poincare from dphi0 = 51, far above Emax, ran 13 s under
  * the sanitizers): past this much CPU an input is interrupted as Ctrl-C
- * does, well inside libFuzzer's -timeout=10.  A loop that does not heed
- * the interrupt still meets that timeout: a bug the fuzzer should see. */
-#define FUZZ_CPU_SECONDS 2
+ * does, well inside libFuzzer's -timeout=10, which counts wall time (2 s
+ * of CPU took 14 s on a machine loaded five times over).  A loop that
+ * does not heed the interrupt still meets that timeout: a bug the fuzzer
+ * should see. */
+#define FUZZ_CPU_SECONDS 1
 
 static void on_cpu_budget(int sig)
 {
